@@ -1,0 +1,9 @@
+# D-H chain kinematics: Eigen only, no I/O, no allocation in the per-cycle functions.
+add_library(teleop_kinematics
+  src/chain_model.cpp
+  src/forward_kinematics.cpp
+  src/jacobian.cpp
+  src/pose_error.cpp)
+add_library(teleop::kinematics ALIAS teleop_kinematics)
+target_include_directories(teleop_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(teleop_kinematics PUBLIC Eigen3::Eigen)
