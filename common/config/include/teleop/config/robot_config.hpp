@@ -1,0 +1,23 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "teleop/kinematics/chain_model.hpp"
+#include "teleop/kinematics/types.hpp"
+
+namespace teleop::config {
+
+/// A robot as described by a file under config/robots/: its validated chain model, the names of
+/// its joints (q1..qN) and its initial configuration.
+struct RobotConfig {
+  kin::ChainModel model;
+  std::vector<std::string> joint_names;
+  kin::JointVector initial_q;  ///< [rad], within the joint limits
+  std::string source_path;
+};
+
+/// Loads and validates a robot file. Throws ConfigError naming file, line, key, value and what
+/// was expected. Set-up only.
+RobotConfig loadRobotConfig(const std::string& path);
+
+}  // namespace teleop::config
