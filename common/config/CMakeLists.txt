@@ -1,0 +1,11 @@
+# Config loading: YAML files into plain validated structs. Errors name file, line, key and value.
+file(GLOB config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(teleop_config ${config_sources})
+add_library(teleop::config ALIAS teleop_config)
+target_include_directories(teleop_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(teleop_config PUBLIC teleop::kinematics PRIVATE yaml-cpp)
+foreach(layer ik mapping)
+  if(TARGET teleop::${layer})
+    target_link_libraries(teleop_config PUBLIC teleop::${layer})
+  endif()
+endforeach()

@@ -1,0 +1,91 @@
+#include "teleop/config/robot_config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "teleop/config/config_node.hpp"
+
+namespace teleop::config {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kMaxLength = 10.0;  // [m] a D-H length beyond this is a typo, not a robot
+
+kin::DhRow readDhRow(const ConfigNode& node, int expected_joint) {
+  node.allowOnlyKeys({"frame", "a", "alpha", "d", "theta_offset", "joint"});
+  kin::DhRow row;
+  row.frame = node["frame"].asString();
+  row.a = node["a"].asDouble(-kMaxLength, kMaxLength);
+  row.alpha = node["alpha"].asAngle();
+  row.d = node["d"].asDouble(-kMaxLength, kMaxLength);
+  row.theta_offset = node.has("theta_offset") ? node["theta_offset"].asAngle() : 0.0;
+  if (node.has("joint")) {
+    const ConfigNode joint = node["joint"];
+    const int number = joint.asInt(1, kin::kMaxJoints);
+    if (number != expected_joint) {
+      joint.fail("joint q" + std::to_string(number) + " out of table order",
+                 "q" + std::to_string(expected_joint) + " (joints numbered 1..N in table order)");
+    }
+    row.joint = number - 1;
+  }
+  return row;
+}
+
+kin::JointLimits readJointLimits(const ConfigNode& node, std::string& name) {
+  node.allowOnlyKeys({"name", "position_min_deg", "position_max_deg", "velocity_max_deg_s"});
+  name = node["name"].asString();
+  kin::JointLimits limits;
+  const ConfigNode max = node["position_max_deg"];
+  limits.position_min = node["position_min_deg"].asDouble(-720.0, 720.0) * kDegToRad;
+  limits.position_max = max.asDouble(-720.0, 720.0) * kDegToRad;
+  if (!(limits.position_min < limits.position_max)) max.fail("is not above position_min_deg", "max > min");
+  limits.velocity_max = node["velocity_max_deg_s"].asDouble(1e-3, 3600.0) * kDegToRad;
+  return limits;
+}
+
+}  // namespace
+
+RobotConfig loadRobotConfig(const std::string& path) {
+  const ConfigNode root = ConfigNode::loadFile(path);
+  root.allowOnlyKeys({"name", "dh", "joints", "initial_deg"});
+  const std::string name = root["name"].asString();
+
+  std::vector<kin::DhRow> rows;
+  int joint_count = 0;
+  const ConfigNode dh = root["dh"];
+  for (const ConfigNode& row_node : dh.elements(1, kin::kMaxRows)) {
+    rows.push_back(readDhRow(row_node, joint_count + 1));
+    if (!rows.back().isFixed()) ++joint_count;
+  }
+  if (joint_count == 0) dh.fail("has no joint rows", "at least one row with 'joint'");
+
+  const ConfigNode joints = root["joints"];
+  std::vector<kin::JointLimits> limits;
+  std::vector<std::string> joint_names;
+  for (const ConfigNode& joint_node : joints.elements(static_cast<size_t>(joint_count), static_cast<size_t>(joint_count))) {
+    std::string joint_name;
+    limits.push_back(readJointLimits(joint_node, joint_name));
+    joint_names.push_back(joint_name);
+  }
+
+  const ConfigNode initial = root["initial_deg"];
+  const std::vector<ConfigNode> initial_values = initial.elements(static_cast<size_t>(joint_count), static_cast<size_t>(joint_count));
+  kin::JointVector initial_q(joint_count);
+  for (int j = 0; j < joint_count; ++j) {
+    const ConfigNode& value = initial_values[static_cast<size_t>(j)];
+    initial_q[j] = value.asDouble() * kDegToRad;
+    if (!limits[static_cast<size_t>(j)].contains(initial_q[j])) {
+      value.fail("initial position of '" + joint_names[static_cast<size_t>(j)] + "' is outside its limits",
+                 "a value within position_min_deg..position_max_deg");
+    }
+  }
+
+  try {
+    return RobotConfig{kin::ChainModel(name, std::move(rows), std::move(limits)), std::move(joint_names),
+                       initial_q, path};
+  } catch (const std::invalid_argument& e) {
+    root.fail(e.what());
+  }
+}
+
+}  // namespace teleop::config

@@ -1,0 +1,9 @@
+# expect: nan_length.yaml:4:21: key 'dh[0].a': value '.nan' is not finite
+name: planar
+dh:
+  - {frame: "1", a: .nan, alpha: 0, d: 0, joint: 1}
+  - {frame: "2", a: 0.5, alpha: 0, d: 0, joint: 2}
+joints:
+  - {name: j1, position_min_deg: -90, position_max_deg: 90, velocity_max_deg_s: 30}
+  - {name: j2, position_min_deg: -90, position_max_deg: 90, velocity_max_deg_s: 30}
+initial_deg: [0, 0]
