@@ -14,3 +14,6 @@ foreach(test_source ${unit_tests})
   target_compile_definitions(${test_name} PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30)
 endforeach()
+
+# Command-line tools, run as a user runs them.
+add_test(NAME teleop_kin_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleop_kin_cli_test.sh $<TARGET_FILE:teleop-kin> ${PROJECT_SOURCE_DIR})
