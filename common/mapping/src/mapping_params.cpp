@@ -1,0 +1,45 @@
+#include "teleop/mapping/mapping_params.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace teleop::mapping {
+namespace {
+
+void requirePositiveScale(const char* field, double value) {
+  if (std::isfinite(value) && value > 0.0) return;
+  std::ostringstream message;
+  message << "mapping parameter '" << field << "' must be finite and > 0, got " << value;
+  throw std::invalid_argument(message.str());
+}
+
+}  // namespace
+
+Eigen::Matrix3d rotationFromRollPitchYaw(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+void validateMappingParams(const MappingParams& params) {
+  requirePositiveScale("scale_translation", params.scale_translation);
+  requirePositiveScale("scale_rotation", params.scale_rotation);
+
+  const Eigen::Matrix3d& r = params.slave_base_R_master_base;
+  const char* field = "mapping parameter 'slave_base_R_master_base'";
+  if (!r.allFinite()) throw std::invalid_argument(std::string(field) + " has a non-finite entry");
+  const double orthonormality = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  const double determinant = r.determinant();
+  if (orthonormality > kIndexRotationTolerance || std::abs(determinant - 1.0) > kIndexRotationTolerance) {
+    std::ostringstream message;
+    message << field << " is not a rotation matrix (max |R^T R - I| = " << orthonormality
+            << ", det = " << determinant << ", tolerance " << kIndexRotationTolerance << ")";
+    throw std::invalid_argument(message.str());
+  }
+}
+
+}  // namespace teleop::mapping
