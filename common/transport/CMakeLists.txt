@@ -1,0 +1,21 @@
+# Transport: Fast DDS participant and QoS set-up, typed publishers and subscribers of the
+# teleop::msg types. Depends on the generated message types (teleop::idl, built from idl/).
+if(NOT TARGET teleop_idl)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/idl ${CMAKE_BINARY_DIR}/idl)
+endif()
+
+file(GLOB transport_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(teleop_transport ${transport_sources})
+add_library(teleop::transport ALIAS teleop_transport)
+target_include_directories(teleop_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(teleop_transport PUBLIC teleop::idl fastrtps fastcdr)
+
+# tests/CMakeLists.txt links each unit test with the teleop libraries it knows of; until it
+# lists transport, link the transport test here once all directories are processed.
+# Harmless duplicate once it does.
+function(teleop_transport_link_unit_test)
+  if(TARGET transport_test)
+    target_link_libraries(transport_test PRIVATE teleop::transport)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL teleop_transport_link_unit_test)

@@ -1,0 +1,25 @@
+#pragma once
+#include "teleop/msg/CartesianCommand.h"
+#include "teleop/msg/JointState.h"
+#include "teleop/msg/OperatorCommand.h"
+#include "teleop/msg/StationStatus.h"
+
+namespace teleop::transport {
+
+// Whether a message respects the bounds its IDL declares. fastddsgen 2.3 maps a bounded
+// sequence<double, 12> to a plain std::vector and serializes it without checking the bound, so
+// an oversized sequence is either sent as is (when the whole sample still fits the type's
+// maximum size) or refused for lack of buffer, depending on the other fields. The Publisher and
+// Subscriber check these instead. Bounded strings are fixed_string<N>, which already truncates
+// on assignment, so only sequences need a check. Real-time safe: no allocation.
+
+/// position and velocity hold at most msg::MAX_JOINTS values each.
+bool fitsBounds(const msg::JointState& sample);
+/// No sequences: always true.
+bool fitsBounds(const msg::CartesianCommand& sample);
+/// No sequences: always true.
+bool fitsBounds(const msg::OperatorCommand& sample);
+/// No sequences: always true.
+bool fitsBounds(const msg::StationStatus& sample);
+
+}  // namespace teleop::transport

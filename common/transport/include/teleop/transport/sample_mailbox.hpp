@@ -1,0 +1,73 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+namespace teleop::transport {
+
+/// Fixed-capacity FIFO of samples between a producer thread (a Fast DDS listener) and the
+/// application's loop. When full, a new sample replaces the oldest one, so with capacity 1 it is
+/// a latest-sample mailbox. Samples move in and out by swap: after the first few cycles the
+/// slots' buffers are reused and neither push() nor take() allocates. The mutex is held only for
+/// a swap and a few index updates.
+template <class T>
+class SampleMailbox {
+ public:
+  /// @param capacity number of slots, at least 1 (allocated here, set-up only).
+  explicit SampleMailbox(std::size_t capacity) : slots_(capacity == 0 ? 1 : capacity) {}
+
+  /// Stores `sample` as the newest entry. `sample` receives an unspecified old value (a
+  /// recycled buffer). Real-time safe.
+  void push(T& sample) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t capacity = slots_.size();
+    if (count_ == capacity) {
+      // Full: the oldest entry gives way to the newest.
+      head_ = (head_ + 1) % capacity;
+      --count_;
+      ++overwritten_;
+    }
+    using std::swap;
+    swap(slots_[(head_ + count_) % capacity], sample);
+    ++count_;
+  }
+
+  /// Moves the oldest stored sample into `out`. Returns false, leaving `out` untouched, when
+  /// empty. Real-time safe.
+  bool take(T& out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (count_ == 0) {
+      return false;
+    }
+    using std::swap;
+    swap(slots_[head_], out);
+    head_ = (head_ + 1) % slots_.size();
+    --count_;
+    return true;
+  }
+
+  /// Samples stored and not yet taken.
+  std::size_t size() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return count_;
+  }
+
+  std::size_t capacity() const { return slots_.size(); }
+
+  /// Samples dropped because the mailbox was full (the application did not take them in time).
+  std::uint64_t overwrittenCount() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return overwritten_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<T> slots_;
+  std::size_t head_ = 0;   ///< index of the oldest stored sample
+  std::size_t count_ = 0;  ///< stored samples
+  std::uint64_t overwritten_ = 0;
+};
+
+}  // namespace teleop::transport

@@ -1,0 +1,25 @@
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace teleop::transport {
+
+/// Where and how a process joins the DDS data space. Plain data; validated when a Participant is
+/// built from it.
+///
+/// Two deployments on one machine or network stay apart when either domain_id or topic_prefix
+/// differs: a different domain separates discovery and ports, a different prefix separates the
+/// topic names inside one domain (see docs/transport.md).
+struct TransportConfig {
+  /// DDS domain id, 0..232 (the largest id the default RTPS port mapping supports).
+  std::uint32_t domain_id = 0;
+  /// Path of the Fast DDS XML profiles file (normally config/dds/profiles.xml). Required.
+  std::string profiles_file;
+  /// Name of the <participant> profile in profiles_file to create the participant from.
+  std::string participant_profile = "teleop_participant";
+  /// First part of every topic name: "<topic_prefix>/master/joint_state" etc. Letters, digits,
+  /// '_' and '/' only; no leading, trailing or doubled '/'.
+  std::string topic_prefix = "teleop";
+};
+
+}  // namespace teleop::transport

@@ -1,0 +1,211 @@
+#include "teleop/transport/participant.hpp"
+
+#include <cassert>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include "teleop/transport/topics.hpp"
+#include "teleop/transport/transport_error.hpp"
+
+namespace teleop::transport {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+// Largest domain id the default RTPS port mapping (PB 7400, DG 250) keeps below port 65535.
+constexpr std::uint32_t kMaxDomainId = 232;
+
+bool validPrefix(const std::string& prefix) {
+  if (prefix.empty() || prefix.front() == '/' || prefix.back() == '/') {
+    return false;
+  }
+  char previous = '\0';
+  for (const char c : prefix) {
+    const bool allowed = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                         (c >= '0' && c <= '9') || c == '_' || c == '/';
+    if (!allowed || (c == '/' && previous == '/')) {
+      return false;
+    }
+    previous = c;
+  }
+  return true;
+}
+
+void validate(const TransportConfig& config) {
+  if (config.domain_id > kMaxDomainId) {
+    throw TransportError("DDS domain id " + std::to_string(config.domain_id) +
+                         " is out of range 0.." + std::to_string(kMaxDomainId));
+  }
+  if (config.profiles_file.empty()) {
+    throw TransportError("no DDS profiles file given (TransportConfig::profiles_file is empty)");
+  }
+  if (config.participant_profile.empty()) {
+    throw TransportError("no DDS participant profile given (TransportConfig::participant_profile "
+                         "is empty)");
+  }
+  if (!validPrefix(config.topic_prefix)) {
+    throw TransportError("invalid topic prefix '" + config.topic_prefix +
+                         "': use letters, digits, '_' and single '/' separators, with no "
+                         "leading or trailing '/'");
+  }
+}
+
+void loadProfiles(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw TransportError("DDS profiles file '" + path + "' does not exist or is not a file");
+  }
+  // Loading the same file again is accepted by Fast DDS and changes nothing.
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw TransportError("DDS profiles file '" + path +
+                         "' is not a valid Fast DDS XML profiles file (see the Fast DDS error "
+                         "logged above)");
+  }
+}
+
+// Data-sharing is independent of the transports: left on, it moves bounded samples through
+// /dev/shm between processes of one host even when the participant has only UDP.
+bool hasSharedMemory(const dds::DomainParticipantQos& qos) {
+  if (qos.transport().use_builtin_transports) {
+    return true;  // the builtin set is UDPv4 plus shared memory
+  }
+  for (const auto& descriptor : qos.transport().user_transports) {
+    if (dynamic_cast<const eprosima::fastdds::rtps::SharedMemTransportDescriptor*>(
+            descriptor.get()) != nullptr) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Participant::Participant(TransportConfig config) : config_(std::move(config)) {
+  validate(config_);
+  loadProfiles(config_.profiles_file);
+
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(config_.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw TransportError("no <participant profile_name=\"" + config_.participant_profile +
+                         "\"> in DDS profiles file '" + config_.profiles_file + "'");
+  }
+  data_sharing_allowed_ = hasSharedMemory(qos);
+
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos,
+                                             nullptr, dds::StatusMask::none());
+  if (participant_ == nullptr) {
+    throw TransportError("cannot create a DDS participant in domain " +
+                         std::to_string(config_.domain_id) + " from profile '" +
+                         config_.participant_profile + "' of '" + config_.profiles_file + "'");
+  }
+  try {
+    publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT, nullptr,
+                                                dds::StatusMask::none());
+    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT, nullptr,
+                                                  dds::StatusMask::none());
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      throw TransportError("cannot create the DDS publisher/subscriber of participant '" +
+                           config_.participant_profile + "' in domain " +
+                           std::to_string(config_.domain_id));
+    }
+    // Every topic of the system exists from the start, so a deployment's topic names can be
+    // checked with any DDS tool before the first writer appears.
+    topic(topics::kMasterJointState);
+    topic(topics::kSlaveCartesianCommand);
+    topic(topics::kSlaveJointState);
+    topic(topics::kOperatorCommand);
+    topic(topics::kStatus);
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+Participant::~Participant() {
+  // An endpoint still alive here would later delete its writer/reader through a dead publisher.
+  assert(endpoints_.load() == 0 && "destroy every Publisher/Subscriber before its Participant");
+  destroy();
+}
+
+void Participant::destroy() {
+  if (participant_ == nullptr) {
+    return;
+  }
+  // Children first: readers/writers (none if the endpoints were destroyed), publisher,
+  // subscriber, topics; then the participant itself.
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  participant_ = nullptr;
+  publisher_ = nullptr;
+  subscriber_ = nullptr;
+  topics_.clear();
+}
+
+std::string Participant::topicName(const char* suffix) const {
+  return config_.topic_prefix + "/" + suffix;
+}
+
+dds::Topic& Participant::topic(const char* suffix, dds::TypeSupport type) {
+  const std::string name = topicName(suffix);
+  const auto found = topics_.find(name);
+  if (found != topics_.end()) {
+    if (found->second->get_type_name() != type.get_type_name()) {
+      throw TransportError("topic '" + name + "' carries " + found->second->get_type_name() +
+                           ", not " + type.get_type_name());
+    }
+    return *found->second;
+  }
+  const std::string type_name = type.get_type_name();
+  // Several topics may carry one type (JointState): register it once.
+  if (participant_->find_type(type_name).empty() &&
+      type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw TransportError("cannot register DDS type " + type_name + " in domain " +
+                         std::to_string(config_.domain_id));
+  }
+  dds::Topic* created =
+      participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT, nullptr,
+                                 dds::StatusMask::none());
+  if (created == nullptr) {
+    throw TransportError("cannot create DDS topic '" + name + "' of type " + type_name);
+  }
+  topics_.emplace(name, created);
+  return *created;
+}
+
+dds::DataWriterQos Participant::writerQos(const std::string& profile) const {
+  dds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw TransportError("no <data_writer profile_name=\"" + profile +
+                         "\"> in DDS profiles file '" + config_.profiles_file + "'");
+  }
+  if (!data_sharing_allowed_) {
+    qos.data_sharing().off();
+  }
+  return qos;
+}
+
+dds::DataReaderQos Participant::readerQos(const std::string& profile) const {
+  dds::DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw TransportError("no <data_reader profile_name=\"" + profile +
+                         "\"> in DDS profiles file '" + config_.profiles_file + "'");
+  }
+  if (!data_sharing_allowed_) {
+    qos.data_sharing().off();
+  }
+  return qos;
+}
+
+}  // namespace teleop::transport
