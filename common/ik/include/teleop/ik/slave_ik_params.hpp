@@ -1,0 +1,72 @@
+#pragma once
+#include <optional>
+#include <string_view>
+
+namespace teleop::ik {
+
+/// Which update rule SlaveIk iterates (section 4.2 of the seed, plus one singularity-robust rule).
+enum class SlaveIkMethod {
+  kPseudoInverse,       ///< SVD pseudo-inverse with condition-number cut-off + error halving (4.2.1)
+  kDampedLeastSquares,  ///< dq = J^T (J J^T + lambda^2 I)^-1 e (eq 4.11), constant damping
+  kJacobianTranspose,   ///< dq = alpha J^T K e (eq 4.18), alpha chosen per step (Buss)
+  kAdaptiveDamping,     ///< DLS with damping from the smallest singular value (Nakamura/Maciejewski)
+};
+
+/// Short name of a method ("pinv", "dls", "transpose", "adaptive_dls"), as used in config files.
+const char* toString(SlaveIkMethod method);
+/// Inverse of toString(); std::nullopt for an unknown name. Set-up only.
+std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name);
+
+/// Parameters of the slave (square 6x6 Jacobian) IK. All solvers work on the weighted 6-D task
+///   e_w = [p_d - p; w * rotvec(R_d R^T)],  J_w = diag(1, 1, 1, w, w, w) J,
+/// base frame, with w = orientation_weight, so every task quantity (residual, tolerance, damping,
+/// singular values) is in metres (linear rows: [m], [m/rad]; angular rows scaled by w [m/rad]).
+/// Plain struct: fill it, call validate() once at set-up, then the loop trusts it.
+struct SlaveIkParams {
+  SlaveIkMethod method = SlaveIkMethod::kDampedLeastSquares;
+
+  /// w [m/rad]: 1 rad of orientation error weighs as much as w metres of position error.
+  /// ASSUMPTION: the seed gives no weight; 0.5 m/rad is about a quarter of the Titan's 2 m reach,
+  /// so a 1 mrad tilt counts like 0.5 mm at the EE.
+  double orientation_weight = 0.5;
+  /// Converged when |e_w| <= tolerance [m]. Also the allowable error e of the seed's halving
+  /// step (4.2.1). ASSUMPTION: 0.1 mm, a fifth of the seed's 0.5 mm tracking result.
+  double tolerance = 1e-4;
+  /// Iterations (steps) per solve() call, >= 1. ASSUMPTION: 100 keeps one solve within a few
+  /// hundred microseconds on a 6x6 problem, far below the 10 ms cycle.
+  int max_iterations = 100;
+  /// Largest change of any joint in one iteration [rad]; a larger step is scaled down as a
+  /// whole (direction kept). ASSUMPTION: 0.1 rad keeps each step within the range where the
+  /// linearisation J dq ~ dx holds for the Titan's ~2 m reach.
+  double max_step_rad = 0.1;
+
+  /// kPseudoInverse: singular values below sigma_max / condition_number_cutoff are dropped
+  /// (the seed's "condition number" 25, 4.2.1). Must be > 1.
+  double condition_number_cutoff = 25.0;
+  /// kPseudoInverse: at most this many halvings of dx per iteration while
+  /// e_p = |(I - J J^+) dx| > tolerance (4.2.1). ASSUMPTION: 20 halvings shrink dx by 1e6.
+  int max_halvings = 20;
+
+  /// kDampedLeastSquares: lambda [m] in eq 4.11. 3.5 is the seed's value (chapter 6.2); it damps
+  /// every direction of the Titan's Jacobian (whose singular values are all below ~2.5 m), so it
+  /// converges slowly; values around 0.05 m track far better.
+  double damping = 3.5;
+
+  /// kJacobianTranspose: multiplier (0, 1] on Buss's step length
+  /// alpha = <e, J J^T e> / <J J^T e, J J^T e>, which minimises |e - alpha J J^T e| (the
+  /// linearised error after the step), so the linearised error never grows. K = I on the
+  /// weighted task (K = diag(1,1,1,w^2,w^2,w^2) on the unweighted one).
+  double transpose_gain = 1.0;
+
+  /// kAdaptiveDamping: damping switches on when sigma_min < singular_threshold [m]:
+  /// lambda^2 = (1 - (sigma_min / eps)^2) lambda_max^2 (Nakamura/Maciejewski), else 0.
+  /// ASSUMPTION: eps = 0.05 m, lambda_max = 0.05 m: the Titan's sigma_min is ~0.17 m in its
+  /// working pose and 0 outstretched or with the wrist axes aligned.
+  double singular_threshold = 0.05;
+  double max_damping = 0.05;
+
+  /// Throws std::invalid_argument naming the first invalid field. Set-up only.
+  void validate() const;
+};
+
+}  // namespace teleop::ik

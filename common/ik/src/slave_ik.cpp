@@ -1,0 +1,193 @@
+#include "teleop/ik/slave_ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/kinematics/jacobian.hpp"
+#include "teleop/kinematics/pose_error.hpp"
+
+namespace teleop::ik {
+namespace {
+
+constexpr int kTaskDim = 6;
+/// A step whose norm falls below this [rad] cannot move the EE measurably: stop iterating.
+constexpr double kVanishingStep = 1e-14;
+/// Largest deviation of R^T R from I accepted for a target rotation.
+constexpr double kOrthonormalTolerance = 1e-6;
+
+bool isRigid(const kin::Transform& base_T_target) {
+  if (!base_T_target.matrix().topRows<3>().allFinite()) return false;
+  const Eigen::Matrix3d r = base_T_target.linear();
+  const double deviation = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  return deviation < kOrthonormalTolerance && r.determinant() > 0.0;
+}
+
+}  // namespace
+
+SlaveIk::SlaveIk(const kin::ChainModel& model, const SlaveIkParams& params)
+    : model_(model),
+      params_(params),
+      q_min_(model.positionMin()),
+      q_max_(model.positionMax()),
+      data_(model_),
+      jacobian_(6, model.jointCount()),
+      svd_(kTaskDim, kTaskDim, Eigen::ComputeFullU | Eigen::ComputeFullV) {
+  params_.validate();
+  if (model_.jointCount() != kTaskDim)
+    throw std::invalid_argument("SlaveIk: chain '" + model_.name() + "' has " +
+                                std::to_string(model_.jointCount()) +
+                                " joints; the slave IK needs exactly 6 (square Jacobian)");
+  const double w = params_.orientation_weight;
+  task_weight_ << 1.0, 1.0, 1.0, w, w, w;
+  jacobian_w_.setZero();
+  error_w_.setZero();
+  step_.setZero();
+}
+
+double SlaveIk::taskError(const kin::Transform& base_T_target, const kin::JointVector& q) {
+  kin::forwardKinematics(model_, q, data_);
+  error_w_ = kin::poseError(base_T_target, data_.base_T_ee()).cwiseProduct(task_weight_);
+  return error_w_.norm();
+}
+
+void SlaveIk::weightedJacobian() {
+  kin::jacobianBase(model_, data_, jacobian_);
+  jacobian_w_ = task_weight_.asDiagonal() * jacobian_;
+  svd_.compute(jacobian_w_);
+}
+
+bool SlaveIk::pseudoInverseStep() {
+  // Section 4.2.1: J^+ = V W^+ U^T (eq 4.6) with singular values below sigma_max / 25 dropped.
+  const Vector6d& sigma = svd_.singularValues();
+  const double cut = sigma(0) / params_.condition_number_cutoff;
+  Vector6d sigma_inv;
+  bool dropped = false;
+  for (int i = 0; i < kTaskDim; ++i) {
+    if (sigma(i) > cut && sigma(i) > 0.0) {
+      sigma_inv(i) = 1.0 / sigma(i);
+    } else {
+      sigma_inv(i) = 0.0;
+      dropped = true;
+    }
+  }
+  const Vector6d dq_full = svd_.matrixV() * sigma_inv.cwiseProduct(svd_.matrixU().transpose() * error_w_);
+  // e_p = |(I - J J^+) dx|; halving dx halves e_p, so halve until e_p <= e (seed's steps 5-6).
+  const double e_p = (error_w_ - jacobian_w_ * dq_full).norm();
+  double scale = 1.0;
+  int halvings = 0;
+  while (e_p * scale > params_.tolerance && halvings < params_.max_halvings) {
+    scale *= 0.5;
+    ++halvings;
+  }
+  step_ = scale * dq_full;  // theta += J^+ dx
+  return dropped || halvings > 0;
+}
+
+bool SlaveIk::dampedLeastSquaresStep() {
+  // eq 4.11: dq = J^T (J J^T + lambda^2 I)^-1 e; the 6x6 matrix is SPD for lambda > 0.
+  const double lambda2 = params_.damping * params_.damping;
+  Matrix6d damped = jacobian_w_ * jacobian_w_.transpose();
+  damped.diagonal().array() += lambda2;
+  llt_.compute(damped);
+  step_ = jacobian_w_.transpose() * llt_.solve(error_w_);
+  return true;  // constant damping shortens every step
+}
+
+bool SlaveIk::transposeStep() {
+  // eq 4.18: dq = alpha J^T K e with K = I on the weighted task. Buss's alpha minimises the
+  // linearised error |e - alpha J J^T e|, so each step cannot increase it (to first order).
+  const Vector6d jt_e_image = jacobian_w_ * (jacobian_w_.transpose() * error_w_);  // J J^T e
+  const double denominator = jt_e_image.squaredNorm();
+  if (!(denominator > std::numeric_limits<double>::min())) {
+    step_.setZero();  // e in N(J^T): the deadlock the seed describes after eq 4.20
+    return false;
+  }
+  const double alpha = params_.transpose_gain * error_w_.dot(jt_e_image) / denominator;
+  step_ = alpha * (jacobian_w_.transpose() * error_w_);
+  return false;
+}
+
+bool SlaveIk::adaptiveDampingStep() {
+  // eq 4.12 with lambda^2 = 0 for sigma_min >= eps, else (1 - (sigma_min/eps)^2) lambda_max^2
+  // (Nakamura & Hanafusa 1986; Maciejewski & Klein 1988): exact pseudo-inverse away from
+  // singularities, damping that grows smoothly to lambda_max as sigma_min -> 0.
+  const Vector6d& sigma = svd_.singularValues();
+  const double sigma_min = sigma(kTaskDim - 1);
+  const double eps = params_.singular_threshold;
+  double lambda2 = 0.0;
+  if (sigma_min < eps) {
+    const double ratio = sigma_min / eps;
+    lambda2 = (1.0 - ratio * ratio) * params_.max_damping * params_.max_damping;
+  }
+  Vector6d gain;
+  for (int i = 0; i < kTaskDim; ++i) {
+    const double denominator = sigma(i) * sigma(i) + lambda2;
+    gain(i) = denominator > 0.0 ? sigma(i) / denominator : 0.0;
+  }
+  step_ = svd_.matrixV() * gain.cwiseProduct(svd_.matrixU().transpose() * error_w_);
+  return lambda2 > 0.0;
+}
+
+SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector& q) {
+  SolveResult result;
+  result.status = SolveStatus::kNotConverged;
+  result.residual = std::numeric_limits<double>::infinity();
+  if (q.size() != kTaskDim || !q.allFinite() || !isRigid(base_T_target)) return result;
+
+  // A seed outside the limits is first brought inside them.
+  bool last_step_clamped = (q.array() < q_min_.array()).any() || (q.array() > q_max_.array()).any();
+  q = q.cwiseMax(q_min_).cwiseMin(q_max_);
+
+  bool limited = false;
+  double min_sigma = std::numeric_limits<double>::infinity();
+  double residual = taskError(base_T_target, q);
+  int iterations = 0;
+  while (residual > params_.tolerance && iterations < params_.max_iterations) {
+    weightedJacobian();
+    min_sigma = std::min(min_sigma, svd_.singularValues()(kTaskDim - 1));
+    bool step_limited = false;
+    switch (params_.method) {
+      case SlaveIkMethod::kPseudoInverse: step_limited = pseudoInverseStep(); break;
+      case SlaveIkMethod::kDampedLeastSquares: step_limited = dampedLeastSquaresStep(); break;
+      case SlaveIkMethod::kJacobianTranspose: step_limited = transposeStep(); break;
+      case SlaveIkMethod::kAdaptiveDamping: step_limited = adaptiveDampingStep(); break;
+    }
+    if (!step_.allFinite()) step_.setZero();  // defensive: never let a NaN reach q
+    const double largest = step_.cwiseAbs().maxCoeff();
+    if (largest > params_.max_step_rad) {
+      step_ *= params_.max_step_rad / largest;
+      step_limited = true;
+    }
+    limited = limited || step_limited;
+    ++iterations;
+    q += step_;
+    last_step_clamped = (q.array() < q_min_.array()).any() || (q.array() > q_max_.array()).any();
+    q = q.cwiseMax(q_min_).cwiseMin(q_max_);
+    residual = taskError(base_T_target, q);
+    if (step_.norm() < kVanishingStep) break;
+  }
+  if (iterations == 0) {
+    weightedJacobian();  // report the conditioning of the seed even when no step was needed
+    min_sigma = svd_.singularValues()(kTaskDim - 1);
+  }
+
+  result.residual = residual;
+  result.iterations = iterations;
+  result.min_singular_value = min_sigma;
+  if (residual <= params_.tolerance) {
+    result.status = SolveStatus::kConverged;
+  } else if (last_step_clamped) {
+    result.status = SolveStatus::kAtJointLimit;
+  } else if (limited) {
+    result.status = SolveStatus::kDegraded;
+  } else {
+    result.status = SolveStatus::kNotConverged;
+  }
+  return result;
+}
+
+}  // namespace teleop::ik
