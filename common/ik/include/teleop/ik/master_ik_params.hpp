@@ -1,0 +1,151 @@
+#pragma once
+#include <optional>
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace teleop::ik {
+
+/// Update law of the master's closed-loop IK (section 4.3 of the seed).
+enum class MasterIkLaw {
+  /// q_dot = alpha J_e^T K e_y (eqs 4.18, 4.31): the seed's law, used to reproduce chapter 6.
+  kJacobianTranspose,
+  /// q_dot = alpha J_e^T (J_e J_e^T + lambda^2 I)^-1 K e_y: the damped least-squares inverse
+  /// (eq 4.11) of the same extended Jacobian; tracks far better than the transpose.
+  kDampedLeastSquares,
+};
+
+/// Short name of a law ("transpose", "dls"), as used in config files.
+const char* toString(MasterIkLaw law);
+/// Inverse of toString(); std::nullopt for an unknown name. Set-up only.
+std::optional<MasterIkLaw> masterIkLawFromString(std::string_view name);
+
+/// Which limit of the constrained joint the joint-limit avoidance guards (sign of u_i, eq 4.24).
+enum class JointLimitSide {
+  kLower,  ///< d_q = q_i - limit, row +u_i^T
+  kUpper,  ///< d_q = limit - q_i, row -u_i^T
+};
+
+/// "lower" / "upper".
+const char* toString(JointLimitSide side);
+std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name);
+
+// Activation rule shared by the three constraints. Each constraint has a signed margin m
+// (positive on the allowed side, 0 on its threshold) and an error e_c that is 0 where m = 0:
+//   inactive -> active  when m <= activation_margin   (activation_margin <= 0)
+//   active -> inactive  when m >= release_margin, or when m >= 0 and the unconstrained step
+//                       (EE task alone) would increase m (the task pulls away by itself).
+// Activating exactly at the threshold means e_c = 0 at the switch, so the transpose law's joint
+// velocity is continuous there (chapter 4.3.5: a constraint switched in late blows up the error).
+
+/// Joint-limit avoidance (section 4.3.2, eqs 4.22-4.24, chapter 6.1.1).
+struct JointLimitConstraintParams {
+  bool enabled = false;
+  /// Constrained joint, 0-based (1 = q2, the shoulder pitch, as the seed chooses).
+  int joint_index = 1;
+  /// Which limit is guarded. The chapter 6.1.1 trajectories drive the shoulder pitch negative.
+  JointLimitSide side = JointLimitSide::kLower;
+  /// The limit q_i,min or q_i,max [rad]. Seed (6.1.1): the shoulder pitch must not pass -30 deg.
+  double limit = -30.0 * 3.14159265358979323846 / 180.0;
+  /// d_hat_q [rad] (eq 4.22): allowed approach to the limit; the constraint holds d_q = d_hat_q,
+  /// i.e. the joint at limit + d_hat_q (lower side). ASSUMPTION: 0, the seed locks the joint at
+  /// the -30 deg limit itself ("maintains the joint at that threshold value").
+  double threshold = 0.0;
+  /// Margin m = d_q - d_hat_q [rad] at which the row switches in (<= 0). ASSUMPTION: 0.
+  double activation_margin = 0.0;
+  /// Margin [rad] above which the row is always released (>= 0). ASSUMPTION: 0.5 deg.
+  double release_margin = 0.5 * 3.14159265358979323846 / 180.0;
+  /// K entry of the added row [1/s per alpha], applied to e_q [rad].
+  /// ASSUMPTION: 1500; alpha k h stays below 2 (stable) with 1 ms sub-steps, and the overshoot
+  /// past the threshold is a fraction of a degree.
+  double gain = 1500.0;
+
+  void validate() const;
+};
+
+/// Obstacle avoidance by one point on the upper arm (section 4.3.3, eqs 4.25-4.28, ch 6.1.2).
+struct ObstacleConstraintParams {
+  bool enabled = false;
+  /// c: centre of the spherical obstacle in the WAM base frame [m].
+  /// ASSUMPTION: the seed puts it at the armrest without coordinates; see
+  /// config/master/wam_constraints.yaml and docs/ik_master.md for the choice.
+  Eigen::Vector3d centre_base{-0.12, 0.0, 0.42};
+  /// d_hat_o [m]: the sphere's radius, 8 in (chapter 6.1.2).
+  double radius = 0.2032;
+  /// Frame whose origin, with the base origin (the J1-J3 intersection), defines the upper-arm
+  /// line: 3 = origin of frame 3 of Table 3.1, joint four's centre.
+  int line_frame = 3;
+  /// Distance [m] of the avoiding point from the base origin along that line: 0.45 (ch 6.1.2).
+  double point_distance = 0.45;
+  /// Margin m = |d_o| - d_hat_o [m] at which the row switches in (<= 0). ASSUMPTION: 0.
+  double activation_margin = 0.0;
+  /// Margin [m] above which the row is always released (>= 0). ASSUMPTION: 5 mm.
+  double release_margin = 0.005;
+  /// K entry of the added row, applied to e_o [m^2]. ASSUMPTION: 1e5; the row's norm is about
+  /// d_hat |J_po| ~ 0.1 m^2/rad, so alpha k |row|^2 h ~ 1 at 1 ms sub-steps (stable), and the row
+  /// outweighs the EE rows where the two conflict.
+  double gain = 1.0e5;
+
+  void validate() const;
+};
+
+/// Joint volume limitation constraint, JVLC (section 4.3.4, chapter 6.1.3): joint four's centre
+/// stays within `radius` of where it was at MasterIk::reset().
+struct JointVolumeConstraintParams {
+  bool enabled = false;
+  /// Frame whose origin is kept inside the sphere: 3 = joint four's centre (Table 3.1).
+  int frame = 3;
+  /// d_hat_o [m]: 6 in (chapter 6.1.3).
+  double radius = 0.1524;
+  /// Margin m = d_hat_o - |d_o| [m] at which the row switches in (<= 0). ASSUMPTION: 0.
+  double activation_margin = 0.0;
+  /// Margin [m] above which the row is always released (>= 0). ASSUMPTION: 5 mm.
+  double release_margin = 0.005;
+  /// K entry of the added row, applied to e_o [m^2]. ASSUMPTION: 1e5; the row's norm is about
+  /// d_hat |J_po| ~ 0.1 m^2/rad, so alpha k |row|^2 h ~ 1 at 1 ms sub-steps (stable), and the row
+  /// outweighs the EE rows where the two conflict.
+  double gain = 1.0e5;
+
+  void validate() const;
+};
+
+/// Parameters of MasterIk. Plain struct: fill it, validate() once at set-up (the MasterIk
+/// constructor does), then the loop trusts it. Field names are the keys of
+/// config/master/wam_constraints.yaml.
+struct MasterIkParams {
+  MasterIkLaw law = MasterIkLaw::kJacobianTranspose;
+  /// alpha in eq 4.31 (scalar in front of J_e^T K e_y). ASSUMPTION: 1, the gains live in K.
+  double alpha = 1.0;
+  /// K entries for the three position rows [1/s per m^2 of Jacobian, transpose law; 1/s, DLS].
+  /// ASSUMPTION (see docs/ik_master.md): chosen with substeps so alpha K h stays in the stable
+  /// range of the explicit integration (h = dt / substeps).
+  double position_gain = 300.0;
+  /// K entries for the three orientation rows, applied to the rotation-vector error [rad].
+  double orientation_gain = 60.0;
+  /// Integration sub-steps per step() call (>= 1); each re-evaluates FK, J_e and e_y.
+  /// ASSUMPTION: 10, i.e. 1 ms sub-steps at the seed's 10 ms cycle.
+  int substeps = 10;
+  /// lambda [m] of the DLS law. ASSUMPTION: 0.05 m, well below the WAM's working singular
+  /// values, so it only acts near singular (or algorithmically singular) configurations.
+  double damping = 0.05;
+  /// DLS law only: weight w_c multiplying the active constraint's row and error (after the row's
+  /// dls_scale), so its residual costs w_c^2 times an EE residual of the same size. Where the
+  /// task and the constraint conflict (J_e near-singular), the damped solution then gives way on
+  /// the EE rather than on the constraint. ASSUMPTION: 10.
+  double constraint_weight = 10.0;
+  /// Joint velocities are scaled down as a whole (direction kept) so none exceeds this fraction
+  /// of the model's velocity limit; the step then reports kDegraded. In (0, 1].
+  double velocity_limit_scale = 1.0;
+  /// The step reports kConverged when the EE errors after it are within these [m], [rad].
+  double position_tolerance = 1e-3;
+  double orientation_tolerance = 1e-2;
+
+  JointLimitConstraintParams joint_limit;
+  ObstacleConstraintParams obstacle;
+  JointVolumeConstraintParams joint_volume;
+
+  /// Throws std::invalid_argument naming the first invalid field (e.g. "obstacle.radius").
+  void validate() const;
+};
+
+}  // namespace teleop::ik

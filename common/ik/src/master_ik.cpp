@@ -1,0 +1,256 @@
+#include "teleop/ik/master_ik.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/kinematics/jacobian.hpp"
+#include "teleop/kinematics/pose_error.hpp"
+
+namespace teleop::ik {
+namespace {
+
+constexpr int kConstraintRow = 6;  // index of the single constraint row in J_e and e_y
+
+const MasterIkParams& validated(const MasterIkParams& params) {
+  params.validate();
+  return params;
+}
+
+bool isRigidTransform(const kin::Transform& t) {
+  if (!t.translation().allFinite() || !t.linear().allFinite()) return false;
+  const Eigen::Matrix3d r = t.linear();
+  const double orthogonality = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  return orthogonality < 1e-6 && r.determinant() > 0.0;
+}
+
+}  // namespace
+
+MasterIk::MasterIk(const kin::ChainModel& model, const MasterIkParams& params)
+    : model_(model),
+      params_(validated(params)),
+      joint_limit_(model_, params_.joint_limit),
+      obstacle_(model_, params_.obstacle),
+      joint_volume_(model_, params_.joint_volume),
+      data_(model_) {
+  const int n = model_.jointCount();
+  if (n < 7)
+    throw std::invalid_argument("MasterIk: chain '" + model_.name() + "' has " + std::to_string(n) +
+                                " joints; the 6-D task plus one constraint row needs at least 7");
+  jacobian_.setZero(6, n);
+  jacobian_e_.setZero(7, n);
+  error_e_.setZero();
+  gram_.setIdentity();
+  gram_ldlt_.compute(gram_);
+  q_dot_task_.setZero(n);
+  q_dot_.setZero(n);
+  q_next_.setZero(n);
+  for (ConstraintRow* row : {&joint_limit_row_, &obstacle_row_, &joint_volume_row_}) row->row.setZero(n);
+}
+
+bool MasterIk::reset(const kin::JointVector& q0) {
+  if (q0.size() != model_.jointCount() || !q0.allFinite()) return false;
+  kin::forwardKinematics(model_, q0, data_);
+  joint_volume_.setCentre(data_);  // chapter 6.1.3: the centre is joint four at the start
+  active_ = MasterConstraint::kNone;
+  has_reset_ = true;
+  return true;
+}
+
+Eigen::Vector3d MasterIk::avoidingPoint(const kin::JointVector& q) {
+  kin::forwardKinematics(model_, q, data_);
+  return obstacle_.avoidingPoint(data_);
+}
+
+Eigen::Vector3d MasterIk::jointVolumePoint(const kin::JointVector& q) {
+  kin::forwardKinematics(model_, q, data_);
+  return joint_volume_.constrainedPoint(data_);
+}
+
+bool MasterIk::enabled(MasterConstraint constraint) const {
+  switch (constraint) {
+    case MasterConstraint::kJointLimit: return params_.joint_limit.enabled;
+    case MasterConstraint::kObstacle: return params_.obstacle.enabled;
+    case MasterConstraint::kJointVolume: return params_.joint_volume.enabled;
+    case MasterConstraint::kNone: return false;
+  }
+  return false;
+}
+
+ConstraintRow& MasterIk::rowOf(MasterConstraint constraint) {
+  switch (constraint) {
+    case MasterConstraint::kObstacle: return obstacle_row_;
+    case MasterConstraint::kJointVolume: return joint_volume_row_;
+    default: return joint_limit_row_;
+  }
+}
+
+void MasterIk::evaluateConstraints(const kin::JointVector& q) {
+  if (params_.joint_limit.enabled) joint_limit_.evaluate(q, joint_limit_row_);
+  if (params_.obstacle.enabled) obstacle_.evaluate(model_, data_, obstacle_row_);
+  if (params_.joint_volume.enabled) joint_volume_.evaluate(model_, data_, joint_volume_row_);
+}
+
+void MasterIk::updateActivation(const kin::JointVector& q_dot_task, int& blocked) {
+  struct Margins {
+    double activation, release;
+  };
+  const auto margins = [this](MasterConstraint c) -> Margins {
+    switch (c) {
+      case MasterConstraint::kJointLimit:
+        return {params_.joint_limit.activation_margin, params_.joint_limit.release_margin};
+      case MasterConstraint::kObstacle:
+        return {params_.obstacle.activation_margin, params_.obstacle.release_margin};
+      case MasterConstraint::kJointVolume:
+        return {params_.joint_volume.activation_margin, params_.joint_volume.release_margin};
+      case MasterConstraint::kNone: break;
+    }
+    return {0.0, 0.0};
+  };
+
+  if (active_ != MasterConstraint::kNone) {
+    const ConstraintRow& r = rowOf(active_);
+    // Release when well clear, or when on the allowed side and the EE task alone moves away
+    // from the threshold (the row would only hold it back).
+    const double task_rate = r.margin_sign * r.row.dot(q_dot_task);
+    if (r.margin >= margins(active_).release || (r.margin >= 0.0 && task_rate > 0.0))
+      active_ = MasterConstraint::kNone;
+  }
+  // Priority order when several trigger in the same sub-step.
+  for (MasterConstraint c :
+       {MasterConstraint::kJointLimit, MasterConstraint::kObstacle, MasterConstraint::kJointVolume}) {
+    if (!enabled(c) || c == active_) continue;
+    if (rowOf(c).margin > margins(c).activation) continue;
+    if (active_ == MasterConstraint::kNone) {
+      active_ = c;
+    } else {
+      ++blocked;  // n - m = 1: only one row fits (eq 4.29, v <= n - m)
+    }
+  }
+}
+
+void MasterIk::solveRate(int rows, kin::JointVector& q_dot) {
+  (void)rows;  // rows past the active ones are zero in jacobian_e_ and error_e_
+  if (params_.law == MasterIkLaw::kJacobianTranspose) {
+    q_dot.noalias() = params_.alpha * (jacobian_e_.transpose() * error_e_);  // eq 4.31
+    return;
+  }
+  // DLS of the extended Jacobian (eq 4.11 applied to J_e): a zero row gets y = 0 / lambda^2 = 0.
+  gram_.noalias() = jacobian_e_ * jacobian_e_.transpose();
+  gram_.diagonal().array() += params_.damping * params_.damping;
+  gram_ldlt_.compute(gram_);
+  q_dot.noalias() = jacobian_e_.transpose() * gram_ldlt_.solve(error_e_);
+}
+
+MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, kin::JointVector& q) {
+  MasterIkResult result;
+  const int n = model_.jointCount();
+  if (!isRigidTransform(base_T_desired) || !std::isfinite(dt) || !(dt > 0.0) || q.size() != n ||
+      !q.allFinite()) {
+    result.input_rejected = true;
+    result.solve.status = SolveStatus::kNotConverged;
+    result.active_constraint = active_;
+    return result;
+  }
+  if (!has_reset_) reset(q);
+
+  const double h = dt / params_.substeps;
+  const bool dls = params_.law == MasterIkLaw::kDampedLeastSquares;
+  // DLS: alpha k h is the fraction of a row's error removed per sub-step; capping it at 1 (a full
+  // Newton step) keeps the explicit integration from overshooting whatever dt is.
+  const auto gain = [&](double k) { return dls ? std::min(params_.alpha * k, 1.0 / h) : k; };
+  const double k_p = gain(params_.position_gain);
+  const double k_r = gain(params_.orientation_gain);
+  const kin::JointVector v_max = model_.velocityMax() * params_.velocity_limit_scale;
+  bool velocity_scaled = false, clamped = false;
+  double min_sigma = std::numeric_limits<double>::infinity();
+  int blocked = 0;
+
+  for (int s = 0; s < params_.substeps; ++s) {
+    kin::forwardKinematics(model_, q, data_);
+    kin::jacobianBase(model_, data_, jacobian_);
+    const kin::Twist e = kin::poseError(base_T_desired, data_.base_T_ee());  // eq 4.15
+    {
+      // Singular values of J are the square roots of those of the 6x6 J J^T (fixed size: no heap).
+      const Eigen::Matrix<double, 6, 6> jjt = jacobian_ * jacobian_.transpose();
+      const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(jjt);
+      min_sigma = std::min(min_sigma, std::sqrt(std::max(svd.singularValues()[5], 0.0)));
+    }
+    evaluateConstraints(q);
+
+    // Unconstrained rate (eq 4.18): EE rows only, constraint row zero.
+    jacobian_e_.topRows<6>() = jacobian_;
+    jacobian_e_.row(kConstraintRow).setZero();
+    error_e_.head<3>() = k_p * e.head<3>();
+    error_e_.segment<3>(3) = k_r * e.tail<3>();
+    error_e_[kConstraintRow] = 0.0;
+    solveRate(6, q_dot_task_);
+
+    blocked = 0;
+    updateActivation(q_dot_task_, blocked);
+    if (active_ == MasterConstraint::kNone) {
+      q_dot_ = q_dot_task_;
+    } else {
+      // Extended Jacobian and error (eqs 4.29-4.33) with the active row.
+      const ConstraintRow& r = rowOf(active_);
+      const double k_c = gain(active_ == MasterConstraint::kJointLimit ? params_.joint_limit.gain
+                              : active_ == MasterConstraint::kObstacle ? params_.obstacle.gain
+                                                                       : params_.joint_volume.gain);
+      const double scale = dls ? params_.constraint_weight * r.dls_scale : 1.0;
+      jacobian_e_.row(kConstraintRow) = scale * r.row.transpose();
+      error_e_[kConstraintRow] = k_c * scale * r.error;
+      solveRate(7, q_dot_);
+    }
+    if (!q_dot_.allFinite()) q_dot_.setZero();  // cannot happen with finite inputs; never integrate NaN
+
+    // Keep the direction, bound the speed by the model's velocity limits.
+    const double ratio = (q_dot_.cwiseAbs().array() / v_max.array()).maxCoeff();
+    if (ratio > 1.0) {
+      q_dot_ /= ratio;
+      velocity_scaled = true;
+    }
+    q_next_ = q + h * q_dot_;
+    for (int j = 0; j < n; ++j) {
+      const kin::JointLimits& lim = model_.limits(j);
+      if (q_next_[j] < lim.position_min || q_next_[j] > lim.position_max) {
+        q_next_[j] = std::clamp(q_next_[j], lim.position_min, lim.position_max);
+        clamped = true;
+      }
+    }
+    q = q_next_;
+  }
+
+  // Report the state after the last sub-step.
+  kin::forwardKinematics(model_, q, data_);
+  const kin::Twist e = kin::poseError(base_T_desired, data_.base_T_ee());
+  evaluateConstraints(q);
+  result.position_error = e.head<3>().norm();
+  result.orientation_error = e.tail<3>().norm();
+  result.solve.residual = e.norm();
+  result.solve.iterations = params_.substeps;
+  result.solve.min_singular_value = std::isfinite(min_sigma) ? min_sigma : 0.0;
+  result.active_constraint = active_;
+  result.blocked_constraints = blocked;
+  if (params_.joint_limit.enabled) result.joint_limit_margin = joint_limit_row_.distance;
+  if (params_.obstacle.enabled) result.obstacle_distance = obstacle_row_.distance;
+  if (params_.joint_volume.enabled) result.joint_volume_distance = joint_volume_row_.distance;
+  if (active_ != MasterConstraint::kNone) result.constraint_distance = rowOf(active_).distance;
+
+  if (clamped) {
+    result.solve.status = SolveStatus::kAtJointLimit;
+  } else if (velocity_scaled) {
+    result.solve.status = SolveStatus::kDegraded;
+  } else if (result.position_error <= params_.position_tolerance &&
+             result.orientation_error <= params_.orientation_tolerance) {
+    result.solve.status = SolveStatus::kConverged;
+  } else {
+    result.solve.status = SolveStatus::kNotConverged;
+  }
+  return result;
+}
+
+}  // namespace teleop::ik

@@ -1,0 +1,99 @@
+#include "teleop/ik/master_ik_params.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace teleop::ik {
+namespace {
+
+void require(bool ok, const std::string& field, const char* expected) {
+  if (!ok) throw std::invalid_argument("master IK params: '" + field + "' must be " + expected);
+}
+
+bool finite(double v) { return std::isfinite(v); }
+
+void requireMargins(const std::string& prefix, double activation_margin, double release_margin) {
+  require(finite(activation_margin) && activation_margin <= 0.0, prefix + "activation_margin",
+          "finite and <= 0 (a row switched in before its threshold would pull towards it)");
+  require(finite(release_margin) && release_margin >= 0.0, prefix + "release_margin",
+          "finite and >= 0");
+}
+
+}  // namespace
+
+const char* toString(MasterIkLaw law) {
+  switch (law) {
+    case MasterIkLaw::kJacobianTranspose: return "transpose";
+    case MasterIkLaw::kDampedLeastSquares: return "dls";
+  }
+  return "unknown";
+}
+
+std::optional<MasterIkLaw> masterIkLawFromString(std::string_view name) {
+  if (name == "transpose") return MasterIkLaw::kJacobianTranspose;
+  if (name == "dls") return MasterIkLaw::kDampedLeastSquares;
+  return std::nullopt;
+}
+
+const char* toString(JointLimitSide side) {
+  switch (side) {
+    case JointLimitSide::kLower: return "lower";
+    case JointLimitSide::kUpper: return "upper";
+  }
+  return "unknown";
+}
+
+std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name) {
+  if (name == "lower") return JointLimitSide::kLower;
+  if (name == "upper") return JointLimitSide::kUpper;
+  return std::nullopt;
+}
+
+void JointLimitConstraintParams::validate() const {
+  require(joint_index >= 0, "joint_limit.joint_index", ">= 0");
+  require(finite(limit), "joint_limit.limit", "finite");
+  require(finite(threshold) && threshold >= 0.0, "joint_limit.threshold", "finite and >= 0");
+  requireMargins("joint_limit.", activation_margin, release_margin);
+  require(finite(gain) && gain > 0.0, "joint_limit.gain", "finite and > 0");
+}
+
+void ObstacleConstraintParams::validate() const {
+  require(centre_base.allFinite(), "obstacle.centre_base", "finite");
+  require(finite(radius) && radius > 0.0, "obstacle.radius", "finite and > 0");
+  require(line_frame >= 1, "obstacle.line_frame", ">= 1");
+  require(finite(point_distance) && point_distance >= 0.0, "obstacle.point_distance",
+          "finite and >= 0");
+  requireMargins("obstacle.", activation_margin, release_margin);
+  require(finite(gain) && gain > 0.0, "obstacle.gain", "finite and > 0");
+}
+
+void JointVolumeConstraintParams::validate() const {
+  require(frame >= 1, "joint_volume.frame", ">= 1");
+  require(finite(radius) && radius > 0.0, "joint_volume.radius", "finite and > 0");
+  requireMargins("joint_volume.", activation_margin, release_margin);
+  require(finite(gain) && gain > 0.0, "joint_volume.gain", "finite and > 0");
+}
+
+void MasterIkParams::validate() const {
+  require(law == MasterIkLaw::kJacobianTranspose || law == MasterIkLaw::kDampedLeastSquares, "law",
+          "transpose or dls");
+  require(finite(alpha) && alpha > 0.0, "alpha", "finite and > 0");
+  require(finite(position_gain) && position_gain > 0.0, "position_gain", "finite and > 0");
+  require(finite(orientation_gain) && orientation_gain > 0.0, "orientation_gain", "finite and > 0");
+  require(substeps >= 1 && substeps <= 1000, "substeps", "in [1, 1000]");
+  require(finite(damping) && damping > 0.0, "damping", "finite and > 0");
+  require(finite(constraint_weight) && constraint_weight > 0.0, "constraint_weight",
+          "finite and > 0");
+  require(finite(velocity_limit_scale) && velocity_limit_scale > 0.0 && velocity_limit_scale <= 1.0,
+          "velocity_limit_scale", "in (0, 1]");
+  require(finite(position_tolerance) && position_tolerance > 0.0, "position_tolerance",
+          "finite and > 0");
+  require(finite(orientation_tolerance) && orientation_tolerance > 0.0, "orientation_tolerance",
+          "finite and > 0");
+  joint_limit.validate();
+  obstacle.validate();
+  joint_volume.validate();
+}
+
+}  // namespace teleop::ik
