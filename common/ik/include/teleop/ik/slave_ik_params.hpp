@@ -60,8 +60,9 @@ struct SlaveIkParams {
 
   /// kAdaptiveDamping: damping switches on when sigma_min < singular_threshold [m]:
   /// lambda^2 = (1 - (sigma_min / eps)^2) lambda_max^2 (Nakamura/Maciejewski), else 0.
-  /// ASSUMPTION: eps = 0.05 m, lambda_max = 0.05 m: the Titan's sigma_min is ~0.17 m in its
-  /// working pose and 0 outstretched or with the wrist axes aligned.
+  /// ASSUMPTION: eps = 0.05 m, lambda_max = 0.05 m: with w = 0.5 the Titan's weighted sigma_min
+  /// is 0.20 m in its initial pose, 0.033 m at q = 0 and 0 at the elbow singularity or with the
+  /// wrist axes aligned (q5 = +-pi/2), so damping acts only close to a singularity.
   double singular_threshold = 0.05;
   double max_damping = 0.05;
 
