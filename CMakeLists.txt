@@ -29,6 +29,11 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(common)
+foreach(station master_station mapper slave_station)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${station}/CMakeLists.txt)
+    add_subdirectory(${station})
+  endif()
+endforeach()
 add_subdirectory(tools)
 
 if(TELEOP_BUILD_TESTS)

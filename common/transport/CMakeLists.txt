@@ -9,13 +9,3 @@ add_library(teleop_transport ${transport_sources})
 add_library(teleop::transport ALIAS teleop_transport)
 target_include_directories(teleop_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(teleop_transport PUBLIC teleop::idl fastrtps fastcdr)
-
-# tests/CMakeLists.txt links each unit test with the teleop libraries it knows of; until it
-# lists transport, link the transport test here once all directories are processed.
-# Harmless duplicate once it does.
-function(teleop_transport_link_unit_test)
-  if(TARGET transport_test)
-    target_link_libraries(transport_test PRIVATE teleop::transport)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL teleop_transport_link_unit_test)

@@ -24,6 +24,7 @@ joints:
   - {name: gimbal_pitch,   position_min_deg: -90,  position_max_deg: 90,  velocity_max_deg_s: 180}
   - {name: gimbal_roll,    position_min_deg: -170, position_max_deg: 170, velocity_max_deg_s: 180}
 
-# ASSUMPTION: shoulder pitch zero (upper arm vertical, as chapter 6.1.3 says) and the elbow bent
-# so the gimbal sits in front of the operator.
-initial_deg: [0, 0, 0, 90, 0, 0, 0]
+# ASSUMPTION: shoulder pitch zero (upper arm vertical, as chapter 6.1.3 says), the elbow bent so
+# the gimbal sits in front of the operator, and the gimbal pitch at 45 deg: with it at 0, q1/q3
+# and q5/q7 are both aligned (smallest singular value 0) and no joint can pitch the EE.
+initial_deg: [0, 0, 0, 90, 0, 45, 0]

@@ -299,8 +299,10 @@ TEST_P(MasterIkLawTest, FiniteBoundedStepsAtSingularConfigurations) {
         ASSERT_LE(std::abs(q[j] - before[j]), model.limits(j).velocity_max * kDt * (1 + 1e-9));
     }
   }
-  // The seed's start is singular (q1 || q3 and q5 || q7): the solver reports sigma_min ~ 0.
-  kin::JointVector q = test::wam().initial_q;
+  // Upper arm vertical, elbow at 90 deg, gimbal at zero: q1 || q3 and q5 || q7, so the solver
+  // reports sigma_min ~ 0 (wam.yaml's start tilts the gimbal pitch to avoid exactly this).
+  kin::JointVector q = kin::JointVector::Zero(7);
+  q[3] = 90.0 * kDeg;
   solver.reset(q);
   const ik::MasterIkResult r = solver.step(eeAt(q), kDt, q);
   EXPECT_LT(r.solve.min_singular_value, 1e-6);

@@ -1,0 +1,49 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "teleop/config/config_node.hpp"
+#include "teleop/ik/master_constraint.hpp"
+#include "teleop/ik/master_ik_params.hpp"
+#include "teleop/kinematics/types.hpp"
+
+namespace teleop::config {
+
+/// One straight piece of the master EE trajectory: constant linear velocity, orientation held.
+struct TrajectorySegment {
+  Eigen::Vector3d velocity_base = Eigen::Vector3d::Zero();  ///< [m/s], WAM base frame
+  double duration_s = 0.0;                                  ///< [s]
+};
+
+/// A chapter 6 experiment (or the demo): the master's autonomous EE trajectory from its initial
+/// pose, the constraint that resolves its redundancy, and the slave IK to use.
+struct ScenarioConfig {
+  std::string name;
+  std::string description;
+  std::string seed_reference;  ///< e.g. "6.1.3, Fig 6.15-6.19"
+  double time_step_s = 0.01;   ///< the seed's 10 ms
+  double start_delay_s = 0.5;  ///< hold before the motion starts [s]
+  double settle_s = 1.0;       ///< hold after the motion ends [s]
+  std::vector<TrajectorySegment> trajectory;
+  ik::MasterConstraint constraint = ik::MasterConstraint::kNone;  ///< constraint: none | joint_limit | obstacle | jvlc
+  std::optional<ik::MasterIkLaw> master_law;
+  /// Slave IK overrides (keys of SlaveIkParams), applied over the deployment's slave settings.
+  std::optional<ConfigNode> slave_ik;
+  std::string source_path;
+
+  double motionDuration() const;
+  /// start_delay_s + motion + settle_s.
+  double totalDuration() const;
+  /// Master EE displacement [m] from the initial pose at time t [s] since the scenario start.
+  Eigen::Vector3d displacementAt(double t) const;
+};
+
+/// Loads a file under config/scenarios/. Throws ConfigError.
+ScenarioConfig loadScenario(const std::string& path);
+
+/// The master IK parameters for a scenario: the constraint file's values with only the
+/// scenario's constraint enabled, and its update law if it names one.
+ik::MasterIkParams applyScenario(const ScenarioConfig& scenario, ik::MasterIkParams params);
+
+}  // namespace teleop::config

@@ -1,0 +1,28 @@
+#pragma once
+#include <chrono>
+#include <cstdint>
+
+namespace teleop::station {
+
+/// Fixed-rate loop on the steady clock. A cycle that overruns is counted and the schedule
+/// restarts from now instead of bursting to catch up.
+class RateLoop {
+ public:
+  explicit RateLoop(double rate_hz);
+
+  /// Sleeps until the next tick; false once a shutdown was requested (checked every 50 ms while
+  /// sleeping, so slow rates still stop promptly).
+  bool waitNext();
+
+  double periodSeconds() const { return std::chrono::duration<double>(period_).count(); }
+  std::uint64_t overruns() const { return overruns_; }
+  std::uint64_t cycles() const { return cycles_; }
+
+ private:
+  std::chrono::steady_clock::duration period_;
+  std::chrono::steady_clock::time_point next_;
+  std::uint64_t overruns_ = 0;
+  std::uint64_t cycles_ = 0;
+};
+
+}  // namespace teleop::station

@@ -1,0 +1,11 @@
+#pragma once
+#include "teleop/config/deployment_config.hpp"
+#include "teleop/transport/transport_config.hpp"
+
+namespace teleop::station {
+
+/// The `transport` section of a deployment file: domain_id, profiles_file (relative to the
+/// deployment file), participant_profile, topic_prefix. Throws config::ConfigError.
+transport::TransportConfig readTransportConfig(const config::DeploymentConfig& deployment);
+
+}  // namespace teleop::station

@@ -1,0 +1,23 @@
+#pragma once
+#include <cstdint>
+
+#include "teleop/kinematics/types.hpp"
+
+namespace teleop::master {
+
+/// Source of the master arm's joints. The station calls read() once per cycle and publishes what
+/// it returns. A hardware driver for a real WAM reads the arm's encoders here (and ignores
+/// start()); autonomous drivers (sim, replay) begin their motion at start(). read() must not
+/// allocate or block for longer than a fraction of the cycle.
+class MasterDriver {
+ public:
+  virtual ~MasterDriver() = default;
+  /// The operator engaged at now_ns [ns, wall clock].
+  virtual void start(std::int64_t now_ns) = 0;
+  /// Joint positions [rad] and velocities [rad/s] for this cycle; false if unavailable.
+  virtual bool read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) = 0;
+  /// True once an autonomous driver has played all it has (hardware: never).
+  virtual bool finished() const = 0;
+};
+
+}  // namespace teleop::master

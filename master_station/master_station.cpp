@@ -1,0 +1,73 @@
+#include "master_station.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "teleop/station/message_conversions.hpp"
+#include "teleop/station/operator_command_filter.hpp"
+#include "teleop/station/rate_loop.hpp"
+#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/transport/topics.hpp"
+#include "teleop/transport/wall_clock.hpp"
+
+namespace teleop::master {
+
+MasterStation::MasterStation(const config::DeploymentConfig& deployment, const config::RobotConfig& robot,
+                             std::unique_ptr<MasterDriver> driver, const std::string& station_name, bool exit_at_end)
+    : name_(station_name),
+      config_(deployment.master),
+      joint_count_(robot.model.jointCount()),
+      driver_(std::move(driver)),
+      exit_at_end_(exit_at_end),
+      participant_(station::readTransportConfig(deployment)),
+      operator_sub_(participant_, transport::topics::kOperatorCommand),
+      joint_pub_(participant_, transport::topics::kMasterJointState),
+      status_pub_(participant_, station_name, deployment.master.status_rate_hz),
+      q_(robot.initial_q),
+      qdot_(kin::JointVector::Zero(robot.initial_q.size())),
+      started_ns_(transport::wallClockNs()) {
+  joint_msg_.station_id(name_);
+  spdlog::info("master '{}': robot '{}' ({} joints), driver {}, {} Hz, domain {}, prefix '{}'", name_,
+               robot.model.name(), joint_count_, config_.driver, config_.rate_hz, participant_.config().domain_id,
+               participant_.config().topic_prefix);
+}
+
+void MasterStation::handleOperatorCommands(std::int64_t now_ns) {
+  while (operator_sub_.take(operator_msg_)) {
+    if (!station::isForStation(operator_msg_, name_, started_ns_)) continue;
+    if (operator_msg_.kind() == msg::OPERATOR_ENGAGE && !engaged_) {
+      engaged_ = true;
+      driver_->start(now_ns);
+      spdlog::info("master '{}': engaged, driver started", name_);
+    }
+  }
+}
+
+int MasterStation::run() {
+  station::RateLoop loop(config_.rate_hz);
+  status_pub_.status().state(msg::STATION_IDLE);
+  status_pub_.publishIfDue(transport::wallClockNs(), true);
+  while (loop.waitNext()) {
+    const std::int64_t now_ns = transport::wallClockNs();
+    handleOperatorCommands(now_ns);
+    if (driver_->read(now_ns, q_, qdot_)) {
+      joint_msg_.sequence_number(++sequence_);
+      joint_msg_.source_time_ns(now_ns);  // this sample is the source every later one derives from
+      joint_msg_.publish_time_ns(now_ns);
+      station::toMessage(q_, &qdot_, joint_msg_);
+      if (!joint_pub_.write(joint_msg_)) ++write_failures_;
+    }
+    status_pub_.status().state(engaged_ ? msg::STATION_ENGAGED : msg::STATION_IDLE);
+    const bool done = exit_at_end_ && driver_->finished();
+    if (done) status_pub_.setMessage("scenario complete");
+    status_pub_.publishIfDue(now_ns, done);
+    if (done) {
+      spdlog::info("master '{}': driver finished", name_);
+      break;
+    }
+  }
+  spdlog::info("master '{}': stopped after {} cycles ({} overruns), {} samples published, {} write failures", name_,
+               loop.cycles(), loop.overruns(), sequence_, write_failures_);
+  return 0;
+}
+
+}  // namespace teleop::master

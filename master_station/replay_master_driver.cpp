@@ -1,0 +1,86 @@
+#include "replay_master_driver.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "teleop/config/config_error.hpp"
+
+namespace teleop::master {
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(field);
+  return fields;
+}
+
+}  // namespace
+
+ReplayMasterDriver::ReplayMasterDriver(const std::string& path, int joint_count) {
+  std::ifstream in(path);
+  if (!in) throw config::ConfigError(path + ": cannot open replay file");
+  std::string expected_header = "t_ns,seq";
+  for (int j = 1; j <= joint_count; ++j) expected_header += ",q" + std::to_string(j);
+  std::string line;
+  int line_number = 1;
+  if (!std::getline(in, line) || line != expected_header) {
+    throw config::ConfigError(path + ":1: header is '" + line + "' (expected '" + expected_header + "')");
+  }
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(line_number) + ": ";
+    const std::vector<std::string> fields = splitCsv(line);
+    if (static_cast<int>(fields.size()) != joint_count + 2) {
+      throw config::ConfigError(where + std::to_string(fields.size()) + " fields (expected " +
+                                std::to_string(joint_count + 2) + ")");
+    }
+    std::int64_t t_ns = 0;
+    kin::JointVector q(joint_count);
+    try {
+      size_t used = 0;
+      t_ns = std::stoll(fields[0], &used);
+      if (used != fields[0].size()) throw std::invalid_argument("t_ns");
+      for (int j = 0; j < joint_count; ++j) {
+        const std::string& text = fields[static_cast<size_t>(j + 2)];
+        q[j] = std::stod(text, &used);
+        if (used != text.size() || !std::isfinite(q[j])) throw std::invalid_argument("q");
+      }
+    } catch (const std::exception&) {
+      throw config::ConfigError(where + "'" + line + "' is not t_ns,seq and " + std::to_string(joint_count) +
+                                " finite joint values");
+    }
+    if (!times_ns_.empty() && t_ns <= times_ns_.back()) {
+      throw config::ConfigError(where + "time " + std::to_string(t_ns) + " does not increase");
+    }
+    times_ns_.push_back(t_ns);
+    positions_.push_back(q);
+  }
+  if (times_ns_.empty()) throw config::ConfigError(path + ": no samples");
+}
+
+void ReplayMasterDriver::start(std::int64_t now_ns) {
+  start_ns_ = now_ns;
+  started_ = true;
+}
+
+bool ReplayMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) {
+  if (started_) {
+    const std::int64_t elapsed = now_ns - start_ns_;
+    while (index_ + 1 < times_ns_.size() && times_ns_[index_ + 1] - times_ns_.front() <= elapsed) ++index_;
+    finished_ = index_ + 1 == times_ns_.size();
+  }
+  q = positions_[index_];
+  if (index_ > 0) {
+    const double dt = static_cast<double>(times_ns_[index_] - times_ns_[index_ - 1]) * 1e-9;
+    qdot = (positions_[index_] - positions_[index_ - 1]) / dt;
+  } else {
+    qdot = kin::JointVector::Zero(q.size());
+  }
+  return true;
+}
+
+}  // namespace teleop::master

@@ -1,0 +1,58 @@
+#include "sim_master_driver.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "teleop/kinematics/forward_kinematics.hpp"
+
+namespace teleop::master {
+
+SimMasterDriver::SimMasterDriver(const kin::ChainModel& model, const kin::JointVector& q0,
+                                 const ik::MasterIkParams& params, const config::ScenarioConfig& scenario)
+    : model_(model), scenario_(scenario), params_(params), ik_(model, params), data_(model), q_(q0), q_previous_(q0) {
+  if (!ik_.reset(q0)) throw std::invalid_argument("sim master: invalid initial configuration");
+  kin::forwardKinematics(model_, q_, data_);
+  base_T_start_ = data_.base_T_ee();
+  log_.reserve(static_cast<size_t>(std::ceil(scenario_.totalDuration() / scenario_.time_step_s)) + 16);
+}
+
+void SimMasterDriver::start(std::int64_t /*now_ns*/) { started_ = true; }
+
+bool SimMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) {
+  const double dt = scenario_.time_step_s;
+  if (started_ && !finished_) {
+    const double t = static_cast<double>(++step_) * dt;
+    kin::Transform base_T_desired = base_T_start_;
+    base_T_desired.translation() += scenario_.displacementAt(t);
+    q_previous_ = q_;
+    const ik::MasterIkResult result = ik_.step(base_T_desired, dt, q_);
+    kin::forwardKinematics(model_, q_, data_);
+    if (log_.size() < log_.capacity()) {
+      log_.push_back({now_ns, base_T_desired.translation(), data_.base_T_ee().translation(), result,
+                      (ik_.avoidingPoint(q_) - params_.obstacle.centre_base).norm(),
+                      (ik_.jointVolumePoint(q_) - ik_.jointVolumeCentre()).norm(),
+                      q_[params_.joint_limit.joint_index]});
+    }
+    finished_ = t >= scenario_.totalDuration();
+  }
+  q = q_;
+  qdot = (q_ - q_previous_) / dt;
+  return true;
+}
+
+void SimMasterDriver::writeLog(const std::string& path) const {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "t_ns,desired_x,desired_y,desired_z,actual_x,actual_y,actual_z,active_constraint,"
+         "constrained_joint_rad,obstacle_distance_m,joint_four_distance_m\n";
+  out.precision(9);
+  for (const LogRow& row : log_) {
+    out << row.t_ns << ',' << row.desired.x() << ',' << row.desired.y() << ',' << row.desired.z() << ','
+        << row.actual.x() << ',' << row.actual.y() << ',' << row.actual.z() << ','
+        << ik::toString(row.result.active_constraint) << ',' << row.constrained_joint << ','
+        << row.obstacle_distance << ',' << row.joint_four_distance << '\n';
+  }
+}
+
+}  // namespace teleop::master

@@ -1,0 +1,54 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "master_driver.hpp"
+#include "teleop/config/scenario_config.hpp"
+#include "teleop/ik/master_ik.hpp"
+
+namespace teleop::master {
+
+/// The seed's autonomous mode (chapter 6): the EE follows the scenario's straight-line
+/// trajectory from its initial pose with the orientation held, and the constrained WAM IK
+/// (MasterIk, eqs 4.29-4.33) turns it into joints, one step per cycle of scenario.time_step_s.
+/// Keeps a log of desired and actual EE positions and constraint distances (preallocated),
+/// written as CSV by writeLog() after the run.
+class SimMasterDriver final : public MasterDriver {
+ public:
+  SimMasterDriver(const kin::ChainModel& model, const kin::JointVector& q0, const ik::MasterIkParams& params,
+                  const config::ScenarioConfig& scenario);
+
+  void start(std::int64_t now_ns) override;
+  bool read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) override;
+  bool finished() const override { return finished_; }
+
+  /// Writes the log as CSV: t_ns, desired x y z, actual x y z [m] (WAM base frame), active
+  /// constraint, constrained joint [rad], obstacle distance [m], joint-four distance [m].
+  /// Teardown only.
+  void writeLog(const std::string& path) const;
+
+ private:
+  struct LogRow {
+    std::int64_t t_ns;
+    Eigen::Vector3d desired;
+    Eigen::Vector3d actual;
+    ik::MasterIkResult result;
+    double obstacle_distance;    ///< avoiding point to the obstacle centre [m], constraint on or off
+    double joint_four_distance;  ///< joint four's centre to its position at start [m]
+    double constrained_joint;    ///< the joint-limit constraint's joint [rad]
+  };
+
+  kin::ChainModel model_;
+  config::ScenarioConfig scenario_;
+  ik::MasterIkParams params_;
+  ik::MasterIk ik_;
+  kin::ChainData data_;
+  kin::Transform base_T_start_;
+  kin::JointVector q_, q_previous_;
+  bool started_ = false;
+  bool finished_ = false;
+  long step_ = 0;
+  std::vector<LogRow> log_;
+};
+
+}  // namespace teleop::master

@@ -1,0 +1,27 @@
+#include "sim_slave_driver.hpp"
+
+#include <cmath>
+
+namespace teleop::slave {
+
+SimSlaveDriver::SimSlaveDriver(const kin::ChainModel& model, const kin::JointVector& q0, double time_constant_s)
+    : velocity_max_(model.velocityMax()), q_(q0), qdot_(kin::JointVector::Zero(q0.size())), time_constant_s_(time_constant_s) {}
+
+void SimSlaveDriver::command(const kin::JointVector& q_setpoint, double dt) {
+  // Exact discretisation of q_dot = (q_set - q) / tau over dt, then the rate limit.
+  const double blend = time_constant_s_ > 0.0 ? 1.0 - std::exp(-dt / time_constant_s_) : 1.0;
+  for (Eigen::Index j = 0; j < q_.size(); ++j) {
+    double step = blend * (q_setpoint[j] - q_[j]);
+    const double max_step = velocity_max_[j] * dt;
+    step = std::clamp(step, -max_step, max_step);
+    q_[j] += step;
+    qdot_[j] = step / dt;
+  }
+}
+
+void SimSlaveDriver::read(kin::JointVector& q, kin::JointVector& qdot) const {
+  q = q_;
+  qdot = qdot_;
+}
+
+}  // namespace teleop::slave

@@ -1,0 +1,24 @@
+#pragma once
+#include "slave_driver.hpp"
+#include "teleop/kinematics/chain_model.hpp"
+
+namespace teleop::slave {
+
+/// A simulated hydraulic arm: each joint follows its set-point with a first-order lag of time
+/// constant tau, never faster than its velocity limit.
+class SimSlaveDriver final : public SlaveDriver {
+ public:
+  /// @param q0 initial joints [rad]; @param time_constant_s tau [s] (0: no lag).
+  SimSlaveDriver(const kin::ChainModel& model, const kin::JointVector& q0, double time_constant_s);
+
+  void command(const kin::JointVector& q_setpoint, double dt) override;
+  void read(kin::JointVector& q, kin::JointVector& qdot) const override;
+
+ private:
+  kin::JointVector velocity_max_;
+  kin::JointVector q_;
+  kin::JointVector qdot_;
+  double time_constant_s_;
+};
+
+}  // namespace teleop::slave

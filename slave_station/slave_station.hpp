@@ -1,0 +1,64 @@
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "slave_controller.hpp"
+#include "slave_driver.hpp"
+#include "teleop/config/deployment_config.hpp"
+#include "teleop/config/robot_config.hpp"
+#include "teleop/msg/CartesianCommand.h"
+#include "teleop/msg/JointState.h"
+#include "teleop/msg/OperatorCommand.h"
+#include "teleop/station/status_publisher.hpp"
+#include "teleop/station/stream_guard.hpp"
+#include "teleop/transport/participant.hpp"
+#include "teleop/transport/publisher.hpp"
+#include "teleop/transport/subscriber.hpp"
+
+namespace teleop::slave {
+
+/// The slave station process: CartesianCommand -> SlaveController (IK, limits) -> driver ->
+/// slave JointState and Status. The constructor sets everything up and throws with context on
+/// any failure; run() loops at the configured rate until SIGINT/SIGTERM.
+class SlaveStation {
+ public:
+  SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
+               const std::string& station_name);
+  ~SlaveStation();
+
+  /// Returns the process exit code.
+  int run();
+
+ private:
+  void handleOperatorCommands();
+  void handleCartesianCommand(std::int64_t now_ns);
+  void publishJointState(std::int64_t now_ns);
+  void publishStatus(std::int64_t now_ns, bool force);
+
+  std::string name_;
+  config::SlaveStationConfig config_;
+  config::RobotConfig robot_;
+  std::unique_ptr<SlaveDriver> driver_;
+  SlaveController controller_;
+  kin::ChainData measured_data_;
+
+  transport::Participant participant_;
+  transport::Subscriber<msg::CartesianCommand> command_sub_;
+  transport::Subscriber<msg::OperatorCommand> operator_sub_;
+  transport::Publisher<msg::JointState> joint_pub_;
+  station::StatusPublisher status_pub_;
+  station::StreamGuard command_guard_;
+
+  msg::CartesianCommand command_msg_;
+  msg::OperatorCommand operator_msg_;
+  msg::JointState joint_msg_;
+  kin::JointVector q_setpoint_, q_measured_, qdot_measured_;
+  std::int64_t started_ns_;
+  std::int64_t last_source_time_ns_ = 0;
+  std::uint64_t joint_sequence_ = 0;
+  std::uint64_t joint_write_failures_ = 0;
+  SlaveState reported_state_ = SlaveState::kIdle;
+};
+
+}  // namespace teleop::slave
