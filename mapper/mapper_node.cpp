@@ -6,7 +6,6 @@
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/station/operator_command_filter.hpp"
 #include "teleop/station/rate_loop.hpp"
-#include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
@@ -21,7 +20,7 @@ constexpr double kPollRateHz = 2000.0;
 }  // namespace
 
 MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config::MapperConfig& mapper_config,
-                       const std::string& station_name)
+                       const transport::TransportConfig& transport_config, const std::string& station_name)
     : name_(station_name),
       config_(mapper_config),
       master_robot_(config::loadRobotConfig(deployment.master_robot_file)),
@@ -29,7 +28,7 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
       master_data_(master_robot_.model),
       slave_data_(slave_robot_.model),
       mapper_(mapper_config.mapping),
-      participant_(station::readTransportConfig(deployment)),
+      participant_(transport_config),
       master_sub_(participant_, transport::topics::kMasterJointState),
       slave_sub_(participant_, transport::topics::kSlaveJointState),
       operator_sub_(participant_, transport::topics::kOperatorCommand),

@@ -25,7 +25,7 @@ namespace teleop::mapper {
 class MapperNode {
  public:
   MapperNode(const config::DeploymentConfig& deployment, const config::MapperConfig& mapper_config,
-             const std::string& station_name);
+             const transport::TransportConfig& transport_config, const std::string& station_name);
 
   /// Loops until SIGINT/SIGTERM. Returns the exit code.
   int run();

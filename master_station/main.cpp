@@ -13,6 +13,7 @@
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/station/logging.hpp"
 #include "teleop/station/shutdown_signal.hpp"
+#include "teleop/station/transport_config_reader.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"teleop-master: master station (driver -> master JointState)"};
@@ -27,6 +28,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_file, "scenario file (trajectory and constraint) for the sim driver")
       ->check(CLI::ExistingFile);
   app.add_option("--name", name, "station name in Status and operator commands")->capture_default_str();
+  teleop::station::TransportOverrides overrides;
+  teleop::station::addTransportOptions(app, overrides);
   app.add_flag("--exit-at-end", exit_at_end, "exit once the sim or replay driver has played everything");
   app.add_option("--log-dir", log_dir, "sim driver: write master_desired.csv (desired/actual EE, constraints) here");
   try {
@@ -58,7 +61,8 @@ int main(int argc, char** argv) {
       spdlog::info("master: replaying {} samples from {}", replay->rowCount(), deployment.master.replay_file);
       driver = std::move(replay);
     }
-    teleop::master::MasterStation station(deployment, robot, std::move(driver), name, exit_at_end);
+    teleop::master::MasterStation station(deployment, robot, std::move(driver),
+                                          teleop::station::readTransportConfig(deployment, overrides), name, exit_at_end);
     const int code = station.run();
     if (sim != nullptr && !log_dir.empty()) {
       std::filesystem::create_directories(log_dir);

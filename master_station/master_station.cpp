@@ -5,20 +5,20 @@
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/station/operator_command_filter.hpp"
 #include "teleop/station/rate_loop.hpp"
-#include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
 namespace teleop::master {
 
 MasterStation::MasterStation(const config::DeploymentConfig& deployment, const config::RobotConfig& robot,
-                             std::unique_ptr<MasterDriver> driver, const std::string& station_name, bool exit_at_end)
+                             std::unique_ptr<MasterDriver> driver, const transport::TransportConfig& transport_config,
+                             const std::string& station_name, bool exit_at_end)
     : name_(station_name),
       config_(deployment.master),
       joint_count_(robot.model.jointCount()),
       driver_(std::move(driver)),
       exit_at_end_(exit_at_end),
-      participant_(station::readTransportConfig(deployment)),
+      participant_(transport_config),
       operator_sub_(participant_, transport::topics::kOperatorCommand),
       joint_pub_(participant_, transport::topics::kMasterJointState),
       status_pub_(participant_, station_name, deployment.master.status_rate_hz),

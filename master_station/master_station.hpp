@@ -20,7 +20,8 @@ class MasterStation {
  public:
   /// Takes ownership of the driver. Throws with context on any set-up failure.
   MasterStation(const config::DeploymentConfig& deployment, const config::RobotConfig& robot,
-                std::unique_ptr<MasterDriver> driver, const std::string& station_name, bool exit_at_end);
+                std::unique_ptr<MasterDriver> driver, const transport::TransportConfig& transport_config,
+                const std::string& station_name, bool exit_at_end);
 
   /// Loops until SIGINT/SIGTERM (or the driver finished, with exit_at_end). Returns the exit code.
   int run();

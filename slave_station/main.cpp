@@ -8,6 +8,7 @@
 #include "teleop/config/slave_ik_config.hpp"
 #include "teleop/station/logging.hpp"
 #include "teleop/station/shutdown_signal.hpp"
+#include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/transport_error.hpp"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_file, "scenario file whose slave_ik section overrides the deployment's")
       ->check(CLI::ExistingFile);
   app.add_option("--name", name, "station name in Status and operator commands")->capture_default_str();
+  teleop::station::TransportOverrides overrides;
+  teleop::station::addTransportOptions(app, overrides);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,7 +39,8 @@ int main(int argc, char** argv) {
       const auto scenario = teleop::config::loadScenario(scenario_file);
       if (scenario.slave_ik) slave_config.ik = teleop::config::readSlaveIkParams(*scenario.slave_ik, slave_config.ik);
     }
-    teleop::slave::SlaveStation station(deployment, slave_config, name);
+    teleop::slave::SlaveStation station(deployment, slave_config,
+                                        teleop::station::readTransportConfig(deployment, overrides), name);
     return station.run();
   } catch (const std::exception& e) {
     spdlog::error("start-up failed: {}", e.what());

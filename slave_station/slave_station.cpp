@@ -7,7 +7,6 @@
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/station/operator_command_filter.hpp"
 #include "teleop/station/rate_loop.hpp"
-#include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
@@ -38,14 +37,14 @@ msg::SolverStatus solverStatus(ik::SolveStatus status) {
 }  // namespace
 
 SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
-                           const std::string& station_name)
+                           const transport::TransportConfig& transport_config, const std::string& station_name)
     : name_(station_name),
       config_(slave_config),
       robot_(config::loadRobotConfig(deployment.slave_robot_file)),
       driver_(std::make_unique<SimSlaveDriver>(robot_.model, robot_.initial_q, slave_config.time_constant_s)),
       controller_(robot_.model, slave_config, robot_.initial_q),
       measured_data_(robot_.model),
-      participant_(station::readTransportConfig(deployment)),
+      participant_(transport_config),
       command_sub_(participant_, transport::topics::kSlaveCartesianCommand),
       operator_sub_(participant_, transport::topics::kOperatorCommand),
       joint_pub_(participant_, transport::topics::kSlaveJointState),

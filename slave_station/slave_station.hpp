@@ -24,7 +24,7 @@ namespace teleop::slave {
 class SlaveStation {
  public:
   SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
-               const std::string& station_name);
+               const transport::TransportConfig& transport_config, const std::string& station_name);
   ~SlaveStation();
 
   /// Returns the process exit code.

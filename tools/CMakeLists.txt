@@ -1,3 +1,13 @@
 # Command-line tools over the libraries.
 add_executable(teleop-kin teleop_kin/main.cpp teleop_kin/number_list.cpp)
 target_link_libraries(teleop-kin PRIVATE teleop::config teleop::ik CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(teleopctl teleopctl/main.cpp)
+target_link_libraries(teleopctl PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(teleop-launch teleop_launch/main.cpp teleop_launch/child_process.cpp teleop_launch/recorder.cpp
+                             teleop_launch/run_event.cpp)
+target_link_libraries(teleop-launch PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(teleop-launch PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The launcher starts the stations from its own folder: build them with it.
+add_dependencies(teleop-launch teleop-master teleop-mapper teleop-slave)

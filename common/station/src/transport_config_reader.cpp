@@ -4,7 +4,8 @@
 
 namespace teleop::station {
 
-transport::TransportConfig readTransportConfig(const config::DeploymentConfig& deployment) {
+transport::TransportConfig readTransportConfig(const config::DeploymentConfig& deployment,
+                                               const TransportOverrides& overrides) {
   const config::ConfigNode node = deployment.root["transport"];
   node.allowOnlyKeys({"domain_id", "profiles_file", "participant_profile", "topic_prefix"});
   transport::TransportConfig transport;
@@ -16,6 +17,9 @@ transport::TransportConfig readTransportConfig(const config::DeploymentConfig& d
   }
   transport.participant_profile = node.getString("participant_profile", transport.participant_profile);
   transport.topic_prefix = node.getString("topic_prefix", transport.topic_prefix);
+  if (overrides.domain_id) transport.domain_id = static_cast<std::uint32_t>(*overrides.domain_id);
+  if (overrides.topic_prefix) transport.topic_prefix = *overrides.topic_prefix;
+  if (overrides.participant_profile) transport.participant_profile = *overrides.participant_profile;
   return transport;
 }
 

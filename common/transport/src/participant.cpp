@@ -9,6 +9,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include "teleop/transport/topics.hpp"
@@ -57,6 +58,7 @@ void validate(const TransportConfig& config) {
                          "': use letters, digits, '_' and single '/' separators, with no "
                          "leading or trailing '/'");
   }
+  config.impairment.validate();
 }
 
 void loadProfiles(const std::string& path) {
@@ -88,6 +90,29 @@ bool hasSharedMemory(const dds::DomainParticipantQos& qos) {
   return false;
 }
 
+// Network impairment (docs/impairment.md): the profile's transports are replaced by one
+// ImpairmentTransport over UDPv4 -- the profile's own UDPv4 descriptor when it has one, so its
+// interface and buffer settings still apply -- and the builtin transports (shared memory) go off.
+std::shared_ptr<ImpairmentCounters> installImpairment(dds::DomainParticipantQos& qos,
+                                                      const ImpairmentParams& params) {
+  namespace rtps = eprosima::fastdds::rtps;
+  std::shared_ptr<rtps::TransportDescriptorInterface> udp;
+  for (const auto& descriptor : qos.transport().user_transports) {
+    if (std::dynamic_pointer_cast<rtps::UDPv4TransportDescriptor>(descriptor)) {
+      udp = descriptor;
+      break;
+    }
+  }
+  if (!udp) {
+    udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
+  }
+  auto impairment = std::make_shared<ImpairmentTransportDescriptor>(udp, params);
+  qos.transport().user_transports.clear();
+  qos.transport().user_transports.push_back(impairment);
+  qos.transport().use_builtin_transports = false;
+  return impairment->counters;
+}
+
 }  // namespace
 
 Participant::Participant(TransportConfig config) : config_(std::move(config)) {
@@ -100,6 +125,9 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
       ReturnCode_t::RETCODE_OK) {
     throw TransportError("no <participant profile_name=\"" + config_.participant_profile +
                          "\"> in DDS profiles file '" + config_.profiles_file + "'");
+  }
+  if (config_.impairment.enabled) {
+    impairment_counters_ = installImpairment(qos, config_.impairment);
   }
   data_sharing_allowed_ = hasSharedMemory(qos);
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <atomic>
 #include <map>
+#include <memory>
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -11,6 +12,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "teleop/transport/impairment_transport.hpp"
 #include "teleop/transport/message_traits.hpp"
 #include "teleop/transport/topic_spec.hpp"
 #include "teleop/transport/transport_config.hpp"
@@ -60,6 +62,14 @@ class Participant {
   /// configured transport even between processes on one host.
   bool dataSharingAllowed() const { return data_sharing_allowed_; }
 
+  /// True when config.impairment.enabled: everything this participant sends goes through an
+  /// ImpairmentTransport over UDPv4 (no shared memory, so dataSharingAllowed() is false).
+  bool impaired() const { return impairment_counters_ != nullptr; }
+  /// Counters of that impairment since construction; all zero when not impaired.
+  ImpairmentStats impairmentStats() const {
+    return impairment_counters_ ? impairment_counters_->snapshot() : ImpairmentStats{};
+  }
+
   eprosima::fastdds::dds::DomainParticipant& native() { return *participant_; }
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
@@ -80,6 +90,7 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;  ///< by full topic name
   bool data_sharing_allowed_ = true;
+  std::shared_ptr<ImpairmentCounters> impairment_counters_;  ///< null when not impaired
   std::atomic<int> endpoints_{0};
 };
 

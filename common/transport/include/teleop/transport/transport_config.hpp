@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <string>
 
+#include "teleop/transport/impairment_params.hpp"
+
 namespace teleop::transport {
 
 /// Where and how a process joins the DDS data space. Plain data; validated when a Participant is
@@ -20,6 +22,9 @@ struct TransportConfig {
   /// First part of every topic name: "<topic_prefix>/master/joint_state" etc. Letters, digits,
   /// '_' and '/' only; no leading, trailing or doubled '/'.
   std::string topic_prefix = "teleop";
+  /// Network impairment of everything this participant sends (off by default). When enabled,
+  /// the participant uses only UDPv4 wrapped in an ImpairmentTransport (docs/impairment.md).
+  ImpairmentParams impairment;
 };
 
 }  // namespace teleop::transport

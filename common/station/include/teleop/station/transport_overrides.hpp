@@ -1,0 +1,22 @@
+#pragma once
+#include <optional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace teleop::station {
+
+/// Command-line overrides of a deployment's transport section, so tests and side-by-side runs
+/// can move a deployment to a private domain or topic prefix without editing its file.
+struct TransportOverrides {
+  std::optional<int> domain_id;
+  std::optional<std::string> topic_prefix;
+  std::optional<std::string> participant_profile;
+};
+
+/// Adds --domain-id, --topic-prefix and --participant-profile to a command line.
+void addTransportOptions(CLI::App& app, TransportOverrides& overrides);
+
+}  // namespace teleop::station

@@ -1,0 +1,89 @@
+#include "child_process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <deque>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+namespace teleop::launch {
+
+ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv, const std::string& log_path)
+    : name_(std::move(name)), log_path_(log_path) {
+  const int log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (log_fd < 0) throw std::runtime_error("cannot open " + log_path + ": " + std::strerror(errno));
+  std::vector<char*> args;
+  for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+  args.push_back(nullptr);
+  pid_ = ::fork();
+  if (pid_ < 0) {
+    ::close(log_fd);
+    throw std::runtime_error("cannot fork for " + name_ + ": " + std::strerror(errno));
+  }
+  if (pid_ == 0) {
+    ::dup2(log_fd, STDOUT_FILENO);
+    ::dup2(log_fd, STDERR_FILENO);
+    ::close(log_fd);
+    ::setpgid(0, 0);  // its own group: a Ctrl-C at the terminal reaches the launcher, which stops it
+    ::execv(args[0], args.data());
+    const std::string message = "cannot execute " + argv[0] + ": " + std::strerror(errno) + "\n";
+    (void)!::write(STDERR_FILENO, message.c_str(), message.size());
+    ::_exit(127);
+  }
+  ::close(log_fd);
+}
+
+ChildProcess::~ChildProcess() {
+  if (running()) {
+    signal(SIGKILL);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+  }
+}
+
+bool ChildProcess::running() {
+  if (exited_) return false;
+  int status = 0;
+  const pid_t result = ::waitpid(pid_, &status, WNOHANG);
+  if (result == 0) return true;
+  exited_ = true;
+  if (result == pid_) exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return false;
+}
+
+void ChildProcess::signal(int signal_number) {
+  if (!exited_) ::kill(pid_, signal_number);
+}
+
+int ChildProcess::stop(std::chrono::milliseconds grace) {
+  signal(SIGINT);
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  while (running() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (running()) {
+    signal(SIGKILL);
+    while (running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return exit_code_;
+}
+
+std::string ChildProcess::logTail(int lines) const {
+  std::ifstream in(log_path_);
+  std::deque<std::string> tail;
+  std::string line;
+  while (std::getline(in, line)) {
+    tail.push_back(line);
+    if (static_cast<int>(tail.size()) > lines) tail.pop_front();
+  }
+  std::string text;
+  for (const std::string& l : tail) text += "    " + l + "\n";
+  return text;
+}
+
+}  // namespace teleop::launch

@@ -1,0 +1,339 @@
+// teleop-launch: runs a scenario end to end with the three stations as separate processes on
+// this machine, records what crosses DDS, and stops everything cleanly.
+#include <CLI/CLI.hpp>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "child_process.hpp"
+#include "recorder.hpp"
+#include "run_event.hpp"
+#include "teleop/config/deployment_config.hpp"
+#include "teleop/config/scenario_config.hpp"
+#include "teleop/station/operator_console.hpp"
+#include "teleop/station/shutdown_signal.hpp"
+#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/transport/wall_clock.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using teleop::launch::ChildProcess;
+using teleop::launch::RunEvent;
+using Clock = std::chrono::steady_clock;
+
+constexpr auto kStopGrace = std::chrono::seconds(5);
+
+struct Options {
+  std::string scenario_file = std::string(TELEOP_SOURCE_DIR) + "/config/scenarios/demo.yaml";
+  std::string deployment_file = std::string(TELEOP_SOURCE_DIR) + "/config/deployments/local.yaml";
+  std::string out_dir;
+  std::string bin_dir;
+  std::vector<std::string> event_texts;
+  double startup_timeout_s = 20.0;
+  bool engage = true;
+  teleop::station::TransportOverrides overrides;
+};
+
+std::string selfDir() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  return error ? "." : exe.parent_path().string();
+}
+
+std::vector<std::string> transportArgs(const teleop::station::TransportOverrides& o) {
+  std::vector<std::string> args;
+  if (o.domain_id) args.insert(args.end(), {"--domain-id", std::to_string(*o.domain_id)});
+  if (o.topic_prefix) args.insert(args.end(), {"--topic-prefix", *o.topic_prefix});
+  if (o.participant_profile) args.insert(args.end(), {"--participant-profile", *o.participant_profile});
+  return args;
+}
+
+double percentile(std::vector<std::int64_t> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const size_t index = std::min(values.size() - 1, static_cast<size_t>(p * static_cast<double>(values.size())));
+  return static_cast<double>(values[index]);
+}
+
+class Launcher {
+ public:
+  explicit Launcher(const Options& options)
+      : options_(options),
+        deployment_(teleop::config::loadDeployment(options.deployment_file)),
+        scenario_(teleop::config::loadScenario(options.scenario_file)),
+        master_robot_(teleop::config::loadRobotConfig(deployment_.master_robot_file)),
+        slave_robot_(teleop::config::loadRobotConfig(deployment_.slave_robot_file)),
+        transport_config_(teleop::station::readTransportConfig(deployment_, options.overrides)) {
+    for (const std::string& text : options.event_texts) {
+      std::string error;
+      auto event = teleop::launch::parseRunEvent(text, error);
+      if (!event) throw CLI::ValidationError("--at", error);
+      events_.push_back(*event);
+    }
+    std::sort(events_.begin(), events_.end(), [](const RunEvent& a, const RunEvent& b) { return a.at_s < b.at_s; });
+    const std::string bin = options.bin_dir.empty() ? selfDir() : options.bin_dir;
+    const std::vector<std::string> common = {"--config", fs::absolute(options.deployment_file).string()};
+    const std::vector<std::string> transport = transportArgs(options.overrides);
+    auto command = [&](const std::string& exe, std::vector<std::string> extra) {
+      std::vector<std::string> argv = {(fs::path(bin) / exe).string()};
+      argv.insert(argv.end(), common.begin(), common.end());
+      argv.insert(argv.end(), transport.begin(), transport.end());
+      argv.insert(argv.end(), extra.begin(), extra.end());
+      return argv;
+    };
+    const std::string scenario = fs::absolute(options.scenario_file).string();
+    argv_["slave"] = command("teleop-slave", {"--scenario", scenario});
+    argv_["mapper"] = command("teleop-mapper", {});
+    argv_["master"] = command("teleop-master", {"--scenario", scenario, "--exit-at-end", "--log-dir", options.out_dir});
+    for (const auto& [name, argv] : argv_) {
+      if (!fs::exists(argv.front())) throw std::runtime_error("station executable not found: " + argv.front());
+    }
+  }
+
+  int run() {
+    fs::create_directories(options_.out_dir);
+    for (const char* name : {"master.log", "mapper.log", "slave.log"}) fs::remove(fs::path(options_.out_dir) / name);
+    fs::copy_file(options_.scenario_file, fs::path(options_.out_dir) / "scenario.yaml", fs::copy_options::overwrite_existing);
+    fs::copy_file(options_.deployment_file, fs::path(options_.out_dir) / "deployment.yaml",
+                  fs::copy_options::overwrite_existing);
+    teleop::transport::Participant participant(transport_config_);
+    teleop::launch::Recorder recorder(participant, master_robot_, slave_robot_, options_.out_dir);
+    teleop::station::OperatorConsole console(participant);
+    std::printf("[launch] scenario '%s' (%s), %.1f s, domain %u, prefix '%s', recording to %s\n", scenario_.name.c_str(),
+                scenario_.seed_reference.c_str(), scenario_.totalDuration(), transport_config_.domain_id,
+                transport_config_.topic_prefix.c_str(), options_.out_dir.c_str());
+
+    for (const char* name : {"slave", "mapper", "master"}) start(name);
+    std::string failure = waitForStations(console, recorder);
+    int exit_code = 0;
+    if (!failure.empty()) {
+      std::fprintf(stderr, "[launch] %s\n", failure.c_str());
+      exit_code = 1;
+    } else {
+      exit_code = runScenario(console, recorder);
+    }
+    stopAll();
+    const auto drain_until = Clock::now() + std::chrono::milliseconds(200);
+    while (Clock::now() < drain_until) {
+      recorder.poll();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    recorder.flush();
+    for (const auto& [name, child] : children_) {
+      if (child->exitCode() != 0 && exit_code == 0 && !intentionally_stopped_.count(name)) {
+        std::fprintf(stderr, "[launch] %s exited with code %d\n%s", name.c_str(), child->exitCode(),
+                     child->logTail(5).c_str());
+        exit_code = 1;
+      }
+    }
+    writeRunJson(recorder, exit_code);
+    std::printf("[launch] %s: %llu master samples, %llu slave samples, %llu commands recorded in %s\n",
+                exit_code == 0 ? "done" : "FAILED", static_cast<unsigned long long>(recorder.masterSamples()),
+                static_cast<unsigned long long>(recorder.slaveSamples()),
+                static_cast<unsigned long long>(recorder.commandSamples()), options_.out_dir.c_str());
+    return exit_code;
+  }
+
+ private:
+  void start(const std::string& name) {
+    children_[name] = std::make_unique<ChildProcess>(name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string());
+    intentionally_stopped_.erase(name);
+  }
+
+  std::string waitForStations(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(options_.startup_timeout_s);
+    std::set<std::string> seen;
+    while (Clock::now() < deadline) {
+      if (teleop::station::ShutdownSignal::requested()) return "interrupted during start-up";
+      for (auto& [name, child] : children_) {
+        if (!child->running()) {
+          return name + " failed to start (exit code " + std::to_string(child->exitCode()) + "); its log " +
+                 child->logPath() + " ends with:\n" + child->logTail(8);
+        }
+      }
+      console.pollStatus([&](const teleop::msg::StationStatus& s) { seen.insert(s.station_name().to_string()); });
+      recorder.poll();
+      if (seen.count("master") && seen.count("mapper") && seen.count("slave") &&
+          console.waitForReaders(3, std::chrono::milliseconds(0))) {
+        return "";
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::string missing;
+    for (const char* name : {"master", "mapper", "slave"}) {
+      if (!seen.count(name)) missing += std::string(missing.empty() ? "" : ", ") + name;
+    }
+    return "stations not ready after " + std::to_string(options_.startup_timeout_s) + " s (no status from: " +
+           (missing.empty() ? "none; operator command readers not matched" : missing) + ")";
+  }
+
+  void apply(const RunEvent& event, teleop::station::OperatorConsole& console) {
+    std::printf("[launch] t=%.2f s: %s\n", event.at_s, event.text.c_str());
+    events_done_.push_back({{"at_s", event.at_s}, {"event", event.text}, {"wall_ns", teleop::transport::wallClockNs()}});
+    using Kind = RunEvent::Kind;
+    switch (event.kind) {
+      case Kind::kEngage: console.send(teleop::msg::OPERATOR_ENGAGE); break;
+      case Kind::kDisengage: console.send(teleop::msg::OPERATOR_DISENGAGE); break;
+      case Kind::kEstop: console.send(teleop::msg::OPERATOR_ESTOP); break;
+      case Kind::kReset: console.send(teleop::msg::OPERATOR_RESET); break;
+      case Kind::kScale:
+        console.send(teleop::msg::OPERATOR_SET_SCALE, "", event.translation_scale, event.rotation_scale);
+        break;
+      case Kind::kStop:
+        intentionally_stopped_.insert(event.station);
+        children_.at(event.station)->signal(SIGTERM);
+        break;
+      case Kind::kKill:
+        intentionally_stopped_.insert(event.station);
+        children_.at(event.station)->signal(SIGKILL);
+        break;
+      case Kind::kStart:
+        if (children_.at(event.station)->running()) {
+          std::printf("[launch] %s is still running; not started again\n", event.station.c_str());
+        } else {
+          start(event.station);
+        }
+        break;
+    }
+  }
+
+  int runScenario(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
+    if (options_.engage) console.send(teleop::msg::OPERATOR_ENGAGE);
+    engage_ns_ = teleop::transport::wallClockNs();
+    const auto start = Clock::now();
+    const double limit_s = scenario_.totalDuration() + 5.0;
+    size_t next_event = 0;
+    auto next_progress = start + std::chrono::seconds(1);
+    while (true) {
+      if (teleop::station::ShutdownSignal::requested()) {
+        std::fprintf(stderr, "[launch] interrupted\n");
+        return 130;
+      }
+      const double t = std::chrono::duration<double>(Clock::now() - start).count();
+      while (next_event < events_.size() && events_[next_event].at_s <= t) apply(events_[next_event++], console);
+      recorder.poll();
+      console.pollStatus();
+      if (!children_.at("master")->running() && !intentionally_stopped_.count("master")) {
+        if (children_.at("master")->exitCode() != 0) return 1;
+        if (next_event >= events_.size()) break;  // scenario complete
+      }
+      for (const char* name : {"mapper", "slave"}) {
+        if (!children_.at(name)->running() && !intentionally_stopped_.count(name)) {
+          std::fprintf(stderr, "[launch] %s exited unexpectedly (code %d); its log ends with:\n%s", name,
+                       children_.at(name)->exitCode(), children_.at(name)->logTail(8).c_str());
+          return 1;
+        }
+      }
+      if (t > limit_s) {
+        std::fprintf(stderr, "[launch] scenario did not finish within %.1f s\n", limit_s);
+        return 1;
+      }
+      if (Clock::now() >= next_progress) {
+        next_progress += std::chrono::seconds(1);
+        const auto& latencies = recorder.latencies();
+        std::printf("[launch] t=%4.1f/%.1f s  master %llu  commands %llu  slave %llu  e2e p50 %.2f ms\n", t,
+                    scenario_.totalDuration(), static_cast<unsigned long long>(recorder.masterSamples()),
+                    static_cast<unsigned long long>(recorder.commandSamples()),
+                    static_cast<unsigned long long>(recorder.slaveSamples()), percentile(latencies, 0.5) * 1e-6);
+        std::fflush(stdout);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return 0;
+  }
+
+  void stopAll() {
+    // Slave last: it holds still when the mapper goes away.
+    for (const char* name : {"master", "mapper", "slave"}) {
+      auto it = children_.find(name);
+      if (it != children_.end() && it->second->running()) it->second->stop(kStopGrace);
+    }
+  }
+
+  void writeRunJson(const teleop::launch::Recorder& recorder, int exit_code) const {
+    const auto& r = deployment_.mapper.mapping.slave_base_R_master_base;
+    nlohmann::json codes;
+    for (const auto& [name, child] : children_) codes[name] = child->exitCode();
+    const nlohmann::json run = {
+        {"scenario", scenario_.name},
+        {"scenario_file", fs::absolute(options_.scenario_file).string()},
+        {"seed_reference", scenario_.seed_reference},
+        {"description", scenario_.description},
+        {"constraint", teleop::ik::toString(scenario_.constraint)},
+        {"time_step_s", scenario_.time_step_s},
+        {"duration_s", scenario_.totalDuration()},
+        {"deployment_file", fs::absolute(options_.deployment_file).string()},
+        {"master_robot", deployment_.master_robot_file},
+        {"slave_robot", deployment_.slave_robot_file},
+        {"scale_translation", deployment_.mapper.mapping.scale_translation},
+        {"scale_rotation", deployment_.mapper.mapping.scale_rotation},
+        {"slave_base_R_master_base",
+         {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
+        {"domain_id", transport_config_.domain_id},
+        {"topic_prefix", transport_config_.topic_prefix},
+        {"engage_ns", engage_ns_},
+        {"end_ns", teleop::transport::wallClockNs()},
+        {"events", events_done_},
+        {"exit_codes", codes},
+        {"samples", {{"master", recorder.masterSamples()}, {"slave", recorder.slaveSamples()}, {"commands", recorder.commandSamples()}}},
+        {"result", exit_code == 0 ? "ok" : "failed"}};
+    std::ofstream(fs::path(options_.out_dir) / "run.json") << run.dump(2) << "\n";
+  }
+
+  Options options_;
+  teleop::config::DeploymentConfig deployment_;
+  teleop::config::ScenarioConfig scenario_;
+  teleop::config::RobotConfig master_robot_, slave_robot_;
+  teleop::transport::TransportConfig transport_config_;
+  std::vector<RunEvent> events_;
+  std::map<std::string, std::vector<std::string>> argv_;
+  std::map<std::string, std::unique_ptr<ChildProcess>> children_;
+  std::set<std::string> intentionally_stopped_;
+  nlohmann::json events_done_ = nlohmann::json::array();
+  std::int64_t engage_ns_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"teleop-launch: run a scenario with master station, mapper and slave station as separate processes"};
+  Options options;
+  app.add_option("--scenario", options.scenario_file, "scenario file")->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option("--config", options.deployment_file, "deployment file")->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option("--out", options.out_dir, "folder for the recordings and logs")->required();
+  app.add_option("--bin-dir", options.bin_dir, "folder of the station executables (default: this program's)");
+  app.add_option("--at", options.event_texts,
+                 "scripted event T=ACTION, T seconds after the engage: engage, disengage, estop, reset, "
+                 "scale:C[:CR], stop:STATION, kill:STATION, start:STATION (repeatable)");
+  app.add_option("--startup-timeout", options.startup_timeout_s, "seconds to wait for every station's first status")
+      ->capture_default_str();
+  app.add_flag("!--no-engage", options.engage, "do not engage at the start (use --at T=engage)");
+  teleop::station::addTransportOptions(app, options.overrides);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  teleop::station::ShutdownSignal::install();
+  try {
+    Launcher launcher(options);
+    return launcher.run();
+  } catch (const CLI::ValidationError& e) {
+    std::fprintf(stderr, "teleop-launch: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "teleop-launch: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,136 @@
+#include "recorder.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/station/message_conversions.hpp"
+#include "teleop/station/operator_console.hpp"
+#include "teleop/transport/topics.hpp"
+
+namespace teleop::launch {
+namespace {
+
+// The recorder must keep every sample: deep mailboxes between the DDS thread and its poll.
+template <class T>
+transport::TopicSpec<T> deep(transport::TopicSpec<T> spec) {
+  spec.mailbox_depth = 4096;
+  return spec;
+}
+
+std::ofstream openCsv(const std::string& dir, const std::string& file, const std::string& header) {
+  const std::string path = (std::filesystem::path(dir) / file).string();
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out.precision(10);
+  out << header << '\n';
+  return out;
+}
+
+std::string jointHeader(int joints) {
+  std::string header = "t_ns,seq";
+  for (int j = 1; j <= joints; ++j) header += ",q" + std::to_string(j);
+  return header;
+}
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+}  // namespace
+
+Recorder::Recorder(transport::Participant& participant, const config::RobotConfig& master,
+                   const config::RobotConfig& slave, const std::string& out_dir)
+    : master_(master),
+      slave_(slave),
+      master_data_(master.model),
+      slave_data_(slave.model),
+      master_sub_(participant, deep(transport::topics::kMasterJointState)),
+      slave_sub_(participant, deep(transport::topics::kSlaveJointState)),
+      command_sub_(participant, deep(transport::topics::kSlaveCartesianCommand)),
+      status_sub_(participant, deep(transport::topics::kStatus)),
+      master_csv_(openCsv(out_dir, "master_joint_state.csv", jointHeader(master.model.jointCount()))),
+      slave_csv_(openCsv(out_dir, "slave_joint_state.csv", jointHeader(slave.model.jointCount()))),
+      master_ee_csv_(openCsv(out_dir, "master_ee.csv", "t_ns,seq,x,y,z,joint4_x,joint4_y,joint4_z")),
+      slave_ee_csv_(openCsv(out_dir, "slave_ee.csv", "t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz")),
+      command_csv_(openCsv(out_dir, "cartesian_command.csv",
+                           "t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,engaged")),
+      status_csv_(openCsv(out_dir, "status.csv",
+                          "t_ns,station,state,solver_status,residual,min_singular_value,tracking_error_m,received,"
+                          "rejected,stale,hop_latency_last_ns,source_latency_last_ns,message")),
+      latency_csv_(openCsv(out_dir, "latency.csv", "t_ns,seq,source_t_ns,e2e_ns")) {
+  latencies_ns_.reserve(1 << 16);
+}
+
+void Recorder::poll() {
+  while (master_sub_.take(joint_msg_)) writeMaster(joint_msg_);
+  while (slave_sub_.take(joint_msg_)) writeSlave(joint_msg_);
+  while (command_sub_.take(command_msg_)) writeCommand(command_msg_);
+  while (status_sub_.take(status_msg_)) writeStatus(status_msg_);
+}
+
+void Recorder::flush() {
+  for (std::ofstream* out : {&master_csv_, &slave_csv_, &master_ee_csv_, &slave_ee_csv_, &command_csv_, &status_csv_,
+                             &latency_csv_}) {
+    out->flush();
+  }
+}
+
+void Recorder::writeMaster(const msg::JointState& sample) {
+  master_csv_ << sample.source_time_ns() << ',' << sample.sequence_number();
+  for (double q : sample.position()) master_csv_ << ',' << q;
+  master_csv_ << '\n';
+  ++master_rows_;
+  kin::JointVector q;
+  if (!station::jointsFromMessage(sample, master_.model.jointCount(), q)) return;  // recorded raw, no FK
+  kin::forwardKinematics(master_.model, q, master_data_);
+  const Eigen::Vector3d p = master_data_.base_T_ee().translation();
+  const Eigen::Vector3d joint4 = master_data_.base_T_frame[3].translation();  // joint four's centre (Table 3.1)
+  master_ee_csv_ << sample.source_time_ns() << ',' << sample.sequence_number() << ',' << p.x() << ',' << p.y() << ','
+                 << p.z() << ',' << joint4.x() << ',' << joint4.y() << ',' << joint4.z() << '\n';
+}
+
+void Recorder::writeSlave(const msg::JointState& sample) {
+  slave_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number();
+  for (double q : sample.position()) slave_csv_ << ',' << q;
+  slave_csv_ << '\n';
+  ++slave_rows_;
+  kin::JointVector q;
+  if (!station::jointsFromMessage(sample, slave_.model.jointCount(), q)) return;
+  kin::forwardKinematics(slave_.model, q, slave_data_);
+  const Eigen::Vector3d p = slave_data_.base_T_ee().translation();
+  const Eigen::Quaterniond r(slave_data_.base_T_ee().linear());
+  slave_ee_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ',' << sample.source_time_ns() << ','
+                << p.x() << ',' << p.y() << ',' << p.z() << ',' << r.w() << ',' << r.x() << ',' << r.y() << ','
+                << r.z() << '\n';
+  if (sample.source_time_ns() != 0 && sample.source_time_ns() != last_slave_source_ns_) {
+    const std::int64_t e2e = sample.publish_time_ns() - sample.source_time_ns();
+    latency_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ',' << sample.source_time_ns() << ','
+                 << e2e << '\n';
+    if (latencies_ns_.size() < latencies_ns_.capacity()) latencies_ns_.push_back(e2e);
+    last_slave_source_ns_ = sample.source_time_ns();
+  }
+}
+
+void Recorder::writeCommand(const msg::CartesianCommand& sample) {
+  const msg::Pose& pose = sample.base_T_target();
+  command_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ',' << sample.source_time_ns() << ','
+               << pose.position().x() << ',' << pose.position().y() << ',' << pose.position().z() << ','
+               << pose.orientation().w() << ',' << pose.orientation().x() << ',' << pose.orientation().y() << ','
+               << pose.orientation().z();
+  for (double v : sample.twist()) command_csv_ << ',' << v;
+  command_csv_ << ',' << (sample.engaged() ? 1 : 0) << '\n';
+  ++command_rows_;
+}
+
+void Recorder::writeStatus(const msg::StationStatus& s) {
+  status_csv_ << s.publish_time_ns() << ',' << s.station_name().to_string() << ',' << station::toString(s.state())
+              << ',' << station::toString(s.solver_status()) << ',' << s.residual() << ',' << s.min_singular_value()
+              << ',' << s.tracking_error_m() << ',' << s.received_count() << ',' << s.rejected_count() << ','
+              << s.stale_count() << ',' << s.hop_latency_last_ns() << ',' << s.source_latency_last_ns() << ','
+              << quoted(s.message().to_string()) << '\n';
+}
+
+}  // namespace teleop::launch

@@ -1,0 +1,65 @@
+#include "run_event.hpp"
+
+#include <cmath>
+
+namespace teleop::launch {
+namespace {
+
+bool parseNumber(const std::string& text, double& value) {
+  try {
+    size_t used = 0;
+    value = std::stod(text, &used);
+    return used == text.size() && std::isfinite(value);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+std::optional<RunEvent> parseRunEvent(const std::string& text, std::string& error) {
+  RunEvent event;
+  event.text = text;
+  const size_t equals = text.find('=');
+  if (equals == std::string::npos || !parseNumber(text.substr(0, equals), event.at_s) || event.at_s < 0.0) {
+    error = "'" + text + "': expected T=ACTION with T >= 0 seconds";
+    return std::nullopt;
+  }
+  const std::string action = text.substr(equals + 1);
+  const size_t colon = action.find(':');
+  const std::string verb = action.substr(0, colon);
+  const std::string argument = colon == std::string::npos ? "" : action.substr(colon + 1);
+  using Kind = RunEvent::Kind;
+  if (verb == "engage" || verb == "disengage" || verb == "estop" || verb == "reset") {
+    event.kind = verb == "engage" ? Kind::kEngage : verb == "disengage" ? Kind::kDisengage : verb == "estop" ? Kind::kEstop : Kind::kReset;
+    if (!argument.empty()) {
+      error = "'" + text + "': " + verb + " takes no argument";
+      return std::nullopt;
+    }
+    return event;
+  }
+  if (verb == "scale") {
+    event.kind = Kind::kScale;
+    const size_t second = argument.find(':');
+    const bool ok = parseNumber(argument.substr(0, second), event.translation_scale) &&
+                    (second == std::string::npos || parseNumber(argument.substr(second + 1), event.rotation_scale));
+    if (!ok || event.translation_scale <= 0.0 || event.rotation_scale <= 0.0) {
+      error = "'" + text + "': expected scale:TRANSLATION[:ROTATION] with positive numbers";
+      return std::nullopt;
+    }
+    return event;
+  }
+  if (verb == "stop" || verb == "kill" || verb == "start") {
+    event.kind = verb == "stop" ? Kind::kStop : verb == "kill" ? Kind::kKill : Kind::kStart;
+    event.station = argument;
+    if (argument != "master" && argument != "mapper" && argument != "slave") {
+      error = "'" + text + "': expected " + verb + ":master, " + verb + ":mapper or " + verb + ":slave";
+      return std::nullopt;
+    }
+    return event;
+  }
+  error = "'" + text + "': unknown action '" + verb + "' (engage, disengage, estop, reset, scale, stop, kill, start)";
+  return std::nullopt;
+}
+
+}  // namespace teleop::launch

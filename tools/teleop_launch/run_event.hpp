@@ -1,0 +1,25 @@
+#pragma once
+#include <optional>
+#include <string>
+
+namespace teleop::launch {
+
+/// Something the launcher does at a scripted time of a run: an operator command or a fault.
+/// Written on the command line as T=ACTION, with T in seconds after the engage:
+///   engage | disengage | estop | reset | scale:TRANSLATION[:ROTATION]    operator commands
+///   stop:STATION (SIGTERM) | kill:STATION (SIGKILL) | start:STATION     station faults
+/// STATION is master, mapper or slave.
+struct RunEvent {
+  enum class Kind { kEngage, kDisengage, kEstop, kReset, kScale, kStop, kKill, kStart };
+  double at_s = 0.0;
+  Kind kind = Kind::kEngage;
+  std::string station;  ///< for stop / kill / start
+  double translation_scale = 1.0;
+  double rotation_scale = 1.0;
+  std::string text;     ///< as written, for logs and run.json
+};
+
+/// Parses "T=ACTION"; std::nullopt with `error` set when it is not one of the forms above.
+std::optional<RunEvent> parseRunEvent(const std::string& text, std::string& error);
+
+}  // namespace teleop::launch
