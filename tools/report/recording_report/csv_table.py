@@ -80,7 +80,8 @@ def read_table(path, schema, extra_pattern=None, min_extra=0, allow_nonfinite=Fa
         raise RecordingError(f"{path}: file not found")
     try:
         with open(path, newline="", encoding="utf-8") as stream:
-            rows = list(csv.reader(stream))
+            # escapechar: status messages are written with std::quoted (\" inside quotes).
+            rows = list(csv.reader(stream, escapechar="\\"))
     except (OSError, UnicodeDecodeError, csv.Error) as err:
         raise RecordingError(f"{path}: cannot read: {err}") from err
 

@@ -150,7 +150,7 @@ def parse_run_json(path):
     else:
         run.defaults_used.append("scenario name")
     run.seed_reference = str(_lookup(data, "scenario.seed_reference", "seed_reference") or "")
-    run.scenario_file = str(_lookup(data, "scenario.file", "scenario_file") or "")
+    run.scenario_file = str(_lookup(data, "scenario_file", "scenario.file") or "")
     constraint = _lookup(data, "scenario.constraint", "constraint")
     if constraint is not None:
         key = str(constraint).strip().lower()
@@ -189,12 +189,13 @@ def parse_run_json(path):
         if value is not None:
             if isinstance(value, bool) or not isinstance(value, int):
                 raise RecordingError(f"{path}: key '{key}': expected an integer [ns], got {value!r}")
-            setattr(run, key, value)
+            if value > 0:  # teleop-launch writes 0 when the run never engaged
+                setattr(run, key, value)
     events = data.get("events") or []
     if isinstance(events, list):
         for event in events:
             if isinstance(event, dict):
-                t_ns = _lookup(event, "t_ns", "time_ns")
+                t_ns = _lookup(event, "wall_ns", "t_ns", "time_ns")
                 label = _lookup(event, "kind", "event", "type", "name") or "event"
                 if isinstance(t_ns, int) and not isinstance(t_ns, bool):
                     target = _lookup(event, "station", "target")
