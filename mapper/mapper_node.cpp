@@ -107,10 +107,12 @@ void MapperNode::handleSlaveJointState(std::int64_t now_ns) {
 
 void MapperNode::handleSlaveStatus() {
   while (status_sub_.take(slave_status_msg_)) {
-    // A slave that holds (after an engage, a timeout or a restart) waits for commands that start
-    // at its EE: re-anchor there.
-    if (engage_requested_ && slave_status_msg_.state() == msg::STATION_HOLDING &&
+    // A slave that holds is engaged by the operator and waits for commands that start at its EE
+    // (after an engage, a stream timeout, or a restart of this mapper, which lost the operator's
+    // ENGAGE): engage and re-anchor there. An idle or e-stopped slave is left alone.
+    if (slave_status_msg_.state() == msg::STATION_HOLDING &&
         slave_status_msg_.station_name().to_string() == config_.slave_name) {
+      engage_requested_ = true;
       reanchor_pending_ = true;
     }
   }

@@ -31,7 +31,7 @@ slave_station:
     method: dls                      # eq 4.11, iterated per cycle
     damping: 3.5                     # chapter 6.2
     max_iterations: 100
-  command_timeout_s: 0.1             # ASSUMPTION: 10 missed master samples, then hold
+  command_timeout_s: 0.25            # ASSUMPTION: 25 missed master samples, then hold (0.1 s held spuriously under load on 2 cores)
   max_command_age_s: 0.25            # ASSUMPTION: older commands are stale
   max_resume_jump_m: 0.005           # ASSUMPTION: after a hold, refuse targets farther than 5 mm
   driver: sim

@@ -13,6 +13,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "child_process.hpp"
@@ -40,6 +41,7 @@ struct Options {
   std::string out_dir;
   std::string bin_dir;
   std::vector<std::string> event_texts;
+  std::vector<std::string> wrap_texts;  ///< STATION=COMMAND PREFIX, e.g. "slave=ip netns exec teleop_slave"
   double startup_timeout_s = 20.0;
   bool engage = true;
   teleop::station::TransportOverrides overrides;
@@ -85,8 +87,21 @@ class Launcher {
     const std::string bin = options.bin_dir.empty() ? selfDir() : options.bin_dir;
     const std::vector<std::string> common = {"--config", fs::absolute(options.deployment_file).string()};
     const std::vector<std::string> transport = transportArgs(options.overrides);
+    std::map<std::string, std::vector<std::string>> wraps;
+    for (const std::string& text : options.wrap_texts) {
+      const size_t equals = text.find('=');
+      const std::string station = text.substr(0, equals);
+      if (equals == std::string::npos || (station != "master" && station != "mapper" && station != "slave")) {
+        throw CLI::ValidationError("--wrap", "'" + text + "': expected STATION=COMMAND with STATION master, mapper or slave");
+      }
+      std::istringstream words(text.substr(equals + 1));
+      for (std::string word; words >> word;) wraps[station].push_back(word);
+      if (wraps[station].empty()) throw CLI::ValidationError("--wrap", "'" + text + "': empty command");
+    }
     auto command = [&](const std::string& exe, std::vector<std::string> extra) {
-      std::vector<std::string> argv = {(fs::path(bin) / exe).string()};
+      const std::string station = exe.substr(std::string("teleop-").size());
+      std::vector<std::string> argv = wraps[station];
+      argv.push_back((fs::path(bin) / exe).string());
       argv.insert(argv.end(), common.begin(), common.end());
       argv.insert(argv.end(), transport.begin(), transport.end());
       argv.insert(argv.end(), extra.begin(), extra.end());
@@ -97,7 +112,11 @@ class Launcher {
     argv_["mapper"] = command("teleop-mapper", {});
     argv_["master"] = command("teleop-master", {"--scenario", scenario, "--exit-at-end", "--log-dir", options.out_dir});
     for (const auto& [name, argv] : argv_) {
-      if (!fs::exists(argv.front())) throw std::runtime_error("station executable not found: " + argv.front());
+      const std::string& exe = argv[wraps[name].size()];
+      if (!fs::exists(exe)) throw std::runtime_error("station executable not found: " + exe);
+      if (!wraps[name].empty() && !fs::path(argv.front()).is_absolute()) {
+        throw CLI::ValidationError("--wrap", "the command for " + name + " must start with an absolute path (e.g. /usr/sbin/ip)");
+      }
     }
   }
 
@@ -316,6 +335,9 @@ int main(int argc, char** argv) {
   app.add_option("--at", options.event_texts,
                  "scripted event T=ACTION, T seconds after the engage: engage, disengage, estop, reset, "
                  "scale:C[:CR], stop:STATION, kill:STATION, start:STATION (repeatable)");
+  app.add_option("--wrap", options.wrap_texts,
+                 "STATION=COMMAND: start that station through COMMAND, e.g. 'slave=/usr/sbin/ip netns exec ns_slave' "
+                 "(repeatable)");
   app.add_option("--startup-timeout", options.startup_timeout_s, "seconds to wait for every station's first status")
       ->capture_default_str();
   app.add_flag("!--no-engage", options.engage, "do not engage at the start (use --at T=engage)");
