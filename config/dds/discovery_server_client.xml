@@ -1,0 +1,175 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  Fast DDS profiles for stations on separate hosts with a Discovery Server: UDPv4 only; every
+  participant is a CLIENT of one server, so discovery needs neither multicast nor a peers list
+  on the station hosts. Start the server on the console host (or any host all stations reach):
+
+      fastdds discovery -i 0 -l 10.200.0.3 -p 11811
+
+  (server id 0 has the GUID prefix 44.53.00.5f.45.50.52.4f.53.49.4d.41). This file names the
+  server of the network-namespace test bed, 10.200.0.3:11811; for real hosts change the address
+  (docs/deployment.md). The `fastdds` command is a Python wrapper: SIGINT to it does not stop the
+  server child, stop the child by its pid.
+
+  Participant: teleop_participant_udp (the same name as in profiles.xml). The endpoint profiles
+  below are copies of profiles.xml (a test checks they stay identical).
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>teleop_udpv4</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="teleop_participant_udp">
+      <rtps>
+        <name>teleop_udp_ds_client</name>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator><udpv4><address>10.200.0.3</address><port>11811</port></udpv4></locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+          </discovery_config>
+        </builtin>
+        <userTransports>
+          <transport_id>teleop_udpv4</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- Streams at the 10 ms control period (seed ch. 6). A late or lost sample is replaced by
+         the next one, and a CartesianCommand carries the absolute target pose, so retransmission
+         would only deliver stale data: best effort, keep last 1, volatile.
+         ASSUMPTION: deadline 30 ms = 3 periods of 10 ms; readers count missed deadlines so a
+         station can hold the slave when its input stream goes quiet. A writer must offer a
+         deadline no longer than the reader's, or the two do not match. -->
+    <data_writer profile_name="teleop_stream_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>30000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_stream_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>30000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+    </data_reader>
+
+    <!-- Operator commands are rare events that must not be lost: reliable. Transient local, so a
+         station that starts (or restarts) late still learns an e-stop or scale already issued.
+         ASSUMPTION: keep last 8, so a burst of commands (set_scale then engage) is not thinned
+         out by history replacement before it is acknowledged; a late joiner receives up to the
+         8 most recent commands in order and must judge old ones by publish_time_ns. -->
+    <data_writer profile_name="teleop_command_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>8</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_command_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>8</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_reader>
+
+    <!-- Status is keyed by station name: keep last 1 per station, reliable and transient local,
+         so a console or recorder that joins late sees the latest report of every station. -->
+    <data_writer profile_name="teleop_status_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_status_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_reader>
+  </profiles>
+</dds>

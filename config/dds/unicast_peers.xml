@@ -1,0 +1,177 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  Fast DDS profiles for stations on separate hosts without multicast: UDPv4 only, SIMPLE
+  discovery sent by unicast to an initial peers list. This file lists the addresses of the
+  network-namespace test bed (deploy/netns/run.sh): master host 10.200.0.1, slave host 10.200.0.2,
+  console host 10.200.0.3. For real hosts use deploy/hosts/*/unicast_peers.xml with their
+  addresses (docs/deployment.md).
+
+  An initial peer without a port is tried on the well-known metatraffic unicast ports of
+  participant ids 0..maxInitialPeersRange of the domain (7410 + 250 * domain + 2 * id). Several
+  participants on one host (the master station and the mapper, plus teleopctl) take ids 0, 1, 2...
+  ASSUMPTION: at most 4 DDS participants per host (maxInitialPeersRange 4).
+
+  Multicast is off: the metatraffic unicast locator list names the host's own address (its port
+  is left to Fast DDS, the well-known port of the participant id), which stops Fast DDS from
+  creating the default multicast discovery locator.
+
+  Participant: teleop_participant_udp (the same name as in profiles.xml). The endpoint profiles
+  below are copies of profiles.xml (a test checks they stay identical).
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>teleop_udpv4</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="teleop_participant_udp">
+      <rtps>
+        <name>teleop_udp_unicast</name>
+        <builtin>
+          <initialPeersList>
+            <locator><udpv4><address>10.200.0.1</address></udpv4></locator>
+            <locator><udpv4><address>10.200.0.2</address></udpv4></locator>
+            <locator><udpv4><address>10.200.0.3</address></udpv4></locator>
+          </initialPeersList>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>0.0.0.0</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+        <userTransports>
+          <transport_id>teleop_udpv4</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- Streams at the 10 ms control period (seed ch. 6). A late or lost sample is replaced by
+         the next one, and a CartesianCommand carries the absolute target pose, so retransmission
+         would only deliver stale data: best effort, keep last 1, volatile.
+         ASSUMPTION: deadline 30 ms = 3 periods of 10 ms; readers count missed deadlines so a
+         station can hold the slave when its input stream goes quiet. A writer must offer a
+         deadline no longer than the reader's, or the two do not match. -->
+    <data_writer profile_name="teleop_stream_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>30000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_stream_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>30000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+    </data_reader>
+
+    <!-- Operator commands are rare events that must not be lost: reliable. Transient local, so a
+         station that starts (or restarts) late still learns an e-stop or scale already issued.
+         ASSUMPTION: keep last 8, so a burst of commands (set_scale then engage) is not thinned
+         out by history replacement before it is acknowledged; a late joiner receives up to the
+         8 most recent commands in order and must judge old ones by publish_time_ns. -->
+    <data_writer profile_name="teleop_command_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>8</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_command_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>8</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_reader>
+
+    <!-- Status is keyed by station name: keep last 1 per station, reliable and transient local,
+         so a console or recorder that joins late sees the latest report of every station. -->
+    <data_writer profile_name="teleop_status_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_status_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""Writes a per-run deployment file for deploy/netns/run.sh.
+
+Reads a deployment file (config/deployments/netns_*.yaml), makes every path in it absolute (the
+copy lives in the run folder, far from the files it names), and sets the discovery profiles file,
+the mapper placement and, optionally, the transport.impairment section of one station's
+participant. The result is plain YAML (comments are not kept).
+
+    make_deployment.py BASE OUT [--profiles-file F] [--placement master|slave]
+                       [--delay-ms D --jitter-ms J --loss-pct P --seed S]
+"""
+import argparse
+import os
+import sys
+
+import yaml
+
+# Keys whose values are paths relative to the deployment file (docs of each section).
+PATH_KEYS = [
+    ("transport", "profiles_file"),
+    ("robots", "master"),
+    ("robots", "slave"),
+    ("master_station", "constraints"),
+    ("master_station", "replay_file"),
+]
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("base")
+    parser.add_argument("out")
+    parser.add_argument("--profiles-file")
+    parser.add_argument("--placement", choices=["master", "slave"])
+    parser.add_argument("--delay-ms", type=float)
+    parser.add_argument("--jitter-ms", type=float, default=0.0)
+    parser.add_argument("--loss-pct", type=float, default=0.0)
+    parser.add_argument("--seed", type=int, default=1)
+    args = parser.parse_args()
+
+    with open(args.base, encoding="utf-8") as f:
+        doc = yaml.safe_load(f)
+    base_dir = os.path.dirname(os.path.abspath(args.base))
+    for section, key in PATH_KEYS:
+        value = doc.get(section, {}).get(key)
+        if isinstance(value, str) and value and not os.path.isabs(value):
+            doc[section][key] = os.path.normpath(os.path.join(base_dir, value))
+    if args.profiles_file:
+        doc["transport"]["profiles_file"] = os.path.abspath(args.profiles_file)
+    if args.placement:
+        doc.setdefault("mapper", {})["placement"] = args.placement
+    if args.delay_ms is not None:
+        # Keys of teleop::transport::ImpairmentParams (docs/impairment.md).
+        doc["transport"]["impairment"] = {
+            "enabled": True,
+            "delay_ms": args.delay_ms,
+            "jitter_ms": args.jitter_ms,
+            "loss_pct": args.loss_pct,
+            "duplicate_pct": 0.0,
+            "reorder_pct": 0.0,
+            "seed": args.seed,
+        }
+    with open(args.out, "w", encoding="utf-8") as f:
+        f.write("# Written by deploy/netns/make_deployment.py from %s\n" % os.path.abspath(args.base))
+        yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

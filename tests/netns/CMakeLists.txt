@@ -1,0 +1,39 @@
+# Tests over Linux network namespaces (deploy/netns/run.sh): the stations on separate "hosts"
+# connected by veth links, UDPv4 only. Each test needs root and `ip netns`; without them it
+# exits 77 and ctest reports it as skipped. They run one at a time (RUN_SERIAL): each run keeps
+# three 100 Hz stations busy, and the latency checks should not measure a neighbour's load.
+set(netns_driver ${CMAKE_CURRENT_SOURCE_DIR}/netns_run_test.sh)
+set(netns_bin $<TARGET_FILE_DIR:teleop-launch>)
+set(netns_out ${CMAKE_CURRENT_BINARY_DIR}/runs)
+set(netns_scenario ${PROJECT_SOURCE_DIR}/config/scenarios/titan_dls_plus_z.yaml)
+
+function(add_netns_test name)
+  add_test(NAME ${name} COMMAND ${netns_driver} ${PROJECT_SOURCE_DIR} ${netns_bin} ${netns_out}/${name} ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 120 LABELS netns)
+endfunction()
+
+# No impairment, both placements of the mapper. Bounds: tests/netns/check_run.py defaults
+# (slave tracking <= 4 mm, lag-free mapping error <= 2 mm; docs/deployment.md "Tests").
+add_netns_test(netns_mapper_on_master --scenario ${netns_scenario} --placement master)
+add_netns_test(netns_mapper_on_slave --scenario ${netns_scenario} --placement slave)
+# Other discovery set-ups (config/dds/unicast_peers.xml, discovery_server_client.xml).
+add_netns_test(netns_unicast_discovery --scenario ${netns_scenario} --placement master --discovery unicast)
+add_netns_test(netns_discovery_server --scenario ${netns_scenario} --placement slave --discovery server)
+# 50 ms one-way delay, +-10 ms jitter, 5 % loss on the master-host <-> slave-host link (netem
+# when the kernel has it, else the transport's built-in impairment; skipped when neither).
+foreach(placement master slave)
+  add_netns_test(netns_impaired_mapper_on_${placement} --scenario ${netns_scenario} --placement ${placement}
+                 --delay-ms 50 --jitter-ms 10 --loss-pct 5
+                 -- --delay-ms 50 --jitter-ms 10 --max-slave-error-m 0.005)
+endforeach()
+# Mapper killed 2 s after the engage and started again at 3.5 s.
+add_netns_test(netns_mapper_restart --scenario ${netns_scenario} --placement master
+               --kill-mapper-at 2 --restart-mapper-at 3.5 -- --restart)
+
+add_test(NAME netns_run_sh_cli
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_sh_cli_test.sh ${PROJECT_SOURCE_DIR} ${netns_bin} ${netns_out}/cli)
+set_tests_properties(netns_run_sh_cli PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 120 LABELS netns)
+
+# The profile files of config/dds keep the endpoint QoS of profiles.xml.
+add_test(NAME netns_dds_profiles COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dds_profiles_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(netns_dds_profiles PROPERTIES LABELS netns)

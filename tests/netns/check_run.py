@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""Checks one run folder of deploy/netns/run.sh against stated bounds.
+
+    check_run.py DIR [--max-slave-error-m E] [--max-lag-free-m E] [--delay-ms D --jitter-ms J]
+                 [--restart] [--robot config/robots/titan.yaml]
+
+Runs tools/report/teleop_report.py DIR --no-figures, then checks summary.json (keys of
+docs/report.md), the slave joint velocities of slave_joint_state.csv against the robot file's
+velocity_max_deg_s, the link counters of netns.json (the streams really crossed the veth links),
+and, with --delay-ms, that the end-to-end latency is consistent with the injected delay.
+Prints one line per check; exit 0 when all pass, 1 otherwise.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+# Velocity is estimated over windows of at least this length: publish times carry the
+# scheduling jitter of a loaded 2-core machine (a late cycle followed by a catch-up cycle puts two
+# 10 ms steps a few ms apart), which a sample-to-sample difference would read as a speed-up.
+VELOCITY_WINDOW_S = 0.05
+# ASSUMPTION: 5 % tolerance on the window estimate for the residual timing error of the window ends.
+VELOCITY_TOLERANCE = 1.05
+
+
+class Checker:
+    def __init__(self):
+        self.failures = 0
+
+    def check(self, ok, text):
+        print(("PASS " if ok else "FAIL ") + text)
+        if not ok:
+            self.failures += 1
+
+
+def velocity_limits_rad_s(robot_file):
+    with open(robot_file, encoding="utf-8") as f:
+        robot = yaml.safe_load(f)
+    return [math.radians(j["velocity_max_deg_s"]) for j in robot["joints"]]
+
+
+def max_window_velocity(path, joints):
+    """Largest |dq/dt| per joint over windows >= VELOCITY_WINDOW_S, from consecutive samples of
+    one seq run (a restarted station starts a new run; windows do not span it)."""
+    with open(path, encoding="utf-8") as f:
+        rows = [(int(r["t_ns"]), [float(r["q%d" % (i + 1)]) for i in range(joints)]) for r in csv.DictReader(f)]
+    rows.sort(key=lambda r: r[0])
+    worst = [0.0] * joints
+    j = 0
+    for i in range(len(rows)):
+        j = max(j, i + 1)
+        while j < len(rows) and (rows[j][0] - rows[i][0]) * 1e-9 < VELOCITY_WINDOW_S:
+            j += 1
+        if j >= len(rows):
+            break
+        dt = (rows[j][0] - rows[i][0]) * 1e-9
+        for k in range(joints):
+            worst[k] = max(worst[k], abs(rows[j][1][k] - rows[i][1][k]) / dt)
+    return worst, len(rows)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("dir")
+    parser.add_argument("--max-slave-error-m", type=float, default=0.004)
+    parser.add_argument("--max-lag-free-m", type=float, default=0.002)
+    parser.add_argument("--delay-ms", type=float)
+    parser.add_argument("--jitter-ms", type=float, default=0.0)
+    parser.add_argument("--restart", action="store_true", help="the run killed and restarted the mapper")
+    parser.add_argument("--robot", default=os.path.join(ROOT, "config/robots/titan.yaml"))
+    args = parser.parse_args()
+    c = Checker()
+
+    report = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tools/report/teleop_report.py"), args.dir,
+                             "--no-figures", "--quiet"], capture_output=True, text=True)
+    c.check(report.returncode == 0, "teleop_report.py exit code %d %s" % (report.returncode, report.stderr.strip()[-300:]))
+    if report.returncode != 0:
+        return 1
+    with open(os.path.join(args.dir, "report", "summary.json"), encoding="utf-8") as f:
+        summary = json.load(f)
+    with open(os.path.join(args.dir, "run.json"), encoding="utf-8") as f:
+        run = json.load(f)
+    with open(os.path.join(args.dir, "netns.json"), encoding="utf-8") as f:
+        netns = json.load(f)
+
+    c.check(run.get("result") == "ok", "run.json result '%s'" % run.get("result"))
+    c.check(all(code == 0 for name, code in run["exit_codes"].items() if not (args.restart and name == "mapper")),
+            "station exit codes %s" % run["exit_codes"])
+
+    # The streams crossed the network: the console host received at least as many datagrams as
+    # the recorder recorded samples (UDP only, one sample per datagram at least).
+    links = netns.get("links", {})
+    recorded = summary["counts"]["master_samples"] + summary["counts"]["slave_samples"]
+    console_rx = links.get("console", {}).get("rx_packets", 0)
+    c.check(console_rx >= recorded, "console host eth0 received %d packets >= %d recorded samples" % (console_rx, recorded))
+    for host in ("master", "slave"):
+        tx = links.get(host, {}).get("tx_packets", 0)
+        c.check(tx >= summary["counts"]["slave_samples" if host == "slave" else "master_samples"],
+                "%s host eth0 sent %d packets" % (host, tx))
+
+    # Teardown: none of the run's namespaces is left.
+    listed = subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout.split()
+    left = [h["namespace"] for h in netns["hosts"].values() if h["namespace"] in listed]
+    c.check(not left, "namespaces removed after the run %s" % (left or ""))
+
+    st = summary["slave_tracking"]
+    c.check(st["available"] and st["samples"] > 100, "slave tracking samples %s" % st["samples"])
+    if st["available"]:
+        c.check(st["max_m"] <= args.max_slave_error_m,
+                "slave tracking max %.2f mm <= %.2f mm (rms %.2f mm)" % (st["max_m"] * 1e3, args.max_slave_error_m * 1e3,
+                                                                         st["rms_m"] * 1e3))
+    mp = summary["mapping_path"]
+    c.check(mp["available"], "mapping path check available")
+    if mp["available"]:
+        c.check(mp["lag_free_max_m"] <= args.max_lag_free_m,
+                "lag-free mapping error max %.2f mm <= %.2f mm" % (mp["lag_free_max_m"] * 1e3, args.max_lag_free_m * 1e3))
+
+    limits = velocity_limits_rad_s(args.robot)
+    worst, samples = max_window_velocity(os.path.join(args.dir, "slave_joint_state.csv"), len(limits))
+    c.check(samples > 100, "slave joint state samples %d" % samples)
+    for k, (v, vmax) in enumerate(zip(worst, limits)):
+        c.check(v <= vmax * VELOCITY_TOLERANCE, "slave q%d speed %.1f deg/s <= limit %.0f deg/s" %
+                (k + 1, math.degrees(v), math.degrees(vmax)))
+
+    lat = summary["latency"]
+    c.check(lat["available"] and lat["samples"] > 50, "latency samples %s" % lat["samples"])
+    if args.delay_ms is not None and lat["available"]:
+        low = args.delay_ms - args.jitter_ms
+        # Every command crossed the link once, held at least delay - jitter (uniform jitter,
+        # no reordering bypass): nothing can arrive sooner. 0.5 ms margin for clock reading.
+        c.check(lat["min_ms"] >= low - 0.5, "latency min %.1f ms >= delay - jitter %.1f ms" % (lat["min_ms"], low))
+        # The median adds the median jitter (0 for uniform jitter) and the processing of two
+        # 10 ms loops (mapper, slave: up to a period each) plus scheduling, measured 2-8 ms without
+        # impairment on this machine: ASSUMPTION bound delay + 25 ms.
+        c.check(args.delay_ms - 0.5 <= lat["p50_ms"] <= args.delay_ms + 25.0,
+                "latency p50 %.1f ms within [%.1f, %.1f] ms" % (lat["p50_ms"], args.delay_ms, args.delay_ms + 25.0))
+
+    if args.restart:
+        events = [e["event"] for e in run.get("events", [])]
+        c.check(any(e.startswith("kill:mapper") for e in events) and any(e.startswith("start:mapper") for e in events),
+                "events %s" % events)
+        kill_ns = next(e["wall_ns"] for e in run["events"] if e["event"].startswith("kill:mapper"))
+        start_ns = next(e["wall_ns"] for e in run["events"] if e["event"].startswith("start:mapper"))
+        with open(os.path.join(args.dir, "cartesian_command.csv"), encoding="utf-8") as f:
+            after = [r for r in csv.DictReader(f) if int(r["t_ns"]) > start_ns and r["engaged"] == "1"]
+        c.check(len(after) > 50, "%d engaged commands after the mapper restart" % len(after))
+        with open(os.path.join(args.dir, "slave_joint_state.csv"), encoding="utf-8") as f:
+            rows = [r for r in csv.DictReader(f)]
+        gap = [r for r in rows if kill_ns < int(r["t_ns"]) < start_ns]
+        c.check(len(gap) > 0, "slave kept publishing while the mapper was down (%d samples)" % len(gap))
+
+    print("%s: %d check(s) failed" % (args.dir, c.failures) if c.failures else "%s: all checks passed" % args.dir)
+    return 1 if c.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# deploy/netns/run.sh as a user meets it: --help, argument errors (exit 2), the skip code 77 for a
+# user who is not root, and the teardown when the run is interrupted (SIGTERM mid-run: no
+# namespace, process or shared-memory file of the run may remain).
+#   run_sh_cli_test.sh SOURCE_DIR BIN_DIR OUT_DIR
+set -uo pipefail
+source_dir="$1" bin_dir="$2" out="$3"
+run="$source_dir/deploy/netns/run.sh"
+scenario="$source_dir/config/scenarios/titan_dls_plus_z.yaml"
+failures=0
+expect() {  # expect CODE TEXT COMMAND...
+  local want="$1" text="$2" got
+  shift 2
+  "$@" >/tmp/run_sh_cli_$$.log 2>&1
+  got=$?
+  if [[ "$got" == "$want" ]]; then echo "PASS $text (exit $got)"; else
+    echo "FAIL $text: exit $got, expected $want"; sed 's/^/    /' /tmp/run_sh_cli_$$.log; failures=$((failures + 1)); fi
+}
+expect 0 "--help" "$run" --help
+"$run" --help | grep -q -- "--placement" || { echo "FAIL --help does not describe --placement"; failures=$((failures + 1)); }
+expect 2 "missing --scenario" "$run" --out "$out/x" --bin-dir "$bin_dir"
+expect 2 "unknown option" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --frobnicate
+expect 2 "bad --placement" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --placement moon
+expect 2 "bad --delay-ms" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --delay-ms fast
+expect 2 "restart without kill" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --restart-mapper-at 2
+
+if [[ "$(id -u)" -ne 0 ]]; then
+  echo "SKIPPED (after the argument checks): not root, so the skip code and teardown cannot be exercised"
+  exit 77
+fi
+if command -v setpriv >/dev/null && id nobody >/dev/null 2>&1; then
+  expect 77 "not root skips" setpriv --reuid=nobody --regid=nogroup --clear-groups "$run" --scenario "$scenario" \
+    --out "/tmp/run_sh_cli_nobody_$$" --bin-dir "$bin_dir"
+  rm -rf "/tmp/run_sh_cli_nobody_$$"
+fi
+
+# Interrupt mid-run.
+rm -rf "$out/interrupted"
+"$run" --scenario "$scenario" --out "$out/interrupted" --bin-dir "$bin_dir" >"$out/interrupted.log" 2>&1 &
+pid=$!
+for ((i = 0; i < 300; i++)); do
+  grep -q "t= 1.0" "$out/interrupted.log" 2>/dev/null && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.1
+done
+if ! grep -q "t= 1.0" "$out/interrupted.log"; then
+  if ip netns add "probe_$$" 2>/dev/null; then ip netns del "probe_$$"; else
+    echo "SKIPPED: ip netns unusable"; exit 77; fi
+  echo "FAIL the run did not get under way:"; cat "$out/interrupted.log"; exit 1
+fi
+during="$(ip netns list | grep -c "^tl${pid}_" || true)"
+station_pids="$(for ns in $(ip netns list | awk '{print $1}' | grep "^tl${pid}_"); do ip netns pids "$ns"; done)"
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+[[ "$during" == 4 ]] && echo "PASS 4 namespaces during the run" || { echo "FAIL $during namespaces during the run"; failures=$((failures + 1)); }
+[[ "$rc" != 0 ]] && echo "PASS interrupted run exits $rc" || { echo "FAIL interrupted run exits 0"; failures=$((failures + 1)); }
+left="$(ip netns list | grep -c "^tl${pid}_" || true)"
+[[ "$left" == 0 ]] && echo "PASS no namespace left" || { echo "FAIL $left namespaces left"; failures=$((failures + 1)); }
+alive=0
+for p in $station_pids; do kill -0 "$p" 2>/dev/null && alive=$((alive + 1)); done
+[[ -n "$station_pids" && "$alive" == 0 ]] && echo "PASS the $(wc -w <<<"$station_pids") processes of the run are gone" ||
+  { echo "FAIL $alive of the run's processes ($station_pids) still alive"; failures=$((failures + 1)); }
+rm -f /tmp/run_sh_cli_$$.log
+((failures == 0)) && echo "all checks passed" || echo "$failures check(s) failed"
+((failures == 0))
