@@ -49,8 +49,10 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
 
 void MapperNode::tryEngage(double time) {
   if (!have_master_ || !have_slave_) return;  // anchors need both poses
+  const bool continue_targets = anchor_source_ == SlaveAnchor::kLastTarget && mapper_.engaged();
+  const kin::Transform slave_anchor = continue_targets ? mapper_.lastTarget() : slave_data_.base_T_ee();
   mapping::MappingOutput output;
-  if (mapper_.engage(master_data_.base_T_ee(), slave_data_.base_T_ee(), time, output) == mapping::MappingStatus::kEngaged) {
+  if (mapper_.engage(master_data_.base_T_ee(), slave_anchor, time, output) == mapping::MappingStatus::kEngaged) {
     reanchor_pending_ = false;
     ++reanchors_;
     spdlog::info("mapper '{}': engaged, anchored at slave EE ({:.4f}, {:.4f}, {:.4f})", name_,
@@ -66,6 +68,7 @@ void MapperNode::handleOperatorCommands() {
       case msg::OPERATOR_ENGAGE:
         engage_requested_ = true;
         reanchor_pending_ = true;
+        anchor_source_ = SlaveAnchor::kSlavePose;
         break;
       case msg::OPERATOR_DISENGAGE:
       case msg::OPERATOR_ESTOP:
@@ -114,6 +117,7 @@ void MapperNode::handleSlaveStatus() {
         slave_status_msg_.station_name().to_string() == config_.slave_name) {
       engage_requested_ = true;
       reanchor_pending_ = true;
+      anchor_source_ = SlaveAnchor::kSlavePose;
     }
   }
 }
@@ -134,7 +138,12 @@ void MapperNode::handleMasterJointState(std::int64_t now_ns) {
   if (!station::isAccepted(verdict)) return;
   if (master_timed_out_ || verdict == station::SampleVerdict::kRestarted) {
     master_timed_out_ = false;
-    if (engage_requested_) reanchor_pending_ = true;  // the master may have moved meanwhile
+    // The master may have moved meanwhile: re-anchor it, and continue from the last target (if
+    // the slave timed out too, its holding status re-anchors at its pose instead).
+    if (engage_requested_ && !reanchor_pending_) {
+      reanchor_pending_ = true;
+      anchor_source_ = SlaveAnchor::kLastTarget;
+    }
   }
   kin::forwardKinematics(master_robot_.model, q_master_, master_data_);  // eq 4.1: master FK
   have_master_ = true;

@@ -37,6 +37,11 @@ class MapperNode {
   void handleMasterJointState(std::int64_t now_ns);
   void publishCommand(const mapping::MappingOutput& output, std::int64_t source_time_ns, std::int64_t now_ns);
   void publishStatus(std::int64_t now_ns, bool force);
+  /// Where the slave side of a new anchor comes from.
+  enum class SlaveAnchor {
+    kSlavePose,   ///< the slave's measured EE: it is holding and waits for commands that start there
+    kLastTarget,  ///< the last commanded target: the slave is still following, continue seamlessly
+  };
   void tryEngage(double time);
 
   std::string name_;
@@ -66,6 +71,7 @@ class MapperNode {
   bool have_slave_ = false;
   bool engage_requested_ = false;  ///< the operator wants to be engaged (survives re-anchoring)
   bool reanchor_pending_ = false;
+  SlaveAnchor anchor_source_ = SlaveAnchor::kSlavePose;
   std::int64_t time_origin_ns_ = 0;
   std::uint64_t command_sequence_ = 0;
   std::uint64_t write_failures_ = 0;

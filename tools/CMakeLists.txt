@@ -11,3 +11,8 @@ target_link_libraries(teleop-launch PRIVATE teleop::station CLI11::CLI11 nlohman
 target_compile_definitions(teleop-launch PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The launcher starts the stations from its own folder: build them with it.
 add_dependencies(teleop-launch teleop-master teleop-mapper teleop-slave)
+
+# teleop-report: the Python analysis of a run folder, wrapped as build/bin/teleop-report.
+configure_file(report/teleop-report.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/teleop-report
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE
+               @ONLY)
