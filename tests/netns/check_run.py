@@ -144,10 +144,10 @@ def main():
 
     if args.restart:
         events = [e["event"] for e in run.get("events", [])]
-        c.check(any(e.startswith("kill:mapper") for e in events) and any(e.startswith("start:mapper") for e in events),
+        c.check(any(e.endswith("kill:mapper") for e in events) and any(e.endswith("start:mapper") for e in events),
                 "events %s" % events)
-        kill_ns = next(e["wall_ns"] for e in run["events"] if e["event"].startswith("kill:mapper"))
-        start_ns = next(e["wall_ns"] for e in run["events"] if e["event"].startswith("start:mapper"))
+        kill_ns = next(e["wall_ns"] for e in run["events"] if e["event"].endswith("kill:mapper"))
+        start_ns = next(e["wall_ns"] for e in run["events"] if e["event"].endswith("start:mapper"))
         with open(os.path.join(args.dir, "cartesian_command.csv"), encoding="utf-8") as f:
             after = [r for r in csv.DictReader(f) if int(r["t_ns"]) > start_ns and r["engaged"] == "1"]
         c.check(len(after) > 50, "%d engaged commands after the mapper restart" % len(after))

@@ -87,8 +87,11 @@ def main(source):
 
         def resolve(value):
             # Host files name an install location (/opt/teleop/...), the repository's tree below it.
+            # and /etc/teleop/ the host's own folder of deploy/hosts.
             if value.startswith("/opt/teleop/"):
                 return os.path.join(source, value[len("/opt/teleop/"):])
+            if value.startswith("/etc/teleop/"):
+                return os.path.join(base, value[len("/etc/teleop/"):])
             return value if os.path.isabs(value) else os.path.normpath(os.path.join(base, value))
 
         named = [doc["transport"]["profiles_file"], doc["robots"]["master"], doc["robots"]["slave"],

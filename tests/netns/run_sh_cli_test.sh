@@ -35,6 +35,7 @@ if command -v setpriv >/dev/null && id nobody >/dev/null 2>&1; then
 fi
 
 # Interrupt mid-run.
+mkdir -p "$out"
 rm -rf "$out/interrupted"
 "$run" --scenario "$scenario" --out "$out/interrupted" --bin-dir "$bin_dir" >"$out/interrupted.log" 2>&1 &
 pid=$!

@@ -1,0 +1,42 @@
+# Deployment file of the master host (192.0.2.10), installed as /etc/teleop/deployment.yaml.
+# Units on this host: teleop-master@ and teleop-mapper@ (deploy/systemd). Mapper on the master host; to move it, set
+# mapper.placement and enable teleop-mapper@ on the slave host instead. The repository's config/
+# tree is installed as /opt/teleop/config (docs/deployment.md).
+description: master host of a two- or three-host deployment with unicast discovery
+
+transport:
+  domain_id: 42                      # ASSUMPTION: any id 0..232 not used by another deployment on this network
+  profiles_file: /etc/teleop/unicast_peers.xml  # this host's copy of deploy/hosts/master_host/unicast_peers.xml
+  participant_profile: teleop_participant_udp
+  topic_prefix: teleop
+
+robots:
+  master: /opt/teleop/config/robots/wam.yaml
+  slave: /opt/teleop/config/robots/titan.yaml
+
+master_station:
+  rate_hz: 100                       # the seed's 10 ms time step
+  driver: sim                        # sim: autonomous mode of chapter 6 | replay: a recorded CSV
+  constraints: /opt/teleop/config/master/wam_constraints.yaml
+  status_rate_hz: 10
+
+mapper:
+  placement: master                  # teleop-mapper@ runs on the master host
+  scale_translation: 1.0             # C of eq 4.3 (the seed uses 1)
+  scale_rotation: 1.0
+  index_rpy_deg: [0, 0, 0]           # ASSUMPTION: master base axes aligned with the slave base axes
+  master_timeout_s: 0.1
+  status_rate_hz: 10
+
+slave_station:
+  rate_hz: 100
+  ik:
+    method: dls                      # eq 4.11, iterated per cycle
+    damping: 3.5                     # chapter 6.2
+    max_iterations: 100
+  command_timeout_s: 0.25            # ASSUMPTION: 25 missed master samples, then hold (0.1 s held spuriously under load on 2 cores)
+  max_command_age_s: 0.25            # ASSUMPTION: older commands are stale
+  max_resume_jump_m: 0.005           # ASSUMPTION: after a hold, refuse targets farther than 5 mm
+  driver: sim
+  time_constant_s: 0.03              # ASSUMPTION: hydraulic joint servo lag
+  status_rate_hz: 10

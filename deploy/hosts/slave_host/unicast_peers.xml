@@ -1,0 +1,169 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  Fast DDS profiles of the slave host (192.0.2.20) in a deployment without multicast:
+  UDPv4 only, SIMPLE discovery by unicast to the initial peers (every host of the deployment),
+  listening for discovery on this host's own address only. Replace the 192.0.2.x documentation
+  addresses by the real ones: master host 192.0.2.10, slave host 192.0.2.20, console host
+  192.0.2.30. Ports (domain 42): 17910 + 2 * participant id (discovery) and 17911 + 2 * id (data)
+  for participant ids 0..3; docs/deployment.md.
+
+  Participant: teleop_participant_udp. The endpoint profiles are copies of config/dds/profiles.xml
+  (tests/netns/dds_profiles_test.py checks they stay identical).
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>teleop_udpv4</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="teleop_participant_udp">
+      <rtps>
+        <name>teleop_slave_host</name>
+        <builtin>
+          <initialPeersList>
+            <locator><udpv4><address>192.0.2.10</address></udpv4></locator>
+            <locator><udpv4><address>192.0.2.20</address></udpv4></locator>
+            <locator><udpv4><address>192.0.2.30</address></udpv4></locator>
+          </initialPeersList>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>192.0.2.20</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+        <userTransports>
+          <transport_id>teleop_udpv4</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- Streams at the 10 ms control period (seed ch. 6). A late or lost sample is replaced by
+         the next one, and a CartesianCommand carries the absolute target pose, so retransmission
+         would only deliver stale data: best effort, keep last 1, volatile.
+         ASSUMPTION: deadline 30 ms = 3 periods of 10 ms; readers count missed deadlines so a
+         station can hold the slave when its input stream goes quiet. A writer must offer a
+         deadline no longer than the reader's, or the two do not match. -->
+    <data_writer profile_name="teleop_stream_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>30000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_stream_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>30000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+    </data_reader>
+
+    <!-- Operator commands are rare events that must not be lost: reliable. Transient local, so a
+         station that starts (or restarts) late still learns an e-stop or scale already issued.
+         ASSUMPTION: keep last 8, so a burst of commands (set_scale then engage) is not thinned
+         out by history replacement before it is acknowledged; a late joiner receives up to the
+         8 most recent commands in order and must judge old ones by publish_time_ns. -->
+    <data_writer profile_name="teleop_command_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>8</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_command_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>8</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_reader>
+
+    <!-- Status is keyed by station name: keep last 1 per station, reliable and transient local,
+         so a console or recorder that joins late sees the latest report of every station. -->
+    <data_writer profile_name="teleop_status_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="teleop_status_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_reader>
+  </profiles>
+</dds>
