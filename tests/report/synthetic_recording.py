@@ -7,7 +7,10 @@ The model (all numbers below are the test's own, chosen so the expected values h
   anchors re-taken at each engage (slave anchor = last target), held while disengaged.
 - slave: sample j follows the newest engaged command <= j (its source_t_ns), but sits where the
   target was LAG samples earlier, plus a perpendicular bump of BUMP_M for samples in BUMP.
+- the slave misses the first command of the second segment (SKIPPED), sent while the master moves.
 - recorder: master samples LOST_MASTER and slave joint state LOST_SLAVE missing.
+- optionally (Model(stall=(a, b))) the master station publishes nothing for samples a..b-1; the
+  mapper then re-anchors at sample b, continuing from its last target (mapper_node.cpp).
 """
 import csv
 import json
@@ -24,7 +27,8 @@ V1 = np.array([0.0, 0.05, 0.0])       # [m/s], samples 50..199
 VC = np.array([0.03, 0.0, 0.0])       # clutched out, samples 230..299
 V2 = np.array([-0.03, 0.0, 0.03])     # samples 330..379
 ENGAGE1 = (20, 220)                   # engaged commands, inclusive
-ENGAGE2 = (310, N - 1)
+ENGAGE2 = (290, N - 1)                # engaged while the master still moves along VC
+SKIPPED = (290,)                      # engaged commands the slave never follows
 C = 0.5
 AXIS = np.array([1.0, 2.0, 3.0]) / math.sqrt(14.0)
 ANGLE = math.radians(50.0)
@@ -72,22 +76,25 @@ def bump_direction():
 
 
 class Model:
-    def __init__(self):
+    def __init__(self, stall=None):
+        self.stall = stall
         self.t_ns = [T0_NS + k * DT_NS for k in range(N)]
         self.p_m = master_path()
+        self.published = [stall is None or not stall[0] <= k < stall[1] for k in range(N)]
+        self.seq = np.cumsum(self.published) - 1  # per-writer counters stay contiguous in a stall
         self.target = np.zeros((N, 3))
         last = P_SA.copy()
         anchor_m = anchor_s = None
         for k in range(N):
-            if engaged(k):
-                if not engaged(k - 1) or k == 0:
+            if engaged(k) and self.published[k]:
+                if not engaged(k - 1) or k == 0 or not self.published[k - 1]:
                     anchor_m, anchor_s = self.p_m[k].copy(), last.copy()
                 last = anchor_s + C * R @ (self.p_m[k] - anchor_m)
             self.target[k] = last
         self.followed = []  # index of the command slave sample j follows, or None
         newest = None
         for j in range(N):
-            if engaged(j):
+            if engaged(j) and j not in SKIPPED and self.published[j]:
                 newest = j
             self.followed.append(newest)
         n = bump_direction()
@@ -151,13 +158,13 @@ def write(folder, model=None, with_desired=True, run_overrides=None):
     run.update(run_overrides or {})
     with open(os.path.join(folder, "run.json"), "w") as stream:
         json.dump(run, stream, indent=2)
-    master_rows = [k for k in range(N) if k not in LOST_MASTER]
+    master_rows = [k for k in range(N) if k not in LOST_MASTER and m.published[k]]
     _write(os.path.join(folder, "master_joint_state.csv"),
            ["t_ns", "seq"] + [f"q{i}" for i in range(1, 8)],
-           [[m.t_ns[k], k, 0.0, float(m.joint[k]), 0.0, 1.5, 0.0, 0.2, 0.0] for k in master_rows])
+           [[m.t_ns[k], m.seq[k], 0.0, float(m.joint[k]), 0.0, 1.5, 0.0, 0.2, 0.0] for k in master_rows])
     _write(os.path.join(folder, "master_ee.csv"),
            ["t_ns", "seq", "x", "y", "z", "joint4_x", "joint4_y", "joint4_z"],
-           [[m.t_ns[k], k, *map(float, m.p_m[k]),
+           [[m.t_ns[k], m.seq[k], *map(float, m.p_m[k]),
              *map(float, m.joint4_start + m.joint_four[k] * m.joint4_dir)] for k in master_rows])
     _write(os.path.join(folder, "slave_joint_state.csv"),
            ["t_ns", "seq"] + [f"q{i}" for i in range(1, 7)],
@@ -174,8 +181,9 @@ def write(folder, model=None, with_desired=True, run_overrides=None):
     _write(os.path.join(folder, "cartesian_command.csv"),
            ["t_ns", "seq", "source_t_ns", "x", "y", "z", "qw", "qx", "qy", "qz",
             "vx", "vy", "vz", "wx", "wy", "wz", "engaged"],
-           [[m.t_ns[k] + 500_000, k, m.t_ns[k], *map(float, m.target[k]), 1.0, 0.0, 0.0, 0.0,
-             *map(float, twist[k]), 0.0, 0.0, 0.0, int(engaged(k))] for k in range(N)])
+           [[m.t_ns[k] + 500_000, m.seq[k], m.t_ns[k], *map(float, m.target[k]), 1.0, 0.0, 0.0,
+             0.0, *map(float, twist[k]), 0.0, 0.0, 0.0, int(engaged(k))]
+            for k in range(N) if m.published[k]])
     _write(os.path.join(folder, "latency.csv"), ["t_ns", "seq", "source_t_ns", "e2e_ns"],
            [[m.t_ns[j] + m.e2e_ns[j], j, m.t_ns[j], m.e2e_ns[j]] for j in m.latency_rows])
     if with_desired:
@@ -186,7 +194,7 @@ def write(folder, model=None, with_desired=True, run_overrides=None):
                 "joint_four_distance_m"],
                [[m.t_ns[k], *map(float, m.p_m[k]), *map(float, m.master_actual[k]), active[k],
                  float(m.joint[k]), float(m.obstacle[k]), float(m.joint_four[k])]
-                for k in range(N)])
+                for k in range(N) if m.published[k]])
     _write(os.path.join(folder, "status.csv"),
            ["t_ns", "station", "state", "solver_status", "residual", "min_singular_value",
             "tracking_error_m", "received", "rejected", "stale", "hop_latency_last_ns",

@@ -108,10 +108,12 @@ class KnownErrors(Folder):
         self.assertEqual(mp["segments_evaluated"], 2)
         expected = []
         for first, last in (syn.ENGAGE1, syn.ENGAGE2):
+            # Start of a segment: the slave sample published just before the engaging command
+            # (sample j at t_j + 2 ms, command k at t_k + 0.5 ms), the master at that command.
+            ref = first - 1
             js = [j for j in range(syn.N) if m.followed[j] is not None and first <= m.followed[j] <= last]
-            ref = js[0]
             for j in js:
-                master_d = m.p_m[m.followed[j]] - m.p_m[m.followed[ref]]
+                master_d = m.p_m[m.followed[j]] - m.p_m[first]
                 expected.append(np.linalg.norm(m.slave[j] - m.slave[ref] - syn.C * syn.R @ master_d))
         self.assertEqual(mp["samples"], len(expected))
         self.assertAlmostEqual(mp["max_m"], max(expected), places=12)
@@ -197,6 +199,49 @@ class RunJsonLayouts(Folder):
         with open(os.path.join(self.dir, "status.csv"), "a") as stream:
             stream.write('5,slave,fault,none,nan,nan,0,0,0,0,0,0,"joint 3 \\"stuck\\", holding"\n')
         self.assertEqual(analyse(load_recording(self.dir)).summary["counts"]["status_samples"], 3)
+
+
+class StreamGap(Folder):
+    """A master stall inside an engaged segment: the mapper re-anchors from its last target."""
+
+    def test_mapping_check_restarts_at_the_reanchor(self):
+        m = syn.write(self.dir, model=syn.Model(stall=(150, 165)))
+        s = analyse(load_recording(self.dir)).summary
+        mp = s["mapping_path"]
+        self.assertEqual(mp["stream_gap_splits"], 1)
+        self.assertEqual(mp["segments_evaluated"], 3)
+        self.assertEqual(s["counts"]["engaged_segments"], 2)
+        self.assertEqual(s["counts"]["master_lost"], len(syn.LOST_MASTER))
+        self.assertEqual(s["counts"]["commands_lost"], 0)
+        expected = []
+        # (first command, last command, start: slave before the engage | the mapper's last target)
+        for first, last, start in ((20, 149, m.slave[19]), (165, 220, m.target[149]),
+                                   (290, syn.N - 1, m.slave[289])):
+            for j in range(syn.N):
+                f = m.followed[j]
+                if f is not None and first <= f <= last:
+                    master_d = m.p_m[f] - m.p_m[first]
+                    expected.append(np.linalg.norm(m.slave[j] - start - syn.C * syn.R @ master_d))
+        self.assertEqual(mp["samples"], len(expected))
+        self.assertAlmostEqual(mp["max_m"], max(expected), places=12)
+        self.assertAlmostEqual(mp["rms_m"], rms(expected), places=12)
+        # The master motion during the stall (16 samples along V1) never reaches the slave; split
+        # there, the slave is still exactly on each piece's mapped path but for the bump.
+        n_bump = syn.BUMP[1] - syn.BUMP[0]
+        self.assertAlmostEqual(mp["lag_free_max_m"], syn.BUMP_M, places=12)
+        self.assertAlmostEqual(mp["lag_free_rms_m"], syn.BUMP_M * math.sqrt(n_bump / len(expected)),
+                               places=12)
+        self.assertTrue(any("re-anchors" in w for w in s["warnings"]))
+
+    def test_longer_timeout_in_run_json_keeps_one_piece(self):
+        syn.write(self.dir, model=syn.Model(stall=(150, 165)), run_overrides={"master_timeout_s": 0.5})
+        mp = analyse(load_recording(self.dir)).summary["mapping_path"]
+        self.assertEqual(mp["stream_gap_splits"], 0)
+        # The stall's motion, never mapped, adds to the lag along the line (the lag-free distance
+        # does not see a shift along a straight path, by design).
+        lost_m = syn.C * np.linalg.norm(syn.V1) * 16 * DT_S
+        lag_m = syn.C * np.linalg.norm(syn.V1) * syn.LAG * DT_S
+        self.assertGreater(mp["max_m"], 0.99 * (lost_m + lag_m))
 
 
 class MappingCheckCanFail(Folder):

@@ -207,8 +207,33 @@ class Analysis:
             segments.append((start, len(engaged) - 1))
         return [(self.commands_sorted[a], self.commands_sorted[b]) for a, b in segments]
 
+    def _anchor_pieces(self, segments):
+        """Segments split where the engaged commands stop for longer than the mapper's master
+        timeout: the mapper re-anchors there (continuing from its last target), so the master
+        motion during the gap is, by design, not carried to the slave."""
+        commands = self.recording.table("cartesian_command.csv")
+        limit_ns = int(self.run.master_timeout_s * 1e9)
+        position = {row: i for i, row in enumerate(self.commands_sorted)}
+        pieces = []
+        for first, last in segments:
+            rows = self.commands_sorted[position[first]:position[last] + 1]
+            t_ns = commands["t_ns"][rows]
+            cuts = np.nonzero(np.diff(t_ns) > limit_ns)[0]
+            starts = np.concatenate([[0], cuts + 1])
+            ends = np.concatenate([cuts, [len(rows) - 1]])
+            pieces += [(rows[a], rows[b], a > 0) for a, b in zip(starts, ends)]
+        return pieces
+
     def _mapping_path(self, segments):
         """Per engaged segment: slave EE displacement vs C * S_R_M * master EE displacement."""
+        pieces = self._anchor_pieces(segments)
+        splits = len(pieces) - len(segments)
+        if splits:
+            self.warnings.append(f"{splits} gap(s) in the engaged commands "
+                                 f"longer than the mapper's master timeout "
+                                 f"({self.run.master_timeout_s:g} s): the mapper re-anchors there; "
+                                 f"the mapping check restarts at each")
+        segments = pieces
         commands = self.recording.table("cartesian_command.csv")
         slave = self.recording.table("slave_ee.csv")
         master = MasterPath(self.recording.table("master_ee.csv"))
@@ -220,18 +245,27 @@ class Analysis:
         slave_source = slave["source_t_ns"][slave_order]
         slave_pos = slave.stack(XYZ)[slave_order]
         slave_t = slave["t_ns"][slave_order]
-        for first, last in segments:
+        for first, last, after_gap in segments:
             s0 = int(commands["source_t_ns"][first])
             s1 = int(commands["source_t_ns"][last])
             inside = (slave_source >= s0) & (slave_source <= s1) & master.covers(slave_source)
-            if not np.any(inside):
+            if not np.any(inside) or not master.covers([s0])[0]:
                 continue
             evaluated += 1
             src = slave_source[inside]
             pos = slave_pos[inside]
-            ref_source = int(src[0])   # the first slave sample of the segment is its start
-            ref_slave = pos[0]
-            ref_master = master.at([ref_source])[0]
+            # Segment start: the slave EE last recorded before the engaging command was published
+            # (the slave holds still there), against the master EE at that command's source time.
+            # Independent of which of the first commands the slave happened to receive.
+            # After a stream gap the mapper continues from its last target, where the slave (still
+            # moving) is not yet: that target, the piece's first, is the start there.
+            before = np.nonzero(slave_t <= commands["t_ns"][first])[0]
+            if after_gap:
+                ref_slave = commands.stack(XYZ)[first]
+            else:
+                ref_slave = slave_pos[before[-1]] if len(before) else pos[0]
+            ref_source = s0
+            ref_master = master.at([s0])[0]
             mapped = ref_slave + c_t * (master.at(src) - ref_master) @ s_r_m.T
             errors.append(np.linalg.norm(pos - mapped, axis=1))
             # The mapped master path over the segment, as a polyline (lag-free check).
@@ -248,6 +282,7 @@ class Analysis:
         max_m, rms_m = norm_stats(err)
         free_max, free_rms = norm_stats(free)
         return {"available": len(err) > 0, "segments_evaluated": evaluated,
+                "stream_gap_splits": splits,
                 "samples": int(len(err)), "max_m": max_m, "rms_m": rms_m,
                 "lag_free_max_m": free_max, "lag_free_rms_m": free_rms,
                 "scale_translation": c_t,

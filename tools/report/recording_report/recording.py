@@ -14,6 +14,9 @@ DEFAULT_OBSTACLE_RADIUS_M = 0.2032            # 8 in (6.1.2)
 DEFAULT_JOINT_LIMIT_RAD = math.radians(-30.0)  # shoulder pitch held at -30 deg (6.1.1)
 DEFAULT_JOINT_LIMIT_INDEX = 1                 # 0-based: q2, the shoulder pitch
 DEFAULT_JOINT_LIMIT_SIDE = "lower"
+# ASSUMPTION: the mapper's master_timeout_s of config/deployments/local.yaml when run.json does not
+# give it. After a master stream gap longer than this the mapper re-anchors (mapper_node.cpp).
+DEFAULT_MASTER_TIMEOUT_S = 0.1
 
 CONSTRAINT_NAMES = {  # run.json / scenario spellings -> the report's names
     "none": "none", "": "none",
@@ -65,6 +68,7 @@ class RunInfo:
         self.end_ns = None
         self.events = []                # [(t_ns, label)]
         self.exit_codes = {}
+        self.master_timeout_s = DEFAULT_MASTER_TIMEOUT_S
         self.joint_volume_radius_m = DEFAULT_JOINT_VOLUME_RADIUS_M
         self.obstacle_radius_m = DEFAULT_OBSTACLE_RADIUS_M
         self.joint_limit_rad = DEFAULT_JOINT_LIMIT_RAD
@@ -204,6 +208,9 @@ def parse_run_json(path):
     if isinstance(codes, dict):
         run.exit_codes = dict(codes)
 
+    timeout = _lookup(data, "master_timeout_s", "mapper.master_timeout_s")
+    if timeout is not None:
+        run.master_timeout_s = _number(path, "master_timeout_s", timeout)
     radius = _lookup(data, "constraints.joint_volume.radius", "constraints.jvlc.radius")
     if radius is not None:
         run.joint_volume_radius_m = _number(path, "constraints.joint_volume.radius", radius)
