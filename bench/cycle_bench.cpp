@@ -122,7 +122,7 @@ class KdlCycle {
  public:
   KdlCycle(const BenchRobot& titan, const BenchRobot& wam, const MasterLine& line,
            const mapping::MappingParams& mapping_params, KdlSlaveSolver kind)
-      : titan_(titan), line_(line), master_fk_(wam.chain), slave_fk_(titan.chain), mapper_(mapping_params),
+      : line_(line), master_fk_(wam.chain), slave_fk_(titan.chain), mapper_(mapping_params),
         q_slave_(toKdl(titan.initial_q)), q_out_(titan.chain.getNrOfJoints()) {
     const ik::SlaveIkParams& defaults = kDefaultSlaveParams;
     const double w = defaults.orientation_weight;
@@ -168,7 +168,6 @@ class KdlCycle {
   }
 
  private:
-  const BenchRobot& titan_;
   const MasterLine& line_;
   KDL::ChainFkSolverPos_recursive master_fk_, slave_fk_;
   mapping::CartesianMapper mapper_;
@@ -210,7 +209,8 @@ void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam, con
     std::string name;
     ik::SlaveIkParams project;
     KdlSlaveSolver kdl;
-    std::string label;
+    std::string project_label;
+    std::string kdl_label;
   };
   ik::SlaveIkParams dls = kDefaultSlaveParams, adaptive = kDefaultSlaveParams, pinv = kDefaultSlaveParams;
   dls.method = ik::SlaveIkMethod::kDampedLeastSquares;
@@ -218,10 +218,10 @@ void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam, con
   adaptive.method = ik::SlaveIkMethod::kAdaptiveDamping;
   pinv.method = ik::SlaveIkMethod::kPseudoInverse;
   const std::vector<Variant> variants = {
-      {"cycle/dls_deployment", deployment.slave.ik, KdlSlaveSolver::kLma, "dls lambda 3.5 (local.yaml) | KDL LMA"},
-      {"cycle/dls", dls, KdlSlaveSolver::kLma, "dls lambda 0.05 | KDL LMA"},
-      {"cycle/adaptive", adaptive, KdlSlaveSolver::kNrWdls, "adaptive_dls | KDL NR + wdls"},
-      {"cycle/pinv", pinv, KdlSlaveSolver::kNrPinv, "pinv | KDL NR + pinv"},
+      {"cycle/dls_deployment", deployment.slave.ik, KdlSlaveSolver::kLma, "dls lambda 3.5 (local.yaml)", "LMA"},
+      {"cycle/dls", dls, KdlSlaveSolver::kLma, "dls lambda 0.05", "LMA"},
+      {"cycle/adaptive", adaptive, KdlSlaveSolver::kNrWdls, "adaptive_dls", "NR + wdls"},
+      {"cycle/pinv", pinv, KdlSlaveSolver::kNrPinv, "pinv", "NR + pinv"},
   };
   for (const Variant& variant : variants) {
     benchmark::RegisterBenchmark((variant.name + "/project").c_str(),
@@ -230,7 +230,7 @@ void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam, con
                                    for (auto _ : state) benchmark::DoNotOptimize(cycle.run());
                                    ProjectCycle stats_cycle(titan, wam, line, mapping_params, variant.project);
                                    setCycleCounters(state, stats_cycle, line.q.size());
-                                   state.SetLabel("FK + CartesianMapper::update + SlaveIk " + variant.label);
+                                   state.SetLabel("FK + CartesianMapper::update + SlaveIk " + variant.project_label);
                                  });
     benchmark::RegisterBenchmark((variant.name + "/kdl").c_str(),
                                  [&titan, &wam, mapping_params, variant](benchmark::State& state) {
@@ -238,7 +238,7 @@ void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam, con
                                    for (auto _ : state) benchmark::DoNotOptimize(cycle.run());
                                    KdlCycle stats_cycle(titan, wam, line, mapping_params, variant.kdl);
                                    setCycleCounters(state, stats_cycle, line.q.size());
-                                   state.SetLabel("KDL FK + CartesianMapper::update + KDL " + variant.label);
+                                   state.SetLabel("KDL FK + CartesianMapper::update + KDL " + variant.kdl_label);
                                  });
   }
 

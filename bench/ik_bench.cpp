@@ -36,7 +36,7 @@ constexpr double kTrackingDamping = 0.05;
 ik::SlaveIkParams slaveParams(ik::SlaveIkMethod method, double damping, int max_iterations) {
   ik::SlaveIkParams params;
   params.method = method;
-  params.damping = damping;
+  if (damping > 0.0) params.damping = damping;  // 0: keep the default (used by dls only)
   params.max_iterations = max_iterations;
   return params;
 }
