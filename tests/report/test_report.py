@@ -94,6 +94,8 @@ class KnownErrors(Folder):
         t = self.s["slave_tracking"]
         self.assertEqual(t["samples"], len(followed))
         self.assertEqual(t["unmatched_samples"], syn.N - len(followed))
+        self.assertEqual(t["before_first_command_samples"], syn.N - len(followed))
+        self.assertFalse(any("lost by the recorder" in w for w in self.s["warnings"]))
         # During the first line the slave trails by LAG samples and carries the perpendicular bump.
         lag_m = syn.C * np.linalg.norm(syn.V1) * syn.LAG * DT_S
         self.assertAlmostEqual(t["max_m"], math.hypot(lag_m, syn.BUMP_M), places=12)
@@ -213,6 +215,7 @@ class StreamGap(Folder):
         self.assertEqual(s["counts"]["engaged_segments"], 2)
         self.assertEqual(s["counts"]["master_lost"], len(syn.LOST_MASTER))
         self.assertEqual(s["counts"]["commands_lost"], 0)
+        self.assertEqual(s["slave_tracking"]["unmatched_samples"], 20)  # before the engage only
         expected = []
         # (first command, last command, start: slave before the engage | the mapper's last target)
         for first, last, start in ((20, 149, m.slave[19]), (165, 220, m.target[149]),
@@ -267,6 +270,23 @@ class MappingCheckCanFail(Folder):
         s = analyse(load_recording(self.dir)).summary
         self.assertEqual(s["mapping_path"]["scale_translation"], 1.0)
         self.assertTrue(any("slave_base_R_master_base" in w for w in s["warnings"]))
+
+
+class RecorderLosses(Folder):
+    def test_commands_the_recorder_lost(self):
+        m = syn.write(self.dir)
+        path = os.path.join(self.dir, "cartesian_command.csv")
+        with open(path) as stream:
+            lines = stream.read().splitlines()
+        del lines[1 + 100]  # command 100, followed by slave sample 100 only
+        with open(path, "w") as stream:
+            stream.write("\n".join(lines) + "\n")
+        s = analyse(load_recording(self.dir)).summary
+        followed = sum(1 for f in m.followed if f is not None)
+        self.assertEqual(s["slave_tracking"]["samples"], followed - 1)
+        self.assertEqual(s["counts"]["commands_lost"], 1)
+        self.assertTrue(any("1 of 400 slave samples follow a command the recording does not hold"
+                            in w for w in s["warnings"]))
 
 
 class OptionalFiles(Folder):

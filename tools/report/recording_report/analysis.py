@@ -172,15 +172,18 @@ class Analysis:
         actual = slave.stack(XYZ)[rows] if len(rows) else np.zeros((0, 3))
         target = commands.stack(XYZ)[matched_cmd] if len(rows) else np.zeros((0, 3))
         error = actual - target
-        stats = dict(error_stats(error), available=len(rows) > 0, unmatched_samples=int(unmatched))
+        # source_t_ns = 0: the slave has not followed any command yet (start-up, before the engage).
+        not_yet = int(np.sum(slave["source_t_ns"] == 0))
+        stats = dict(error_stats(error), available=len(rows) > 0, unmatched_samples=int(unmatched),
+                     before_first_command_samples=not_yet)
         if len(rows):
             angle = quaternion_angle(slave.stack(QUAT)[rows], commands.stack(QUAT)[matched_cmd])
             stats["orientation_max_rad"], stats["orientation_rms_rad"] = norm_stats(angle)
         else:
             stats["orientation_max_rad"] = stats["orientation_rms_rad"] = None
-        if unmatched and len(order):
-            self.warnings.append(f"{unmatched} of {len(order)} slave samples follow no recorded "
-                                 f"command (before the first engage, or the command was lost)")
+        if unmatched > not_yet:
+            self.warnings.append(f"{unmatched - not_yet} of {len(order)} slave samples follow a "
+                                 f"command the recording does not hold (lost by the recorder)")
         self.series["slave"] = {
             "t_s": self.seconds(slave["t_ns"][order]), "actual_all": slave.stack(XYZ)[order],
             "matched_t_s": self.seconds(slave["t_ns"][rows]) if len(rows) else np.zeros(0),

@@ -50,7 +50,8 @@ def markdown(summary):
     st = s["slave_tracking"]
     lines += ["", f"Slave orientation error: max {_num(st['orientation_max_rad'], 'deg', 180 / math.pi)}, "
                   f"RMS {_num(st['orientation_rms_rad'], 'deg', 180 / math.pi)}; "
-                  f"{st['unmatched_samples']} slave samples followed no recorded command.", ""]
+                  f"{st['unmatched_samples']} slave samples matched no recorded command "
+                  f"({st['before_first_command_samples']} before the slave followed any).", ""]
     m = s["mapping_path"]
     lines += ["## Mapping path (slave EE displacement vs C * S_R_M * master EE displacement)", "",
               f"Scale C = {m['scale_translation']:g}; engaged segments {s['engaged_segments']} "
