@@ -11,6 +11,7 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/transport_error.hpp"
@@ -93,6 +94,8 @@ bool hasSharedMemory(const dds::DomainParticipantQos& qos) {
 // Network impairment (docs/impairment.md): the profile's transports are replaced by one
 // ImpairmentTransport over UDPv4 -- the profile's own UDPv4 descriptor when it has one, so its
 // interface and buffer settings still apply -- and the builtin transports (shared memory) go off.
+// Intraprocess delivery is switched off for the whole process: with it, participants of one
+// process exchange discovery and samples directly and no datagram is sent to impair.
 std::shared_ptr<ImpairmentCounters> installImpairment(dds::DomainParticipantQos& qos,
                                                       const ImpairmentParams& params) {
   namespace rtps = eprosima::fastdds::rtps;
@@ -110,6 +113,10 @@ std::shared_ptr<ImpairmentCounters> installImpairment(dds::DomainParticipantQos&
   qos.transport().user_transports.clear();
   qos.transport().user_transports.push_back(impairment);
   qos.transport().use_builtin_transports = false;
+  using eprosima::fastrtps::xmlparser::XMLProfileManager;
+  eprosima::fastrtps::LibrarySettingsAttributes library = XMLProfileManager::library_settings();
+  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  XMLProfileManager::library_settings(library);
   return impairment->counters;
 }
 
