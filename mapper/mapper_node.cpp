@@ -2,10 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/station/operator_command_filter.hpp"
-#include "teleop/station/rate_loop.hpp"
+#include "teleop/station/shutdown_signal.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
@@ -14,8 +16,9 @@ namespace {
 
 // Samples older than this are stale for the mapper. ASSUMPTION: a few master periods.
 constexpr std::int64_t kMaxSampleAgeNs = 250'000'000;
-// The mapper polls its inputs at this rate: the added latency is at most one period.
-constexpr double kPollRateHz = 2000.0;
+// The mapper wakes on each master sample; without one it still wakes this often to serve the
+// operator commands, the slave's state and the shutdown flag.
+constexpr auto kIdleWake = std::chrono::milliseconds(5);
 
 }  // namespace
 
@@ -179,10 +182,10 @@ void MapperNode::publishStatus(std::int64_t now_ns, bool force) {
 }
 
 int MapperNode::run() {
-  station::RateLoop loop(kPollRateHz);
   publishStatus(transport::wallClockNs(), true);
   bool was_engaged = false;
-  while (loop.waitNext()) {
+  while (!station::ShutdownSignal::requested()) {
+    master_sub_.waitUntil(std::chrono::steady_clock::now() + kIdleWake);
     const std::int64_t now_ns = transport::wallClockNs();
     handleOperatorCommands();
     handleSlaveJointState(now_ns);

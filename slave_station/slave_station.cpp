@@ -2,11 +2,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <chrono>
+
 #include "sim_slave_driver.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/station/operator_command_filter.hpp"
-#include "teleop/station/rate_loop.hpp"
+#include "teleop/station/shutdown_signal.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
@@ -117,10 +120,24 @@ void SlaveStation::publishStatus(std::int64_t now_ns, bool force) {
 }
 
 int SlaveStation::run() {
-  station::RateLoop loop(config_.rate_hz);
-  const double dt = loop.periodSeconds();
+  // A cycle runs as soon as a command arrives (no waiting for a tick: lower latency), or when a
+  // period has passed without one (the watchdog tick that holds and times out).
+  using Clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.rate_hz));
+  constexpr auto kShutdownPoll = std::chrono::milliseconds(50);
+  auto last_cycle = Clock::now();
+  std::uint64_t cycles = 0;
   publishStatus(transport::wallClockNs(), true);
-  while (loop.waitNext()) {
+  while (!station::ShutdownSignal::requested()) {
+    const auto next_tick = last_cycle + period;
+    const bool arrived = command_sub_.waitUntil(std::min(next_tick, Clock::now() + kShutdownPoll));
+    const auto now = Clock::now();
+    if (!arrived && now < next_tick) continue;
+    // dt is the real time since the last cycle, bounded so a stall cannot make one huge step.
+    const double dt = std::clamp(std::chrono::duration<double>(now - last_cycle).count(), 1e-4,
+                                 2.0 * std::chrono::duration<double>(period).count());
+    last_cycle = now;
+    ++cycles;
     const std::int64_t now_ns = transport::wallClockNs();
     handleOperatorCommands();
     handleCartesianCommand(now_ns);
@@ -136,9 +153,9 @@ int SlaveStation::run() {
     publishStatus(now_ns, changed);
   }
   const station::StreamCounters& counters = command_guard_.counters();
-  spdlog::info("slave '{}': stopped after {} cycles ({} overruns); commands received {}, accepted {}, rejected {}, "
+  spdlog::info("slave '{}': stopped after {} cycles; commands received {}, accepted {}, rejected {}, "
                "stale {}; refused jumps {}, timeouts {}, velocity-limited cycles {}, joint-state write failures {}",
-               name_, loop.cycles(), loop.overruns(), counters.received, counters.accepted, counters.rejected,
+               name_, cycles, counters.received, counters.accepted, counters.rejected,
                counters.stale, controller_.refusedJumps(), controller_.timeouts(), controller_.velocityLimitedCycles(),
                joint_write_failures_);
   return 0;

@@ -20,4 +20,8 @@ add_test(NAME teleop_kin_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleop_kin_
 
 # The report's analysis, on synthetic recordings with known errors.
 add_test(NAME report_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
-set_tests_properties(report_analysis PROPERTIES TIMEOUT 300 LABELS report)
+set_tests_properties(report_analysis PROPERTIES TIMEOUT 300 LABELS report
+                     ENVIRONMENT TELEOP_REPORT_EXE=${CMAKE_BINARY_DIR}/bin/teleop-report)
+
+# Network-namespace tests (root only; skipped otherwise): tests/netns/CMakeLists.txt.
+add_subdirectory(netns)

@@ -297,6 +297,8 @@ class Launcher {
         {"slave_robot", deployment_.slave_robot_file},
         {"scale_translation", deployment_.mapper.mapping.scale_translation},
         {"scale_rotation", deployment_.mapper.mapping.scale_rotation},
+        {"master_timeout_s", deployment_.mapper.master_timeout_s},
+        {"command_timeout_s", deployment_.slave.command_timeout_s},
         {"slave_base_R_master_base",
          {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
         {"domain_id", transport_config_.domain_id},

@@ -1,6 +1,8 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <chrono>
+#include <condition_variable>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -32,6 +34,15 @@ class SampleMailbox {
     using std::swap;
     swap(slots_[(head_ + count_) % capacity], sample);
     ++count_;
+    arrived_.notify_one();
+  }
+
+  /// Blocks until a sample is stored or `deadline` passes; true if one is there. Lets a loop
+  /// react to a sample at once instead of at its next tick. Real-time safe (no allocation).
+  template <class Clock, class Duration>
+  bool waitUntil(const std::chrono::time_point<Clock, Duration>& deadline) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return arrived_.wait_until(lock, deadline, [this] { return count_ > 0; });
   }
 
   /// Moves the oldest stored sample into `out`. Returns false, leaving `out` untouched, when
@@ -64,6 +75,7 @@ class SampleMailbox {
 
  private:
   mutable std::mutex mutex_;
+  std::condition_variable arrived_;
   std::vector<T> slots_;
   std::size_t head_ = 0;   ///< index of the oldest stored sample
   std::size_t count_ = 0;  ///< stored samples

@@ -58,6 +58,12 @@ class Subscriber {
   /// false, leaving `out` untouched, when nothing new arrived. Real-time safe.
   bool take(T& out) { return mailbox_.take(out); }
 
+  /// Blocks until a sample is waiting or `deadline` passes; true if one is waiting.
+  template <class Clock, class Duration>
+  bool waitUntil(const std::chrono::time_point<Clock, Duration>& deadline) {
+    return mailbox_.waitUntil(deadline);
+  }
+
   /// Valid samples handed to the mailbox since construction.
   std::uint64_t receivedCount() const { return received_.load(); }
   /// Samples discarded on arrival because they exceed their IDL bounds (a foreign writer).
