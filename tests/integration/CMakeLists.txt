@@ -1,0 +1,27 @@
+# Multi-process loopback tests: teleop-launch runs the three stations as separate processes on
+# this host, each test on its own DDS domain id (so ctest -j runs do not see each other), and the
+# Python test judges the recording (tests/integration/test_loopback.py). Select them with
+# `ctest -L integration`. Python: Debian's /usr/bin/python3 (numpy, as tools/report needs).
+set(TELEOP_ITEST_PYTHON /usr/bin/python3)
+set(TELEOP_ITEST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_loopback.py)
+
+# teleop_integration_test(NAME CLASS DOMAIN_ID): one test class of test_loopback.py, one run.
+function(teleop_integration_test name test_class domain_id)
+  add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${TELEOP_ITEST_SCRIPT} -v ${test_class})
+  set_tests_properties(integration_${name} PROPERTIES
+    LABELS integration
+    # A run is 7-10 s of scenario plus start-up and shutdown; the harness stops a hung run at 60 s.
+    TIMEOUT 150
+    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs")
+endfunction()
+
+if(TARGET teleop-launch)
+  teleop_integration_test(tracking_jvlc_plus_z TrackingJvlcPlusZ 120)
+  teleop_integration_test(tracking_demo TrackingDemo 121)
+  teleop_integration_test(tracking_titan_dls_xz TrackingTitanDlsXz 122)
+  teleop_integration_test(scaled_rotated ScaledRotated 123)
+  teleop_integration_test(jvlc_plus_x JvlcPlusX 124)
+  teleop_integration_test(clutch Clutch 125)
+  teleop_integration_test(timeout Timeout 126)
+  teleop_integration_test(startup_failure StartupFailure 127)
+endif()

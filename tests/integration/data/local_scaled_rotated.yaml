@@ -1,0 +1,40 @@
+# Test deployment: local.yaml with C = 0.5 and the master base turned 90 deg about z in the slave
+# base (tests/integration, ScaledRotated). Paths are relative to this file.
+description: local.yaml with scale 0.5 and a 90 deg index rotation about z (integration test)
+
+transport:
+  domain_id: 42                      # ASSUMPTION: any id 0..232 not used by another deployment
+  profiles_file: ../../../config/dds/profiles.xml
+  participant_profile: teleop_participant
+  topic_prefix: teleop
+
+robots:
+  master: ../../../config/robots/wam.yaml
+  slave: ../../../config/robots/titan.yaml
+
+master_station:
+  rate_hz: 100                       # the seed's 10 ms time step
+  driver: sim                        # sim: autonomous mode of chapter 6 | replay: a recorded CSV
+  constraints: ../../../config/master/wam_constraints.yaml
+  status_rate_hz: 10
+
+mapper:
+  placement: master                  # runs next to the master station
+  scale_translation: 0.5             # C of eq 4.3: half the master motion
+  scale_rotation: 1.0
+  index_rpy_deg: [0, 0, 90]          # master base = slave base turned +90 deg about z: master X -> slave Y
+  master_timeout_s: 0.1
+  status_rate_hz: 10
+
+slave_station:
+  rate_hz: 100
+  ik:
+    method: dls                      # eq 4.11, iterated per cycle
+    damping: 3.5                     # chapter 6.2
+    max_iterations: 100
+  command_timeout_s: 0.25            # ASSUMPTION: 25 missed master samples, then hold (0.1 s held spuriously under load on 2 cores)
+  max_command_age_s: 0.25            # ASSUMPTION: older commands are stale
+  max_resume_jump_m: 0.005           # ASSUMPTION: after a hold, refuse targets farther than 5 mm
+  driver: sim
+  time_constant_s: 0.03              # ASSUMPTION: hydraulic joint servo lag
+  status_rate_hz: 10

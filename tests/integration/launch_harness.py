@@ -1,0 +1,345 @@
+"""Runs teleop-launch once (three stations as separate processes on a private DDS domain) and
+checks what the run leaves behind: station processes, shared-memory files, logs, exit codes.
+
+Used by test_loopback.py. Every run gets its own DDS domain id, so runs in parallel (ctest -j2)
+and other users' runs on the same host do not see each other.
+"""
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+SOURCE_DIR = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tools", "report"))
+
+from recording_report.csv_table import INT, FLOAT, STR, read_table  # noqa: E402
+
+STATIONS = ("master", "mapper", "slave")
+STATION_EXES = tuple("teleop-" + s for s in STATIONS)
+SHM_DIR = "/dev/shm"
+SHM_PREFIXES = ("fastrtps_", "sem.fastrtps_", "fast_datasharing_")
+# Fast DDS port numbering (RTPS spec defaults, PB = 7400, DG = 250): every port of domain d lies
+# in [PB + DG d, PB + DG (d + 1)), and shared-memory port files are named after the port.
+PORT_BASE, DOMAIN_GAIN = 7400, 250
+PORT_FILE = re.compile(r"^(?:sem\.)?fastrtps_port(\d+)(?:_mutex|_el)?$")
+# Data-sharing file names carry the writer's GUID prefix; octets 4 and 5 of a Fast DDS 2.9 GUID
+# prefix are the low 16 bits of the process id (little endian), octets 6 and 7 are random.
+# Shared-memory segments (fastrtps_<random>) carry no owner: they are attributed by watching the
+# run's processes map them (/proc/PID/maps) while the run goes on.
+GUID_FILE = re.compile(r"^(?:sem\.)?fast_datasharing_((?:[0-9a-f]{2}\.){11}[0-9a-f]{2})_")
+
+
+def env_path(name, default=None):
+    value = os.environ.get(name, default)
+    if value is None:
+        raise RuntimeError(f"environment variable {name} is not set (tests/integration/CMakeLists.txt sets it)")
+    return value
+
+
+def shm_names():
+    try:
+        return {n for n in os.listdir(SHM_DIR) if n.startswith(SHM_PREFIXES)}
+    except FileNotFoundError:
+        return set()
+
+
+def shm_owner(name, domain_id, pids, mapped=()):
+    """'ours' when the file belongs to this run's domain or processes (or one of them mapped it),
+    'other' when it belongs to another domain or process, 'unknown' otherwise."""
+    if name in mapped:
+        return "ours"
+    match = PORT_FILE.match(name)
+    if match:
+        port = int(match.group(1))
+        return "ours" if (port - PORT_BASE) // DOMAIN_GAIN == domain_id else "other"
+    match = GUID_FILE.match(name)
+    if match:
+        octets = [int(o, 16) for o in match.group(1).split(".")]
+        pid16 = octets[4] | octets[5] << 8
+        return "ours" if pid16 in {p & 0xFFFF for p in pids} else "other"
+    return "unknown"
+
+
+def process_table():
+    """{pid: (ppid, argv)} of every process visible now."""
+    table = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/cmdline", "rb") as f:
+                argv = [a.decode(errors="replace") for a in f.read().split(b"\0") if a]
+            with open(f"/proc/{entry}/stat") as f:
+                stat = f.read()
+            ppid = int(stat[stat.rindex(")") + 2:].split()[1])
+        except (OSError, ValueError, IndexError):
+            continue
+        table[int(entry)] = (ppid, argv)
+    return table
+
+
+def shm_mapped_by(pid):
+    """Names of the /dev/shm files the process maps now."""
+    names = set()
+    try:
+        with open(f"/proc/{pid}/maps") as f:
+            for line in f:
+                path = line.rstrip("\n").split(" ", 5)[-1].strip()
+                if path.startswith(SHM_DIR + "/"):
+                    name = path[len(SHM_DIR) + 1:].replace(" (deleted)", "")
+                    if name.startswith(SHM_PREFIXES):
+                        names.add(name)
+    except OSError:
+        pass
+    return names
+
+
+def is_zombie_or_gone(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            stat = f.read()
+        return stat[stat.rindex(")") + 2] == "Z"
+    except OSError:
+        return True
+
+
+def station_processes_of_domain(domain_id):
+    """Live teleop-* processes started with --domain-id domain_id (this run's, by construction)."""
+    found = []
+    for pid, (_, argv) in process_table().items():
+        if not argv or os.path.basename(argv[0]) not in STATION_EXES + ("teleop-launch",):
+            continue
+        for i, arg in enumerate(argv[:-1]):
+            if arg == "--domain-id" and argv[i + 1] == str(domain_id) and not is_zombie_or_gone(pid):
+                found.append((pid, " ".join(argv)))
+    return found
+
+
+class LaunchRun:
+    """One teleop-launch run and what it left behind."""
+
+    def __init__(self, name, scenario, domain_id, events=(), deployment=None, extra_args=(), timeout_s=60.0):
+        self.name = name
+        self.bin_dir = env_path("TELEOP_BIN_DIR")
+        self.source_dir = env_path("TELEOP_SOURCE_DIR", SOURCE_DIR)
+        work_dir = env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
+        self.out_dir = os.path.join(work_dir, name)
+        self.scenario = scenario if os.path.isabs(scenario) else os.path.join(self.source_dir, scenario)
+        self.deployment = (deployment if deployment is None or os.path.isabs(deployment)
+                           else os.path.join(self.source_dir, deployment))
+        self.domain_id = domain_id
+        self.events = list(events)
+        self.extra_args = list(extra_args)
+        self.timeout_s = timeout_s
+        self.returncode = None
+        self.stdout = self.stderr = ""
+        self.pids = set()           # every process of this run seen while it ran
+        self.station_pids = {s: set() for s in STATIONS}  # by station, from the executable's name
+        self.leftover = []          # (pid, argv) alive after the launcher returned
+        self.new_shm = {}           # name -> "ours" | "other" | "unknown"
+        self.shm_mapped = {}        # pid -> /dev/shm files that process of this run was seen to map
+        self.timed_out = False
+
+    def command(self):
+        cmd = [os.path.join(self.bin_dir, "teleop-launch"), "--scenario", self.scenario, "--out", self.out_dir,
+               "--domain-id", str(self.domain_id)]
+        if self.deployment:
+            cmd += ["--config", self.deployment]
+        for event in self.events:
+            cmd += ["--at", event]
+        return cmd + self.extra_args
+
+    def run(self):
+        if os.path.isdir(self.out_dir):
+            for entry in os.listdir(self.out_dir):  # a previous run's files must not pass for this one's
+                path = os.path.join(self.out_dir, entry)
+                if os.path.isfile(path):
+                    os.remove(path)
+        os.makedirs(self.out_dir, exist_ok=True)
+        shm_before = shm_names()
+        stdout_path, stderr_path = (os.path.join(self.out_dir, f"launch.{s}") for s in ("stdout", "stderr"))
+        with open(stdout_path, "w") as out, open(stderr_path, "w") as err:
+            proc = subprocess.Popen(self.command(), stdout=out, stderr=err)
+            self.pids.add(proc.pid)
+            deadline = time.monotonic() + self.timeout_s
+            next_maps = time.monotonic()
+            while proc.poll() is None:
+                self._collect_descendants()
+                if time.monotonic() >= next_maps:
+                    next_maps += 0.25
+                    for pid in self.pids:
+                        self.shm_mapped.setdefault(pid, set()).update(shm_mapped_by(pid))
+                if time.monotonic() > deadline:
+                    self.timed_out = True
+                    self._terminate(proc)
+                    break
+                time.sleep(0.05)
+            self.returncode = proc.wait()
+        with open(stdout_path) as f:
+            self.stdout = f.read()
+        with open(stderr_path) as f:
+            self.stderr = f.read()
+        time.sleep(0.2)  # let the kernel reap and unlink
+        self.leftover = [(pid, argv) for pid, argv in station_processes_of_domain(self.domain_id)]
+        for pid, (_, argv) in process_table().items():
+            if pid in self.pids and not is_zombie_or_gone(pid) and argv and \
+                    os.path.basename(argv[0]).startswith("teleop-") and pid not in dict(self.leftover):
+                self.leftover.append((pid, " ".join(argv)))
+        mapped = set().union(*self.shm_mapped.values()) if self.shm_mapped else set()
+        self.new_shm = {n: shm_owner(n, self.domain_id, self.pids, mapped)
+                        for n in sorted(shm_names() - shm_before)}
+        return self
+
+    def files_of(self, stations):
+        """New /dev/shm files of this run that the given stations mapped or that carry their pid."""
+        pids = set().union(*(self.station_pids[s] for s in stations)) if stations else set()
+        mapped = set().union(*(self.shm_mapped.get(p, set()) for p in pids)) if pids else set()
+        return {n for n, owner in self.new_shm.items()
+                if owner == "ours" and (n in mapped or shm_owner(n, -1, pids) == "ours")}
+
+    def remove_files_of(self, stations):
+        """Removes the files_of(stations) that no live process maps: what a killed station leaves
+        (Fast DDS cannot clean up after SIGKILL). Only this run's files, never others'."""
+        in_use = set()
+        for pid in process_table():
+            in_use |= shm_mapped_by(pid)
+        removed = []
+        for name in sorted(self.files_of(stations) - in_use):
+            try:
+                os.remove(os.path.join(SHM_DIR, name))
+                removed.append(name)
+            except OSError:
+                pass
+        return removed
+
+    def _collect_descendants(self):
+        table = process_table()
+        changed = True
+        while changed:
+            changed = False
+            for pid, (ppid, argv) in table.items():
+                if ppid in self.pids and pid not in self.pids:
+                    self.pids.add(pid)
+                    changed = True
+                    exe = os.path.basename(argv[0]) if argv else ""
+                    if exe in STATION_EXES:
+                        self.station_pids[exe[len("teleop-"):]].add(pid)
+
+    def _terminate(self, proc):
+        """A hung run: stop the launcher, then any station of this run it left (by pid only)."""
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        for pid, _ in station_processes_of_domain(self.domain_id):
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
+
+    # --- what the run wrote
+    def path(self, name):
+        return os.path.join(self.out_dir, name)
+
+    def run_json(self):
+        with open(self.path("run.json")) as f:
+            return json.load(f)
+
+    def log(self, station):
+        with open(self.path(f"{station}.log"), errors="replace") as f:
+            return f.read()
+
+    def table(self, name, schema, extra=None, min_extra=0, allow_nonfinite=False):
+        return read_table(self.path(name), schema, extra, min_extra, allow_nonfinite, True)
+
+    def master_ee(self):
+        return self.table("master_ee.csv", {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT, "z": FLOAT,
+                                            "joint4_x": FLOAT, "joint4_y": FLOAT, "joint4_z": FLOAT})
+
+    def slave_ee(self):
+        return self.table("slave_ee.csv", {"t_ns": INT, "seq": INT, "source_t_ns": INT, "x": FLOAT, "y": FLOAT,
+                                           "z": FLOAT, "qw": FLOAT, "qx": FLOAT, "qy": FLOAT, "qz": FLOAT})
+
+    def commands(self):
+        from recording_report.csv_table import BOOL
+        return self.table("cartesian_command.csv", {"t_ns": INT, "seq": INT, "source_t_ns": INT, "x": FLOAT,
+                                                    "y": FLOAT, "z": FLOAT, "engaged": BOOL})
+
+    def status(self):
+        return self.table("status.csv", {"t_ns": INT, "station": STR, "state": STR, "message": STR},
+                          allow_nonfinite=True)
+
+    def latency(self):
+        return self.table("latency.csv", {"t_ns": INT, "seq": INT, "source_t_ns": INT, "e2e_ns": INT})
+
+    def report(self):
+        """Runs teleop-report --no-figures on the folder and returns summary.json."""
+        script = os.path.join(self.source_dir, "tools", "report", "teleop_report.py")
+        done = subprocess.run(["/usr/bin/python3", script, self.out_dir, "--no-figures", "--quiet"],
+                              capture_output=True, text=True, timeout=120)
+        if done.returncode != 0:
+            raise AssertionError(f"teleop-report failed ({done.returncode}): {done.stderr}")
+        with open(self.path(os.path.join("report", "summary.json"))) as f:
+            return json.load(f)
+
+    def describe(self):
+        return (f"run '{self.name}' (domain {self.domain_id}): {' '.join(self.command())}\n"
+                f"exit {self.returncode}{' (timed out, stopped by the test)' if self.timed_out else ''}\n"
+                f"--- launcher stdout (tail)\n{tail(self.stdout, 12)}--- launcher stderr (tail)\n{tail(self.stderr, 12)}")
+
+
+def tail(text, lines):
+    return "".join(line + "\n" for line in text.splitlines()[-lines:])
+
+
+def sorted_xyz(table, t_key="t_ns"):
+    """(t_ns int64, positions (n, 3)) in time order."""
+    order = np.argsort(table[t_key], kind="stable")
+    return table[t_key][order], table.stack(["x", "y", "z"])[order]
+
+
+class Anchors:
+    """The mapping as the recorded commands show it: within an anchor, every engaged command's
+    target is anchor + C R (p_m(source) - p_m(anchor source)) exactly (eq 4.3), so the change
+    between consecutive engaged commands minus C R times the master's change is zero, except where
+    the mapper re-anchored (engage after a clutch, or a master stream timeout): there it is the
+    offset the re-anchor introduced (the slave's lag, since the mapper anchors at the slave's EE).
+    """
+
+    def __init__(self, commands, master_path, scale, rotation, reanchor_threshold_m=1e-5):
+        order = np.lexsort((commands["seq"], commands["t_ns"]))
+        engaged = np.asarray(commands["engaged"], dtype=bool)[order]
+        targets = commands.stack(["x", "y", "z"])[order]
+        source = commands["source_t_ns"][order]
+        t_ns = commands["t_ns"][order]
+        keep = engaged & master_path.covers(source)
+        idx = np.nonzero(keep)[0]
+        self.source = source[idx]
+        self.t_ns = t_ns[idx]
+        self.targets = targets[idx]
+        mapped = master_path.at(self.source) @ (scale * rotation).T
+        step = np.diff(self.targets, axis=0) - np.diff(mapped, axis=0)
+        self.offsets = np.vstack([np.zeros(3), step]) if len(idx) else np.zeros((0, 3))
+        norms = np.linalg.norm(self.offsets, axis=1)
+        self.reanchor_rows = np.nonzero(norms > reanchor_threshold_m)[0]
+        # A re-anchor after a clutch has disengaged commands between the two engaged ones.
+        self.after_clutch = [bool(np.any(~engaged[idx[i - 1] + 1:idx[i]])) for i in self.reanchor_rows]
+        self.largest_continuous_step_m = float(np.max(np.delete(norms, self.reanchor_rows))) if len(norms) else 0.0
+        self.cumulative = np.cumsum(np.where((norms > reanchor_threshold_m)[:, None], self.offsets, 0.0), axis=0)
+        self.scale, self.rotation, self.master_path = scale, rotation, master_path
+
+    def expected_displacement(self, source_t_ns):
+        """Slave EE displacement since the first engaged command that the commands promise at
+        master source times source_t_ns (inside the engaged span)."""
+        source_t_ns = np.asarray(source_t_ns, dtype=np.int64)
+        mapped = (self.master_path.at(source_t_ns) - self.master_path.at(self.source[:1])[0]) @ \
+            (self.scale * self.rotation).T
+        k = np.clip(np.searchsorted(self.source, source_t_ns, side="right") - 1, 0, len(self.source) - 1)
+        return mapped + self.cumulative[k]
