@@ -200,6 +200,8 @@ class LaunchRun:
         """New /dev/shm files of this run that the given stations mapped or that carry their pid."""
         pids = set().union(*(self.station_pids[s] for s in stations)) if stations else set()
         mapped = set().union(*(self.shm_mapped.get(p, set()) for p in pids)) if pids else set()
+        # A port's lock file and named mutex go with the port segment the station mapped.
+        mapped |= {f"sem.{n}_mutex" for n in mapped} | {f"{n}_el" for n in mapped}
         return {n for n, owner in self.new_shm.items()
                 if owner == "ours" and (n in mapped or shm_owner(n, -1, pids) == "ours")}
 

@@ -20,9 +20,8 @@ lag of time constant tau = 0.03 s, command timeout 0.25 s; scenarios at 4-5 cm/s
   within one cycle in the arm's weak directions, and the velocity limits cut steps): about
   0.1-0.15 s, so 1.7-2.5 mm at a corner. LAG_FREE_BOUND_M = 3 mm ("a few mm") bounds the
   distance of each slave EE point from the scaled, indexed master path.
-- At matching source times the slave is behind by v * (tau + the pipeline delay): at 5 cm/s,
-  0.05 * (0.03 s + about 2 periods of 10 ms) = 2.5 mm; LAGGED_BOUND_M = 10 mm leaves room for late
-  cycles on a loaded 2-core machine (no assertion on the machine's speed beyond that).
+- At matching source times the slave is behind by v * T plus the pipeline delay (one slave cycle):
+  at 5 cm/s, 0.05 * (0.1 to 0.15 s) = 5-7.5 mm; LAGGED_BOUND_M = 10 mm.
 - After the motion the scenario holds still for settle_s = 1 s (33 tau): the final displacements
   agree within FINAL_BOUND_M = 1 mm (the IK's tolerance and one master sample of motion).
 """
