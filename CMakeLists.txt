@@ -13,6 +13,7 @@ endif()
 
 option(TELEOP_BUILD_TESTS "Build the unit and integration tests" ON)
 option(TELEOP_STRICT "Treat warnings as errors" OFF)
+option(TELEOP_BUILD_BENCHMARKS "Build the benchmarks (bench/: kinematics against KDL, latency)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -35,6 +36,10 @@ foreach(station master_station mapper slave_station)
   endif()
 endforeach()
 add_subdirectory(tools)
+
+if(TELEOP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(TELEOP_BUILD_TESTS)
   enable_testing()

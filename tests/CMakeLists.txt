@@ -18,6 +18,9 @@ endforeach()
 # Command-line tools, run as a user runs them.
 add_test(NAME teleop_kin_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleop_kin_cli_test.sh $<TARGET_FILE:teleop-kin> ${PROJECT_SOURCE_DIR})
 
+# Multi-process loopback runs (teleop-launch), judged from their recordings.
+add_subdirectory(integration)
+
 # The report's analysis, on synthetic recordings with known errors.
 add_test(NAME report_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
 set_tests_properties(report_analysis PROPERTIES TIMEOUT 300 LABELS report

@@ -10,6 +10,9 @@ function(teleop_integration_test name test_class domain_id)
   add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${TELEOP_ITEST_SCRIPT} -v ${test_class})
   set_tests_properties(integration_${name} PROPERTIES
     LABELS integration
+    # One at a time: each run keeps three stations and a recorder busy on a 2-core machine, and
+    # the no-lost-sample and latency checks should not measure a neighbour's load.
+    RUN_SERIAL TRUE
     # A run is 7-10 s of scenario plus start-up and shutdown; the harness stops a hung run at 60 s.
     TIMEOUT 150
     ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs")

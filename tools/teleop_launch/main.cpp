@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -351,8 +352,17 @@ int main(int argc, char** argv) {
   }
   teleop::station::ShutdownSignal::install();
   try {
-    Launcher launcher(options);
-    return launcher.run();
+    int code = 0;
+    {
+      Launcher launcher(options);
+      code = launcher.run();
+    }
+    // Every participant of the run is gone: remove shared-memory files Fast DDS left behind
+    // (it removes only segments no live process uses).
+    if (std::system("command -v fastdds >/dev/null 2>&1 && fastdds shm clean >/dev/null 2>&1") != 0) {
+      std::fprintf(stderr, "[launch] note: 'fastdds shm clean' unavailable; /dev/shm may hold fastrtps_* files\n");
+    }
+    return code;
   } catch (const CLI::ValidationError& e) {
     std::fprintf(stderr, "teleop-launch: %s\n", e.what());
     return 2;

@@ -11,10 +11,12 @@
 namespace teleop::launch {
 namespace {
 
-// The recorder must keep every sample: deep mailboxes between the DDS thread and its poll.
+// The recorder must keep every sample: deep DDS history without data-sharing, and deep mailboxes
+// between the DDS thread and its poll, so a launcher descheduled for a while loses nothing.
 template <class T>
 transport::TopicSpec<T> deep(transport::TopicSpec<T> spec) {
   spec.mailbox_depth = 4096;
+  spec.keep_all_depth = 1000;
   return spec;
 }
 

@@ -37,7 +37,7 @@ class Subscriber {
         eprosima::fastdds::dds::StatusMask::requested_deadline_missed() <<
         eprosima::fastdds::dds::StatusMask::subscription_matched();
     reader_ = participant_.subscriber().create_datareader(
-        &topic, participant_.readerQos(spec.reader_profile), &listener_, mask);
+        &topic, readerQos(participant_, spec), &listener_, mask);
     if (reader_ == nullptr) {
       throw TransportError("cannot create a DataReader on topic '" + topic_name_ +
                            "' with profile '" + spec.reader_profile + "'");
@@ -116,6 +116,16 @@ class Subscriber {
     std::mutex mutex_;
     T scratch_;  ///< deserialization target; swapped into the mailbox, so its buffers recycle
   };
+
+  static eprosima::fastdds::dds::DataReaderQos readerQos(Participant& participant, const TopicSpec<T>& spec) {
+    eprosima::fastdds::dds::DataReaderQos qos = participant.readerQos(spec.reader_profile);
+    if (spec.keep_all_depth > 0) {
+      qos.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = static_cast<std::int32_t>(spec.keep_all_depth);
+      qos.data_sharing().off();
+    }
+    return qos;
+  }
 
   Participant& participant_;
   std::string topic_name_;

@@ -13,6 +13,11 @@ struct TopicSpec {
   const char* writer_profile;  ///< <data_writer profile_name=...> in the profiles file
   const char* reader_profile;  ///< <data_reader profile_name=...> in the profiles file
   std::size_t mailbox_depth;   ///< samples a Subscriber holds until take(); 1 = latest only
+  /// Readers that must see every sample (a recorder) set this: the reader keeps this many
+  /// samples in its DDS history and takes them through the transport instead of data-sharing
+  /// (with data-sharing a keep-last-1 writer overwrites a sample the reader has not read yet).
+  /// 0 keeps the profile's history and data-sharing.
+  std::size_t keep_all_depth = 0;
 };
 
 }  // namespace teleop::transport

@@ -1,0 +1,33 @@
+#pragma once
+#include <functional>
+#include <string>
+
+#include "teleop/config/deployment_config.hpp"
+#include "teleop/station/transport_overrides.hpp"
+#include "teleop/transport/transport_config.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace teleop::station {
+
+/// What every station's command line has: --config DEPLOYMENT, --name, and the transport
+/// overrides (--domain-id, --topic-prefix, --participant-profile).
+struct StationOptions {
+  std::string deployment_file;
+  std::string name;
+  TransportOverrides overrides;
+};
+
+/// Adds the common options to a station's command line; `default_name` is the station's name.
+void addStationOptions(CLI::App& app, StationOptions& options, const std::string& default_name);
+
+/// The common main of a station: parses the command line (usage errors exit 2, --help 0), sets
+/// up logging as `process` and the SIGINT/SIGTERM handler, loads the deployment, then runs
+/// `body(deployment, transport)` and returns its exit code. Any set-up exception is logged as one
+/// "start-up failed: ..." line and gives exit code 1.
+int runStation(CLI::App& app, int argc, char** argv, const std::string& process, const StationOptions& options,
+               const std::function<int(const config::DeploymentConfig&, const transport::TransportConfig&)>& body);
+
+}  // namespace teleop::station

@@ -1,0 +1,39 @@
+#include "teleop/station/station_main.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "teleop/station/logging.hpp"
+#include "teleop/station/shutdown_signal.hpp"
+#include "teleop/station/transport_config_reader.hpp"
+
+namespace teleop::station {
+
+void addStationOptions(CLI::App& app, StationOptions& options, const std::string& default_name) {
+  options.name = default_name;
+  app.add_option("--config", options.deployment_file, "deployment file, e.g. config/deployments/local.yaml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--name", options.name, "station name in Status and operator commands")->capture_default_str();
+  addTransportOptions(app, options.overrides);
+}
+
+int runStation(CLI::App& app, int argc, char** argv, const std::string& process, const StationOptions& options,
+               const std::function<int(const config::DeploymentConfig&, const transport::TransportConfig&)>& body) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  initLogging(process);
+  ShutdownSignal::install();
+  try {
+    const config::DeploymentConfig deployment = config::loadDeployment(options.deployment_file);
+    return body(deployment, readTransportConfig(deployment, options.overrides));
+  } catch (const std::exception& e) {
+    spdlog::error("start-up failed: {}", e.what());
+    return 1;
+  }
+}
+
+}  // namespace teleop::station
