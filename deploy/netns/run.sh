@@ -240,7 +240,9 @@ fi
 make_deployment "$out/deployment_console.yaml"
 for station in master mapper slave; do
   if [[ "$impairment_used" == builtin && "${impair[$station]}" == 1 ]]; then
-    station_seed=$((seed + $(case $station in master) echo 0 ;; mapper) echo 1 ;; slave) echo 2 ;; esac)))
+    # A different seed per participant, so their loss decisions are independent.
+    declare -A seed_offset=([master]=0 [mapper]=1 [slave]=2)
+    station_seed=$((seed + ${seed_offset[$station]}))
     make_deployment "$out/deployment_$station.yaml" --delay-ms "$delay_ms" --jitter-ms "$jitter_ms" \
       --loss-pct "$loss_pct" --seed "$station_seed"
   else

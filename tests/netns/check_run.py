@@ -15,6 +15,7 @@ import csv
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 
@@ -64,6 +65,25 @@ def max_window_velocity(path, joints):
         for k in range(joints):
             worst[k] = max(worst[k], abs(rows[j][1][k] - rows[i][1][k]) / dt)
     return worst, len(rows)
+
+
+def expected_applied_median(delay_ms, jitter_ms, period_ms=10.0, samples=100000):
+    """Median one-way delay of the commands a keep-newest reader applies, when commands are sent
+    every period_ms and each is delayed by delay_ms + U(-jitter_ms, jitter_ms): command k is
+    applied only if it arrives before every command sent after it. Seeded Monte Carlo
+    (deterministic); losses do not change it (they thin out the overtakers uniformly, a second
+    order effect that only raises the median slightly)."""
+    rng = random.Random(12345)
+    delays = [delay_ms + rng.uniform(-jitter_ms, jitter_ms) for _ in range(samples)]
+    applied = []
+    earliest_later = float("inf")
+    for k in range(samples - 1, -1, -1):
+        arrival = k * period_ms + delays[k]
+        if arrival < earliest_later:
+            applied.append(delays[k])
+        earliest_later = min(earliest_later, arrival)
+    applied.sort()
+    return applied[len(applied) // 2]
 
 
 def main():
@@ -136,11 +156,15 @@ def main():
         # Every command crossed the link once, held at least delay - jitter (uniform jitter,
         # no reordering bypass): nothing can arrive sooner. 0.5 ms margin for clock reading.
         c.check(lat["min_ms"] >= low - 0.5, "latency min %.1f ms >= delay - jitter %.1f ms" % (lat["min_ms"], low))
-        # The median adds the median jitter (0 for uniform jitter) and the processing of two
-        # 10 ms loops (mapper, slave: up to a period each) plus scheduling, measured 2-8 ms without
-        # impairment on this machine: ASSUMPTION bound delay + 25 ms.
-        c.check(args.delay_ms - 0.5 <= lat["p50_ms"] <= args.delay_ms + 25.0,
-                "latency p50 %.1f ms within [%.1f, %.1f] ms" % (lat["p50_ms"], args.delay_ms, args.delay_ms + 25.0))
+        # The median of the applied commands is not the median delay: a command overtaken by a
+        # newer one (jitter > the 10 ms period) is dropped by the best-effort keep-last reader,
+        # so the survivors are biased toward short delays. expected_applied_median() models it.
+        # The stations' pipeline adds to it: two 10 ms loops (mapper, slave: up to a period
+        # each) plus scheduling, measured 2-8 ms without impairment: ASSUMPTION bound + 25 ms.
+        expected = expected_applied_median(args.delay_ms, args.jitter_ms)
+        c.check(expected - 0.5 <= lat["p50_ms"] <= expected + 25.0,
+                "latency p50 %.1f ms within [%.1f, %.1f] ms (modelled network median of applied commands %.1f ms)" %
+                (lat["p50_ms"], expected - 0.5, expected + 25.0, expected))
 
     if args.restart:
         events = [e["event"] for e in run.get("events", [])]
