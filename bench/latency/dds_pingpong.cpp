@@ -1,0 +1,360 @@
+// teleop_dds_pingpong: the Fast DDS baseline of the end-to-end latency benchmark.
+//
+// A chain of processes on one host: a source publishes a master-sized JointState (7 positions,
+// 7 velocities) at a fixed rate, HOPS-1 relays forward it, a sink takes it. Every process uses
+// the system's profiles file and stream QoS (teleop_stream_writer/reader: best effort, keep
+// last 1), so the only difference from master -> mapper -> slave is the stations' own work.
+// One-way latency = sink receive time - source time of the sample (one host, one clock).
+//
+// Modes:
+//   raw      the relays forward and the sink timestamps inside Fast DDS's on_data_available
+//            (a DataReaderListener on the reception thread): the bare middleware.
+//   station  the relays and the sink take samples through teleop::transport::Subscriber and its
+//            mailbox, woken by waitUntil() on their own thread, as the mapper and slave do.
+//
+// Without --role the program is the orchestrator: it starts sink, relays and source as child
+// processes (itself, with --role), waits for the source to finish, stops the others and writes
+// one JSON summary to --out.
+#include <CLI/CLI.hpp>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "latency_stats.hpp"
+#include "teleop/station/rate_loop.hpp"
+#include "teleop/station/shutdown_signal.hpp"
+#include "teleop/transport/participant.hpp"
+#include "teleop/transport/publisher.hpp"
+#include "teleop/transport/subscriber.hpp"
+#include "teleop/transport/wall_clock.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace dds = eprosima::fastdds::dds;
+using teleop::msg::JointState;
+using teleop::station::ShutdownSignal;
+using teleop::transport::wallClockNs;
+
+constexpr int kMasterJoints = 7;  // the WAM: the master JointState's size
+constexpr const char* kWriterProfile = "teleop_stream_writer";
+constexpr const char* kReaderProfile = "teleop_stream_reader";
+
+struct Options {
+  std::string role;  ///< empty: orchestrator; source | relay | sink
+  int index = 0;     ///< relay: reads hop index-1, writes hop index
+  int hops = 2;
+  double rate_hz = 1000.0;
+  double duration_s = 10.0;
+  double warmup_s = 1.0;
+  std::string mode = "raw";
+  std::uint32_t domain_id = 150;
+  std::string profiles_file = std::string(TELEOP_SOURCE_DIR) + "/config/dds/profiles.xml";
+  std::string participant_profile = "teleop_participant";
+  std::string out;
+  double match_timeout_s = 20.0;
+};
+
+std::string hopSuffix(int hop) { return "bench/hop" + std::to_string(hop); }
+
+teleop::transport::TopicSpec<JointState> hopSpec(const std::string& suffix) {
+  return {suffix.c_str(), kWriterProfile, kReaderProfile, 1};
+}
+
+teleop::transport::TransportConfig transportConfig(const Options& o) {
+  teleop::transport::TransportConfig config;
+  config.domain_id = o.domain_id;
+  config.profiles_file = o.profiles_file;
+  config.participant_profile = o.participant_profile;
+  config.topic_prefix = "teleop_bench";
+  return config;
+}
+
+/// A DataReader whose listener hands every sample to `on_sample` on the Fast DDS reception
+/// thread, with the system's stream reader QoS. Deletes the reader on destruction.
+class RawReader : public dds::DataReaderListener {
+ public:
+  RawReader(teleop::transport::Participant& participant, const std::string& suffix,
+            std::function<void(JointState&)> on_sample)
+      : participant_(participant), on_sample_(std::move(on_sample)) {
+    dds::Topic& topic = participant_.topic(hopSpec(suffix));
+    reader_ = participant_.subscriber().create_datareader(&topic, participant_.readerQos(kReaderProfile), this,
+                                                         dds::StatusMask::data_available());
+    if (reader_ == nullptr) throw std::runtime_error("cannot create a DataReader on " + suffix);
+  }
+  ~RawReader() override { participant_.subscriber().delete_datareader(reader_); }
+  RawReader(const RawReader&) = delete;
+  RawReader& operator=(const RawReader&) = delete;
+
+  void on_data_available(dds::DataReader* reader) override {
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) on_sample_(sample_);
+    }
+  }
+
+ private:
+  teleop::transport::Participant& participant_;
+  std::function<void(JointState&)> on_sample_;
+  dds::DataReader* reader_ = nullptr;
+  JointState sample_;
+};
+
+/// Waits until `ready()` or the timeout; false on timeout or shutdown.
+bool waitFor(const std::function<bool()>& ready, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!ready()) {
+    if (ShutdownSignal::requested() || std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+int runSource(const Options& o) {
+  teleop::transport::Participant participant(transportConfig(o));
+  const std::string suffix = hopSuffix(0);
+  teleop::transport::Publisher<JointState> out(participant, hopSpec(suffix));
+  if (!waitFor([&] { return out.matchedReaders() >= 1; }, o.match_timeout_s)) {
+    std::fprintf(stderr, "source: no reader matched within %.0f s\n", o.match_timeout_s);
+    return 1;
+  }
+  // The first relay matched; give the rest of the chain time to discover each other.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  JointState sample;
+  sample.station_id("bench_source");
+  sample.position().assign(kMasterJoints, 0.1);
+  sample.velocity().assign(kMasterJoints, 0.0);
+  const auto total = static_cast<std::uint64_t>(std::llround((o.warmup_s + o.duration_s) * o.rate_hz));
+  teleop::station::RateLoop loop(o.rate_hz);
+  std::uint64_t sequence = 0, refused = 0;
+  while (sequence < total && loop.waitNext()) {
+    const std::int64_t now_ns = wallClockNs();
+    sample.sequence_number(++sequence);
+    sample.source_time_ns(now_ns);
+    sample.publish_time_ns(now_ns);
+    sample.position()[0] = static_cast<double>(sequence) * 1e-6;
+    if (!out.write(sample)) ++refused;
+  }
+  const nlohmann::json result = {{"sent", sequence}, {"refused", refused}, {"overruns", loop.overruns()}};
+  std::ofstream(o.out) << result.dump() << "\n";
+  return 0;
+}
+
+int runRelay(const Options& o) {
+  teleop::transport::Participant participant(transportConfig(o));
+  const std::string in_suffix = hopSuffix(o.index - 1), out_suffix = hopSuffix(o.index);
+  teleop::transport::Publisher<JointState> out(participant, hopSpec(out_suffix));
+  if (o.mode == "raw") {
+    RawReader in(participant, in_suffix, [&](JointState& sample) {
+      sample.publish_time_ns(wallClockNs());
+      out.write(sample);
+    });
+    while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    return 0;
+  }
+  teleop::transport::Subscriber<JointState> in(participant, hopSpec(in_suffix));
+  JointState sample;
+  while (!ShutdownSignal::requested()) {
+    if (!in.waitUntil(std::chrono::steady_clock::now() + std::chrono::milliseconds(50))) continue;
+    if (!in.take(sample)) continue;
+    sample.publish_time_ns(wallClockNs());
+    out.write(sample);
+  }
+  return 0;
+}
+
+int runSink(const Options& o) {
+  teleop::transport::Participant participant(transportConfig(o));
+  const std::string suffix = hopSuffix(o.hops - 1);
+  const auto warmup = static_cast<std::uint64_t>(std::llround(o.warmup_s * o.rate_hz));
+  const auto expected = static_cast<std::size_t>((o.warmup_s + o.duration_s) * o.rate_hz) + 64;
+  std::vector<std::int64_t> latencies_ns;
+  latencies_ns.reserve(expected);
+  teleop::bench::SequenceGapCounter gaps(expected);
+  std::uint64_t last_sequence = 0;
+  std::mutex mutex;
+  auto record = [&](const JointState& sample, std::int64_t now_ns) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (sample.sequence_number() <= warmup) return;
+    if (latencies_ns.size() < latencies_ns.capacity()) latencies_ns.push_back(now_ns - sample.source_time_ns());
+    gaps.add(sample.sequence_number());
+    last_sequence = std::max(last_sequence, sample.sequence_number());
+  };
+  std::uint64_t overwritten = 0;
+  if (o.mode == "raw") {
+    RawReader in(participant, suffix, [&](JointState& sample) { record(sample, wallClockNs()); });
+    while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  } else {
+    teleop::transport::Subscriber<JointState> in(participant, hopSpec(suffix));
+    JointState sample;
+    while (!ShutdownSignal::requested()) {
+      if (!in.waitUntil(std::chrono::steady_clock::now() + std::chrono::milliseconds(50))) continue;
+      if (in.take(sample)) record(sample, wallClockNs());
+    }
+    overwritten = in.overwrittenCount();
+  }
+  // The readers are gone: no callback touches the vectors any more.
+  const std::uint64_t received = latencies_ns.size();
+  const std::uint64_t gap_count = gaps.missing();
+  const teleop::bench::LatencySummary summary = teleop::bench::summarize(latencies_ns);
+  const nlohmann::json result = {{"received", received},
+                                 {"first_counted_sequence", warmup + 1},
+                                 {"last_sequence", last_sequence},
+                                 {"gaps", gap_count},
+                                 {"mailbox_overwritten", overwritten},
+                                 {"latency", teleop::bench::toJson(summary)}};
+  std::ofstream(o.out) << result.dump() << "\n";
+  return 0;
+}
+
+// ---- orchestrator ----
+
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    execv("/proc/self/exe", argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+/// Waits for `pid` up to `timeout_s`, then kills it. Returns its exit status (-1 if killed).
+int reap(pid_t pid, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  int status = 0;
+  while (true) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (done < 0) return -1;
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+int orchestrate(const Options& o, const std::string& self) {
+  if (o.out.empty()) throw CLI::ValidationError("--out", "required");
+  const std::string sink_out = o.out + ".sink.json", source_out = o.out + ".source.json";
+  fs::remove(sink_out);
+  fs::remove(source_out);
+  auto child = [&](const std::string& role, int index, const std::string& out) {
+    std::vector<std::string> args = {self, "--role", role, "--index", std::to_string(index),
+                                     "--hops", std::to_string(o.hops), "--rate-hz", std::to_string(o.rate_hz),
+                                     "--duration-s", std::to_string(o.duration_s), "--warmup-s",
+                                     std::to_string(o.warmup_s), "--mode", o.mode, "--domain-id",
+                                     std::to_string(o.domain_id), "--profiles", o.profiles_file,
+                                     "--participant-profile", o.participant_profile};
+    if (!out.empty()) args.insert(args.end(), {"--out", out});
+    return spawn(args);
+  };
+  const pid_t sink = child("sink", o.hops, sink_out);
+  std::vector<pid_t> relays;
+  for (int i = o.hops - 1; i >= 1; --i) relays.push_back(child("relay", i, ""));
+  const pid_t source = child("source", 0, source_out);
+  std::printf("pingpong: %d hop(s), %s, %.0f Hz, %.1f s: sink %d, source %d, %zu relay(s)\n", o.hops,
+              o.mode.c_str(), o.rate_hz, o.duration_s, static_cast<int>(sink), static_cast<int>(source),
+              relays.size());
+  std::fflush(stdout);
+  const int source_code = reap(source, o.match_timeout_s + o.warmup_s + o.duration_s * 1.5 + 30.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last samples drain
+  kill(sink, SIGTERM);
+  for (pid_t relay : relays) kill(relay, SIGTERM);
+  const int sink_code = reap(sink, 10.0);
+  int relay_failures = 0;
+  for (pid_t relay : relays) relay_failures += reap(relay, 10.0) != 0 ? 1 : 0;
+  if (source_code != 0 || sink_code != 0 || relay_failures != 0 || !fs::exists(sink_out) || !fs::exists(source_out)) {
+    std::fprintf(stderr, "pingpong: failed (source %d, sink %d, relay failures %d)\n", source_code, sink_code,
+                 relay_failures);
+    return 1;
+  }
+  nlohmann::json sink_json = nlohmann::json::parse(std::ifstream(sink_out));
+  const nlohmann::json source_json = nlohmann::json::parse(std::ifstream(source_out));
+  const std::uint64_t warmup = sink_json["first_counted_sequence"].get<std::uint64_t>() - 1;
+  const std::uint64_t counted_sent = source_json["sent"].get<std::uint64_t>() - warmup;
+  const std::uint64_t received = sink_json["received"].get<std::uint64_t>();
+  const nlohmann::json result = {
+      {"hops", o.hops},
+      {"mode", o.mode},
+      {"rate_hz", o.rate_hz},
+      {"duration_s", o.duration_s},
+      {"participant_profile", o.participant_profile},
+      {"sent", counted_sent},
+      {"received", received},
+      {"lost", counted_sent > received ? counted_sent - received : 0},
+      {"source_overruns", source_json["overruns"]},
+      {"sink_mailbox_overwritten", sink_json["mailbox_overwritten"]},
+      {"latency", sink_json["latency"]}};
+  std::ofstream(o.out) << result.dump(2) << "\n";
+  fs::remove(sink_out);
+  fs::remove(source_out);
+  const nlohmann::json& l = result["latency"];
+  std::printf("pingpong: %d hop(s) %s %.0f Hz: p50 %.1f us, p99 %.1f us, max %.1f us, lost %llu of %llu\n", o.hops,
+              o.mode.c_str(), o.rate_hz, l["p50_us"].get<double>(), l["p99_us"].get<double>(),
+              l["max_us"].get<double>(), static_cast<unsigned long long>(result["lost"].get<std::uint64_t>()),
+              static_cast<unsigned long long>(counted_sent));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"teleop_dds_pingpong: one-way latency of a chain of Fast DDS processes with the system's stream QoS"};
+  Options o;
+  app.add_option("--role", o.role, "source | relay | sink (internal; without it: run the whole chain)")
+      ->check(CLI::IsMember({"source", "relay", "sink"}));
+  app.add_option("--index", o.index, "relay: hop number it writes (internal)");
+  app.add_option("--hops", o.hops, "DDS hops from source to sink (2 = master -> mapper -> slave)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
+  app.add_option("--rate-hz", o.rate_hz, "source publish rate")->capture_default_str()->check(CLI::Range(1.0, 100000.0));
+  app.add_option("--duration-s", o.duration_s, "measured streaming time")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--warmup-s", o.warmup_s, "streaming time before the measurement starts")->capture_default_str();
+  app.add_option("--mode", o.mode, "raw (Fast DDS listener) | station (teleop::transport mailbox + waitUntil)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"raw", "station"}));
+  app.add_option("--domain-id", o.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--profiles", o.profiles_file, "Fast DDS XML profiles file")->capture_default_str();
+  app.add_option("--participant-profile", o.participant_profile, "participant profile in that file")
+      ->capture_default_str();
+  app.add_option("--out", o.out, "JSON result file (orchestrator); role result file (internal)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  ShutdownSignal::install();
+  try {
+    if (o.role == "source") return runSource(o);
+    if (o.role == "relay") return runRelay(o);
+    if (o.role == "sink") return runSink(o);
+    std::error_code error;
+    const std::string self = fs::read_symlink("/proc/self/exe", error).string();
+    return orchestrate(o, error ? std::string(argv[0]) : self);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "teleop_dds_pingpong%s%s: %s\n", o.role.empty() ? "" : " ", o.role.c_str(), e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""Writes the deployment and scenario files of one latency run into its run folder.
+
+The deployment is the base deployment (config/deployments/local.yaml by default) with every path
+made absolute, the given DDS domain, and master_station.rate_hz = slave_station.rate_hz = the
+run's rate. The scenario is a +X/-X line under no constraint whose time step is 1 / rate (the
+sim master driver steps its trajectory by time_step_s, independent of rate_hz, so both must
+change together), back and forth in 10 s legs so a long run stays in the workspace.
+"""
+import argparse
+import json
+import os
+import sys
+
+import yaml
+
+
+def absolutize(section, keys, base_dir):
+    for key in keys:
+        if key in section and not os.path.isabs(section[key]):
+            section[key] = os.path.normpath(os.path.join(base_dir, section[key]))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--base-deployment", required=True)
+    parser.add_argument("--rate-hz", type=float, required=True)
+    parser.add_argument("--duration-s", type=float, required=True, help="motion time of the scenario")
+    parser.add_argument("--speed-m-s", type=float, default=0.01)
+    parser.add_argument("--leg-s", type=float, default=10.0, help="length of one +X or -X leg")
+    parser.add_argument("--domain-id", type=int, required=True)
+    parser.add_argument("--out-dir", required=True)
+    parser.add_argument("--replay-run", help="run folder of a sim run: replay its master samples from the engage on "
+                                             "(driver replay: no master IK in the loop)")
+    args = parser.parse_args()
+    os.makedirs(args.out_dir, exist_ok=True)
+
+    base = os.path.abspath(args.base_deployment)
+    base_dir = os.path.dirname(base)
+    with open(base) as f:
+        deployment = yaml.safe_load(f)
+    deployment["description"] = f"latency benchmark at {args.rate_hz:g} Hz (from {base})"
+    absolutize(deployment["transport"], ["profiles_file"], base_dir)
+    absolutize(deployment["robots"], ["master", "slave"], base_dir)
+    absolutize(deployment["master_station"], ["constraints", "replay_file"], base_dir)
+    deployment["transport"]["domain_id"] = args.domain_id
+    deployment["master_station"]["rate_hz"] = args.rate_hz
+    deployment["master_station"]["driver"] = "sim"
+    if args.replay_run:
+        with open(os.path.join(args.replay_run, "run.json")) as f:
+            engage_ns = json.load(f)["engage_ns"]
+        replay = os.path.abspath(os.path.join(args.out_dir, "replay_master.csv"))
+        with open(os.path.join(args.replay_run, "master_joint_state.csv")) as f, open(replay, "w") as out:
+            out.write(f.readline())
+            for line in f:
+                if int(line.split(",", 1)[0]) >= engage_ns:
+                    out.write(line)
+        deployment["master_station"]["driver"] = "replay"
+        deployment["master_station"]["replay_file"] = replay
+    deployment["slave_station"]["rate_hz"] = args.rate_hz
+
+    legs = []
+    remaining, sign = args.duration_s, 1.0
+    while remaining > 1e-9:
+        leg = min(args.leg_s, remaining)
+        legs.append({"velocity_m_s": [sign * args.speed_m_s, 0.0, 0.0], "duration_s": round(leg, 6)})
+        remaining -= leg
+        sign = -sign
+    scenario = {
+        "name": f"latency_{args.rate_hz:g}hz",
+        "description": f"latency benchmark: +X/-X at {args.speed_m_s * 100:g} cm/s, {args.duration_s:g} s, "
+                       f"time step 1/{args.rate_hz:g} s, no constraint",
+        "seed_reference": "none (benchmark)",
+        "time_step_s": 1.0 / args.rate_hz,
+        "start_delay_s": 0.5,
+        "settle_s": 0.5,
+        "trajectory": legs,
+        "constraint": "none",
+    }
+    # Not deployment.yaml / scenario.yaml: teleop-launch copies its inputs to those names.
+    with open(os.path.join(args.out_dir, "bench_deployment.yaml"), "w") as f:
+        yaml.safe_dump(deployment, f, sort_keys=False)
+    with open(os.path.join(args.out_dir, "bench_scenario.yaml"), "w") as f:
+        yaml.safe_dump(scenario, f, sort_keys=False)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,156 @@
+#!/usr/bin/env bash
+# End-to-end latency and rate benchmarks of the system against a raw Fast DDS baseline.
+# Writes bench/results/latency.json and bench/results/latency.md (docs/benchmarks_latency.md).
+#
+# Usage: bench/latency/run_latency.sh [--quick]
+#   --quick   short runs (about 4 minutes in all) instead of 60 s per rate (about 20 minutes)
+# Environment:
+#   BUILD_DIR    Release build of bench/latency (the whole system plus the tools), default
+#                <repo>/build-latency; configured and built here if needed
+#   JOBS         build jobs (default 2)
+#   OUT_ROOT     run folders (recordings, logs), default <repo>/out/latency/<UTC date>
+#   RATES        system rates [Hz] (default "100 1000 10000"; 10000 is the highest rate_hz the
+#                deployment file accepts: "as fast as it can go")
+#   GROWTH_RATES rates of the slave-count growth runs (default "100 1000")
+#   GROWTH_COUNTS slave counts of the growth runs (default "1 2 4 8")
+#   DOMAIN_BASE  first private DDS domain id (default random in 100..159; one id per run, up to
+#                20; keep clear of the unit tests' 180..230 and of deployments' ids)
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+HERE="$ROOT/bench/latency"
+BUILD_DIR="${BUILD_DIR:-$ROOT/build-latency}"
+JOBS="${JOBS:-2}"
+PYTHON=/usr/bin/python3   # Debian's interpreter, with python3-yaml
+RESULTS="$ROOT/bench/results"
+RATES="${RATES:-100 1000 10000}"
+GROWTH_RATES="${GROWTH_RATES:-100 1000}"
+GROWTH_COUNTS="${GROWTH_COUNTS:-1 2 4 8}"
+DOMAIN_NEXT="${DOMAIN_BASE:-$((100 + RANDOM % 60))}"
+QUICK=0
+if [[ "${1:-}" == "--quick" ]]; then QUICK=1; fi
+if (( QUICK )); then
+  SYSTEM_S=8; BASELINE_S=4; GROWTH_S=5
+else
+  SYSTEM_S=60; BASELINE_S=20; GROWTH_S=20
+fi
+OUT_ROOT="${OUT_ROOT:-$ROOT/out/latency/$(date -u +%Y%m%dT%H%M%SZ)}"
+BIN="$BUILD_DIR/bin"
+BASE_DEPLOYMENT="$ROOT/config/deployments/local.yaml"
+PROFILES="$ROOT/config/dds/profiles.xml"
+
+# ---- process bookkeeping: everything started here is stopped here, by PID ----
+STARTED=()
+cleanup() {
+  local pid
+  for pid in "${STARTED[@]+"${STARTED[@]}"}"; do
+    if kill -0 "$pid" 2>/dev/null; then kill -TERM "$pid" 2>/dev/null || true; fi
+  done
+  sleep 1
+  for pid in "${STARTED[@]+"${STARTED[@]}"}"; do
+    if kill -0 "$pid" 2>/dev/null; then kill -KILL "$pid" 2>/dev/null || true; fi
+  done
+  # Segments of crashed or killed processes (only those no live process holds are removed).
+  fastdds shm clean >/dev/null 2>&1 || true
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+started() { STARTED+=("$1"); }
+stop_pid() {  # stop_pid PID: SIGTERM, wait up to 10 s, then SIGKILL
+  local pid=$1 i
+  kill -TERM "$pid" 2>/dev/null || return 0
+  for i in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  kill -KILL "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+}
+next_domain() { DOMAIN=$DOMAIN_NEXT; DOMAIN_NEXT=$((DOMAIN_NEXT + 1)); }
+
+build() {
+  if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
+    cmake -S "$HERE" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  fi
+  cmake --build "$BUILD_DIR" -j "$JOBS" --target teleop-launch teleop-master teleop-mapper teleop-slave \
+    teleop_dds_pingpong teleop_slave_latency_probe
+}
+
+# baseline RATE HOPS MODE: the raw chain, with the CPU use of its processes
+baseline() {
+  local rate=$1 hops=$2 mode=$3 pid sampler name="baseline_${1}hz_${2}hop_${3}"
+  next_domain
+  "$PYTHON" "$HERE/proc_sampler.py" --domain-id "$DOMAIN" --out "$OUT_ROOT/$name.procs.json" &
+  sampler=$!; started "$sampler"
+  "$BIN/teleop_dds_pingpong" --hops "$hops" --rate-hz "$rate" --duration-s "$BASELINE_S" --mode "$mode" \
+    --domain-id "$DOMAIN" --profiles "$PROFILES" --out "$OUT_ROOT/$name.json" &
+  pid=$!; started "$pid"
+  wait "$pid" || echo "run_latency: baseline $rate Hz, $hops hop(s), $mode failed" >&2
+  stop_pid "$sampler"
+}
+
+# system_run RATE RUN_NAME EXTRA_SLAVES MOTION_S [REPLAY_OF_RUN]
+#   EXTRA_SLAVES -1: a plain run; >= 0: a growth run with that many extra slaves and the probe.
+#   REPLAY_OF_RUN: replay that run's master samples (no master IK in the loop).
+system_run() {
+  local rate=$1 name=$2 extra=$3 motion_s=$4 replay=${5:-}
+  local dir="$OUT_ROOT/$name" sampler probe=0 launch k pids=()
+  next_domain
+  mkdir -p "$dir"
+  "$PYTHON" "$HERE/make_run_files.py" --base-deployment "$BASE_DEPLOYMENT" --rate-hz "$rate" \
+    --duration-s "$motion_s" --domain-id "$DOMAIN" --out-dir "$dir" ${replay:+--replay-run "$replay"}
+  "$PYTHON" "$HERE/proc_sampler.py" --domain-id "$DOMAIN" --out "$dir/procs.json" &
+  sampler=$!; started "$sampler"
+  if (( extra >= 0 )); then  # growth run: the probe records every slave's latency by station_id
+    "$BIN/teleop_slave_latency_probe" --domain-id "$DOMAIN" --profiles "$PROFILES" --out "$dir/probe.json" \
+      --rate-hz "$rate" --expected-s "$((motion_s + 30))" >"$dir/probe.log" 2>&1 &
+    probe=$!; started "$probe"
+    for (( k = 2; k <= extra + 1; k++ )); do
+      "$BIN/teleop-slave" --config "$dir/bench_deployment.yaml" --scenario "$dir/bench_scenario.yaml" \
+        --name "slave$k" --domain-id "$DOMAIN" >"$dir/slave$k.log" 2>&1 &
+      pids+=("$!"); started "$!"
+    done
+    sleep 1  # the extra slaves must be up before the launcher's ENGAGE (older commands are ignored)
+  fi
+  "$BIN/teleop-launch" --scenario "$dir/bench_scenario.yaml" --config "$dir/bench_deployment.yaml" \
+    --out "$dir" --domain-id "$DOMAIN" >"$dir/launch.log" 2>&1 &
+  launch=$!; started "$launch"
+  local code=0
+  wait "$launch" || code=$?
+  for k in "${pids[@]+"${pids[@]}"}"; do stop_pid "$k"; done
+  if (( probe )); then stop_pid "$probe"; fi
+  stop_pid "$sampler"
+  if (( code != 0 )); then
+    echo "run_latency: $name: teleop-launch exited with $code; see $dir/launch.log" >&2
+    tail -5 "$dir/launch.log" >&2 || true
+  fi
+  "$PYTHON" "$HERE/analyze_run.py" "$dir" --procs "$dir/procs.json" --out "$dir/analysis.json" || true
+}
+
+main() {
+  mkdir -p "$RESULTS" "$OUT_ROOT"
+  build
+  echo "run_latency: runs in $OUT_ROOT (quick=$QUICK, domains from $DOMAIN_NEXT)" >&2
+  local start_load rate n
+  start_load="$(cut -d' ' -f1-3 /proc/loadavg)"
+  for rate in $RATES; do
+    baseline "$rate" 1 raw
+    baseline "$rate" 2 raw
+    baseline "$rate" 2 station
+    system_run "$rate" "system_${rate}hz" -1 "$SYSTEM_S"
+    if [[ -f "$OUT_ROOT/system_${rate}hz/master_joint_state.csv" ]]; then
+      system_run "$rate" "replay_${rate}hz" -1 "$SYSTEM_S" "$OUT_ROOT/system_${rate}hz"
+    fi
+  done
+  for rate in $GROWTH_RATES; do
+    for n in $GROWTH_COUNTS; do
+      system_run "$rate" "growth_${rate}hz_${n}slaves" "$((n - 1))" "$GROWTH_S"
+    done
+  done
+  local args=(--out-root "$OUT_ROOT" --rates "$RATES" --growth-rates "$GROWTH_RATES" --growth-counts "$GROWTH_COUNTS"
+              --load-before "$start_load" --load-after "$(cut -d' ' -f1-3 /proc/loadavg)"
+              --command "bench/latency/run_latency.sh${1:+ $1}"
+              --out-json "$RESULTS/latency.json" --out-md "$RESULTS/latency.md")
+  "$PYTHON" "$HERE/summarize.py" "${args[@]}"
+  echo "run_latency: wrote $RESULTS/latency.json and $RESULTS/latency.md" >&2
+}
+
+main "$@"
