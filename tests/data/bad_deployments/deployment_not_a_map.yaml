@@ -1,0 +1,3 @@
+# expect: the file must hold a YAML map
+- local
+- two_host

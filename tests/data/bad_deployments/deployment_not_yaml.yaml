@@ -1,0 +1,3 @@
+# expect: deployment_not_yaml.yaml:
+transport: {domain_id: 42
+robots: [

@@ -1,0 +1,11 @@
+# expect: key 'trajectory[0].duration': unknown key (expected one of: velocity_m_s, duration_s)
+name: bad_scenario
+description: a scenario with one defect (see the first line)
+seed_reference: "none"
+time_step_s: 0.01
+start_delay_s: 0.5
+settle_s: 1.0
+trajectory:
+  - {velocity_m_s: [0.05, 0.0, 0.0], duration: 2.0}
+  - {velocity_m_s: [0.0, 0.0, 0.04], duration_s: 1.0}
+constraint: jvlc
