@@ -25,14 +25,18 @@ mapper:
   scale_translation: 1.0             # C of eq 4.3 (the seed uses 1)
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]           # ASSUMPTION: master base axes aligned with the slave base axes
-  master_timeout_s: 0.1
+  master_timeout_s: 0.25             # ASSUMPTION: master stalls of >100 ms were seen under load
   status_rate_hz: 10
 
 slave_station:
   rate_hz: 100
   ik:
     method: dls                      # eq 4.11, iterated per cycle
-    damping: 3.5                     # chapter 6.2
+    # The seed's 3.5 (chapter 6.2, used by the titan_dls_* scenarios) damps every direction of
+    # the Titan's Jacobian: ~93 iterations and 540 us per cycle, 28 % of cycles short of the
+    # tolerance (docs/benchmarks.md). 0.05 m converges in one iteration (7 us) and still bounds
+    # the step near singularities; ASSUMPTION chosen for the default deployment.
+    damping: 0.05
     max_iterations: 100
   command_timeout_s: 0.25            # ASSUMPTION: 25 missed master samples, then hold (0.1 s held spuriously under load on 2 cores)
   max_command_age_s: 0.25            # ASSUMPTION: older commands are stale

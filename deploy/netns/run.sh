@@ -35,6 +35,8 @@ Options:
                           discovery_server_client.xml (server: runs 'fastdds discovery' on the
                           console host)                                         [multicast]
   --bin-dir DIR           folder of teleop-launch and the stations              [build/bin]
+  --timeout S             stop the run (and tear down) after S seconds; keep it below any
+                          outer timeout (ctest kills with SIGKILL, which no trap survives) [120]
   -h, --help              this text
 
 Exit codes: 0 run ok; 1 run failed (teleop-launch's code); 2 bad arguments; $SKIP not root,
@@ -51,20 +53,20 @@ skip() { echo "run.sh: SKIP: $*" >&2; exit "$SKIP"; }
 log() { echo "[netns] $*"; }
 
 scenario="" out="" placement="master" delay_ms="" jitter_ms="0" loss_pct="0" seed="1"
-impairment_mode="auto" kill_at="" restart_at="" domain_id="" discovery="multicast"
+impairment_mode="auto" kill_at="" restart_at="" domain_id="" discovery="multicast" timeout_s="120"
 bin_dir="${TELEOP_BIN_DIR:-$root/build/bin}"
 while (($#)); do
   case "$1" in
     -h|--help) usage; exit 0 ;;
     --scenario|--out|--placement|--delay-ms|--jitter-ms|--loss-pct|--seed|--impairment|--kill-mapper-at|\
-    --restart-mapper-at|--domain-id|--discovery|--bin-dir)
+    --restart-mapper-at|--domain-id|--discovery|--bin-dir|--timeout)
       (($# >= 2)) || die "$1 needs a value (--help)"
       case "$1" in
         --scenario) scenario="$2" ;; --out) out="$2" ;; --placement) placement="$2" ;;
         --delay-ms) delay_ms="$2" ;; --jitter-ms) jitter_ms="$2" ;; --loss-pct) loss_pct="$2" ;;
         --seed) seed="$2" ;; --impairment) impairment_mode="$2" ;; --kill-mapper-at) kill_at="$2" ;;
         --restart-mapper-at) restart_at="$2" ;; --domain-id) domain_id="$2" ;;
-        --discovery) discovery="$2" ;; --bin-dir) bin_dir="$2" ;;
+        --discovery) discovery="$2" ;; --bin-dir) bin_dir="$2" ;; --timeout) timeout_s="$2" ;;
       esac
       shift 2 ;;
     *) die "unknown argument '$1' (--help)" ;;
@@ -83,6 +85,7 @@ for pair in "delay-ms:$delay_ms" "jitter-ms:$jitter_ms" "loss-pct:$loss_pct" "ki
   [[ -z "$value" || "$value" =~ $number ]] || die "--${pair%%:*} '$value' is not a non-negative number"
 done
 [[ "$seed" =~ ^[0-9]+$ ]] || die "--seed must be a non-negative integer"
+[[ "$timeout_s" =~ ^[0-9]+$ && "$timeout_s" -gt 0 ]] || die "--timeout must be a positive integer [s]"
 [[ -z "$domain_id" || "$domain_id" =~ ^[0-9]+$ ]] || die "--domain-id must be an integer 0..232"
 [[ -z "$restart_at" || -n "$kill_at" ]] || die "--restart-mapper-at needs --kill-mapper-at"
 # Jitter or loss alone impair the link too (with no added delay).
@@ -153,6 +156,17 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'echo "[netns] interrupted" >&2; exit 130' INT TERM
+
+# --- stale namespaces ------------------------------------------------------------------------
+# A run killed with SIGKILL (e.g. by an outer timeout) cannot tear down. Remove the namespaces of
+# such runs: named tl<pid>_*, that pid no longer running, and no process left inside.
+for ns in $("$ip_cmd" netns list 2>/dev/null | awk '{print $1}' | grep -E '^tl[0-9]+_(br|master|slave|console)$' || true); do
+  owner="${ns#tl}"
+  owner="${owner%%_*}"
+  kill -0 "$owner" 2>/dev/null && continue
+  [[ -z "$("$ip_cmd" netns pids "$ns" 2>/dev/null)" ]] || continue
+  "$ip_cmd" netns del "$ns" 2>/dev/null && log "removed stale namespace $ns (run $owner is gone)"
+done
 
 # --- network ---------------------------------------------------------------------------------
 add_ns() {
@@ -291,6 +305,12 @@ log "placement: mapper on the $placement host; discovery: $discovery; impairment
 "$ip_cmd" netns exec "$ns_console" "${launch[@]}" &
 launcher_pid=$!
 set +e
+started=$SECONDS
+while kill -0 "$launcher_pid" 2>/dev/null && ((SECONDS - started < timeout_s)); do sleep 0.5; done
+if kill -0 "$launcher_pid" 2>/dev/null; then
+  echo "[netns] the run did not end within --timeout $timeout_s s: stopping it" >&2
+  exit 124  # cleanup stops the launcher and everything in the namespaces
+fi
 wait "$launcher_pid"
 rc=$?
 set -e

@@ -9,7 +9,7 @@ set(netns_scenario ${PROJECT_SOURCE_DIR}/config/scenarios/titan_dls_plus_z.yaml)
 
 function(add_netns_test name)
   add_test(NAME ${name} COMMAND ${netns_driver} ${PROJECT_SOURCE_DIR} ${netns_bin} ${netns_out}/${name} ${ARGN})
-  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 120 LABELS netns)
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 200 LABELS netns)
 endfunction()
 
 # No impairment, both placements of the mapper. Bounds: tests/netns/check_run.py defaults
@@ -32,7 +32,7 @@ add_netns_test(netns_mapper_restart --scenario ${netns_scenario} --placement mas
 
 add_test(NAME netns_run_sh_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_sh_cli_test.sh ${PROJECT_SOURCE_DIR} ${netns_bin} ${netns_out}/cli)
-set_tests_properties(netns_run_sh_cli PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 120 LABELS netns)
+set_tests_properties(netns_run_sh_cli PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 200 LABELS netns)
 
 # The profile files of config/dds keep the endpoint QoS of profiles.xml.
 add_test(NAME netns_dds_profiles COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dds_profiles_test.py ${PROJECT_SOURCE_DIR})

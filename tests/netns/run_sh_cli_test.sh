@@ -62,6 +62,13 @@ alive=0
 for p in $station_pids; do kill -0 "$p" 2>/dev/null && alive=$((alive + 1)); done
 [[ -n "$station_pids" && "$alive" == 0 ]] && echo "PASS the $(wc -w <<<"$station_pids") processes of the run are gone" ||
   { echo "FAIL $alive of the run's processes ($station_pids) still alive"; failures=$((failures + 1)); }
+# Its own timeout ends a run and tears down (an outer SIGKILL could not).
+"$run" --scenario "$scenario" --out "$out/timeout" --bin-dir "$bin_dir" --timeout 4 >"$out/timeout.log" 2>&1
+rc=$?
+[[ "$rc" == 124 ]] && echo "PASS --timeout 4 ends the run with 124" || { echo "FAIL --timeout 4: exit $rc"; failures=$((failures + 1)); }
+tag="$(grep -o 'namespaces: tl[0-9]*_' "$out/timeout.log" | head -1 | sed 's/namespaces: //')"
+if [[ -n "$tag" ]] && ! ip netns list | grep -q "^$tag"; then echo "PASS no namespace left after the timeout"; else
+  echo "FAIL namespaces '$tag' left after the timeout"; failures=$((failures + 1)); fi
 rm -f /tmp/run_sh_cli_$$.log
 ((failures == 0)) && echo "all checks passed" || echo "$failures check(s) failed"
 ((failures == 0))
