@@ -44,6 +44,8 @@ ReplayMasterDriver::ReplayMasterDriver(const std::string& path, int joint_count)
       size_t used = 0;
       t_ns = std::stoll(fields[0], &used);
       if (used != fields[0].size()) throw std::invalid_argument("t_ns");
+      (void)std::stoull(fields[1], &used);
+      if (used != fields[1].size()) throw std::invalid_argument("seq");
       for (int j = 0; j < joint_count; ++j) {
         const std::string& text = fields[static_cast<size_t>(j + 2)];
         q[j] = std::stod(text, &used);
@@ -74,7 +76,7 @@ bool ReplayMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::Joi
     finished_ = index_ + 1 == times_ns_.size();
   }
   q = positions_[index_];
-  if (index_ > 0) {
+  if (index_ > 0 && started_ && !finished_) {
     const double dt = static_cast<double>(times_ns_[index_] - times_ns_[index_ - 1]) * 1e-9;
     qdot = (positions_[index_] - positions_[index_ - 1]) / dt;
   } else {

@@ -35,6 +35,8 @@ bool SimMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::JointV
                       q_[params_.joint_limit.joint_index]});
     }
     finished_ = t >= scenario_.totalDuration();
+  } else {
+    q_previous_ = q_;  // holding still: zero velocity
   }
   q = q_;
   qdot = (q_ - q_previous_) / dt;

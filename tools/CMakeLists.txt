@@ -6,7 +6,7 @@ add_executable(teleopctl teleopctl/main.cpp)
 target_link_libraries(teleopctl PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(teleop-launch teleop_launch/main.cpp teleop_launch/child_process.cpp teleop_launch/recorder.cpp
-                             teleop_launch/run_event.cpp)
+                             teleop_launch/run_event.cpp teleop_launch/shm_cleanup.cpp)
 target_link_libraries(teleop-launch PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(teleop-launch PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The launcher starts the stations from its own folder: build them with it.

@@ -127,8 +127,8 @@ TEST(ReplayMasterDriver, PlaysRowsByTheirTimeOffsetAndFinishes) {
     ASSERT_TRUE(driver.read(start + elapsed, q, qdot));
     const size_t i = rowAt(r, elapsed);
     ASSERT_LT((q - r.q[i]).cwiseAbs().maxCoeff(), 1e-15) << "elapsed " << elapsed;
-    if (i > 0) {
-      // The velocity of the segment that led to this row.
+    if (i > 0 && i + 1 < r.t_ns.size()) {
+      // The velocity of the segment that led to this row (on the last row the arm holds: 0).
       const double dt = static_cast<double>(r.t_ns[i] - r.t_ns[i - 1]) * 1e-9;
       EXPECT_LT((qdot - (r.q[i] - r.q[i - 1]) / dt).cwiseAbs().maxCoeff(), 1e-9);
     }

@@ -20,6 +20,7 @@
 #include "child_process.hpp"
 #include "recorder.hpp"
 #include "run_event.hpp"
+#include "shm_cleanup.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/station/operator_console.hpp"
@@ -120,6 +121,8 @@ class Launcher {
       }
     }
   }
+
+  std::uint32_t domainId() const { return transport_config_.domain_id; }
 
   int run() {
     fs::create_directories(options_.out_dir);
@@ -353,15 +356,17 @@ int main(int argc, char** argv) {
   teleop::station::ShutdownSignal::install();
   try {
     int code = 0;
+    std::uint32_t domain_id = 0;
     {
       Launcher launcher(options);
+      domain_id = launcher.domainId();
       code = launcher.run();
     }
-    // Every participant of the run is gone: remove shared-memory files Fast DDS left behind
-    // (it removes only segments no live process uses).
+    // Every participant of the run is gone: remove the shared-memory files Fast DDS left behind.
     if (std::system("command -v fastdds >/dev/null 2>&1 && fastdds shm clean >/dev/null 2>&1") != 0) {
-      std::fprintf(stderr, "[launch] note: 'fastdds shm clean' unavailable; /dev/shm may hold fastrtps_* files\n");
+      std::fprintf(stderr, "[launch] note: 'fastdds shm clean' unavailable\n");
     }
+    teleop::launch::removeUnusedPortFiles(domain_id);
     return code;
   } catch (const CLI::ValidationError& e) {
     std::fprintf(stderr, "teleop-launch: %s\n", e.what());

@@ -54,10 +54,13 @@ double SlaveIk::taskError(const kin::Transform& base_T_target, const kin::JointV
   return error_w_.norm();
 }
 
-void SlaveIk::weightedJacobian() {
+void SlaveIk::weightedJacobian(Decomposition decomposition) {
   kin::jacobianBase(model_, data_, jacobian_);
   jacobian_w_ = task_weight_.asDiagonal() * jacobian_;
-  svd_.compute(jacobian_w_);
+  // The SVD is most of an iteration's cost: the vectors only for the rules that step along them,
+  // the values alone when only the conditioning is reported, nothing otherwise.
+  if (decomposition == Decomposition::kFull) svd_.compute(jacobian_w_, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (decomposition == Decomposition::kSingularValues) svd_.compute(jacobian_w_, 0);
 }
 
 bool SlaveIk::pseudoInverseStep() {
@@ -146,9 +149,15 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   double min_sigma = std::numeric_limits<double>::infinity();
   double residual = taskError(base_T_target, q);
   int iterations = 0;
+  // pinv and adaptive damping step along the singular vectors; dls and transpose only report the
+  // conditioning, taken once at the seed (a solve moves the joints little).
+  const bool step_uses_svd =
+      params_.method == SlaveIkMethod::kPseudoInverse || params_.method == SlaveIkMethod::kAdaptiveDamping;
   while (residual > params_.tolerance && iterations < params_.max_iterations) {
-    weightedJacobian();
-    min_sigma = std::min(min_sigma, svd_.singularValues()(kTaskDim - 1));
+    const bool need_svd = step_uses_svd || iterations == 0;
+    weightedJacobian(step_uses_svd ? Decomposition::kFull
+                                   : (iterations == 0 ? Decomposition::kSingularValues : Decomposition::kNone));
+    if (need_svd) min_sigma = std::min(min_sigma, svd_.singularValues()(kTaskDim - 1));
     bool step_limited = false;
     switch (params_.method) {
       case SlaveIkMethod::kPseudoInverse: step_limited = pseudoInverseStep(); break;
@@ -171,7 +180,7 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
     if (step_.norm() < kVanishingStep) break;
   }
   if (iterations == 0) {
-    weightedJacobian();  // report the conditioning of the seed even when no step was needed
+    weightedJacobian(Decomposition::kSingularValues);  // report the conditioning of the seed even when no step was needed
     min_sigma = svd_.singularValues()(kTaskDim - 1);
   }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "teleop/kinematics/forward_kinematics.hpp"
+
 namespace teleop::kin {
 namespace {
 
@@ -33,6 +35,13 @@ ChainModel::ChainModel(std::string name, std::vector<DhRow> rows, std::vector<Jo
     ++joint_count_;
   }
   if (joint_count_ == 0) throw std::invalid_argument(where + "no joint rows");
+  for (const DhRow& row : rows_) {
+    RowConstants constants;
+    constants.cos_alpha = std::cos(row.alpha);
+    constants.sin_alpha = std::sin(row.alpha);
+    if (row.isFixed()) constants.fixed = dhTransform(row.a, row.alpha, row.d, row.theta_offset);
+    row_constants_.push_back(constants);
+  }
   if (joint_count_ > kMaxJoints)
     throw std::invalid_argument(where + "more than " + std::to_string(kMaxJoints) + " joints");
   if (static_cast<int>(limits_.size()) != joint_count_)

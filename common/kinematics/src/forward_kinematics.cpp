@@ -9,9 +9,11 @@ ChainData::ChainData(const ChainModel& model) : frame_count(model.frameCount()) 
   for (auto& t : base_T_frame) t.setIdentity();
 }
 
-Transform dhTransform(double a, double alpha, double d, double theta) {
+namespace {
+
+// eq 3.1 with cos and sin of alpha given.
+Transform dhTransform(double a, double ca, double sa, double d, double theta) {
   const double ct = std::cos(theta), st = std::sin(theta);
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
   Transform t;
   // eq 3.1
   t.matrix() << ct, -st * ca, st * sa, a * ct,  //
@@ -21,15 +23,26 @@ Transform dhTransform(double a, double alpha, double d, double theta) {
   return t;
 }
 
+}  // namespace
+
+Transform dhTransform(double a, double alpha, double d, double theta) {
+  return dhTransform(a, std::cos(alpha), std::sin(alpha), d, theta);
+}
+
 void forwardKinematics(const ChainModel& model, const JointVector& q, ChainData& data) {
   assert(q.size() == model.jointCount());
   data.frame_count = model.frameCount();
   data.base_T_frame[0].setIdentity();
   for (int k = 0; k < model.rowCount(); ++k) {
     const DhRow& row = model.row(k);
-    const double theta = row.theta_offset + (row.isFixed() ? 0.0 : q[row.joint]);
     const auto frame = static_cast<size_t>(k);
-    data.base_T_frame[frame + 1] = data.base_T_frame[frame] * dhTransform(row.a, row.alpha, row.d, theta);
+    if (row.isFixed()) {
+      data.base_T_frame[frame + 1] = data.base_T_frame[frame] * model.fixedTransform(k);
+    } else {
+      data.base_T_frame[frame + 1] =
+          data.base_T_frame[frame] *
+          dhTransform(row.a, model.cosAlpha(k), model.sinAlpha(k), row.d, row.theta_offset + q[row.joint]);
+    }
   }
 }
 

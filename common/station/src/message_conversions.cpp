@@ -39,7 +39,7 @@ void toMessage(const kin::JointVector& q, const kin::JointVector* qdot, msg::Joi
 
 bool jointsFromMessage(const msg::JointState& in, int joint_count, kin::JointVector& out) {
   const std::vector<double>& position = in.position();
-  if (static_cast<int>(position.size()) != joint_count) return false;
+  if (joint_count > kin::kMaxJoints || static_cast<int>(position.size()) != joint_count) return false;
   for (double value : position) {
     if (!std::isfinite(value)) return false;
   }

@@ -11,7 +11,8 @@ SampleVerdict StreamGuard::check(std::uint64_t sequence, std::int64_t source_tim
     ++counters_.rejected;
     return SampleVerdict::kInvalid;
   }
-  if (now_ns - source_time_ns > max_age_ns_) {
+  // Written so that a garbage time (e.g. near INT64_MIN) cannot overflow the subtraction.
+  if (source_time_ns < now_ns - max_age_ns_) {
     ++counters_.stale;
     return SampleVerdict::kStale;
   }

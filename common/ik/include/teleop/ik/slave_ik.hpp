@@ -46,8 +46,9 @@ class SlaveIk {
 
   /// Weighted error e_w and its norm at q (forward kinematics into data_).
   double taskError(const kin::Transform& base_T_target, const kin::JointVector& q);
-  /// Fills jacobian_w_ (weighted) and its SVD at the current data_.
-  void weightedJacobian();
+  enum class Decomposition { kNone, kSingularValues, kFull };
+  /// Fills jacobian_w_ (weighted) at the current data_, and svd_ as asked.
+  void weightedJacobian(Decomposition decomposition);
 
   // One step per rule, from error_w_ and jacobian_w_/svd_; each writes step_ and returns true
   // when damping, cut-off or halving limited it.

@@ -32,6 +32,12 @@ class ChainModel {
   /// Frame index by name ("base" or "0" is frame 0); -1 if there is none.
   int frameIndex(std::string_view frame_name) const;
 
+  /// Per-row constants precomputed for forwardKinematics(): cos and sin of alpha, and the whole
+  /// transform of a fixed row.
+  double cosAlpha(int k) const { return row_constants_[static_cast<size_t>(k)].cos_alpha; }
+  double sinAlpha(int k) const { return row_constants_[static_cast<size_t>(k)].sin_alpha; }
+  const Transform& fixedTransform(int k) const { return row_constants_[static_cast<size_t>(k)].fixed; }
+
   /// Lower / upper position limits and velocity limits as vectors.
   JointVector positionMin() const;
   JointVector positionMax() const;
@@ -42,6 +48,12 @@ class ChainModel {
   std::vector<DhRow> rows_;
   std::vector<JointLimits> limits_;
   std::vector<int> axis_frame_;
+  struct RowConstants {
+    double cos_alpha = 1.0;
+    double sin_alpha = 0.0;
+    Transform fixed = Transform::Identity();  ///< prev_T_this of a fixed row
+  };
+  std::vector<RowConstants> row_constants_;
   int joint_count_ = 0;
 };
 
