@@ -38,7 +38,7 @@ def row(summary):
         scale, shown = (180.0 / 3.141592653589793, "deg") if unit == "rad" else (1e3, "mm")
         constraint = (f"{active}: {c['min_value'] * scale:.1f}..{c['max_value'] * scale:.1f} {shown} "
                       f"(threshold {c['threshold'] * scale:.1f}), exceeded by "
-                      f"{c.get('exceeded_after_feasible_by', 0.0) * scale:.1f}")
+                      f"{(c.get('exceeded_after_feasible_by') or c.get('exceeded_by') or 0.0) * scale:.1f}")
     else:
         constraint = active or "none"
     latency = summary.get("latency", {})

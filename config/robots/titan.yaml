@@ -26,6 +26,7 @@ joints:
   - {name: wrist_yaw,      position_min_deg: -105, position_max_deg: 105, velocity_max_deg_s: 60}
   - {name: wrist_roll,     position_min_deg: -180, position_max_deg: 180, velocity_max_deg_s: 90}
 
-# ASSUMPTION: a working pose away from every singularity (elbow bent, wrist yaw off +-90 deg),
-# EE in front of the base at about 1.4 m reach.
-initial_deg: [0, 30, -60, 30, 0, 0]
+# ASSUMPTION: a working pose away from every singularity (elbow bent 90 deg, wrist level, wrist
+# yaw far from +-90 deg), EE at about 1.69 m reach and 0.37 m height, leaving some 30 cm of reach
+# in every direction for the master's motions (at 30/-60/30 deg a +X line ran out of reach).
+initial_deg: [0, 45, -90, 45, 0, 0]
