@@ -428,6 +428,99 @@ class Timeout(RunCase):
                            "the master did not move after the kill: the test is vacuous")
 
 
+class RestartCase(RunCase):
+    """A station killed with SIGKILL mid-run and started again: the others keep running, the slave
+    never jumps, and the system is back in teleoperation afterwards."""
+
+    RESTARTED = None
+    BACK_AFTER = None  # the event after which the slave must be engaged again
+
+    def slave_states_after(self, event):
+        t0 = self.event_ns(event)
+        status = self.run_.status()
+        rows = sorted((t, st) for t, n, st in zip(status["t_ns"], status["station"], status["state"])
+                      if n == "slave" and t >= t0)
+        return [st for _, st in rows]
+
+    def test_restarted_station_ran(self):
+        log = self.run_.log(self.RESTARTED)
+        self.assertGreaterEqual(log.count(f"{self.RESTARTED} '{self.RESTARTED}': "), 2, "the station did not start twice")
+
+    def test_back_in_teleoperation(self):
+        states = self.slave_states_after(self.BACK_AFTER)
+        self.assertIn("engaged", states, f"the slave never engaged again after {self.BACK_AFTER}: {sorted(set(states))}")
+
+    def test_no_jump(self):
+        # Same bound as the clutch: no slave EE step larger than the velocity limits and a 5 cm/s
+        # master allow in one 10 ms cycle, across the kill, the hold and the restart.
+        slave = self.run_.slave_ee()
+        order = np.lexsort((slave["seq"], slave["t_ns"]))
+        sp = slave.stack(["x", "y", "z"])[order]
+        seq = slave["seq"][order]
+        # Judged within each slave process's life: a restarted sim slave starts at its initial pose
+        # (a hardware driver would read where the arm is), and counts its seq from 1 again.
+        worst = 0.0
+        for idx in np.split(np.arange(len(seq)), np.where(np.diff(seq) <= 0)[0] + 1):
+            if len(idx) > 1:
+                steps = np.linalg.norm(np.diff(sp[idx], axis=0), axis=1) / np.maximum(np.diff(seq[idx]), 1)
+                worst = max(worst, float(np.max(steps)))
+        self.assertLess(worst, MAX_STEP_M, f"slave EE step of {worst * 1e3:.2f} mm")
+
+
+class MapperRestart(RestartCase):
+    """demo.yaml, mapper killed at 3 s and started again at 4.5 s: the slave holds meanwhile; the
+    new mapper, which missed the operator's ENGAGE, engages from the slave's holding state and
+    re-anchors at the current master and slave poses."""
+
+    NAME = "mapper_restart"
+    SCENARIO = "config/scenarios/demo.yaml"
+    EVENTS = ("3=kill:mapper", "4.5=start:mapper")
+    RESTARTED = "mapper"
+    BACK_AFTER = "4.5=start:mapper"
+
+
+class MasterRestart(RestartCase):
+    """demo.yaml, master station killed at 3 s and started again at 4 s, then an ENGAGE at 5 s
+    starts its (sim) trajectory again: the mapper sees the stream restart and re-anchors, the slave
+    holds while the master is away and follows again without a jump."""
+
+    NAME = "master_restart"
+    SCENARIO = "config/scenarios/demo.yaml"
+    EVENTS = ("3=kill:master", "4=start:master", "5=engage")
+    RESTARTED = "master"
+    BACK_AFTER = "5=engage"
+
+    def test_no_lost_master_samples(self):
+        """The restarted master counts its seq from 1 again: no gaps within each of its two lives."""
+        master = self.run_.table("master_joint_state.csv", {"t_ns": lh.INT, "seq": lh.INT})
+        order = np.argsort(master["t_ns"], kind="stable")
+        seq = master["seq"][order]
+        lives = np.split(seq, np.where(np.diff(seq) <= 0)[0] + 1)
+        self.assertEqual(len(lives), 2, f"expected two master lives, seq restarts at {np.where(np.diff(seq) <= 0)[0]}")
+        for life in lives:
+            np.testing.assert_array_equal(np.diff(life), 1, err_msg="master samples missing from the recording")
+
+
+class SlaveRestart(RestartCase):
+    """demo.yaml, slave station killed at 3 s and started again at 4 s: it starts idle (held at its
+    initial pose) and waits; the operator's ENGAGE at 5 s arms it, the mapper re-anchors at its EE
+    and it follows again without a jump."""
+
+    NAME = "slave_restart"
+    SCENARIO = "config/scenarios/demo.yaml"
+    EVENTS = ("3=kill:slave", "4=start:slave", "5=engage")
+    RESTARTED = "slave"
+    BACK_AFTER = "5=engage"
+
+    def test_restarted_slave_waits_for_engage(self):
+        t_start, t_engage = self.event_ns("4=start:slave"), self.event_ns("5=engage")
+        status = self.run_.status()
+        states = [st for t, n, st in zip(status["t_ns"], status["station"], status["state"])
+                  if n == "slave" and t_start <= t < t_engage]
+        self.assertTrue(states, "no slave status between its restart and the engage")
+        self.assertNotIn("engaged", states, "the restarted slave engaged without an ENGAGE")
+
+
 class StartupFailure(unittest.TestCase):
     """A station that fails at start-up: the launcher stops the others and exits non-zero naming it."""
 

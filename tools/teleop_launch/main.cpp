@@ -123,6 +123,8 @@ class Launcher {
   }
 
   std::uint32_t domainId() const { return transport_config_.domain_id; }
+  /// Every station process started during the run, restarts included.
+  const std::vector<int>& stationPids() const { return pids_; }
 
   int run() {
     fs::create_directories(options_.out_dir);
@@ -171,6 +173,7 @@ class Launcher {
  private:
   void start(const std::string& name) {
     children_[name] = std::make_unique<ChildProcess>(name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string());
+    pids_.push_back(static_cast<int>(children_[name]->pid()));
     intentionally_stopped_.erase(name);
   }
 
@@ -235,7 +238,9 @@ class Launcher {
     if (options_.engage) console.send(teleop::msg::OPERATOR_ENGAGE);
     engage_ns_ = teleop::transport::wallClockNs();
     const auto start = Clock::now();
-    const double limit_s = scenario_.totalDuration() + 5.0;
+    // A restarted master plays its scenario again from its start: allow for the last event.
+    const double last_event_s = events_.empty() ? 0.0 : events_.back().at_s;
+    const double limit_s = scenario_.totalDuration() + last_event_s + 5.0;
     size_t next_event = 0;
     auto next_progress = start + std::chrono::seconds(1);
     while (true) {
@@ -325,6 +330,7 @@ class Launcher {
   std::map<std::string, std::vector<std::string>> argv_;
   std::map<std::string, std::unique_ptr<ChildProcess>> children_;
   std::set<std::string> intentionally_stopped_;
+  std::vector<int> pids_;
   nlohmann::json events_done_ = nlohmann::json::array();
   std::int64_t engage_ns_ = 0;
 };
@@ -357,16 +363,19 @@ int main(int argc, char** argv) {
   try {
     int code = 0;
     std::uint32_t domain_id = 0;
+    std::vector<int> station_pids;
     {
       Launcher launcher(options);
       domain_id = launcher.domainId();
       code = launcher.run();
+      station_pids = launcher.stationPids();
     }
     // Every participant of the run is gone: remove the shared-memory files Fast DDS left behind.
     if (std::system("command -v fastdds >/dev/null 2>&1 && fastdds shm clean >/dev/null 2>&1") != 0) {
       std::fprintf(stderr, "[launch] note: 'fastdds shm clean' unavailable\n");
     }
     teleop::launch::removeUnusedPortFiles(domain_id);
+    teleop::launch::removeUnusedDataSharingFiles(station_pids);
     return code;
   } catch (const CLI::ValidationError& e) {
     std::fprintf(stderr, "teleop-launch: %s\n", e.what());

@@ -50,4 +50,21 @@ int removeUnusedPortFiles(std::uint32_t domain_id) {
   return removed;
 }
 
+int removeUnusedDataSharingFiles(const std::vector<int>& pids) {
+  static const std::regex guid_file(R"(^(?:sem\.)?fast_datasharing_([0-9a-f]{2})\.([0-9a-f]{2})\.([0-9a-f]{2})\.([0-9a-f]{2})\.([0-9a-f]{2})\.([0-9a-f]{2})\..*$)");
+  std::set<int> pid16;
+  for (int pid : pids) pid16.insert(pid & 0xFFFF);
+  const std::set<std::string> mapped = mappedShmFiles();
+  int removed = 0;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator("/dev/shm", error)) {
+    const std::string name = entry.path().filename().string();
+    std::smatch match;
+    if (!std::regex_match(name, match, guid_file) || mapped.count(name)) continue;
+    const int owner = std::stoi(match[5].str(), nullptr, 16) | (std::stoi(match[6].str(), nullptr, 16) << 8);
+    if (pid16.count(owner) && fs::remove(entry.path(), error)) ++removed;
+  }
+  return removed;
+}
+
 }  // namespace teleop::launch

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <vector>
 
 namespace teleop::launch {
 
@@ -9,5 +10,10 @@ namespace teleop::launch {
 /// together; `fastdds shm clean` does not see port files whose lock file is already gone.
 /// Returns the number of files removed. Call only after every participant of the run is gone.
 int removeUnusedPortFiles(std::uint32_t domain_id);
+
+/// Removes the data-sharing files (fast_datasharing_<GUID prefix>_*) of writers of the given
+/// processes that no running process maps: a station killed with SIGKILL leaves them. Octets 4
+/// and 5 of a Fast DDS 2.9 GUID prefix are the low 16 bits of the writer's process id.
+int removeUnusedDataSharingFiles(const std::vector<int>& pids);
 
 }  // namespace teleop::launch
