@@ -23,10 +23,11 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build-latency}"
 JOBS="${JOBS:-2}"
 PYTHON=/usr/bin/python3   # Debian's interpreter, with python3-yaml
 RESULTS="$ROOT/bench/results"
-RATES="${RATES:-100 1000 10000}"
-GROWTH_RATES="${GROWTH_RATES:-100 1000}"
-GROWTH_COUNTS="${GROWTH_COUNTS:-1 2 4 8}"
-DOMAIN_NEXT="${DOMAIN_BASE:-$((100 + RANDOM % 60))}"
+RATES="${RATES-100 1000 10000}"
+GROWTH_RATES="${GROWTH_RATES-100 1000}"
+GROWTH_COUNTS="${GROWTH_COUNTS-1 2 4 8}"
+DOMAIN_FIRST="${DOMAIN_BASE:-$((100 + RANDOM % 60))}"
+DOMAIN_NEXT=$DOMAIN_FIRST
 QUICK=0
 if [[ "${1:-}" == "--quick" ]]; then QUICK=1; fi
 if (( QUICK )); then
@@ -52,6 +53,17 @@ cleanup() {
   done
   # Segments of crashed or killed processes (only those no live process holds are removed).
   fastdds shm clean >/dev/null 2>&1 || true
+  # Fast DDS 2.9 sometimes leaves bare port segments (fastrtps_port<P>, no _el lock file) that
+  # `fastdds shm clean` does not see: remove those of this script's domains (ports 7400 + 250 d
+  # .. + 249) that no process maps.
+  local d p f
+  for (( d = DOMAIN_FIRST; d < DOMAIN_NEXT; d++ )); do
+    for (( p = 7400 + 250 * d; p < 7650 + 250 * d; p++ )); do
+      for f in "/dev/shm/fastrtps_port$p" "/dev/shm/sem.fastrtps_port${p}_mutex"; do
+        if [[ -e "$f" ]] && ! grep -qs "$f" /proc/[0-9]*/maps; then rm -f "$f"; fi
+      done
+    done
+  done
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
@@ -110,8 +122,13 @@ system_run() {
     done
     sleep 1  # the extra slaves must be up before the launcher's ENGAGE (older commands are ignored)
   fi
+  # Growth runs engage 2 s after the launcher's own stations are ready: an extra slave that learns
+  # of the ENGAGE late (discovery of the reliable operator topic) arms after the master moved more
+  # than max_resume_jump_m and rightly refuses to follow.
+  local engage=()
+  if (( extra >= 0 )); then engage=(--no-engage --at 2=engage); fi
   "$BIN/teleop-launch" --scenario "$dir/bench_scenario.yaml" --config "$dir/bench_deployment.yaml" \
-    --out "$dir" --domain-id "$DOMAIN" >"$dir/launch.log" 2>&1 &
+    --out "$dir" --domain-id "$DOMAIN" "${engage[@]+"${engage[@]}"}" >"$dir/launch.log" 2>&1 &
   launch=$!; started "$launch"
   local code=0
   wait "$launch" || code=$?

@@ -186,13 +186,14 @@ def markdown(doc):
             + f" | {cpus(b['2hop_raw'])} | {cpus(b['2hop_station'])} |")
     lines += ["", "## Growth: slave stations following one master", "",
               "Extra `teleop-slave --name slaveK` processes next to the launcher's run; each slave's latency from its "
-              "own JointState (station_id) by teleop_slave_latency_probe.", "",
+              "own JointState (station_id) by teleop_slave_latency_probe. A slave that applied far fewer commands "
+              "than the master sent was starved of CPU (or armed late and refused to jump).", "",
               "| rate [Hz] | slaves | e2e p50 (median of slaves) | e2e p99 (worst slave) | CPU % of all slaves | "
-              "CPU % master / mapper | per-slave p50 [µs] |",
+              "CPU % master / mapper | per-slave p50 [µs] (commands applied) |",
               "|---|---|---|---|---|---|---|"]
     for g in doc["growth"]:
         cpu = g.get("cpu_pct") or {}
-        per = ", ".join(f"{k} {fmt(v['p50_us'])}" for k, v in g["per_slave"].items())
+        per = ", ".join(f"{k} {fmt(v['p50_us'])} ({v['applied_commands']})" for k, v in g["per_slave"].items())
         lines.append(
             f"| {g['rate_hz']:g} | {g['slaves']} ({g['slaves_reporting']} reporting) | {fmt(g['e2e_p50_us_median'])} | "
             f"{fmt(g['e2e_p99_us_worst'])} | {fmt(g['slaves_cpu_pct_total'])} | {fmt(cpu.get('master'))} / "
