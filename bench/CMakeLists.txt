@@ -49,3 +49,6 @@ target_compile_definitions(teleop_kinematics_bench PRIVATE TELEOP_SOURCE_DIR="${
 if(TELEOP_BUILD_TESTS OR CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   add_test(NAME kinematics_bench_agreement COMMAND teleop_kinematics_bench --check_only)
 endif()
+
+# End-to-end latency against raw Fast DDS (needs the whole system; skips itself otherwise).
+add_subdirectory(latency)

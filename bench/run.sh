@@ -49,7 +49,10 @@ main() {
   mkdir -p "$RESULTS"
   configure_and_build
   run_kinematics "$@"
-  # run_latency; SUMMARY_PARTS+=(--part latency="$RESULTS/latency.json")   # end-to-end part, later
+  # End-to-end latency and rate against raw Fast DDS (bench/latency, about 20 minutes;
+  # TELEOP_BENCH_QUICK=1 passes --quick for a short run).
+  "$ROOT/bench/latency/run_latency.sh" ${TELEOP_BENCH_QUICK:+--quick}
+  SUMMARY_PARTS+=(--part latency="$RESULTS/latency.json")
   summarize "$@"
 }
 
