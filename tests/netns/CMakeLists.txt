@@ -26,9 +26,10 @@ foreach(placement master slave)
                  --delay-ms 50 --jitter-ms 10 --loss-pct 5
                  -- --delay-ms 50 --jitter-ms 10 --max-slave-error-m 0.005)
 endforeach()
-# Mapper killed 2 s after the engage and started again at 3.5 s.
+# Mapper killed 1.5 s after the engage and started again at 2.5 s (a restarted mapper needs up to
+# ~3 s over UDP discovery to be back in teleoperation; the scenario runs 6.5 s).
 add_netns_test(netns_mapper_restart --scenario ${netns_scenario} --placement master
-               --kill-mapper-at 2 --restart-mapper-at 3.5 -- --restart)
+               --kill-mapper-at 1.5 --restart-mapper-at 2.5 -- --restart)
 
 add_test(NAME netns_run_sh_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_sh_cli_test.sh ${PROJECT_SOURCE_DIR} ${netns_bin} ${netns_out}/cli)
