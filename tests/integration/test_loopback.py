@@ -480,15 +480,15 @@ class MapperRestart(RestartCase):
 
 
 class MasterRestart(RestartCase):
-    """demo.yaml, master station killed at 3 s and started again at 4 s, then an ENGAGE at 5 s
-    starts its (sim) trajectory again: the mapper sees the stream restart and re-anchors, the slave
+    """demo.yaml, master station killed at 3 s and started again at 4 s, then an ENGAGE at 6 s
+    (time for the new process to start and be discovered) starts its (sim) trajectory again: the mapper sees the stream restart and re-anchors, the slave
     holds while the master is away and follows again without a jump."""
 
     NAME = "master_restart"
     SCENARIO = "config/scenarios/demo.yaml"
-    EVENTS = ("3=kill:master", "4=start:master", "5=engage")
+    EVENTS = ("3=kill:master", "4=start:master", "6=engage")
     RESTARTED = "master"
-    BACK_AFTER = "5=engage"
+    BACK_AFTER = "6=engage"
 
     def test_no_lost_master_samples(self):
         """The restarted master counts its seq from 1 again: no gaps within each of its two lives."""
@@ -503,17 +503,18 @@ class MasterRestart(RestartCase):
 
 class SlaveRestart(RestartCase):
     """demo.yaml, slave station killed at 3 s and started again at 4 s: it starts idle (held at its
-    initial pose) and waits; the operator's ENGAGE at 5 s arms it, the mapper re-anchors at its EE
+    initial pose) and waits; the operator's ENGAGE at 6 s (time for the new process to start and
+    be discovered) arms it, the mapper re-anchors at its EE
     and it follows again without a jump."""
 
     NAME = "slave_restart"
     SCENARIO = "config/scenarios/demo.yaml"
-    EVENTS = ("3=kill:slave", "4=start:slave", "5=engage")
+    EVENTS = ("3=kill:slave", "4=start:slave", "6=engage")
     RESTARTED = "slave"
-    BACK_AFTER = "5=engage"
+    BACK_AFTER = "6=engage"
 
     def test_restarted_slave_waits_for_engage(self):
-        t_start, t_engage = self.event_ns("4=start:slave"), self.event_ns("5=engage")
+        t_start, t_engage = self.event_ns("4=start:slave"), self.event_ns("6=engage")
         status = self.run_.status()
         states = [st for t, n, st in zip(status["t_ns"], status["station"], status["state"])
                   if n == "slave" and t_start <= t < t_engage]
