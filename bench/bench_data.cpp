@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
-
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+#include <random>
 
 #include "kdl_chain.hpp"
 #include "teleop/config/robot_config.hpp"
@@ -57,7 +56,9 @@ void fillInputs(BenchRobot& robot, std::uint32_t seed) {
 
 }  // namespace
 
-std::string sourcePath(const std::string& relative) { return std::string(TELEOP_SOURCE_DIR) + "/" + relative; }
+std::string sourcePath(const std::string& relative) {
+  return std::string(TELEOP_SOURCE_DIR) + "/" + relative;
+}
 
 BenchRobot loadBenchRobot(const std::string& path, std::uint32_t seed) {
   config::RobotConfig config = config::loadRobotConfig(path);
@@ -99,7 +100,8 @@ Agreement checkAgreement(const BenchRobot& robot) {
   for (size_t i = 0; i < robot.configs.size(); ++i) {
     kin::forwardKinematics(robot.model, robot.configs[i], data);
     kin::jacobianBase(robot.model, data, jacobian);
-    if (fk.JntToCart(robot.configs_kdl[i], base_T_ee) < 0 || jac_solver.JntToJac(robot.configs_kdl[i], jacobian_kdl) < 0) {
+    if (fk.JntToCart(robot.configs_kdl[i], base_T_ee) < 0 ||
+        jac_solver.JntToJac(robot.configs_kdl[i], jacobian_kdl) < 0) {
       agreement.fk_max_error = agreement.jacobian_max_error = INFINITY;
       return agreement;
     }
@@ -122,7 +124,8 @@ double weightedResidual(const BenchRobot& robot, kin::ChainData& data, const kin
 bool withinLimits(const kin::ChainModel& model, const kin::JointVector& q) {
   constexpr double kSlack = 1e-12;
   for (int j = 0; j < model.jointCount(); ++j) {
-    if (q[j] < model.limits(j).position_min - kSlack || q[j] > model.limits(j).position_max + kSlack) return false;
+    if (q[j] < model.limits(j).position_min - kSlack || q[j] > model.limits(j).position_max + kSlack)
+      return false;
   }
   return true;
 }

@@ -3,12 +3,11 @@
 // for the project's code and for KDL, generated once from fixed random seeds.
 
 #include <cstdint>
-#include <string>
-#include <vector>
-
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
+#include <string>
+#include <vector>
 
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/kinematics/chain_model.hpp"

@@ -4,13 +4,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include <memory>
-
+#include <cstdio>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/chainiksolvervel_wdls.hpp>
+#include <memory>
 
 #include "benchmarks.hpp"
 #include "kdl_chain.hpp"
@@ -85,7 +85,11 @@ class ProjectCycle {
  public:
   ProjectCycle(const BenchRobot& titan, const BenchRobot& wam, const MasterLine& line,
                const mapping::MappingParams& mapping_params, const ik::SlaveIkParams& slave_params)
-      : wam_(wam), line_(line), master_data_(wam.model), mapper_(mapping_params), slave_(titan.model, slave_params),
+      : wam_(wam),
+        line_(line),
+        master_data_(wam.model),
+        mapper_(mapping_params),
+        slave_(titan.model, slave_params),
         q_slave_(titan.initial_q) {
     kin::ChainData slave_data(titan.model);
     kin::forwardKinematics(titan.model, q_slave_, slave_data);
@@ -122,8 +126,12 @@ class KdlCycle {
  public:
   KdlCycle(const BenchRobot& titan, const BenchRobot& wam, const MasterLine& line,
            const mapping::MappingParams& mapping_params, KdlSlaveSolver kind)
-      : line_(line), master_fk_(wam.chain), slave_fk_(titan.chain), mapper_(mapping_params),
-        q_slave_(toKdl(titan.initial_q)), q_out_(titan.chain.getNrOfJoints()) {
+      : line_(line),
+        master_fk_(wam.chain),
+        slave_fk_(titan.chain),
+        mapper_(mapping_params),
+        q_slave_(toKdl(titan.initial_q)),
+        q_out_(titan.chain.getNrOfJoints()) {
     const ik::SlaveIkParams& defaults = kDefaultSlaveParams;
     const double w = defaults.orientation_weight;
     Eigen::Matrix<double, 6, 1> weight;
@@ -142,8 +150,8 @@ class KdlCycle {
       }
       // NR's per-component stop at tolerance / 2 implies |e_w| <= tolerance (see ik_bench.cpp).
       nr_ = std::make_unique<KDL::ChainIkSolverPos_NR>(titan.chain, slave_fk_, *velocity_,
-                                                      static_cast<unsigned>(defaults.max_iterations),
-                                                      defaults.tolerance / 2.0);
+                                                       static_cast<unsigned>(defaults.max_iterations),
+                                                       defaults.tolerance / 2.0);
     }
     KDL::Frame master_pose, slave_pose;
     master_fk_.JntToCart(line.q_kdl[0], master_pose);
@@ -199,8 +207,10 @@ void setCycleCounters(benchmark::State& state, Cycle& cycle, size_t period) {
 
 }  // namespace
 
-void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam, const config::DeploymentConfig& deployment) {
-  const ik::MasterIkParams master_params = config::loadMasterIkParams(sourcePath("config/master/wam_constraints.yaml"));
+void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam,
+                             const config::DeploymentConfig& deployment) {
+  const ik::MasterIkParams master_params =
+      config::loadMasterIkParams(sourcePath("config/master/wam_constraints.yaml"));
   // Shared by every registered lambda; lives until the process ends.
   static const MasterLine line = makeMasterLine(wam, master_params);
   const mapping::MappingParams mapping_params = deployment.mapper.mapping;
@@ -212,34 +222,41 @@ void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam, con
     std::string project_label;
     std::string kdl_label;
   };
-  ik::SlaveIkParams dls = kDefaultSlaveParams, adaptive = kDefaultSlaveParams, pinv = kDefaultSlaveParams;
-  dls.method = ik::SlaveIkMethod::kDampedLeastSquares;
+  ik::SlaveIkParams dls = kDefaultSlaveParams, dls_seed = kDefaultSlaveParams, adaptive = kDefaultSlaveParams,
+                    pinv = kDefaultSlaveParams;
+  dls.method = dls_seed.method = ik::SlaveIkMethod::kDampedLeastSquares;
   dls.damping = 0.05;
+  dls_seed.damping = 3.5;  // chapter 6.2 (the titan_dls_* scenarios)
+  char deployment_label[96];
+  std::snprintf(deployment_label, sizeof deployment_label, "%s lambda %g, %d iterations (local.yaml)",
+                ik::toString(deployment.slave.ik.method), deployment.slave.ik.damping,
+                deployment.slave.ik.max_iterations);
   adaptive.method = ik::SlaveIkMethod::kAdaptiveDamping;
   pinv.method = ik::SlaveIkMethod::kPseudoInverse;
   const std::vector<Variant> variants = {
-      {"cycle/dls_deployment", deployment.slave.ik, KdlSlaveSolver::kLma, "dls lambda 3.5 (local.yaml)", "LMA"},
+      {"cycle/dls_deployment", deployment.slave.ik, KdlSlaveSolver::kLma, deployment_label, "LMA"},
+      {"cycle/dls_seed", dls_seed, KdlSlaveSolver::kLma, "dls lambda 3.5 (the seed's chapter 6.2)", "LMA"},
       {"cycle/dls", dls, KdlSlaveSolver::kLma, "dls lambda 0.05", "LMA"},
       {"cycle/adaptive", adaptive, KdlSlaveSolver::kNrWdls, "adaptive_dls", "NR + wdls"},
       {"cycle/pinv", pinv, KdlSlaveSolver::kNrPinv, "pinv", "NR + pinv"},
   };
   for (const Variant& variant : variants) {
-    benchmark::RegisterBenchmark((variant.name + "/project").c_str(),
-                                 [&titan, &wam, mapping_params, variant](benchmark::State& state) {
-                                   ProjectCycle cycle(titan, wam, line, mapping_params, variant.project);
-                                   for (auto _ : state) benchmark::DoNotOptimize(cycle.run());
-                                   ProjectCycle stats_cycle(titan, wam, line, mapping_params, variant.project);
-                                   setCycleCounters(state, stats_cycle, line.q.size());
-                                   state.SetLabel("FK + CartesianMapper::update + SlaveIk " + variant.project_label);
-                                 });
-    benchmark::RegisterBenchmark((variant.name + "/kdl").c_str(),
-                                 [&titan, &wam, mapping_params, variant](benchmark::State& state) {
-                                   KdlCycle cycle(titan, wam, line, mapping_params, variant.kdl);
-                                   for (auto _ : state) benchmark::DoNotOptimize(cycle.run());
-                                   KdlCycle stats_cycle(titan, wam, line, mapping_params, variant.kdl);
-                                   setCycleCounters(state, stats_cycle, line.q.size());
-                                   state.SetLabel("KDL FK + CartesianMapper::update + KDL " + variant.kdl_label);
-                                 });
+    benchmark::RegisterBenchmark((variant.name + "/project").c_str(), [&titan, &wam, mapping_params,
+                                                                       variant](benchmark::State& state) {
+      ProjectCycle cycle(titan, wam, line, mapping_params, variant.project);
+      for (auto _ : state) benchmark::DoNotOptimize(cycle.run());
+      ProjectCycle stats_cycle(titan, wam, line, mapping_params, variant.project);
+      setCycleCounters(state, stats_cycle, line.q.size());
+      state.SetLabel("FK + CartesianMapper::update + SlaveIk " + variant.project_label);
+    });
+    benchmark::RegisterBenchmark(
+        (variant.name + "/kdl").c_str(), [&titan, &wam, mapping_params, variant](benchmark::State& state) {
+          KdlCycle cycle(titan, wam, line, mapping_params, variant.kdl);
+          for (auto _ : state) benchmark::DoNotOptimize(cycle.run());
+          KdlCycle stats_cycle(titan, wam, line, mapping_params, variant.kdl);
+          setCycleCounters(state, stats_cycle, line.q.size());
+          state.SetLabel("KDL FK + CartesianMapper::update + KDL " + variant.kdl_label);
+        });
   }
 
   // One MasterIk::step() (10 sub-steps of 1 ms, wam_constraints.yaml) per call tracking the line,
@@ -260,7 +277,8 @@ void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam, con
     stats_solver.reset(q);
     double converged = 0.0, max_position_error = 0.0;
     for (size_t j = 1; j <= line.q.size(); ++j) {
-      const ik::MasterIkResult result = stats_solver.step(line.base_T_desired[j % line.q.size()], kCycleDt, q);
+      const ik::MasterIkResult result =
+          stats_solver.step(line.base_T_desired[j % line.q.size()], kCycleDt, q);
       converged += result.solve.status == ik::SolveStatus::kConverged ? 1.0 : 0.0;
       max_position_error = std::max(max_position_error, result.position_error);
     }
@@ -284,7 +302,8 @@ void registerCycleBenchmarks(const BenchRobot& titan, const BenchRobot& wam, con
     q = line.q_kdl[0];
     double converged = 0.0;
     for (size_t j = 1; j <= line.q.size(); ++j) {
-      converged += solver.CartToJnt(q, line.base_T_desired_kdl[j % line.q.size()], q_out) == KDL::SolverI::E_NOERROR;
+      converged +=
+          solver.CartToJnt(q, line.base_T_desired_kdl[j % line.q.size()], q_out) == KDL::SolverI::E_NOERROR;
       q = q_out;
     }
     state.counters["success_rate"] = converged / static_cast<double>(line.q.size());

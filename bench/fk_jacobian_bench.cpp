@@ -12,6 +12,34 @@
 
 namespace teleop::bench {
 
+void registerJacobianPair(const std::string& case_name, const BenchRobot& robot) {
+  benchmark::RegisterBenchmark((case_name + "/project").c_str(), [&robot](benchmark::State& state) {
+    kin::ChainData data(robot.model);
+    kin::Jacobian jacobian(6, robot.model.jointCount());
+    size_t i = 0;
+    for (auto _ : state) {
+      kin::forwardKinematics(robot.model, robot.configs[i], data);
+      kin::jacobianBase(robot.model, data, jacobian);
+      benchmark::DoNotOptimize(jacobian);
+      benchmark::ClobberMemory();
+      i = (i + 1) % robot.configs.size();
+    }
+    state.SetLabel("forwardKinematics + jacobianBase");
+  });
+  benchmark::RegisterBenchmark((case_name + "/kdl").c_str(), [&robot](benchmark::State& state) {
+    KDL::ChainJntToJacSolver solver(robot.chain);
+    KDL::Jacobian jacobian(robot.chain.getNrOfJoints());
+    size_t i = 0;
+    for (auto _ : state) {
+      solver.JntToJac(robot.configs_kdl[i], jacobian);
+      benchmark::DoNotOptimize(jacobian.data.data());
+      benchmark::ClobberMemory();
+      i = (i + 1) % robot.configs.size();
+    }
+    state.SetLabel("ChainJntToJacSolver::JntToJac (includes its own forward pass)");
+  });
+}
+
 void registerFkJacobianBenchmarks(const BenchRobot& robot) {
   const std::string prefix = robot.name + "/";
   benchmark::RegisterBenchmark((prefix + "fk/project").c_str(), [&robot](benchmark::State& state) {
@@ -37,31 +65,7 @@ void registerFkJacobianBenchmarks(const BenchRobot& robot) {
     }
     state.SetLabel("ChainFkSolverPos_recursive::JntToCart: EE pose");
   });
-  benchmark::RegisterBenchmark((prefix + "jacobian/project").c_str(), [&robot](benchmark::State& state) {
-    kin::ChainData data(robot.model);
-    kin::Jacobian jacobian(6, robot.model.jointCount());
-    size_t i = 0;
-    for (auto _ : state) {
-      kin::forwardKinematics(robot.model, robot.configs[i], data);
-      kin::jacobianBase(robot.model, data, jacobian);
-      benchmark::DoNotOptimize(jacobian);
-      benchmark::ClobberMemory();
-      i = (i + 1) % robot.configs.size();
-    }
-    state.SetLabel("forwardKinematics + jacobianBase");
-  });
-  benchmark::RegisterBenchmark((prefix + "jacobian/kdl").c_str(), [&robot](benchmark::State& state) {
-    KDL::ChainJntToJacSolver solver(robot.chain);
-    KDL::Jacobian jacobian(robot.chain.getNrOfJoints());
-    size_t i = 0;
-    for (auto _ : state) {
-      solver.JntToJac(robot.configs_kdl[i], jacobian);
-      benchmark::DoNotOptimize(jacobian.data.data());
-      benchmark::ClobberMemory();
-      i = (i + 1) % robot.configs.size();
-    }
-    state.SetLabel("ChainJntToJacSolver::JntToJac (includes its own forward pass)");
-  });
+  registerJacobianPair(prefix + "jacobian", robot);
 }
 
 }  // namespace teleop::bench

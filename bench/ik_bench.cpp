@@ -3,13 +3,12 @@
 
 #include <benchmark/benchmark.h>
 
-#include <memory>
-
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/chainiksolvervel_wdls.hpp>
+#include <memory>
 
 #include "benchmarks.hpp"
 #include "kdl_chain.hpp"
@@ -128,20 +127,21 @@ SolveStats projectStats(const BenchRobot& robot, const ik::SlaveIkParams& params
 void registerSlaveIk(const std::string& name, const BenchRobot& robot, const ik::SlaveIkParams& params,
                      bool with_stats, const std::string& label) {
   const SolveStats stats = with_stats ? projectStats(robot, params) : SolveStats{};
-  benchmark::RegisterBenchmark(name.c_str(), [&robot, params, stats, with_stats, label](benchmark::State& state) {
-    ik::SlaveIk solver(robot.model, params);
-    kin::JointVector q;
-    size_t i = 0;
-    for (auto _ : state) {
-      const IkProblem& problem = robot.problems[i];
-      q = problem.seed;
-      benchmark::DoNotOptimize(solver.solve(problem.base_T_target, q));
-      benchmark::DoNotOptimize(q);
-      i = (i + 1) % robot.problems.size();
-    }
-    if (with_stats) setCounters(state, stats);
-    state.SetLabel(label);
-  });
+  benchmark::RegisterBenchmark(name.c_str(),
+                               [&robot, params, stats, with_stats, label](benchmark::State& state) {
+                                 ik::SlaveIk solver(robot.model, params);
+                                 kin::JointVector q;
+                                 size_t i = 0;
+                                 for (auto _ : state) {
+                                   const IkProblem& problem = robot.problems[i];
+                                   q = problem.seed;
+                                   benchmark::DoNotOptimize(solver.solve(problem.base_T_target, q));
+                                   benchmark::DoNotOptimize(q);
+                                   i = (i + 1) % robot.problems.size();
+                                 }
+                                 if (with_stats) setCounters(state, stats);
+                                 state.SetLabel(label);
+                               });
 }
 
 enum class KdlVelocity { kPinv, kWdls };
@@ -151,7 +151,8 @@ std::unique_ptr<KDL::ChainIkSolverVel> makeVelocitySolver(const KDL::Chain& chai
   return makeWdls(chain);
 }
 
-void registerKdlStep(const std::string& name, const BenchRobot& robot, KdlVelocity kind, const std::string& label) {
+void registerKdlStep(const std::string& name, const BenchRobot& robot, KdlVelocity kind,
+                     const std::string& label) {
   benchmark::RegisterBenchmark(name.c_str(), [&robot, kind, label](benchmark::State& state) {
     auto velocity_solver = makeVelocitySolver(robot.chain, kind);
     KdlNewtonStep step(robot.chain, *velocity_solver);
@@ -168,12 +169,14 @@ void registerKdlStep(const std::string& name, const BenchRobot& robot, KdlVeloci
   });
 }
 
-void registerKdlNr(const std::string& name, const BenchRobot& robot, KdlVelocity kind, const std::string& label) {
+void registerKdlNr(const std::string& name, const BenchRobot& robot, KdlVelocity kind,
+                   const std::string& label) {
   SolveStats stats;
   {
     auto velocity_solver = makeVelocitySolver(robot.chain, kind);
     KDL::ChainFkSolverPos_recursive fk(robot.chain);
-    KDL::ChainIkSolverPos_NR solver(robot.chain, fk, *velocity_solver, static_cast<unsigned>(kMaxIterations), kNrEps);
+    KDL::ChainIkSolverPos_NR solver(robot.chain, fk, *velocity_solver, static_cast<unsigned>(kMaxIterations),
+                                    kNrEps);
     KDL::JntArray q_kdl(robot.chain.getNrOfJoints());
     stats = measureStats(robot, [&](const IkProblem& problem, kin::JointVector& q_out) {
       solver.CartToJnt(problem.seed_kdl, problem.base_T_target_kdl, q_kdl);
@@ -184,7 +187,8 @@ void registerKdlNr(const std::string& name, const BenchRobot& robot, KdlVelocity
   benchmark::RegisterBenchmark(name.c_str(), [&robot, kind, stats, label](benchmark::State& state) {
     auto velocity_solver = makeVelocitySolver(robot.chain, kind);
     KDL::ChainFkSolverPos_recursive fk(robot.chain);
-    KDL::ChainIkSolverPos_NR solver(robot.chain, fk, *velocity_solver, static_cast<unsigned>(kMaxIterations), kNrEps);
+    KDL::ChainIkSolverPos_NR solver(robot.chain, fk, *velocity_solver, static_cast<unsigned>(kMaxIterations),
+                                    kNrEps);
     KDL::JntArray q(robot.chain.getNrOfJoints());
     size_t i = 0;
     for (auto _ : state) {
@@ -227,23 +231,29 @@ void registerKdlLma(const std::string& name, const BenchRobot& robot, const std:
 }
 
 void registerProjectDlsSolve(const std::string& name, const BenchRobot& robot, const std::string& label) {
-  registerSlaveIk(name, robot, slaveParams(ik::SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, kMaxIterations),
-                  true, label);
+  registerSlaveIk(name, robot,
+                  slaveParams(ik::SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, kMaxIterations), true,
+                  label);
 }
 
-void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam, const config::DeploymentConfig& deployment) {
-  using ik::SlaveIkMethod;
-  // One velocity-IK step: SlaveIk with max_iterations = 1 (FK, e_w, J_w and its SVD, rule, step
-  // clamp, q += dq, limit clamp, FK, e_w) vs one KDL Newton step (KdlNewtonStep).
-  registerSlaveIk("titan/ik_step_pinv/project", titan, slaveParams(SlaveIkMethod::kPseudoInverse, 0.0, 1), false,
-                  "SlaveIk pinv, max_iterations 1");
-  registerKdlStep("titan/ik_step_pinv/kdl", titan, KdlVelocity::kPinv, "FK + ChainIkSolverVel_pinv + FK");
-  registerSlaveIk("titan/ik_step_dls/project", titan,
-                  slaveParams(SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, 1), false,
+void registerDlsStepPair(const std::string& case_name, const BenchRobot& robot) {
+  registerSlaveIk(case_name + "/project", robot,
+                  slaveParams(ik::SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, 1), false,
                   "SlaveIk dls, max_iterations 1");
-  registerKdlStep("titan/ik_step_dls/kdl", titan, KdlVelocity::kWdls,
+  registerKdlStep(case_name + "/kdl", robot, KdlVelocity::kWdls,
                   "FK + ChainIkSolverVel_wdls (adaptive damping: KDL has no constant-damping solver) + FK");
-  registerSlaveIk("titan/ik_step_adaptive/project", titan, slaveParams(SlaveIkMethod::kAdaptiveDamping, 0.0, 1), false,
+}
+
+void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam) {
+  using ik::SlaveIkMethod;
+  // One velocity-IK step: SlaveIk with max_iterations = 1 (FK, e_w, J_w and its decomposition, rule, step
+  // clamp, q += dq, limit clamp, FK, e_w) vs one KDL Newton step (KdlNewtonStep).
+  registerSlaveIk("titan/ik_step_pinv/project", titan, slaveParams(SlaveIkMethod::kPseudoInverse, 0.0, 1),
+                  false, "SlaveIk pinv, max_iterations 1");
+  registerKdlStep("titan/ik_step_pinv/kdl", titan, KdlVelocity::kPinv, "FK + ChainIkSolverVel_pinv + FK");
+  registerDlsStepPair("titan/ik_step_dls", titan);
+  registerSlaveIk("titan/ik_step_adaptive/project", titan,
+                  slaveParams(SlaveIkMethod::kAdaptiveDamping, 0.0, 1), false,
                   "SlaveIk adaptive_dls, max_iterations 1");
   registerKdlStep("titan/ik_step_adaptive/kdl", titan, KdlVelocity::kWdls, "FK + ChainIkSolverVel_wdls + FK");
 
@@ -251,7 +261,8 @@ void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam, const 
   registerSlaveIk("titan/ik_position_pinv/project", titan,
                   slaveParams(SlaveIkMethod::kPseudoInverse, 0.0, kMaxIterations), true,
                   "SlaveIk pinv to tolerance (cut-off 25, halving, step clamp, joint limits)");
-  registerKdlNr("titan/ik_position_pinv/kdl", titan, KdlVelocity::kPinv, "ChainIkSolverPos_NR + ChainIkSolverVel_pinv");
+  registerKdlNr("titan/ik_position_pinv/kdl", titan, KdlVelocity::kPinv,
+                "ChainIkSolverPos_NR + ChainIkSolverVel_pinv");
   registerSlaveIk("titan/ik_position_adaptive/project", titan,
                   slaveParams(SlaveIkMethod::kAdaptiveDamping, 0.0, kMaxIterations), true,
                   "SlaveIk adaptive_dls to tolerance");
@@ -259,40 +270,49 @@ void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam, const 
                 "ChainIkSolverPos_NR + ChainIkSolverVel_wdls (same adaptive-damping rule)");
   registerProjectDlsSolve("titan/ik_position_dls/project", titan, "SlaveIk dls lambda 0.05 m to tolerance");
   registerKdlLma("titan/ik_position_dls/kdl", titan, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
-  // The deployment's slave IK (config/deployments/local.yaml): the seed's lambda = 3.5. KDL has
-  // no constant-damping solver, so this case is project-only.
-  registerSlaveIk("titan/ik_position_dls_deployment/project", titan, deployment.slave.ik, true,
-                  "SlaveIk with the deployment's params (dls, lambda 3.5) to tolerance");
+  // The seed's lambda = 3.5 (chapter 6.2). KDL has no constant-damping solver, so this case is
+  // project-only.
+  registerSlaveIk("titan/ik_position_dls_seed/project", titan,
+                  slaveParams(SlaveIkMethod::kDampedLeastSquares, 3.5, kMaxIterations), true,
+                  "SlaveIk dls lambda 3.5 (the seed's chapter 6.2) to tolerance");
 
   // WAM: one MasterIk sub-step (1 ms, constraints as in wam_constraints.yaml) vs one KDL step.
-  ik::MasterIkParams master_params = config::loadMasterIkParams(sourcePath("config/master/wam_constraints.yaml"));
+  ik::MasterIkParams master_params =
+      config::loadMasterIkParams(sourcePath("config/master/wam_constraints.yaml"));
   master_params.substeps = 1;
-  for (const ik::MasterIkLaw law : {ik::MasterIkLaw::kJacobianTranspose, ik::MasterIkLaw::kDampedLeastSquares}) {
+  for (const ik::MasterIkLaw law :
+       {ik::MasterIkLaw::kJacobianTranspose, ik::MasterIkLaw::kDampedLeastSquares}) {
     ik::MasterIkParams params = master_params;
     params.law = law;
     const std::string law_name = ik::toString(law);
-    benchmark::RegisterBenchmark(("wam/ik_step_" + law_name + "/project").c_str(),
-                                 [&wam, params, law_name](benchmark::State& state) {
-                                   ik::MasterIk solver(wam.model, params);
-                                   constexpr double kSubstepDt = 0.001;  // one 1 ms sub-step
-                                   kin::JointVector q;
-                                   size_t i = 0;
-                                   for (auto _ : state) {
-                                     const IkProblem& problem = wam.problems[i];
-                                     q = problem.seed;
-                                     benchmark::DoNotOptimize(solver.step(problem.base_T_target, kSubstepDt, q));
-                                     benchmark::DoNotOptimize(q);
-                                     i = (i + 1) % wam.problems.size();
-                                   }
-                                   state.SetLabel("MasterIk::step, " + law_name + " law, substeps 1");
-                                 });
+    benchmark::RegisterBenchmark(
+        ("wam/ik_step_" + law_name + "/project").c_str(), [&wam, params, law_name](benchmark::State& state) {
+          ik::MasterIk solver(wam.model, params);
+          constexpr double kSubstepDt = 0.001;  // one 1 ms sub-step
+          kin::JointVector q;
+          size_t i = 0;
+          for (auto _ : state) {
+            const IkProblem& problem = wam.problems[i];
+            q = problem.seed;
+            benchmark::DoNotOptimize(solver.step(problem.base_T_target, kSubstepDt, q));
+            benchmark::DoNotOptimize(q);
+            i = (i + 1) % wam.problems.size();
+          }
+          state.SetLabel("MasterIk::step, " + law_name + " law, substeps 1");
+        });
   }
   registerKdlStep("wam/ik_step_transpose/kdl", wam, KdlVelocity::kPinv, "FK + ChainIkSolverVel_pinv + FK");
   registerKdlStep("wam/ik_step_dls/kdl", wam, KdlVelocity::kWdls, "FK + ChainIkSolverVel_wdls + FK");
-  // WAM position IK: the project has no position solver for the 7-joint master (MasterIk is a
-  // per-cycle tracker; see cycle_bench.cpp "wam/master_ik_step"), so these are KDL-only.
-  registerKdlNr("wam/ik_position_nr/kdl", wam, KdlVelocity::kPinv, "ChainIkSolverPos_NR + ChainIkSolverVel_pinv");
-  registerKdlLma("wam/ik_position_lma/kdl", wam, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
+  // WAM position IK as a plain 7-joint chain (no constraints, minimum-norm steps): SlaveIk works
+  // on any chain of 6 to 12 joints.
+  registerSlaveIk("wam/ik_position_pinv/project", wam,
+                  slaveParams(SlaveIkMethod::kPseudoInverse, 0.0, kMaxIterations), true,
+                  "SlaveIk pinv (7 joints, minimum norm) to tolerance");
+  registerKdlNr("wam/ik_position_pinv/kdl", wam, KdlVelocity::kPinv,
+                "ChainIkSolverPos_NR + ChainIkSolverVel_pinv");
+  registerProjectDlsSolve("wam/ik_position_dls/project", wam,
+                          "SlaveIk dls lambda 0.05 m (7 joints) to tolerance");
+  registerKdlLma("wam/ik_position_dls/kdl", wam, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
 }
 
 }  // namespace teleop::bench

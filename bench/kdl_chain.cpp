@@ -1,10 +1,9 @@
 #include "kdl_chain.hpp"
 
-#include <stdexcept>
-#include <string>
-
 #include <kdl/joint.hpp>
 #include <kdl/segment.hpp>
+#include <stdexcept>
+#include <string>
 
 namespace teleop::bench {
 
@@ -36,8 +35,9 @@ KDL::JntArray toKdl(const kin::JointVector& q) {
 KDL::Frame toKdl(const kin::Transform& a_T_b) {
   const Eigen::Matrix3d& r = a_T_b.linear();
   const Eigen::Vector3d& p = a_T_b.translation();
-  return KDL::Frame(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
-                    KDL::Vector(p.x(), p.y(), p.z()));
+  return KDL::Frame(
+      KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
+      KDL::Vector(p.x(), p.y(), p.z()));
 }
 
 kin::Transform fromKdl(const KDL::Frame& a_T_b) {

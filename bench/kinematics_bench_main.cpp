@@ -59,9 +59,10 @@ int main(int argc, char** argv) {
   bool all_agree = true;
   for (const BenchRobot& robot : robots) {
     const Agreement agreement = checkAgreement(robot);
-    std::fprintf(stderr, "agreement %-10s FK max |diff| %.3g, Jacobian max |diff| %.3g over %zu configs: %s\n",
-                 robot.name.c_str(), agreement.fk_max_error, agreement.jacobian_max_error, robot.configs.size(),
-                 agreement.ok() ? "ok" : "MISMATCH");
+    std::fprintf(stderr,
+                 "agreement %-10s FK max |diff| %.3g, Jacobian max |diff| %.3g over %zu configs: %s\n",
+                 robot.name.c_str(), agreement.fk_max_error, agreement.jacobian_max_error,
+                 robot.configs.size(), agreement.ok() ? "ok" : "MISMATCH");
     all_agree = all_agree && agreement.ok();
   }
   if (!all_agree) {
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   try {
     registerFkJacobianBenchmarks(robots[0]);
     registerFkJacobianBenchmarks(robots[1]);
-    registerIkBenchmarks(robots[0], robots[1], *deployment);
+    registerIkBenchmarks(robots[0], robots[1]);
     registerCycleBenchmarks(robots[0], robots[1], *deployment);
     registerGrowthBenchmarks(growth);
   } catch (const std::exception& error) {

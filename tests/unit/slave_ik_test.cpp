@@ -181,17 +181,6 @@ TEST(SlaveIkParams, MethodNamesRoundTrip) {
   EXPECT_FALSE(slaveIkMethodFromString("newton").has_value());
 }
 
-TEST(SlaveIk, RejectsAChainThatIsNotSixJoints) {
-  std::vector<kin::DhRow> rows;
-  std::vector<kin::JointLimits> limits;
-  for (int j = 0; j < 7; ++j) {
-    rows.push_back({"f" + std::to_string(j), 0.3, M_PI / 2, 0.0, 0.0, j});
-    limits.push_back({-3.0, 3.0, 1.0});
-  }
-  const kin::ChainModel seven("seven", rows, limits);
-  EXPECT_THROW(SlaveIk(seven, SlaveIkParams{}), std::invalid_argument);
-}
-
 // ---------------------------------------------------------------- one step against the equations
 
 // With one iteration and no step clamp, each rule's step must equal its equation evaluated here

@@ -31,19 +31,23 @@ bool isRigid(const kin::Transform& base_T_target) {
 SlaveIk::SlaveIk(const kin::ChainModel& model, const SlaveIkParams& params)
     : model_(model),
       params_(params),
+      joint_count_(model.jointCount()),
       q_min_(model.positionMin()),
       q_max_(model.positionMax()),
       data_(model_),
-      jacobian_(6, model.jointCount()),
-      svd_(kTaskDim, kTaskDim, Eigen::ComputeFullU | Eigen::ComputeFullV) {
+      jacobian_(kTaskDim, model.jointCount()),
+      jacobian_w_(kTaskDim, model.jointCount()),
+      eigen_(kTaskDim),
+      step_(model.jointCount()) {
   params_.validate();
-  if (model_.jointCount() != kTaskDim)
-    throw std::invalid_argument("SlaveIk: chain '" + model_.name() + "' has " +
-                                std::to_string(model_.jointCount()) +
-                                " joints; the slave IK needs exactly 6 (square Jacobian)");
+  if (joint_count_ < kTaskDim)
+    throw std::invalid_argument("SlaveIk: chain '" + model_.name() + "' has " + std::to_string(joint_count_) +
+                                " joints; the slave IK tracks a full 6-D pose and needs at least 6");
   const double w = params_.orientation_weight;
   task_weight_ << 1.0, 1.0, 1.0, w, w, w;
   jacobian_w_.setZero();
+  gram_.setZero();
+  sigma_sq_.setZero();
   error_w_.setZero();
   step_.setZero();
 }
@@ -57,60 +61,72 @@ double SlaveIk::taskError(const kin::Transform& base_T_target, const kin::JointV
 void SlaveIk::weightedJacobian(Decomposition decomposition) {
   kin::jacobianBase(model_, data_, jacobian_);
   jacobian_w_ = task_weight_.asDiagonal() * jacobian_;
-  // The SVD is most of an iteration's cost: the vectors only for the rules that step along them,
-  // the values alone when only the conditioning is reported, nothing otherwise.
-  if (decomposition == Decomposition::kFull) svd_.compute(jacobian_w_, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  if (decomposition == Decomposition::kSingularValues) svd_.compute(jacobian_w_, 0);
+  if (decomposition == Decomposition::kNone) return;
+  // J_w = U S V^T gives J_w J_w^T = U S^2 U^T: a 6x6 symmetric eigenproblem whatever N is, about
+  // a third of the cost of an SVD of J_w. The rules that step along U need the vectors; dls and
+  // transpose only report the conditioning.
+  gram_.noalias() = jacobian_w_ * jacobian_w_.transpose();
+  eigen_.compute(gram_,
+                 decomposition == Decomposition::kFull ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+  sigma_sq_ = eigen_.eigenvalues().cwiseMax(0.0);  // rounding can leave a zero eigenvalue slightly negative
+}
+
+void SlaveIk::stepAlongSingularDirections(const Vector6d& gain) {
+  const Matrix6d& u = eigen_.eigenvectors();
+  const Vector6d task_coefficients = gain.cwiseProduct(u.transpose() * error_w_);
+  step_.noalias() = jacobian_w_.transpose() * (u * task_coefficients);
 }
 
 bool SlaveIk::pseudoInverseStep() {
-  // Section 4.2.1: J^+ = V W^+ U^T (eq 4.6) with singular values below sigma_max / 25 dropped.
-  const Vector6d& sigma = svd_.singularValues();
-  const double cut = sigma(0) / params_.condition_number_cutoff;
-  Vector6d sigma_inv;
+  // Section 4.2.1: J^+ = V W^+ U^T (eq 4.6) with singular values below sigma_max / 25 dropped;
+  // V W^+ = J^T U W^+2, so the step needs U and the singular values only.
+  const double cut = std::sqrt(sigma_sq_(kTaskDim - 1)) / params_.condition_number_cutoff;
+  Vector6d gain;
   bool dropped = false;
   for (int i = 0; i < kTaskDim; ++i) {
-    if (sigma(i) > cut && sigma(i) > 0.0) {
-      sigma_inv(i) = 1.0 / sigma(i);
+    const double sigma = std::sqrt(sigma_sq_(i));
+    if (sigma > cut && sigma > 0.0) {
+      gain(i) = 1.0 / sigma_sq_(i);
     } else {
-      sigma_inv(i) = 0.0;
+      gain(i) = 0.0;
       dropped = true;
     }
   }
-  const Vector6d dq_full = svd_.matrixV() * sigma_inv.cwiseProduct(svd_.matrixU().transpose() * error_w_);
+  stepAlongSingularDirections(gain);
   // e_p = |(I - J J^+) dx|; halving dx halves e_p, so halve until e_p <= e (seed's steps 5-6).
-  const double e_p = (error_w_ - jacobian_w_ * dq_full).norm();
+  const double e_p = (error_w_ - jacobian_w_ * step_).norm();
   double scale = 1.0;
   int halvings = 0;
   while (e_p * scale > params_.tolerance && halvings < params_.max_halvings) {
     scale *= 0.5;
     ++halvings;
   }
-  step_ = scale * dq_full;  // theta += J^+ dx
+  step_ *= scale;  // theta += J^+ dx
   return dropped || halvings > 0;
 }
 
 bool SlaveIk::dampedLeastSquaresStep() {
   // eq 4.11: dq = J^T (J J^T + lambda^2 I)^-1 e; the 6x6 matrix is SPD for lambda > 0.
   const double lambda2 = params_.damping * params_.damping;
-  Matrix6d damped = jacobian_w_ * jacobian_w_.transpose();
+  Matrix6d damped;
+  damped.noalias() = jacobian_w_ * jacobian_w_.transpose();
   damped.diagonal().array() += lambda2;
   llt_.compute(damped);
-  step_ = jacobian_w_.transpose() * llt_.solve(error_w_);
+  step_.noalias() = jacobian_w_.transpose() * llt_.solve(error_w_);
   return true;  // constant damping shortens every step
 }
 
 bool SlaveIk::transposeStep() {
   // eq 4.18: dq = alpha J^T K e with K = I on the weighted task. Buss's alpha minimises the
   // linearised error |e - alpha J J^T e|, so each step cannot increase it (to first order).
-  const Vector6d jt_e_image = jacobian_w_ * (jacobian_w_.transpose() * error_w_);  // J J^T e
+  step_.noalias() = jacobian_w_.transpose() * error_w_;
+  const Vector6d jt_e_image = jacobian_w_ * step_;  // J J^T e
   const double denominator = jt_e_image.squaredNorm();
   if (!(denominator > std::numeric_limits<double>::min())) {
     step_.setZero();  // e in N(J^T): the deadlock the seed describes after eq 4.20
     return false;
   }
-  const double alpha = params_.transpose_gain * error_w_.dot(jt_e_image) / denominator;
-  step_ = alpha * (jacobian_w_.transpose() * error_w_);
+  step_ *= params_.transpose_gain * error_w_.dot(jt_e_image) / denominator;
   return false;
 }
 
@@ -118,8 +134,7 @@ bool SlaveIk::adaptiveDampingStep() {
   // eq 4.12 with lambda^2 = 0 for sigma_min >= eps, else (1 - (sigma_min/eps)^2) lambda_max^2
   // (Nakamura & Hanafusa 1986; Maciejewski & Klein 1988): exact pseudo-inverse away from
   // singularities, damping that grows smoothly to lambda_max as sigma_min -> 0.
-  const Vector6d& sigma = svd_.singularValues();
-  const double sigma_min = sigma(kTaskDim - 1);
+  const double sigma_min = minSingularValue();
   const double eps = params_.singular_threshold;
   double lambda2 = 0.0;
   if (sigma_min < eps) {
@@ -128,10 +143,10 @@ bool SlaveIk::adaptiveDampingStep() {
   }
   Vector6d gain;
   for (int i = 0; i < kTaskDim; ++i) {
-    const double denominator = sigma(i) * sigma(i) + lambda2;
-    gain(i) = denominator > 0.0 ? sigma(i) / denominator : 0.0;
+    const double denominator = sigma_sq_(i) + lambda2;
+    gain(i) = denominator > 0.0 ? 1.0 / denominator : 0.0;
   }
-  step_ = svd_.matrixV() * gain.cwiseProduct(svd_.matrixU().transpose() * error_w_);
+  stepAlongSingularDirections(gain);
   return lambda2 > 0.0;
 }
 
@@ -139,7 +154,7 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   SolveResult result;
   result.status = SolveStatus::kNotConverged;
   result.residual = std::numeric_limits<double>::infinity();
-  if (q.size() != kTaskDim || !q.allFinite() || !isRigid(base_T_target)) return result;
+  if (q.size() != joint_count_ || !q.allFinite() || !isRigid(base_T_target)) return result;
 
   // A seed outside the limits is first brought inside them.
   bool last_step_clamped = (q.array() < q_min_.array()).any() || (q.array() > q_max_.array()).any();
@@ -149,21 +164,30 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   double min_sigma = std::numeric_limits<double>::infinity();
   double residual = taskError(base_T_target, q);
   int iterations = 0;
-  // pinv and adaptive damping step along the singular vectors; dls and transpose only report the
-  // conditioning, taken once at the seed (a solve moves the joints little).
-  const bool step_uses_svd =
+  // pinv and adaptive damping step along the singular directions; dls and transpose only report
+  // the conditioning, taken once at the seed (a solve moves the joints little).
+  const bool step_uses_directions =
       params_.method == SlaveIkMethod::kPseudoInverse || params_.method == SlaveIkMethod::kAdaptiveDamping;
   while (residual > params_.tolerance && iterations < params_.max_iterations) {
-    const bool need_svd = step_uses_svd || iterations == 0;
-    weightedJacobian(step_uses_svd ? Decomposition::kFull
-                                   : (iterations == 0 ? Decomposition::kSingularValues : Decomposition::kNone));
-    if (need_svd) min_sigma = std::min(min_sigma, svd_.singularValues()(kTaskDim - 1));
+    const Decomposition decomposition =
+        step_uses_directions ? Decomposition::kFull
+                             : (iterations == 0 ? Decomposition::kSingularValues : Decomposition::kNone);
+    weightedJacobian(decomposition);
+    if (decomposition != Decomposition::kNone) min_sigma = std::min(min_sigma, minSingularValue());
     bool step_limited = false;
     switch (params_.method) {
-      case SlaveIkMethod::kPseudoInverse: step_limited = pseudoInverseStep(); break;
-      case SlaveIkMethod::kDampedLeastSquares: step_limited = dampedLeastSquaresStep(); break;
-      case SlaveIkMethod::kJacobianTranspose: step_limited = transposeStep(); break;
-      case SlaveIkMethod::kAdaptiveDamping: step_limited = adaptiveDampingStep(); break;
+      case SlaveIkMethod::kPseudoInverse:
+        step_limited = pseudoInverseStep();
+        break;
+      case SlaveIkMethod::kDampedLeastSquares:
+        step_limited = dampedLeastSquaresStep();
+        break;
+      case SlaveIkMethod::kJacobianTranspose:
+        step_limited = transposeStep();
+        break;
+      case SlaveIkMethod::kAdaptiveDamping:
+        step_limited = adaptiveDampingStep();
+        break;
     }
     if (!step_.allFinite()) step_.setZero();  // defensive: never let a NaN reach q
     const double largest = step_.cwiseAbs().maxCoeff();
@@ -180,8 +204,9 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
     if (step_.norm() < kVanishingStep) break;
   }
   if (iterations == 0) {
-    weightedJacobian(Decomposition::kSingularValues);  // report the conditioning of the seed even when no step was needed
-    min_sigma = svd_.singularValues()(kTaskDim - 1);
+    weightedJacobian(
+        Decomposition::kSingularValues);  // report the conditioning of the seed even when no step was needed
+    min_sigma = minSingularValue();
   }
 
   result.residual = residual;

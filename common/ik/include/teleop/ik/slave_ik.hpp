@@ -1,7 +1,8 @@
 #pragma once
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
+#include <cmath>
 
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/ik/solve_result.hpp"
@@ -11,11 +12,12 @@
 
 namespace teleop::ik {
 
-/// Inverse kinematics of a non-redundant 6-joint slave (the Titan II): iterates the joint vector
-/// from a seed toward a full 6-D target pose (position and orientation) with the update rule
-/// chosen in SlaveIkParams::method. See docs/ik_slave.md.
+/// Inverse kinematics of a slave chain of 6 to kin::kMaxJoints joints (the Titan II has 6): iterates
+/// the joint vector from a seed toward a full 6-D target pose (position and orientation) with the
+/// update rule chosen in SlaveIkParams::method. On a chain of more than 6 joints every rule gives
+/// the minimum-norm step (the redundancy is not used for a secondary task). See docs/ik_slave.md.
 ///
-/// Every rule, each iteration: FK -> weighted error e_w -> Jacobian J_w (base frame) -> dq ->
+/// Every rule, each iteration: FK -> weighted error e_w -> Jacobian J_w (6xN, base frame) -> dq ->
 /// scale dq so max |dq_i| <= max_step_rad -> q += dq -> clamp q to the model's position limits.
 /// Stops when |e_w| <= tolerance, after max_iterations steps, or when the step vanishes.
 ///
@@ -23,8 +25,8 @@ namespace teleop::ik {
 /// One object per thread (solve() uses the workspace).
 class SlaveIk {
  public:
-  /// Throws std::invalid_argument if params are invalid or the model does not have 6 joints.
-  /// Set-up only (allocates).
+  /// Throws std::invalid_argument if params are invalid or the model has fewer than 6 joints (a
+  /// full 6-D pose needs at least 6). Set-up only (allocates).
   SlaveIk(const kin::ChainModel& model, const SlaveIkParams& params);
 
   /// Moves q (in/out, [rad], seed on entry) toward a configuration whose EE pose is
@@ -47,29 +49,38 @@ class SlaveIk {
   /// Weighted error e_w and its norm at q (forward kinematics into data_).
   double taskError(const kin::Transform& base_T_target, const kin::JointVector& q);
   enum class Decomposition { kNone, kSingularValues, kFull };
-  /// Fills jacobian_w_ (weighted) at the current data_, and svd_ as asked.
+  /// Fills jacobian_w_ (weighted) at the current data_ and, as asked, the eigen-decomposition
+  /// J_w J_w^T = U diag(sigma^2) U^T (sigma_sq_ ascending, eigen_ holding U).
   void weightedJacobian(Decomposition decomposition);
+  /// Smallest singular value of J_w, from the last decomposition.
+  double minSingularValue() const { return std::sqrt(sigma_sq_(0)); }
 
-  // One step per rule, from error_w_ and jacobian_w_/svd_; each writes step_ and returns true
-  // when damping, cut-off or halving limited it.
+  // One step per rule, from error_w_ and jacobian_w_/the decomposition; each writes step_ and
+  // returns true when damping, cut-off or halving limited it.
   bool pseudoInverseStep();
   bool dampedLeastSquaresStep();
   bool transposeStep();
   bool adaptiveDampingStep();
+  /// step_ = J_w^T U diag(gain) U^T e_w: with gain_i = 1 / sigma_i^2 this is J^+ e (eq 4.6),
+  /// with 1 / (sigma_i^2 + lambda^2) the damped step (eq 4.12).
+  void stepAlongSingularDirections(const Vector6d& gain);
 
   kin::ChainModel model_;
   SlaveIkParams params_;
+  int joint_count_;
   kin::JointVector q_min_, q_max_;
   Vector6d task_weight_;  ///< diag(1, 1, 1, w, w, w)
 
   // Workspace (allocated here, reused by solve()).
   kin::ChainData data_;
   kin::Jacobian jacobian_;
-  Matrix6d jacobian_w_;
-  Eigen::JacobiSVD<Matrix6d> svd_;
+  kin::Jacobian jacobian_w_;
+  Matrix6d gram_;  ///< J_w J_w^T
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eigen_;
+  Vector6d sigma_sq_;  ///< eigenvalues of J_w J_w^T (squared singular values of J_w), ascending, >= 0
   Eigen::LLT<Matrix6d> llt_;
   Vector6d error_w_;
-  Vector6d step_;
+  kin::JointVector step_;
 };
 
 }  // namespace teleop::ik
