@@ -126,10 +126,13 @@ int SlaveStation::run() {
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.rate_hz));
   constexpr auto kShutdownPoll = std::chrono::milliseconds(50);
   auto last_cycle = Clock::now();
+  bool last_cycle_had_command = false;
   std::uint64_t cycles = 0;
   publishStatus(transport::wallClockNs(), true);
   while (!station::ShutdownSignal::requested()) {
-    const auto next_tick = last_cycle + period;
+    // While commands stream in, the watchdog waits half a period longer, so that a command a
+    // little late does not get an extra cycle (and joint-state sample) just before it.
+    const auto next_tick = last_cycle + (last_cycle_had_command ? period + period / 2 : period);
     const bool arrived = command_sub_.waitUntil(std::min(next_tick, Clock::now() + kShutdownPoll));
     const auto now = Clock::now();
     if (!arrived && now < next_tick) continue;
@@ -140,6 +143,7 @@ int SlaveStation::run() {
     ++cycles;
     const std::int64_t now_ns = transport::wallClockNs();
     handleOperatorCommands();
+    last_cycle_had_command = arrived;
     handleCartesianCommand(now_ns);
     controller_.update(now_ns, dt, q_setpoint_);
     driver_->command(q_setpoint_, dt);

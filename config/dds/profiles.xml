@@ -46,9 +46,9 @@
     <!-- Streams at the 10 ms control period (seed ch. 6). A late or lost sample is replaced by
          the next one, and a CartesianCommand carries the absolute target pose, so retransmission
          would only deliver stale data: best effort, keep last 1, volatile.
-         ASSUMPTION: deadline 30 ms = 3 periods of 10 ms; readers count missed deadlines so a
-         station can hold the slave when its input stream goes quiet. A writer must offer a
-         deadline no longer than the reader's, or the two do not match. -->
+         No deadline QoS: Fast DDS restarts a deadline timer on every sample, which wakes its
+         event thread; at 1 kHz that cost 30-40 % of each station's CPU (docs/benchmarks_latency.md).
+         The stations detect a quiet stream themselves (StreamGuard, command and master timeouts). -->
     <data_writer profile_name="teleop_stream_writer">
       <topic>
         <historyQos>
@@ -63,12 +63,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
     </data_writer>
 
@@ -86,12 +80,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
     </data_reader>
 

@@ -348,21 +348,6 @@ TEST(Transport, LateStatusReaderGetsTheLastReportOfEachStation) {
   EXPECT_FALSE(subscriber.take(extra));
 }
 
-TEST(Transport, ReaderCountsMissedDeadlinesWhenTheStreamStops) {
-  Participant sender(makeConfig(190));
-  Participant receiver(makeConfig(190));
-  Publisher<msg::JointState> publisher(sender, topics::kMasterJointState);
-  Subscriber<msg::JointState> subscriber(receiver, topics::kMasterJointState);
-  msg::JointState sample;
-  sample.position(std::vector<double>(7, 0.1));
-  msg::JointState received;
-  ASSERT_TRUE(publishUntilReceived<msg::JointState>(
-      publisher, subscriber, sample, [](const msg::JointState&) { return true; }, received));
-  const std::uint64_t before = subscriber.missedDeadlineCount();
-  // No more writes: the reader's deadline (profile: 3 periods) must expire.
-  EXPECT_TRUE(waitUntil([&] { return subscriber.missedDeadlineCount() > before; }));
-}
-
 // ---------------------------------------------------------------- isolation
 
 TEST(Transport, DifferentTopicPrefixesDoNotSeeEachOther) {

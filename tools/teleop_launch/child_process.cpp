@@ -30,6 +30,14 @@ ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& arg
     ::dup2(log_fd, STDERR_FILENO);
     ::close(log_fd);
     ::setpgid(0, 0);  // its own group: a Ctrl-C at the terminal reaches the launcher, which stops it
+    // Stop signals stay blocked (and pending) until the station installs its handler
+    // (ShutdownSignal::install unblocks them): a stop right after the start is then a clean
+    // stop, not death by the default action while the program is still loading.
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    ::sigprocmask(SIG_BLOCK, &stop_signals, nullptr);
     ::execv(args[0], args.data());
     const std::string message = "cannot execute " + argv[0] + ": " + std::strerror(errno) + "\n";
     (void)!::write(STDERR_FILENO, message.c_str(), message.size());

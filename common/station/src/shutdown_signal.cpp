@@ -3,6 +3,8 @@
 #include <atomic>
 #include <csignal>
 
+#include <pthread.h>
+
 namespace teleop::station {
 namespace {
 
@@ -18,6 +20,13 @@ void ShutdownSignal::install() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // teleop-launch starts its children with both signals blocked, so that a stop sent before
+  // this point stays pending instead of killing the process: delivered now, it is a clean stop.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_UNBLOCK, &stop_signals, nullptr);
 }
 
 bool ShutdownSignal::requested() { return g_stop_requested.load(); }

@@ -4,7 +4,6 @@
 #include <mutex>
 #include <string>
 
-#include <fastdds/dds/core/status/DeadlineMissedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -34,7 +33,6 @@ class Subscriber {
     eprosima::fastdds::dds::Topic& topic = participant_.topic(spec);
     const eprosima::fastdds::dds::StatusMask mask =
         eprosima::fastdds::dds::StatusMask::data_available() <<
-        eprosima::fastdds::dds::StatusMask::requested_deadline_missed() <<
         eprosima::fastdds::dds::StatusMask::subscription_matched();
     reader_ = participant_.subscriber().create_datareader(
         &topic, readerQos(participant_, spec), &listener_, mask);
@@ -70,8 +68,6 @@ class Subscriber {
   std::uint64_t rejectedCount() const { return rejected_.load(); }
   /// Samples dropped from a full mailbox before the application took them.
   std::uint64_t overwrittenCount() const { return mailbox_.overwrittenCount(); }
-  /// Deadline periods of the reader profile that passed without a sample (stream gone quiet).
-  std::uint64_t missedDeadlineCount() const { return missed_deadlines_.load(); }
   /// Writers currently matched (discovered, compatible QoS).
   int matchedWriters() const { return matched_writers_.load(); }
 
@@ -97,12 +93,6 @@ class Subscriber {
         owner_.mailbox_.push(scratch_);
         ++owner_.received_;
       }
-    }
-
-    void on_requested_deadline_missed(
-        eprosima::fastdds::dds::DataReader* /*reader*/,
-        const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override {
-      owner_.missed_deadlines_ += static_cast<std::uint64_t>(status.total_count_change);
     }
 
     void on_subscription_matched(
@@ -132,7 +122,6 @@ class Subscriber {
   SampleMailbox<T> mailbox_;
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> rejected_{0};
-  std::atomic<std::uint64_t> missed_deadlines_{0};
   std::atomic<int> matched_writers_{0};
   Listener listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
