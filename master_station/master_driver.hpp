@@ -18,6 +18,10 @@ class MasterDriver {
   virtual bool read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) = 0;
   /// True once an autonomous driver has played all it has (hardware: never).
   virtual bool finished() const = 0;
+  /// Called once the cycle's sample is published. An autonomous driver may compute its next
+  /// sample here, so that its own work is not between a sample's time stamp and its publication
+  /// (a hardware driver's read() is an encoder read of a few microseconds). Default: nothing.
+  virtual void prepareNext() {}
 };
 
 }  // namespace teleop::master

@@ -55,6 +55,7 @@ int MasterStation::run() {
       joint_msg_.publish_time_ns(now_ns);
       station::toMessage(q_, &qdot_, joint_msg_);
       if (!joint_pub_.write(joint_msg_)) ++write_failures_;
+      driver_->prepareNext();
     }
     status_pub_.status().state(engaged_ ? msg::STATION_ENGAGED : msg::STATION_IDLE);
     const bool done = exit_at_end_ && driver_->finished();

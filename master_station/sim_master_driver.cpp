@@ -19,24 +19,41 @@ SimMasterDriver::SimMasterDriver(const kin::ChainModel& model, const kin::JointV
 
 void SimMasterDriver::start(std::int64_t /*now_ns*/) { started_ = true; }
 
+void SimMasterDriver::computeNextStep() {
+  const double dt = scenario_.time_step_s;
+  const double t = static_cast<double>(step_ + 1) * dt;
+  kin::Transform base_T_desired = base_T_start_;
+  base_T_desired.translation() += scenario_.displacementAt(t);
+  q_next_ = q_;
+  const ik::MasterIkResult result = ik_.step(base_T_desired, dt, q_next_);
+  kin::forwardKinematics(model_, q_next_, data_);
+  next_row_ = {0,
+               base_T_desired.translation(),
+               data_.base_T_ee().translation(),
+               result,
+               (ik_.avoidingPoint(q_next_) - params_.obstacle.centre_base).norm(),
+               (ik_.jointVolumePoint(q_next_) - ik_.jointVolumeCentre()).norm(),
+               q_next_[params_.joint_limit.joint_index]};
+  next_ready_ = true;
+}
+
+void SimMasterDriver::prepareNext() {
+  if (started_ && !finished_ && !next_ready_) computeNextStep();
+}
+
 bool SimMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) {
   const double dt = scenario_.time_step_s;
+  q_previous_ = q_;  // holding still (not started or finished): zero velocity
   if (started_ && !finished_) {
-    const double t = static_cast<double>(++step_) * dt;
-    kin::Transform base_T_desired = base_T_start_;
-    base_T_desired.translation() += scenario_.displacementAt(t);
-    q_previous_ = q_;
-    const ik::MasterIkResult result = ik_.step(base_T_desired, dt, q_);
-    kin::forwardKinematics(model_, q_, data_);
+    if (!next_ready_) computeNextStep();  // the first step, or a caller without prepareNext()
+    next_ready_ = false;
+    ++step_;
+    q_ = q_next_;
     if (log_.size() < log_.capacity()) {
-      log_.push_back({now_ns, base_T_desired.translation(), data_.base_T_ee().translation(), result,
-                      (ik_.avoidingPoint(q_) - params_.obstacle.centre_base).norm(),
-                      (ik_.jointVolumePoint(q_) - ik_.jointVolumeCentre()).norm(),
-                      q_[params_.joint_limit.joint_index]});
+      next_row_.t_ns = now_ns;
+      log_.push_back(next_row_);
     }
-    finished_ = t >= scenario_.totalDuration();
-  } else {
-    q_previous_ = q_;  // holding still: zero velocity
+    finished_ = static_cast<double>(step_) * dt >= scenario_.totalDuration();
   }
   q = q_;
   qdot = (q_ - q_previous_) / dt;

@@ -21,6 +21,8 @@ class SimMasterDriver final : public MasterDriver {
   void start(std::int64_t now_ns) override;
   bool read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) override;
   bool finished() const override { return finished_; }
+  /// Runs the next step's IK ahead of the read() that returns it (same steps, same order).
+  void prepareNext() override;
 
   /// Writes the log as CSV: t_ns, desired x y z, actual x y z [m] (WAM base frame), active
   /// constraint, constrained joint [rad], obstacle distance [m], joint-four distance [m].
@@ -44,7 +46,12 @@ class SimMasterDriver final : public MasterDriver {
   ik::MasterIk ik_;
   kin::ChainData data_;
   kin::Transform base_T_start_;
-  kin::JointVector q_, q_previous_;
+  /// Computes step step_ + 1 into q_next_ and next_row_ (all but its time stamp).
+  void computeNextStep();
+
+  kin::JointVector q_, q_previous_, q_next_;
+  LogRow next_row_{};
+  bool next_ready_ = false;  ///< q_next_ holds step step_ + 1
   bool started_ = false;
   bool finished_ = false;
   long step_ = 0;

@@ -148,7 +148,9 @@ int SlaveStation::run() {
     controller_.update(now_ns, dt, q_setpoint_);
     driver_->command(q_setpoint_, dt);
     driver_->read(q_measured_, qdot_measured_);
-    publishJointState(now_ns);
+    // Stamped once the driver has the cycle's command: e2e latency (master sample -> command
+    // applied) then includes this cycle's IK and driver step.
+    publishJointState(transport::wallClockNs());
     const bool changed = controller_.state() != reported_state_;
     if (changed) {
       spdlog::info("slave '{}': {} -> {}", name_, toString(reported_state_), toString(controller_.state()));

@@ -1,6 +1,5 @@
 #include "teleop/ik/master_ik.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -174,11 +173,13 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
     kin::forwardKinematics(model_, q, data_);
     kin::jacobianBase(model_, data_, jacobian_);
     const kin::Twist e = kin::poseError(base_T_desired, data_.base_T_ee());  // eq 4.15
-    {
-      // Singular values of J are the square roots of those of the 6x6 J J^T (fixed size: no heap).
-      const Eigen::Matrix<double, 6, 6> jjt = jacobian_ * jacobian_.transpose();
-      const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(jjt);
-      min_sigma = std::min(min_sigma, std::sqrt(std::max(svd.singularValues()[5], 0.0)));
+    if (s == 0) {
+      // Conditioning at the start of the step (a step moves the joints little): the singular
+      // values of J are the square roots of the eigenvalues of the 6x6 J J^T (ascending; fixed
+      // size, no heap; a symmetric eigensolver costs about a third of an SVD).
+      jjt_.noalias() = jacobian_ * jacobian_.transpose();
+      conditioning_.compute(jjt_, Eigen::EigenvaluesOnly);
+      min_sigma = std::sqrt(std::max(conditioning_.eigenvalues()[0], 0.0));
     }
     evaluateConstraints(q);
 

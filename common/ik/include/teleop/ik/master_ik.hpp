@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include "teleop/ik/joint_limit_constraint.hpp"
 #include "teleop/ik/joint_volume_constraint.hpp"
@@ -17,7 +18,7 @@ namespace teleop::ik {
 /// Outcome of one MasterIk::step().
 struct MasterIkResult {
   /// status, residual |[e_p; e_r]| (unweighted, [m] and [rad] mixed) after the step, sub-steps
-  /// taken, smallest singular value of the 6xN EE Jacobian seen [m or rad units of J].
+  /// taken, smallest singular value of the 6xN EE Jacobian at the start of the step [m or rad units of J].
   SolveResult solve;
   /// True when the inputs (pose, dt or q) were not finite or not valid: q was left untouched.
   bool input_rejected = false;
@@ -104,6 +105,8 @@ class MasterIk {
   ExtendedVector error_e_;      // K e_y
   ExtendedSquare gram_;         // J_e J_e^T + lambda^2 I
   Eigen::LDLT<ExtendedSquare> gram_ldlt_;
+  Eigen::Matrix<double, 6, 6> jjt_;                                  ///< J J^T, for the conditioning
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> conditioning_{6};
   kin::JointVector q_dot_task_, q_dot_, q_next_;
   ConstraintRow joint_limit_row_, obstacle_row_, joint_volume_row_;
 
