@@ -42,6 +42,7 @@
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
 #include "teleop/transport/subscriber.hpp"
+#include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
 namespace {
@@ -74,7 +75,8 @@ struct Options {
 std::string hopSuffix(int hop) { return "bench/hop" + std::to_string(hop); }
 
 teleop::transport::TopicSpec<JointState> hopSpec(const std::string& suffix) {
-  return {suffix.c_str(), kWriterProfile, kReaderProfile, 1};
+  // The stations' stream FIFO depth, so that the station-style chain takes samples as they do.
+  return {suffix.c_str(), kWriterProfile, kReaderProfile, teleop::transport::topics::kMasterJointState.mailbox_depth};
 }
 
 teleop::transport::TransportConfig transportConfig(const Options& o) {

@@ -146,7 +146,7 @@ def markdown(doc):
             + " / ".join(fmt(cpu.get(k)) for k in ("master", "mapper", "slave", "launcher")) + " | "
             + " / ".join(fmt(rss[k] / 1024.0) if rss.get(k) else "—" for k in ("master", "mapper", "slave")) + " |")
     lines += ["", "Where the losses are (per rate): mapper_skipped = master samples the mapper never turned into a "
-              "command, slave_skipped = commands the slave never applied (its depth-1 mailbox kept only the newest), "
+              "command, slave_skipped = commands the slave never applied (overwritten in its mailbox before it took them), "
               "dds_gaps_* = sequence gaps as the recorder saw them.", ""]
     lines += ["| rate [Hz] | mapper_skipped | slave_skipped | dds gaps master / command / slave | CPU µs per master "
               "sample master / mapper / slave | status hop p50 master->mapper / mapper->slave / master->slave [µs] |",

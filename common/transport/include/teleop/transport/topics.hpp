@@ -7,16 +7,19 @@
 
 namespace teleop::transport::topics {
 
-// The system's topics (docs/transport.md). Streams keep only the latest sample for the
-// application: an older one is useless once a newer one has arrived. Commands and status keep
-// a few, so a burst or several stations' reports are not lost between two loop cycles.
+// The system's topics (docs/transport.md). The two control streams keep a short FIFO for the
+// application: samples that arrive together (a consumer woken late, a sender catching up after an
+// overrun) are each processed, in order and microseconds apart, instead of the older being
+// overwritten; a stall longer than the FIFO drops the oldest, so freshness stays bounded. The
+// slave's JointState keeps the latest only (the mapper wants its newest pose). Commands and
+// status keep a few, so a burst or several stations' reports are not lost between two cycles.
 
 /// Master arm joints, master_station -> mapper, recorder.
 inline constexpr TopicSpec<msg::JointState> kMasterJointState{
-    "master/joint_state", "teleop_stream_writer", "teleop_stream_reader", 1};
+    "master/joint_state", "teleop_stream_writer", "teleop_stream_reader", 4};
 /// Target EE pose and twist in the slave base frame, mapper -> slave_station.
 inline constexpr TopicSpec<msg::CartesianCommand> kSlaveCartesianCommand{
-    "slave/cartesian_command", "teleop_stream_writer", "teleop_stream_reader", 1};
+    "slave/cartesian_command", "teleop_stream_writer", "teleop_stream_reader", 4};
 /// Slave arm joints, slave_station -> mapper, recorder.
 inline constexpr TopicSpec<msg::JointState> kSlaveJointState{
     "slave/joint_state", "teleop_stream_writer", "teleop_stream_reader", 1};
