@@ -45,9 +45,10 @@
 
     <!-- Streams at the 10 ms control period (seed ch. 6). A late or lost sample is replaced by
          the next one, and a CartesianCommand carries the absolute target pose, so retransmission
-         would only deliver stale data: best effort, volatile, writers keep last 1. Readers keep last 4,
-         as many as the stations' stream FIFOs (topics.hpp): samples that arrive together must not
-         be overwritten in the reader before its listener takes them.
+         would only deliver stale data: best effort, volatile. Writers and readers keep the last 4, as
+         many as the stations' stream FIFOs (topics.hpp): samples that arrive together must not be
+         overwritten before the reader's listener takes them (with data-sharing on one host the
+         reader takes them from the writer's history, so the writer's depth counts too).
          No deadline QoS: Fast DDS restarts a deadline timer on every sample, which wakes its
          event thread; at 1 kHz that cost 30-40 % of each station's CPU (docs/benchmarks_latency.md).
          The stations detect a quiet stream themselves (StreamGuard, command and master timeouts). -->
@@ -55,7 +56,7 @@
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>1</depth>
+          <depth>4</depth>
         </historyQos>
       </topic>
       <qos>
