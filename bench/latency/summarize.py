@@ -162,8 +162,9 @@ def markdown(doc):
             + " / ".join(fmt((h.get(k) or {}).get("p50_us")) for k in ("mapper_hop", "slave_hop", "slave_source"))
             + " |")
     lines += ["", "Without the master's IK: the same runs with the master station's replay driver playing back the "
-              "sim run's master samples (the sim driver's constrained IK runs between the sample's time stamp and "
-              "its publication, so it counts in e2e). CPU of the raw baseline's processes for comparison.", "",
+              "sim run's master samples (a check: the sim driver computes its next sample after publishing the "
+              "current one, so its constrained IK should not count in e2e). CPU of the raw baseline's processes "
+              "for comparison.", "",
               "| rate [Hz] | replay e2e p50 / p99 / max | replay lost | replay ratio p50 | replay CPU % master / "
               "mapper / slave | raw 2-hop CPU % source / relay / sink | station-style 2-hop CPU % source / relay / sink |",
               "|---|---|---|---|---|---|---|"]
