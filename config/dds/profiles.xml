@@ -30,12 +30,32 @@
     <participant profile_name="teleop_participant">
       <rtps>
         <name>teleop</name>
+        <builtin>
+          <discovery_config>
+            <!-- A participant that joins late (a restarted station) is found by the others' periodic
+                 announcements if its own initial ones are missed: 1 s instead of Fast DDS's 3 s
+                 bounds that wait. ASSUMPTION: 1 s; the lease stays at 20 s. -->
+            <leaseAnnouncement>
+              <sec>1</sec>
+            </leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
     <participant profile_name="teleop_participant_udp">
       <rtps>
         <name>teleop_udp</name>
+        <builtin>
+          <discovery_config>
+            <!-- A participant that joins late (a restarted station) is found by the others' periodic
+                 announcements if its own initial ones are missed: 1 s instead of Fast DDS's 3 s
+                 bounds that wait. ASSUMPTION: 1 s; the lease stays at 20 s. -->
+            <leaseAnnouncement>
+              <sec>1</sec>
+            </leaseAnnouncement>
+          </discovery_config>
+        </builtin>
         <userTransports>
           <transport_id>teleop_udpv4</transport_id>
         </userTransports>
