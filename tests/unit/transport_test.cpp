@@ -180,6 +180,22 @@ TEST(SampleMailbox, RecyclesBuffersSoSteadyStatePushAndTakeDoNotAllocate) {
 
 // ---------------------------------------------------------------- round trips
 
+// The control streams' FIFOs (topics.hpp) only help if DDS holds as many samples until the
+// listener takes them: on the reader, and, with data-sharing, in the writer's history too.
+TEST(Transport, StreamHistoriesHoldAsManySamplesAsTheControlStreamMailboxes) {
+  Participant participant(makeConfig(191));
+  const auto check = [&participant](const auto& spec) {
+    const auto writer = participant.writerQos(spec.writer_profile).history();
+    const auto reader = participant.readerQos(spec.reader_profile).history();
+    EXPECT_EQ(writer.kind, eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS) << spec.suffix;
+    EXPECT_EQ(reader.kind, eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS) << spec.suffix;
+    EXPECT_GE(static_cast<std::size_t>(writer.depth), spec.mailbox_depth) << spec.suffix;
+    EXPECT_GE(static_cast<std::size_t>(reader.depth), spec.mailbox_depth) << spec.suffix;
+  };
+  check(topics::kMasterJointState);
+  check(topics::kSlaveCartesianCommand);
+}
+
 TEST(Transport, JointStateArrivesIntactForEveryLengthUpToTheBound) {
   Participant sender(makeConfig(181));
   Participant receiver(makeConfig(181));

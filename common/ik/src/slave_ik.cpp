@@ -61,11 +61,11 @@ double SlaveIk::taskError(const kin::Transform& base_T_target, const kin::JointV
 void SlaveIk::weightedJacobian(Decomposition decomposition) {
   kin::jacobianBase(model_, data_, jacobian_);
   jacobian_w_ = task_weight_.asDiagonal() * jacobian_;
+  gram_.noalias() = jacobian_w_ * jacobian_w_.transpose();  // also the dls rule's system matrix
   if (decomposition == Decomposition::kNone) return;
   // J_w = U S V^T gives J_w J_w^T = U S^2 U^T: a 6x6 symmetric eigenproblem whatever N is, about
   // a third of the cost of an SVD of J_w. The rules that step along U need the vectors; dls and
   // transpose only report the conditioning.
-  gram_.noalias() = jacobian_w_ * jacobian_w_.transpose();
   eigen_.compute(gram_,
                  decomposition == Decomposition::kFull ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
   sigma_sq_ = eigen_.eigenvalues().cwiseMax(0.0);  // rounding can leave a zero eigenvalue slightly negative
@@ -108,8 +108,7 @@ bool SlaveIk::pseudoInverseStep() {
 bool SlaveIk::dampedLeastSquaresStep() {
   // eq 4.11: dq = J^T (J J^T + lambda^2 I)^-1 e; the 6x6 matrix is SPD for lambda > 0.
   const double lambda2 = params_.damping * params_.damping;
-  Matrix6d damped;
-  damped.noalias() = jacobian_w_ * jacobian_w_.transpose();
+  Matrix6d damped = gram_;
   damped.diagonal().array() += lambda2;
   llt_.compute(damped);
   step_.noalias() = jacobian_w_.transpose() * llt_.solve(error_w_);

@@ -49,7 +49,7 @@ class SlaveIk {
   /// Weighted error e_w and its norm at q (forward kinematics into data_).
   double taskError(const kin::Transform& base_T_target, const kin::JointVector& q);
   enum class Decomposition { kNone, kSingularValues, kFull };
-  /// Fills jacobian_w_ (weighted) at the current data_ and, as asked, the eigen-decomposition
+  /// Fills jacobian_w_ (weighted) and gram_ at the current data_ and, as asked, the eigen-decomposition
   /// J_w J_w^T = U diag(sigma^2) U^T (sigma_sq_ ascending, eigen_ holding U).
   void weightedJacobian(Decomposition decomposition);
   /// Smallest singular value of J_w, from the last decomposition.
