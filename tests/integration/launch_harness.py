@@ -42,6 +42,13 @@ def env_path(name, default=None):
     return value
 
 
+def test_domain_id():
+    """The run's DDS domain: TELEOP_ITEST_DOMAIN, moved by TELEOP_TEST_DOMAIN_OFFSET (default 0) so
+    that two checkouts testing on one host at once do not share domains."""
+    base = int(env_path("TELEOP_ITEST_DOMAIN"))
+    return (base + int(os.environ.get("TELEOP_TEST_DOMAIN_OFFSET", "0"))) % 233
+
+
 def shm_names():
     try:
         return {n for n in os.listdir(SHM_DIR) if n.startswith(SHM_PREFIXES)}

@@ -64,7 +64,7 @@ JVLC_TOLERANCE_M = 0.005
 
 
 def domain_id():
-    return int(lh.env_path("TELEOP_ITEST_DOMAIN"))
+    return lh.test_domain_id()
 
 
 def rot_z(deg):

@@ -10,8 +10,10 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "teleop/transport/message_bounds.hpp"
+#include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/sample_mailbox.hpp"
+#include "teleop/transport/sample_origin.hpp"
 #include "teleop/transport/topic_spec.hpp"
 #include "teleop/transport/transport_error.hpp"
 
@@ -20,15 +22,24 @@ namespace teleop::transport {
 /// Typed DDS reader of one topic. Its listener runs on a Fast DDS reception thread: it takes each
 /// sample out of DDS at once and hands it to a SampleMailbox of spec.mailbox_depth slots, from
 /// which the application's own loop calls take(). The loop never waits on DDS.
+/// Each sample carries its SampleOrigin (writer GUID, monotonic arrival time).
 /// Construction and destruction are set-up operations; take() and the counters are for the loop.
 template <class T>
 class Subscriber {
  public:
+  /// Called on the reception thread for every sample that fits its bounds, before it enters the
+  /// mailbox: what must not wait for the loop (an e-stop latch) happens here. Must be real-time
+  /// safe and must not block.
+  using ArrivalHook = void (*)(void* context, const T& sample, const SampleOrigin& origin);
+
   /// Creates the reader. Throws TransportError (unknown profile, entity creation failed).
-  Subscriber(Participant& participant, const TopicSpec<T>& spec)
+  Subscriber(Participant& participant, const TopicSpec<T>& spec, ArrivalHook hook = nullptr,
+             void* hook_context = nullptr)
       : participant_(participant),
         topic_name_(participant.topicName(spec.suffix)),
         mailbox_(spec.mailbox_depth),
+        hook_(hook),
+        hook_context_(hook_context),
         listener_(*this) {
     eprosima::fastdds::dds::Topic& topic = participant_.topic(spec);
     const eprosima::fastdds::dds::StatusMask mask =
@@ -54,7 +65,20 @@ class Subscriber {
 
   /// Moves the oldest unread sample into `out` (the newest, for a depth-1 mailbox). Returns
   /// false, leaving `out` untouched, when nothing new arrived. Real-time safe.
-  bool take(T& out) { return mailbox_.take(out); }
+  bool take(T& out) {
+    if (!mailbox_.take(taken_)) return false;
+    using std::swap;
+    swap(out, taken_.sample);
+    return true;
+  }
+  /// As take(out), and says who wrote the sample and when it arrived.
+  bool take(T& out, SampleOrigin& origin) {
+    if (!mailbox_.take(taken_)) return false;
+    using std::swap;
+    swap(out, taken_.sample);
+    origin = taken_.origin;
+    return true;
+  }
 
   /// Blocks until a sample is waiting or `deadline` passes; true if one is waiting.
   template <class Clock, class Duration>
@@ -74,6 +98,12 @@ class Subscriber {
   const std::string& topicName() const { return topic_name_; }
 
  private:
+  /// A sample and where it came from, as one mailbox slot.
+  struct Received {
+    T sample;
+    SampleOrigin origin;
+  };
+
   class Listener : public eprosima::fastdds::dds::DataReaderListener {
    public:
     explicit Listener(Subscriber& owner) : owner_(owner) {}
@@ -82,14 +112,19 @@ class Subscriber {
       // Reception threads of different transports may call this concurrently.
       std::lock_guard<std::mutex> lock(mutex_);
       eprosima::fastdds::dds::SampleInfo info;
-      while (reader->take_next_sample(&scratch_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      while (reader->take_next_sample(&scratch_.sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) {
           continue;  // instance disposed or unregistered: no payload
         }
-        if (!fitsBounds(scratch_)) {
+        if (!fitsBounds(scratch_.sample)) {
           ++owner_.rejected_;
           continue;
         }
+        const eprosima::fastrtps::rtps::GUID_t& guid = info.sample_identity.writer_guid();
+        for (std::size_t i = 0; i < 12; ++i) scratch_.origin.writer_guid[i] = guid.guidPrefix.value[i];
+        for (std::size_t i = 0; i < 4; ++i) scratch_.origin.writer_guid[12 + i] = guid.entityId.value[i];
+        scratch_.origin.arrival_mono_ns = monotonicNs();
+        if (owner_.hook_ != nullptr) owner_.hook_(owner_.hook_context_, scratch_.sample, scratch_.origin);
         owner_.mailbox_.push(scratch_);
         ++owner_.received_;
       }
@@ -104,7 +139,7 @@ class Subscriber {
    private:
     Subscriber& owner_;
     std::mutex mutex_;
-    T scratch_;  ///< deserialization target; swapped into the mailbox, so its buffers recycle
+    Received scratch_;  ///< deserialization target; swapped into the mailbox, so its buffers recycle
   };
 
   static eprosima::fastdds::dds::DataReaderQos readerQos(Participant& participant, const TopicSpec<T>& spec) {
@@ -119,7 +154,10 @@ class Subscriber {
 
   Participant& participant_;
   std::string topic_name_;
-  SampleMailbox<T> mailbox_;
+  SampleMailbox<Received> mailbox_;
+  Received taken_;  ///< swapped with a mailbox slot by take(), so buffers recycle
+  ArrivalHook hook_;
+  void* hook_context_;
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> rejected_{0};
   std::atomic<int> matched_writers_{0};
