@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
       spdlog::info("master: replaying {} samples from {}", replay->rowCount(), deployment.master.replay_file);
       driver = std::move(replay);
     }
-    teleop::master::MasterStation station(deployment, robot, std::move(driver), transport, options.name, exit_at_end);
+    teleop::master::MasterStation station(deployment, robot, std::move(driver), transport, options.name, exit_at_end,
+                                         options.state_dir);
     const int code = station.run();
     if (sim != nullptr && !log_dir.empty()) {
       std::filesystem::create_directories(log_dir);

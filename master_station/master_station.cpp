@@ -12,14 +12,16 @@ namespace teleop::master {
 
 MasterStation::MasterStation(const config::DeploymentConfig& deployment, const config::RobotConfig& robot,
                              std::unique_ptr<MasterDriver> driver, const transport::TransportConfig& transport_config,
-                             const std::string& station_name, bool exit_at_end)
+                             const std::string& station_name, bool exit_at_end, const std::string& state_dir)
     : name_(station_name),
       config_(deployment.master),
       joint_count_(robot.model.jointCount()),
       driver_(std::move(driver)),
       exit_at_end_(exit_at_end),
+      estop_(state_dir, station_name),
       participant_(transport_config),
-      operator_sub_(participant_, transport::topics::kOperatorCommand),
+      operator_sub_(participant_, transport::topics::kOperatorCommand, &station::EstopLatch::onOperatorCommandArrival,
+                    &estop_),
       joint_pub_(participant_, transport::topics::kMasterJointState),
       status_pub_(participant_, station_name, deployment.master.status_rate_hz),
       q_(robot.initial_q),
@@ -31,10 +33,26 @@ MasterStation::MasterStation(const config::DeploymentConfig& deployment, const c
                participant_.config().topic_prefix);
 }
 
+void MasterStation::enterEstop() {
+  if (!estopped_) spdlog::warn("master '{}': e-stop latched ({})", name_, estop_.path());
+  estopped_ = true;
+  if (!estop_.persistEstop()) spdlog::error("master '{}': cannot write {}", name_, estop_.path());
+}
+
 void MasterStation::handleOperatorCommands(std::int64_t now_ns) {
+  if (estop_.takeTrip()) enterEstop();
   while (operator_sub_.take(operator_msg_)) {
+    if (operator_msg_.kind() == msg::OPERATOR_ESTOP) {
+      enterEstop();  // any e-stop, whichever station it names and however old
+      continue;
+    }
     if (!station::isForStation(operator_msg_, name_, started_ns_)) continue;
-    if (operator_msg_.kind() == msg::OPERATOR_ENGAGE && !engaged_) {
+    if (operator_msg_.kind() == msg::OPERATOR_RESET && estopped_) {
+      estopped_ = false;
+      estop_.persistReset();
+    }
+    // The autonomous (sim) master does not start its motion while e-stopped.
+    if (operator_msg_.kind() == msg::OPERATOR_ENGAGE && !engaged_ && !estopped_) {
       engaged_ = true;
       driver_->start(now_ns);
       spdlog::info("master '{}': engaged, driver started", name_);
@@ -57,7 +75,9 @@ int MasterStation::run() {
       if (!joint_pub_.write(joint_msg_)) ++write_failures_;
       driver_->prepareNext();
     }
-    status_pub_.status().state(engaged_ ? msg::STATION_ENGAGED : msg::STATION_IDLE);
+    status_pub_.status().state(estopped_  ? msg::STATION_ESTOPPED
+                               : engaged_ ? msg::STATION_ENGAGED
+                                          : msg::STATION_IDLE);
     const bool done = exit_at_end_ && driver_->finished();
     if (done) status_pub_.setMessage("scenario complete");
     status_pub_.publishIfDue(now_ns, done);

@@ -7,6 +7,7 @@
 #include "teleop/config/robot_config.hpp"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
+#include "teleop/station/estop_latch.hpp"
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
@@ -21,13 +22,14 @@ class MasterStation {
   /// Takes ownership of the driver. Throws with context on any set-up failure.
   MasterStation(const config::DeploymentConfig& deployment, const config::RobotConfig& robot,
                 std::unique_ptr<MasterDriver> driver, const transport::TransportConfig& transport_config,
-                const std::string& station_name, bool exit_at_end);
+                const std::string& station_name, bool exit_at_end, const std::string& state_dir);
 
   /// Loops until SIGINT/SIGTERM (or the driver finished, with exit_at_end). Returns the exit code.
   int run();
 
  private:
   void handleOperatorCommands(std::int64_t now_ns);
+  void enterEstop();
 
   std::string name_;
   config::MasterStationConfig config_;
@@ -35,7 +37,9 @@ class MasterStation {
   std::unique_ptr<MasterDriver> driver_;
   bool exit_at_end_;
   bool engaged_ = false;
+  bool estopped_ = false;
 
+  station::EstopLatch estop_;
   transport::Participant participant_;
   transport::Subscriber<msg::OperatorCommand> operator_sub_;
   transport::Publisher<msg::JointState> joint_pub_;

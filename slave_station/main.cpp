@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
       const auto scenario = teleop::config::loadScenario(scenario_file);
       if (scenario.slave_ik) slave_config.ik = teleop::config::readSlaveIkParams(*scenario.slave_ik, slave_config.ik);
     }
-    teleop::slave::SlaveStation station(deployment, slave_config, transport, options.name);
+    teleop::slave::SlaveStation station(deployment, slave_config, transport, options.name, options.state_dir);
     return station.run();
   });
 }

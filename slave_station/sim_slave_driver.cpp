@@ -9,6 +9,10 @@ SimSlaveDriver::SimSlaveDriver(const kin::ChainModel& model, const kin::JointVec
 
 void SimSlaveDriver::command(const kin::JointVector& q_setpoint, double dt) {
   // Exact discretisation of q_dot = (q_set - q) / tau over dt, then the rate limit.
+  if (!(dt > 0.0)) {
+    qdot_.setZero();  // no time passed (the first cycle): the arm has not moved
+    return;
+  }
   const double blend = time_constant_s_ > 0.0 ? 1.0 - std::exp(-dt / time_constant_s_) : 1.0;
   for (Eigen::Index j = 0; j < q_.size(); ++j) {
     double step = blend * (q_setpoint[j] - q_[j]);

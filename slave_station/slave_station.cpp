@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <thread>
 
 #include "sim_slave_driver.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/station/operator_command_filter.hpp"
 #include "teleop/station/shutdown_signal.hpp"
+#include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
@@ -40,24 +42,33 @@ msg::SolverStatus solverStatus(ik::SolveStatus status) {
 }  // namespace
 
 SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
-                           const transport::TransportConfig& transport_config, const std::string& station_name)
+                           const transport::TransportConfig& transport_config, const std::string& station_name,
+                           const std::string& state_dir)
     : name_(station_name),
       config_(slave_config),
       robot_(config::loadRobotConfig(deployment.slave_robot_file)),
       driver_(std::make_unique<SimSlaveDriver>(robot_.model, robot_.initial_q, slave_config.time_constant_s)),
       controller_(robot_.model, slave_config, robot_.initial_q),
       measured_data_(robot_.model),
+      estop_(state_dir, station_name),
       participant_(transport_config),
       command_sub_(participant_, transport::topics::kSlaveCartesianCommand),
-      operator_sub_(participant_, transport::topics::kOperatorCommand),
+      operator_sub_(participant_, transport::topics::kOperatorCommand, &station::EstopLatch::onOperatorCommandArrival,
+                    &estop_),
       joint_pub_(participant_, transport::topics::kSlaveJointState),
       status_pub_(participant_, station_name, slave_config.status_rate_hz),
-      command_guard_(static_cast<std::int64_t>(slave_config.max_command_age_s * 1e9)),
+      command_guard_(station::StreamGuardParams{static_cast<std::int64_t>(slave_config.max_command_age_s * 1e9),
+                                                static_cast<std::int64_t>(slave_config.max_clock_skew_s * 1e9),
+                                                static_cast<std::int64_t>(slave_config.command_timeout_s * 1e9)}),
       q_setpoint_(robot_.initial_q),
       q_measured_(robot_.initial_q),
       qdot_measured_(kin::JointVector::Zero(robot_.initial_q.size())),
-      started_ns_(transport::wallClockNs()) {
+      started_wall_ns_(transport::wallClockNs()) {
   joint_msg_.station_id(name_);
+  if (estop_.latchedAtStart()) {
+    spdlog::warn("slave '{}': e-stop latched before this start ({}): estopped until an operator RESET", name_,
+                 estop_.path());
+  }
   spdlog::info("slave '{}': robot '{}' ({} joints), IK {} (damping {}), {} Hz, command timeout {} s, domain {}, prefix '{}'",
                name_, robot_.model.name(), robot_.model.jointCount(), ik::toString(config_.ik.method),
                config_.ik.damping, config_.rate_hz, config_.command_timeout_s, participant_.config().domain_id,
@@ -66,42 +77,70 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
 
 SlaveStation::~SlaveStation() = default;
 
+void SlaveStation::enterEstop() {
+  controller_.estop(q_measured_);
+  if (!estop_.persistEstop()) ++estop_persist_failures_;
+}
+
 void SlaveStation::handleOperatorCommands() {
+  // The latch was set on the reception thread: no queue can hold an e-stop back or drop it.
+  if (estop_.takeTrip()) enterEstop();
   while (operator_sub_.take(operator_msg_)) {
-    if (!station::isForStation(operator_msg_, name_, started_ns_)) continue;
+    if (operator_msg_.kind() == msg::OPERATOR_ESTOP) {
+      enterEstop();  // any e-stop, whichever station it names and however old
+      continue;
+    }
+    if (!station::isForStation(operator_msg_, name_, started_wall_ns_)) continue;
     switch (operator_msg_.kind()) {
       case msg::OPERATOR_ENGAGE: controller_.engage(); break;
       case msg::OPERATOR_DISENGAGE: controller_.disengage(); break;
-      case msg::OPERATOR_ESTOP: controller_.estop(); break;
-      case msg::OPERATOR_RESET: controller_.reset(); break;
+      case msg::OPERATOR_RESET:
+        if (controller_.state() == SlaveState::kEstopped && !estop_.persistReset()) ++estop_persist_failures_;
+        controller_.reset();
+        break;
+      case msg::OPERATOR_ESTOP:
       case msg::OPERATOR_SET_SCALE: break;  // scaling is the mapper's
     }
   }
 }
 
-void SlaveStation::handleCartesianCommand(std::int64_t now_ns) {
-  if (!command_sub_.take(command_msg_)) return;
+void SlaveStation::handleCartesianCommands(std::int64_t now_wall_ns) {
+  bool have_command = false;
+  bool mapper_engaged = false;
+  std::int64_t source_time_ns = 0;
+  std::int64_t arrival_mono_ns = 0;
   kin::Transform base_T_target;
   kin::Twist twist;
-  const bool valid = station::commandFromMessage(command_msg_, base_T_target, twist);
-  const station::SampleVerdict verdict =
-      command_guard_.check(command_msg_.sequence_number(), command_msg_.source_time_ns(),
-                           command_msg_.publish_time_ns(), now_ns, valid);
-  if (!station::isAccepted(verdict)) return;
-  if (controller_.onCommand(base_T_target, command_msg_.engaged(), now_ns) == CommandOutcome::kFollowed) {
-    last_source_time_ns_ = command_msg_.source_time_ns();
+  while (command_sub_.take(command_msg_, command_origin_)) {
+    kin::Transform sample_T_target;
+    const bool valid = station::commandFromMessage(command_msg_, sample_T_target, twist);
+    const station::SampleVerdict verdict = command_guard_.check(
+        {command_msg_.sequence_number(), command_msg_.source_time_ns(), command_msg_.publish_time_ns()},
+        command_origin_, now_wall_ns, valid);
+    if (!station::isAccepted(verdict)) continue;
+    if (verdict == station::SampleVerdict::kNewWriter) controller_.onWriterChange();
+    // Commands that arrived together are coalesced: the newest wins; the speed bounds judge the
+    // whole step from the previous target.
+    have_command = true;
+    base_T_target = sample_T_target;
+    mapper_engaged = command_msg_.engaged();
+    source_time_ns = command_msg_.source_time_ns();
+    arrival_mono_ns = command_origin_.arrival_mono_ns;
+  }
+  if (have_command && controller_.onCommand(base_T_target, mapper_engaged, arrival_mono_ns) == CommandOutcome::kFollowed) {
+    last_source_time_ns_ = source_time_ns;
   }
 }
 
-void SlaveStation::publishJointState(std::int64_t now_ns) {
+void SlaveStation::publishJointState(std::int64_t now_wall_ns) {
   joint_msg_.sequence_number(++joint_sequence_);
-  joint_msg_.source_time_ns(last_source_time_ns_);
-  joint_msg_.publish_time_ns(now_ns);
+  joint_msg_.source_time_ns(std::min(last_source_time_ns_, now_wall_ns));
+  joint_msg_.publish_time_ns(now_wall_ns);
   station::toMessage(q_measured_, &qdot_measured_, joint_msg_);
   if (!joint_pub_.write(joint_msg_)) ++joint_write_failures_;
 }
 
-void SlaveStation::publishStatus(std::int64_t now_ns, bool force) {
+void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
   msg::StationStatus& status = status_pub_.status();
   status.state(stationState(controller_.state()));
   const ik::SolveResult& solve = controller_.lastSolve();
@@ -111,59 +150,78 @@ void SlaveStation::publishStatus(std::int64_t now_ns, bool force) {
   kin::forwardKinematics(robot_.model, q_measured_, measured_data_);
   status.tracking_error_m((controller_.target().translation() - measured_data_.base_T_ee().translation()).norm());
   status_pub_.setStream(command_guard_);
+  status.unsafe_count(controller_.unsafeCommands());
+  status.dropped_count(operator_sub_.overwrittenCount());
+  status.hold_reason(controller_.state() == SlaveState::kHolding ? toString(controller_.holdReason()) : "");
   if (force) {
-    status_pub_.setMessage(std::string("state ") + toString(controller_.state()) + ", refused jumps " +
-                           std::to_string(controller_.refusedJumps()) + ", timeouts " +
-                           std::to_string(controller_.timeouts()));
+    std::string message = std::string("state ") + toString(controller_.state());
+    if (controller_.state() == SlaveState::kHolding) message += " (" + std::string(toString(controller_.holdReason())) + ")";
+    message += ", refused jumps " + std::to_string(controller_.refusedJumps()) + ", unsafe commands " +
+               std::to_string(controller_.unsafeCommands()) + ", timeouts " + std::to_string(controller_.timeouts());
+    if (estop_persist_failures_ > 0) message += ", E-STOP STATE FILE NOT WRITTEN";
+    status_pub_.setMessage(message);
   }
-  if (status_pub_.publishIfDue(now_ns, force)) command_guard_.resetMaxima();
+  if (status_pub_.publishIfDue(now_wall_ns, force)) command_guard_.resetMaxima();
 }
 
 int SlaveStation::run() {
-  // A cycle runs as soon as a command arrives (no waiting for a tick: lower latency), or when a
-  // period has passed without one (the watchdog tick that holds and times out).
+  // A cycle runs as soon as a command arrives (lower latency than waiting for a tick), but never
+  // sooner than 1 / max_cycle_rate_hz after the previous one: commands that arrive faster are
+  // coalesced (the newest wins), so a flood cannot multiply the cycles. Without commands a cycle
+  // runs every period (the watchdog tick that times out and holds). All of it on the monotonic
+  // clock; the wall clock only stamps samples.
   using Clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.rate_hz));
+  const auto min_cycle =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.max_cycle_rate_hz));
   constexpr auto kShutdownPoll = std::chrono::milliseconds(50);
   auto last_cycle = Clock::now();
   bool last_cycle_had_command = false;
   std::uint64_t cycles = 0;
+  driver_->read(q_measured_, qdot_measured_);
   publishStatus(transport::wallClockNs(), true);
   while (!station::ShutdownSignal::requested()) {
     // While commands stream in, the watchdog waits half a period longer, so that a command a
     // little late does not get an extra cycle (and joint-state sample) just before it.
     const auto next_tick = last_cycle + (last_cycle_had_command ? period + period / 2 : period);
     const bool arrived = command_sub_.waitUntil(std::min(next_tick, Clock::now() + kShutdownPoll));
-    const auto now = Clock::now();
+    auto now = Clock::now();
     if (!arrived && now < next_tick) continue;
-    // dt is the real time since the last cycle, bounded so a stall cannot make one huge step.
-    const double dt = std::clamp(std::chrono::duration<double>(now - last_cycle).count(), 1e-4,
-                                 2.0 * std::chrono::duration<double>(period).count());
+    if (now < last_cycle + min_cycle) {
+      std::this_thread::sleep_until(last_cycle + min_cycle);
+      now = Clock::now();
+    }
     last_cycle = now;
     ++cycles;
-    const std::int64_t now_ns = transport::wallClockNs();
+    const std::int64_t now_mono_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
     handleOperatorCommands();
     last_cycle_had_command = arrived;
-    handleCartesianCommand(now_ns);
-    controller_.update(now_ns, dt, q_setpoint_);
-    driver_->command(q_setpoint_, dt);
+    handleCartesianCommands(transport::wallClockNs());
+    controller_.update(now_mono_ns, q_setpoint_);
+    driver_->command(q_setpoint_, controller_.lastDt());
     driver_->read(q_measured_, qdot_measured_);
     // Stamped once the driver has the cycle's command: e2e latency (master sample -> command
     // applied) then includes this cycle's IK and driver step.
-    publishJointState(transport::wallClockNs());
+    const std::int64_t now_wall_ns = transport::wallClockNs();
+    publishJointState(now_wall_ns);
     const bool changed = controller_.state() != reported_state_;
     if (changed) {
-      spdlog::info("slave '{}': {} -> {}", name_, toString(reported_state_), toString(controller_.state()));
+      spdlog::info("slave '{}': {} -> {}{}", name_, toString(reported_state_), toString(controller_.state()),
+                   controller_.state() == SlaveState::kHolding
+                       ? std::string(" (") + toString(controller_.holdReason()) + ")"
+                       : std::string());
       reported_state_ = controller_.state();
     }
-    publishStatus(now_ns, changed);
+    publishStatus(now_wall_ns, changed);
   }
   const station::StreamCounters& counters = command_guard_.counters();
-  spdlog::info("slave '{}': stopped after {} cycles; commands received {}, accepted {}, rejected {}, "
-               "stale {}; refused jumps {}, timeouts {}, velocity-limited cycles {}, joint-state write failures {}",
-               name_, cycles, counters.received, counters.accepted, counters.rejected,
-               counters.stale, controller_.refusedJumps(), controller_.timeouts(), controller_.velocityLimitedCycles(),
-               joint_write_failures_);
+  spdlog::info("slave '{}': stopped after {} cycles; commands received {}, accepted {}, rejected {}, stale {}, "
+               "future {}, second writer {}, writer changes {}; refused jumps {}, unsafe commands {}, timeouts {}, "
+               "velocity-limited cycles {}, joint-state write failures {}, operator commands dropped {}",
+               name_, cycles, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
+               counters.second_writer, counters.writer_changes, controller_.refusedJumps(),
+               controller_.unsafeCommands(), controller_.timeouts(), controller_.velocityLimitedCycles(),
+               joint_write_failures_, operator_sub_.overwrittenCount());
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
+#include "teleop/station/estop_latch.hpp"
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/station/stream_guard.hpp"
 #include "teleop/transport/participant.hpp"
@@ -24,7 +25,8 @@ namespace teleop::slave {
 class SlaveStation {
  public:
   SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
-               const transport::TransportConfig& transport_config, const std::string& station_name);
+               const transport::TransportConfig& transport_config, const std::string& station_name,
+               const std::string& state_dir);
   ~SlaveStation();
 
   /// Returns the process exit code.
@@ -32,9 +34,11 @@ class SlaveStation {
 
  private:
   void handleOperatorCommands();
-  void handleCartesianCommand(std::int64_t now_ns);
-  void publishJointState(std::int64_t now_ns);
-  void publishStatus(std::int64_t now_ns, bool force);
+  void enterEstop();
+  /// Takes every command waiting; each is judged and counted, the newest accepted one wins.
+  void handleCartesianCommands(std::int64_t now_wall_ns);
+  void publishJointState(std::int64_t now_wall_ns);
+  void publishStatus(std::int64_t now_wall_ns, bool force);
 
   std::string name_;
   config::SlaveStationConfig config_;
@@ -43,6 +47,7 @@ class SlaveStation {
   SlaveController controller_;
   kin::ChainData measured_data_;
 
+  station::EstopLatch estop_;
   transport::Participant participant_;
   transport::Subscriber<msg::CartesianCommand> command_sub_;
   transport::Subscriber<msg::OperatorCommand> operator_sub_;
@@ -51,13 +56,15 @@ class SlaveStation {
   station::StreamGuard command_guard_;
 
   msg::CartesianCommand command_msg_;
+  transport::SampleOrigin command_origin_;
   msg::OperatorCommand operator_msg_;
   msg::JointState joint_msg_;
   kin::JointVector q_setpoint_, q_measured_, qdot_measured_;
-  std::int64_t started_ns_;
+  std::int64_t started_wall_ns_;
   std::int64_t last_source_time_ns_ = 0;
   std::uint64_t joint_sequence_ = 0;
   std::uint64_t joint_write_failures_ = 0;
+  std::uint64_t estop_persist_failures_ = 0;
   SlaveState reported_state_ = SlaveState::kIdle;
 };
 

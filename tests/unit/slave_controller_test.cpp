@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "allocation_counter.hpp"
 #include "sim_slave_driver.hpp"
@@ -45,12 +46,13 @@ struct Fixture {
   kin::JointVector q_setpoint;
   std::int64_t now_ns = 1'000'000 * kMs;
 
-  Fixture() : controller(titanModel(), config, titanQ0()), q_setpoint(titanQ0()) {}
+  // The station runs update() every cycle from its start; the first one has no elapsed time.
+  Fixture() : controller(titanModel(), config, titanQ0()), q_setpoint(titanQ0()) { controller.update(now_ns, q_setpoint); }
 
   /// Advances the clock one cycle and runs update().
   void cycle(double dt = kDt) {
     now_ns += static_cast<std::int64_t>(std::llround(dt * 1e9));
-    controller.update(now_ns, dt, q_setpoint);
+    controller.update(now_ns, q_setpoint);
   }
   CommandOutcome command(const kin::Transform& target, bool mapper_engaged = true) {
     return controller.onCommand(target, mapper_engaged, now_ns);
@@ -123,36 +125,213 @@ TEST(SlaveController, ArmedEngagesOnlyOnACommandNearItsEe) {
   EXPECT_LT(positionError(f.controller.setpointPose(), near), 0.5 * initial_error);
 }
 
-TEST(SlaveController, EngagedFollowsFarCommandsButClutchOutDoesNotMoveTheTarget) {
+Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& axis, double angle_rad) {
+  return Eigen::AngleAxisd(angle_rad, axis.normalized()).toRotationMatrix();
+}
+
+kin::Transform rotated(const kin::Transform& pose, const Eigen::Vector3d& axis, double angle_rad) {
+  kin::Transform out = pose;
+  out.linear() = pose.linear() * rotationAbout(axis, angle_rad);
+  return out;
+}
+
+TEST(SlaveController, FarTargetWhileEngagedHoldsInsteadOfFollowing) {
+  // 0.3 m in one command: far beyond what the EE speed bound allows (0.25 m/s with a 0.1 s
+  // burst, 25 mm). The slave does not go there at its velocity limits: it holds and says why.
   Fixture f;
   f.engageAtEe();
   const kin::Transform ee = f.controller.setpointPose();
-  // Once engaged, the mapper's stream moves the target freely (no jump check).
-  const kin::Transform far = shifted(ee, {0.05, 0.0, 0.0});
-  EXPECT_EQ(f.command(far), CommandOutcome::kFollowed);
-  EXPECT_LT(positionError(f.controller.target(), far), 1e-15);
-  // A clutched-out command (mapper not engaged) is ignored.
+  const kin::JointVector before = f.q_setpoint;
+  f.cycle();
+  EXPECT_EQ(f.command(shifted(ee, {0.0, 0.3, 0.0})), CommandOutcome::kRefusedUnsafe);
+  EXPECT_EQ(f.controller.state(), SlaveState::kHolding);
+  EXPECT_EQ(f.controller.holdReason(), HoldReason::kTooFast);
+  EXPECT_STREQ(toString(f.controller.holdReason()), "target_too_fast");
+  EXPECT_EQ(f.controller.unsafeCommands(), 1u);
+  for (int i = 0; i < 50; ++i) {
+    EXPECT_NE(f.command(shifted(ee, {0.0, 0.3, 0.0})), CommandOutcome::kFollowed);
+    f.cycle();
+    ASSERT_EQ(f.q_setpoint, before) << "cycle " << i;
+  }
+  // It waits to be re-anchored: a stream that starts at its EE resumes.
+  EXPECT_EQ(f.command(f.controller.setpointPose()), CommandOutcome::kFollowed);
+  EXPECT_EQ(f.controller.state(), SlaveState::kEngaged);
+  // A clutched-out command (mapper not engaged) is ignored, whatever it says.
   EXPECT_EQ(f.command(shifted(ee, {0.0, 0.3, 0.0}), false), CommandOutcome::kIgnored);
-  EXPECT_LT(positionError(f.controller.target(), far), 1e-15);
+  EXPECT_EQ(f.controller.state(), SlaveState::kEngaged);
+}
+
+TEST(SlaveController, TargetSpeedIsBoundedOverRealTime) {
+  // A stream at 0.2 m/s (below the 0.25 m/s bound) is followed for as long as it lasts; one at
+  // 0.4 m/s outruns the bound once the burst allowance (0.25 * 0.1 = 25 mm) is spent: at
+  // 0.15 m/s of excess that is after about 0.17 s.
+  for (const double speed : {0.2, 0.4}) {
+    Fixture f;
+    f.config.max_tracking_error_m = 10.0;  // judge the speed bound alone
+    SlaveController controller(titanModel(), f.config, titanQ0());
+    controller.update(f.now_ns, f.q_setpoint);
+    controller.engage();
+    const kin::Transform start = controller.setpointPose();
+    ASSERT_EQ(controller.onCommand(start, true, f.now_ns), CommandOutcome::kFollowed);
+    int followed = 0;
+    for (int i = 1; i <= 100; ++i) {  // 1 s at 100 Hz
+      f.now_ns += 10 * kMs;
+      const CommandOutcome outcome = controller.onCommand(shifted(start, {0.0, 0.0, speed * 0.01 * i}), true, f.now_ns);
+      controller.update(f.now_ns, f.q_setpoint);
+      if (outcome != CommandOutcome::kFollowed) break;
+      ++followed;
+    }
+    if (speed < f.config.max_ee_speed_m_s) {
+      EXPECT_EQ(followed, 100) << speed << " m/s";
+    } else {
+      EXPECT_GE(followed, 14) << speed << " m/s";
+      EXPECT_LE(followed, 19) << speed << " m/s";
+      EXPECT_EQ(controller.holdReason(), HoldReason::kTooFast);
+    }
+  }
+}
+
+TEST(SlaveController, RotationIsBoundedAndCheckedOnResume) {
+  Fixture f;
+  f.engageAtEe();
+  const kin::Transform ee = f.controller.setpointPose();
+  // 150 degrees in one command at the EE's own position: the angular bound (1 rad/s, 0.1 rad
+  // burst) refuses it.
+  EXPECT_EQ(f.command(rotated(ee, {0.3, 1.0, 0.2}, 150.0 * M_PI / 180.0)), CommandOutcome::kRefusedUnsafe);
+  EXPECT_EQ(f.controller.holdReason(), HoldReason::kTooFast);
+  // Holding: the same rotated target at the same position does not resume it (position alone
+  // would have let it); a target within max_resume_angle_rad does.
+  EXPECT_EQ(f.command(rotated(f.controller.setpointPose(), {0.3, 1.0, 0.2}, 150.0 * M_PI / 180.0)),
+            CommandOutcome::kRefusedJump);
+  EXPECT_EQ(f.command(rotated(f.controller.setpointPose(), {1.0, 0.0, 0.0}, 2.0 * f.config.max_resume_angle_rad)),
+            CommandOutcome::kRefusedJump);
+  EXPECT_EQ(f.controller.state(), SlaveState::kHolding);
+  EXPECT_EQ(f.command(rotated(f.controller.setpointPose(), {1.0, 0.0, 0.0}, 0.5 * f.config.max_resume_angle_rad)),
+            CommandOutcome::kFollowed);
+  EXPECT_EQ(f.controller.state(), SlaveState::kEngaged);
+}
+
+TEST(SlaveController, TargetOutsideTheWorkspaceHolds) {
+  Fixture f;
+  f.config.workspace_min_m = {0.2, -1.6, 0.3};  // a floor 7 cm below the start EE (z = 0.37 m)
+  SlaveController controller(titanModel(), f.config, titanQ0());
+  controller.update(f.now_ns, f.q_setpoint);
+  controller.engage();
+  const kin::Transform start = controller.setpointPose();
+  ASSERT_EQ(controller.onCommand(start, true, f.now_ns), CommandOutcome::kFollowed);
+  CommandOutcome outcome = CommandOutcome::kFollowed;
+  double z = start.translation().z();
+  for (int i = 0; i < 300 && outcome == CommandOutcome::kFollowed; ++i) {  // down at 5 cm/s
+    f.now_ns += 10 * kMs;
+    z -= 0.0005;
+    outcome = controller.onCommand(shifted(start, {0.0, 0.0, z - start.translation().z()}), true, f.now_ns);
+    controller.update(f.now_ns, f.q_setpoint);
+  }
+  EXPECT_EQ(outcome, CommandOutcome::kRefusedUnsafe);
+  EXPECT_EQ(controller.holdReason(), HoldReason::kOutsideWorkspace);
+  EXPECT_LT(z, 0.3);
+  EXPECT_GT(z, 0.3 - 0.001);
+  EXPECT_GE(controller.target().translation().z(), 0.3);
+}
+
+TEST(SlaveController, AnotherCommandWriterMustStartAtTheEe) {
+  Fixture f;
+  f.engageAtEe();
+  f.controller.onWriterChange();
+  EXPECT_EQ(f.controller.state(), SlaveState::kHolding);
+  EXPECT_EQ(f.controller.holdReason(), HoldReason::kNewWriter);
+  EXPECT_EQ(f.command(shifted(f.controller.setpointPose(), {0.02, 0.0, 0.0})), CommandOutcome::kRefusedJump);
+  EXPECT_EQ(f.command(f.controller.setpointPose()), CommandOutcome::kFollowed);
+}
+
+TEST(SlaveController, EstopStopsWhereTheArmIs) {
+  Fixture f;
+  f.engageAtEe();
+  kin::JointVector measured = f.q_setpoint;
+  measured[1] += 0.01;  // the arm lags its set-point
+  f.controller.estop(measured);
+  f.cycle();
+  EXPECT_EQ(f.q_setpoint, measured);
+  // A measurement outside the limits is clamped into them; a non-finite one is not used.
+  kin::JointVector outside = measured;
+  outside[0] = 100.0;
+  f.controller.estop(outside);
+  f.cycle();
+  EXPECT_EQ(f.q_setpoint[0], titanModel().positionMax()[0]);
+  kin::JointVector garbage = measured;
+  garbage[2] = std::numeric_limits<double>::quiet_NaN();
+  const kin::JointVector held = f.q_setpoint;
+  f.controller.estop(garbage);
+  f.cycle();
+  EXPECT_EQ(f.q_setpoint, held);
+}
+
+// A flood: cycles 10 us apart (a command per cycle, as a station without a rate ceiling would
+// run them). Each step is bounded by the real elapsed time, so over every 20 ms window no joint
+// moves faster than its velocity limit, however many cycles the window holds.
+TEST(SlaveController, FloodOfCyclesNeverExceedsTheVelocityLimitOverRealTime) {
+  Fixture f;
+  f.config.max_tracking_error_m = 10.0;
+  SlaveController controller(titanModel(), f.config, titanQ0());
+  controller.update(f.now_ns, f.q_setpoint);
+  controller.engage();
+  const kin::Transform start = controller.setpointPose();
+  ASSERT_EQ(controller.onCommand(start, true, f.now_ns), CommandOutcome::kFollowed);
+  const kin::JointVector v_max = titanModel().velocityMax();
+  constexpr std::int64_t kStepNs = 10'000;  // 10 us
+  constexpr int kCycles = 20'000;           // 200 ms
+  std::vector<kin::JointVector> history;
+  history.reserve(kCycles);
+  const kin::Transform target = shifted(start, {0.0, 0.02, 0.0});  // needs the joints at their limits
+  for (int i = 0; i < kCycles; ++i) {
+    f.now_ns += kStepNs;
+    controller.onCommand(target, true, f.now_ns);
+    controller.update(f.now_ns, f.q_setpoint);
+    history.push_back(f.q_setpoint);
+  }
+  ASSERT_GT(controller.velocityLimitedCycles(), 100u);
+  constexpr int kWindow = 2000;  // 20 ms
+  double worst_ratio = 0.0;
+  for (int i = kWindow; i < kCycles; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      const double speed = std::abs(history[i][j] - history[i - kWindow][j]) / (kWindow * kStepNs * 1e-9);
+      worst_ratio = std::max(worst_ratio, speed / v_max[j]);
+    }
+  }
+  EXPECT_LE(worst_ratio, 1.0 + 1e-9);
+  EXPECT_GT(worst_ratio, 0.5);  // it did move fast: the bound is what held it
+}
+
+TEST(SlaveController, TimeoutRunsOnTheInjectedMonotonicClock) {
+  // The controller knows only the time it is given (the station gives it steady_clock): a wall
+  // clock stepped back an hour cannot keep it "engaged" without commands.
+  Fixture f;
+  f.engageAtEe();
+  const std::int64_t timeout_ns = static_cast<std::int64_t>(f.config.command_timeout_s * 1e9);
+  f.now_ns += timeout_ns + kMs;
+  f.controller.update(f.now_ns, f.q_setpoint);
+  EXPECT_EQ(f.controller.state(), SlaveState::kHolding);
+  EXPECT_EQ(f.controller.holdReason(), HoldReason::kTimeout);
 }
 
 TEST(SlaveController, EstopLatchesUntilReset) {
   Fixture f;
   f.engageAtEe();
-  const kin::Transform target = shifted(f.controller.setpointPose(), {0.0, 0.04, 0.02});
-  for (int i = 0; i < 20; ++i) {
-    f.command(target);
+  const kin::Transform start = f.controller.setpointPose();
+  const kin::Transform target = shifted(start, {0.0, 0.01, 0.005});
+  for (int i = 1; i <= 20; ++i) {
+    f.command(shifted(start, {0.0, 0.0005 * std::min(i, 20), 0.00025 * std::min(i, 20)}));
     f.cycle();
   }
   ASSERT_NE(f.q_setpoint, titanQ0());  // moving
-  f.controller.estop();
+  f.controller.estop(f.q_setpoint);
   EXPECT_EQ(f.controller.state(), SlaveState::kEstopped);
   const kin::JointVector frozen = f.q_setpoint;
   for (int i = 0; i < 30; ++i) {
     EXPECT_EQ(f.command(target), CommandOutcome::kIgnored);
     if (i == 5) f.controller.engage();
     if (i == 10) f.controller.disengage();
-    if (i == 15) f.controller.estop();
+    if (i == 15) f.controller.estop(f.q_setpoint);
     f.cycle();
     EXPECT_EQ(f.q_setpoint, frozen) << "cycle " << i;
     EXPECT_EQ(f.controller.state(), SlaveState::kEstopped) << "cycle " << i;
@@ -265,9 +444,15 @@ kin::Transform randomTarget(std::mt19937& rng, const SlaveController& controller
   const kin::JointVector q_min = titanModel().positionMin();
   const kin::JointVector q_max = titanModel().positionMax();
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  switch (rng() % 7) {
-    case 0: {  // a small step from the set-point (what a real stream looks like)
+  switch (rng() % 11) {
+    case 0: {  // a small step from the set-point (a stream that starts or resumes at the EE)
       return shifted(controller.setpointPose(), Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.002);
+    }
+    case 7:
+    case 8:
+    case 9:
+    case 10: {  // the next sample of a stream: a few mm from the current target
+      return shifted(controller.target(), Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.003);
     }
     case 1: return randomPose(rng, 2.5);  // anywhere around the arm, any orientation
     case 2: return eePose(singularConfiguration(rng));
@@ -311,7 +496,7 @@ TEST(SlaveController, PropertySetpointsStayFiniteInsideLimitsAndRateLimited) {
     int silent_cycles = 0;  // a stretch without commands (stream gap)
     for (int cycle = 0; cycle < 300; ++cycle) {
       const double roll = u01(rng);
-      if (roll < 0.02) f.controller.estop();
+      if (roll < 0.02) f.controller.estop(f.q_setpoint);
       else if (roll < 0.05) f.controller.reset();
       else if (roll < 0.10) f.controller.engage();
       else if (roll < 0.11) f.controller.disengage();
@@ -323,8 +508,10 @@ TEST(SlaveController, PropertySetpointsStayFiniteInsideLimitsAndRateLimited) {
       } else {
         f.command(randomTarget(rng, f.controller), u01(rng) > 0.05);
       }
-      const double dt = 0.002 + 0.018 * u01(rng);
-      f.cycle(dt);
+      const std::int64_t before_ns = f.now_ns;
+      f.cycle(0.002 + 0.018 * u01(rng));
+      // The bound is the real (clock) time that passed, which the controller measures itself.
+      const double dt = static_cast<double>(f.now_ns - before_ns) * 1e-9;
       const kin::JointVector& q = f.q_setpoint;
       ASSERT_EQ(q.size(), 6);
       ASSERT_TRUE(q.allFinite()) << "seed " << seed << " cycle " << cycle;
@@ -348,19 +535,20 @@ TEST(SlaveController, PropertySetpointsStayFiniteInsideLimitsAndRateLimited) {
     limited_cycles += static_cast<long>(f.controller.velocityLimitedCycles());
   }
   // The random sequences did exercise what they claim to.
-  EXPECT_GT(engaged_cycles, 5000);
-  EXPECT_GT(moved_cycles, 2500);
-  EXPECT_GT(limited_cycles, 1000);
+  EXPECT_GT(engaged_cycles, 3000);
+  EXPECT_GT(moved_cycles, 2000);
+  EXPECT_GT(limited_cycles, 100);
   EXPECT_GT(holds, 0);
 }
 
 TEST(SlaveController, VelocityLimitKeepsTheStepDirection) {
-  // A far target: the IK step is cut to the velocity limit as a whole, so the set-point moves
-  // along the IK's direction, with at least one joint at exactly its limit.
+  // A target 18 mm away (inside the 25 mm burst allowance of the EE speed bound, so it is
+  // followed): the IK step is cut to the velocity limit as a whole, so the set-point moves along
+  // the IK's direction, with at least one joint at exactly its limit.
   Fixture f;
   f.engageAtEe();
   const kin::JointVector v_max = titanModel().velocityMax();
-  f.command(shifted(f.controller.setpointPose(), {-0.4, 0.3, 0.2}));
+  ASSERT_EQ(f.command(shifted(f.controller.setpointPose(), {-0.012, 0.01, 0.008})), CommandOutcome::kFollowed);
   const kin::JointVector before = f.q_setpoint;
   f.cycle();
   ASSERT_EQ(f.controller.velocityLimitedCycles(), 1u);
@@ -379,7 +567,7 @@ TEST(SlaveController, UpdateDoesNotAllocate) {
   test::AllocationScope scope;
   for (int i = 0; i < 300; ++i) {
     if (i < 100 || i > 150) f.command(shifted(start, {0.0, 0.0002 * i, 0.0}));  // gap: hold
-    if (i == 200) f.controller.estop();
+    if (i == 200) f.controller.estop(f.q_setpoint);
     if (i == 210) f.controller.reset();
     if (i == 220) f.controller.engage();
     f.cycle();

@@ -87,7 +87,11 @@ class Launcher {
     }
     std::sort(events_.begin(), events_.end(), [](const RunEvent& a, const RunEvent& b) { return a.at_s < b.at_s; });
     const std::string bin = options.bin_dir.empty() ? selfDir() : options.bin_dir;
-    const std::vector<std::string> common = {"--config", fs::absolute(options.deployment_file).string()};
+    // Stations keep their e-stop latch in the run's own folder: it survives a station restart
+    // within the run (--at T=kill:slave, start:slave), and a new run starts with none.
+    const std::string state_dir = (fs::absolute(options.out_dir) / "state").string();
+    const std::vector<std::string> common = {"--config", fs::absolute(options.deployment_file).string(),
+                                             "--state-dir", state_dir};
     const std::vector<std::string> transport = transportArgs(options.overrides);
     std::map<std::string, std::vector<std::string>> wraps;
     for (const std::string& text : options.wrap_texts) {
@@ -128,6 +132,7 @@ class Launcher {
 
   int run() {
     fs::create_directories(options_.out_dir);
+    fs::remove_all(fs::path(options_.out_dir) / "state");
     for (const char* name : {"master.log", "mapper.log", "slave.log"}) fs::remove(fs::path(options_.out_dir) / name);
     fs::copy_file(options_.scenario_file, fs::path(options_.out_dir) / "scenario.yaml", fs::copy_options::overwrite_existing);
     fs::copy_file(options_.deployment_file, fs::path(options_.out_dir) / "deployment.yaml",

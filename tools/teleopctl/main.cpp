@@ -3,11 +3,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "teleop/config/deployment_config.hpp"
+#include "teleop/mapping/mapping_params.hpp"
+#include "teleop/station/station_name.hpp"
 #include "teleop/station/operator_console.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/transport_error.hpp"
@@ -26,6 +29,11 @@ nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
           {"received", s.received_count()},
           {"rejected", s.rejected_count()},
           {"stale", s.stale_count()},
+          {"future", s.future_count()},
+          {"foreign_writer", s.foreign_writer_count()},
+          {"unsafe", s.unsafe_count()},
+          {"dropped", s.dropped_count()},
+          {"hold_reason", s.hold_reason().to_string()},
           {"hop_latency_last_us", static_cast<double>(s.hop_latency_last_ns()) * 1e-3},
           {"source_latency_last_us", static_cast<double>(s.source_latency_last_ns()) * 1e-3},
           {"message", s.message().to_string()}};
@@ -63,9 +71,11 @@ int main(int argc, char** argv) {
 
   auto add_command = [&](const char* name, const char* help) {
     CLI::App* sub = app.add_subcommand(name, help);
-    sub->add_option("--target", target, "station name (default: all stations)");
+    sub->add_option("--target", target, "station name (default: all stations; an e-stop always stops all)")
+        ->check([](const std::string& name) { return teleop::station::stationNameProblem(name); });
     sub->add_option("--wait-readers", wait_readers, "stations that must be listening before the command is sent")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(CLI::Range(1, 64));
     return sub;
   };
   CLI::App* engage = add_command("engage", "close the clutch: the slave follows the master from where both are");
@@ -73,11 +83,23 @@ int main(int argc, char** argv) {
   CLI::App* estop = add_command("estop", "emergency stop: hold and refuse to engage until reset");
   CLI::App* reset = add_command("reset", "clear an emergency stop");
   CLI::App* scale = add_command("scale", "set scale C of eq 4.3 (translation, rotation)");
-  scale->add_option("translation", translation_scale, "translation scale, > 0")->required()->check(CLI::PositiveNumber);
-  scale->add_option("rotation", rotation_scale, "rotation scale, > 0 (default 1)")->check(CLI::PositiveNumber);
+  // The one declared range of C (mapping_params.hpp); written so NaN fails too.
+  const auto scale_range = [](const std::string& text) -> std::string {
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !teleop::mapping::scaleInRange(value)) {
+      return "scale '" + text + "' is not a number in [" + std::to_string(teleop::mapping::kScaleMin) + ", " +
+             std::to_string(teleop::mapping::kScaleMax) + "]";
+    }
+    return {};
+  };
+  scale->add_option("translation", translation_scale, "translation scale C")->required()->check(scale_range);
+  scale->add_option("rotation", rotation_scale, "rotation scale (default 1)")->check(scale_range);
   CLI::App* status = app.add_subcommand("status", "show each station's last status");
-  status->add_option("--wait", wait_s, "seconds to collect status reports")->capture_default_str();
-  status->add_option("--watch", watch_s, "keep printing for this many seconds");
+  status->add_option("--wait", wait_s, "seconds to collect status reports")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 3600.0));
+  status->add_option("--watch", watch_s, "keep printing for this many seconds")->check(CLI::Range(0.0, 86400.0));
   status->add_flag("--json", as_json, "print JSON instead of a table");
 
   try {

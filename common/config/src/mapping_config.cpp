@@ -7,8 +7,9 @@ namespace teleop::config {
 
 mapping::MappingParams readMappingParams(const ConfigNode& node) {
   mapping::MappingParams params;
-  params.scale_translation = node.getDouble("scale_translation", params.scale_translation, 1e-3, 1e3);
-  params.scale_rotation = node.getDouble("scale_rotation", params.scale_rotation, 1e-3, 1e3);
+  params.scale_translation =
+      node.getDouble("scale_translation", params.scale_translation, mapping::kScaleMin, mapping::kScaleMax);
+  params.scale_rotation = node.getDouble("scale_rotation", params.scale_rotation, mapping::kScaleMin, mapping::kScaleMax);
   if (node.has("index_rpy_deg") && node.has("index_rotation")) {
     node["index_rotation"].fail("given together with index_rpy_deg", "only one of index_rpy_deg, index_rotation");
   }

@@ -9,10 +9,10 @@
 namespace teleop::mapping {
 namespace {
 
-void requirePositiveScale(const char* field, double value) {
-  if (std::isfinite(value) && value > 0.0) return;
+void requireScaleInRange(const char* field, double value) {
+  if (scaleInRange(value)) return;
   std::ostringstream message;
-  message << "mapping parameter '" << field << "' must be finite and > 0, got " << value;
+  message << "mapping parameter '" << field << "' must be in [" << kScaleMin << ", " << kScaleMax << "], got " << value;
   throw std::invalid_argument(message.str());
 }
 
@@ -26,8 +26,8 @@ Eigen::Matrix3d rotationFromRollPitchYaw(double roll, double pitch, double yaw) 
 }
 
 void validateMappingParams(const MappingParams& params) {
-  requirePositiveScale("scale_translation", params.scale_translation);
-  requirePositiveScale("scale_rotation", params.scale_rotation);
+  requireScaleInRange("scale_translation", params.scale_translation);
+  requireScaleInRange("scale_rotation", params.scale_rotation);
 
   const Eigen::Matrix3d& r = params.slave_base_R_master_base;
   const char* field = "mapping parameter 'slave_base_R_master_base'";

@@ -3,7 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "teleop/station/estop_latch.hpp"
 #include "teleop/station/logging.hpp"
+#include "teleop/station/station_name.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 
@@ -14,7 +16,14 @@ void addStationOptions(CLI::App& app, StationOptions& options, const std::string
   app.add_option("--config", options.deployment_file, "deployment file, e.g. config/deployments/local.yaml")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--name", options.name, "station name in Status and operator commands")->capture_default_str();
+  app.add_option("--name", options.name,
+                 "station name in Status and operator commands (1-32 characters: letters, digits, '_', '-')")
+      ->capture_default_str()
+      ->check([](const std::string& name) { return stationNameProblem(name); });
+  options.state_dir = defaultStateDir();
+  app.add_option("--state-dir", options.state_dir,
+                 "directory for state that survives a restart (the e-stop latch); $TELEOP_STATE_DIR overrides the default")
+      ->capture_default_str();
   addTransportOptions(app, options.overrides);
 }
 

@@ -16,6 +16,8 @@ void StatusPublisher::setStream(const StreamGuard& guard) {
   status_.received_count(counters.received);
   status_.rejected_count(counters.rejected);
   status_.stale_count(counters.stale);
+  status_.future_count(counters.future);
+  status_.foreign_writer_count(counters.second_writer);
   status_.hop_latency_last_ns(guard.lastHopLatencyNs());
   status_.hop_latency_max_ns(guard.maxHopLatencyNs());
   status_.source_latency_last_ns(guard.lastSourceLatencyNs());

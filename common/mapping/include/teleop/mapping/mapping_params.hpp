@@ -18,6 +18,16 @@ struct MappingParams {
   Eigen::Matrix3d slave_base_R_master_base = Eigen::Matrix3d::Identity();
 };
 
+/// The one declared range of scale C (translation and rotation), applied to the deployment file,
+/// to teleopctl and to a SET_SCALE command alike. ASSUMPTION: 1/100 to 100 covers micro- and
+/// macro-manipulation; beyond it a master hand tremor or a 1 mm master move is a metre-scale
+/// slave motion (the slave's own EE speed bounds hold it then, but such a scale is a mistake).
+inline constexpr double kScaleMin = 0.01;
+inline constexpr double kScaleMax = 100.0;
+
+/// True when `scale` is a finite number in [kScaleMin, kScaleMax]. Real-time safe.
+inline bool scaleInRange(double scale) { return scale >= kScaleMin && scale <= kScaleMax; }
+
 /// Largest deviation ||R^T R - I||_max and |det R - 1| accepted for slave_base_R_master_base.
 /// ASSUMPTION: loose enough for matrices typed with 7 significant digits; the mapper
 /// re-orthonormalises the matrix it stores.
@@ -27,7 +37,7 @@ constexpr double kIndexRotationTolerance = 1e-6;
 Eigen::Matrix3d rotationFromRollPitchYaw(double roll, double pitch, double yaw);
 
 /// Throws std::invalid_argument naming the offending field (scale_translation, scale_rotation,
-/// slave_base_R_master_base) and its value. Scales must be finite and > 0; the index rotation
+/// slave_base_R_master_base) and its value. Scales must be in [kScaleMin, kScaleMax]; the index rotation
 /// finite, orthonormal and proper (det +1) within kIndexRotationTolerance. Set-up only.
 void validateMappingParams(const MappingParams& params);
 

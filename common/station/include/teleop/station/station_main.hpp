@@ -12,11 +12,12 @@ class App;
 
 namespace teleop::station {
 
-/// What every station's command line has: --config DEPLOYMENT, --name, and the transport
-/// overrides (--domain-id, --topic-prefix, --participant-profile).
+/// What every station's command line has: --config DEPLOYMENT, --name, --state-dir, and the
+/// transport overrides (--domain-id, --topic-prefix, --participant-profile).
 struct StationOptions {
   std::string deployment_file;
   std::string name;
+  std::string state_dir;  ///< where the station keeps what must survive a restart (its e-stop)
   TransportOverrides overrides;
 };
 

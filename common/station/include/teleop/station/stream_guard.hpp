@@ -1,47 +1,80 @@
 #pragma once
+#include <array>
 #include <cstdint>
+
+#include "teleop/transport/sample_origin.hpp"
 
 namespace teleop::station {
 
 /// What a station does with one streamed sample.
 enum class SampleVerdict {
   kAccepted,
-  kRestarted,   ///< sequence went back but the sample is newer: the writer restarted; accepted
-  kInvalid,     ///< payload failed validation (NaN, Inf, wrong joint count, bad pose)
-  kOutOfOrder,  ///< sequence and publish time not newer than the last accepted sample
-  kStale,       ///< source sample older than the allowed age
+  kNewWriter,     ///< first sample of a writer that took over a silent one (a restarted sender); accepted,
+                  ///< and the station treats it as a re-anchor, never as a continuation
+  kInvalid,       ///< payload failed validation (NaN, Inf, wrong joint count, bad pose), or its source
+                  ///< time is later than its publish time
+  kOutOfOrder,    ///< sequence not newer than the writer's last accepted sample
+  kStale,         ///< source sample older than the allowed age
+  kFuture,        ///< publish or source time later than now plus the clock-skew tolerance
+  kSecondWriter,  ///< another writer while the stream's writer is alive: single-writer streams only
 };
 
 inline bool isAccepted(SampleVerdict verdict) {
-  return verdict == SampleVerdict::kAccepted || verdict == SampleVerdict::kRestarted;
+  return verdict == SampleVerdict::kAccepted || verdict == SampleVerdict::kNewWriter;
 }
+
+const char* toString(SampleVerdict verdict);
+
+/// The stamps every streamed sample carries (wall clock, ns since the epoch).
+struct SampleStamp {
+  std::uint64_t sequence = 0;
+  std::int64_t source_time_ns = 0;
+  std::int64_t publish_time_ns = 0;
+};
+
+/// Limits of one input stream.
+struct StreamGuardParams {
+  std::int64_t max_age_ns = 250'000'000;       ///< source older than this at arrival: stale
+  std::int64_t max_future_ns = 50'000'000;     ///< stamps later than now + this: future-dated (clock skew)
+  std::int64_t writer_silence_ns = 250'000'000;  ///< pinned writer silent this long: another may take over
+};
 
 /// Counts of a stream since start-up (reported in StationStatus).
 struct StreamCounters {
   std::uint64_t received = 0;
   std::uint64_t accepted = 0;
-  std::uint64_t rejected = 0;  ///< invalid or out of order
+  std::uint64_t rejected = 0;        ///< invalid or out of order
   std::uint64_t stale = 0;
-  std::uint64_t restarts = 0;
+  std::uint64_t future = 0;          ///< future-dated
+  std::uint64_t second_writer = 0;   ///< from a writer other than the stream's while it is alive
+  std::uint64_t writer_changes = 0;  ///< a new writer took over a silent one
 };
 
-/// Gatekeeper of one input stream: orders samples by sequence number, drops stale ones, counts
-/// everything, and keeps the latencies of the last accepted sample. Real-time safe.
+/// Gatekeeper of one single-writer input stream. It pins the stream to the DDS writer (GUID) of
+/// its first valid sample; another writer is refused while that one is alive, and may take over
+/// only after the pinned writer has been silent for writer_silence_ns of monotonic time. Within a
+/// writer, samples must be newer by sequence number. Wall-clock stamps must be consistent
+/// (source <= publish <= now + skew) and fresh (source >= now - max age). Counts everything and
+/// keeps the latencies of the last accepted sample. Real-time safe.
 class StreamGuard {
  public:
-  /// @param max_age_ns a sample whose source time is older than this at arrival is stale.
-  explicit StreamGuard(std::int64_t max_age_ns) : max_age_ns_(max_age_ns) {}
+  explicit StreamGuard(const StreamGuardParams& params) : params_(params) {}
 
-  /// Judges a sample that arrived at now_ns; `payload_valid` is the caller's content check.
-  SampleVerdict check(std::uint64_t sequence, std::int64_t source_time_ns, std::int64_t publish_time_ns,
-                      std::int64_t now_ns, bool payload_valid);
+  /// Judges a sample that arrived at now_wall_ns (wall clock, for age and skew) with the origin
+  /// the subscriber gave it (writer GUID, monotonic arrival); `payload_valid` is the caller's
+  /// content check.
+  SampleVerdict check(const SampleStamp& stamp, const transport::SampleOrigin& origin, std::int64_t now_wall_ns,
+                      bool payload_valid);
 
   const StreamCounters& counters() const { return counters_; }
   bool hasSample() const { return has_sample_; }
-  /// Arrival time of the last accepted sample [ns].
-  std::int64_t lastAcceptedNs() const { return last_arrival_ns_; }
+  /// Monotonic arrival time of the last accepted sample [ns].
+  std::int64_t lastAcceptedMonoNs() const { return last_arrival_mono_ns_; }
   std::int64_t lastSourceTimeNs() const { return last_source_ns_; }
-  /// publish -> arrival of the last accepted sample [ns] (one hop).
+  std::int64_t lastPublishTimeNs() const { return last_publish_ns_; }
+  /// The writer the stream is pinned to (zeros before the first sample).
+  const std::array<std::uint8_t, 16>& writer() const { return writer_; }
+  /// publish -> arrival of the last accepted sample [ns] (one hop, wall clocks of two hosts).
   std::int64_t lastHopLatencyNs() const { return last_hop_ns_; }
   /// master source time -> arrival of the last accepted sample [ns].
   std::int64_t lastSourceLatencyNs() const { return last_source_latency_ns_; }
@@ -51,13 +84,14 @@ class StreamGuard {
   void resetMaxima() { max_hop_ns_ = max_source_latency_ns_ = 0; }
 
  private:
-  std::int64_t max_age_ns_;
+  StreamGuardParams params_;
   StreamCounters counters_;
   bool has_sample_ = false;
+  std::array<std::uint8_t, 16> writer_{};
   std::uint64_t last_sequence_ = 0;
   std::int64_t last_publish_ns_ = 0;
   std::int64_t last_source_ns_ = 0;
-  std::int64_t last_arrival_ns_ = 0;
+  std::int64_t last_arrival_mono_ns_ = 0;
   std::int64_t last_hop_ns_ = 0;
   std::int64_t last_source_latency_ns_ = 0;
   std::int64_t max_hop_ns_ = 0;

@@ -23,9 +23,12 @@ inline constexpr TopicSpec<msg::CartesianCommand> kSlaveCartesianCommand{
 /// Slave arm joints, slave_station -> mapper, recorder.
 inline constexpr TopicSpec<msg::JointState> kSlaveJointState{
     "slave/joint_state", "teleop_stream_writer", "teleop_stream_reader", 1};
-/// Engage / disengage / e-stop / reset / scale, teleopctl -> stations.
+/// Engage / disengage / e-stop / reset / scale, teleopctl -> stations. The reader keeps 256 in
+/// its own history without data-sharing (a data-sharing reader reads from the writer's history,
+/// which a storm of commands overwrites), and the stations' mailboxes hold 64; drops are counted.
+/// An e-stop never depends on these depths: it is latched on arrival (EstopLatch).
 inline constexpr TopicSpec<msg::OperatorCommand> kOperatorCommand{
-    "operator/command", "teleop_command_writer", "teleop_command_reader", 16};
+    "operator/command", "teleop_command_writer", "teleop_command_reader", 64, 256};
 /// One instance per station name, stations -> teleopctl, recorder, viewer.
 inline constexpr TopicSpec<msg::StationStatus> kStatus{
     "status", "teleop_status_writer", "teleop_status_reader", 16};
