@@ -98,15 +98,18 @@ MasterOutcome MapperCore::onMasterSample(const kin::JointVector& q_master, std::
       const double allowed = velocity_max_[j] * dt_s * params_.master_jump_factor + kJumpSlackRad;
       if (!(std::abs(q_master[j] - q_master_last_[j]) <= allowed)) {
         ++rejected_jumps_;
+        jump_pending_ = true;
         return MasterOutcome::kRejectedJump;
       }
     }
-  } else if (have_master_ && engage_in_force_ && !anchor_pending_) {
+  }
+  if ((fresh_start || jump_pending_) && have_master_ && engage_in_force_ && !anchor_pending_) {
     // The master may have moved meanwhile: re-anchor it, and continue from the last target (if
     // the slave timed out too, its holding status re-anchors at its pose instead).
     requestAnchor(SlaveAnchor::kLastTarget);
   }
   master_timed_out_ = false;
+  jump_pending_ = false;
   have_master_ = true;
   q_master_last_ = q_master;
   master_publish_last_ns_ = publish_wall_ns;

@@ -32,8 +32,8 @@ enum class MasterOutcome {
 ///   within slave_state_max_age), so a dead slave's last pose is never an anchor.
 /// - It re-anchors (never jumps the target) when the slave reports holding, after a master
 ///   timeout, when the master writer changes, and on a scale change.
-/// - It rejects master samples whose joints moved faster than the master's velocity limits; after
-///   a master timeout or a writer change the next sample is a fresh start (re-anchored).
+/// - It rejects master samples whose joints moved faster than the master's velocity limits; the
+///   next accepted sample after a rejected jump, a master timeout or a writer change re-anchors.
 /// Times are the caller's monotonic clock [ns] except sample times (wall clock of the master).
 /// All per-sample calls are real-time safe.
 class MapperCore {
@@ -98,6 +98,7 @@ class MapperCore {
   std::int64_t master_publish_last_ns_ = 0;
   std::int64_t master_arrival_last_mono_ns_ = 0;
   bool master_timed_out_ = false;
+  bool jump_pending_ = false;  ///< samples were rejected since the last accepted one
   bool have_slave_ = false;
   std::int64_t slave_arrival_mono_ns_ = 0;
   bool engage_in_force_ = false;
