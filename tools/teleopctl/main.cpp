@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   };
   CLI::App* engage = add_command("engage", "close the clutch: the slave follows the master from where both are");
   CLI::App* disengage = add_command("disengage", "open the clutch: the slave holds, the master moves freely");
-  CLI::App* estop = add_command("estop", "emergency stop: hold and refuse to engage until reset");
+  CLI::App* estop = add_command("estop", "emergency stop: every station holds and refuses to engage until reset (an e-stop is never addressed to one station; it survives station restarts)");
   CLI::App* reset = add_command("reset", "clear an emergency stop");
   CLI::App* scale = add_command("scale", "set scale C of eq 4.3 (translation, rotation)");
   // The one declared range of C (mapping_params.hpp); written so NaN fails too.
