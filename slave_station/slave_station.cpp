@@ -104,7 +104,7 @@ void SlaveStation::handleOperatorCommands() {
   }
 }
 
-void SlaveStation::handleCartesianCommands(std::int64_t now_wall_ns) {
+bool SlaveStation::handleCartesianCommands(std::int64_t now_wall_ns) {
   bool have_command = false;
   bool mapper_engaged = false;
   std::int64_t source_time_ns = 0;
@@ -130,6 +130,7 @@ void SlaveStation::handleCartesianCommands(std::int64_t now_wall_ns) {
   if (have_command && controller_.onCommand(base_T_target, mapper_engaged, arrival_mono_ns) == CommandOutcome::kFollowed) {
     last_source_time_ns_ = source_time_ns;
   }
+  return have_command;
 }
 
 void SlaveStation::publishJointState(std::int64_t now_wall_ns) {
@@ -187,16 +188,23 @@ int SlaveStation::run() {
     const bool arrived = command_sub_.waitUntil(std::min(next_tick, Clock::now() + kShutdownPoll));
     auto now = Clock::now();
     if (!arrived && now < next_tick) continue;
-    if (now < last_cycle + min_cycle) {
+    const bool early = now < next_tick;
+    handleOperatorCommands();
+    // An early cycle runs only for an accepted command: samples that are all refused (a second
+    // writer's flood, stale or future-dated ones) are counted but start no cycle.
+    bool accepted = handleCartesianCommands(transport::wallClockNs());
+    if (early && !accepted) continue;
+    if (early && now < last_cycle + min_cycle) {
+      // The rate ceiling: wait, then take what arrived meanwhile too (the newest wins).
       std::this_thread::sleep_until(last_cycle + min_cycle);
       now = Clock::now();
+      handleOperatorCommands();
+      accepted = handleCartesianCommands(transport::wallClockNs()) || accepted;
     }
     last_cycle = now;
+    last_cycle_had_command = accepted;
     ++cycles;
     const std::int64_t now_mono_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
-    handleOperatorCommands();
-    last_cycle_had_command = arrived;
-    handleCartesianCommands(transport::wallClockNs());
     controller_.update(now_mono_ns, q_setpoint_);
     driver_->command(q_setpoint_, controller_.lastDt());
     driver_->read(q_measured_, qdot_measured_);

@@ -36,7 +36,8 @@ class SlaveStation {
   void handleOperatorCommands();
   void enterEstop();
   /// Takes every command waiting; each is judged and counted, the newest accepted one wins.
-  void handleCartesianCommands(std::int64_t now_wall_ns);
+  /// True if one was accepted by the stream guard.
+  bool handleCartesianCommands(std::int64_t now_wall_ns);
   void publishJointState(std::int64_t now_wall_ns);
   void publishStatus(std::int64_t now_wall_ns, bool force);
 
