@@ -36,6 +36,8 @@ foreach(station master_station mapper slave_station)
   endif()
 endforeach()
 add_subdirectory(tools)
+# Build-tree development PKIs for the secured default deployments (docs/security.md).
+add_subdirectory(deploy/security)
 
 if(TELEOP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -8,4 +8,8 @@ file(GLOB transport_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.
 add_library(teleop_transport ${transport_sources})
 add_library(teleop::transport ALIAS teleop_transport)
 target_include_directories(teleop_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(teleop_transport PUBLIC teleop::idl fastrtps fastcdr)
+# OpenSSL and tinyxml2 (both already pulled in by Fast DDS) check the DDS Security files before
+# the participant is created (credentials_check.cpp).
+find_package(OpenSSL REQUIRED)
+find_package(tinyxml2 REQUIRED)
+target_link_libraries(teleop_transport PUBLIC teleop::idl fastrtps fastcdr PRIVATE OpenSSL::Crypto tinyxml2::tinyxml2)

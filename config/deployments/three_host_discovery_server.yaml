@@ -9,6 +9,10 @@ transport:
   profiles_file: ../dds/discovery_server_client.xml  # UDPv4 only, Discovery Server client
   participant_profile: teleop_participant_udp
   topic_prefix: teleop
+  # OPEN: Fast DDS 2.9 does not combine a discovery server with DDS Security, so this deployment
+  # runs without authentication or encryption: trusted, isolated networks only (docs/security.md).
+  # Use two_host_*.yaml or deploy/hosts/ (unicast peers, secured) anywhere else.
+  security: open
 
 robots:
   master: ../robots/wam.yaml

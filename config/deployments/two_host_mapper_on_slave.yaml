@@ -8,6 +8,24 @@ transport:
   profiles_file: ../dds/udp_multicast.xml  # UDPv4 only, multicast discovery
   participant_profile: teleop_participant_udp
   topic_prefix: teleop
+  # DDS Security (docs/security.md): authenticated discovery, per-topic permissions (deny by
+  # default), streams encrypted. Make the PKI once (make_pki.sh
+  # /etc/teleop/pki --deployment THIS_FILE) and copy to each host only its own identities' keys.
+  security:
+    protection: encrypt              # encrypt | sign
+    pki_dir: /etc/teleop/pki
+    identity_ca: identity_ca.pem     # the rest relative to pki_dir; {name} = the station's --name
+    permissions_ca: permissions_ca.pem
+    governance: governance.p7s
+    certificate: identities/{name}/cert.pem
+    private_key: identities/{name}/key.pem
+    permissions: identities/{name}/permissions.p7s
+    identities:                      # station name (--name): role; one certificate each
+      master: master
+      mapper: mapper
+      slave: slave
+      console: console               # teleopctl
+      observer: observer             # recorder, report: reads everything, writes nothing
 
 robots:
   master: ../robots/wam.yaml

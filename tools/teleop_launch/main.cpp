@@ -60,6 +60,7 @@ std::vector<std::string> transportArgs(const teleop::station::TransportOverrides
   if (o.domain_id) args.insert(args.end(), {"--domain-id", std::to_string(*o.domain_id)});
   if (o.topic_prefix) args.insert(args.end(), {"--topic-prefix", *o.topic_prefix});
   if (o.participant_profile) args.insert(args.end(), {"--participant-profile", *o.participant_profile});
+  if (o.pki_dir) args.insert(args.end(), {"--pki-dir", *o.pki_dir});
   return args;
 }
 
@@ -78,7 +79,10 @@ class Launcher {
         scenario_(teleop::config::loadScenario(options.scenario_file)),
         master_robot_(teleop::config::loadRobotConfig(deployment_.master_robot_file)),
         slave_robot_(teleop::config::loadRobotConfig(deployment_.slave_robot_file)),
-        transport_config_(teleop::station::readTransportConfig(deployment_, options.overrides)) {
+        // Two identities (docs/security.md): the recorder reads as the observer, which may write
+        // nothing; the run's operator commands go out as the console.
+        transport_config_(teleop::station::readTransportConfig(deployment_, options.overrides, "observer")),
+        console_config_(teleop::station::readTransportConfig(deployment_, options.overrides, "console")) {
     for (const std::string& text : options.event_texts) {
       std::string error;
       auto event = teleop::launch::parseRunEvent(text, error);
@@ -133,8 +137,9 @@ class Launcher {
     fs::copy_file(options_.deployment_file, fs::path(options_.out_dir) / "deployment.yaml",
                   fs::copy_options::overwrite_existing);
     teleop::transport::Participant participant(transport_config_);
+    teleop::transport::Participant console_participant(console_config_);
     teleop::launch::Recorder recorder(participant, master_robot_, slave_robot_, options_.out_dir);
-    teleop::station::OperatorConsole console(participant);
+    teleop::station::OperatorConsole console(console_participant);
     std::printf("[launch] scenario '%s' (%s), %.1f s, domain %u, prefix '%s', recording to %s\n", scenario_.name.c_str(),
                 scenario_.seed_reference.c_str(), scenario_.totalDuration(), transport_config_.domain_id,
                 transport_config_.topic_prefix.c_str(), options_.out_dir.c_str());
@@ -326,6 +331,7 @@ class Launcher {
   teleop::config::ScenarioConfig scenario_;
   teleop::config::RobotConfig master_robot_, slave_robot_;
   teleop::transport::TransportConfig transport_config_;
+  teleop::transport::TransportConfig console_config_;
   std::vector<RunEvent> events_;
   std::map<std::string, std::vector<std::string>> argv_;
   std::map<std::string, std::unique_ptr<ChildProcess>> children_;

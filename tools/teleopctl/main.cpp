@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
 
   try {
     const auto deployment = teleop::config::loadDeployment(deployment_file);
-    teleop::transport::Participant participant(teleop::station::readTransportConfig(deployment, overrides));
+    // The operator console's identity: may send operator commands and read Status, nothing else.
+    teleop::transport::Participant participant(teleop::station::readTransportConfig(deployment, overrides, "console"));
     OperatorConsole console(participant);
 
     if (status->parsed()) {

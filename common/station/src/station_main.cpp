@@ -29,7 +29,7 @@ int runStation(CLI::App& app, int argc, char** argv, const std::string& process,
   ShutdownSignal::install();
   try {
     const config::DeploymentConfig deployment = config::loadDeployment(options.deployment_file);
-    return body(deployment, readTransportConfig(deployment, options.overrides));
+    return body(deployment, readTransportConfig(deployment, options.overrides, options.name));
   } catch (const std::exception& e) {
     spdlog::error("start-up failed: {}", e.what());
     return 1;

@@ -10,6 +10,9 @@ void addTransportOptions(CLI::App& app, TransportOverrides& overrides) {
   app.add_option("--topic-prefix", overrides.topic_prefix, "topic prefix, overriding transport.topic_prefix");
   app.add_option("--participant-profile", overrides.participant_profile,
                  "participant profile in the profiles file, overriding transport.participant_profile");
+  app.add_option("--pki-dir", overrides.pki_dir,
+                 "DDS Security PKI directory (deploy/security/make_pki.sh), overriding $TELEOP_PKI_DIR and "
+                 "transport.security.pki_dir");
 }
 
 }  // namespace teleop::station

@@ -13,6 +13,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
+#include "teleop/transport/credentials_check.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/transport_error.hpp"
 
@@ -120,6 +121,23 @@ std::shared_ptr<ImpairmentCounters> installImpairment(dds::DomainParticipantQos&
   return impairment->counters;
 }
 
+// The builtin DDS Security plugins of Fast DDS 2.9.1 (PKI-DH authentication, Access-Permissions
+// access control, AES-GCM-GMAC cryptography), configured by participant properties with file://
+// URIs. What is protected how is in the signed governance, not here.
+void installSecurity(dds::DomainParticipantQos& qos, const SecurityConfig& security) {
+  auto uri = [](const std::string& path) { return "file://" + std::filesystem::absolute(path).string(); };
+  auto& properties = qos.properties().properties();
+  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", uri(security.identity_ca));
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(security.certificate));
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", uri(security.private_key));
+  properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(security.permissions_ca));
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", uri(security.governance));
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", uri(security.permissions));
+  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 Participant::Participant(TransportConfig config) : config_(std::move(config)) {
@@ -137,20 +155,37 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
     impairment_counters_ = installImpairment(qos, config_.impairment);
   }
   data_sharing_allowed_ = hasSharedMemory(qos);
+  if (config_.security.enabled) {
+    checkCredentials(config_.security, config_.domain_id);
+    installSecurity(qos, config_.security);
+  }
 
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos,
                                              nullptr, dds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw TransportError("cannot create a DDS participant in domain " +
-                         std::to_string(config_.domain_id) + " from profile '" +
-                         config_.participant_profile + "' of '" + config_.profiles_file + "'");
+    throw TransportError(
+        "cannot create a DDS participant in domain " + std::to_string(config_.domain_id) + " from profile '" +
+        config_.participant_profile + "' of '" + config_.profiles_file + "'" +
+        (config_.security.enabled ? " with the DDS Security credentials of '" + config_.security.identity +
+                                        "' (they passed the checks; see docs/security.md, troubleshooting)"
+                                  : std::string()));
   }
   try {
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT, nullptr,
                                                 dds::StatusMask::none());
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT, nullptr,
                                                   dds::StatusMask::none());
-    if (publisher_ == nullptr || subscriber_ == nullptr) {
+    // Status in the partition of the station's name: the permissions bind that partition to the
+    // station's certificate, so one station cannot publish another's Status (docs/security.md).
+    dds::PublisherQos status_publisher_qos = dds::PUBLISHER_QOS_DEFAULT;
+    status_publisher_qos.partition().push_back(
+        config_.station_name.empty() ? "unnamed" : config_.station_name.c_str());
+    status_publisher_ = participant_->create_publisher(status_publisher_qos, nullptr, dds::StatusMask::none());
+    dds::SubscriberQos status_subscriber_qos = dds::SUBSCRIBER_QOS_DEFAULT;
+    status_subscriber_qos.partition().push_back("*");
+    status_subscriber_ = participant_->create_subscriber(status_subscriber_qos, nullptr, dds::StatusMask::none());
+    if (publisher_ == nullptr || subscriber_ == nullptr || status_publisher_ == nullptr ||
+        status_subscriber_ == nullptr) {
       throw TransportError("cannot create the DDS publisher/subscriber of participant '" +
                            config_.participant_profile + "' in domain " +
                            std::to_string(config_.domain_id));
@@ -185,7 +220,17 @@ void Participant::destroy() {
   participant_ = nullptr;
   publisher_ = nullptr;
   subscriber_ = nullptr;
+  status_publisher_ = nullptr;
+  status_subscriber_ = nullptr;
   topics_.clear();
+}
+
+dds::Publisher& Participant::publisherFor(const char* suffix) {
+  return std::string(suffix) == topics::kStatus.suffix ? *status_publisher_ : *publisher_;
+}
+
+dds::Subscriber& Participant::subscriberFor(const char* suffix) {
+  return std::string(suffix) == topics::kStatus.suffix ? *status_subscriber_ : *subscriber_;
 }
 
 std::string Participant::topicName(const char* suffix) const {

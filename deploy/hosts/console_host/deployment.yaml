@@ -9,6 +9,25 @@ transport:
   profiles_file: /etc/teleop/unicast_peers.xml  # this host's copy of deploy/hosts/console_host/unicast_peers.xml
   participant_profile: teleop_participant_udp
   topic_prefix: teleop
+  # DDS Security (docs/security.md): authenticated discovery, per-topic permissions (deny by
+  # default), streams encrypted. The PKI is made once for all hosts
+  # (docs/security.md); this host holds the CA certificates, the governance and only the console's
+  # and observer's keys.
+  security:
+    protection: encrypt              # encrypt | sign
+    pki_dir: /etc/teleop/pki
+    identity_ca: identity_ca.pem     # the rest relative to pki_dir; {name} = the station's --name
+    permissions_ca: permissions_ca.pem
+    governance: governance.p7s
+    certificate: identities/{name}/cert.pem
+    private_key: identities/{name}/key.pem
+    permissions: identities/{name}/permissions.p7s
+    identities:                      # station name (--name): role; one certificate each
+      master: master
+      mapper: mapper
+      slave: slave
+      console: console               # teleopctl
+      observer: observer             # recorder, report: reads everything, writes nothing
 
 robots:
   master: /opt/teleop/config/robots/wam.yaml

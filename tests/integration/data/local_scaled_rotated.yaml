@@ -7,6 +7,25 @@ transport:
   profiles_file: ../../../config/dds/profiles.xml
   participant_profile: teleop_participant
   topic_prefix: teleop
+  # DDS Security (docs/security.md): authenticated discovery, per-topic permissions (deny by
+  # default), streams encrypted. As local.yaml; the tests point
+  # TELEOP_PKI_DIR at the build tree's development PKI.
+  security:
+    protection: encrypt              # encrypt | sign
+    pki_dir: ../../../build/pki/local
+    identity_ca: identity_ca.pem     # the rest relative to pki_dir; {name} = the station's --name
+    permissions_ca: permissions_ca.pem
+    governance: governance.p7s
+    certificate: identities/{name}/cert.pem
+    private_key: identities/{name}/key.pem
+    permissions: identities/{name}/permissions.p7s
+    domains: [0, 232]
+    identities:                      # station name (--name): role; one certificate each
+      master: master
+      mapper: mapper
+      slave: slave
+      console: console               # teleopctl
+      observer: observer             # recorder, report: reads everything, writes nothing
 
 robots:
   master: ../../../config/robots/wam.yaml

@@ -14,9 +14,11 @@ struct TransportOverrides {
   std::optional<int> domain_id;
   std::optional<std::string> topic_prefix;
   std::optional<std::string> participant_profile;
+  /// Directory of the DDS Security PKI, overriding $TELEOP_PKI_DIR and transport.security.pki_dir.
+  std::optional<std::string> pki_dir;
 };
 
-/// Adds --domain-id, --topic-prefix and --participant-profile to a command line.
+/// Adds --domain-id, --topic-prefix, --participant-profile and --pki-dir to a command line.
 void addTransportOptions(CLI::App& app, TransportOverrides& overrides);
 
 }  // namespace teleop::station

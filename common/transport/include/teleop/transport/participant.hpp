@@ -27,6 +27,12 @@ namespace teleop::transport {
 /// topics of topics.hpp named "<topic_prefix>/<suffix>". Any failure throws TransportError with
 /// the file, profile or entity named; Fast DDS itself would only log and go on with defaults.
 ///
+/// With config.security.enabled the participant joins with DDS Security (docs/security.md): its
+/// files pass checkCredentials() first, so a bad certificate, key or permissions file stops the
+/// process with the file and the reason named; it never falls back to joining open.
+/// Status samples travel in the DDS partition named config.station_name, which the permissions
+/// bind to the station's certificate; Status readers subscribe to every partition ('*').
+///
 /// Every Publisher<T> and Subscriber<T> made from a Participant must be destroyed before it
 /// (declare the Participant first). Not copyable or movable: endpoints keep a reference to it.
 /// Set-up only: nothing here is real-time safe.
@@ -73,6 +79,12 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant& native() { return *participant_; }
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+  /// The DDS publisher / subscriber for writers / readers of the topic `suffix`: the Status
+  /// topic has its own (partition station_name / '*'), every other topic the shared ones.
+  eprosima::fastdds::dds::Publisher& publisherFor(const char* suffix);
+  eprosima::fastdds::dds::Subscriber& subscriberFor(const char* suffix);
+  /// True when the participant was created with DDS Security.
+  bool secured() const { return config_.security.enabled; }
 
   /// Bookkeeping by Publisher<T> and Subscriber<T>, so the destructor can detect endpoints that
   /// outlive their participant.
@@ -88,6 +100,8 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::Publisher* status_publisher_ = nullptr;    ///< partition station_name
+  eprosima::fastdds::dds::Subscriber* status_subscriber_ = nullptr;  ///< partition '*'
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;  ///< by full topic name
   bool data_sharing_allowed_ = true;
   std::shared_ptr<ImpairmentCounters> impairment_counters_;  ///< null when not impaired

@@ -20,9 +20,9 @@ class Publisher {
  public:
   /// Creates the writer. Throws TransportError (unknown profile, entity creation failed).
   Publisher(Participant& participant, const TopicSpec<T>& spec)
-      : participant_(participant), topic_name_(participant.topicName(spec.suffix)) {
+      : participant_(participant), suffix_(spec.suffix), topic_name_(participant.topicName(spec.suffix)) {
     eprosima::fastdds::dds::Topic& topic = participant_.topic(spec);
-    writer_ = participant_.publisher().create_datawriter(
+    writer_ = participant_.publisherFor(suffix_).create_datawriter(
         &topic, participant_.writerQos(spec.writer_profile), nullptr,
         eprosima::fastdds::dds::StatusMask::none());
     if (writer_ == nullptr) {
@@ -33,7 +33,7 @@ class Publisher {
   }
 
   ~Publisher() {
-    participant_.publisher().delete_datawriter(writer_);
+    participant_.publisherFor(suffix_).delete_datawriter(writer_);
     participant_.detachEndpoint();
   }
 
@@ -71,6 +71,7 @@ class Publisher {
 
  private:
   Participant& participant_;
+  const char* suffix_;  ///< the topic's suffix, which picks the DDS publisher/subscriber
   std::string topic_name_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<std::uint64_t> refused_{0};

@@ -36,6 +36,7 @@ class Subscriber {
   Subscriber(Participant& participant, const TopicSpec<T>& spec, ArrivalHook hook = nullptr,
              void* hook_context = nullptr)
       : participant_(participant),
+        suffix_(spec.suffix),
         topic_name_(participant.topicName(spec.suffix)),
         mailbox_(spec.mailbox_depth),
         hook_(hook),
@@ -45,7 +46,7 @@ class Subscriber {
     const eprosima::fastdds::dds::StatusMask mask =
         eprosima::fastdds::dds::StatusMask::data_available() <<
         eprosima::fastdds::dds::StatusMask::subscription_matched();
-    reader_ = participant_.subscriber().create_datareader(
+    reader_ = participant_.subscriberFor(suffix_).create_datareader(
         &topic, readerQos(participant_, spec), &listener_, mask);
     if (reader_ == nullptr) {
       throw TransportError("cannot create a DataReader on topic '" + topic_name_ +
@@ -56,7 +57,7 @@ class Subscriber {
 
   /// Deletes the reader first, which stops the listener, then the mailbox goes.
   ~Subscriber() {
-    participant_.subscriber().delete_datareader(reader_);
+    participant_.subscriberFor(suffix_).delete_datareader(reader_);
     participant_.detachEndpoint();
   }
 
@@ -153,6 +154,7 @@ class Subscriber {
   }
 
   Participant& participant_;
+  const char* suffix_;  ///< the topic's suffix, which picks the DDS publisher/subscriber
   std::string topic_name_;
   SampleMailbox<Received> mailbox_;
   Received taken_;  ///< swapped with a mailbox slot by take(), so buffers recycle

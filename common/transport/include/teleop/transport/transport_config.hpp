@@ -3,6 +3,7 @@
 #include <string>
 
 #include "teleop/transport/impairment_params.hpp"
+#include "teleop/transport/security_config.hpp"
 
 namespace teleop::transport {
 
@@ -25,6 +26,12 @@ struct TransportConfig {
   /// Network impairment of everything this participant sends (off by default). When enabled,
   /// the participant uses only UDPv4 wrapped in an ImpairmentTransport (docs/impairment.md).
   ImpairmentParams impairment;
+  /// Name of the station this participant belongs to: its Status samples go to the DDS
+  /// partition of this name, which the permissions of a secured deployment bind to its
+  /// certificate (docs/security.md). Empty for participants that write no Status.
+  std::string station_name;
+  /// DDS Security credentials; disabled only in deployments that say `security: open`.
+  SecurityConfig security;
 };
 
 }  // namespace teleop::transport

@@ -1,0 +1,196 @@
+#!/usr/bin/python3
+"""Reads a deployment's transport.security section and writes the DDS Security documents.
+
+Used by make_pki.sh (which does the openssl work); not meant to be run by hand.
+
+  pki_documents.py plan DEPLOYMENT
+      prints shell-safe lines "KEY VALUE..." describing what to make (docs/security.md)
+  pki_documents.py governance DEPLOYMENT OUT.xml
+  pki_documents.py permissions DEPLOYMENT NAME SUBJECT NOT_BEFORE NOT_AFTER OUT.xml
+
+Roles and what each may write and read (deny by default):
+  master   writes master/joint_state, status (partition = its name); reads operator/command
+  mapper   writes slave/cartesian_command, status (its name); reads master/joint_state,
+           slave/joint_state, operator/command, status (every partition)
+  slave    writes slave/joint_state, status (its name); reads slave/cartesian_command,
+           operator/command
+  console  writes operator/command; reads status (every partition)
+  observer writes nothing; reads every topic (status: every partition)
+"""
+import sys
+from xml.sax.saxutils import escape
+
+import yaml
+
+MASTER_JS = "master/joint_state"
+CART_CMD = "slave/cartesian_command"
+SLAVE_JS = "slave/joint_state"
+OPERATOR = "operator/command"
+STATUS = "status"
+
+# role -> (topics written, topics read); STATUS is always partitioned (see publish_blocks).
+ROLES = {
+    "master": ([MASTER_JS, STATUS], [OPERATOR]),
+    "mapper": ([CART_CMD, STATUS], [MASTER_JS, SLAVE_JS, OPERATOR, STATUS]),
+    "slave": ([SLAVE_JS, STATUS], [CART_CMD, OPERATOR]),
+    "console": ([OPERATOR], [STATUS]),
+    "observer": ([], [MASTER_JS, CART_CMD, SLAVE_JS, OPERATOR, STATUS]),
+}
+PROTECTION = {"encrypt": "ENCRYPT", "sign": "SIGN"}
+NAME_CHARS = set("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-")
+
+
+def fail(path, message):
+    sys.exit(f"make_pki: {path}: {message}")
+
+
+def load(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            root = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        fail(path, f"cannot read the deployment: {e}")
+    transport = (root or {}).get("transport") if isinstance(root, dict) else None
+    if not isinstance(transport, dict):
+        fail(path, "no 'transport' section")
+    security = transport.get("security")
+    if security == "open":
+        fail(path, "transport.security is 'open': this deployment runs without DDS Security, "
+                   "there is nothing to make")
+    if not isinstance(security, dict):
+        fail(path, "transport.security: expected a map (see docs/security.md)")
+    protection = security.get("protection")
+    if protection not in PROTECTION:
+        fail(path, f"transport.security.protection: '{protection}', expected encrypt or sign")
+    domains = security.get("domains", [transport.get("domain_id"), transport.get("domain_id")])
+    if (not isinstance(domains, list) or len(domains) != 2
+            or not all(isinstance(d, int) and 0 <= d <= 232 for d in domains)
+            or domains[0] > domains[1]):
+        fail(path, f"transport.security.domains: {domains}, expected [first, last] in 0..232")
+    identities = security.get("identities")
+    if not isinstance(identities, dict) or not identities:
+        fail(path, "transport.security.identities: expected a map of station name: role")
+    for name, role in identities.items():
+        if not isinstance(name, str) or not name or not set(name) <= NAME_CHARS or len(name) > 32:
+            fail(path, f"transport.security.identities: bad name '{name}' (letters, digits, _ -)")
+        if role not in ROLES:
+            fail(path, f"transport.security.identities.{name}: role '{role}', expected one of "
+                       + ", ".join(ROLES))
+    return {
+        "prefix": transport.get("topic_prefix", "teleop"),
+        "protection": protection,
+        "domains": domains,
+        "identities": identities,
+        "files": {k: security.get(k, d) for k, d in (
+            ("identity_ca", "identity_ca.pem"), ("permissions_ca", "permissions_ca.pem"),
+            ("governance", "governance.p7s"), ("certificate", "identities/{name}/cert.pem"),
+            ("private_key", "identities/{name}/key.pem"),
+            ("permissions", "identities/{name}/permissions.p7s"))},
+    }
+
+
+def domains_xml(domains, indent):
+    pad = " " * indent
+    return (f"{pad}<domains>\n{pad}  <id_range><min>{domains[0]}</min><max>{domains[1]}</max>"
+            f"</id_range>\n{pad}</domains>\n")
+
+
+def governance(d):
+    kind = PROTECTION[d["protection"]]
+    # RTPS-message protection stays NONE: every submessage (data and discovery) is already
+    # protected per endpoint, and protecting whole messages on top doubles the crypto work.
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+{domains_xml(d["domains"], 6)}      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>{kind}</discovery_protection_kind>
+      <liveliness_protection_kind>{kind}</liveliness_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>{kind}</metadata_protection_kind>
+          <data_protection_kind>{kind}</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+"""
+
+
+def criteria(tag, prefix, topics, status_partition):
+    """<publish>/<subscribe> blocks: one for the unpartitioned topics, one for status."""
+    out = ""
+    plain = [t for t in topics if t != STATUS]
+    if plain:
+        names = "".join(f"<topic>{escape(prefix)}/{t}</topic>" for t in plain)
+        out += f"        <{tag}><topics>{names}</topics></{tag}>\n"
+    if STATUS in topics:
+        out += (f"        <{tag}><topics><topic>{escape(prefix)}/{STATUS}</topic></topics>"
+                f"<partitions><partition>{escape(status_partition)}</partition></partitions>"
+                f"</{tag}>\n")
+    return out
+
+
+def permissions(d, name, subject, not_before, not_after):
+    role = d["identities"][name]
+    writes, reads = ROLES[role]
+    # A station writes its Status only in the partition of its own name; readers of Status
+    # subscribe to every partition ('*').
+    rules = criteria("publish", d["prefix"], writes, name) + \
+        criteria("subscribe", d["prefix"], reads, "*")
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
+  <permissions>
+    <grant name="{escape(name)}_{role}">
+      <subject_name>{escape(subject)}</subject_name>
+      <validity>
+        <not_before>{not_before}</not_before>
+        <not_after>{not_after}</not_after>
+      </validity>
+      <allow_rule>
+{domains_xml(d["domains"], 8)}{rules}      </allow_rule>
+      <default>DENY</default>
+    </grant>
+  </permissions>
+</dds>
+"""
+
+
+def main(argv):
+    if len(argv) < 3:
+        sys.exit(__doc__)
+    command, path = argv[1], argv[2]
+    d = load(path)
+    if command == "plan":
+        print("protection", d["protection"])
+        print("domains", d["domains"][0], d["domains"][1])
+        print("prefix", d["prefix"])
+        for key, value in d["files"].items():
+            print("file", key, value)
+        for name, role in d["identities"].items():
+            print("identity", name, role)
+    elif command == "governance" and len(argv) == 4:
+        with open(argv[3], "w", encoding="utf-8") as f:
+            f.write(governance(d))
+    elif command == "permissions" and len(argv) == 8:
+        name = argv[3]
+        if name not in d["identities"]:
+            fail(path, f"no identity '{name}' in transport.security.identities")
+        with open(argv[7], "w", encoding="utf-8") as f:
+            f.write(permissions(d, name, argv[4], argv[5], argv[6]))
+    else:
+        sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
