@@ -1,0 +1,13 @@
+# DDS Security tests (docs/security.md): broken credentials stop a station at start-up with the
+# file and reason named; uncredentialed and unpermitted participants get nothing in or out of the
+# secured default deployment. Real station processes on a private DDS domain, the build tree's
+# development PKI (deploy/security/CMakeLists.txt).
+add_executable(security_probe security_probe.cpp)
+target_link_libraries(security_probe PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_test(NAME security_access COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_security.py -v)
+set_tests_properties(security_access PROPERTIES
+  LABELS "security;integration"
+  RUN_SERIAL TRUE
+  TIMEOUT 240
+  ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-slave>;TELEOP_PROBE=$<TARGET_FILE:security_probe>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local;TELEOP_SECURITY_DOMAIN=131")
