@@ -13,6 +13,10 @@
 #                deployment file accepts: "as fast as it can go")
 #   GROWTH_RATES rates of the slave-count growth runs (default "100 1000")
 #   GROWTH_COUNTS slave counts of the growth runs (default "1 2 4 8")
+#   SECURITY_RATES rates of the secured-vs-open pairs (default "100 1000"): every system run uses
+#                the secured local.yaml; each of these rates also runs with local_open.yaml
+#                (docs/security.md); bench/results/security.{json,md}
+#   TELEOP_PKI_DIR DDS Security PKI (default BUILD_DIR/pki/local, made by the build)
 #   DOMAIN_BASE  first private DDS domain id (default random in 100..159; one id per run, up to
 #                20; keep clear of the unit tests' 180..230 and of deployments' ids)
 set -euo pipefail
@@ -38,6 +42,10 @@ fi
 OUT_ROOT="${OUT_ROOT:-$ROOT/out/latency/$(date -u +%Y%m%dT%H%M%SZ)}"
 BIN="$BUILD_DIR/bin"
 BASE_DEPLOYMENT="$ROOT/config/deployments/local.yaml"
+OPEN_DEPLOYMENT="$ROOT/config/deployments/local_open.yaml"
+SECURITY_RATES="${SECURITY_RATES-100 1000}"
+# The run folders' deployment copies name the PKI by this, not by a path relative to them.
+export TELEOP_PKI_DIR="${TELEOP_PKI_DIR:-$BUILD_DIR/pki/local}"
 PROFILES="$ROOT/config/dds/profiles.xml"
 
 # ---- process bookkeeping: everything started here is stopped here, by PID ----
@@ -99,20 +107,20 @@ baseline() {
   stop_pid "$sampler"
 }
 
-# system_run RATE RUN_NAME EXTRA_SLAVES MOTION_S [REPLAY_OF_RUN]
+# system_run RATE RUN_NAME EXTRA_SLAVES MOTION_S [REPLAY_OF_RUN] [BASE_DEPLOYMENT]
 #   EXTRA_SLAVES -1: a plain run; >= 0: a growth run with that many extra slaves and the probe.
 #   REPLAY_OF_RUN: replay that run's master samples (no master IK in the loop).
 system_run() {
-  local rate=$1 name=$2 extra=$3 motion_s=$4 replay=${5:-}
+  local rate=$1 name=$2 extra=$3 motion_s=$4 replay=${5:-} base=${6:-$BASE_DEPLOYMENT}
   local dir="$OUT_ROOT/$name" sampler probe=0 launch k pids=()
   next_domain
   mkdir -p "$dir"
-  "$PYTHON" "$HERE/make_run_files.py" --base-deployment "$BASE_DEPLOYMENT" --rate-hz "$rate" \
+  "$PYTHON" "$HERE/make_run_files.py" --base-deployment "$base" --rate-hz "$rate" \
     --duration-s "$motion_s" --domain-id "$DOMAIN" --out-dir "$dir" ${replay:+--replay-run "$replay"}
   "$PYTHON" "$HERE/proc_sampler.py" --domain-id "$DOMAIN" --out "$dir/procs.json" &
   sampler=$!; started "$sampler"
   if (( extra >= 0 )); then  # growth run: the probe records every slave's latency by station_id
-    "$BIN/teleop_slave_latency_probe" --domain-id "$DOMAIN" --profiles "$PROFILES" --out "$dir/probe.json" \
+    "$BIN/teleop_slave_latency_probe" --domain-id "$DOMAIN" --config "$dir/bench_deployment.yaml" --out "$dir/probe.json" \
       --rate-hz "$rate" --expected-s "$((motion_s + 30))" >"$dir/probe.log" 2>&1 &
     probe=$!; started "$probe"
     for (( k = 2; k <= extra + 1; k++ )); do
@@ -157,6 +165,10 @@ main() {
       system_run "$rate" "replay_${rate}hz" -1 "$SYSTEM_S" "$OUT_ROOT/system_${rate}hz"
     fi
   done
+  # DDS Security's cost: the same run with the open deployment, next to the secured one above.
+  for rate in $SECURITY_RATES; do
+    system_run "$rate" "open_${rate}hz" -1 "$SYSTEM_S" "" "$OPEN_DEPLOYMENT"
+  done
   for rate in $GROWTH_RATES; do
     for n in $GROWTH_COUNTS; do
       system_run "$rate" "growth_${rate}hz_${n}slaves" "$((n - 1))" "$GROWTH_S"
@@ -167,6 +179,8 @@ main() {
               --command "bench/latency/run_latency.sh${1:+ $1}"
               --out-json "$RESULTS/latency.json" --out-md "$RESULTS/latency.md")
   "$PYTHON" "$HERE/summarize.py" "${args[@]}"
+  "$PYTHON" "$HERE/security_compare.py" --out-root "$OUT_ROOT" --rates "$SECURITY_RATES" \
+    --command "bench/latency/run_latency.sh${1:+ $1}" --out-json "$RESULTS/security.json" --out-md "$RESULTS/security.md" || true
   echo "run_latency: wrote $RESULTS/latency.json and $RESULTS/latency.md" >&2
 }
 

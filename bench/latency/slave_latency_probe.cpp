@@ -16,7 +16,9 @@
 #include <thread>
 
 #include "latency_stats.hpp"
+#include "teleop/config/deployment_config.hpp"
 #include "teleop/station/shutdown_signal.hpp"
+#include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/subscriber.hpp"
 #include "teleop/transport/topics.hpp"
@@ -43,6 +45,10 @@ int main(int argc, char** argv) {
   app.add_option("--topic-prefix", config.topic_prefix, "topic prefix of the run")->capture_default_str();
   app.add_option("--profiles", config.profiles_file, "Fast DDS XML profiles file")->capture_default_str();
   app.add_option("--participant-profile", config.participant_profile, "participant profile")->capture_default_str();
+  std::string deployment_file;
+  app.add_option("--config", deployment_file,
+                 "deployment file: take the transport (and DDS Security, as the observer identity) from it; "
+                 "--domain-id still applies");
   app.add_option("--out", out, "JSON result file")->required();
   app.add_option("--expected-s", expected_s, "longest run, to size the buffers")->capture_default_str();
   app.add_option("--rate-hz", rate_hz, "slave sample rate, to size the buffers")->capture_default_str();
@@ -55,6 +61,12 @@ int main(int argc, char** argv) {
   try {
     const auto expected = static_cast<std::size_t>(expected_s * rate_hz) + 1024;
     std::map<std::string, std::unique_ptr<StationSeries>> stations;
+    if (!deployment_file.empty()) {
+      teleop::station::TransportOverrides overrides;
+      overrides.domain_id = static_cast<int>(config.domain_id);
+      config = teleop::station::readTransportConfig(teleop::config::loadDeployment(deployment_file), overrides,
+                                                    "observer");
+    }
     {
       teleop::transport::Participant participant(config);
       teleop::transport::TopicSpec<teleop::msg::JointState> spec = teleop::transport::topics::kSlaveJointState;

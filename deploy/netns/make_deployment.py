@@ -6,8 +6,11 @@ copy lives in the run folder, far from the files it names), and sets the discove
 the mapper placement and, optionally, the transport.impairment section of one station's
 participant. The result is plain YAML (comments are not kept).
 
-    make_deployment.py BASE OUT [--profiles-file F] [--placement master|slave]
+    make_deployment.py BASE OUT [--profiles-file F] [--placement master|slave] [--open]
                        [--delay-ms D --jitter-ms J --loss-pct P --seed S]
+
+transport.security.pki_dir is made absolute too; --open replaces the security section with
+'open' (no DDS Security: for the discovery-server runs, which Fast DDS 2.9 cannot secure).
 """
 import argparse
 import os
@@ -31,6 +34,7 @@ def main() -> int:
     parser.add_argument("out")
     parser.add_argument("--profiles-file")
     parser.add_argument("--placement", choices=["master", "slave"])
+    parser.add_argument("--open", action="store_true", help="transport.security: open")
     parser.add_argument("--delay-ms", type=float)
     parser.add_argument("--jitter-ms", type=float, default=0.0)
     parser.add_argument("--loss-pct", type=float, default=0.0)
@@ -44,6 +48,12 @@ def main() -> int:
         value = doc.get(section, {}).get(key)
         if isinstance(value, str) and value and not os.path.isabs(value):
             doc[section][key] = os.path.normpath(os.path.join(base_dir, value))
+    security = doc.get("transport", {}).get("security")
+    if isinstance(security, dict) and isinstance(security.get("pki_dir"), str) \
+            and not os.path.isabs(security["pki_dir"]):
+        security["pki_dir"] = os.path.normpath(os.path.join(base_dir, security["pki_dir"]))
+    if args.open:
+        doc["transport"]["security"] = "open"
     if args.profiles_file:
         doc["transport"]["profiles_file"] = os.path.abspath(args.profiles_file)
     if args.placement:

@@ -35,6 +35,10 @@ Options:
                           discovery_server_client.xml (server: runs 'fastdds discovery' on the
                           console host)                                         [multicast]
   --bin-dir DIR           folder of teleop-launch and the stations              [build/bin]
+  --intruder PROBE        also run PROBE (tests/security's security_probe) on the console host
+                          without credentials (security: open) 2 s after the start: it writes
+                          every topic for 3 s, then reads every topic for 3 s; its reports go
+                          to DIR/intruder_write.json and DIR/intruder_read.json
   --timeout S             stop the run (and tear down) after S seconds; keep it below any
                           outer timeout (ctest kills with SIGKILL, which no trap survives) [120]
   -h, --help              this text
@@ -53,13 +57,13 @@ skip() { echo "run.sh: SKIP: $*" >&2; exit "$SKIP"; }
 log() { echo "[netns] $*"; }
 
 scenario="" out="" placement="master" delay_ms="" jitter_ms="0" loss_pct="0" seed="1"
-impairment_mode="auto" kill_at="" restart_at="" domain_id="" discovery="multicast" timeout_s="120"
+impairment_mode="auto" kill_at="" restart_at="" domain_id="" discovery="multicast" timeout_s="120" intruder=""
 bin_dir="${TELEOP_BIN_DIR:-$root/build/bin}"
 while (($#)); do
   case "$1" in
     -h|--help) usage; exit 0 ;;
     --scenario|--out|--placement|--delay-ms|--jitter-ms|--loss-pct|--seed|--impairment|--kill-mapper-at|\
-    --restart-mapper-at|--domain-id|--discovery|--bin-dir|--timeout)
+    --restart-mapper-at|--domain-id|--discovery|--bin-dir|--timeout|--intruder)
       (($# >= 2)) || die "$1 needs a value (--help)"
       case "$1" in
         --scenario) scenario="$2" ;; --out) out="$2" ;; --placement) placement="$2" ;;
@@ -67,6 +71,7 @@ while (($#)); do
         --seed) seed="$2" ;; --impairment) impairment_mode="$2" ;; --kill-mapper-at) kill_at="$2" ;;
         --restart-mapper-at) restart_at="$2" ;; --domain-id) domain_id="$2" ;;
         --discovery) discovery="$2" ;; --bin-dir) bin_dir="$2" ;; --timeout) timeout_s="$2" ;;
+        --intruder) intruder="$2" ;;
       esac
       shift 2 ;;
     *) die "unknown argument '$1' (--help)" ;;
@@ -88,6 +93,7 @@ done
 [[ "$timeout_s" =~ ^[0-9]+$ && "$timeout_s" -gt 0 ]] || die "--timeout must be a positive integer [s]"
 [[ -z "$domain_id" || "$domain_id" =~ ^[0-9]+$ ]] || die "--domain-id must be an integer 0..232"
 [[ -z "$restart_at" || -n "$kill_at" ]] || die "--restart-mapper-at needs --kill-mapper-at"
+[[ -z "$intruder" || -x "$intruder" ]] || die "--intruder '$intruder' is not an executable"
 # Jitter or loss alone impair the link too (with no added delay).
 if [[ -z "$delay_ms" && ( "$jitter_ms" != 0 || "$loss_pct" != 0 ) ]]; then delay_ms=0; fi
 impaired=0
@@ -209,11 +215,20 @@ case "$discovery" in
   server) profiles="$root/config/dds/discovery_server_client.xml" ;;
 esac
 base="$root/config/deployments/netns_mapper_on_${placement}.yaml"
+# DDS Security as the deployment says (secured, docs/security.md), except with a discovery server:
+# Fast DDS 2.9 cannot secure those runs, so they go open (trusted test bed only).
+security="secured"
+open_flag=()
+if [[ "$discovery" == server ]]; then
+  security="open"
+  open_flag=(--open)
+  log "discovery server: DDS Security off for this run (Fast DDS 2.9 does not combine them)"
+fi
 make_deployment() {  # make_deployment OUT [impairment args]
   local file="$1"
   shift
   /usr/bin/python3 "$here/make_deployment.py" "$base" "$file" --profiles-file "$profiles" \
-    --placement "$placement" "$@"
+    --placement "$placement" "${open_flag[@]+"${open_flag[@]}"}" "$@"
 }
 
 impairment_used="none"
@@ -290,6 +305,7 @@ done
 import json, sys
 json.dump({
     "placement": "$placement", "discovery": "$discovery", "profiles_file": "$profiles",
+    "security": "$security", "intruder": bool("$intruder"),
     "impairment": {"requested": bool($impaired), "mode": "$impairment_used",
                    "delay_ms": float("${delay_ms:-0}"), "jitter_ms": float("$jitter_ms"),
                    "loss_pct": float("$loss_pct"), "seed": $seed,
@@ -304,6 +320,24 @@ EOF
 log "placement: mapper on the $placement host; discovery: $discovery; impairment: $impairment_used${delay_ms:+ (delay $delay_ms ms, jitter $jitter_ms ms, loss $loss_pct %)}"
 "$ip_cmd" netns exec "$ns_console" "${launch[@]}" &
 launcher_pid=$!
+intruder_pid=""
+if [[ -n "$intruder" ]]; then
+  # An uncredentialed participant on the console host, on the run's domain: it writes every
+  # topic (RESET/ENGAGE, Cartesian commands, joint states, a 'slave holding' Status), then reads.
+  /usr/bin/python3 "$here/make_deployment.py" "$base" "$out/deployment_intruder.yaml" --profiles-file "$profiles" \
+    --placement "$placement" --open
+  intruder_args=(--config "$out/deployment_intruder.yaml" ${domain_id:+--domain-id "$domain_id"} --seconds 3)
+  (
+    sleep 2
+    "$ip_cmd" netns exec "$ns_console" "$intruder" "${intruder_args[@]}" --write operator_command \
+      --write cartesian_command --write slave_joint_state --write master_joint_state --write status \
+      2>"$out/intruder.log" | tail -n 1 >"$out/intruder_write.json"
+    "$ip_cmd" netns exec "$ns_console" "$intruder" "${intruder_args[@]}" --read \
+      2>>"$out/intruder.log" | tail -n 1 >"$out/intruder_read.json"
+  ) &
+  intruder_pid=$!
+  log "intruder (no credentials) on the console host, pid $intruder_pid"
+fi
 set +e
 started=$SECONDS
 while kill -0 "$launcher_pid" 2>/dev/null && ((SECONDS - started < timeout_s)); do sleep 0.5; done
@@ -313,6 +347,7 @@ if kill -0 "$launcher_pid" 2>/dev/null; then
 fi
 wait "$launcher_pid"
 rc=$?
+[[ -n "$intruder_pid" ]] && wait "$intruder_pid"
 set -e
 launcher_pid=""
 # Packet counters of each host's link: evidence that the streams crossed the veths.

@@ -31,6 +31,12 @@ endforeach()
 add_netns_test(netns_mapper_restart --scenario ${netns_scenario} --placement master
                --kill-mapper-at 1.5 --restart-mapper-at 2.5 -- --restart)
 
+# DDS Security across hosts: an uncredentialed participant on the console host writes every topic
+# and reads every topic during a secured run; it matches nothing, reads nothing, and the run
+# tracks as without it.
+add_netns_test(netns_intruder --scenario ${netns_scenario} --placement master
+               --intruder $<TARGET_FILE:security_probe> -- --intruder)
+
 add_test(NAME netns_run_sh_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_sh_cli_test.sh ${PROJECT_SOURCE_DIR} ${netns_bin} ${netns_out}/cli)
 set_tests_properties(netns_run_sh_cli PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 200 LABELS netns)

@@ -95,6 +95,8 @@ def main():
     parser.add_argument("--jitter-ms", type=float, default=0.0)
     parser.add_argument("--restart", action="store_true", help="the run killed and restarted the mapper")
     parser.add_argument("--robot", default=os.path.join(ROOT, "config/robots/titan.yaml"))
+    parser.add_argument("--intruder", action="store_true",
+                        help="the run had an uncredentialed participant on the console host (run.sh --intruder)")
     args = parser.parse_args()
     c = Checker()
 
@@ -124,6 +126,25 @@ def main():
         tx = links.get(host, {}).get("tx_packets", 0)
         c.check(tx >= summary["counts"]["slave_samples" if host == "slave" else "master_samples"],
                 "%s host eth0 sent %d packets" % (host, tx))
+
+    # DDS Security across hosts: the uncredentialed participant's writers matched no station's
+    # reader, and its readers got nothing (the tracking checks below show it changed nothing).
+    c.check(netns.get("security") in ("secured", "open"), "security mode recorded: %s" % netns.get("security"))
+    if args.intruder:
+        c.check(netns.get("security") == "secured", "the intruder run is secured")
+        for name in ("intruder_write.json", "intruder_read.json"):
+            try:
+                with open(os.path.join(args.dir, name), encoding="utf-8") as f:
+                    probe = json.load(f)
+            except (OSError, ValueError) as e:
+                c.check(False, "intruder report %s: %s" % (name, e))
+                continue
+            for topic, w in probe.get("write", {}).items():
+                if w.get("created"):
+                    c.check(w["written"] > 0 and w["max_matched_readers"] == 0,
+                            "intruder wrote %d %s samples, matched %d readers" % (w["written"], topic, w["max_matched_readers"]))
+            for topic, r in probe.get("read", {}).items():
+                c.check(r["created"] and r["received"] == 0, "intruder read %d %s samples" % (r["received"], topic))
 
     # Teardown: none of the run's namespaces is left.
     listed = subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout.split()

@@ -195,8 +195,11 @@ class Launcher {
       }
       console.pollStatus([&](const teleop::msg::StationStatus& s) { seen.insert(s.station_name().to_string()); });
       recorder.poll();
+      // The recorder is a participant of its own (observer identity): under DDS Security it
+      // authenticates with each station separately, so wait until it hears both arms too.
       if (seen.count("master") && seen.count("mapper") && seen.count("slave") &&
-          console.waitForReaders(3, std::chrono::milliseconds(0))) {
+          console.waitForReaders(3, std::chrono::milliseconds(0)) && recorder.masterSamples() > 0 &&
+          recorder.slaveSamples() > 0) {
         return "";
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -206,7 +209,8 @@ class Launcher {
       if (!seen.count(name)) missing += std::string(missing.empty() ? "" : ", ") + name;
     }
     return "stations not ready after " + std::to_string(options_.startup_timeout_s) + " s (no status from: " +
-           (missing.empty() ? "none; operator command readers not matched" : missing) + ")";
+           (missing.empty() ? "none; operator command readers not matched, or the recorder hears no joint states"
+                            : missing) + ")";
   }
 
   void apply(const RunEvent& event, teleop::station::OperatorConsole& console) {
