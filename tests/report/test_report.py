@@ -197,10 +197,100 @@ class RunJsonLayouts(Folder):
             load_recording(self.dir)
 
     def test_quoted_status_message(self):
+        # RFC 4180, as the recorder writes: quotes doubled inside a quoted field; a backslash is
+        # an ordinary character; a quoted station name.
         syn.write(self.dir)
         with open(os.path.join(self.dir, "status.csv"), "a") as stream:
-            stream.write('5,slave,fault,none,nan,nan,0,0,0,0,0,0,"joint 3 \\"stuck\\", holding"\n')
-        self.assertEqual(analyse(load_recording(self.dir)).summary["counts"]["status_samples"], 3)
+            stream.write('5,"slave",fault,none,nan,nan,0,0,0,0,0,0,"joint 3 ""stuck"", holding \\ C:\\"\n')
+        recording = load_recording(self.dir)
+        status = recording.table("status.csv")
+        self.assertEqual(analyse(recording).summary["counts"]["status_samples"], 3)
+        self.assertEqual(status["message"][-1], 'joint 3 "stuck", holding \\ C:\\')
+        self.assertEqual(status["station"][-1], "slave")
+
+
+class RejectedSamples(Folder):
+    """A recording holds what crossed DDS, a foreign writer's NaN command too: the report counts
+    such rows, leaves them out of the statistics and still succeeds."""
+
+    def test_nan_command_is_counted_and_excluded(self):
+        syn.write(self.dir)
+        clean = analyse(load_recording(self.dir)).summary
+        path = os.path.join(self.dir, "cartesian_command.csv")
+        with open(path) as stream:
+            lines = stream.readlines()
+        fields = lines[6].rstrip("\n").split(",")
+        fields[3:6] = ["nan", "nan", "nan"]  # x, y, z of the target
+        lines[6] = ",".join(fields) + "\n"
+        with open(path, "w") as stream:
+            stream.writelines(lines)
+        code, _out, err = run_cli(self.dir, "--no-figures", "--quiet")
+        self.assertEqual(code, 0, err)
+        self.assertNotIn("bad value", err)
+        self.assertIn("non-finite", err)
+        summary = analyse(load_recording(self.dir)).summary
+        self.assertEqual(summary["counts"]["nonfinite_rows_excluded"], {"cartesian_command.csv": 1})
+        self.assertEqual(summary["counts"]["commands"], clean["counts"]["commands"] - 1)
+        self.assertTrue(math.isfinite(summary["slave_tracking"]["rms_m"]))
+        self.assertTrue(any("line(s) 7" in w for w in summary["warnings"]), summary["warnings"])
+
+    def test_infinite_joint_is_counted(self):
+        syn.write(self.dir)
+        path = os.path.join(self.dir, "slave_joint_state.csv")
+        with open(path) as stream:
+            lines = stream.readlines()
+        fields = lines[3].rstrip("\n").split(",")
+        fields[2] = "inf"
+        lines[3] = ",".join(fields) + "\n"
+        with open(path, "w") as stream:
+            stream.writelines(lines)
+        summary = analyse(load_recording(self.dir)).summary
+        self.assertEqual(summary["counts"]["nonfinite_rows_excluded"], {"slave_joint_state.csv": 1})
+
+
+class CutRecording(Folder):
+    """A launcher killed with SIGKILL leaves files cut mid-row and run.json saying 'running'."""
+
+    def cut(self, name, chars):
+        path = os.path.join(self.dir, name)
+        with open(path) as stream:
+            text = stream.read()
+        with open(path, "w") as stream:
+            stream.write(text[:len(text) - chars])
+        return text.count("\n")
+
+    def test_last_row_cut_short_is_dropped_with_a_warning(self):
+        syn.write(self.dir)
+        clean = analyse(load_recording(self.dir)).summary
+        lines = self.cut("slave_ee.csv", 9)              # mid-number, no newline
+        self.cut("cartesian_command.csv", 1)             # only the newline lost
+        self.cut("master_joint_state.csv", 25)           # fields missing
+        run_path = os.path.join(self.dir, "run.json")
+        with open(run_path) as stream:
+            run = json.load(stream)
+        run["result"] = "running"
+        with open(run_path, "w") as stream:
+            json.dump(run, stream)
+        code, _out, err = run_cli(self.dir, "--no-figures", "--quiet")
+        self.assertEqual(code, 0, err)
+        self.assertIn(f"slave_ee.csv: line {lines}: last row cut short", err)
+        self.assertIn("running", err)
+        summary = analyse(load_recording(self.dir)).summary
+        self.assertEqual(summary["counts"]["partial_rows_dropped"],
+                         ["cartesian_command.csv", "master_joint_state.csv", "slave_ee.csv"])
+        self.assertEqual(summary["counts"]["slave_ee_samples"], clean["counts"]["slave_ee_samples"] - 1)
+        self.assertEqual(summary["counts"]["commands"], clean["counts"]["commands"] - 1)
+
+    def test_short_row_inside_the_file_is_still_an_error(self):
+        syn.write(self.dir)
+        path = os.path.join(self.dir, "slave_ee.csv")
+        with open(path) as stream:
+            lines = stream.readlines()
+        lines[3] = lines[3].rsplit(",", 2)[0] + "\n"
+        with open(path, "w") as stream:
+            stream.writelines(lines)
+        with self.assertRaisesRegex(RecordingError, "slave_ee.csv: line 4"):
+            load_recording(self.dir)
 
 
 class StreamGap(Folder):
@@ -361,10 +451,17 @@ class BadData(Folder):
             "abc" if i == 4 else f for i, f in enumerate(l.split(","))))
         self.expect_error("cartesian_command.csv", "line 7", "column 'y'", "'abc'")
 
-    def test_non_finite_position(self):
-        self.rewrite_line("master_ee.csv", 3, lambda l: ",".join(
-            "nan" if i == 2 else f for i, f in enumerate(l.split(","))))
-        self.expect_error("master_ee.csv", "line 3", "column 'x'", "finite")
+    def test_non_finite_run_json_scale(self):
+        # Non-finite samples are rejected samples (RejectedSamples); a non-finite fact of the
+        # run itself is still an error.
+        path = os.path.join(self.dir, "run.json")
+        with open(path) as stream:
+            text = stream.read()
+        run = json.loads(text)
+        run["scale_translation"] = float("nan")
+        with open(path, "w") as stream:
+            json.dump(run, stream)
+        self.expect_error("run.json", "scale translation", "finite")
 
     def test_fractional_time(self):
         self.rewrite_line("latency.csv", 4, lambda l: ",".join(

@@ -116,7 +116,7 @@ class Analysis:
     def __init__(self, recording):
         self.recording = recording
         self.run = recording.run
-        self.warnings = []
+        self.warnings = list(recording.warnings)
         self.series = {}
         self.summary = {}
         self._analyse()
@@ -408,6 +408,10 @@ class Analysis:
             "engaged_segments": len(segments),
             "latency_samples": len(rec.table("latency.csv")),
             "status_samples": len(status) if status is not None else 0,
+            # Rows left out: non-finite values (samples the stations must reject), by file; last
+            # rows cut short by a recorder killed mid-write.
+            "nonfinite_rows_excluded": rec.excluded_rows(),
+            "partial_rows_dropped": rec.partial_rows(),
         }
 
     def _analyse(self):

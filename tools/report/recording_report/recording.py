@@ -5,7 +5,8 @@ import os
 
 import numpy as np
 
-from .csv_table import BOOL, FLOAT, INT, STR, RecordingError, read_table
+from .csv_table import (BOOL, FLOAT, INT, NONFINITE_ALLOW, NONFINITE_EXCLUDE, STR, RecordingError,
+                        read_table)
 
 # Thresholds of chapter 6 when run.json does not carry the constraint parameters (the seed's values,
 # as in config/master/wam_constraints.yaml).
@@ -27,29 +28,34 @@ CONSTRAINT_NAMES = {  # run.json / scenario spellings -> the report's names
 
 POSE = {"x": FLOAT, "y": FLOAT, "z": FLOAT, "qw": FLOAT, "qx": FLOAT, "qy": FLOAT, "qz": FLOAT}
 
+# Sample files record what crossed DDS, a foreign or faulty writer's samples too: a row with a NaN
+# or an infinity is a sample the stations must have rejected. The report counts such rows and
+# leaves them out of every statistic (NONFINITE_EXCLUDE) instead of refusing the recording.
+X = NONFINITE_EXCLUDE
 FILES = {
-    # name: (schema, extra pattern, minimum extra columns, required, non-finite allowed, empty ok)
-    "master_joint_state.csv": ({"t_ns": INT, "seq": INT}, (r"q\d+", FLOAT), 1, True, False, False),
-    "slave_joint_state.csv": ({"t_ns": INT, "seq": INT}, (r"q\d+", FLOAT), 1, True, False, False),
+    # name: (schema, extra pattern, minimum extra columns, required, non-finite mode, empty ok)
+    "master_joint_state.csv": ({"t_ns": INT, "seq": INT}, (r"q\d+", FLOAT), 1, True, X, False),
+    "slave_joint_state.csv": ({"t_ns": INT, "seq": INT}, (r"q\d+", FLOAT), 1, True, X, False),
     "master_ee.csv": ({"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT, "z": FLOAT,
                        "joint4_x": FLOAT, "joint4_y": FLOAT, "joint4_z": FLOAT},
-                      None, 0, True, False, False),
+                      None, 0, True, X, False),
     "slave_ee.csv": (dict({"t_ns": INT, "seq": INT, "source_t_ns": INT}, **POSE),
-                     None, 0, True, False, False),
+                     None, 0, True, X, False),
     "cartesian_command.csv": (dict({"t_ns": INT, "seq": INT, "source_t_ns": INT}, **POSE,
                                    vx=FLOAT, vy=FLOAT, vz=FLOAT, wx=FLOAT, wy=FLOAT, wz=FLOAT,
                                    engaged=BOOL),
-                              None, 0, True, False, False),
+                              None, 0, True, X, False),
     "latency.csv": ({"t_ns": INT, "seq": INT, "source_t_ns": INT, "e2e_ns": INT},
-                    None, 0, True, False, False),
+                    None, 0, True, X, False),
     "master_desired.csv": ({"t_ns": INT, "desired_x": FLOAT, "desired_y": FLOAT,
                             "desired_z": FLOAT, "actual_x": FLOAT, "actual_y": FLOAT,
                             "actual_z": FLOAT, "active_constraint": STR,
                             "constrained_joint_rad": FLOAT, "obstacle_distance_m": FLOAT,
                             "joint_four_distance_m": FLOAT},
-                           None, 0, False, False, False),
+                           None, 0, False, X, False),
     # Status samples carry NaN residuals when a station has not solved yet: allowed here.
-    "status.csv": ({"t_ns": INT, "station": STR, "state": STR}, None, 0, False, True, True),
+    "status.csv": ({"t_ns": INT, "station": STR, "state": STR}, None, 0, False, NONFINITE_ALLOW,
+                   True),
 }
 
 
@@ -89,6 +95,21 @@ class Recording:
         self.folder = folder
         self.run = run
         self.tables = tables
+        # Facts about the recording itself (rows cut short, rejected samples, an unfinished run).
+        self.warnings = [w for t in tables.values() if t is not None for w in t.warnings]
+        if run.raw.get("result") == "running":
+            self.warnings.append("run.json says result 'running': the launcher did not finish the run "
+                                 "(killed?); the recording ends where it was last flushed")
+
+    def excluded_rows(self):
+        """{file name: rows left out for non-finite values} of the files that have any."""
+        return {os.path.basename(t.path): len(t.excluded_lines) for t in self.tables.values()
+                if t is not None and t.excluded_lines}
+
+    def partial_rows(self):
+        """Names of the files whose last row was cut short and left out."""
+        return sorted(os.path.basename(t.path) for t in self.tables.values()
+                      if t is not None and t.partial_line is not None)
 
     def table(self, name):
         return self.tables.get(name)
@@ -252,5 +273,6 @@ def load_recording(folder, progress=None):
             continue
         if progress:
             progress(f"reading {name}")
-        tables[name] = read_table(path, schema, extra, min_extra, nonfinite, empty_ok)
+        tables[name] = read_table(path, schema, extra, min_extra, nonfinite, empty_ok,
+                                  partial_last_row_ok=True)
     return Recording(folder, run, tables)

@@ -88,6 +88,10 @@ def markdown(summary):
                      f"{c[key + '_out_of_order']} |")
     lines += ["", f"Engaged commands {c['engaged_commands']}, latency samples {c['latency_samples']}, "
                   f"status samples {c['status_samples']}.", ""]
+    excluded = c.get("nonfinite_rows_excluded") or {}
+    if excluded:
+        lines += ["Rejected samples (non-finite values), left out of every statistic: "
+                  + ", ".join(f"{name} {n}" for name, n in sorted(excluded.items())) + ".", ""]
     if s["exit_codes"]:
         lines += ["Station exit codes: " + ", ".join(f"{k} {v}" for k, v in s["exit_codes"].items()) + ".", ""]
     if s["figures"]:
