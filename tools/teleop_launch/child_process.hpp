@@ -7,11 +7,17 @@
 
 namespace teleop::launch {
 
-/// A station started as a separate process, its stdout and stderr going to a log file.
+/// A station (or a scripted command) started as a separate process, its stdout and stderr going
+/// to a log file. The child dies with the launcher: it gets SIGTERM when the launcher's thread
+/// that started it ends, even by SIGKILL (PR_SET_PDEATHSIG; the station's stop handler then
+/// stops it cleanly), and it inherits no descriptor of the launcher but the log (all others,
+/// DDS sockets and recording files included, are closed before exec).
 class ChildProcess {
  public:
-  /// Starts `argv[0]` with the arguments. Throws std::runtime_error if it cannot be started.
-  ChildProcess(std::string name, const std::vector<std::string>& argv, const std::string& log_path);
+  /// Starts `argv[0]` with the arguments, its environment the launcher's plus `extra_env`
+  /// ("NAME=VALUE" each, overriding). Throws std::runtime_error if it cannot be started.
+  ChildProcess(std::string name, const std::vector<std::string>& argv, const std::string& log_path,
+               const std::vector<std::string>& extra_env = {});
   /// Kills the process if it still runs (SIGKILL) and reaps it.
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -26,6 +27,7 @@
 #include "teleop/station/operator_console.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
+#include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
 namespace {
@@ -36,6 +38,12 @@ using teleop::launch::RunEvent;
 using Clock = std::chrono::steady_clock;
 
 constexpr auto kStopGrace = std::chrono::seconds(5);
+// The recording on disk lags what was received by at most this: a launcher killed with SIGKILL
+// leaves every sample up to this long before its death (docs/recordings.md).
+constexpr auto kFlushPeriod = std::chrono::milliseconds(500);
+// A run: command still running this long after the scenario's end is stopped (SIGINT, then
+// SIGKILL): a test's command must not hold the run open for ever.
+constexpr double kRunCommandGraceS = 30.0;
 
 struct Options {
   std::string scenario_file = std::string(TELEOP_SOURCE_DIR) + "/config/scenarios/demo.yaml";
@@ -44,6 +52,7 @@ struct Options {
   std::string bin_dir;
   std::vector<std::string> event_texts;
   std::vector<std::string> wrap_texts;  ///< STATION=COMMAND PREFIX, e.g. "slave=ip netns exec teleop_slave"
+  std::vector<std::string> env_texts;   ///< STATION=NAME=VALUE, e.g. "slave=FAKETIME=-1h"
   double startup_timeout_s = 20.0;
   bool engage = true;
   teleop::station::TransportOverrides overrides;
@@ -100,6 +109,18 @@ class Launcher {
       for (std::string word; words >> word;) wraps[station].push_back(word);
       if (wraps[station].empty()) throw CLI::ValidationError("--wrap", "'" + text + "': empty command");
     }
+    for (const std::string& text : options.env_texts) {
+      const size_t equals = text.find('=');
+      const std::string station = text.substr(0, equals);
+      const std::string assignment = equals == std::string::npos ? "" : text.substr(equals + 1);
+      const size_t name_end = assignment.find('=');
+      if (equals == std::string::npos || (station != "master" && station != "mapper" && station != "slave") ||
+          name_end == std::string::npos || name_end == 0) {
+        throw CLI::ValidationError("--station-env", "'" + text +
+                                   "': expected STATION=NAME=VALUE with STATION master, mapper or slave");
+      }
+      env_[station].push_back(assignment);
+    }
     auto command = [&](const std::string& exe, std::vector<std::string> extra) {
       const std::string station = exe.substr(std::string("teleop-").size());
       std::vector<std::string> argv = wraps[station];
@@ -140,6 +161,8 @@ class Launcher {
                 transport_config_.topic_prefix.c_str(), options_.out_dir.c_str());
 
     for (const char* name : {"slave", "mapper", "master"}) start(name);
+    // Written now and at the end: a launcher killed mid-run leaves a run.json saying "running".
+    writeRunJson(recorder, "running");
     std::string failure = waitForStations(console, recorder);
     int exit_code = 0;
     if (!failure.empty()) {
@@ -148,6 +171,7 @@ class Launcher {
     } else {
       exit_code = runScenario(console, recorder);
     }
+    stopRunCommands();
     stopAll();
     const auto drain_until = Clock::now() + std::chrono::milliseconds(200);
     while (Clock::now() < drain_until) {
@@ -162,7 +186,13 @@ class Launcher {
         exit_code = 1;
       }
     }
-    writeRunJson(recorder, exit_code);
+    for (const auto& child : run_children_) {
+      if (child->exitCode() != 0) {
+        std::fprintf(stderr, "[launch] note: %s exited with code %d (its log: %s)\n", child->name().c_str(),
+                     child->exitCode(), child->logPath().c_str());
+      }
+    }
+    writeRunJson(recorder, exit_code == 0 ? "ok" : "failed");
     std::printf("[launch] %s: %llu master samples, %llu slave samples, %llu commands recorded in %s\n",
                 exit_code == 0 ? "done" : "FAILED", static_cast<unsigned long long>(recorder.masterSamples()),
                 static_cast<unsigned long long>(recorder.slaveSamples()),
@@ -172,7 +202,8 @@ class Launcher {
 
  private:
   void start(const std::string& name) {
-    children_[name] = std::make_unique<ChildProcess>(name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string());
+    children_[name] = std::make_unique<ChildProcess>(name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string(),
+                                                     env_[name]);
     pids_.push_back(static_cast<int>(children_[name]->pid()));
     intentionally_stopped_.erase(name);
   }
@@ -190,6 +221,7 @@ class Launcher {
       }
       console.pollStatus([&](const teleop::msg::StationStatus& s) { seen.insert(s.station_name().to_string()); });
       recorder.poll();
+      flushIfDue(recorder);
       if (seen.count("master") && seen.count("mapper") && seen.count("slave") &&
           console.waitForReaders(3, std::chrono::milliseconds(0))) {
         return "";
@@ -206,7 +238,10 @@ class Launcher {
 
   void apply(const RunEvent& event, teleop::station::OperatorConsole& console) {
     std::printf("[launch] t=%.2f s: %s\n", event.at_s, event.text.c_str());
-    events_done_.push_back({{"at_s", event.at_s}, {"event", event.text}, {"wall_ns", teleop::transport::wallClockNs()}});
+    events_done_.push_back({{"at_s", event.at_s},
+                            {"event", event.text},
+                            {"wall_ns", teleop::transport::wallClockNs()},
+                            {"mono_ns", teleop::transport::monotonicNs()}});
     using Kind = RunEvent::Kind;
     switch (event.kind) {
       case Kind::kEngage: console.send(teleop::msg::OPERATOR_ENGAGE); break;
@@ -231,16 +266,49 @@ class Launcher {
           start(event.station);
         }
         break;
+      case Kind::kRun: {
+        const std::string name = "run_" + std::to_string(run_children_.size() + 1);
+        // bash runs a simple command by exec (dash forks): the command itself is the launcher's child
+        // and dies with it.
+        const std::vector<std::string> argv = {"/bin/bash", "-c", event.command};
+        const std::vector<std::string> env = {"TELEOP_LAUNCH_DOMAIN_ID=" + std::to_string(transport_config_.domain_id),
+                                              "TELEOP_LAUNCH_CONFIG=" + fs::absolute(options_.deployment_file).string(),
+                                              "TELEOP_LAUNCH_OUT=" + fs::absolute(options_.out_dir).string()};
+        run_children_.push_back(
+            std::make_unique<ChildProcess>(name, argv, (fs::path(options_.out_dir) / (name + ".log")).string(), env));
+        events_done_.back()["log"] = name + ".log";
+        break;
+      }
     }
+  }
+
+  bool runCommandsDone() {
+    bool done = true;
+    for (const auto& child : run_children_) done = !child->running() && done;
+    return done;
+  }
+
+  void stopRunCommands() {
+    for (const auto& child : run_children_) {
+      if (child->running()) child->stop(std::chrono::seconds(2));
+    }
+  }
+
+  void flushIfDue(teleop::launch::Recorder& recorder) {
+    if (Clock::now() < next_flush_) return;
+    recorder.flush();
+    next_flush_ = Clock::now() + kFlushPeriod;
   }
 
   int runScenario(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
     if (options_.engage) console.send(teleop::msg::OPERATOR_ENGAGE);
     engage_ns_ = teleop::transport::wallClockNs();
+    writeRunJson(recorder, "running");
     const auto start = Clock::now();
     // A restarted master plays its scenario again from its start: allow for the last event.
     const double last_event_s = events_.empty() ? 0.0 : events_.back().at_s;
     const double limit_s = scenario_.totalDuration() + last_event_s + 5.0;
+    std::optional<double> scenario_end_s;
     size_t next_event = 0;
     auto next_progress = start + std::chrono::seconds(1);
     while (true) {
@@ -249,12 +317,20 @@ class Launcher {
         return 130;
       }
       const double t = std::chrono::duration<double>(Clock::now() - start).count();
-      while (next_event < events_.size() && events_[next_event].at_s <= t) apply(events_[next_event++], console);
+      if (next_event < events_.size() && events_[next_event].at_s <= t) {
+        while (next_event < events_.size() && events_[next_event].at_s <= t) apply(events_[next_event++], console);
+        writeRunJson(recorder, "running");  // the events so far, should the launcher be killed
+      }
       recorder.poll();
+      flushIfDue(recorder);
       console.pollStatus();
       if (!children_.at("master")->running() && !intentionally_stopped_.count("master")) {
         if (children_.at("master")->exitCode() != 0) return 1;
-        if (next_event >= events_.size()) break;  // scenario complete
+        if (next_event >= events_.size()) {
+          // Scenario complete once the test's commands are done too (bounded: kRunCommandGraceS).
+          if (!scenario_end_s) scenario_end_s = t;
+          if (runCommandsDone() || t > *scenario_end_s + kRunCommandGraceS) break;
+        }
       }
       for (const char* name : {"mapper", "slave"}) {
         if (!children_.at(name)->running() && !intentionally_stopped_.count(name)) {
@@ -263,7 +339,7 @@ class Launcher {
           return 1;
         }
       }
-      if (t > limit_s) {
+      if (t > limit_s + (scenario_end_s ? kRunCommandGraceS : 0.0)) {
         std::fprintf(stderr, "[launch] scenario did not finish within %.1f s\n", limit_s);
         return 1;
       }
@@ -289,7 +365,9 @@ class Launcher {
     }
   }
 
-  void writeRunJson(const teleop::launch::Recorder& recorder, int exit_code) const {
+  /// run.json; `result` is "running" (written at the start), "ok" or "failed". Written to a
+  /// temporary file and renamed over the old one, so a kill at any moment leaves a whole file.
+  void writeRunJson(const teleop::launch::Recorder& recorder, const std::string& result) const {
     const auto& r = deployment_.mapper.mapping.slave_base_R_master_base;
     nlohmann::json codes;
     for (const auto& [name, child] : children_) codes[name] = child->exitCode();
@@ -315,10 +393,18 @@ class Launcher {
         {"engage_ns", engage_ns_},
         {"end_ns", teleop::transport::wallClockNs()},
         {"events", events_done_},
+        {"station_env", env_},
         {"exit_codes", codes},
         {"samples", {{"master", recorder.masterSamples()}, {"slave", recorder.slaveSamples()}, {"commands", recorder.commandSamples()}}},
-        {"result", exit_code == 0 ? "ok" : "failed"}};
-    std::ofstream(fs::path(options_.out_dir) / "run.json") << run.dump(2) << "\n";
+        {"result", result}};
+    const fs::path path = fs::path(options_.out_dir) / "run.json";
+    const fs::path temporary = fs::path(options_.out_dir) / "run.json.tmp";
+    {
+      std::ofstream out(temporary);
+      out << run.dump(2) << "\n";
+      if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string());
+    }
+    fs::rename(temporary, path);
   }
 
   Options options_;
@@ -328,6 +414,9 @@ class Launcher {
   teleop::transport::TransportConfig transport_config_;
   std::vector<RunEvent> events_;
   std::map<std::string, std::vector<std::string>> argv_;
+  std::map<std::string, std::vector<std::string>> env_;  ///< extra environment by station (--station-env)
+  std::vector<std::unique_ptr<ChildProcess>> run_children_;  ///< run: commands, in event order
+  Clock::time_point next_flush_ = Clock::now() + kFlushPeriod;
   std::map<std::string, std::unique_ptr<ChildProcess>> children_;
   std::set<std::string> intentionally_stopped_;
   std::vector<int> pids_;
@@ -346,10 +435,15 @@ int main(int argc, char** argv) {
   app.add_option("--bin-dir", options.bin_dir, "folder of the station executables (default: this program's)");
   app.add_option("--at", options.event_texts,
                  "scripted event T=ACTION, T seconds after the engage: engage, disengage, estop, reset, "
-                 "scale:C[:CR], stop:STATION, kill:STATION, start:STATION (repeatable)");
+                 "scale:C[:CR], stop:STATION, kill:STATION, start:STATION, run:SHELL_COMMAND (repeatable; run: "
+                 "starts the command as the launcher's child, log run_K.log, environment TELEOP_LAUNCH_DOMAIN_ID, "
+                 "TELEOP_LAUNCH_CONFIG, TELEOP_LAUNCH_OUT)");
   app.add_option("--wrap", options.wrap_texts,
                  "STATION=COMMAND: start that station through COMMAND, e.g. 'slave=/usr/sbin/ip netns exec ns_slave' "
                  "(repeatable)");
+  app.add_option("--station-env", options.env_texts,
+                 "STATION=NAME=VALUE: start that station with the environment variable set, e.g. "
+                 "'slave=LD_PRELOAD=/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1' (repeatable)");
   app.add_option("--startup-timeout", options.startup_timeout_s, "seconds to wait for every station's first status")
       ->capture_default_str();
   app.add_flag("!--no-engage", options.engage, "do not engage at the start (use --at T=engage)");

@@ -26,15 +26,23 @@ std::ofstream openCsv(const std::string& dir, const std::string& file, const std
   if (!out) throw std::runtime_error("cannot write " + path);
   out.precision(10);
   out << header << '\n';
+  out.flush();  // a recording killed before its first periodic flush still has its headers
   return out;
 }
+
+// Appended to every sample file's header: who wrote the sample, when the recorder received it.
+constexpr const char* kOriginColumns = ",writer,arrival_mono_ns";
 
 std::string jointHeader(int joints) {
   std::string header = "t_ns,seq";
   for (int j = 1; j <= joints; ++j) header += ",q" + std::to_string(j);
-  return header;
+  return header + kOriginColumns;
 }
 
+std::string withOrigin(const std::string& header) { return header + kOriginColumns; }
+
+/// RFC 4180: in double quotes, a double quote doubled. Any text a foreign writer sends (commas,
+/// quotes, newlines) stays one field.
 std::string quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -55,22 +63,39 @@ Recorder::Recorder(transport::Participant& participant, const config::RobotConfi
       status_sub_(participant, deep(transport::topics::kStatus)),
       master_csv_(openCsv(out_dir, "master_joint_state.csv", jointHeader(master.model.jointCount()))),
       slave_csv_(openCsv(out_dir, "slave_joint_state.csv", jointHeader(slave.model.jointCount()))),
-      master_ee_csv_(openCsv(out_dir, "master_ee.csv", "t_ns,seq,x,y,z,joint4_x,joint4_y,joint4_z")),
-      slave_ee_csv_(openCsv(out_dir, "slave_ee.csv", "t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz")),
+      master_ee_csv_(openCsv(out_dir, "master_ee.csv", withOrigin("t_ns,seq,x,y,z,joint4_x,joint4_y,joint4_z"))),
+      slave_ee_csv_(openCsv(out_dir, "slave_ee.csv", withOrigin("t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz"))),
       command_csv_(openCsv(out_dir, "cartesian_command.csv",
-                           "t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,engaged")),
+                           withOrigin("t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,engaged"))),
       status_csv_(openCsv(out_dir, "status.csv",
-                          "t_ns,station,state,solver_status,residual,min_singular_value,tracking_error_m,received,"
-                          "rejected,stale,hop_latency_last_ns,source_latency_last_ns,message")),
-      latency_csv_(openCsv(out_dir, "latency.csv", "t_ns,seq,source_t_ns,e2e_ns")) {
+                          withOrigin("t_ns,station,state,solver_status,residual,min_singular_value,tracking_error_m,"
+                                     "received,rejected,stale,hop_latency_last_ns,source_latency_last_ns,message"))),
+      latency_csv_(openCsv(out_dir, "latency.csv", withOrigin("t_ns,seq,source_t_ns,e2e_ns"))) {
   latencies_ns_.reserve(1 << 16);
 }
 
 void Recorder::poll() {
-  while (master_sub_.take(joint_msg_)) writeMaster(joint_msg_);
-  while (slave_sub_.take(joint_msg_)) writeSlave(joint_msg_);
-  while (command_sub_.take(command_msg_)) writeCommand(command_msg_);
-  while (status_sub_.take(status_msg_)) writeStatus(status_msg_);
+  auto note_origin = [this] { writer_text_ = transport::toString(origin_.writer_guid); };
+  while (master_sub_.take(joint_msg_, origin_)) {
+    note_origin();
+    writeMaster(joint_msg_);
+  }
+  while (slave_sub_.take(joint_msg_, origin_)) {
+    note_origin();
+    writeSlave(joint_msg_);
+  }
+  while (command_sub_.take(command_msg_, origin_)) {
+    note_origin();
+    writeCommand(command_msg_);
+  }
+  while (status_sub_.take(status_msg_, origin_)) {
+    note_origin();
+    writeStatus(status_msg_);
+  }
+}
+
+void Recorder::endRow(std::ofstream& out) const {
+  out << ',' << writer_text_ << ',' << origin_.arrival_mono_ns << '\n';
 }
 
 void Recorder::flush() {
@@ -83,7 +108,7 @@ void Recorder::flush() {
 void Recorder::writeMaster(const msg::JointState& sample) {
   master_csv_ << sample.source_time_ns() << ',' << sample.sequence_number();
   for (double q : sample.position()) master_csv_ << ',' << q;
-  master_csv_ << '\n';
+  endRow(master_csv_);
   ++master_rows_;
   kin::JointVector q;
   if (!station::jointsFromMessage(sample, master_.model.jointCount(), q)) return;  // recorded raw, no FK
@@ -91,13 +116,14 @@ void Recorder::writeMaster(const msg::JointState& sample) {
   const Eigen::Vector3d p = master_data_.base_T_ee().translation();
   const Eigen::Vector3d joint4 = master_data_.base_T_frame[3].translation();  // joint four's centre (Table 3.1)
   master_ee_csv_ << sample.source_time_ns() << ',' << sample.sequence_number() << ',' << p.x() << ',' << p.y() << ','
-                 << p.z() << ',' << joint4.x() << ',' << joint4.y() << ',' << joint4.z() << '\n';
+                 << p.z() << ',' << joint4.x() << ',' << joint4.y() << ',' << joint4.z();
+  endRow(master_ee_csv_);
 }
 
 void Recorder::writeSlave(const msg::JointState& sample) {
   slave_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number();
   for (double q : sample.position()) slave_csv_ << ',' << q;
-  slave_csv_ << '\n';
+  endRow(slave_csv_);
   ++slave_rows_;
   kin::JointVector q;
   if (!station::jointsFromMessage(sample, slave_.model.jointCount(), q)) return;
@@ -106,11 +132,13 @@ void Recorder::writeSlave(const msg::JointState& sample) {
   const Eigen::Quaterniond r(slave_data_.base_T_ee().linear());
   slave_ee_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ',' << sample.source_time_ns() << ','
                 << p.x() << ',' << p.y() << ',' << p.z() << ',' << r.w() << ',' << r.x() << ',' << r.y() << ','
-                << r.z() << '\n';
+                << r.z();
+  endRow(slave_ee_csv_);
   if (sample.source_time_ns() != 0 && sample.source_time_ns() != last_slave_source_ns_) {
     const std::int64_t e2e = sample.publish_time_ns() - sample.source_time_ns();
     latency_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ',' << sample.source_time_ns() << ','
-                 << e2e << '\n';
+                 << e2e;
+    endRow(latency_csv_);
     if (latencies_ns_.size() < latencies_ns_.capacity()) latencies_ns_.push_back(e2e);
     last_slave_source_ns_ = sample.source_time_ns();
   }
@@ -123,16 +151,18 @@ void Recorder::writeCommand(const msg::CartesianCommand& sample) {
                << pose.orientation().w() << ',' << pose.orientation().x() << ',' << pose.orientation().y() << ','
                << pose.orientation().z();
   for (double v : sample.twist()) command_csv_ << ',' << v;
-  command_csv_ << ',' << (sample.engaged() ? 1 : 0) << '\n';
+  command_csv_ << ',' << (sample.engaged() ? 1 : 0);
+  endRow(command_csv_);
   ++command_rows_;
 }
 
 void Recorder::writeStatus(const msg::StationStatus& s) {
-  status_csv_ << s.publish_time_ns() << ',' << s.station_name().to_string() << ',' << station::toString(s.state())
+  status_csv_ << s.publish_time_ns() << ',' << quoted(s.station_name().to_string()) << ',' << station::toString(s.state())
               << ',' << station::toString(s.solver_status()) << ',' << s.residual() << ',' << s.min_singular_value()
               << ',' << s.tracking_error_m() << ',' << s.received_count() << ',' << s.rejected_count() << ','
               << s.stale_count() << ',' << s.hop_latency_last_ns() << ',' << s.source_latency_last_ns() << ','
-              << quoted(s.message().to_string()) << '\n';
+              << quoted(s.message().to_string());
+  endRow(status_csv_);
 }
 
 }  // namespace teleop::launch

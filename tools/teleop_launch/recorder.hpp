@@ -16,6 +16,9 @@ namespace teleop::launch {
 
 /// Records what crosses DDS into the CSV files of docs/recordings.md: the master and slave joint
 /// states (and their FK), the Cartesian commands, every status report and the end-to-end latency.
+/// Every row ends with the sample's DDS writer (GUID) and its arrival time on the recorder's
+/// monotonic clock, so a test can tell writers apart and judge per unit of real time even when a
+/// station's wall clock is stepped.
 class Recorder {
  public:
   Recorder(transport::Participant& participant, const config::RobotConfig& master, const config::RobotConfig& slave,
@@ -36,6 +39,8 @@ class Recorder {
   void writeSlave(const msg::JointState& sample);
   void writeCommand(const msg::CartesianCommand& sample);
   void writeStatus(const msg::StationStatus& sample);
+  /// ",<writer GUID>,<arrival_mono_ns>\n": the end of every row.
+  void endRow(std::ofstream& out) const;
 
   const config::RobotConfig& master_;
   const config::RobotConfig& slave_;
@@ -48,6 +53,8 @@ class Recorder {
   msg::JointState joint_msg_;
   msg::CartesianCommand command_msg_;
   msg::StationStatus status_msg_;
+  transport::SampleOrigin origin_;  ///< of the sample being written
+  std::string writer_text_;         ///< toString(origin_.writer_guid)
   std::uint64_t master_rows_ = 0, slave_rows_ = 0, command_rows_ = 0;
   std::int64_t last_slave_source_ns_ = 0;
   std::vector<std::int64_t> latencies_ns_;

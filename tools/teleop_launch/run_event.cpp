@@ -58,7 +58,16 @@ std::optional<RunEvent> parseRunEvent(const std::string& text, std::string& erro
     }
     return event;
   }
-  error = "'" + text + "': unknown action '" + verb + "' (engage, disengage, estop, reset, scale, stop, kill, start)";
+  if (verb == "run") {
+    event.kind = Kind::kRun;
+    event.command = argument;
+    if (argument.find_first_not_of(" \t") == std::string::npos) {
+      error = "'" + text + "': expected run:COMMAND with a command";
+      return std::nullopt;
+    }
+    return event;
+  }
+  error = "'" + text + "': unknown action '" + verb + "' (engage, disengage, estop, reset, scale, stop, kill, start, run)";
   return std::nullopt;
 }
 
