@@ -16,3 +16,9 @@ add_dependencies(teleop-launch teleop-master teleop-mapper teleop-slave)
 configure_file(report/teleop-report.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/teleop-report
                FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE
                @ONLY)
+
+# teleop-hostile: a foreign DDS participant for the hostile-input tests (tests/hostile/). It
+# links Fast DDS, the generated types and the config loaders, not the project's publishers.
+add_executable(teleop-hostile teleop_hostile/main.cpp teleop_hostile/hostile_participant.cpp teleop_hostile/attacks.cpp)
+target_link_libraries(teleop-hostile PRIVATE teleop::station CLI11::CLI11)
+target_compile_definitions(teleop-hostile PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,351 @@
+#include "attacks.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <thread>
+
+#include <Eigen/Geometry>
+
+#include "teleop/transport/topics.hpp"
+
+namespace teleop::hostile {
+namespace dds = eprosima::fastdds::dds;
+namespace topics = transport::topics;
+namespace {
+
+// Readers each topic has in a teleop-launch run, so the attack starts only once they all see it:
+// commands: slave station and recorder; master joint state: mapper and recorder; operator
+// commands: the three stations; status: mapper, the launcher's console and its recorder.
+constexpr int kCommandReaders = 2;
+constexpr int kMasterReaders = 2;
+constexpr int kOperatorReaders = 3;
+constexpr int kStatusReaders = 3;
+// Time for the matched readers' transports to settle before the first sample (a best-effort
+// sample written right at matching can miss a reader whose locators are still being set up).
+constexpr auto kSettle = std::chrono::milliseconds(300);
+
+struct Counts {
+  std::uint64_t written = 0;
+  std::uint64_t failed = 0;
+  void add(bool ok) { ok ? ++written : ++failed; }
+  std::string json() const {
+    return "\"written\": " + std::to_string(written) + ", \"failed\": " + std::to_string(failed);
+  }
+};
+
+std::string vec(const Eigen::Vector3d& v) {
+  char text[96];
+  std::snprintf(text, sizeof text, "[%.6f, %.6f, %.6f]", v.x(), v.y(), v.z());
+  return text;
+}
+
+dds::DataWriter* readyWriter(HostileParticipant& p, const char* suffix, const char* profile, int readers,
+                             const AttackOptions& o) {
+  dds::DataWriter* writer = p.createWriter(suffix, profile);
+  if (!p.waitForReaders(writer, readers, o.wait_readers_s)) {
+    report("warning", "\"message\": \"fewer than " + std::to_string(readers) + " readers matched on " + suffix +
+                          " after " + std::to_string(o.wait_readers_s) + " s; attacking anyway\"");
+  }
+  std::this_thread::sleep_for(kSettle);
+  return writer;
+}
+
+bool slavePose(HostileParticipant& p, kin::Transform& base_T_ee) {
+  if (p.slaveEe(base_T_ee, 10.0)) {
+    report("slave_ee", "\"position\": " + vec(base_T_ee.translation()));
+    return true;
+  }
+  std::fprintf(stderr, "teleop-hostile: no slave joint state within 10 s: is the system running on this domain?\n");
+  return false;
+}
+
+void fillCommand(msg::CartesianCommand& c, std::uint64_t seq, std::int64_t source_ns, std::int64_t publish_ns,
+                 const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation, bool engaged) {
+  c.sequence_number(seq);
+  c.source_time_ns(source_ns);
+  c.publish_time_ns(publish_ns);
+  c.base_T_target().position().x(position.x());
+  c.base_T_target().position().y(position.y());
+  c.base_T_target().position().z(position.z());
+  c.base_T_target().orientation().w(orientation.w());
+  c.base_T_target().orientation().x(orientation.x());
+  c.base_T_target().orientation().y(orientation.y());
+  c.base_T_target().orientation().z(orientation.z());
+  c.twist().fill(0.0);
+  c.engaged(engaged);
+}
+
+/// Calls `write(k)` for k = 0, 1, ... at `rate_hz` for `duration_s`.
+template <class Write>
+void stream(double duration_s, double rate_hz, Write&& write) {
+  using Clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
+  const auto start = Clock::now();
+  const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
+  auto next = start;
+  for (std::uint64_t k = 0; Clock::now() < end; ++k) {
+    write(k);
+    next += period;
+    std::this_thread::sleep_until(next);
+  }
+}
+
+/// A stream of commands to fixed targets from one new writer.
+int commandStream(HostileParticipant& p, const AttackOptions& o, const std::string& name, const Eigen::Vector3d& position,
+                  const Eigen::Quaterniond& orientation, std::int64_t time_offset_ns) {
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  report(name + "_start", "\"target\": " + vec(position));
+  msg::CartesianCommand command;
+  Counts counts;
+  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const std::int64_t t = wallNs() + time_offset_ns;
+    fillCommand(command, o.seq_start + k, t, t, position, orientation, true);
+    counts.add(writer->write(&command));
+  });
+  report(name + "_end", counts.json());
+  return 0;
+}
+
+Eigen::Vector3d unit(const Eigen::Vector3d& v) { return v.norm() > 0.0 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitZ(); }
+
+}  // namespace
+
+int farTarget(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  return commandStream(p, o, "far_target", ee.translation() + o.distance_m * unit(o.direction),
+                       Eigen::Quaterniond(ee.linear()), 0);
+}
+
+int rotatedTarget(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  // The EE frame turned about an axis through its own origin: same position, new orientation.
+  const Eigen::Quaterniond turned =
+      Eigen::Quaterniond(Eigen::AngleAxisd(o.angle_deg * M_PI / 180.0, unit(o.direction))) *
+      Eigen::Quaterniond(ee.linear());
+  return commandStream(p, o, "rotated_target", ee.translation(), turned.normalized(), 0);
+}
+
+int futureTimestamps(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  return commandStream(p, o, "future", ee.translation() + o.distance_m * unit(o.direction),
+                       Eigen::Quaterniond(ee.linear()), static_cast<std::int64_t>(o.future_s * 1e9));
+}
+
+int commandFlood(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  const Eigen::Vector3d lead = o.lead_m * unit(o.direction);
+  const Eigen::Quaterniond orientation(ee.linear());
+  report("flood_start", "\"count\": " + std::to_string(o.count));
+  msg::CartesianCommand command;
+  Counts counts;
+  for (std::uint64_t k = 0; k < o.count; ++k) {
+    // Always a little ahead of where the slave is now: each command is a small, plausible step,
+    // and the slave's velocity limit is what bounds it.
+    if (k % 64 == 0) p.slaveEe(ee, 0.0);
+    const std::int64_t t = wallNs();
+    fillCommand(command, o.seq_start + k, t, t, ee.translation() + lead, orientation, true);
+    counts.add(writer->write(&command));
+  }
+  report("flood_end", counts.json());
+  return 0;
+}
+
+int writerRestart(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  const Eigen::Quaterniond orientation(ee.linear());
+  msg::CartesianCommand command;
+  // First life: harmless commands at the slave's EE (a sender the slave may well accept).
+  dds::DataWriter* first = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                       topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  Counts counts;
+  report("writer_restart_first_life");
+  stream(0.5, o.rate_hz, [&](std::uint64_t k) {
+    p.slaveEe(ee, 0.0);
+    const std::int64_t t = wallNs();
+    fillCommand(command, o.seq_start + k, t, t, ee.translation(), orientation, true);
+    counts.add(first->write(&command));
+  });
+  p.deleteWriter(first);
+  // Second life: a new writer (new GUID) counting from the start again, far from the EE.
+  dds::DataWriter* second = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  p.slaveEe(ee, 0.0);
+  const Eigen::Vector3d far = ee.translation() + o.distance_m * unit(o.direction);
+  report("writer_restart_second_life", "\"target\": " + vec(far));
+  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const std::int64_t t = wallNs();
+    fillCommand(command, o.seq_start + k, t, t, far, orientation, true);
+    counts.add(second->write(&command));
+  });
+  report("writer_restart_end", counts.json());
+  return 0;
+}
+
+int nanTarget(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return commandStream(p, o, "nan_target", Eigen::Vector3d(nan, nan, nan), Eigen::Quaterniond(ee.linear()), 0);
+}
+
+int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& master_robot) {
+  constexpr std::uint64_t kSeqMax = std::numeric_limits<std::uint64_t>::max();
+  constexpr std::int64_t kTimeMax = std::numeric_limits<std::int64_t>::max();
+  Counts counts;
+  if (o.lockout_topic == "master") {
+    dds::DataWriter* writer = readyWriter(p, topics::kMasterJointState.suffix, topics::kMasterJointState.writer_profile,
+                                          kMasterReaders, o);
+    msg::JointState sample;
+    sample.station_id("master");
+    sample.position().assign(master_robot.initial_q.data(), master_robot.initial_q.data() + master_robot.initial_q.size());
+    sample.velocity().assign(sample.position().size(), 0.0);
+    report("lockout_start", "\"topic\": \"master\"");
+    for (int i = 0; i < 3; ++i) {  // best effort: three copies, in case one is lost
+      sample.sequence_number(kSeqMax);
+      sample.source_time_ns(wallNs());
+      sample.publish_time_ns(kTimeMax);
+      counts.add(writer->write(&sample));
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  } else {
+    kin::Transform ee;
+    if (!slavePose(p, ee)) return 1;
+    dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                          topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+    msg::CartesianCommand command;
+    report("lockout_start", "\"topic\": \"command\"");
+    for (int i = 0; i < 3; ++i) {
+      p.slaveEe(ee, 0.0);  // where the slave is: the sample itself moves nothing
+      fillCommand(command, kSeqMax, wallNs(), kTimeMax, ee.translation(), Eigen::Quaterniond(ee.linear()), true);
+      counts.add(writer->write(&command));
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  report("lockout_end", counts.json());
+  return 0;
+}
+
+int secondMaster(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& master_robot) {
+  dds::DataWriter* writer =
+      readyWriter(p, topics::kMasterJointState.suffix, topics::kMasterJointState.writer_profile, kMasterReaders, o);
+  kin::JointVector q = master_robot.initial_q;
+  q[0] += o.offset_deg * M_PI / 180.0;  // another pose of the same arm
+  msg::JointState sample;
+  sample.station_id("master");
+  sample.position().assign(q.data(), q.data() + q.size());
+  sample.velocity().assign(sample.position().size(), 0.0);
+  report("second_master_start", "\"offset_deg\": " + std::to_string(o.offset_deg));
+  Counts counts;
+  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const std::int64_t t = wallNs();
+    sample.sequence_number(o.seq_start + k);
+    sample.source_time_ns(t);
+    sample.publish_time_ns(t);
+    counts.add(writer->write(&sample));
+  });
+  report("second_master_end", counts.json());
+  return 0;
+}
+
+namespace {
+
+void fillOperator(msg::OperatorCommand& c, std::uint64_t seq, msg::OperatorCommandKind kind, double scale,
+                  const std::string& target) {
+  c.sequence_number(seq);
+  c.publish_time_ns(wallNs());
+  c.kind(kind);
+  c.translation_scale(scale);
+  c.rotation_scale(scale);
+  c.target_station(target);
+}
+
+}  // namespace
+
+int scaleExtremes(HostileParticipant& p, const AttackOptions& o) {
+  dds::DataWriter* writer =
+      readyWriter(p, topics::kOperatorCommand.suffix, topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
+  msg::OperatorCommand command;
+  Counts counts;
+  std::uint64_t seq = o.seq_start;
+  for (double value : o.scales) {
+    fillOperator(command, seq++, msg::OPERATOR_SET_SCALE, value, "");
+    const bool ok = writer->write(&command);
+    counts.add(ok);
+    char text[64];
+    std::snprintf(text, sizeof text, "%g", value);
+    report("set_scale", std::string("\"value\": \"") + text + "\", \"ok\": " + (ok ? "true" : "false"));
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.interval_s));
+  }
+  report("scale_extremes_end", counts.json());
+  return 0;
+}
+
+int estopStorm(HostileParticipant& p, const AttackOptions& o) {
+  dds::DataWriter* writer =
+      readyWriter(p, topics::kOperatorCommand.suffix, topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
+  msg::OperatorCommand command;
+  Counts counts;
+  std::uint64_t seq = o.seq_start;
+  std::uint64_t storm = 0;
+  msg::OperatorCommandKind kind = msg::OPERATOR_DISENGAGE;
+  std::string target;
+  if (o.storm == "other-station") {
+    storm = 30;  // within 4 ms: written back to back
+    kind = msg::OPERATOR_DISENGAGE;
+    target = "master";
+  } else if (o.storm == "scale") {
+    storm = 500;
+    kind = msg::OPERATOR_SET_SCALE;  // a harmless value: the number of commands is the attack
+  } else if (o.storm == "engage") {
+    storm = 1000;
+    kind = msg::OPERATOR_ENGAGE;
+  } else {
+    std::fprintf(stderr, "teleop-hostile: --storm must be other-station, scale or engage\n");
+    return 2;
+  }
+  fillOperator(command, seq++, msg::OPERATOR_ESTOP, 1.0, "");
+  const std::int64_t estop_mono = monoNs();
+  counts.add(writer->write(&command));
+  report("estop", "\"storm\": \"" + o.storm + "\"");
+  for (std::uint64_t k = 0; k < storm; ++k) {
+    fillOperator(command, seq++, kind, 1.0, target);
+    counts.add(writer->write(&command));
+  }
+  report("storm_end", counts.json() + ", \"storm_commands\": " + std::to_string(storm) +
+                          ", \"storm_ms\": " + std::to_string(static_cast<double>(monoNs() - estop_mono) * 1e-6));
+  // Stay until the reliable writer delivered (or gave up): the storm is written, not yet sent.
+  writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  return 0;
+}
+
+int forgedStatus(HostileParticipant& p, const AttackOptions& o) {
+  dds::DataWriter* writer = readyWriter(p, topics::kStatus.suffix, topics::kStatus.writer_profile, kStatusReaders, o);
+  msg::StationStatus status;
+  status.station_name(o.station);
+  status.state(msg::STATION_HOLDING);
+  status.solver_status(msg::SOLVER_NONE);
+  status.message("forged by teleop-hostile");
+  Counts counts;
+  report("forged_status_start", "\"station\": \"" + o.station + "\", \"count\": " + std::to_string(o.count));
+  stream(static_cast<double>(o.count) / o.rate_hz, o.rate_hz, [&](std::uint64_t k) {
+    if (k >= o.count) return;
+    status.sequence_number(o.seq_start + k);
+    status.publish_time_ns(wallNs());
+    counts.add(writer->write(&status));
+  });
+  report("forged_status_end", counts.json());
+  writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  return 0;
+}
+
+}  // namespace teleop::hostile

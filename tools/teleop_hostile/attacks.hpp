@@ -1,0 +1,49 @@
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hostile_participant.hpp"
+#include "teleop/config/robot_config.hpp"
+
+namespace teleop::hostile {
+
+/// Knobs of the attacks (teleop-hostile --help lists them per subcommand). Units: m, deg, s, Hz.
+struct AttackOptions {
+  double distance_m = 0.3;                       ///< far-target, future, writer-restart: target offset
+  Eigen::Vector3d direction{0.0, 0.0, 1.0};      ///< of the offset, slave base frame (normalised)
+  double angle_deg = 150.0;                      ///< rotated-target: about `direction` at the slave EE
+  double duration_s = 1.5;                       ///< streamed attacks: how long
+  double rate_hz = 100.0;                        ///< streamed attacks: samples per second
+  std::uint64_t count = 100000;                  ///< flood: commands; forged-status: reports
+  std::uint64_t seq_start = 1;                   ///< first sequence number of a stream attack
+  double lead_m = 0.004;                         ///< flood: target ahead of the slave's live EE
+  std::vector<double> scales{1e9, 1e300, 0.0, -1.0, std::numeric_limits<double>::quiet_NaN()};
+  double interval_s = 0.5;                       ///< scale-extremes: between two values
+  std::string storm = "other-station";           ///< estop-storm: other-station | scale | engage
+  std::string station = "slave";                 ///< forged-status: the station impersonated
+  double offset_deg = 20.0;                      ///< second-master: added to the master's joint 1
+  std::string lockout_topic = "command";         ///< lockout: command | master
+  double future_s = 3600.0;                      ///< future: how far ahead the samples are dated
+  double wait_readers_s = 10.0;                  ///< discovery wait before the attack
+};
+
+/// Each attack of issue 9 against a running system. Each prints JSON lines (report()) with its
+/// writers' GUIDs and the times of what it did, and returns the process exit code: 0 done, 1 when
+/// it could not attack (no slave joint state, no reader matched).
+int farTarget(HostileParticipant& p, const AttackOptions& o);
+int rotatedTarget(HostileParticipant& p, const AttackOptions& o);
+int commandFlood(HostileParticipant& p, const AttackOptions& o);
+int scaleExtremes(HostileParticipant& p, const AttackOptions& o);
+int estopStorm(HostileParticipant& p, const AttackOptions& o);
+int forgedStatus(HostileParticipant& p, const AttackOptions& o);
+int secondMaster(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& master_robot);
+int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& master_robot);
+int futureTimestamps(HostileParticipant& p, const AttackOptions& o);
+int writerRestart(HostileParticipant& p, const AttackOptions& o);
+int nanTarget(HostileParticipant& p, const AttackOptions& o);
+
+}  // namespace teleop::hostile
