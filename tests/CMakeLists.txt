@@ -21,6 +21,9 @@ add_test(NAME teleop_kin_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleop_kin_
 # Multi-process loopback runs (teleop-launch), judged from their recordings.
 add_subdirectory(integration)
 
+# Hostile-input runs: a foreign DDS participant attacks the running system (issue 9).
+add_subdirectory(hostile)
+
 # The report's analysis, on synthetic recordings with known errors.
 add_test(NAME report_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
 set_tests_properties(report_analysis PROPERTIES TIMEOUT 300 LABELS report

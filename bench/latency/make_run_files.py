@@ -8,8 +8,10 @@ sim master driver steps its trajectory by time_step_s, independent of rate_hz, s
 change together), back and forth in 10 s legs so a long run stays in the workspace.
 """
 import argparse
+import csv
 import json
 import os
+import re
 import sys
 
 import yaml
@@ -50,11 +52,17 @@ def main():
         with open(os.path.join(args.replay_run, "run.json")) as f:
             engage_ns = json.load(f)["engage_ns"]
         replay = os.path.abspath(os.path.join(args.out_dir, "replay_master.csv"))
-        with open(os.path.join(args.replay_run, "master_joint_state.csv")) as f, open(replay, "w") as out:
-            out.write(f.readline())
-            for line in f:
-                if int(line.split(",", 1)[0]) >= engage_ns:
-                    out.write(line)
+        # The replay driver reads t_ns,seq,q1..qN exactly: keep those columns (by name) of the
+        # recording, which has more (writer, arrival_mono_ns; docs/recordings.md).
+        with open(os.path.join(args.replay_run, "master_joint_state.csv"), newline="") as f, \
+                open(replay, "w", newline="") as out:
+            reader = csv.DictReader(f)
+            columns = ["t_ns", "seq"] + sorted((c for c in reader.fieldnames if re.fullmatch(r"q\d+", c)),
+                                               key=lambda c: int(c[1:]))
+            out.write(",".join(columns) + "\n")
+            for row in reader:
+                if int(row["t_ns"]) >= engage_ns:
+                    out.write(",".join(row[c] for c in columns) + "\n")
         deployment["master_station"]["driver"] = "replay"
         deployment["master_station"]["replay_file"] = replay
     deployment["slave_station"]["rate_hz"] = args.rate_hz

@@ -15,6 +15,15 @@ function(teleop_integration_test name test_class domain_id)
     RUN_SERIAL TRUE
     # A run is 7-10 s of scenario plus start-up and shutdown; the harness stops a hung run at 60 s.
     TIMEOUT 150
+    # A skipped test exits with this code (launch_harness.unittest_main): ctest shows it skipped.
+    SKIP_RETURN_CODE 77
+    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs")
+endfunction()
+
+function(teleop_launcher_test name test_class domain_id)
+  add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_launcher.py -v ${test_class})
+  set_tests_properties(integration_${name} PROPERTIES
+    LABELS integration RUN_SERIAL TRUE TIMEOUT 150 SKIP_RETURN_CODE 77
     ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs")
 endfunction()
 
@@ -30,4 +39,7 @@ if(TARGET teleop-launch)
   teleop_integration_test(mapper_restart MapperRestart 128)
   teleop_integration_test(master_restart MasterRestart 129)
   teleop_integration_test(slave_restart SlaveRestart 130)
+  # The launcher itself (tests/integration/test_launcher.py): killed mid-run, --station-env.
+  teleop_launcher_test(launcher_killed LauncherKilled 146)
+  teleop_launcher_test(station_env_faketime StationEnvFaketime 147)
 endif()

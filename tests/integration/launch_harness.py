@@ -11,6 +11,7 @@ import signal
 import subprocess
 import sys
 import time
+import unittest
 
 import numpy as np
 
@@ -18,7 +19,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 SOURCE_DIR = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tools", "report"))
 
-from recording_report.csv_table import INT, FLOAT, STR, read_table  # noqa: E402
+from recording_report.csv_table import BOOL, INT, FLOAT, STR, read_table  # noqa: E402
 
 STATIONS = ("master", "mapper", "slave")
 STATION_EXES = tuple("teleop-" + s for s in STATIONS)
@@ -40,6 +41,24 @@ def env_path(name, default=None):
     if value is None:
         raise RuntimeError(f"environment variable {name} is not set (tests/integration/CMakeLists.txt sets it)")
     return value
+
+
+# Exit code of a test process some of whose tests were skipped (and none failed): ctest shows the
+# test as skipped (SKIP_RETURN_CODE in the CMake registration), not as passed.
+SKIP_RETURN_CODE = 77
+
+
+def unittest_main():
+    """unittest.main() whose exit code says 'skipped' (SKIP_RETURN_CODE) when any test was
+    skipped and none failed: a Python skip alone exits 0, which ctest counts as passed."""
+    program = unittest.main(exit=False)
+    result = program.result
+    if not result.wasSuccessful():
+        sys.exit(1)
+    if result.skipped:
+        print(f"{len(result.skipped)} test(s) skipped: exit {SKIP_RETURN_CODE}", file=sys.stderr)
+        sys.exit(SKIP_RETURN_CODE)
+    sys.exit(0)
 
 
 def test_domain_id():
@@ -265,8 +284,10 @@ class LaunchRun:
         with open(self.path(f"{station}.log"), errors="replace") as f:
             return f.read()
 
-    def table(self, name, schema, extra=None, min_extra=0, allow_nonfinite=False):
-        return read_table(self.path(name), schema, extra, min_extra, allow_nonfinite, True)
+    def table(self, name, schema, extra=None, min_extra=0, allow_nonfinite=False, partial=False):
+        """A recorded file by column names (csv_table.read_table); partial=True accepts a last row
+        cut short (a killed launcher's recording)."""
+        return read_table(self.path(name), schema, extra, min_extra, allow_nonfinite, True, partial)
 
     def master_ee(self):
         return self.table("master_ee.csv", {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT, "z": FLOAT,

@@ -566,4 +566,4 @@ class StartupFailure(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    lh.unittest_main()

@@ -150,7 +150,7 @@ int commandFlood(HostileParticipant& p, const AttackOptions& o) {
   for (std::uint64_t k = 0; k < o.count; ++k) {
     // Always a little ahead of where the slave is now: each command is a small, plausible step,
     // and the slave's velocity limit is what bounds it.
-    if (k % 64 == 0) p.slaveEe(ee, 0.0);
+    if (k % 1024 == 0) p.slaveEe(ee, 0.0);
     const std::int64_t t = wallNs();
     fillCommand(command, o.seq_start + k, t, t, ee.translation() + lead, orientation, true);
     counts.add(writer->write(&command));
