@@ -150,6 +150,10 @@ class Launcher {
   int run() {
     fs::create_directories(options_.out_dir);
     for (const char* name : {"master.log", "mapper.log", "slave.log"}) fs::remove(fs::path(options_.out_dir) / name);
+    for (const auto& entry : fs::directory_iterator(options_.out_dir)) {  // an earlier run's run: logs
+      const std::string file = entry.path().filename().string();
+      if (file.rfind("run_", 0) == 0 && entry.path().extension() == ".log") fs::remove(entry.path());
+    }
     fs::copy_file(options_.scenario_file, fs::path(options_.out_dir) / "scenario.yaml", fs::copy_options::overwrite_existing);
     fs::copy_file(options_.deployment_file, fs::path(options_.out_dir) / "deployment.yaml",
                   fs::copy_options::overwrite_existing);
@@ -371,6 +375,7 @@ class Launcher {
     const auto& r = deployment_.mapper.mapping.slave_base_R_master_base;
     nlohmann::json codes;
     for (const auto& [name, child] : children_) codes[name] = child->exitCode();
+    for (const auto& child : run_children_) codes[child->name()] = child->exitCode();
     const nlohmann::json run = {
         {"scenario", scenario_.name},
         {"scenario_file", fs::absolute(options_.scenario_file).string()},
