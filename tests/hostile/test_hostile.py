@@ -40,11 +40,13 @@ a first-order lag tau = 0.03 s, command timeout 0.25 s; titan.yaml velocity limi
   slave's lag (test_loopback.py's LAGGED_BOUND_M, 10 mm). The issue's second master gave 1.73 m.
 
 Environment as tests/integration/test_loopback.py: TELEOP_BIN_DIR, TELEOP_ITEST_DOMAIN (moved by
-TELEOP_TEST_DOMAIN_OFFSET), TELEOP_ITEST_WORK_DIR.
+TELEOP_TEST_DOMAIN_OFFSET), TELEOP_ITEST_WORK_DIR; optionally TELEOP_HOSTILE_STATION_BIN_DIR, the
+folder of another build's teleop-master/-mapper/-slave to attack instead of this build's.
 """
 import math
 import os
 import shlex
+import shutil
 import sys
 import unittest
 
@@ -105,7 +107,19 @@ class HostileCase(unittest.TestCase):
 
     @classmethod
     def extra_args(cls):
-        return list(cls.EXTRA_ARGS)
+        args = list(cls.EXTRA_ARGS)
+        # TELEOP_HOSTILE_STATION_BIN_DIR: attack the stations of another build (the launcher,
+        # recorder and teleop-hostile stay this build's; the IDL types must agree). Each run then
+        # keeps the stations' e-stop state in its own folder (TELEOP_STATE_DIR).
+        other = os.environ.get("TELEOP_HOSTILE_STATION_BIN_DIR")
+        if other:
+            work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
+            state = os.path.join(work, cls.NAME, "state")
+            shutil.rmtree(state, ignore_errors=True)  # an earlier run's e-stop latch must not carry over
+            args += ["--bin-dir", other]
+            for station in lh.STATIONS:
+                args += ["--station-env", f"{station}=TELEOP_STATE_DIR={state}"]
+        return args
 
     # --- helpers
     def info(self):
@@ -249,12 +263,6 @@ class EstopStormCase(HostileCase):
     """9.4: ESTOP, then at once a storm of other operator commands, at 3 s while the master moves.
     The e-stop is never dropped or delayed behind other traffic: from ESTOP_REACTION_S after it
     on, the slave's joints stay within JOINT_HOLD_BOUND_RAD, and the stations report it."""
-
-    STORM = None
-
-    @classmethod
-    def extra_args(cls):
-        return []
 
     def test_estop_honoured(self):
         self.assert_attack_ran()
@@ -446,7 +454,7 @@ class ClockStepOnSlave(HostileCase):
     def extra_args(cls):
         env = [f"LD_PRELOAD={FAKETIME_LIB}", f"FAKETIME_TIMESTAMP_FILE={cls.clock_file}", "FAKETIME_NO_CACHE=1",
                "FAKETIME_DONT_FAKE_MONOTONIC=1"]
-        return [a for e in env for a in ("--station-env", "slave=" + e)]
+        return super().extra_args() + [a for e in env for a in ("--station-env", "slave=" + e)]
 
     def test_clock_was_stepped(self):
         """Vacuity: the slave's time stamps jump back by about 1 h during the run."""
