@@ -9,6 +9,11 @@ stations decided it. One test class per attack; ctest runs one class per test
 
     TELEOP_BIN_DIR=build/bin TELEOP_ITEST_DOMAIN=131 /usr/bin/python3 tests/hostile/test_hostile.py -v FarTarget
 
+The system runs without DDS Security (lh.open_deployment(): config/deployments/local_open.yaml
+where it exists, else local.yaml): teleop-hostile holds no credentials, and these tests are about
+the stations' own checks, which credentials do not replace (issue 9: a valid console or mapper can
+be wrong too).
+
 Bounds (demo.yaml: the master EE at 5 then 4 cm/s; local.yaml: 100 Hz slave, DLS, sim driver with
 a first-order lag tau = 0.03 s, command timeout 0.25 s; titan.yaml velocity limits 40-90 deg/s):
 - JOINT_VELOCITY_TOLERANCE = 5 %: the slave limits every set-point step to v_max times the real
@@ -60,7 +65,6 @@ import launch_harness as lh  # noqa: E402
 import hostile_judge as judge  # noqa: E402
 
 SCENARIO = "config/scenarios/demo.yaml"
-DEPLOYMENT = "config/deployments/local.yaml"
 ROBOT = "config/robots/titan.yaml"
 
 JOINT_VELOCITY_TOLERANCE = 0.05
@@ -99,10 +103,10 @@ class HostileCase(unittest.TestCase):
         cls.hostile_exe = os.path.join(bin_dir, "teleop-hostile")
         events = list(cls.EVENTS)
         for at_s, args in cls.ATTACKS:
-            command = [cls.hostile_exe, "--config", os.path.join(source, DEPLOYMENT), "--domain-id", str(domain)]
+            command = [cls.hostile_exe, "--config", lh.open_deployment(), "--domain-id", str(domain)]
             events.append(f"{at_s}=run:" + " ".join(shlex.quote(a) for a in command + list(args)))
-        cls.run_ = lh.LaunchRun(cls.NAME, SCENARIO, domain, events=events, extra_args=cls.extra_args(),
-                                timeout_s=90.0).run()
+        cls.run_ = lh.LaunchRun(cls.NAME, SCENARIO, domain, events=events, deployment=lh.open_deployment(),
+                                extra_args=cls.extra_args(), timeout_s=90.0).run()
         cls.limits = judge.velocity_limits_rad_s(os.path.join(source, ROBOT))
 
     @classmethod

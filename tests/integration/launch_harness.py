@@ -61,6 +61,18 @@ def unittest_main():
     sys.exit(0)
 
 
+def open_deployment():
+    """The local deployment without DDS Security: config/deployments/local_open.yaml where it
+    exists (a tree with DDS Security), else local.yaml (a tree without). Tests of the launcher
+    itself and of a participant that holds no credentials (teleop-hostile) run on it."""
+    source = os.environ.get("TELEOP_SOURCE_DIR", SOURCE_DIR)
+    for name in ("local_open.yaml", "local.yaml"):
+        path = os.path.join(source, "config", "deployments", name)
+        if os.path.exists(path):
+            return path
+    raise RuntimeError(f"no config/deployments/local_open.yaml or local.yaml under {source}")
+
+
 def test_domain_id():
     """The run's DDS domain: TELEOP_ITEST_DOMAIN, moved by TELEOP_TEST_DOMAIN_OFFSET (default 0) so
     that two checkouts testing on one host at once do not share domains."""

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """teleop-launch's robustness (issue 9, "the launcher, recorder"): children die with the launcher
 and inherit none of its descriptors; the recording is usable up to the moment the launcher was
-killed; --station-env reaches one station (libfaketime on the slave's wall clock).
+killed; --station-env reaches one station (libfaketime on the slave's wall clock). Runs on the
+deployment without DDS Security (launch_harness.open_deployment()): nothing here is about it.
 
     TELEOP_BIN_DIR=build/bin TELEOP_ITEST_DOMAIN=146 /usr/bin/python3 tests/integration/test_launcher.py -v LauncherKilled
 
@@ -65,7 +66,7 @@ class LauncherKilled(unittest.TestCase):
                 os.remove(path)
         command = [os.path.join(bin_dir, "teleop-launch"), "--scenario",
                    os.path.join(source, "config/scenarios/demo.yaml"), "--out", cls.out,
-                   "--domain-id", str(cls.domain)]
+                   "--domain-id", str(cls.domain), "--config", lh.open_deployment()]
         with open(os.path.join(cls.out, "launch.stdout"), "w") as out, \
                 open(os.path.join(cls.out, "launch.stderr"), "w") as err:
             cls.launcher = subprocess.Popen(command, stdout=out, stderr=err)
@@ -150,7 +151,7 @@ class StationEnvFaketime(unittest.TestCase):
         env = [f"LD_PRELOAD={FAKETIME_LIB}", "FAKETIME=+3600", "FAKETIME_DONT_FAKE_MONOTONIC=1"]
         args = [a for e in env for a in ("--station-env", "slave=" + e)]
         cls.run_ = lh.LaunchRun("station_env_faketime", "config/scenarios/titan_dls_plus_z.yaml",
-                                lh.test_domain_id(), extra_args=args).run()
+                                lh.test_domain_id(), deployment=lh.open_deployment(), extra_args=args).run()
 
     def test_slave_clock_is_an_hour_ahead(self):
         self.assertEqual(self.run_.returncode, 0, self.run_.describe())
@@ -162,7 +163,8 @@ class StationEnvFaketime(unittest.TestCase):
 
     def test_bad_station_env_refused(self):
         run = lh.LaunchRun("station_env_bad", "config/scenarios/demo.yaml", lh.test_domain_id(),
-                           extra_args=["--station-env", "robot=X=1"], timeout_s=30.0).run()
+                           deployment=lh.open_deployment(), extra_args=["--station-env", "robot=X=1"],
+                           timeout_s=30.0).run()
         self.assertEqual(run.returncode, 2, run.describe())
         self.assertIn("--station-env", run.stderr)
         self.assertEqual(run.station_pids, {s: set() for s in lh.STATIONS}, "a station was started")
