@@ -23,6 +23,8 @@ add_subdirectory(integration)
 
 # DDS Security: credential errors, uncredentialed and unpermitted participants.
 add_subdirectory(security)
+# Hostile-input runs: a foreign DDS participant attacks the running system (issue 9).
+add_subdirectory(hostile)
 
 # The report's analysis, on synthetic recordings with known errors.
 add_test(NAME report_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
