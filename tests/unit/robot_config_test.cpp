@@ -77,10 +77,11 @@ TEST(RobotConfig, EveryBadFileGivesItsExpectedError) {
       const std::string message = e.what();
       EXPECT_NE(message.find(expected), std::string::npos) << "file " << entry.path() << "\n  got: " << message
                                                            << "\n  expected to contain: " << expected;
+      EXPECT_EQ(message.rfind(entry.path().string() + ":", 0), 0u) << "names the file first: " << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << "error must be one line: " << message;
     }
   }
-  EXPECT_GE(files, 15);
+  EXPECT_GE(files, 25);
 }
 
 TEST(ConfigNode, AnglesAcceptPiExpressions) {

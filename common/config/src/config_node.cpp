@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
+
+#include "config_text.hpp"
+#include "number_text.hpp"
 
 namespace teleop::config {
 namespace {
@@ -18,6 +20,13 @@ std::string formatNumber(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
+}
+
+/// A value as error messages quote it: short, one line.
+std::string quoted(const std::string& text) { return "'" + printable(text) + "'"; }
+
+std::string location(const std::string& file, int line, int column) {
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
 }
 
 }  // namespace
@@ -47,42 +56,63 @@ ConfigNode& ConfigNode::operator=(const ConfigNode& other) {
 ConfigNode::~ConfigNode() = default;
 
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& file) {
-  try {
-    auto root = std::make_unique<YAML::Node>(YAML::Load(text));
-    if (!root->IsMap()) {
-      throw ConfigError(file + ":1:1: the file must hold a YAML map of keys (it is empty or not a map)");
-    }
-    const YAML::Mark mark = root->Mark();
-    return ConfigNode(std::move(root), file, "", mark.line + 1, mark.column + 1);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": invalid YAML: " + e.msg);
+  if (const std::optional<TextProblem> problem = findTextProblem(text)) {
+    throw ConfigError(location(file, problem->line, problem->column) + problem->problem + " (expected " +
+                      problem->expected + ")");
   }
+  std::unique_ptr<YAML::Node> root;
+  try {
+    root = std::make_unique<YAML::Node>(YAML::Load(text));
+  } catch (const YAML::Exception& e) {
+    // ParserException, and DeepRecursion (nesting deeper than yaml-cpp's guard) among them.
+    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
+    const int column = e.mark.is_null() ? 1 : e.mark.column + 1;
+    throw ConfigError(location(file, line, column) + "invalid YAML: " + printable(e.msg, 200));
+  }
+  if (!root->IsMap()) {
+    throw ConfigError(file + ":1:1: the file must hold a YAML map of keys (it is empty or not a map)");
+  }
+  const YAML::Mark mark = root->Mark();
+  return ConfigNode(std::move(root), file, "", mark.line + 1, mark.column + 1);
 }
 
 ConfigNode ConfigNode::loadFile(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return loadString(text.str(), path);
+  // Read at most one byte more than a config file may have: /dev/zero or a huge file must not
+  // fill the memory before loadString refuses it.
+  std::string text(kMaxConfigFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw ConfigError(path + ": cannot read file (is it a directory?)");
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxConfigFileBytes) {
+    throw ConfigError(path + ":1:1: file is larger than " + std::to_string(kMaxConfigFileBytes) +
+                      " bytes (expected a config file of at most " + std::to_string(kMaxConfigFileBytes) + " bytes)");
+  }
+  return loadString(text, path);
 }
 
 void ConfigNode::fail(const std::string& problem, const std::string& expected) const {
-  std::string message = file_ + ":" + std::to_string(line_) + ":" + std::to_string(column_) + ": ";
+  std::string message = location(file_, line_, column_);
   if (!key_path_.empty()) message += "key '" + key_path_ + "': ";
   message += problem;
   if (!expected.empty()) message += " (expected " + expected + ")";
   throw ConfigError(message);
 }
 
+// Lookups go through a const YAML::Node: yaml-cpp's non-const operator[] turns a sequence into a
+// map and throws on a scalar.
 bool ConfigNode::has(const std::string& key) const {
-  return node_->IsMap() && (*node_)[key].IsDefined() && !(*node_)[key].IsNull();
+  const YAML::Node& node = *node_;
+  if (!node.IsMap()) return false;
+  const YAML::Node child = node[key];
+  return child.IsDefined() && !child.IsNull();
 }
 
 ConfigNode ConfigNode::operator[](const std::string& key) const {
-  if (!node_->IsMap()) fail("is not a map", "a map with key '" + key + "'");
-  const YAML::Node child = (*node_)[key];
+  const YAML::Node& node = *node_;
+  if (!node.IsMap()) fail("is not a map", "a map with key '" + key + "'");
+  const YAML::Node child = node[key];
   if (!child.IsDefined() || child.IsNull()) {
     ConfigNode where = *this;
     where.key_path_ = childPath(key_path_, key);
@@ -104,8 +134,9 @@ std::vector<ConfigNode> ConfigNode::elements(size_t min_size, size_t max_size) c
   }
   std::vector<ConfigNode> result;
   result.reserve(size);
+  const YAML::Node& node = *node_;
   for (size_t i = 0; i < size; ++i) {
-    const YAML::Node child = (*node_)[i];
+    const YAML::Node child = node[i];
     const YAML::Mark mark = child.Mark();
     result.push_back(ConfigNode(std::make_unique<YAML::Node>(child), file_,
                                 key_path_ + "[" + std::to_string(i) + "]", mark.line + 1, mark.column + 1));
@@ -115,20 +146,28 @@ std::vector<ConfigNode> ConfigNode::elements(size_t min_size, size_t max_size) c
 
 void ConfigNode::allowOnlyKeys(std::initializer_list<const char*> keys) const {
   if (!node_->IsMap()) fail("is not a map", "a YAML map");
+  std::string list;
+  for (const char* allowed : keys) list += list.empty() ? allowed : std::string(", ") + allowed;
+  // Which allowed keys were seen, to refuse duplicates (yaml-cpp keeps both and finds the first).
+  std::vector<bool> seen(keys.size(), false);
   for (const auto& entry : *node_) {
-    const std::string key = entry.first.as<std::string>();
-    bool known = false;
-    std::string list;
+    const YAML::Mark mark = entry.first.Mark();
+    // A key such as `? [a, b]`, `{a: 1}: 2` or `~: 1` is no name at all.
+    if (!entry.first.IsScalar()) {
+      ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, key_path_, mark.line + 1, mark.column + 1);
+      where.fail("has a key that is not a plain name", "one of: " + list);
+    }
+    const std::string& key = entry.first.Scalar();
+    size_t index = 0;
     for (const char* allowed : keys) {
-      known = known || key == allowed;
-      list += list.empty() ? allowed : std::string(", ") + allowed;
+      if (key == allowed) break;
+      ++index;
     }
-    if (!known) {
-      const YAML::Mark mark = entry.first.Mark();
-      ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, childPath(key_path_, key), mark.line + 1,
-                       mark.column + 1);
-      where.fail("unknown key", "one of: " + list);
-    }
+    ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, childPath(key_path_, printable(key)),
+                     mark.line + 1, mark.column + 1);
+    if (index == keys.size()) where.fail("unknown key", "one of: " + list);
+    if (seen[index]) where.fail("is given twice", "each key once");
+    seen[index] = true;
   }
 }
 
@@ -140,13 +179,12 @@ std::string ConfigNode::scalarText() const {
 double ConfigNode::asDouble() const {
   const std::string text = scalarText();
   double value = 0.0;
-  try {
-    value = node_->as<double>();
-  } catch (const YAML::Exception&) {
-    fail("value '" + text + "' is not a number", "a finite number");
+  switch (parseDouble(text, value)) {
+    case ParseStatus::kOk: return value;
+    case ParseStatus::kNotFinite: fail("value " + quoted(text) + " is not finite", "a finite number");
+    case ParseStatus::kOutOfRange: fail("value " + quoted(text) + " is out of range", "a finite number of double range");
+    default: fail("value " + quoted(text) + " is not a number", "a finite number");
   }
-  if (!std::isfinite(value)) fail("value '" + text + "' is not finite", "a finite number");
-  return value;
 }
 
 double ConfigNode::asDouble(double min, double max) const {
@@ -160,43 +198,25 @@ double ConfigNode::asDouble(double min, double max) const {
 
 double ConfigNode::asAngle() const {
   const std::string text = scalarText();
-  // [sign] [coefficient [*]] pi [/ denominator]
-  static const std::regex pi_expression(R"(^\s*([+-])?\s*(?:(\d+(?:\.\d*)?)\s*\*?\s*)?pi\s*(?:/\s*(\d+(?:\.\d*)?))?\s*$)");
-  std::smatch match;
-  if (std::regex_match(text, match, pi_expression)) {
-    double value = M_PI;
-    if (match[2].matched) value *= std::stod(match[2].str());
-    if (match[3].matched) {
-      const double denominator = std::stod(match[3].str());
-      if (denominator == 0.0) fail("value '" + text + "' divides by zero", "an angle such as pi/2");
-      value /= denominator;
-    }
-    if (match[1].matched && match[1].str() == "-") value = -value;
-    return value;
-  }
   double value = 0.0;
-  try {
-    value = node_->as<double>();
-  } catch (const YAML::Exception&) {
-    fail("value '" + text + "' is not an angle", "radians as a number or an expression like -pi/2");
+  switch (parseAngle(text, value)) {
+    case ParseStatus::kOk: return value;
+    case ParseStatus::kDivisionByZero: fail("value " + quoted(text) + " divides by zero", "an angle such as pi/2");
+    case ParseStatus::kNotFinite: fail("value " + quoted(text) + " is not finite", "a finite angle in radians");
+    case ParseStatus::kOutOfRange: fail("value " + quoted(text) + " is out of range", "a finite angle in radians");
+    default: fail("value " + quoted(text) + " is not an angle", "radians as a number or an expression like -pi/2");
   }
-  if (!std::isfinite(value)) fail("value '" + text + "' is not finite", "a finite angle in radians");
-  return value;
 }
 
 int ConfigNode::asInt(int min, int max) const {
   const std::string text = scalarText();
-  int value = 0;
-  try {
-    value = node_->as<int>();
-  } catch (const YAML::Exception&) {
-    fail("value '" + text + "' is not an integer", "an integer");
-  }
-  if (value < min || value > max) {
-    fail("value " + std::to_string(value) + " is out of range",
-         "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-  }
-  return value;
+  long long value = 0;
+  const ParseStatus status = parseInteger(text, value);
+  const std::string range = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (status == ParseStatus::kOutOfRange) fail("value " + quoted(text) + " is out of range", range);
+  if (status != ParseStatus::kOk) fail("value " + quoted(text) + " is not an integer", "an integer");
+  if (value < min || value > max) fail("value " + std::to_string(value) + " is out of range", range);
+  return static_cast<int>(value);
 }
 
 bool ConfigNode::asBool() const {
@@ -204,13 +224,15 @@ bool ConfigNode::asBool() const {
   try {
     return node_->as<bool>();
   } catch (const YAML::Exception&) {
-    fail("value '" + text + "' is not a boolean", "true or false");
+    fail("value " + quoted(text) + " is not a boolean", "true or false");
   }
 }
 
 std::string ConfigNode::asString() const {
   const std::string text = scalarText();
   if (text.empty()) fail("is empty", "a non-empty string");
+  // A "\0" escape in a quoted string: file names and station names end there in C APIs.
+  if (text.find('\0') != std::string::npos) fail("value " + quoted(text) + " contains a NUL character", "text");
   return text;
 }
 

@@ -1,6 +1,9 @@
 #include "teleop/config/deployment_config.hpp"
 
 #include <filesystem>
+#include <system_error>
+
+#include "config_text.hpp"
 
 #include "teleop/config/mapping_config.hpp"
 #include "teleop/config/slave_ik_config.hpp"
@@ -10,7 +13,11 @@ namespace {
 
 std::string existingFile(const ConfigNode& node, const std::string& deployment_path) {
   const std::string path = resolvePath(deployment_path, node.asString());
-  if (!std::filesystem::is_regular_file(path)) node.fail("file '" + path + "' does not exist", "a readable file");
+  // The error_code overload: a name too long for the file system must not throw filesystem_error.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    node.fail("file '" + printable(path, 300) + "' does not exist", "a readable file");
+  }
   return path;
 }
 
@@ -65,8 +72,10 @@ std::string resolvePath(const std::string& file, const std::string& relative) {
   return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
 }
 
-DeploymentConfig loadDeployment(const std::string& path) {
-  const ConfigNode root = ConfigNode::loadFile(path);
+DeploymentConfig loadDeployment(const std::string& path) { return readDeployment(ConfigNode::loadFile(path)); }
+
+DeploymentConfig readDeployment(const ConfigNode& root) {
+  const std::string& path = root.file();
   root.allowOnlyKeys({"description", "transport", "robots", "master_station", "mapper", "slave_station"});
   const ConfigNode robots = root["robots"];
   robots.allowOnlyKeys({"master", "slave"});

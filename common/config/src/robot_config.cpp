@@ -45,8 +45,10 @@ kin::JointLimits readJointLimits(const ConfigNode& node, std::string& name) {
 
 }  // namespace
 
-RobotConfig loadRobotConfig(const std::string& path) {
-  const ConfigNode root = ConfigNode::loadFile(path);
+RobotConfig loadRobotConfig(const std::string& path) { return readRobotConfig(ConfigNode::loadFile(path)); }
+
+RobotConfig readRobotConfig(const ConfigNode& root) {
+  const std::string& path = root.file();
   root.allowOnlyKeys({"name", "dh", "joints", "initial_deg"});
   const std::string name = root["name"].asString();
 

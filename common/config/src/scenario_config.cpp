@@ -22,8 +22,10 @@ Eigen::Vector3d ScenarioConfig::displacementAt(double t) const {
   return displacement;
 }
 
-ScenarioConfig loadScenario(const std::string& path) {
-  const ConfigNode root = ConfigNode::loadFile(path);
+ScenarioConfig loadScenario(const std::string& path) { return readScenario(ConfigNode::loadFile(path)); }
+
+ScenarioConfig readScenario(const ConfigNode& root) {
+  const std::string& path = root.file();
   root.allowOnlyKeys({"name", "description", "seed_reference", "time_step_s", "start_delay_s", "settle_s",
                       "trajectory", "constraint", "master_law", "slave_ik"});
   ScenarioConfig scenario;

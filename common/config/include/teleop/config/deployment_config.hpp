@@ -51,6 +51,8 @@ struct DeploymentConfig {
 
 /// Loads and validates a deployment file. Throws ConfigError.
 DeploymentConfig loadDeployment(const std::string& path);
+/// The same from a parsed file; its file() is the path that relative file names resolve against.
+DeploymentConfig readDeployment(const ConfigNode& root);
 
 /// `relative` resolved against the directory of `file` (absolute paths are kept).
 std::string resolvePath(const std::string& file, const std::string& relative);

@@ -2,6 +2,7 @@
 #include <string>
 #include <vector>
 
+#include "teleop/config/config_node.hpp"
 #include "teleop/kinematics/chain_model.hpp"
 #include "teleop/kinematics/types.hpp"
 
@@ -19,5 +20,7 @@ struct RobotConfig {
 /// Loads and validates a robot file. Throws ConfigError naming file, line, key, value and what
 /// was expected. Set-up only.
 RobotConfig loadRobotConfig(const std::string& path);
+/// The same from a parsed file (ConfigNode::loadFile or loadString); source_path is root.file().
+RobotConfig readRobotConfig(const ConfigNode& root);
 
 }  // namespace teleop::config

@@ -41,6 +41,8 @@ struct ScenarioConfig {
 
 /// Loads a file under config/scenarios/. Throws ConfigError.
 ScenarioConfig loadScenario(const std::string& path);
+/// The same from a parsed file (ConfigNode::loadFile or loadString); source_path is root.file().
+ScenarioConfig readScenario(const ConfigNode& root);
 
 /// The master IK parameters for a scenario: the constraint file's values with only the
 /// scenario's constraint enabled, and its update law if it names one.
