@@ -14,6 +14,10 @@ endif()
 option(TELEOP_BUILD_TESTS "Build the unit and integration tests" ON)
 option(TELEOP_STRICT "Treat warnings as errors" OFF)
 option(TELEOP_BUILD_BENCHMARKS "Build the benchmarks (bench/: kinematics against KDL, latency)" OFF)
+# A separate build directory for the libFuzzer harnesses (tests/fuzz/), with clang:
+#   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DTELEOP_FUZZ=ON -DTELEOP_BUILD_TESTS=OFF
+# tests/fuzz/run_short.sh does this from the test suite.
+option(TELEOP_FUZZ "Build the libFuzzer harnesses (clang only); every library gets ASan, UBSan and coverage" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -22,6 +26,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(TELEOP_STRICT)
   add_compile_options(-Werror)
+endif()
+
+if(TELEOP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TELEOP_FUZZ=ON needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -39,6 +51,10 @@ add_subdirectory(tools)
 
 if(TELEOP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(TELEOP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(TELEOP_BUILD_TESTS)

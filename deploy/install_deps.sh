@@ -8,6 +8,7 @@ packages=(
   libcli11-dev libspdlog-dev nlohmann-json3-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   liborocos-kdl-dev python3-matplotlib iproute2
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

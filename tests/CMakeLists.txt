@@ -18,6 +18,13 @@ endforeach()
 # Command-line tools, run as a user runs them.
 add_test(NAME teleop_kin_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleop_kin_cli_test.sh $<TARGET_FILE:teleop-kin> ${PROJECT_SOURCE_DIR})
 
+# libFuzzer harnesses (tests/fuzz/README.md): the test builds them with clang-14 in their own tree
+# (build/fuzz, nothing of it in the normal build) and runs each for a few seconds; SKIPPED when
+# clang-14 or its libFuzzer runtime is missing. The first build instruments every library and
+# takes minutes; later runs are incremental.
+add_test(NAME fuzz_short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_short.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz_short PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 3600 LABELS fuzz)
+
 # Multi-process loopback runs (teleop-launch), judged from their recordings.
 add_subdirectory(integration)
 

@@ -1,0 +1,11 @@
+method: adaptive_dls
+orientation_weight: 1.0
+tolerance: 1e-6
+max_iterations: 100
+max_step_rad: 0.2
+condition_number_cutoff: 1e6
+max_halvings: 10
+damping: 0.05
+transpose_gain: 0.5
+singular_threshold: 0.05
+max_damping: 0.5

@@ -1,0 +1,3 @@
+method: dls
+damping: 0.05
+max_iterations: 100

@@ -1,0 +1,2 @@
+method: dls
+damping: 3.5
