@@ -36,8 +36,8 @@ while read -r harness; do
     -artifact_prefix="$build_dir/artifacts/$harness-" "$work" "$fuzz_dir/corpus/$harness" >"$log" 2>&1
   result=$?
   seconds=$(( $(date +%s) - start ))
-  executions=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   files=$(find "$work" -type f | wc -l)
   bytes=$(du -sb "$work" | cut -f1)
   crashes=$(find "$build_dir/artifacts" -name "$harness-*" -type f | wc -l)

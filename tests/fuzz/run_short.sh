@@ -25,7 +25,7 @@ while read -r harness; do
   log="$build_dir/$harness.short.log"
   if "$build_dir/bin/$harness" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$build_dir/artifacts/$harness-" "$work" "$fuzz_dir/corpus/$harness" >"$log" 2>&1; then
-    echo "$harness: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') executions, no crash"
+    echo "$harness: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') executions, no crash"
   else
     echo "$harness: FAILED (log $log)"; tail -30 "$log"; failed+=("$harness")
   fi
