@@ -217,6 +217,17 @@ TEST(ConfigNode, HugeKeysAndValuesAreShortenedInMessages) {
   EXPECT_NE(robotError(planarRobot(value)).find("(100000 characters)' is not an angle"), std::string::npos);
 }
 
+// Found by fuzz_deployment_config: loaders quote values into the problem text themselves.
+TEST(ConfigNode, ValuesQuotedByLoadersStayOnOneLine) {
+  const ConfigNode root = ConfigNode::loadString("placement: \"lave\\n  scale: 1\"\n", "d.yaml");
+  try {
+    root["placement"].fail("unknown placement '" + root["placement"].asString() + "'", "master or slave");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "d.yaml:1:12: key 'placement': unknown placement 'lave\\n  scale: 1' (expected master or slave)");
+  }
+}
+
 TEST(ConfigNode, MessageFormatIsUnchanged) {
   EXPECT_EQ(robotError(planarRobot("1") + "extra: 1\n"),
             "robot.yaml:9:1: key 'extra': unknown key (expected one of: name, dh, joints, initial_deg)");

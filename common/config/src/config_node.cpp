@@ -95,8 +95,10 @@ ConfigNode ConfigNode::loadFile(const std::string& path) {
 void ConfigNode::fail(const std::string& problem, const std::string& expected) const {
   std::string message = location(file_, line_, column_);
   if (!key_path_.empty()) message += "key '" + key_path_ + "': ";
-  message += problem;
-  if (!expected.empty()) message += " (expected " + expected + ")";
+  // Loaders quote values into `problem` ("unknown placement '...'"): escaped and capped here so
+  // that a value with a newline or of 100,000 characters still gives one short line.
+  message += printable(problem, 400);
+  if (!expected.empty()) message += " (expected " + printable(expected, 400) + ")";
   throw ConfigError(message);
 }
 
