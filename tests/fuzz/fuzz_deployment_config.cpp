@@ -1,0 +1,29 @@
+// libFuzzer harness: a deployment file through readDeployment and the transport section reader,
+// as every station does at start-up. The input is named as a file in config/deployments/ so that
+// the relative robot, constraints and profiles paths of the seeds name real files and the
+// fuzzer gets past them.
+#include <filesystem>
+
+#include "config_fuzz_support.hpp"
+#include "teleop/config/deployment_config.hpp"
+#include "teleop/station/transport_config_reader.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string file = std::string(TELEOP_SOURCE_DIR) + "/config/deployments/fuzz_input.yaml";
+  teleop::fuzz::runConfigLoader(data, size, file, [](const teleop::config::ConfigNode& root) {
+    const teleop::config::DeploymentConfig deployment = teleop::config::readDeployment(root);
+    teleop::fuzz::requireFinite(deployment.master.rate_hz + deployment.slave.rate_hz + deployment.slave.command_timeout_s,
+                                "deployment rate");
+#ifdef TELEOP_FUZZ_TOLERATE_KNOWN_ISSUES
+    // Known issue K4 (README.md): the transport reader's is_regular_file throws filesystem_error
+    // for a profiles_file name too long for the file system.
+    try {
+      (void)teleop::station::readTransportConfig(deployment);
+    } catch (const std::filesystem::filesystem_error&) {
+    }
+#else
+    (void)teleop::station::readTransportConfig(deployment);
+#endif
+  });
+  return 0;
+}
