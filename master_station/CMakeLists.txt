@@ -6,3 +6,7 @@ target_link_libraries(teleop_master_core PUBLIC teleop::ik teleop::config)
 
 add_executable(teleop-master main.cpp master_station.cpp)
 target_link_libraries(teleop-master PRIVATE teleop::master_core teleop::station CLI11::CLI11)
+
+add_executable(teleop-master-offline offline_main.cpp)
+target_link_libraries(teleop-master-offline PRIVATE teleop::master_core CLI11::CLI11)
+target_compile_definitions(teleop-master-offline PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

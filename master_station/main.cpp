@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
       const auto scenario = teleop::config::loadScenario(scenario_file);
       const auto params = teleop::config::applyScenario(
           scenario, teleop::config::loadMasterIkParams(deployment.master.constraints_file));
-      auto sim_driver = std::make_unique<teleop::master::SimMasterDriver>(robot.model, robot.initial_q, params, scenario);
+      auto sim_driver = std::make_unique<teleop::master::SimMasterDriver>(
+          robot.model, teleop::config::masterStartOf(scenario, robot), params, scenario);
       sim = sim_driver.get();
       driver = std::move(sim_driver);
       spdlog::info("master: scenario '{}' ({} s), constraint {}", scenario.name, scenario.totalDuration(),

@@ -25,6 +25,8 @@ void SimMasterDriver::computeNextStep() {
   kin::Transform base_T_desired = base_T_start_;
   base_T_desired.translation() += scenario_.displacementAt(t);
   q_next_ = q_;
+  kin::forwardKinematics(model_, q_, data_);
+  const Eigen::Vector3d previous_ee = data_.base_T_ee().translation();
   const ik::MasterIkResult result = ik_.step(base_T_desired, dt, q_next_);
   kin::forwardKinematics(model_, q_next_, data_);
   next_row_ = {0,
@@ -33,7 +35,9 @@ void SimMasterDriver::computeNextStep() {
                result,
                (ik_.avoidingPoint(q_next_) - params_.obstacle.centre_base).norm(),
                (ik_.jointVolumePoint(q_next_) - ik_.jointVolumeCentre()).norm(),
-               q_next_[params_.joint_limit.joint_index]};
+               q_next_[params_.joint_limit.joint_index],
+               (data_.base_T_ee().translation() - previous_ee).norm(),
+               (q_next_ - q_).cwiseAbs().maxCoeff()};
   next_ready_ = true;
 }
 
@@ -64,13 +68,16 @@ void SimMasterDriver::writeLog(const std::string& path) const {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "t_ns,desired_x,desired_y,desired_z,actual_x,actual_y,actual_z,active_constraint,"
-         "constrained_joint_rad,obstacle_distance_m,joint_four_distance_m\n";
+         "constrained_joint_rad,obstacle_distance_m,joint_four_distance_m,position_error_m,ee_step_m,"
+         "joint_step_max_rad,min_singular_value,extended_min_singular_value,constraint_weight\n";
   out.precision(9);
   for (const LogRow& row : log_) {
     out << row.t_ns << ',' << row.desired.x() << ',' << row.desired.y() << ',' << row.desired.z() << ','
         << row.actual.x() << ',' << row.actual.y() << ',' << row.actual.z() << ','
         << ik::toString(row.result.active_constraint) << ',' << row.constrained_joint << ','
-        << row.obstacle_distance << ',' << row.joint_four_distance << '\n';
+        << row.obstacle_distance << ',' << row.joint_four_distance << ',' << row.result.position_error << ','
+        << row.ee_step << ',' << row.joint_step << ',' << row.result.solve.min_singular_value << ','
+        << row.result.extended_min_singular_value << ',' << row.result.constraint_weight << '\n';
   }
 }
 

@@ -25,8 +25,10 @@ class SimMasterDriver final : public MasterDriver {
   void prepareNext() override;
 
   /// Writes the log as CSV: t_ns, desired x y z, actual x y z [m] (WAM base frame), active
-  /// constraint, constrained joint [rad], obstacle distance [m], joint-four distance [m].
-  /// Teardown only.
+  /// constraint, constrained joint [rad], obstacle distance [m], joint-four distance [m], then
+  /// per cycle the EE position error [m], the EE step [m] and largest joint step [rad] since the
+  /// previous cycle, the smallest singular values of J and of the extended J_e, the active row's
+  /// weight. Teardown only.
   void writeLog(const std::string& path) const;
 
  private:
@@ -38,6 +40,8 @@ class SimMasterDriver final : public MasterDriver {
     double obstacle_distance;    ///< avoiding point to the obstacle centre [m], constraint on or off
     double joint_four_distance;  ///< joint four's centre to its position at start [m]
     double constrained_joint;    ///< the joint-limit constraint's joint [rad]
+    double ee_step;              ///< |p(t) - p(t - dt)|: the EE's move in this cycle [m]
+    double joint_step;           ///< max_j |q_j(t) - q_j(t - dt)| [rad]
   };
 
   kin::ChainModel model_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "kinematic_slave_driver.hpp"
 #include "sim_slave_driver.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/station/message_conversions.hpp"
@@ -44,7 +45,9 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
     : name_(station_name),
       config_(slave_config),
       robot_(config::loadRobotConfig(deployment.slave_robot_file)),
-      driver_(std::make_unique<SimSlaveDriver>(robot_.model, robot_.initial_q, slave_config.time_constant_s)),
+      driver_(slave_config.driver == "kinematic"
+                  ? std::unique_ptr<SlaveDriver>(std::make_unique<KinematicSlaveDriver>(robot_.initial_q))
+                  : std::make_unique<SimSlaveDriver>(robot_.model, robot_.initial_q, slave_config.time_constant_s)),
       controller_(robot_.model, slave_config, robot_.initial_q),
       measured_data_(robot_.model),
       participant_(transport_config),

@@ -13,6 +13,12 @@ substeps: 10              # Euler sub-steps per 10 ms cycle (1 ms each). ASSUMPT
 damping: 0.05             # lambda [m] of the dls law only. ASSUMPTION
 constraint_weight: 10.0   # dls law only: weight on the active constraint row. ASSUMPTION
 velocity_limit_scale: 1.0 # joint speeds capped at this fraction of wam.yaml's velocity limits
+                          # (per-cycle joint step <= 1.2 deg arm, 1.8 deg gimbal at 10 ms)
+max_ee_speed: 0.15        # [m/s] EE speed bound in every sub-step: per-cycle EE step <= 1.5 mm.
+                          # ASSUMPTION: 3x the seed's fastest trajectory (5 cm/s), so catching up
+                          # after a constraint switches in never jolts the EE (or the slave behind it)
+activation: switch        # "switch": the seed's rule (reproduction runs); "blend": the row's
+                          # weight rises smoothly across blend_width before the threshold
 position_tolerance: 0.001     # [m] step reports "converged" below this EE position error
 orientation_tolerance: 0.01   # [rad] and this orientation error
 
@@ -26,6 +32,8 @@ joint_limit:
   activation_margin_deg: 0.0  # field `activation_margin` [rad], <= 0: switch in at the threshold. ASSUMPTION
   release_margin_deg: 0.5     # field `release_margin` [rad], >= 0: always released this far clear. ASSUMPTION
   gain: 1500.0            # K entry of the row. ASSUMPTION
+  correction_limit_deg: 0.0   # largest violation fed to the row (0: none): the lock is reached from outside
+  blend_width_deg: 2.0        # activation: blend only. ASSUMPTION
 
 # Obstacle avoidance (4.3.3, eqs 4.25-4.28; chapter 6.1.2): one point on the upper arm outside a sphere.
 obstacle:
@@ -41,6 +49,11 @@ obstacle:
   activation_margin: 0.0  # [m], <= 0. ASSUMPTION
   release_margin: 0.005   # [m], >= 0. ASSUMPTION
   gain: 1.0e5             # K entry of the row (e_o in m^2). ASSUMPTION
+  # [m] largest violation fed to the row. ASSUMPTION: the seed starts its obstacle runs inside the
+  # sphere (Fig 6.10); unclamped, e_o there drives the point out in a few cycles (a jump of ~1 m/s).
+  # With 5 mm the distance rises smoothly to the radius, as Figs 6.10 and 6.13 show.
+  correction_limit: 0.005
+  blend_width: 0.01       # [m] activation: blend only. ASSUMPTION
 
 # Joint volume limitation constraint (4.3.4; chapter 6.1.3): joint four's centre within a sphere
 # around its position at reset (the start of the trajectory).
@@ -51,3 +64,5 @@ joint_volume:
   activation_margin: 0.0  # [m], <= 0. ASSUMPTION
   release_margin: 0.005   # [m], >= 0. ASSUMPTION
   gain: 1.0e5             # K entry of the row. ASSUMPTION
+  correction_limit: 0.005 # [m] largest violation fed to the row. ASSUMPTION, as for the obstacle
+  blend_width: 0.01       # [m] activation: blend only. ASSUMPTION

@@ -2,6 +2,11 @@ name: jla_minus_x
 description: joint-limit avoidance, shoulder pitch held at -30 deg, EE -X at 5 cm/s
 seed_reference: "6.1.1, Fig 6.5-6.6"
 time_step_s: 0.01
+# ASSUMPTION (no start pose in the seed): base yaw 0, shoulder pitch -20, shoulder roll 30,
+# elbow 60, gimbal (0, 45, 0) deg: -X reaches the -30 deg lock after about 2.4 s and the locked
+# arm keeps a well-conditioned extended Jacobian (smallest singular value about 0.09). The old
+# symmetric start (q1 = q3 = 0) leaves the locked arm singular in its plane (value 0.0005).
+master_initial_deg: [0, -20, 30, 60, 0, 45, 0]
 trajectory:
-  - {velocity_m_s: [-0.05, 0.0, 0.0], duration_s: 8.0}   # the shoulder pitch reaches -30 deg after ~5.5 s
+  - {velocity_m_s: [-0.05, 0.0, 0.0], duration_s: 5.0}  # ASSUMPTION: 5 s
 constraint: joint_limit

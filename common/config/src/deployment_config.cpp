@@ -51,7 +51,8 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   slave.max_command_age_s = node.getDouble("max_command_age_s", slave.max_command_age_s, 1e-3, 10.0);
   slave.max_resume_jump_m = node.getDouble("max_resume_jump_m", slave.max_resume_jump_m, 0.0, 1.0);
   slave.driver = node.getString("driver", slave.driver);
-  if (slave.driver != "sim") node["driver"].fail("unknown driver '" + slave.driver + "'", "sim");
+  if (slave.driver != "sim" && slave.driver != "kinematic")
+    node["driver"].fail("unknown driver '" + slave.driver + "'", "sim or kinematic");
   slave.time_constant_s = node.getDouble("time_constant_s", slave.time_constant_s, 0.0, 10.0);
   slave.status_rate_hz = node.getDouble("status_rate_hz", slave.status_rate_hz, 0.1, 1000.0);
   return slave;

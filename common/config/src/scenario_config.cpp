@@ -1,5 +1,7 @@
 #include "teleop/config/scenario_config.hpp"
 
+#include <cmath>
+
 namespace teleop::config {
 
 double ScenarioConfig::motionDuration() const {
@@ -25,7 +27,7 @@ Eigen::Vector3d ScenarioConfig::displacementAt(double t) const {
 ScenarioConfig loadScenario(const std::string& path) {
   const ConfigNode root = ConfigNode::loadFile(path);
   root.allowOnlyKeys({"name", "description", "seed_reference", "time_step_s", "start_delay_s", "settle_s",
-                      "trajectory", "constraint", "master_law", "slave_ik"});
+                      "trajectory", "constraint", "master_law", "slave_ik", "master_initial_deg"});
   ScenarioConfig scenario;
   scenario.source_path = path;
   scenario.name = root["name"].asString();
@@ -56,7 +58,31 @@ ScenarioConfig loadScenario(const std::string& path) {
     if (!scenario.master_law) law.fail("unknown law '" + law.asString() + "'", "transpose or dls");
   }
   if (root.has("slave_ik")) scenario.slave_ik = root["slave_ik"];
+  if (root.has("master_initial_deg")) {
+    std::vector<double> q = root["master_initial_deg"].asDoubles(7);  // the WAM's 7 joints
+    for (double& v : q) v *= M_PI / 180.0;
+    scenario.master_initial_q = q;
+    scenario.master_initial_node = root["master_initial_deg"];
+  }
   return scenario;
+}
+
+kin::JointVector masterStartOf(const ScenarioConfig& scenario, const RobotConfig& robot) {
+  if (!scenario.master_initial_q) return robot.initial_q;
+  const std::vector<double>& q = *scenario.master_initial_q;
+  const ConfigNode& node = *scenario.master_initial_node;
+  if (static_cast<int>(q.size()) != robot.model.jointCount())
+    node.fail("has " + std::to_string(q.size()) + " joints", std::to_string(robot.model.jointCount()) +
+                                                                 " joints of robot '" + robot.model.name() + "'");
+  kin::JointVector out(robot.model.jointCount());
+  for (int j = 0; j < robot.model.jointCount(); ++j) {
+    const kin::JointLimits& lim = robot.model.limits(j);
+    if (q[j] < lim.position_min || q[j] > lim.position_max)
+      node.fail("joint " + std::to_string(j + 1) + " at " + std::to_string(q[j] * 180.0 / M_PI) + " deg",
+                "within the joint limits of " + robot.source_path);
+    out[j] = q[j];
+  }
+  return out;
 }
 
 ik::MasterIkParams applyScenario(const ScenarioConfig& scenario, ik::MasterIkParams params) {

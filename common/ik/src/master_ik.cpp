@@ -42,6 +42,8 @@ MasterIk::MasterIk(const kin::ChainModel& model, const MasterIkParams& params)
                                 " joints; the 6-D task plus one constraint row needs at least 7");
   jacobian_.setZero(6, n);
   jacobian_e_.setZero(7, n);
+  extended_probe_.setZero(7, n);
+  extended_gram_.setIdentity();
   error_e_.setZero();
   gram_.setIdentity();
   gram_ldlt_.compute(gram_);
@@ -132,6 +134,64 @@ void MasterIk::updateActivation(const kin::JointVector& q_dot_task, int& blocked
   }
 }
 
+double MasterIk::gainOf(MasterConstraint constraint) const {
+  switch (constraint) {
+    case MasterConstraint::kJointLimit: return params_.joint_limit.gain;
+    case MasterConstraint::kObstacle: return params_.obstacle.gain;
+    case MasterConstraint::kJointVolume: return params_.joint_volume.gain;
+    case MasterConstraint::kNone: break;
+  }
+  return 0.0;
+}
+
+double MasterIk::errorCapOf(MasterConstraint constraint) const {
+  // e_q is in rad; e_o = 0.5 (r^2 - |d_o|^2) ~ r (r - |d_o|) near the threshold, in m^2.
+  switch (constraint) {
+    case MasterConstraint::kJointLimit: return params_.joint_limit.correction_limit;
+    case MasterConstraint::kObstacle: return params_.obstacle.correction_limit * params_.obstacle.radius;
+    case MasterConstraint::kJointVolume:
+      return params_.joint_volume.correction_limit * params_.joint_volume.radius;
+    case MasterConstraint::kNone: break;
+  }
+  return 0.0;
+}
+
+double MasterIk::updateBlend() {
+  const auto width = [this](MasterConstraint c) {
+    return c == MasterConstraint::kJointLimit ? params_.joint_limit.blend_width
+           : c == MasterConstraint::kObstacle ? params_.obstacle.blend_width
+                                              : params_.joint_volume.blend_width;
+  };
+  active_ = MasterConstraint::kNone;
+  double best = 0.0;
+  for (MasterConstraint c :
+       {MasterConstraint::kJointLimit, MasterConstraint::kObstacle, MasterConstraint::kJointVolume}) {
+    if (!enabled(c)) continue;
+    // s = 0 at margin >= width, 1 at margin <= 0; weight 3s^2 - 2s^3 (C1 at both ends).
+    const double s = std::clamp(1.0 - rowOf(c).margin / width(c), 0.0, 1.0);
+    const double w = s * s * (3.0 - 2.0 * s);
+    if (w > best) {
+      best = w;
+      active_ = c;
+    }
+  }
+  return best;
+}
+
+double MasterIk::extendedMinSingularValue() {
+  for (MasterConstraint c :
+       {MasterConstraint::kJointLimit, MasterConstraint::kObstacle, MasterConstraint::kJointVolume}) {
+    if (!enabled(c)) continue;
+    const ConstraintRow& r = rowOf(c);
+    extended_probe_.topRows<6>() = jacobian_;
+    extended_probe_.row(kConstraintRow) = r.dls_scale * r.row.transpose();
+    extended_gram_.noalias() = extended_probe_ * extended_probe_.transpose();
+    extended_conditioning_.compute(extended_gram_, Eigen::EigenvaluesOnly);
+    return std::sqrt(std::max(extended_conditioning_.eigenvalues()[0], 0.0));
+  }
+  return 0.0;
+}
+
 void MasterIk::solveRate(int rows, kin::JointVector& q_dot) {
   (void)rows;  // rows past the active ones are zero in jacobian_e_ and error_e_
   if (params_.law == MasterIkLaw::kJacobianTranspose) {
@@ -167,6 +227,9 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
   const kin::JointVector v_max = model_.velocityMax() * params_.velocity_limit_scale;
   bool velocity_scaled = false, clamped = false;
   double min_sigma = std::numeric_limits<double>::infinity();
+  double extended_sigma = 0.0, weight = 0.0;
+  bool ee_bounded = false;
+  const bool blend = params_.activation == ConstraintActivation::kBlend;
   int blocked = 0;
 
   for (int s = 0; s < params_.substeps; ++s) {
@@ -182,6 +245,7 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
       min_sigma = std::sqrt(std::max(conditioning_.eigenvalues()[0], 0.0));
     }
     evaluateConstraints(q);
+    if (s == 0) extended_sigma = extendedMinSingularValue();
 
     // Unconstrained rate (eq 4.18): EE rows only, constraint row zero.
     jacobian_e_.topRows<6>() = jacobian_;
@@ -192,18 +256,27 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
     solveRate(6, q_dot_task_);
 
     blocked = 0;
-    updateActivation(q_dot_task_, blocked);
+    if (blend) {
+      weight = updateBlend();
+    } else {
+      updateActivation(q_dot_task_, blocked);
+      weight = active_ == MasterConstraint::kNone ? 0.0 : 1.0;
+    }
     if (active_ == MasterConstraint::kNone) {
       q_dot_ = q_dot_task_;
     } else {
       // Extended Jacobian and error (eqs 4.29-4.33) with the active row.
       const ConstraintRow& r = rowOf(active_);
-      const double k_c = gain(active_ == MasterConstraint::kJointLimit ? params_.joint_limit.gain
-                              : active_ == MasterConstraint::kObstacle ? params_.obstacle.gain
-                                                                       : params_.joint_volume.gain);
-      const double scale = dls ? params_.constraint_weight * r.dls_scale : 1.0;
+      const double k_c = gain(gainOf(active_));
+      const double scale = weight * (dls ? params_.constraint_weight * r.dls_scale : 1.0);
+      double e_c = r.error;
+      // Blend: only the violation past the threshold drives the row (inside the band the row
+      // must not pull towards the threshold).
+      if (blend && r.margin >= 0.0) e_c = 0.0;
+      const double cap = errorCapOf(active_);
+      if (cap > 0.0) e_c = std::clamp(e_c, -cap, cap);
       jacobian_e_.row(kConstraintRow) = scale * r.row.transpose();
-      error_e_[kConstraintRow] = k_c * scale * r.error;
+      error_e_[kConstraintRow] = k_c * scale * e_c;
       solveRate(7, q_dot_);
     }
     if (!q_dot_.allFinite()) q_dot_.setZero();  // cannot happen with finite inputs; never integrate NaN
@@ -213,6 +286,14 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
     if (ratio > 1.0) {
       q_dot_ /= ratio;
       velocity_scaled = true;
+    }
+    if (params_.max_ee_speed > 0.0) {
+      // Bound the EE's linear speed: a cycle then never jolts the EE by more than max_ee_speed dt.
+      const double ee_speed = (jacobian_.topRows<3>() * q_dot_).norm();
+      if (ee_speed > params_.max_ee_speed) {
+        q_dot_ *= params_.max_ee_speed / ee_speed;
+        ee_bounded = true;
+      }
     }
     q_next_ = q + h * q_dot_;
     for (int j = 0; j < n; ++j) {
@@ -236,6 +317,9 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
   result.solve.min_singular_value = std::isfinite(min_sigma) ? min_sigma : 0.0;
   result.active_constraint = active_;
   result.blocked_constraints = blocked;
+  result.extended_min_singular_value = extended_sigma;
+  result.constraint_weight = active_ == MasterConstraint::kNone ? 0.0 : weight;
+  result.ee_speed_bounded = ee_bounded;
   if (params_.joint_limit.enabled) result.joint_limit_margin = joint_limit_row_.distance;
   if (params_.obstacle.enabled) result.obstacle_distance = obstacle_row_.distance;
   if (params_.joint_volume.enabled) result.joint_volume_distance = joint_volume_row_.distance;
@@ -243,7 +327,7 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
 
   if (clamped) {
     result.solve.status = SolveStatus::kAtJointLimit;
-  } else if (velocity_scaled) {
+  } else if (velocity_scaled || ee_bounded) {
     result.solve.status = SolveStatus::kDegraded;
   } else if (result.position_error <= params_.position_tolerance &&
              result.orientation_error <= params_.orientation_tolerance) {

@@ -36,6 +36,20 @@ std::optional<MasterIkLaw> masterIkLawFromString(std::string_view name) {
   return std::nullopt;
 }
 
+const char* toString(ConstraintActivation activation) {
+  switch (activation) {
+    case ConstraintActivation::kSwitch: return "switch";
+    case ConstraintActivation::kBlend: return "blend";
+  }
+  return "unknown";
+}
+
+std::optional<ConstraintActivation> constraintActivationFromString(std::string_view name) {
+  if (name == "switch") return ConstraintActivation::kSwitch;
+  if (name == "blend") return ConstraintActivation::kBlend;
+  return std::nullopt;
+}
+
 const char* toString(JointLimitSide side) {
   switch (side) {
     case JointLimitSide::kLower: return "lower";
@@ -56,6 +70,8 @@ void JointLimitConstraintParams::validate() const {
   require(finite(threshold) && threshold >= 0.0, "joint_limit.threshold", "finite and >= 0");
   requireMargins("joint_limit.", activation_margin, release_margin);
   require(finite(gain) && gain > 0.0, "joint_limit.gain", "finite and > 0");
+  require(finite(correction_limit) && correction_limit >= 0.0, "joint_limit.correction_limit", "finite and >= 0");
+  require(finite(blend_width) && blend_width > 0.0, "joint_limit.blend_width", "finite and > 0");
 }
 
 void ObstacleConstraintParams::validate() const {
@@ -66,6 +82,8 @@ void ObstacleConstraintParams::validate() const {
           "finite and >= 0");
   requireMargins("obstacle.", activation_margin, release_margin);
   require(finite(gain) && gain > 0.0, "obstacle.gain", "finite and > 0");
+  require(finite(correction_limit) && correction_limit >= 0.0, "obstacle.correction_limit", "finite and >= 0");
+  require(finite(blend_width) && blend_width > 0.0, "obstacle.blend_width", "finite and > 0");
 }
 
 void JointVolumeConstraintParams::validate() const {
@@ -73,6 +91,8 @@ void JointVolumeConstraintParams::validate() const {
   require(finite(radius) && radius > 0.0, "joint_volume.radius", "finite and > 0");
   requireMargins("joint_volume.", activation_margin, release_margin);
   require(finite(gain) && gain > 0.0, "joint_volume.gain", "finite and > 0");
+  require(finite(correction_limit) && correction_limit >= 0.0, "joint_volume.correction_limit", "finite and >= 0");
+  require(finite(blend_width) && blend_width > 0.0, "joint_volume.blend_width", "finite and > 0");
 }
 
 void MasterIkParams::validate() const {
@@ -87,6 +107,9 @@ void MasterIkParams::validate() const {
           "finite and > 0");
   require(finite(velocity_limit_scale) && velocity_limit_scale > 0.0 && velocity_limit_scale <= 1.0,
           "velocity_limit_scale", "in (0, 1]");
+  require(finite(max_ee_speed) && max_ee_speed >= 0.0, "max_ee_speed", "finite and >= 0 (0: no bound)");
+  require(activation == ConstraintActivation::kSwitch || activation == ConstraintActivation::kBlend, "activation",
+          "switch or blend");
   require(finite(position_tolerance) && position_tolerance > 0.0, "position_tolerance",
           "finite and > 0");
   require(finite(orientation_tolerance) && orientation_tolerance > 0.0, "orientation_tolerance",

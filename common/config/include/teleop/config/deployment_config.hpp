@@ -32,7 +32,7 @@ struct SlaveStationConfig {
   double command_timeout_s = 0.1;    ///< no valid command for this long: hold still
   double max_command_age_s = 0.25;   ///< commands whose master sample is older are stale
   double max_resume_jump_m = 0.005;  ///< a target farther than this from the EE after a hold is refused
-  std::string driver = "sim";        ///< sim (hydraulic-like lag) | hardware drivers later
+  std::string driver = "sim";        ///< sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | hardware later
   double time_constant_s = 0.03;     ///< sim: first-order lag of each joint [s]
   double status_rate_hz = 10.0;
 };

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "teleop/config/config_node.hpp"
+#include "teleop/config/robot_config.hpp"
 #include "teleop/ik/master_constraint.hpp"
 #include "teleop/ik/master_ik_params.hpp"
 #include "teleop/kinematics/types.hpp"
@@ -26,6 +27,10 @@ struct ScenarioConfig {
   double start_delay_s = 0.5;  ///< hold before the motion starts [s]
   double settle_s = 1.0;       ///< hold after the motion ends [s]
   std::vector<TrajectorySegment> trajectory;
+  /// The master's start configuration [rad] (key master_initial_deg, degrees in the file); unset:
+  /// the robot file's initial configuration. The seed fixes none: each scenario says why it chose one.
+  std::optional<std::vector<double>> master_initial_q;
+  std::optional<ConfigNode> master_initial_node;  ///< where it was read (for errors)
   ik::MasterConstraint constraint = ik::MasterConstraint::kNone;  ///< constraint: none | joint_limit | obstacle | jvlc
   std::optional<ik::MasterIkLaw> master_law;
   /// Slave IK overrides (keys of SlaveIkParams), applied over the deployment's slave settings.
@@ -41,6 +46,11 @@ struct ScenarioConfig {
 
 /// Loads a file under config/scenarios/. Throws ConfigError.
 ScenarioConfig loadScenario(const std::string& path);
+
+/// The master's start configuration for a scenario: its master_initial_deg, or the robot's
+/// initial configuration. Throws ConfigError (naming the scenario file, line and key) when the
+/// scenario's pose has the wrong joint count or lies outside the robot's joint limits. Set-up only.
+kin::JointVector masterStartOf(const ScenarioConfig& scenario, const RobotConfig& robot);
 
 /// The master IK parameters for a scenario: the constraint file's values with only the
 /// scenario's constraint enabled, and its update law if it names one.

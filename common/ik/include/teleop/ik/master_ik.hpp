@@ -32,6 +32,16 @@ struct MasterIkResult {
   double joint_limit_margin = 0.0;     ///< d_q: constrained joint's distance to its limit [rad]
   double obstacle_distance = 0.0;      ///< |p_o - c|: avoiding point to the sphere's centre [m]
   double joint_volume_distance = 0.0;  ///< joint four's distance from the JVLC centre [m]
+  /// Smallest singular value of the extended Jacobian J_e = [J; J_c] at the start of the step,
+  /// with the row of the first enabled constraint (active or not) scaled as the DLS law scales it
+  /// (unit direction for the spheres, u_i for the joint), so it measures whether the constraint
+  /// and the EE task can be met together there (0: the row lies in the span of J's rows).
+  /// 0 when no constraint is enabled.
+  double extended_min_singular_value = 0.0;
+  /// Weight of the active row (1 when switched in, 0..1 while blending in, 0 when none).
+  double constraint_weight = 0.0;
+  /// True when the EE speed bound (max_ee_speed) scaled q_dot in some sub-step.
+  bool ee_speed_bounded = false;
   /// EE errors after the step: |p_d - p| [m] and |rotvec(R_d R^T)| [rad], base frame.
   double position_error = 0.0;
   double orientation_error = 0.0;
@@ -89,6 +99,13 @@ class MasterIk {
   void evaluateConstraints(const kin::JointVector& q);
   // Applies the activation rule (master_ik_params.hpp) given the unconstrained q_dot.
   void updateActivation(const kin::JointVector& q_dot_task, int& blocked);
+  // Blend activation: picks the row with the largest smooth weight; returns that weight.
+  double updateBlend();
+  // Smallest singular value of [J; row of the first enabled constraint] (see MasterIkResult).
+  double extendedMinSingularValue();
+  double gainOf(MasterConstraint constraint) const;
+  // Largest |e_c| fed to the row (correction_limit in the row's error units), 0: none.
+  double errorCapOf(MasterConstraint constraint) const;
   ConstraintRow& rowOf(MasterConstraint constraint);
   bool enabled(MasterConstraint constraint) const;
 
@@ -107,6 +124,9 @@ class MasterIk {
   Eigen::LDLT<ExtendedSquare> gram_ldlt_;
   Eigen::Matrix<double, 6, 6> jjt_;                                  ///< J J^T, for the conditioning
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> conditioning_{6};
+  ExtendedJacobian extended_probe_;                                  ///< [J; scaled row]
+  ExtendedSquare extended_gram_;
+  Eigen::SelfAdjointEigenSolver<ExtendedSquare> extended_conditioning_{7};
   kin::JointVector q_dot_task_, q_dot_, q_next_;
   ConstraintRow joint_limit_row_, obstacle_row_, joint_volume_row_;
 

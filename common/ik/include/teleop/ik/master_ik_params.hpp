@@ -20,6 +20,22 @@ const char* toString(MasterIkLaw law);
 /// Inverse of toString(); std::nullopt for an unknown name. Set-up only.
 std::optional<MasterIkLaw> masterIkLawFromString(std::string_view name);
 
+/// How a constraint row enters the extended Jacobian (chapter 4.3.5: "a proper criterion to
+/// activate and deactivate the constraints").
+enum class ConstraintActivation {
+  /// The seed's rule: the row is switched in (weight 1) when the threshold is crossed and out by
+  /// the release rule below. Used for the chapter 6 reproduction runs.
+  kSwitch,
+  /// Beyond the seed: the row's weight w rises smoothly (3s^2 - 2s^3) from 0 to 1 as the margin
+  /// goes from blend_width to 0, and the error fed to it is only the violation past the
+  /// threshold; nothing switches, so the DLS solution changes continuously as well.
+  kBlend,
+};
+
+/// "switch" / "blend".
+const char* toString(ConstraintActivation activation);
+std::optional<ConstraintActivation> constraintActivationFromString(std::string_view name);
+
 /// Which limit of the constrained joint the joint-limit avoidance guards (sign of u_i, eq 4.24).
 enum class JointLimitSide {
   kLower,  ///< d_q = q_i - limit, row +u_i^T
@@ -59,6 +75,11 @@ struct JointLimitConstraintParams {
   /// ASSUMPTION: 1500; alpha k h stays below 2 (stable) with 1 ms sub-steps, and the overshoot
   /// past the threshold is a fraction of a degree.
   double gain = 1500.0;
+  /// Largest violation [rad] fed to the row: the error e_q is clamped to +-correction_limit, so a
+  /// start past the threshold is corrected at a bounded rate instead of in one jump. 0: no clamp.
+  double correction_limit = 0.0;
+  /// Margin [rad] over which the row's weight blends in (activation: blend only).
+  double blend_width = 2.0 * 3.14159265358979323846 / 180.0;
 
   void validate() const;
 };
@@ -85,6 +106,12 @@ struct ObstacleConstraintParams {
   /// d_hat |J_po| ~ 0.1 m^2/rad, so alpha k |row|^2 h ~ 1 at 1 ms sub-steps (stable), and the row
   /// outweighs the EE rows where the two conflict.
   double gain = 1.0e5;
+  /// Largest violation [m] fed to the row: e_o is clamped to +-radius * correction_limit
+  /// (e_o ~ radius * (violation) near the threshold), so a start inside the obstacle is left at
+  /// a bounded rate. 0: no clamp.
+  double correction_limit = 0.0;
+  /// Margin [m] over which the row's weight blends in (activation: blend only).
+  double blend_width = 0.01;
 
   void validate() const;
 };
@@ -105,6 +132,12 @@ struct JointVolumeConstraintParams {
   /// d_hat |J_po| ~ 0.1 m^2/rad, so alpha k |row|^2 h ~ 1 at 1 ms sub-steps (stable), and the row
   /// outweighs the EE rows where the two conflict.
   double gain = 1.0e5;
+  /// Largest violation [m] fed to the row: e_o is clamped to +-radius * correction_limit
+  /// (e_o ~ radius * (violation) near the threshold), so a start inside the obstacle is left at
+  /// a bounded rate. 0: no clamp.
+  double correction_limit = 0.0;
+  /// Margin [m] over which the row's weight blends in (activation: blend only).
+  double blend_width = 0.01;
 
   void validate() const;
 };
@@ -136,6 +169,13 @@ struct MasterIkParams {
   /// Joint velocities are scaled down as a whole (direction kept) so none exceeds this fraction
   /// of the model's velocity limit; the step then reports kDegraded. In (0, 1].
   double velocity_limit_scale = 1.0;
+  /// Bound on the EE's linear speed [m/s] in every sub-step: q_dot is scaled down as a whole
+  /// (direction kept) when |J_v q_dot| exceeds it, so one cycle never moves the EE more than
+  /// max_ee_speed * dt (no jolt at a constraint's activation or at a start past a threshold).
+  /// 0: no bound. The step then reports kDegraded.
+  double max_ee_speed = 0.0;
+  /// How constraint rows are switched in (kSwitch: the seed's; kBlend: smooth weight).
+  ConstraintActivation activation = ConstraintActivation::kSwitch;
   /// The step reports kConverged when the EE errors after it are within these [m], [rad].
   double position_tolerance = 1e-3;
   double orientation_tolerance = 1e-2;
