@@ -18,6 +18,15 @@ function(teleop_integration_test name test_class domain_id)
     ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs")
 endfunction()
 
+# teleop_chapter6_test(NAME CLASS DOMAIN_ID): one test class of test_chapter6.py, one run.
+function(teleop_chapter6_test name test_class domain_id)
+  add_test(NAME integration_ch6_${name}
+           COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_chapter6.py -v ${test_class})
+  set_tests_properties(integration_ch6_${name} PROPERTIES
+    LABELS integration RUN_SERIAL TRUE TIMEOUT 150
+    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs")
+endfunction()
+
 if(TARGET teleop-launch)
   teleop_integration_test(tracking_jvlc_plus_z TrackingJvlcPlusZ 120)
   teleop_integration_test(tracking_demo TrackingDemo 121)
@@ -30,4 +39,11 @@ if(TARGET teleop-launch)
   teleop_integration_test(mapper_restart MapperRestart 128)
   teleop_integration_test(master_restart MasterRestart 129)
   teleop_integration_test(slave_restart SlaveRestart 130)
+  # Chapter 6 reproduced (tests/integration/test_chapter6.py): constraints engage and hold, no jolt.
+  teleop_chapter6_test(jla_minus_x JlaMinusX 151)
+  teleop_chapter6_test(jla_plus_y JlaPlusY 152)
+  teleop_chapter6_test(obstacle_plus_z ObstaclePlusZ 153)
+  teleop_chapter6_test(jvlc_plus_z JvlcPlusZ 154)
+  teleop_chapter6_test(jvlc_plus_x_ch6 JvlcPlusX 155)
+  teleop_chapter6_test(titan_kinematic TitanKinematic 156)
 endif()
