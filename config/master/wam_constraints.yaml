@@ -51,10 +51,10 @@ obstacle:
   activation_margin: 0.0  # [m], <= 0. ASSUMPTION
   release_margin: 0.005   # [m], >= 0. ASSUMPTION
   gain: 1.0e5             # K entry of the row (e_o in m^2). ASSUMPTION
-  # [m] largest violation fed to the row. ASSUMPTION: the seed starts its obstacle runs inside the
-  # sphere (Fig 6.10); unclamped, e_o there drives the point out in a few cycles (a jump of ~1 m/s).
-  # With 5 mm the distance rises smoothly to the radius, as Figs 6.10 and 6.13 show.
-  correction_limit: 0.005
+  # [m] largest violation fed to the row; 0: none. The seed starts its obstacle runs inside the
+  # sphere (Fig 6.10): unbounded, e_o there drove the arm out at ~1 m/s; max_ee_speed now bounds
+  # that to 1.5 mm per cycle, so no clamp is needed (a clamped row can be overcome by the EE task).
+  correction_limit: 0.0
   blend_width: 0.01       # [m] activation: blend only. ASSUMPTION
 
 # Joint volume limitation constraint (4.3.4; chapter 6.1.3): joint four's centre within a sphere
@@ -66,5 +66,5 @@ joint_volume:
   activation_margin: 0.0  # [m], <= 0. ASSUMPTION
   release_margin: 0.005   # [m], >= 0. ASSUMPTION
   gain: 1.0e5             # K entry of the row. ASSUMPTION
-  correction_limit: 0.005 # [m] largest violation fed to the row. ASSUMPTION, as for the obstacle
+  correction_limit: 0.0   # [m] largest violation fed to the row; 0: none (as for the obstacle)
   blend_width: 0.01       # [m] activation: blend only. ASSUMPTION

@@ -158,6 +158,11 @@ TEST(DeploymentConfig, ShippedConstraintsFileHoldsTheStructDefaults) {
   EXPECT_DOUBLE_EQ(file.damping, defaults.damping);
   EXPECT_DOUBLE_EQ(file.constraint_weight, defaults.constraint_weight);
   EXPECT_DOUBLE_EQ(file.velocity_limit_scale, defaults.velocity_limit_scale);
+  EXPECT_DOUBLE_EQ(file.max_ee_speed, defaults.max_ee_speed);
+  EXPECT_EQ(file.activation, defaults.activation);
+  EXPECT_DOUBLE_EQ(file.obstacle.correction_limit, defaults.obstacle.correction_limit);
+  EXPECT_DOUBLE_EQ(file.joint_volume.correction_limit, defaults.joint_volume.correction_limit);
+  EXPECT_NEAR(file.joint_limit.correction_limit, defaults.joint_limit.correction_limit, 1e-15);
   EXPECT_DOUBLE_EQ(file.position_tolerance, defaults.position_tolerance);
   EXPECT_DOUBLE_EQ(file.orientation_tolerance, defaults.orientation_tolerance);
   EXPECT_EQ(file.joint_limit.enabled, defaults.joint_limit.enabled);

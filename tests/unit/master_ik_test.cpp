@@ -193,12 +193,15 @@ TEST_P(MasterIkLawTest, ObstacleAvoidingPointLeavesAndStaysOutOfSphere) {
     const char* label;
     double bound;
   };
-  // Bounds [m]: +Y is feasible; +Z from the seed's start stays in the X-Z plane where the held
-  // orientation is not reachable (see regularStart()), so its error grows along the line.
+  // Start: config/scenarios/obstacle_plus_*.yaml (the avoiding point 35 mm inside the sphere,
+  // q2 = 25 deg so q1 and q3 are apart). Bounds [m]: the EE leaves the line while the row pushes
+  // the point out (at most max_ee_speed dt = 1.5 mm per cycle), then returns to it.
+  kin::JointVector obstacle_start(7);
+  obstacle_start << 20, 25, 20, 90, 0, 45, 0;
+  obstacle_start *= kDeg;
   const Case cases[] = {
-      {test::wam().initial_q, {0.0, 0.0, 0.04}, "obstacle +Z 4cm/s (wam start)", 0.20},
-      {test::wam().initial_q, {0.0, 0.05, 0.0}, "obstacle +Y 5cm/s (wam start)", 0.08},
-      {regularStart(), {0.0, 0.0, 0.04}, "obstacle +Z 4cm/s (regular start)", dls ? 0.08 : 0.1},
+      {obstacle_start, {0.0, 0.0, 0.04}, "obstacle +Z 4cm/s (scenario start)", 0.06},
+      {obstacle_start, {0.0, 0.05, 0.0}, "obstacle +Y 5cm/s (scenario start)", 0.06},
   };
   for (const Case& c : cases) {
     const Trace t = run(p, c.q0, c.v, 8.0, Watch::kObstacle, c.label, tolerance);
@@ -248,6 +251,9 @@ TEST_P(MasterIkLawTest, JointVolumeKeepsJointFourInsideSphere) {
 TEST_P(MasterIkLawTest, AtMostOneConstraintActive) {
   ik::MasterIkParams p = withLaw(GetParam());
   p.joint_limit.enabled = p.obstacle.enabled = p.joint_volume.enabled = true;
+  // An obstacle behind the upper arm, with the avoiding point inside it from wam().initial_q, so
+  // its row is active from the start and the others must wait.
+  p.obstacle.centre_base = {-0.12, 0.0, 0.42};
   ik::MasterIk solver(test::wam().model, p);
   kin::JointVector q = test::wam().initial_q;
   solver.reset(q);
@@ -336,8 +342,11 @@ TEST(MasterIk, RejectsBadInputsWithoutTouchingQ) {
 }
 
 TEST_P(MasterIkLawTest, StepDoesNotAllocate) {
+ for (ik::ConstraintActivation activation : {ik::ConstraintActivation::kSwitch, ik::ConstraintActivation::kBlend}) {
   ik::MasterIkParams p = withLaw(GetParam());
   p.joint_limit.enabled = p.obstacle.enabled = p.joint_volume.enabled = true;
+  p.activation = activation;
+  p.obstacle.correction_limit = 0.005;  // the clamp's path too
   ik::MasterIk solver(test::wam().model, p);
   kin::JointVector q = test::wam().initial_q;
   solver.reset(q);
@@ -353,7 +362,8 @@ TEST_P(MasterIkLawTest, StepDoesNotAllocate) {
     solver.reset(q);
     allocations = scope.allocations();
   }
-  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(allocations, 0) << ik::toString(activation);
+ }
 }
 
 TEST(MasterIk, JointVolumeCentreIsJointFourAtReset) {
@@ -412,6 +422,99 @@ TEST(MasterIkParams, ValidateNamesTheField) {
   EXPECT_EQ(ik::masterIkLawFromString("dls"), ik::MasterIkLaw::kDampedLeastSquares);
   EXPECT_EQ(ik::masterIkLawFromString("transpose"), ik::MasterIkLaw::kJacobianTranspose);
   EXPECT_FALSE(ik::masterIkLawFromString("pinv").has_value());
+  p = {};
+  p.max_ee_speed = -0.1;
+  expectField(p, "max_ee_speed");
+  p = {};
+  p.obstacle.correction_limit = -1.0;
+  expectField(p, "obstacle.correction_limit");
+  p = {};
+  p.joint_volume.blend_width = 0.0;
+  expectField(p, "joint_volume.blend_width");
+  EXPECT_EQ(ik::constraintActivationFromString("blend"), ik::ConstraintActivation::kBlend);
+  EXPECT_FALSE(ik::constraintActivationFromString("smooth").has_value());
+}
+
+// ---- Per-cycle step bound, blended activation, extended-Jacobian conditioning ----------------
+
+kin::JointVector degrees(std::initializer_list<double> values) {
+  kin::JointVector q(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double v : values) q[i++] = v * kDeg;
+  return q;
+}
+
+// Largest EE move of one cycle [m] over `steps` cycles holding the start pose plus `velocity`.
+double largestEeStep(const ik::MasterIkParams& p, kin::JointVector q, const Eigen::Vector3d& velocity, int steps) {
+  ik::MasterIk solver(test::wam().model, p);
+  solver.reset(q);
+  const kin::Transform start = eeAt(q);
+  double largest = 0.0;
+  for (int i = 1; i <= steps; ++i) {
+    kin::Transform desired = start;
+    desired.translation() += velocity * (kDt * i);
+    const Eigen::Vector3d before = eeAt(q).translation();
+    solver.step(desired, kDt, q);
+    largest = std::max(largest, (eeAt(q).translation() - before).norm());
+  }
+  return largest;
+}
+
+TEST_P(MasterIkLawTest, EeStepPerCycleIsBounded) {
+  // The obstacle scenarios' start: the avoiding point 35 mm inside the sphere, so the row pushes
+  // hard in the first cycles. With the bound, no cycle moves the EE more than max_ee_speed dt;
+  // without it the same start jolts the EE by several times that.
+  ik::MasterIkParams p = withLaw(GetParam());
+  p.obstacle.enabled = true;
+  const kin::JointVector q0 = degrees({20, 25, 20, 90, 0, 45, 0});
+  const double bounded = largestEeStep(p, q0, {0.0, 0.0, 0.04}, 200);
+  EXPECT_LE(bounded, p.max_ee_speed * kDt + 1e-9);
+  if (GetParam() == ik::MasterIkLaw::kJacobianTranspose) {
+    p.max_ee_speed = 0.0;
+    EXPECT_GT(largestEeStep(p, q0, {0.0, 0.0, 0.04}, 200), 2.0 * 0.15 * kDt);
+  }
+}
+
+TEST_P(MasterIkLawTest, BlendedActivationRampsTheWeight) {
+  // jla_minus_x: -X drives q2 to the -30 deg lock. Blended, the row's weight rises through
+  // (0, 1) over several cycles instead of jumping from 0 to 1, and the lock still holds.
+  ik::MasterIkParams p = withLaw(GetParam());
+  p.joint_limit.enabled = true;
+  p.activation = ik::ConstraintActivation::kBlend;
+  ik::MasterIk solver(test::wam().model, p);
+  kin::JointVector q = degrees({0, -20, 30, 60, 0, 45, 0});
+  solver.reset(q);
+  const kin::Transform start = eeAt(q);
+  int partial = 0;
+  double previous = 0.0, largest_change = 0.0, min_q2 = 0.0;
+  for (int i = 1; i <= 500; ++i) {
+    kin::Transform desired = start;
+    desired.translation() += Eigen::Vector3d(-0.05, 0.0, 0.0) * (kDt * i);
+    const ik::MasterIkResult r = solver.step(desired, kDt, q);
+    if (r.constraint_weight > 0.0 && r.constraint_weight < 1.0) ++partial;
+    largest_change = std::max(largest_change, std::abs(r.constraint_weight - previous));
+    previous = r.constraint_weight;
+    min_q2 = std::min(min_q2, q[1]);
+  }
+  EXPECT_GE(partial, 3);
+  EXPECT_LT(largest_change, 0.6);
+  EXPECT_GE(min_q2, p.joint_limit.limit - 0.5 * kDeg);
+}
+
+TEST(MasterIk, ExtendedJacobianConditioningIsReported) {
+  // q2 = 0 puts q1 and q3 on one axis: the obstacle row cannot be met without the EE (0); the
+  // obstacle scenarios' start is well conditioned.
+  ik::MasterIkParams p;
+  p.obstacle.enabled = true;
+  ik::MasterIk solver(test::wam().model, p);
+  kin::JointVector q = test::wam().initial_q;
+  solver.reset(q);
+  EXPECT_LT(solver.step(eeAt(q), kDt, q).extended_min_singular_value, 1e-6);
+  q = degrees({20, 25, 20, 90, 0, 45, 0});
+  solver.reset(q);
+  EXPECT_GT(solver.step(eeAt(q), kDt, q).extended_min_singular_value, 0.05);
+  ik::MasterIk unconstrained(test::wam().model, ik::MasterIkParams{});
+  EXPECT_EQ(unconstrained.step(eeAt(q), kDt, q).extended_min_singular_value, 0.0);
 }
 
 }  // namespace

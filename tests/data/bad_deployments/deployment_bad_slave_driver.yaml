@@ -1,4 +1,4 @@
-# expect: key 'slave_station.driver': unknown driver 'titan_can' (expected sim)
+# expect: key 'slave_station.driver': unknown driver 'titan_can' (expected sim or kinematic)
 description: a deployment with one defect (see the first line)
 
 transport:

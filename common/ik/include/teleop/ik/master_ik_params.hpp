@@ -88,9 +88,9 @@ struct JointLimitConstraintParams {
 struct ObstacleConstraintParams {
   bool enabled = false;
   /// c: centre of the spherical obstacle in the WAM base frame [m].
-  /// ASSUMPTION: the seed puts it at the armrest without coordinates; see
-  /// config/master/wam_constraints.yaml and docs/ik_master.md for the choice.
-  Eigen::Vector3d centre_base{-0.12, 0.0, 0.42};
+  /// ASSUMPTION: the seed puts it at the armrest without coordinates; placed so the sphere's
+  /// boundary is at a shoulder pitch of +15 deg (6.1.2); see config/master/wam_constraints.yaml.
+  Eigen::Vector3d centre_base{0.3225, 0.0, 0.3139};
   /// d_hat_o [m]: the sphere's radius, 8 in (chapter 6.1.2).
   double radius = 0.2032;
   /// Frame whose origin, with the base origin (the J1-J3 intersection), defines the upper-arm
@@ -108,7 +108,8 @@ struct ObstacleConstraintParams {
   double gain = 1.0e5;
   /// Largest violation [m] fed to the row: e_o is clamped to +-radius * correction_limit
   /// (e_o ~ radius * (violation) near the threshold), so a start inside the obstacle is left at
-  /// a bounded rate. 0: no clamp.
+  /// a bounded rate. 0: no clamp (default: a clamped row is a saturated spring that an EE task
+  /// pulling hard enough overcomes; max_ee_speed already bounds the jolt of a start inside).
   double correction_limit = 0.0;
   /// Margin [m] over which the row's weight blends in (activation: blend only).
   double blend_width = 0.01;
@@ -134,7 +135,8 @@ struct JointVolumeConstraintParams {
   double gain = 1.0e5;
   /// Largest violation [m] fed to the row: e_o is clamped to +-radius * correction_limit
   /// (e_o ~ radius * (violation) near the threshold), so a start inside the obstacle is left at
-  /// a bounded rate. 0: no clamp.
+  /// a bounded rate. 0: no clamp (default: a clamped row is a saturated spring that an EE task
+  /// pulling hard enough overcomes; max_ee_speed already bounds the jolt of a start inside).
   double correction_limit = 0.0;
   /// Margin [m] over which the row's weight blends in (activation: blend only).
   double blend_width = 0.01;
@@ -172,8 +174,9 @@ struct MasterIkParams {
   /// Bound on the EE's linear speed [m/s] in every sub-step: q_dot is scaled down as a whole
   /// (direction kept) when |J_v q_dot| exceeds it, so one cycle never moves the EE more than
   /// max_ee_speed * dt (no jolt at a constraint's activation or at a start past a threshold).
-  /// 0: no bound. The step then reports kDegraded.
-  double max_ee_speed = 0.0;
+  /// 0: no bound. The step then reports kDegraded. ASSUMPTION: 0.15 m/s, 3x the seed's fastest
+  /// trajectory (5 cm/s): 1.5 mm per 10 ms cycle.
+  double max_ee_speed = 0.15;
   /// How constraint rows are switched in (kSwitch: the seed's; kBlend: smooth weight).
   ConstraintActivation activation = ConstraintActivation::kSwitch;
   /// The step reports kConverged when the EE errors after it are within these [m], [rad].
