@@ -140,7 +140,7 @@ def figure(run, summary, desired, out_dir):
     analysis, st, se, sa, stgt = slave_series(run)
     st = st - (desired["t_ns"][0] - analysis.t0_ns) * 1e-9
 
-    fig = plt.figure(figsize=(11, 7.5), dpi=72)
+    fig = plt.figure(figsize=(11, 7.5), dpi=60)
     fig.suptitle(f"{name}: {summary['scenario'].get('seed_reference') or ''}", fontsize=11)
     ax = fig.add_subplot(2, 2, 1)
     for i, axis in enumerate("xyz"):

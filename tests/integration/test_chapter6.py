@@ -14,16 +14,24 @@ Bounds (config/master/wam_constraints.yaml, 10 ms cycles):
 - JLA_TOLERANCE_DEG: the joint-limit row is switched in when q2 crosses -30 deg in a 1 ms
   sub-step; with the row's gain 1500/s the overshoot is the approach speed times about 1/1500 s
   plus one sub-step of motion (q2 moves < 0.1 deg per sub-step at 120 deg/s): 0.5 deg covers it.
-- SPHERE_TOLERANCE_M: the sphere rows (obstacle, JVLC) are springs of the transpose law, not hard
-  limits; the clamp correction_limit = 5 mm caps the violation that drives them, so a point pushed
-  by the EE task settles within about that clamp of the radius: 7 mm.
+- SPHERE_TOLERANCE_M: the sphere rows (obstacle, JVLC) are stiff springs of the transpose law, not
+  hard limits: where the EE task pulls the point across, it settles past the radius by the pull
+  over the row's stiffness (k |row|^2 ~ 1e5 * (0.15 * 0.45)^2 ~ 500 /s against the EE rows' 300 /s
+  times their error). The EE errors of these scenarios stay below 40 mm, which puts the point at
+  most a few mm past (measured 4.1 mm on jvlc_plus_x); 7 mm leaves margin without admitting a
+  constraint that does not hold (a free run leaves the sphere by > 50 mm, see test_loopback.py's
+  JVLC notes).
 - TITAN_KINEMATIC_BOUND_M: with the kinematic driver the Titan's error at matched times is the
   DLS residual. Each cycle's DLS (100 iterations, lambda = 3.5) multiplies the error along a
   singular direction of J by rho = (lambda^2 / (sigma^2 + lambda^2))^100; the target moves by at
   most s = 0.53 mm per cycle (the master's largest step in jvlc_plus_z), so the steady residual is
   s rho / (1 - rho), and rho <= 2/3 (sigma >= 0.36 m/rad) gives <= 2 s ~ 1.1 mm: the bound (the
   seed reports 0.5 mm; the hydraulic sim driver's 30 ms lag alone adds v tau = 1.5 mm at 5 cm/s,
-  so the bound also tells the two drivers apart).
+  so the bound also tells the two drivers apart). It bounds the 99th percentile: when the machine
+  stalls, the slave takes up to 4 queued commands (its FIFO depth) in one burst, its set-point
+  velocity limit then lets it move little between them, and the error reaches up to 4 s on top of
+  the residual: TITAN_KINEMATIC_BURST_BOUND_M = 4 s + 2 s ~ 3.2 mm bounds the maximum (measured
+  1.6 mm in one loaded run, 0.46-0.66 mm otherwise).
 """
 import math
 import os
@@ -45,6 +53,7 @@ SPHERE_TOLERANCE_M = 0.007
 REACH_M = 0.002            # "reached": within 2 mm of the radius
 START_DELAY_S = 0.5        # the scenarios' hold before the motion
 TITAN_KINEMATIC_BOUND_M = 0.0011
+TITAN_KINEMATIC_BURST_BOUND_M = 0.0032
 
 
 class Chapter6Case(unittest.TestCase):
@@ -147,7 +156,17 @@ class TitanKinematic(JvlcCase):
         tracking = self.run_.report()["slave_tracking"]
         self.assertTrue(tracking["available"], tracking)
         self.assertGreater(tracking["samples"], 300, tracking)
-        self.assertLessEqual(tracking["max_m"], TITAN_KINEMATIC_BOUND_M, tracking)
+        self.assertLessEqual(tracking["max_m"], TITAN_KINEMATIC_BURST_BOUND_M, tracking)
+        # At matched times, straight from the CSVs: slave EE vs the target of its command.
+        commands = self.run_.commands()
+        target = {int(s): (x, y, z) for s, x, y, z in zip(commands["source_t_ns"], commands["x"], commands["y"],
+                                                          commands["z"])}
+        slave = self.run_.slave_ee()
+        errors = [np.linalg.norm(np.array([x, y, z]) - np.array(target[int(s)]))
+                  for s, x, y, z in zip(slave["source_t_ns"], slave["x"], slave["y"], slave["z"]) if int(s) in target]
+        self.assertGreater(len(errors), 300)
+        p99 = float(np.percentile(errors, 99))
+        self.assertLessEqual(p99, TITAN_KINEMATIC_BOUND_M, f"99th percentile Titan error {p99 * 1e3:.2f} mm")
 
 
 if __name__ == "__main__":
