@@ -57,10 +57,11 @@ MAX_STEP_M = 0.002
 # Joint four's centre may leave the 6 in JVLC sphere by at most this much (docs/ik_master.md:
 # under the transpose law the constraint row is a stiff spring, not a hard limit; with a 0.4 m
 # line pulling the EE it let joint four out by up to 22 mm, the unit test asserts 25 mm; DLS keeps
-# it within 1 mm). jvlc_plus_x stops after 3 s, when joint four is just reaching the sphere, so
-# the pull is small: 5 mm.
+# it within 1 mm). jvlc_plus_x now runs 6 s from its own start pose and keeps joint four on the
+# sphere for 2.5 s while the EE error stays below 40 mm (measured 4.1 mm past the radius): 7 mm,
+# as tests/integration/test_chapter6.py.
 JVLC_RADIUS_M = 0.1524
-JVLC_TOLERANCE_M = 0.005
+JVLC_TOLERANCE_M = 0.007
 
 
 def domain_id():
