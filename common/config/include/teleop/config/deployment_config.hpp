@@ -48,7 +48,7 @@ struct SlaveStationConfig {
   double max_tracking_error_m = 0.05;  ///< target farther than this from the set-point EE: hold
   std::array<double, 3> workspace_min_m{0.2, -1.6, -0.8};  ///< target box, slave base frame
   std::array<double, 3> workspace_max_m{2.3, 1.6, 1.6};
-  std::string driver = "sim";        ///< sim (hydraulic-like lag) | hardware drivers later
+  std::string driver = "sim";        ///< sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | hardware later
   double time_constant_s = 0.03;     ///< sim: first-order lag of each joint [s]
   double status_rate_hz = 10.0;
 };
