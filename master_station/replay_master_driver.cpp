@@ -22,32 +22,45 @@ std::vector<std::string> splitCsv(const std::string& line) {
 ReplayMasterDriver::ReplayMasterDriver(const std::string& path, int joint_count) {
   std::ifstream in(path);
   if (!in) throw config::ConfigError(path + ": cannot open replay file");
-  std::string expected_header = "t_ns,seq";
-  for (int j = 1; j <= joint_count; ++j) expected_header += ",q" + std::to_string(j);
+  // Columns by name: a recording's master_joint_state.csv (which has more columns: writer,
+  // arrival time, velocities) replays as it is.
+  std::vector<std::string> wanted = {"t_ns", "seq"};
+  for (int j = 1; j <= joint_count; ++j) wanted.push_back("q" + std::to_string(j));
   std::string line;
   int line_number = 1;
-  if (!std::getline(in, line) || line != expected_header) {
-    throw config::ConfigError(path + ":1: header is '" + line + "' (expected '" + expected_header + "')");
+  if (!std::getline(in, line)) throw config::ConfigError(path + ":1: empty file (expected a header with t_ns,seq,q1..)");
+  const std::vector<std::string> header = splitCsv(line);
+  std::vector<std::size_t> column(wanted.size());
+  for (std::size_t k = 0; k < wanted.size(); ++k) {
+    std::size_t i = 0;
+    while (i < header.size() && header[i] != wanted[k]) ++i;
+    if (i == header.size()) {
+      throw config::ConfigError(path + ":1: header '" + line + "' has no column '" + wanted[k] + "' (expected t_ns, seq, q1..q" +
+                                std::to_string(joint_count) + ")");
+    }
+    column[k] = i;
   }
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
     const std::string where = path + ":" + std::to_string(line_number) + ": ";
     const std::vector<std::string> fields = splitCsv(line);
-    if (static_cast<int>(fields.size()) != joint_count + 2) {
+    if (fields.size() != header.size()) {
       throw config::ConfigError(where + std::to_string(fields.size()) + " fields (expected " +
-                                std::to_string(joint_count + 2) + ")");
+                                std::to_string(header.size()) + ", as the header)");
     }
     std::int64_t t_ns = 0;
     kin::JointVector q(joint_count);
     try {
       size_t used = 0;
-      t_ns = std::stoll(fields[0], &used);
-      if (used != fields[0].size()) throw std::invalid_argument("t_ns");
-      (void)std::stoull(fields[1], &used);
-      if (used != fields[1].size()) throw std::invalid_argument("seq");
+      const std::string& t_text = fields[column[0]];
+      t_ns = std::stoll(t_text, &used);
+      if (used != t_text.size()) throw std::invalid_argument("t_ns");
+      const std::string& seq_text = fields[column[1]];
+      (void)std::stoull(seq_text, &used);
+      if (used != seq_text.size()) throw std::invalid_argument("seq");
       for (int j = 0; j < joint_count; ++j) {
-        const std::string& text = fields[static_cast<size_t>(j + 2)];
+        const std::string& text = fields[column[static_cast<size_t>(j + 2)]];
         q[j] = std::stod(text, &used);
         if (used != text.size() || !std::isfinite(q[j])) throw std::invalid_argument("q");
       }

@@ -4,16 +4,11 @@
 set(config_harnesses fuzz_robot_config fuzz_deployment_config fuzz_scenario_config fuzz_master_constraints
                      fuzz_slave_ik_config)
 set(network_harnesses fuzz_joint_state fuzz_cartesian_command fuzz_operator_command fuzz_station_status)
-option(TELEOP_FUZZ_TOLERATE_KNOWN_ISSUES
-       "Harnesses step over the known issues K1, K2 of README.md (in code the fuzz owner may not change)" ON)
 
 foreach(harness ${config_harnesses} ${network_harnesses})
   add_executable(${harness} ${harness}.cpp)
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${harness} PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(TELEOP_FUZZ_TOLERATE_KNOWN_ISSUES)
-    target_compile_definitions(${harness} PRIVATE TELEOP_FUZZ_TOLERATE_KNOWN_ISSUES)
-  endif()
 endforeach()
 foreach(harness ${config_harnesses})
   target_link_libraries(${harness} PRIVATE teleop::config)

@@ -26,11 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (!twist.allFinite()) findingAbort("accepted a non-finite twist");
   }
-  teleop::station::StreamGuard guard(teleop::fuzz::kMaxAgeNs);
-  (void)guard.check(1000, teleop::fuzz::kNowNs - 1'000'000, teleop::fuzz::kNowNs - 1'000'000,
-                    teleop::fuzz::kNowNs - 500'000, true);
-  const teleop::station::SampleVerdict verdict = guard.check(sample.sequence_number(), sample.source_time_ns(),
-                                                             sample.publish_time_ns(), teleop::fuzz::kNowNs, valid);
-  if (teleop::station::isAccepted(verdict) && !valid) findingAbort("guard accepted an invalid command");
+  for (const std::uint8_t writer : {1, 2}) {
+    teleop::fuzz::fuzzGuard(sample.sequence_number(), sample.source_time_ns(), sample.publish_time_ns(), valid, writer);
+  }
   return 0;
 }

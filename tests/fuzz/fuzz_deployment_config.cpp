@@ -14,16 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const teleop::config::DeploymentConfig deployment = teleop::config::readDeployment(root);
     teleop::fuzz::requireFinite(deployment.master.rate_hz + deployment.slave.rate_hz + deployment.slave.command_timeout_s,
                                 "deployment rate");
-#ifdef TELEOP_FUZZ_TOLERATE_KNOWN_ISSUES
-    // Known issue K4 (README.md): the transport reader's is_regular_file throws filesystem_error
-    // for a profiles_file name too long for the file system.
-    try {
-      (void)teleop::station::readTransportConfig(deployment);
-    } catch (const std::filesystem::filesystem_error&) {
-    }
-#else
     (void)teleop::station::readTransportConfig(deployment);
-#endif
   });
   return 0;
 }

@@ -14,15 +14,9 @@ namespace {
 using teleop::fuzz::findingAbort;
 
 void checkStream(const teleop::msg::JointState& sample, std::int64_t source_time_ns, bool valid) {
-  // A guard that already accepted one ordinary sample, so the fuzzed one meets the order logic.
-  teleop::station::StreamGuard guard(teleop::fuzz::kMaxAgeNs);
-  (void)guard.check(1000, teleop::fuzz::kNowNs - 1'000'000, teleop::fuzz::kNowNs - 1'000'000,
-                    teleop::fuzz::kNowNs - 500'000, true);
-  const teleop::station::SampleVerdict verdict = guard.check(
-      sample.sequence_number(), source_time_ns, sample.publish_time_ns(), teleop::fuzz::kNowNs, valid);
-  if (teleop::station::isAccepted(verdict) && !valid) findingAbort("guard accepted an invalid JointState");
-  const teleop::station::StreamCounters& c = guard.counters();
-  if (c.received != c.accepted + c.rejected + c.stale) findingAbort("guard counters do not add up");
+  for (const std::uint8_t writer : {1, 2}) {
+    teleop::fuzz::fuzzGuard(sample.sequence_number(), source_time_ns, sample.publish_time_ns(), valid, writer);
+  }
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 // Subscriber and the stations check it.
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include "teleop/station/stream_guard.hpp"
+#include "teleop/transport/safe_pub_sub_type.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -23,29 +26,44 @@ namespace teleop::fuzz {
 constexpr std::int64_t kNowNs = 1'700'000'000'000'000'000;
 constexpr std::int64_t kMaxAgeNs = 250'000'000;
 
-/// Deserializes `data` into `sample`. False when the payload is refused.
-///
-/// Known issue K1 (tests/fuzz/README.md): Fast CDR throws BadParamException from
-/// read_encapsulation() for an unknown encapsulation kind, and the generated deserialize()
-/// catches only NotEnoughMemoryException, so the exception leaves DataReader::take(). Built with
-/// TELEOP_FUZZ_TOLERATE_KNOWN_ISSUES the harness counts it as a refusal (so the fuzzer can look
-/// beyond it); without, it is reported as the crash it is.
+/// Deserializes `data` into `sample` with the type support the stations use
+/// (transport::SafePubSubType over the generated one). False when the payload is refused. An
+/// exception escaping here is a finding: on a station it would leave DataReader::take() on a
+/// Fast DDS reception thread (std::terminate).
 template <typename PubSubType, typename Sample>
 bool decodePayload(const std::uint8_t* data, std::size_t size, Sample& sample) {
   if (size == 0 || size > 1u << 20) return false;
-  PubSubType type;
+  teleop::transport::SafePubSubType<PubSubType> type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
-#ifdef TELEOP_FUZZ_TOLERATE_KNOWN_ISSUES
-  try {
-    return type.deserialize(&payload, &sample);
-  } catch (const std::exception&) {
-    return false;
-  }
-#else
   return type.deserialize(&payload, &sample);
-#endif
+}
+
+/// A stream guard as a station runs it, that already accepted one ordinary sample of writer 1;
+/// then judges the fuzzed stamps from writer `writer` (1: the same writer, 2: another one).
+/// Checks what must hold whatever the stamps: an invalid payload is never accepted, a second
+/// writer never, and the counters add up.
+inline void fuzzGuard(std::uint64_t sequence, std::int64_t source_time_ns, std::int64_t publish_time_ns, bool valid,
+                      std::uint8_t writer) {
+  teleop::station::StreamGuard guard(teleop::station::StreamGuardParams{kMaxAgeNs, 50'000'000, 250'000'000});
+  teleop::transport::SampleOrigin first;
+  first.writer_guid.fill(1);
+  first.arrival_mono_ns = 1'000'000'000;
+  (void)guard.check({1000, kNowNs - 1'000'000, kNowNs - 1'000'000}, first, kNowNs - 500'000, true);
+  teleop::transport::SampleOrigin origin;
+  origin.writer_guid.fill(writer);
+  origin.arrival_mono_ns = 1'000'500'000;
+  const teleop::station::SampleVerdict verdict = guard.check({sequence, source_time_ns, publish_time_ns}, origin, kNowNs, valid);
+  if (teleop::station::isAccepted(verdict) && !valid) findingAbort("guard accepted an invalid sample");
+  if (teleop::station::isAccepted(verdict) && writer != 1) findingAbort("guard accepted a second writer");
+  if (teleop::station::isAccepted(verdict) && (source_time_ns > publish_time_ns || publish_time_ns > kNowNs + 50'000'000)) {
+    findingAbort("guard accepted inconsistent or future stamps");
+  }
+  const teleop::station::StreamCounters& c = guard.counters();
+  if (c.received != c.accepted + c.rejected + c.stale + c.future + c.second_writer) {
+    findingAbort("guard counters do not add up");
+  }
 }
 
 /// The raw value of an IDL enum field, read without loading an out-of-range enum (which is
@@ -58,17 +76,11 @@ std::uint32_t rawEnum(const Enum& value) {
   return raw;
 }
 
-/// Known issue K2 (tests/fuzz/README.md): the generated deserialize() casts any 32-bit value to
-/// the IDL enum and transport::fitsBounds() does not look at enums, so a sample with kind 1000
-/// reaches the stations' switch statements. Returns whether the harness may go on with it.
+/// After transport::fitsBounds() an IDL enum field holds one of its enumerators (the generated
+/// decoder stores any 32-bit value; the stations switch on these fields).
 inline bool enumInRange(std::uint32_t raw, std::uint32_t last, const char* field) {
   if (raw <= last) return true;
-#ifdef TELEOP_FUZZ_TOLERATE_KNOWN_ISSUES
-  (void)field;
-  return false;
-#else
   findingAbort(std::string("fitsBounds accepted ") + field + " = " + std::to_string(raw));
-#endif
 }
 
 inline bool isFinite(double value) { return value - value == 0.0; }

@@ -190,12 +190,22 @@ struct BadReplay {
   std::string expected;  ///< after "<path>"
 };
 
+TEST(ReplayMasterDriver, ReadsColumnsByNameSoARecordingReplaysAsItIs) {
+  // master_joint_state.csv of a recording: more columns, in the recorder's order.
+  TempFile file("recorded.csv");
+  file.write("t_ns,seq,source_t_ns,q1,q2,qd1,qd2,writer,arrival_mono_ns\n"
+             "1000,1,1000,0.5,-0.25,0,0,01.0f|00.01,5\n"
+             "2000,2,2000,0.6,-0.35,0,0,01.0f|00.01,6\n");
+  ReplayMasterDriver driver(file.path(), 2);
+  EXPECT_EQ(driver.rowCount(), 2u);
+}
+
 TEST(ReplayMasterDriver, RejectsBadFilesNamingFileAndLine) {
   const std::string h = header(3);
   const std::vector<BadReplay> cases = {
-      {"joint_count_header", header(2) + "1000,1,0.1,0.2\n", ":1: header is 't_ns,seq,q1,q2' (expected 't_ns,seq,q1,q2,q3')"},
-      {"other_header", "time,seq,q1,q2,q3\n1000,1,0,0,0\n", ":1: header is 'time,seq,q1,q2,q3'"},
-      {"empty", "", ":1: header is ''"},
+      {"joint_count_header", header(2) + "1000,1,0.1,0.2\n", ":1: header 't_ns,seq,q1,q2' has no column 'q3'"},
+      {"other_header", "time,seq,q1,q2,q3\n1000,1,0,0,0\n", ":1: header 'time,seq,q1,q2,q3' has no column 't_ns'"},
+      {"empty", "", ":1: empty file"},
       {"header_only", h, ": no samples"},
       {"text_in_joint", h + "1000,1,0.1,0.2,0.3\n2000,2,0.1,abc,0.3\n", ":3: '2000,2,0.1,abc,0.3' is not t_ns,seq and 3"},
       {"nan_joint", h + "1000,1,0.1,nan,0.3\n", ":2: "},
@@ -203,8 +213,8 @@ TEST(ReplayMasterDriver, RejectsBadFilesNamingFileAndLine) {
       {"trailing_garbage", h + "1000,1,0.1,0.2,0.3x\n", ":2: "},
       {"fractional_time", h + "1000.5,1,0.1,0.2,0.3\n", ":2: "},
       {"text_time", h + "soon,1,0.1,0.2,0.3\n", ":2: "},
-      {"too_few_fields", h + "1000,1,0.1,0.2\n", ":2: 4 fields (expected 5)"},
-      {"too_many_fields", h + "1000,1,0.1,0.2,0.3,0.4\n", ":2: 6 fields (expected 5)"},
+      {"too_few_fields", h + "1000,1,0.1,0.2\n", ":2: 4 fields (expected 5, as the header)"},
+      {"too_many_fields", h + "1000,1,0.1,0.2,0.3,0.4\n", ":2: 6 fields (expected 5, as the header)"},
       {"equal_time", h + "1000,1,0,0,0\n2000,2,0,0,0\n2000,3,0,0,0\n", ":4: time 2000 does not increase"},
       {"time_goes_back", h + "1000,1,0,0,0\n\n900,2,0,0,0\n", ":4: time 900 does not increase"},
   };

@@ -329,6 +329,7 @@ int estopStorm(HostileParticipant& p, const AttackOptions& o) {
 }
 
 int forgedStatus(HostileParticipant& p, const AttackOptions& o) {
+  p.setStatusPartition(o.station);
   dds::DataWriter* writer = readyWriter(p, topics::kStatus.suffix, topics::kStatus.writer_profile, kStatusReaders, o);
   msg::StationStatus status;
   status.station_name(o.station);

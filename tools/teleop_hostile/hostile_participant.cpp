@@ -113,7 +113,17 @@ dds::Topic* HostileParticipant::topic(const std::string& suffix) {
 
 dds::DataWriter* HostileParticipant::createWriter(const std::string& suffix, const std::string& profile) {
   dds::Topic* t = topic(suffix);
-  dds::DataWriter* writer = publisher_->create_datawriter_with_profile(t, profile);
+  dds::Publisher* publisher = publisher_;
+  if (suffix == transport::topics::kStatus.suffix) {
+    if (status_publisher_ == nullptr) {
+      dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+      qos.partition().push_back(status_partition_.c_str());
+      status_publisher_ = participant_->create_publisher(qos);
+      if (status_publisher_ == nullptr) throw std::runtime_error("cannot create the Status publisher");
+    }
+    publisher = status_publisher_;
+  }
+  dds::DataWriter* writer = publisher->create_datawriter_with_profile(t, profile);
   if (writer == nullptr) {
     throw std::runtime_error("cannot create a DataWriter on '" + t->get_name() + "' with profile '" + profile + "'");
   }

@@ -37,6 +37,9 @@ class HostileParticipant {
   /// JSON line {"event": "writer", "topic": ..., "guid": ...} (the GUID the recorder writes in its
   /// `writer` column). Several writers per topic may exist (writer restart, second writer).
   eprosima::fastdds::dds::DataWriter* createWriter(const std::string& suffix, const std::string& profile);
+  /// Status writers publish in this DDS partition (the stations publish their Status in the
+  /// partition of their own name): the one of the station a forged report impersonates.
+  void setStatusPartition(const std::string& partition) { status_partition_ = partition; }
   void deleteWriter(eprosima::fastdds::dds::DataWriter* writer);
 
   /// Waits until `writer` matched at least `readers` readers, or `timeout_s`; true if matched.
@@ -53,6 +56,8 @@ class HostileParticipant {
   const config::RobotConfig& slave_robot_;
   kin::ChainData slave_data_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  std::string status_partition_ = "slave";
+  eprosima::fastdds::dds::Publisher* status_publisher_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::vector<eprosima::fastdds::dds::Topic*> topics_;

@@ -312,6 +312,25 @@ class Launcher {
     }
   }
 
+  /// The clutch closes before the scripted master moves: engage the slave and the mapper, wait
+  /// until the mapper reports it has anchored (it needs a fresh slave pose, which under DDS
+  /// Security can take a moment after discovery), then engage the master, whose sim driver then
+  /// starts its trajectory. Without the wait the start of the master's motion would be lost.
+  void engageInOrder(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
+    console.send(teleop::msg::OPERATOR_ENGAGE, "slave");
+    console.send(teleop::msg::OPERATOR_ENGAGE, "mapper");
+    const auto deadline = Clock::now() + std::chrono::seconds(5);
+    while (Clock::now() < deadline) {
+      console.pollStatus();
+      recorder.poll();
+      const auto& statuses = console.lastStatus();
+      const auto mapper = statuses.find("mapper");
+      if (mapper != statuses.end() && mapper->second.state() == teleop::msg::STATION_ENGAGED) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    console.send(teleop::msg::OPERATOR_ENGAGE, "master");
+  }
+
   void flushIfDue(teleop::launch::Recorder& recorder) {
     if (Clock::now() < next_flush_) return;
     recorder.flush();
@@ -319,7 +338,7 @@ class Launcher {
   }
 
   int runScenario(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
-    if (options_.engage) console.send(teleop::msg::OPERATOR_ENGAGE);
+    if (options_.engage) engageInOrder(console, recorder);
     engage_ns_ = teleop::transport::wallClockNs();
     writeRunJson(recorder, "running");
     const auto start = Clock::now();

@@ -69,7 +69,8 @@ Recorder::Recorder(transport::Participant& participant, const config::RobotConfi
                            withOrigin("t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,engaged"))),
       status_csv_(openCsv(out_dir, "status.csv",
                           withOrigin("t_ns,station,state,solver_status,residual,min_singular_value,tracking_error_m,"
-                                     "received,rejected,stale,hop_latency_last_ns,source_latency_last_ns,message"))),
+                                     "received,rejected,stale,hop_latency_last_ns,source_latency_last_ns,future,foreign_writer,"
+                                     "unsafe,dropped,hold_reason,message"))),
       latency_csv_(openCsv(out_dir, "latency.csv", withOrigin("t_ns,seq,source_t_ns,e2e_ns"))) {
   latencies_ns_.reserve(1 << 16);
 }
@@ -161,7 +162,8 @@ void Recorder::writeStatus(const msg::StationStatus& s) {
               << ',' << station::toString(s.solver_status()) << ',' << s.residual() << ',' << s.min_singular_value()
               << ',' << s.tracking_error_m() << ',' << s.received_count() << ',' << s.rejected_count() << ','
               << s.stale_count() << ',' << s.hop_latency_last_ns() << ',' << s.source_latency_last_ns() << ','
-              << quoted(s.message().to_string());
+              << s.future_count() << ',' << s.foreign_writer_count() << ',' << s.unsafe_count() << ','
+              << s.dropped_count() << ',' << quoted(s.hold_reason().to_string()) << ',' << quoted(s.message().to_string());
   endRow(status_csv_);
 }
 

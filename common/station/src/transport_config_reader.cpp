@@ -106,7 +106,8 @@ transport::TransportConfig readTransportConfig(const config::DeploymentConfig& d
   transport.domain_id = static_cast<std::uint32_t>(node["domain_id"].asInt(0, 232));
   const config::ConfigNode profiles = node["profiles_file"];
   transport.profiles_file = config::resolvePath(deployment.path, profiles.asString());
-  if (!std::filesystem::is_regular_file(transport.profiles_file)) {
+  std::error_code error;  // a name too long for the file system is "does not exist", not an exception
+  if (!std::filesystem::is_regular_file(transport.profiles_file, error)) {
     profiles.fail("file '" + transport.profiles_file + "' does not exist", "a Fast DDS XML profiles file");
   }
   transport.participant_profile = node.getString("participant_profile", transport.participant_profile);

@@ -11,15 +11,15 @@ namespace teleop::transport {
 // an oversized sequence is either sent as is (when the whole sample still fits the type's
 // maximum size) or refused for lack of buffer, depending on the other fields. The Publisher and
 // Subscriber check these instead. Bounded strings are fixed_string<N>, which already truncates
-// on assignment, so only sequences need a check. Real-time safe: no allocation.
+// on assignment, so only sequences and enums need a check. Real-time safe: no allocation.
 
 /// position and velocity hold at most msg::MAX_JOINTS values each.
 bool fitsBounds(const msg::JointState& sample);
 /// No sequences: always true.
 bool fitsBounds(const msg::CartesianCommand& sample);
-/// No sequences: always true.
+/// kind is one of the IDL's enumerators (the generated decoder accepts any 32-bit value).
 bool fitsBounds(const msg::OperatorCommand& sample);
-/// No sequences: always true.
+/// state and solver_status are IDL enumerators.
 bool fitsBounds(const msg::StationStatus& sample);
 
 }  // namespace teleop::transport

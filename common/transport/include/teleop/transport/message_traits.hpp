@@ -3,28 +3,29 @@
 #include "teleop/msg/JointStatePubSubTypes.h"
 #include "teleop/msg/OperatorCommandPubSubTypes.h"
 #include "teleop/msg/StationStatusPubSubTypes.h"
+#include "teleop/transport/safe_pub_sub_type.hpp"
 
 namespace teleop::transport {
 
-/// Maps a generated message type to its generated Fast DDS type support.
+/// Maps a generated message type to its Fast DDS type support (the generated one, made safe).
 template <class T>
 struct MessageTraits;
 
 template <>
 struct MessageTraits<msg::JointState> {
-  using PubSubType = msg::JointStatePubSubType;
+  using PubSubType = SafePubSubType<msg::JointStatePubSubType>;
 };
 template <>
 struct MessageTraits<msg::CartesianCommand> {
-  using PubSubType = msg::CartesianCommandPubSubType;
+  using PubSubType = SafePubSubType<msg::CartesianCommandPubSubType>;
 };
 template <>
 struct MessageTraits<msg::OperatorCommand> {
-  using PubSubType = msg::OperatorCommandPubSubType;
+  using PubSubType = SafePubSubType<msg::OperatorCommandPubSubType>;
 };
 template <>
 struct MessageTraits<msg::StationStatus> {
-  using PubSubType = msg::StationStatusPubSubType;
+  using PubSubType = SafePubSubType<msg::StationStatusPubSubType>;
 };
 
 }  // namespace teleop::transport
