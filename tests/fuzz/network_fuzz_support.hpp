@@ -6,6 +6,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "teleop/station/stream_guard.hpp"
+#include "teleop/transport/message_bounds.hpp"
 #include "teleop/transport/safe_pub_sub_type.hpp"
 
 #include <cstddef>
@@ -66,14 +67,10 @@ inline void fuzzGuard(std::uint64_t sequence, std::int64_t source_time_ns, std::
   }
 }
 
-/// The raw value of an IDL enum field, read without loading an out-of-range enum (which is
-/// undefined behaviour and what UBSan would report in the station instead).
+/// The raw value of an IDL enum field (transport::rawEnumValue, as fitsBounds reads it).
 template <typename Enum>
 std::uint32_t rawEnum(const Enum& value) {
-  static_assert(sizeof(Enum) == sizeof(std::uint32_t));
-  std::uint32_t raw = 0;
-  std::memcpy(&raw, &value, sizeof raw);
-  return raw;
+  return teleop::transport::rawEnumValue(value);
 }
 
 /// After transport::fitsBounds() an IDL enum field holds one of its enumerators (the generated

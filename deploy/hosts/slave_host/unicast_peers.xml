@@ -84,14 +84,15 @@
 
     <!-- Operator commands are rare events that must not be lost: reliable. Transient local, so a
          station that starts (or restarts) late still learns an e-stop or scale already issued.
-         ASSUMPTION: keep last 8, so a burst of commands (set_scale then engage) is not thinned
-         out by history replacement before it is acknowledged; a late joiner receives up to the
-         8 most recent commands in order and must judge old ones by publish_time_ns. -->
+         ASSUMPTION: keep last 64, so a burst of commands is not thinned out by history
+         replacement before it is acknowledged; a late joiner receives up to the 64 most recent
+         commands in order and must judge old ones by publish_time_ns. An e-stop does not depend
+         on this depth: every station latches it on arrival (EstopLatch). -->
     <data_writer profile_name="teleop_command_writer">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>8</depth>
+          <depth>64</depth>
         </historyQos>
       </topic>
       <qos>
@@ -108,7 +109,7 @@
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>8</depth>
+          <depth>64</depth>
         </historyQos>
       </topic>
       <qos>

@@ -1,4 +1,7 @@
 #pragma once
+#include <cstdint>
+#include <cstring>
+
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
@@ -12,6 +15,16 @@ namespace teleop::transport {
 // maximum size) or refused for lack of buffer, depending on the other fields. The Publisher and
 // Subscriber check these instead. Bounded strings are fixed_string<N>, which already truncates
 // on assignment, so only sequences and enums need a check. Real-time safe: no allocation.
+
+/// The raw value of an IDL enum field, read as bytes: the generated decoder stores any 32-bit
+/// value in it, and loading an enum outside its enumerators is undefined behaviour.
+template <class Enum>
+std::uint32_t rawEnumValue(const Enum& value) {
+  static_assert(sizeof(Enum) == sizeof(std::uint32_t));
+  std::uint32_t raw = 0;
+  std::memcpy(&raw, &value, sizeof raw);
+  return raw;
+}
 
 /// position and velocity hold at most msg::MAX_JOINTS values each.
 bool fitsBounds(const msg::JointState& sample);
