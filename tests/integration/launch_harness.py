@@ -193,7 +193,28 @@ class LaunchRun:
             cmd += ["--at", event]
         return cmd + self.extra_args
 
+    # A secured run whose stations never finish DDS Security matching within the launcher's
+    # readiness wait (seen on this 2-core machine under heavy load, docs/security.md "Known
+    # problems") fails before the scenario starts, with this line. Such a run tested nothing:
+    # it is started once more, and the retry is reported in describe() and on stderr.
+    NOT_READY = "stations not ready after"
+    START_ATTEMPTS = 2
+
     def run(self):
+        self.start_attempts = 0
+        for attempt in range(self.START_ATTEMPTS):
+            self.start_attempts = attempt + 1
+            self._run_once()
+            if self.timed_out or self.NOT_READY not in self.stderr:
+                break
+            sys.stderr.write(f"note: run '{self.name}': stations not ready (attempt {attempt + 1}), "
+                             f"starting it again\n{tail(self.stderr, 3)}")
+        return self
+
+    def _run_once(self):
+        self.pids = set()
+        self.station_pids = {s: set() for s in STATIONS}
+        self.shm_mapped = {}
         if os.path.isdir(self.out_dir):
             for entry in os.listdir(self.out_dir):  # a previous run's files must not pass for this one's
                 path = os.path.join(self.out_dir, entry)
@@ -333,7 +354,8 @@ class LaunchRun:
 
     def describe(self):
         return (f"run '{self.name}' (domain {self.domain_id}): {' '.join(self.command())}\n"
-                f"exit {self.returncode}{' (timed out, stopped by the test)' if self.timed_out else ''}\n"
+                f"exit {self.returncode}{' (timed out, stopped by the test)' if self.timed_out else ''}"
+                f"{f', after {self.start_attempts} starts' if getattr(self, 'start_attempts', 1) > 1 else ''}\n"
                 f"--- launcher stdout (tail)\n{tail(self.stdout, 12)}--- launcher stderr (tail)\n{tail(self.stderr, 12)}")
 
 
