@@ -11,3 +11,8 @@ set_tests_properties(security_access PROPERTIES
   RUN_SERIAL TRUE
   TIMEOUT 240
   ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-slave>;TELEOP_PROBE=$<TARGET_FILE:security_probe>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local;TELEOP_SECURITY_DOMAIN=131")
+
+# make_pki.sh itself: one command, reruns keep keys, --rotate / --rotate-ca, key modes, signatures.
+add_test(NAME security_make_pki
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_pki_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/make_pki_test)
+set_tests_properties(security_make_pki PROPERTIES LABELS security TIMEOUT 240)
