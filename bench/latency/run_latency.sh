@@ -33,7 +33,12 @@ GROWTH_COUNTS="${GROWTH_COUNTS-1 2 4 8}"
 DOMAIN_FIRST="${DOMAIN_BASE:-$((100 + RANDOM % 60))}"
 DOMAIN_NEXT=$DOMAIN_FIRST
 QUICK=0
-if [[ "${1:-}" == "--quick" ]]; then QUICK=1; fi
+case "${1:-}" in
+  "") ;;
+  --quick) QUICK=1 ;;
+  -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
+  *) echo "usage: $0 [--quick] (--help for the environment it reads)" >&2; exit 2 ;;
+esac
 if (( QUICK )); then
   SYSTEM_S=8; BASELINE_S=4; GROWTH_S=5
 else
