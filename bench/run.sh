@@ -8,6 +8,10 @@
 # "$RESULTS/<part>.json", call it in main below, and pass it to summarize with
 # --part <part>="$RESULTS/<part>.json". latest.json already has a "latency": null slot.
 set -euo pipefail
+if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
+  sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'
+  exit 0
+fi
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build-release}"
