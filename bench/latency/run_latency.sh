@@ -97,6 +97,10 @@ build() {
   fi
   cmake --build "$BUILD_DIR" -j "$JOBS" --target teleop-launch teleop-master teleop-mapper teleop-slave \
     teleop_dds_pingpong teleop_slave_latency_probe
+  # The secured runs need a development PKI (this build tree has no pki_local target).
+  if [[ ! -f "$TELEOP_PKI_DIR/governance.p7s" ]]; then
+    "$ROOT/deploy/security/make_pki.sh" "$TELEOP_PKI_DIR" --deployment "$BASE_DEPLOYMENT" >/dev/null
+  fi
 }
 
 # baseline RATE HOPS MODE: the raw chain, with the CPU use of its processes
