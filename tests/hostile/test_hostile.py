@@ -453,6 +453,21 @@ class ClockStepOnSlave(HostileCase):
             f.write("+0\n")
         cls.EVENTS = ("3=kill:mapper", f"3=run:echo -3600 > {shlex.quote(cls.clock_file)}")
         super().setUpClass()
+        cls.remove_faketime_files()
+
+    @classmethod
+    def remove_faketime_files(cls):
+        """libfaketime leaves /dev/shm/faketime_shm_<pid> and sem.faketime_sem_<pid> behind for
+        each process it ran in: remove those of this run's processes, once they are gone."""
+        pids = {str(p) for p in cls.run_.pids}
+        for name in os.listdir(lh.SHM_DIR):
+            for prefix in ("faketime_shm_", "sem.faketime_sem_"):
+                pid = name[len(prefix):] if name.startswith(prefix) else None
+                if pid in pids and lh.is_zombie_or_gone(int(pid)):
+                    try:
+                        os.remove(os.path.join(lh.SHM_DIR, name))
+                    except OSError:
+                        pass
 
     @classmethod
     def extra_args(cls):
