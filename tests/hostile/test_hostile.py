@@ -149,6 +149,12 @@ class HostileCase(unittest.TestCase):
     def hostile_guids(self, index=1):
         return {w["guid"] for w in self.hostile(index).get("writer", [])}
 
+    def assert_slave_holding_at(self, t_ns):
+        """The attack on a holding slave is vacuous unless the slave's last report before it said so."""
+        before = [st for t, st, *_ in judge.station_rows(self.run_, "slave") if t < t_ns]
+        self.assertTrue(before and before[-1] == "holding",
+                        f"the slave was not holding when the attack started ({before[-3:]}): the test is vacuous")
+
     def assert_attack_ran(self, index=1, recorded_file=None):
         """The attack happened: teleop-hostile exited 0 and, if given, the recorder saw its samples."""
         codes = [e for e in self.run_.run_json()["events"] if e.get("log") == f"run_{index}.log"]
@@ -212,10 +218,7 @@ class RotatedTarget(HostileCase):
     def test_holding_slave_does_not_turn(self):
         self.assert_attack_ran(recorded_file="cartesian_command.csv")
         start = self.hostile_time("rotated_target_start")
-        slave = judge.station_rows(self.run_, "slave")
-        before = [st for t, st, *_ in slave if t < start]
-        self.assertTrue(before and before[-1] == "holding",
-                        f"the slave was not holding when the attack started ({before[-3:]}): the test is vacuous")
+        self.assert_slave_holding_at(start)
         position, angle, samples = judge.motion_after(self.run_, start)
         self.assertGreater(samples, 100, "too few slave samples after the attack started")
         self.assertLessEqual(math.degrees(angle), HOLD_ANGLE_BOUND_DEG,
@@ -409,10 +412,7 @@ class FutureTimestamps(HostileCase):
     def test_future_samples_rejected(self):
         self.assert_attack_ran(recorded_file="cartesian_command.csv")
         start = self.hostile_time("future_start")
-        slave = judge.station_rows(self.run_, "slave")
-        before = [st for t, st, *_ in slave if t < start]
-        self.assertTrue(before and before[-1] == "holding",
-                        f"the slave was not holding when the attack started ({before[-3:]}): the test is vacuous")
+        self.assert_slave_holding_at(start)
         position, _, samples = judge.motion_after(self.run_, start)
         self.assertGreater(samples, 100)
         self.assertLessEqual(position, HOLD_POSITION_BOUND_M,

@@ -34,6 +34,7 @@ EstopLatch::EstopLatch(const std::string& state_dir, const std::string& station_
   }
   latched_at_start_ = std::filesystem::exists(path_, error);
   pending_start_trip_ = latched_at_start_;
+  persisted_ = latched_at_start_;
 }
 
 void EstopLatch::onOperatorCommandArrival(void* latch, const msg::OperatorCommand& command,
@@ -52,6 +53,7 @@ bool EstopLatch::takeTrip() {
 }
 
 bool EstopLatch::persistEstop() {
+  if (persisted_) return true;
   const std::string temporary = path_ + ".tmp";
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return false;
@@ -59,9 +61,13 @@ bool EstopLatch::persistEstop() {
   const bool written = ::write(fd, kText, sizeof kText - 1) == static_cast<ssize_t>(sizeof kText - 1) &&
                        ::fsync(fd) == 0;
   ::close(fd);
-  return written && std::rename(temporary.c_str(), path_.c_str()) == 0;
+  persisted_ = written && std::rename(temporary.c_str(), path_.c_str()) == 0;
+  return persisted_;
 }
 
-bool EstopLatch::persistReset() { return std::remove(path_.c_str()) == 0 || errno == ENOENT; }
+bool EstopLatch::persistReset() {
+  persisted_ = false;
+  return std::remove(path_.c_str()) == 0 || errno == ENOENT;
+}
 
 }  // namespace teleop::station

@@ -60,7 +60,6 @@ SampleVerdict StreamGuard::check(const SampleStamp& stamp, const transport::Samp
   has_sample_ = true;
   writer_ = origin.writer_guid;
   last_sequence_ = stamp.sequence;
-  last_publish_ns_ = stamp.publish_time_ns;
   last_source_ns_ = stamp.source_time_ns;
   last_arrival_mono_ns_ = origin.arrival_mono_ns;
   last_hop_ns_ = now_wall_ns - stamp.publish_time_ns;

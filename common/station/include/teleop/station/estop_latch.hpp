@@ -28,8 +28,9 @@ class EstopLatch {
 
   /// Loop: true when an ESTOP arrived since the last call, or the file said so at start-up.
   bool takeTrip();
-  /// Loop, on ESTOP: writes the state file (atomically: temporary file, fsync, rename). Returns
-  /// false if it could not (the station still holds; it reports the failure).
+  /// Loop, on ESTOP: writes the state file (atomically: temporary file, fsync, rename) unless it
+  /// is already written for this e-stop, so a storm of ESTOPs costs one write. Returns false if
+  /// it could not (the station still holds; it reports the failure).
   bool persistEstop();
   /// Loop, on RESET: removes the state file. Returns false if it could not.
   bool persistReset();
@@ -41,6 +42,7 @@ class EstopLatch {
   std::string path_;
   bool latched_at_start_ = false;
   bool pending_start_trip_ = false;
+  bool persisted_ = false;  ///< the state file holds the current e-stop
   std::atomic<std::uint64_t> arrived_{0};
   std::uint64_t taken_ = 0;
 };

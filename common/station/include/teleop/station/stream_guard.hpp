@@ -71,7 +71,6 @@ class StreamGuard {
   /// Monotonic arrival time of the last accepted sample [ns].
   std::int64_t lastAcceptedMonoNs() const { return last_arrival_mono_ns_; }
   std::int64_t lastSourceTimeNs() const { return last_source_ns_; }
-  std::int64_t lastPublishTimeNs() const { return last_publish_ns_; }
   /// The writer the stream is pinned to (zeros before the first sample).
   const std::array<std::uint8_t, 16>& writer() const { return writer_; }
   /// publish -> arrival of the last accepted sample [ns] (one hop, wall clocks of two hosts).
@@ -89,7 +88,6 @@ class StreamGuard {
   bool has_sample_ = false;
   std::array<std::uint8_t, 16> writer_{};
   std::uint64_t last_sequence_ = 0;
-  std::int64_t last_publish_ns_ = 0;
   std::int64_t last_source_ns_ = 0;
   std::int64_t last_arrival_mono_ns_ = 0;
   std::int64_t last_hop_ns_ = 0;

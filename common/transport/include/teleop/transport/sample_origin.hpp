@@ -11,14 +11,6 @@ namespace teleop::transport {
 struct SampleOrigin {
   std::array<std::uint8_t, 16> writer_guid{};  ///< 12-byte GUID prefix + 4-byte entity id
   std::int64_t arrival_mono_ns = 0;            ///< steady clock when the listener took the sample
-
-  bool sameWriter(const SampleOrigin& other) const { return writer_guid == other.writer_guid; }
-  bool hasWriter() const {
-    for (std::uint8_t octet : writer_guid) {
-      if (octet != 0) return true;
-    }
-    return false;
-  }
 };
 
 /// "01.0f.a2....|00.00.01.03": prefix and entity id in hex, as Fast DDS prints GUIDs.
