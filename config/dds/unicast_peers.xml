@@ -92,20 +92,33 @@
 
     <!-- Operator commands are rare events that must not be lost: reliable. Transient local, so a
          station that starts (or restarts) late still learns an e-stop or scale already issued.
-         ASSUMPTION: keep last 64, so a burst of commands is not thinned out by history
-         replacement before it is acknowledged; a late joiner receives up to the 64 most recent
-         commands in order and must judge old ones by publish_time_ns. An e-stop does not depend
-         on this depth: every station latches it on arrival (EstopLatch). -->
+         The writer keeps every command until all its readers acknowledged it (keep all): a burst
+         written right after an e-stop can never push the e-stop out of the writer's history
+         before a slow reader has it (with keep last 64, a 1000-command storm did, on a loaded
+         host). ASSUMPTION: room for 256 unacknowledged commands; a write beyond that waits up to
+         100 ms for acknowledgements and then fails (and the console says so) instead of
+         discarding an older command. A late joiner receives up to the 256 most recent commands
+         in order and must judge old ones by publish_time_ns. Every station latches an e-stop on
+         arrival (EstopLatch), so the reader's depth does not matter for it. -->
     <data_writer profile_name="teleop_command_writer">
       <topic>
         <historyQos>
-          <kind>KEEP_LAST</kind>
-          <depth>64</depth>
+          <kind>KEEP_ALL</kind>
         </historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <reliability>
           <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <sec>0</sec>
+            <nanosec>100000000</nanosec>
+          </max_blocking_time>
         </reliability>
         <durability>
           <kind>TRANSIENT_LOCAL</kind>
