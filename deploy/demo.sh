@@ -8,21 +8,10 @@ out="${1:-$root/out/demo}"
 mkdir -p "$(dirname "$out")"
 "$root/deploy/install_deps.sh"
 "$root/deploy/build.sh"
-# A secured start whose stations do not finish DDS Security matching in time fails before the
-# scenario with "stations not ready" (docs/security.md, "Known problems"): start it once more.
-for attempt in 1 2; do
-  set +e
-  "$root/build/bin/teleop-launch" --scenario "$root/config/scenarios/demo.yaml" \
-    --config "$root/config/deployments/local.yaml" --out "$out" 2>&1 | tee "$out.launch.log"
-  status=${PIPESTATUS[0]}
-  set -e
-  [ "$status" -eq 0 ] && break
-  if [ "$attempt" -eq 1 ] && grep -q "stations not ready" "$out.launch.log"; then
-    echo "[demo] stations not ready; starting the demo again" >&2
-    continue
-  fi
-  exit "$status"
-done
+# teleop-launch starts the run once more by itself if the stations are not ready in time (a
+# stalled DDS Security handshake, docs/security.md "Known problems").
+"$root/build/bin/teleop-launch" --scenario "$root/config/scenarios/demo.yaml" \
+  --config "$root/config/deployments/local.yaml" --out "$out"
 "$root/build/bin/teleop-report" "$out" --quiet
 echo
 sed -n '/## Tracking errors/,/## Constraints/p' "$out/report/summary.md" | sed '$d'

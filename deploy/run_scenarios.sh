@@ -20,17 +20,10 @@ for entry in jla_plus_y jla_minus_x obstacle_plus_z obstacle_plus_y jvlc_plus_z 
   deployment=local
   [[ "$entry" == *:* ]] && deployment="${entry#*:}"
   echo "== $scenario ($deployment)" >&2
-  # A secured run whose stations never finish DDS Security matching fails before the scenario
-  # starts ("stations not ready", docs/security.md "Known problems"): it is started once more.
-  for attempt in 1 2; do
-    status=0
-    "$root/build/bin/teleop-launch" --scenario "$root/config/scenarios/$scenario.yaml" \
-      --config "$root/config/deployments/$deployment.yaml" --out "$out/$scenario" \
-      --domain-id "$domain" >"$out/$scenario.log" 2>&1 || status=$?
-    [ "$status" -eq 0 ] && break
-    grep -q "stations not ready" "$out/$scenario.log" && [ "$attempt" -eq 1 ] || break
-    echo "   stations not ready, starting $scenario again" >&2
-  done
+  status=0
+  "$root/build/bin/teleop-launch" --scenario "$root/config/scenarios/$scenario.yaml" \
+    --config "$root/config/deployments/$deployment.yaml" --out "$out/$scenario" \
+    --domain-id "$domain" >"$out/$scenario.log" 2>&1 || status=$?
   [ "$status" -eq 0 ] || { echo "$scenario failed, see $out/$scenario.log" >&2; exit 1; }
   "$root/build/bin/teleop-report" "$out/$scenario" --quiet --no-figures
   runs+=("$out/$scenario")

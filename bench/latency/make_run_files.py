@@ -32,6 +32,8 @@ def main():
     parser.add_argument("--leg-s", type=float, default=10.0, help="length of one +X or -X leg")
     parser.add_argument("--domain-id", type=int, required=True)
     parser.add_argument("--out-dir", required=True)
+    parser.add_argument("--protection", choices=["encrypt", "sign"],
+                        help="DDS Security protection of the streams (a secured base deployment only)")
     parser.add_argument("--replay-run", help="run folder of a sim run: replay its master samples from the engage on "
                                              "(driver replay: no master IK in the loop)")
     args = parser.parse_args()
@@ -46,6 +48,11 @@ def main():
     absolutize(deployment["robots"], ["master", "slave"], base_dir)
     absolutize(deployment["master_station"], ["constraints", "replay_file"], base_dir)
     deployment["transport"]["domain_id"] = args.domain_id
+    if args.protection:
+        security = deployment["transport"].get("security")
+        if not isinstance(security, dict):
+            parser.error(f"--protection needs a secured base deployment; {base} has security: {security!r}")
+        security["protection"] = args.protection
     deployment["master_station"]["rate_hz"] = args.rate_hz
     deployment["master_station"]["driver"] = "sim"
     if args.replay_run:

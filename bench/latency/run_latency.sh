@@ -13,9 +13,10 @@
 #                deployment file accepts: "as fast as it can go")
 #   GROWTH_RATES rates of the slave-count growth runs (default "100 1000")
 #   GROWTH_COUNTS slave counts of the growth runs (default "1 2 4 8")
-#   SECURITY_RATES rates of the secured-vs-open pairs (default "100 1000"): every system run uses
-#                the secured local.yaml; each of these rates also runs with local_open.yaml
-#                (docs/security.md); bench/results/security.{json,md}
+#   SECURITY_RATES rates of the secured-vs-open comparison (default "100 1000"): every system run
+#                uses the secured local.yaml (protection: encrypt); each of these rates also runs
+#                with local_open.yaml and with local.yaml at protection: sign (docs/security.md);
+#                bench/results/security.{json,md}
 #   TELEOP_PKI_DIR DDS Security PKI (default BUILD_DIR/pki/local, made by the build)
 #   DOMAIN_BASE  first private DDS domain id (default random in 100..159; one id per run, up to
 #                20; keep clear of the unit tests' 180..230 and of deployments' ids)
@@ -116,16 +117,24 @@ baseline() {
   stop_pid "$sampler"
 }
 
-# system_run RATE RUN_NAME EXTRA_SLAVES MOTION_S [REPLAY_OF_RUN] [BASE_DEPLOYMENT]
+# system_run RATE RUN_NAME EXTRA_SLAVES MOTION_S [REPLAY_OF_RUN] [BASE_DEPLOYMENT] [PROTECTION]
 #   EXTRA_SLAVES -1: a plain run; >= 0: a growth run with that many extra slaves and the probe.
 #   REPLAY_OF_RUN: replay that run's master samples (no master IK in the loop).
+#   PROTECTION: sign or encrypt instead of the base deployment's, with a PKI made for it.
 system_run() {
-  local rate=$1 name=$2 extra=$3 motion_s=$4 replay=${5:-} base=${6:-$BASE_DEPLOYMENT}
+  local rate=$1 name=$2 extra=$3 motion_s=$4 replay=${5:-} base=${6:-$BASE_DEPLOYMENT} protection=${7:-}
+  local pki="$TELEOP_PKI_DIR"
   local dir="$OUT_ROOT/$name" sampler probe=0 launch k pids=()
   next_domain
   mkdir -p "$dir"
   "$PYTHON" "$HERE/make_run_files.py" --base-deployment "$base" --rate-hz "$rate" \
-    --duration-s "$motion_s" --domain-id "$DOMAIN" --out-dir "$dir" ${replay:+--replay-run "$replay"}
+    --duration-s "$motion_s" --domain-id "$DOMAIN" --out-dir "$dir" ${replay:+--replay-run "$replay"} \
+    ${protection:+--protection "$protection"}
+  if [[ -n "$protection" ]]; then  # the governance says the protection: a PKI of its own
+    pki="$OUT_ROOT/pki_$protection"
+    [[ -f "$pki/governance.p7s" ]] || \
+      "$ROOT/deploy/security/make_pki.sh" "$pki" --deployment "$dir/bench_deployment.yaml" >/dev/null
+  fi
   "$PYTHON" "$HERE/proc_sampler.py" --domain-id "$DOMAIN" --out "$dir/procs.json" &
   sampler=$!; started "$sampler"
   if (( extra >= 0 )); then  # growth run: the probe records every slave's latency by station_id
@@ -144,8 +153,9 @@ system_run() {
   # than max_resume_jump_m and rightly refuses to follow.
   local engage=()
   if (( extra >= 0 )); then engage=(--no-engage --at 2=engage); fi
-  "$BIN/teleop-launch" --scenario "$dir/bench_scenario.yaml" --config "$dir/bench_deployment.yaml" \
-    --out "$dir" --domain-id "$DOMAIN" "${engage[@]+"${engage[@]}"}" >"$dir/launch.log" 2>&1 &
+  TELEOP_PKI_DIR="$pki" "$BIN/teleop-launch" --scenario "$dir/bench_scenario.yaml" \
+    --config "$dir/bench_deployment.yaml" --out "$dir" --domain-id "$DOMAIN" "${engage[@]+"${engage[@]}"}" \
+    >"$dir/launch.log" 2>&1 &
   launch=$!; started "$launch"
   local code=0
   wait "$launch" || code=$?
@@ -177,6 +187,7 @@ main() {
   # DDS Security's cost: the same run with the open deployment, next to the secured one above.
   for rate in $SECURITY_RATES; do
     system_run "$rate" "open_${rate}hz" -1 "$SYSTEM_S" "" "$OPEN_DEPLOYMENT"
+    system_run "$rate" "sign_${rate}hz" -1 "$SYSTEM_S" "" "$BASE_DEPLOYMENT" sign
   done
   for rate in $GROWTH_RATES; do
     for n in $GROWTH_COUNTS; do

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """DDS Security's cost: end-to-end latency and CPU per master sample of the secured runs
-(system_<rate>hz, config/deployments/local.yaml, streams encrypted) next to the open runs
-(open_<rate>hz, local_open.yaml) of one bench/latency/run_latency.sh invocation.
+(system_<rate>hz, config/deployments/local.yaml, streams encrypted; sign_<rate>hz, the same at
+protection: sign) next to the open runs (open_<rate>hz, local_open.yaml) of one
+bench/latency/run_latency.sh invocation.
 
     security_compare.py --out-root DIR --rates "100 1000" --command CMD --out-json F --out-md F
 """
@@ -31,25 +32,28 @@ def main():
     for rate in a.rates.split():
         secured = load(os.path.join(a.out_root, f"system_{rate}hz", "analysis.json"))
         opened = load(os.path.join(a.out_root, f"open_{rate}hz", "analysis.json"))
-        rows.append({"rate_hz": int(rate), "secured": secured, "open": opened})
+        signed = load(os.path.join(a.out_root, f"sign_{rate}hz", "analysis.json"))
+        rows.append({"rate_hz": int(rate), "secured": secured, "sign": signed, "open": opened})
     result = {"command": a.command, "machine": f"{platform.node()} {platform.machine()}, {os.cpu_count()} CPUs",
               "runs": rows}
     with open(a.out_json, "w", encoding="utf-8") as f:
         json.dump(result, f, indent=2)
     lines = ["# DDS Security: secured vs open (same run_latency.sh invocation)", "",
              f"Command: `{a.command}`; machine: {result['machine']}.", "",
-             "| rate [Hz] | deployment | e2e p50 [us] | e2e p99 [us] | CPU per master sample [us] |",
-             "|---|---|---|---|---|"]
+             "| rate [Hz] | protection | e2e p50 [us] | e2e p99 [us] | CPU per master sample [us] | lost |",
+             "|---|---|---|---|---|---|"]
     for r in rows:
-        for kind in ("open", "secured"):
+        for kind in ("open", "sign", "secured"):
             run = r[kind]
             if not run:
-                lines.append(f"| {r['rate_hz']} | {kind} | (no run) | | |")
+                lines.append(f"| {r['rate_hz']} | {kind} | (no run) | | | |")
                 continue
             cost = run.get("cpu_us_per_master_sample", {})
             total = round(sum(v for v in cost.values() if v is not None), 1) if cost else None
             e = run["e2e"]
-            lines.append(f"| {r['rate_hz']} | {kind} | {e['p50_us']} | {e['p99_us']} | {total} |")
+            label = {"secured": "encrypt", "sign": "sign"}.get(kind, kind)
+            lost = run.get("lost", "")
+            lines.append(f"| {r['rate_hz']} | {label} | {e['p50_us']} | {e['p99_us']} | {total} | {lost} |")
     with open(a.out_md, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     return 0

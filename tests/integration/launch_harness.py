@@ -193,22 +193,11 @@ class LaunchRun:
             cmd += ["--at", event]
         return cmd + self.extra_args
 
-    # A secured run whose stations never finish DDS Security matching within the launcher's
-    # readiness wait (seen on this 2-core machine under heavy load, docs/security.md "Known
-    # problems") fails before the scenario starts, with this line. Such a run tested nothing:
-    # it is started once more, and the retry is reported in describe() and on stderr.
-    NOT_READY = "stations not ready after"
-    START_ATTEMPTS = 2
-
     def run(self):
-        self.start_attempts = 0
-        for attempt in range(self.START_ATTEMPTS):
-            self.start_attempts = attempt + 1
-            self._run_once()
-            if self.timed_out or self.NOT_READY not in self.stderr:
-                break
-            sys.stderr.write(f"note: run '{self.name}': stations not ready (attempt {attempt + 1}), "
-                             f"starting it again\n{tail(self.stderr, 3)}")
+        """Runs teleop-launch once. A secured start whose stations never finish DDS Security
+        matching (docs/security.md "Known problems") is started again by teleop-launch itself
+        (--start-attempts); run.json's start_attempts says how often, and describe() shows it."""
+        self._run_once()
         return self
 
     def _run_once(self):
@@ -313,6 +302,13 @@ class LaunchRun:
         with open(self.path("run.json")) as f:
             return json.load(f)
 
+    def start_attempts(self):
+        """How often teleop-launch started the run (run.json; 1 when it wrote none)."""
+        try:
+            return int(self.run_json().get("start_attempts", 1))
+        except (OSError, ValueError):
+            return 1
+
     def log(self, station):
         with open(self.path(f"{station}.log"), errors="replace") as f:
             return f.read()
@@ -355,7 +351,7 @@ class LaunchRun:
     def describe(self):
         return (f"run '{self.name}' (domain {self.domain_id}): {' '.join(self.command())}\n"
                 f"exit {self.returncode}{' (timed out, stopped by the test)' if self.timed_out else ''}"
-                f"{f', after {self.start_attempts} starts' if getattr(self, 'start_attempts', 1) > 1 else ''}\n"
+                f"{f', after {self.start_attempts()} starts' if self.start_attempts() > 1 else ''}\n"
                 f"--- launcher stdout (tail)\n{tail(self.stdout, 12)}--- launcher stderr (tail)\n{tail(self.stderr, 12)}")
 
 

@@ -170,5 +170,51 @@ class StationEnvFaketime(unittest.TestCase):
         self.assertEqual(run.station_pids, {s: set() for s in lh.STATIONS}, "a station was started")
 
 
+class StartAgainWhenNotReady(unittest.TestCase):
+    """--start-attempts: a start whose stations are not ready within --startup-timeout (in the
+    field, a stalled DDS Security handshake, docs/security.md "Known problems") is stopped whole
+    and started again, once by default. Here the slave's first start only sleeps
+    (data/first_start_stalls.sh); the second start runs it, and the run must then be complete."""
+
+    STARTUP_TIMEOUT_S = "5"
+
+    @classmethod
+    def setUpClass(cls):
+        cls.stall = os.path.join(os.path.dirname(os.path.realpath(__file__)), "data", "first_start_stalls.sh")
+
+    def launch(self, name, attempts):
+        work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
+        os.makedirs(work, exist_ok=True)
+        marker = os.path.join(work, name + ".first_start")
+        if os.path.exists(marker):
+            os.remove(marker)
+        args = ["--startup-timeout", self.STARTUP_TIMEOUT_S, "--start-attempts", str(attempts),
+                "--wrap", f"slave={self.stall} {marker}"]
+        run = lh.LaunchRun(name, "config/scenarios/titan_dls_plus_z.yaml", lh.test_domain_id(),
+                           deployment=lh.open_deployment(), extra_args=args).run()
+        self.assertTrue(os.path.exists(marker), "the slave's first start did not happen")
+        return run
+
+    def test_second_start_runs_the_scenario(self):
+        run = self.launch("start_again", 2)
+        self.assertEqual(run.returncode, 0, run.describe())
+        self.assertIn("start 1 of 2: stopping everything and starting again", run.stderr)
+        record = run.run_json()
+        self.assertEqual(record["start_attempts"], 2)
+        self.assertEqual(record["result"], "ok")
+        self.assertIn("slave 'slave': robot", run.log("slave"), "the slave's second start did not run teleop-slave")
+        for pid in run.pids:  # the first start's stalled slave included
+            self.assertFalse(alive(pid), f"process {pid} of the run outlived it")
+        commands = run.commands()
+        self.assertGreater(int(sum(commands["engaged"])), 100, "the second start did not run the scenario")
+
+    def test_one_attempt_fails(self):
+        run = self.launch("start_once", 1)
+        self.assertEqual(run.returncode, 1, run.describe())
+        self.assertIn("stations not ready after", run.stderr)
+        self.assertNotIn("starting again", run.stderr)
+        self.assertNotIn("slave 'slave': robot", run.log("slave"), "the slave was started a second time")
+
+
 if __name__ == "__main__":
     lh.unittest_main()

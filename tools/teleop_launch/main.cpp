@@ -44,6 +44,10 @@ constexpr auto kFlushPeriod = std::chrono::milliseconds(500);
 // A run: command still running this long after the scenario's end is stopped (SIGINT, then
 // SIGKILL): a test's command must not hold the run open for ever.
 constexpr double kRunCommandGraceS = 30.0;
+constexpr const char* kNotReady = "stations not ready";
+// The mapper anchors on the first fresh slave joint state after its engage: well under a second
+// once the slave's stream reaches it (the slave publishes at its rate, 100 Hz or more).
+constexpr auto kAnchorTimeout = std::chrono::seconds(5);
 
 struct Options {
   std::string scenario_file = std::string(TELEOP_SOURCE_DIR) + "/config/scenarios/demo.yaml";
@@ -54,6 +58,9 @@ struct Options {
   std::vector<std::string> wrap_texts;  ///< STATION=COMMAND PREFIX, e.g. "slave=ip netns exec teleop_slave"
   std::vector<std::string> env_texts;   ///< STATION=NAME=VALUE, e.g. "slave=FAKETIME=-1h"
   double startup_timeout_s = 20.0;
+  // A secured start in which one pair of participants never finishes the PKI-DH handshake
+  // (Fast DDS 2.9.1, docs/security.md "Known problems") is stopped and started again.
+  int start_attempts = 2;
   bool engage = true;
   teleop::station::TransportOverrides overrides;
 };
@@ -156,6 +163,16 @@ class Launcher {
   const std::vector<int>& stationPids() const { return pids_; }
 
   int run() {
+    for (int attempt = 1;; ++attempt) {
+      start_attempts_ = attempt;
+      if (const std::optional<int> code = runAttempt(attempt)) return *code;
+    }
+  }
+
+ private:
+  /// One start of the run; std::nullopt when the stations were not ready and another start is
+  /// allowed: everything of this start is stopped, and the next one begins from an empty folder.
+  std::optional<int> runAttempt(int attempt) {
     fs::create_directories(options_.out_dir);
     fs::remove_all(fs::path(options_.out_dir) / "state");
     for (const char* name : {"master.log", "mapper.log", "slave.log"}) fs::remove(fs::path(options_.out_dir) / name);
@@ -178,6 +195,16 @@ class Launcher {
     // Written now and at the end: a launcher killed mid-run leaves a run.json saying "running".
     writeRunJson(recorder, "running");
     std::string failure = waitForStations(console, recorder);
+    if (failure.empty() && options_.engage) failure = engageInOrder(console, recorder);
+    if (failure.rfind(kNotReady, 0) == 0 && attempt < options_.start_attempts &&
+        !teleop::station::ShutdownSignal::requested()) {
+      std::fprintf(stderr, "[launch] %s; start %d of %d: stopping everything and starting again\n", failure.c_str(),
+                   attempt, options_.start_attempts);
+      stopAll();
+      children_.clear();
+      events_done_ = nlohmann::json::array();
+      return std::nullopt;
+    }
     int exit_code = 0;
     if (!failure.empty()) {
       std::fprintf(stderr, "[launch] %s\n", failure.c_str());
@@ -214,7 +241,6 @@ class Launcher {
     return exit_code;
   }
 
- private:
   void start(const std::string& name) {
     children_[name] = std::make_unique<ChildProcess>(name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string(),
                                                      env_[name]);
@@ -225,6 +251,7 @@ class Launcher {
   std::string waitForStations(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
     const auto deadline = Clock::now() + std::chrono::duration<double>(options_.startup_timeout_s);
     std::set<std::string> seen;
+    bool mapper_hears_master = false;
     while (Clock::now() < deadline) {
       if (teleop::station::ShutdownSignal::requested()) return "interrupted during start-up";
       for (auto& [name, child] : children_) {
@@ -238,9 +265,15 @@ class Launcher {
       // The recorder is a participant of its own (observer identity): under DDS Security it
       // authenticates with each station separately, so wait until it hears both arms too.
       flushIfDue(recorder);
+      // Every pair of participants that must talk before the engage, each seen working: the
+      // console reaches the three stations, the recorder hears both arms and every Status, and the
+      // mapper hears the master (its Status counts the master samples it received).
+      const auto& statuses = console.lastStatus();
+      const auto mapper = statuses.find("mapper");
+      mapper_hears_master = mapper != statuses.end() && mapper->second.received_count() > 0;
       if (seen.count("master") && seen.count("mapper") && seen.count("slave") &&
           console.waitForReaders(3, std::chrono::milliseconds(0)) && recorder.masterSamples() > 0 &&
-          recorder.slaveSamples() > 0) {
+          recorder.slaveSamples() > 0 && mapper_hears_master) {
         return "";
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -249,9 +282,16 @@ class Launcher {
     for (const char* name : {"master", "mapper", "slave"}) {
       if (!seen.count(name)) missing += std::string(missing.empty() ? "" : ", ") + name;
     }
-    return "stations not ready after " + std::to_string(options_.startup_timeout_s) + " s (no status from: " +
-           (missing.empty() ? "none; operator command readers not matched, or the recorder hears no joint states"
-                            : missing) + ")";
+    if (!missing.empty()) {
+      return kNotReady + std::string(" after ") + std::to_string(options_.startup_timeout_s) +
+             " s (no status from: " + missing + ")";
+    }
+    // Which pair did not come up: the one of a stalled DDS Security handshake, for the log.
+    return kNotReady + std::string(" after ") + std::to_string(options_.startup_timeout_s) +
+           " s (every status heard; operator command readers matched: " + std::to_string(console.matchedReaders()) +
+           " of 3; recorder: " + std::to_string(recorder.masterSamples()) + " master and " +
+           std::to_string(recorder.slaveSamples()) + " slave samples; mapper " +
+           (mapper_hears_master ? "hears" : "does not hear") + " the master)";
   }
 
   void apply(const RunEvent& event, teleop::station::OperatorConsole& console) {
@@ -316,19 +356,28 @@ class Launcher {
   /// until the mapper reports it has anchored (it needs a fresh slave pose, which under DDS
   /// Security can take a moment after discovery), then engage the master, whose sim driver then
   /// starts its trajectory. Without the wait the start of the master's motion would be lost.
-  void engageInOrder(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
+  /// Returns an error (starting with kNotReady) when the mapper did not anchor in time: it hears
+  /// no slave joint state, the one pair waitForStations cannot see working before the engage.
+  std::string engageInOrder(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
     console.send(teleop::msg::OPERATOR_ENGAGE, "slave");
     console.send(teleop::msg::OPERATOR_ENGAGE, "mapper");
-    const auto deadline = Clock::now() + std::chrono::seconds(5);
-    while (Clock::now() < deadline) {
+    const auto deadline = Clock::now() + kAnchorTimeout;
+    bool anchored = false;
+    while (!anchored && Clock::now() < deadline) {
+      if (teleop::station::ShutdownSignal::requested()) return "interrupted during start-up";
       console.pollStatus();
       recorder.poll();
       const auto& statuses = console.lastStatus();
       const auto mapper = statuses.find("mapper");
-      if (mapper != statuses.end() && mapper->second.state() == teleop::msg::STATION_ENGAGED) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      anchored = mapper != statuses.end() && mapper->second.state() == teleop::msg::STATION_ENGAGED;
+      if (!anchored) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (!anchored) {
+      return kNotReady + std::string(": the mapper did not anchor on the slave within ") +
+             std::to_string(std::chrono::duration<double>(kAnchorTimeout).count()) + " s of the engage";
     }
     console.send(teleop::msg::OPERATOR_ENGAGE, "master");
+    return "";
   }
 
   void flushIfDue(teleop::launch::Recorder& recorder) {
@@ -338,7 +387,6 @@ class Launcher {
   }
 
   int runScenario(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
-    if (options_.engage) engageInOrder(console, recorder);
     engage_ns_ = teleop::transport::wallClockNs();
     writeRunJson(recorder, "running");
     const auto start = Clock::now();
@@ -433,6 +481,7 @@ class Launcher {
         {"events", events_done_},
         {"station_env", env_},
         {"exit_codes", codes},
+        {"start_attempts", start_attempts_},
         {"samples", {{"master", recorder.masterSamples()}, {"slave", recorder.slaveSamples()}, {"commands", recorder.commandSamples()}}},
         {"result", result}};
     const fs::path path = fs::path(options_.out_dir) / "run.json";
@@ -461,6 +510,7 @@ class Launcher {
   std::vector<int> pids_;
   nlohmann::json events_done_ = nlohmann::json::array();
   std::int64_t engage_ns_ = 0;
+  int start_attempts_ = 1;
 };
 
 }  // namespace
@@ -485,6 +535,11 @@ int main(int argc, char** argv) {
                  "'slave=LD_PRELOAD=/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1' (repeatable)");
   app.add_option("--startup-timeout", options.startup_timeout_s, "seconds to wait for every station's first status")
       ->capture_default_str();
+  app.add_option("--start-attempts", options.start_attempts,
+                 "starts of the run when the stations are not ready within --startup-timeout (a stalled DDS "
+                 "Security handshake): the later ones begin from scratch")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 5));
   app.add_flag("!--no-engage", options.engage, "do not engage at the start (use --at T=engage)");
   teleop::station::addTransportOptions(app, options.overrides);
   try {

@@ -28,6 +28,8 @@ bool OperatorConsole::send(msg::OperatorCommandKind kind, const std::string& tar
   return command_pub_.write(command);
 }
 
+int OperatorConsole::matchedReaders() const { return command_pub_.matchedReaders(); }
+
 bool OperatorConsole::waitForReaders(int readers, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (command_pub_.matchedReaders() < readers) {

@@ -25,6 +25,8 @@ class OperatorConsole {
 
   /// Waits until at least `readers` stations' command readers are matched, or the timeout.
   bool waitForReaders(int readers, std::chrono::milliseconds timeout);
+  /// Stations' command readers matched now.
+  int matchedReaders() const;
 
   /// Takes every status sample that arrived; returns how many. Calls `on_sample` for each.
   template <class Callback>
