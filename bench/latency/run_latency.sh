@@ -8,6 +8,7 @@
 #   BUILD_DIR    Release build of bench/latency (the whole system plus the tools), default
 #                <repo>/build-latency; configured and built here if needed
 #   JOBS         build jobs (default 2)
+#   RESULTS      folder of the result files (default <repo>/bench/results)
 #   OUT_ROOT     run folders (recordings, logs), default <repo>/out/latency/<UTC date>
 #   RATES        system rates [Hz] (default "100 1000 10000"; 10000 is the highest rate_hz the
 #                deployment file accepts: "as fast as it can go")
@@ -27,7 +28,7 @@ HERE="$ROOT/bench/latency"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build-latency}"
 JOBS="${JOBS:-2}"
 PYTHON=/usr/bin/python3   # Debian's interpreter, with python3-yaml
-RESULTS="$ROOT/bench/results"
+RESULTS="${RESULTS:-$ROOT/bench/results}"
 RATES="${RATES-100 1000 10000}"
 GROWTH_RATES="${GROWTH_RATES-100 1000}"
 GROWTH_COUNTS="${GROWTH_COUNTS-1 2 4 8}"

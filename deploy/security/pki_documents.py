@@ -99,6 +99,11 @@ def governance(d):
     kind = PROTECTION[d["protection"]]
     # RTPS-message protection stays NONE: every submessage (data and discovery) is already
     # protected per endpoint, and protecting whole messages on top doubles the crypto work.
+    # sign: the submessage MAC (metadata protection) covers the whole DATA submessage, payload
+    # included; a payload MAC on top (data_protection_kind SIGN) is not decoded by Fast DDS 2.9.1
+    # on the reliable topics ("Error decoding encoded payload", Status and operator commands
+    # never arrive; measured, docs/security.md), so sign protects the payload through the
+    # submessage only.
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
@@ -117,7 +122,7 @@ def governance(d):
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
           <metadata_protection_kind>{kind}</metadata_protection_kind>
-          <data_protection_kind>{kind}</data_protection_kind>
+          <data_protection_kind>{"NONE" if kind == "SIGN" else kind}</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
     </domain_rule>

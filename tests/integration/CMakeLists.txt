@@ -52,6 +52,7 @@ if(TARGET teleop-launch)
   teleop_launcher_test(launcher_killed LauncherKilled 146)
   teleop_launcher_test(station_env_faketime StationEnvFaketime 147)
   teleop_launcher_test(start_again_when_not_ready StartAgainWhenNotReady 148)
+  teleop_launcher_test(sign_protection SignProtection 149)
   # Chapter 6 reproduced (tests/integration/test_chapter6.py): constraints engage and hold, no jolt.
   teleop_chapter6_test(jla_minus_x JlaMinusX 151)
   teleop_chapter6_test(jla_plus_y JlaPlusY 152)

@@ -216,5 +216,55 @@ class StartAgainWhenNotReady(unittest.TestCase):
         self.assertNotIn("slave 'slave': robot", run.log("slave"), "the slave was started a second time")
 
 
+class SignProtection(unittest.TestCase):
+    """transport.security.protection: sign (authenticated, not encrypted) works end to end: the
+    default deployment with only that line changed, a PKI made for it by make_pki.sh, a whole
+    run. (Fast DDS 2.9.1 does not decode payload MACs on the reliable topics, so sign protects
+    the payload through the submessage MAC: deploy/security/pki_documents.py.)"""
+
+    @classmethod
+    def setUpClass(cls):
+        source = lh.env_path("TELEOP_SOURCE_DIR")
+        work = os.path.join(lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs")), "sign")
+        os.makedirs(work, exist_ok=True)
+        deployments = os.path.join(source, "config", "deployments")
+        with open(os.path.join(deployments, "local.yaml")) as f:
+            text = f.read()
+        cls.base_encrypts = "protection: encrypt" in text
+        # Relative paths of the copy resolved against the original's folder.
+        text = text.replace("protection: encrypt", "protection: sign").replace(": ../", f": {deployments}/../")
+        cls.deployment = os.path.join(work, "local_sign.yaml")
+        with open(cls.deployment, "w") as f:
+            f.write(text)
+        cls.pki = os.path.join(work, "pki")
+        subprocess.run([os.path.join(source, "deploy", "security", "make_pki.sh"), cls.pki, "--deployment",
+                        cls.deployment], check=True, capture_output=True, timeout=120)
+        previous = os.environ.get("TELEOP_PKI_DIR")
+        os.environ["TELEOP_PKI_DIR"] = cls.pki
+        try:
+            cls.run_ = lh.LaunchRun("sign_protection", "config/scenarios/titan_dls_plus_z.yaml", lh.test_domain_id(),
+                                    deployment=cls.deployment).run()
+        finally:
+            if previous is None:
+                os.environ.pop("TELEOP_PKI_DIR")
+            else:
+                os.environ["TELEOP_PKI_DIR"] = previous
+
+    def test_governance_signs(self):
+        self.assertTrue(self.base_encrypts, "local.yaml no longer says 'protection: encrypt'")
+        with open(os.path.join(self.pki, "governance.xml")) as f:
+            governance = f.read()
+        self.assertIn("<metadata_protection_kind>SIGN</metadata_protection_kind>", governance)
+        self.assertIn("<discovery_protection_kind>SIGN</discovery_protection_kind>", governance)
+        self.assertNotIn("ENCRYPT", governance)
+
+    def test_run_completes_and_follows(self):
+        self.assertEqual(self.run_.returncode, 0, self.run_.describe())
+        commands = self.run_.commands()
+        self.assertGreater(int(sum(commands["engaged"])), 100, self.run_.describe())
+        for station in ("master", "mapper", "slave"):
+            self.assertNotIn("Error decoding", self.run_.log(station), f"{station} could not decode samples")
+
+
 if __name__ == "__main__":
     lh.unittest_main()
