@@ -63,4 +63,6 @@ if(TELEOP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  # teleop-view's tests (label viewer), beside its own folder in tools/teleop_view.
+  add_subdirectory(tests/viewer)
 endif()

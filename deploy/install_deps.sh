@@ -9,7 +9,11 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   liborocos-kdl-dev python3-matplotlib iproute2
   faketime clang-14 libclang-rt-14-dev
+  libboost-dev nodejs chromium
 )
+# teleop-view's page is bundled with npm (tools/teleop_view/web, npm ci from its lock file).
+# Debian's npm package; a nodejs from elsewhere (NodeSource) brings its own npm and conflicts with it.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for package in "${packages[@]}"; do

@@ -22,3 +22,4 @@ configure_file(report/teleop-report.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/teleop-
 add_executable(teleop-hostile teleop_hostile/main.cpp teleop_hostile/hostile_participant.cpp teleop_hostile/attacks.cpp)
 target_link_libraries(teleop-hostile PRIVATE teleop::station CLI11::CLI11)
 target_compile_definitions(teleop-hostile PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(teleop_view)

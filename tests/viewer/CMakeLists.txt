@@ -1,0 +1,30 @@
+# teleop-view (docs/viewer.md): label viewer. The FK check runs under node; the browser tests
+# drive Debian's /usr/bin/chromium with puppeteer-core (from the page's npm ci) and exit 77
+# (skipped) without it. Without node/npm the viewer is not built and every test here is skipped.
+set(viewer_tests viewer_fk viewer_replay viewer_live)
+if(NOT TELEOP_VIEW_ENABLED)
+  foreach(name ${viewer_tests})
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "SKIP: teleop-view not built (no node/npm or Boost)")
+    set_tests_properties(${name} PROPERTIES LABELS viewer SKIP_REGULAR_EXPRESSION "SKIP:")
+  endforeach()
+  return()
+endif()
+
+add_test(NAME viewer_fk
+         COMMAND ${TELEOP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/fk_test.mjs $<TARGET_FILE:teleop-view> $<TARGET_FILE:teleop-kin>
+                 ${PROJECT_SOURCE_DIR}/config/deployments/local.yaml 60)
+set_tests_properties(viewer_fk PROPERTIES LABELS viewer TIMEOUT 120)
+
+add_test(NAME viewer_replay
+         COMMAND ${TELEOP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.mjs $<TARGET_FILE:teleop-view>
+                 ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_short
+                 ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_malformed
+                 ${CMAKE_CURRENT_BINARY_DIR}/viewer_replay.png)
+set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 180 SKIP_RETURN_CODE 77)
+
+# Live: a loopback run (teleop-launch, tests/integration/launch_harness.py) with two viewers and
+# three pages attached, one closed mid-run. Domain 12 (+ TELEOP_TEST_DOMAIN_OFFSET): no other test uses it.
+add_test(NAME viewer_live COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_live.py -v)
+set_tests_properties(viewer_live PROPERTIES
+  LABELS viewer RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77
+  ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=12;TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local;TELEOP_NODE=${TELEOP_NODE}")

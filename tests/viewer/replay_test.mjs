@@ -1,0 +1,142 @@
+// teleop-view --replay of a committed recording in headless Chromium: the page loads with no
+// console errors, both arms are drawn (the canvas is not blank, its pixels change when the
+// slider moves), the joint angles and station states the page reports at a time are the
+// recording's, and a malformed recording gives its message on the page and on stderr.
+// Usage: node replay_test.mjs TELEOP_VIEW RECORDING MALFORMED_RECORDING SCREENSHOT_PNG
+import { join } from 'node:path';
+import {
+  canvasPixels, check, launchBrowser, openPage, readCsv, skipUnlessChromium, startViewer, state, stopViewer, waitFor,
+} from './viewer_harness.mjs';
+
+const [exe, recording, malformed, screenshot] = process.argv.slice(2);
+if (!exe || !recording || !malformed || !screenshot) {
+  console.error('usage: node replay_test.mjs TELEOP_VIEW RECORDING MALFORMED_RECORDING SCREENSHOT_PNG');
+  process.exit(2);
+}
+skipUnlessChromium();
+const failures = [];
+
+// The recording as the test reads it (independently of the viewer).
+const master = readCsv(join(recording, 'master_joint_state.csv'));
+const slave = readCsv(join(recording, 'slave_joint_state.csv'));
+const status = readCsv(join(recording, 'status.csv'));
+const startNs = [master[0], slave[0]].map((r) => BigInt(r.t_ns)).reduce((a, b) => (a < b ? a : b));
+const lastAt = (rows, t) => {
+  const limit = startNs + BigInt(Math.trunc(t * 1e9));
+  let found = null;
+  for (const r of rows) if (BigInt(r.t_ns) <= limit && (!found || BigInt(r.t_ns) >= BigInt(found.t_ns))) found = r;
+  return found;
+};
+const joints = (row) => Object.keys(row).filter((k) => /^q\d+$/.test(k)).sort((a, b) => a.slice(1) - b.slice(1))
+  .map((k) => Number(row[k]));
+
+async function seekTo(page, t) {
+  await page.evaluate((t) => window.teleopView.seek(t), t);
+  await waitFor(page, (t) => { const s = window.teleopView.state(); return s.t !== null && Math.abs(s.t - t) < 1e-9; }, t);
+  return state(page);
+}
+
+// Fraction of the downsampled pixels that differ (any channel by more than 8).
+function differing(a, b) {
+  let n = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    if (Math.abs(a[i] - b[i]) > 8 || Math.abs(a[i + 1] - b[i + 1]) > 8 || Math.abs(a[i + 2] - b[i + 2]) > 8) ++n;
+  }
+  return n / (a.length / 4);
+}
+
+const browser = await launchBrowser();
+process.on('unhandledRejection', (e) => { console.error(`FAIL: ${e.stack || e}`); process.exit(1); });
+try {
+  // --- a good recording
+  const viewer = await startViewer(exe, ['--replay', recording, '--paused']);
+  const { page, errors } = await openPage(browser, viewer.url);
+  await waitFor(page, () => window.teleopView.ready && window.teleopView.state().framesReceived > 0);
+  const first = await state(page);
+  check(first.mode === 'replay' && first.playing === false, 'replay mode, started paused', failures);
+
+  const duration = await page.evaluate(() => Number(document.getElementById('slider').max));
+  check(duration > 1, `recording of ${duration.toFixed(2)} s`, failures);
+  for (const t of [0.2 * duration, 0.5 * duration, 0.85 * duration]) {
+    const s = await seekTo(page, t);
+    const m = lastAt(master, t), sl = lastAt(slave, t);
+    check(s.master && Number(m.seq) === s.master.seq && JSON.stringify(joints(m)) === JSON.stringify(s.master.q),
+      `t=${t.toFixed(3)} s: master joints are the recording's (seq ${m.seq})`, failures);
+    check(s.slave && Number(sl.seq) === s.slave.seq && JSON.stringify(joints(sl)) === JSON.stringify(s.slave.q),
+      `t=${t.toFixed(3)} s: slave joints are the recording's (seq ${sl.seq})`, failures);
+    const expected = {};
+    for (const name of ['master', 'mapper', 'slave']) {
+      const row = lastAt(status.filter((r) => r.station === name), t);
+      if (row) expected[name] = row.state;
+    }
+    check(JSON.stringify(s.stations) === JSON.stringify(Object.fromEntries(Object.entries(expected).sort())) ||
+          Object.entries(expected).every(([n, st]) => s.stations[n] === st),
+      `t=${t.toFixed(3)} s: station states ${JSON.stringify(expected)} (page: ${JSON.stringify(s.stations)})`, failures);
+    const panel = await page.evaluate(() => [...document.querySelectorAll('#stations tbody tr')]
+      .map((tr) => [tr.dataset.station, tr.querySelector('.state').textContent]));
+    check(Object.entries(expected).every(([n, st]) => panel.some(([pn, ps]) => pn === n && ps === st)),
+      `t=${t.toFixed(3)} s: the status panel shows them (${JSON.stringify(panel)})`, failures);
+  }
+
+  // Pixels: not blank, and they change when the slider moves.
+  await seekTo(page, 0.05 * duration);
+  const early = await canvasPixels(page);
+  const blank = early.map((v, i) => (i % 4 === 3 ? v : [0x1d, 0x20, 0x26][i % 4]));
+  const drawn = differing(early, blank);
+  check(drawn > 0.02, `canvas not blank (${(100 * drawn).toFixed(1)} % of pixels differ from the background)`, failures);
+  await page.evaluate((v) => {
+    const slider = document.getElementById('slider');
+    slider.value = String(v);
+    slider.dispatchEvent(new Event('input'));
+  }, 0.95 * duration);
+  await waitFor(page, () => Math.abs(window.teleopView.state().t - Number(document.getElementById('slider').value)) < 1e-6 &&
+    window.teleopView.state().t > 0.9 * Number(document.getElementById('slider').max));
+  const late = await canvasPixels(page);
+  const moved = differing(early, late);
+  check(moved > 0.002, `pixels change when the slider moves (${(100 * moved).toFixed(2)} % changed)`, failures);
+
+  // The JVLC sphere of the scenario is on the page.
+  const spheres = (await state(page)).spheres;
+  check(spheres.length === 1 && spheres[0].kind === 'jvlc', `the scenario's JVLC sphere is drawn (${JSON.stringify(spheres)})`, failures);
+
+  // Play runs the clock.
+  await page.evaluate(() => { window.teleopView.seek(0); window.teleopView.play(); });
+  await waitFor(page, () => window.teleopView.state().playing === true && window.teleopView.state().t > 0.3);
+  check(true, 'play advances the replay', failures);
+  await page.evaluate(() => window.teleopView.pause());
+  await seekTo(page, 0.6 * duration);
+  await page.screenshot({ path: screenshot });
+  console.log(`screenshot: ${screenshot}`);
+  check(errors.length === 0, `no console errors (${JSON.stringify(errors)})`, failures);
+  await page.close();
+  const code = await stopViewer(viewer);
+  check(code === 0, `teleop-view stops on SIGINT with exit code 0 (${code})`, failures);
+
+  // --- a malformed recording: the message on the page and on stderr, the page still works
+  const bad = await startViewer(exe, ['--replay', malformed, '--paused']);
+  const { page: badPage } = await openPage(browser, bad.url);
+  await waitFor(badPage, () => window.teleopView.ready && window.teleopView.state().framesReceived > 0);
+  const shown = await badPage.evaluate(() => {
+    const box = document.getElementById('problems');
+    return box.hidden ? '' : box.textContent;
+  });
+  const stderr = bad.stderr();
+  const expectedLines = stderr.split('\n').filter((l) => l.startsWith('teleop-view: ')).map((l) => l.slice(13));
+  console.log(`stderr of teleop-view:\n${stderr}`);
+  check(/slave_joint_state\.csv line \d+: column 'q\d': expected a number/.test(stderr),
+    'stderr names the file, line and what was expected (a number)', failures);
+  check(/line \d+: expected \d+ fields/.test(stderr), 'stderr reports the truncated row with its line', failures);
+  check(expectedLines.length > 0 && expectedLines.every((l) => shown.includes(l)),
+    'the page shows every message of stderr', failures);
+  const badState = await seekTo(badPage, 1.0);
+  check(badState.master !== null && badState.slave !== null, 'the rest of the malformed recording still replays', failures);
+  await badPage.close();
+  check((await stopViewer(bad)) === 0, 'teleop-view did not crash on the malformed recording', failures);
+} finally {
+  await browser.close();
+}
+if (failures.length) {
+  console.error(`${failures.length} check(s) failed`);
+  process.exit(1);
+}
+console.log('all checks passed');

@@ -1,0 +1,160 @@
+"""teleop-view attached to a running loopback system (teleop-launch, the secured local
+deployment, a private DDS domain): the page's EE positions are the recorded ones, sample for
+sample; with a second viewer attached and one browser tab closed mid-run, the run completes, it
+lost no samples, and the stations ran as without a viewer (judged from the run's own record, not
+from timings). The viewer joins as the observer identity, as the launcher's recorder does.
+"""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import unittest
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "integration"))
+
+import launch_harness as lh  # noqa: E402
+from recording_report.csv_table import FLOAT, INT, STR, read_table  # noqa: E402
+
+SCENARIO = os.path.join(HERE, "data", "short_jvlc.yaml")
+
+
+def start_viewer(deployment, domain_id, log_path):
+    exe = os.path.join(lh.env_path("TELEOP_BIN_DIR"), "teleop-view")
+    log = open(log_path, "w")
+    proc = subprocess.Popen([exe, "--config", deployment, "--domain-id", str(domain_id), "--scenario", SCENARIO,
+                             "--port", "0"], stdout=subprocess.PIPE, stderr=log, text=True)
+    deadline = time.monotonic() + 30
+    line = ""
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        if "page at " in line:
+            return proc, line.split("page at ")[1].strip()
+        if proc.poll() is not None:
+            break
+    proc.kill()
+    raise AssertionError(f"teleop-view did not start: {line}")
+
+
+def stop(proc, sig=signal.SIGINT, timeout=15):
+    if proc.poll() is None:
+        proc.send_signal(sig)
+    try:
+        return proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        return proc.wait()
+
+
+class LiveViewer(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        if not os.path.exists(os.environ.get("TELEOP_CHROMIUM", "/usr/bin/chromium")):
+            raise unittest.SkipTest("no /usr/bin/chromium (Debian package chromium)")
+        source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
+        deployment = os.path.join(source, "config", "deployments", "local.yaml")
+        domain_id = lh.test_domain_id()
+        work = lh.env_path("TELEOP_ITEST_WORK_DIR")
+        os.makedirs(work, exist_ok=True)
+        cls.pages_path = os.path.join(work, "viewer_live_pages.jsonl")
+        cls.viewers = [start_viewer(deployment, domain_id, os.path.join(work, f"viewer_{n}.log")) for n in "ab"]
+        node = os.environ.get("TELEOP_NODE", "node")
+        cls.pages = subprocess.Popen([node, os.path.join(HERE, "live_pages.mjs"), cls.viewers[0][1], cls.viewers[1][1],
+                                      cls.pages_path])
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and cls.pages.poll() is None:
+            if os.path.exists(cls.pages_path) and '"opened"' in open(cls.pages_path).read():
+                break
+            time.sleep(0.1)
+        try:
+            cls.run = lh.LaunchRun("viewer_live", SCENARIO, domain_id, deployment=deployment).run()
+        finally:
+            time.sleep(0.5)  # the last frames of the run reach the pages
+            cls.pages_code = stop(cls.pages, signal.SIGTERM, 30)
+            cls.viewer_codes = [stop(proc) for proc, _ in cls.viewers]
+        with open(cls.pages_path) as f:
+            cls.lines = [json.loads(line) for line in f if line.strip()]
+        cls.samples = [line["a1"] for line in cls.lines if "a1" in line and "error" not in line["a1"]]
+
+    def test_run_completed(self):
+        self.assertEqual(self.run.returncode, 0, self.run.describe())
+        self.assertEqual(self.run.run_json()["result"], "ok")
+
+    def test_viewers_and_pages_ended_cleanly(self):
+        self.assertEqual(self.pages_code, 0)
+        self.assertEqual(self.viewer_codes, [0, 0])
+        self.assertTrue(any(line.get("closed") == "a2" for line in self.lines), "the second tab was closed mid-run")
+        end = [line for line in self.lines if line.get("end")]
+        self.assertTrue(end and end[0]["errors"] == [], f"console errors: {end}")
+        self.assertTrue(end[0]["b1"]["framesReceived"] > 0, "the second viewer's page got frames")
+
+    def test_no_samples_lost(self):
+        counts = self.run.report()["counts"]
+        for key in ("master_lost", "slave_lost", "commands_lost"):
+            self.assertEqual(counts[key], 0, f"{key}: {counts}")
+
+    def test_stations_unaffected(self):
+        """The stations' own reports: engaged, never faulted, e-stopped or timed out."""
+        status = self.run.status()
+        states = {}
+        for station, state in zip(status["station"], status["state"]):
+            states.setdefault(station, set()).add(state)
+        self.assertIn("engaged", states.get("slave", set()), states)
+        for station, seen in states.items():
+            self.assertFalse(seen & {"fault", "estopped"}, f"{station}: {seen}")
+        table = read_table(self.run.path("status.csv"), {"station": STR, "hold_reason": STR, "stale": INT,
+                                                          "rejected": INT}, None, 0, True, True, False)
+        reasons = {r for s, r in zip(table["station"], table["hold_reason"]) if s == "slave" and r}
+        self.assertNotIn("command_timeout", reasons, reasons)
+
+    def test_page_ee_is_the_recorded_ee(self):
+        """Every master and slave EE the page showed is the recorder's FK of that very sample."""
+        master = read_table(self.run.path("master_ee.csv"), {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT,
+                                                             "z": FLOAT}, None, 0, False, True, False)
+        slave = read_table(self.run.path("slave_ee.csv"), {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT,
+                                                           "z": FLOAT}, None, 0, False, True, False)
+        recorded = {}
+        for arm, table in (("master", master), ("slave", slave)):
+            recorded[arm] = {(int(t), int(s)): (x, y, z) for t, s, x, y, z in
+                             zip(table["t_ns"], table["seq"], table["x"], table["y"], table["z"])}
+        seen = {"master": set(), "slave": set()}
+        for sample in self.samples:
+            for arm in ("master", "slave"):
+                a = sample.get(arm)
+                if not a:
+                    continue
+                key = (a["t_ns"], a["seq"])
+                self.assertIn(key, recorded[arm], f"{arm} sample {key} on the page is not in the recording")
+                for page_value, recorded_value in zip(a["ee"], recorded[arm][key]):
+                    self.assertAlmostEqual(page_value, recorded_value, delta=1e-6)
+                seen[arm].add(key)
+        # The page followed the run: many distinct samples, in order.
+        for arm in ("master", "slave"):
+            self.assertGreater(len(seen[arm]), 30, f"{arm}: only {len(seen[arm])} distinct samples on the page")
+        order = [s["master"]["seq"] for s in self.samples if s.get("master")]
+        self.assertEqual(order, sorted(order), "the page's master samples went back")
+
+    def test_lag_in_display_frames(self):
+        """How many master samples the recorder had received after the one the page showed,
+        by the time of the frame: reported, not asserted (a timing on a loaded 2-core machine)."""
+        master = read_table(self.run.path("master_joint_state.csv"), {"seq": INT, "arrival_mono_ns": INT},
+                            None, 0, False, True, False)
+        arrivals = sorted(zip(master["arrival_mono_ns"], master["seq"]))
+        lags = []
+        for s in self.samples:
+            if not s.get("master"):
+                continue
+            newest = [seq for t, seq in arrivals if t <= s["frame_mono_ns"]]
+            if newest:
+                lags.append(max(newest) - s["master"]["seq"])
+        lags.sort()
+        if lags:
+            print(f"page behind the recorder by (master samples at 100 Hz; a 30 Hz frame is ~3.3): "
+                  f"median {lags[len(lags) // 2]}, 95 % {lags[int(0.95 * (len(lags) - 1))]}, max {lags[-1]}",
+                  file=sys.stderr)
+
+
+if __name__ == "__main__":
+    lh.unittest_main()
