@@ -3,17 +3,25 @@
 // it closes page A2 (a tab closed mid-run) and writes {"closed": ...}. Runs until SIGTERM.
 // Usage: node live_pages.mjs URL_A URL_B OUT_JSONL
 import { appendFileSync, writeFileSync } from 'node:fs';
-import { launchBrowser, openPage, skipUnlessChromium, state } from './viewer_harness.mjs';
+import { launchBrowser, openPage, skipUnlessChromium, state, waitFor } from './viewer_harness.mjs';
 
 const [urlA, urlB, out] = process.argv.slice(2);
 skipUnlessChromium();
 writeFileSync(out, '');
-const browser = await launchBrowser();
+// Small pages: three software-rendered WebGL views share two cores with the system under test.
+const browser = await launchBrowser({ width: 640, height: 400 });
 let stopping = false;
 process.on('SIGTERM', () => { stopping = true; });
 const a1 = await openPage(browser, urlA);
 const a2 = await openPage(browser, urlA);
 const b1 = await openPage(browser, urlB);
+// Attached and drawing (three.js set up, shaders compiled, frames arriving) before the run starts:
+// software WebGL on a loaded machine takes a while the first time.
+for (const p of [a1, a2, b1]) {
+  await waitFor(p.page, () => window.teleopView.ready && window.teleopView.state().framesReceived > 0, undefined, 120000);
+}
+// The polled page in front: a background tab's page may answer only when throttling lets it.
+await a1.page.bringToFront();
 appendFileSync(out, JSON.stringify({ opened: 3 }) + '\n');
 let engagedFrames = 0, closed = false;
 while (!stopping) {

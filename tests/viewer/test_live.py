@@ -25,7 +25,7 @@ def start_viewer(deployment, domain_id, log_path):
     exe = os.path.join(lh.env_path("TELEOP_BIN_DIR"), "teleop-view")
     log = open(log_path, "w")
     proc = subprocess.Popen([exe, "--config", deployment, "--domain-id", str(domain_id), "--scenario", SCENARIO,
-                             "--port", "0"], stdout=subprocess.PIPE, stderr=log, text=True)
+                             "--port", "0", "--rate-hz", "10"], stdout=subprocess.PIPE, stderr=log, text=True)
     deadline = time.monotonic() + 30
     line = ""
     while time.monotonic() < deadline:
@@ -61,15 +61,17 @@ class LiveViewer(unittest.TestCase):
         cls.pages_path = os.path.join(work, "viewer_live_pages.jsonl")
         cls.viewers = [start_viewer(deployment, domain_id, os.path.join(work, f"viewer_{n}.log")) for n in "ab"]
         node = os.environ.get("TELEOP_NODE", "node")
+        # The browser is the test's own instrument: niced a little and fed 10 frames/s, so its
+        # software WebGL does not take the cores from the stations it watches on 2 cores.
         cls.pages = subprocess.Popen([node, os.path.join(HERE, "live_pages.mjs"), cls.viewers[0][1], cls.viewers[1][1],
-                                      cls.pages_path])
-        deadline = time.monotonic() + 60
+                                      cls.pages_path], preexec_fn=lambda: os.nice(5))
+        deadline = time.monotonic() + 150
         while time.monotonic() < deadline and cls.pages.poll() is None:
             if os.path.exists(cls.pages_path) and '"opened"' in open(cls.pages_path).read():
                 break
             time.sleep(0.1)
         try:
-            cls.run = lh.LaunchRun("viewer_live", SCENARIO, domain_id, deployment=deployment).run()
+            cls.launch = lh.LaunchRun("viewer_live", SCENARIO, domain_id, deployment=deployment).run()
         finally:
             time.sleep(0.5)  # the last frames of the run reach the pages
             cls.pages_code = stop(cls.pages, signal.SIGTERM, 30)
@@ -79,8 +81,8 @@ class LiveViewer(unittest.TestCase):
         cls.samples = [line["a1"] for line in cls.lines if "a1" in line and "error" not in line["a1"]]
 
     def test_run_completed(self):
-        self.assertEqual(self.run.returncode, 0, self.run.describe())
-        self.assertEqual(self.run.run_json()["result"], "ok")
+        self.assertEqual(self.launch.returncode, 0, self.launch.describe())
+        self.assertEqual(self.launch.run_json()["result"], "ok")
 
     def test_viewers_and_pages_ended_cleanly(self):
         self.assertEqual(self.pages_code, 0)
@@ -91,55 +93,61 @@ class LiveViewer(unittest.TestCase):
         self.assertTrue(end[0]["b1"]["framesReceived"] > 0, "the second viewer's page got frames")
 
     def test_no_samples_lost(self):
-        counts = self.run.report()["counts"]
+        counts = self.launch.report()["counts"]
         for key in ("master_lost", "slave_lost", "commands_lost"):
             self.assertEqual(counts[key], 0, f"{key}: {counts}")
 
     def test_stations_unaffected(self):
         """The stations' own reports: engaged, never faulted, e-stopped or timed out."""
-        status = self.run.status()
+        status = self.launch.status()
         states = {}
         for station, state in zip(status["station"], status["state"]):
             states.setdefault(station, set()).add(state)
         self.assertIn("engaged", states.get("slave", set()), states)
         for station, seen in states.items():
             self.assertFalse(seen & {"fault", "estopped"}, f"{station}: {seen}")
-        table = read_table(self.run.path("status.csv"), {"station": STR, "hold_reason": STR, "stale": INT,
-                                                          "rejected": INT}, None, 0, True, True, False)
-        reasons = {r for s, r in zip(table["station"], table["hold_reason"]) if s == "slave" and r}
-        self.assertNotIn("command_timeout", reasons, reasons)
+        # While the master streamed (after its end the slave times out and holds, by design).
+        master = read_table(self.launch.path("master_joint_state.csv"), {"t_ns": INT}, None, 0, False, True, False)
+        last_master_ns = int(max(master["t_ns"]))
+        table = read_table(self.launch.path("status.csv"), {"t_ns": INT, "station": STR, "hold_reason": STR},
+                           None, 0, True, True, False)
+        reasons = {r for t, s, r in zip(table["t_ns"], table["station"], table["hold_reason"])
+                   if s == "slave" and r and t <= last_master_ns}
+        self.assertNotIn("command_timeout", reasons, f"the slave timed out while the master streamed: {reasons}")
 
     def test_page_ee_is_the_recorded_ee(self):
         """Every master and slave EE the page showed is the recorder's FK of that very sample."""
-        master = read_table(self.run.path("master_ee.csv"), {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT,
+        master = read_table(self.launch.path("master_ee.csv"), {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT,
                                                              "z": FLOAT}, None, 0, False, True, False)
-        slave = read_table(self.run.path("slave_ee.csv"), {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT,
+        slave = read_table(self.launch.path("slave_ee.csv"), {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT,
                                                            "z": FLOAT}, None, 0, False, True, False)
         recorded = {}
         for arm, table in (("master", master), ("slave", slave)):
-            recorded[arm] = {(int(t), int(s)): (x, y, z) for t, s, x, y, z in
-                             zip(table["t_ns"], table["seq"], table["x"], table["y"], table["z"])}
+            # By sequence number (one writer per arm in this run): the page's t_ns went through a
+            # JavaScript number, which does not hold a nanosecond wall-clock time exactly.
+            recorded[arm] = {int(s): (x, y, z) for s, x, y, z in
+                             zip(table["seq"], table["x"], table["y"], table["z"])}
         seen = {"master": set(), "slave": set()}
         for sample in self.samples:
             for arm in ("master", "slave"):
                 a = sample.get(arm)
                 if not a:
                     continue
-                key = (a["t_ns"], a["seq"])
+                key = a["seq"]
                 self.assertIn(key, recorded[arm], f"{arm} sample {key} on the page is not in the recording")
                 for page_value, recorded_value in zip(a["ee"], recorded[arm][key]):
                     self.assertAlmostEqual(page_value, recorded_value, delta=1e-6)
                 seen[arm].add(key)
         # The page followed the run: many distinct samples, in order.
         for arm in ("master", "slave"):
-            self.assertGreater(len(seen[arm]), 30, f"{arm}: only {len(seen[arm])} distinct samples on the page")
+            self.assertGreater(len(seen[arm]), 10, f"{arm}: only {len(seen[arm])} distinct samples on the page")
         order = [s["master"]["seq"] for s in self.samples if s.get("master")]
         self.assertEqual(order, sorted(order), "the page's master samples went back")
 
     def test_lag_in_display_frames(self):
         """How many master samples the recorder had received after the one the page showed,
         by the time of the frame: reported, not asserted (a timing on a loaded 2-core machine)."""
-        master = read_table(self.run.path("master_joint_state.csv"), {"seq": INT, "arrival_mono_ns": INT},
+        master = read_table(self.launch.path("master_joint_state.csv"), {"seq": INT, "arrival_mono_ns": INT},
                             None, 0, False, True, False)
         arrivals = sorted(zip(master["arrival_mono_ns"], master["seq"]))
         lags = []
@@ -151,7 +159,7 @@ class LiveViewer(unittest.TestCase):
                 lags.append(max(newest) - s["master"]["seq"])
         lags.sort()
         if lags:
-            print(f"page behind the recorder by (master samples at 100 Hz; a 30 Hz frame is ~3.3): "
+            print(f"page behind the recorder by (master samples at 100 Hz; a 10 Hz frame is ~10): "
                   f"median {lags[len(lags) // 2]}, 95 % {lags[int(0.95 * (len(lags) - 1))]}, max {lags[-1]}",
                   file=sys.stderr)
 

@@ -53,19 +53,31 @@ export async function stopViewer(viewer) {
   return exited;
 }
 
-export function launchBrowser() {
+export function launchBrowser({ width = 1280, height = 800 } = {}) {
   return puppeteer.launch({
     executablePath: CHROMIUM,
     headless: true,
     // WebGL on the CPU (no GPU here): SwiftShader.
-    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--window-size=1280,800'],
-    defaultViewport: { width: 1280, height: 800 },
+    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', `--window-size=${width},${height}`],
+    defaultViewport: { width, height },
+    // The test decides when the browser closes (live_pages.mjs reads a last state on SIGTERM).
+    handleSIGTERM: false,
   });
 }
 
 /** Opens url; records console errors, page errors and failed requests in the returned list. */
 export async function openPage(browser, url) {
-  const page = await browser.newPage();
+  // A browser still starting (slow, niced) can refuse a new page ("Requesting main frame too
+  // early"): try again a few times.
+  let page = null;
+  for (let attempt = 1; !page; ++attempt) {
+    try {
+      page = await browser.newPage();
+    } catch (e) {
+      if (attempt >= 5) throw e;
+      await new Promise((r) => setTimeout(r, 500 * attempt));
+    }
+  }
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));

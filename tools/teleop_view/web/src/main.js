@@ -48,6 +48,10 @@ class Viewer {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0.8, 0.8, 0.3);
     this.controls.update();
+    // Render only when something changed (a frame, the camera): an idle page costs no CPU, and a
+    // page in a test on a loaded machine takes none from the stations.
+    this.needsRender = true;
+    this.controls.addEventListener('change', () => { this.needsRender = true; });
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x333344, 1.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.5);
     sun.position.set(3, -2, 5);
@@ -95,7 +99,7 @@ class Viewer {
 
     if (this.mode === 'replay') this.loadReplay();
     this.bindControls();
-    window.addEventListener('resize', () => this.resize());
+    window.addEventListener('resize', () => { this.resize(); this.needsRender = true; });
     this.connect();
     this.renderer.setAnimationLoop(() => this.render());
   }
@@ -150,7 +154,7 @@ class Viewer {
     $('play').onclick = () => this.send({ cmd: this.frame && this.frame.playing ? 'pause' : 'play' });
     $('speed').onchange = (e) => this.send({ cmd: 'speed', value: Number(e.target.value) });
     $('slider').oninput = (e) => this.send({ cmd: 'seek', value: Number(e.target.value) });
-    $('layout').onchange = (e) => { this.layout = e.target.value; this.placeMaster(); };
+    $('layout').onchange = (e) => { this.layout = e.target.value; this.placeMaster(); this.needsRender = true; };
     $('follow').onchange = (e) => { this.follow = e.target.value; };
   }
 
@@ -174,6 +178,7 @@ class Viewer {
 
   onFrame(f) {
     this.frame = f;
+    this.needsRender = true;
     ++this.framesReceived;
     if (f.master) this.masterFk = forwardKinematics(this.sceneInfo.master.dh, f.master.q);
     if (f.slave) this.slaveFk = forwardKinematics(this.sceneInfo.slave.dh, f.slave.q);
@@ -236,6 +241,8 @@ class Viewer {
   }
 
   render() {
+    if (!this.needsRender) return;
+    this.needsRender = false;
     if (this.follow !== 'none') {
       const fk = this.follow === 'master' ? this.masterFk : this.slaveFk;
       if (fk) {
@@ -246,7 +253,7 @@ class Viewer {
         this.camera.position.add(shift);
       }
     }
-    this.controls.update();
+    this.controls.update();  // may raise 'change' (damping): renders once more, then rests
     this.renderer.render(this.scene, this.camera);
   }
 
