@@ -22,8 +22,9 @@ add_test(NAME viewer_replay
                  ${CMAKE_CURRENT_BINARY_DIR}/viewer_replay.png)
 set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 180 SKIP_RETURN_CODE 77)
 
-# Live: a loopback run (teleop-launch, tests/integration/launch_harness.py) with two viewers and
-# three pages attached, one closed mid-run. Domain 12 (+ TELEOP_TEST_DOMAIN_OFFSET): no other test uses it.
+# Live: a loopback run (teleop-launch, tests/integration/launch_harness.py) with two viewers
+# attached (one page, two WebSocket clients, one dropped mid-run). Domain 12 (+
+# TELEOP_TEST_DOMAIN_OFFSET): no other test uses it.
 add_test(NAME viewer_live COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_live.py -v)
 set_tests_properties(viewer_live PROPERTIES
   LABELS viewer RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77

@@ -1,42 +1,61 @@
-// The browser side of test_live.py: two pages on viewer A, one on viewer B. Every ~30 ms it
-// writes page A1's state as one JSON line to OUT; once A1 has seen the slave engaged for a while
-// it closes page A2 (a tab closed mid-run) and writes {"closed": ...}. Runs until SIGTERM.
+// The client side of test_live.py. Viewer A: one browser page, whose state is written every
+// ~30 ms as one JSON line to OUT. Viewer B: two plain WebSocket clients (what a page's socket
+// is, without a renderer: one software-WebGL page is all two cores can draw next to the system
+// under test); once page A has seen the slave engaged for a while, one of them is closed (a tab
+// closed mid-run) and {"closed": ...} is written. Runs until SIGTERM.
 // Usage: node live_pages.mjs URL_A URL_B OUT_JSONL
 import { appendFileSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { launchBrowser, openPage, skipUnlessChromium, state, waitFor } from './viewer_harness.mjs';
+
+const require = createRequire(join(dirname(fileURLToPath(import.meta.url)), '..', '..', 'tools', 'teleop_view', 'web',
+                                   'package.json'));
+const WebSocket = require('ws');
 
 const [urlA, urlB, out] = process.argv.slice(2);
 skipUnlessChromium();
 writeFileSync(out, '');
-// Small pages: three software-rendered WebGL views share two cores with the system under test.
-const browser = await launchBrowser({ width: 640, height: 400 });
 let stopping = false;
 process.on('SIGTERM', () => { stopping = true; });
+
+/** A WebSocket client of viewer B that counts the frames it receives. */
+function socketClient(url) {
+  const client = { frames: 0, open: false, error: null };
+  client.ws = new WebSocket(url.replace(/^http/, 'ws').replace(/\/?$/, '/ws'));
+  client.ws.on('open', () => { client.open = true; });
+  client.ws.on('message', () => { ++client.frames; });
+  client.ws.on('error', (e) => { client.error = String(e); });
+  return client;
+}
+const b1 = socketClient(urlB);
+const b2 = socketClient(urlB);
+
+const browser = await launchBrowser({ width: 480, height: 300 });
 const a1 = await openPage(browser, urlA);
-const a2 = await openPage(browser, urlA);
-const b1 = await openPage(browser, urlB);
 // Attached and drawing (three.js set up, shaders compiled, frames arriving) before the run starts:
 // software WebGL on a loaded machine takes a while the first time.
-for (const p of [a1, a2, b1]) {
-  await waitFor(p.page, () => window.teleopView.ready && window.teleopView.state().framesReceived > 0, undefined, 120000);
-}
-// The polled page in front: a background tab's page may answer only when throttling lets it.
-await a1.page.bringToFront();
-appendFileSync(out, JSON.stringify({ opened: 3 }) + '\n');
+await waitFor(a1.page, () => window.teleopView.ready && window.teleopView.state().framesReceived > 0, undefined, 120000);
+const deadline = Date.now() + 30000;
+while (!(b1.frames > 0 && b2.frames > 0) && Date.now() < deadline) await new Promise((r) => setTimeout(r, 50));
+appendFileSync(out, JSON.stringify({ opened: { pages: 1, sockets: [b1.frames, b2.frames] } }) + '\n');
 let engagedFrames = 0, closed = false;
 while (!stopping) {
-  const s = await state(a1.page).catch((e) => ({ error: String(e) }));
+  // Bounded: a page that does not answer in time is written as an error line, and polled again.
+  const timeout = new Promise((_, reject) => setTimeout(() => reject(new Error('state() timed out')), 2000));
+  const s = await Promise.race([state(a1.page), timeout]).catch((e) => ({ error: String(e) }));
   appendFileSync(out, JSON.stringify({ a1: s }) + '\n');
   if (s.stations && s.stations.slave === 'engaged') ++engagedFrames;
   if (!closed && engagedFrames > 20) {
-    await a2.page.close();
+    b2.ws.terminate();  // no close handshake: as a crashed or killed tab
     closed = true;
-    const b = await state(b1.page);
-    appendFileSync(out, JSON.stringify({ closed: 'a2', b1: b }) + '\n');
+    appendFileSync(out, JSON.stringify({ closed: 'b2', b1_frames: b1.frames }) + '\n');
   }
   await new Promise((r) => setTimeout(r, 30));
 }
-const b = await state(b1.page).catch(() => null);
-appendFileSync(out, JSON.stringify({ end: true, b1: b, errors: [...a1.errors, ...a2.errors, ...b1.errors] }) + '\n');
+appendFileSync(out, JSON.stringify({ end: true, b1: { framesReceived: b1.frames, error: b1.error },
+                                     errors: a1.errors }) + '\n');
+b1.ws.close();
 await browser.close();
 process.exit(0);

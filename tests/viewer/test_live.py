@@ -1,6 +1,6 @@
 """teleop-view attached to a running loopback system (teleop-launch, the secured local
 deployment, a private DDS domain): the page's EE positions are the recorded ones, sample for
-sample; with a second viewer attached and one browser tab closed mid-run, the run completes, it
+sample; with a second viewer attached (two WebSocket clients, one dropped mid-run), the run completes, it
 lost no samples, and the stations ran as without a viewer (judged from the run's own record, not
 from timings). The viewer joins as the observer identity, as the launcher's recorder does.
 """
@@ -18,7 +18,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(HERE), "integration"))
 import launch_harness as lh  # noqa: E402
 from recording_report.csv_table import FLOAT, INT, STR, read_table  # noqa: E402
 
-SCENARIO = os.path.join(HERE, "data", "short_jvlc.yaml")
+# The demo (about 8 s of motion): long enough for a page drawn in software next to the system.
+SCENARIO = os.path.join(os.path.dirname(os.path.dirname(HERE)), "config", "scenarios", "demo.yaml")
 
 
 def start_viewer(deployment, domain_id, log_path):
@@ -59,12 +60,15 @@ class LiveViewer(unittest.TestCase):
         work = lh.env_path("TELEOP_ITEST_WORK_DIR")
         os.makedirs(work, exist_ok=True)
         cls.pages_path = os.path.join(work, "viewer_live_pages.jsonl")
+        if os.path.exists(cls.pages_path):  # an earlier run's "opened" must not start this run
+            os.remove(cls.pages_path)
         cls.viewers = [start_viewer(deployment, domain_id, os.path.join(work, f"viewer_{n}.log")) for n in "ab"]
         node = os.environ.get("TELEOP_NODE", "node")
-        # The browser is the test's own instrument: niced a little and fed 10 frames/s, so its
-        # software WebGL does not take the cores from the stations it watches on 2 cores.
+        # The browser is the test's own instrument: niced and fed 10 frames/s, so its software
+        # WebGL does not take the cores from the stations it watches on 2 cores (their secured
+        # start-up, many DDS Security handshakes, is the most CPU-hungry moment of a run).
         cls.pages = subprocess.Popen([node, os.path.join(HERE, "live_pages.mjs"), cls.viewers[0][1], cls.viewers[1][1],
-                                      cls.pages_path], preexec_fn=lambda: os.nice(5))
+                                      cls.pages_path], preexec_fn=lambda: os.nice(15))
         deadline = time.monotonic() + 150
         while time.monotonic() < deadline and cls.pages.poll() is None:
             if os.path.exists(cls.pages_path) and '"opened"' in open(cls.pages_path).read():
@@ -87,10 +91,13 @@ class LiveViewer(unittest.TestCase):
     def test_viewers_and_pages_ended_cleanly(self):
         self.assertEqual(self.pages_code, 0)
         self.assertEqual(self.viewer_codes, [0, 0])
-        self.assertTrue(any(line.get("closed") == "a2" for line in self.lines), "the second tab was closed mid-run")
+        closed = [line for line in self.lines if line.get("closed") == "b2"]
+        self.assertTrue(closed, "the second viewer's client b2 was not closed mid-run")
         end = [line for line in self.lines if line.get("end")]
         self.assertTrue(end and end[0]["errors"] == [], f"console errors: {end}")
-        self.assertTrue(end[0]["b1"]["framesReceived"] > 0, "the second viewer's page got frames")
+        self.assertIsNone(end[0]["b1"]["error"], f"client b1: {end[0]['b1']}")
+        self.assertGreater(end[0]["b1"]["framesReceived"], closed[0]["b1_frames"],
+                           "the second viewer stopped sending to b1 after b2 went away")
 
     def test_no_samples_lost(self):
         counts = self.launch.report()["counts"]
@@ -122,6 +129,12 @@ class LiveViewer(unittest.TestCase):
         slave = read_table(self.launch.path("slave_ee.csv"), {"t_ns": INT, "seq": INT, "x": FLOAT, "y": FLOAT,
                                                            "z": FLOAT}, None, 0, False, True, False)
         recorded = {}
+        # teleop-launch may have started the run twice (--start-attempts: a start whose stations
+        # were not ready): the page saw the first start's samples too, which the recording (of
+        # the second start) does not hold. Only samples from the recording's start on count.
+        # Likewise the slave's last samples after the recorder stopped (the slave stops last).
+        first_ns = {arm: int(min(table["t_ns"])) for arm, table in (("master", master), ("slave", slave))}
+        last_ns = {arm: int(max(table["t_ns"])) for arm, table in (("master", master), ("slave", slave))}
         for arm, table in (("master", master), ("slave", slave)):
             # By sequence number (one writer per arm in this run): the page's t_ns went through a
             # JavaScript number, which does not hold a nanosecond wall-clock time exactly.
@@ -131,17 +144,19 @@ class LiveViewer(unittest.TestCase):
         for sample in self.samples:
             for arm in ("master", "slave"):
                 a = sample.get(arm)
-                if not a:
+                # t_ns went through a JavaScript number (about 0.2 us resolution): 1 ms margin.
+                if not a or not first_ns[arm] - 1e6 <= a["t_ns"] <= last_ns[arm] + 1e6:
                     continue
                 key = a["seq"]
-                self.assertIn(key, recorded[arm], f"{arm} sample {key} on the page is not in the recording")
+                self.assertIn(key, recorded[arm], f"{arm} sample {key} on the page is not in the recording "
+                                                  f"(seq {min(recorded[arm])}..{max(recorded[arm])})")
                 for page_value, recorded_value in zip(a["ee"], recorded[arm][key]):
                     self.assertAlmostEqual(page_value, recorded_value, delta=1e-6)
                 seen[arm].add(key)
         # The page followed the run: many distinct samples, in order.
         for arm in ("master", "slave"):
             self.assertGreater(len(seen[arm]), 10, f"{arm}: only {len(seen[arm])} distinct samples on the page")
-        order = [s["master"]["seq"] for s in self.samples if s.get("master")]
+        order = [s["master"]["seq"] for s in self.samples if s.get("master") and s["master"]["t_ns"] >= first_ns["master"] - 1e6]
         self.assertEqual(order, sorted(order), "the page's master samples went back")
 
     def test_lag_in_display_frames(self):
