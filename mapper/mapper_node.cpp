@@ -21,22 +21,17 @@ namespace {
 // operator commands, the slave's state and the shutdown flag.
 constexpr auto kIdleWake = std::chrono::milliseconds(5);
 
-std::chrono::nanoseconds seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
-}
-
 MapperCoreParams coreParams(const config::MapperConfig& config) {
   MapperCoreParams params;
   params.mapping = config.mapping;
-  params.master_timeout = seconds(config.master_timeout_s);
-  params.slave_state_max_age = seconds(config.slave_state_max_age_s);
+  params.master_timeout = config.master_timeout;
+  params.slave_state_max_age = config.slave_state_max_age;
   params.master_jump_factor = config.master_jump_factor;
   return params;
 }
 
-station::StreamGuardParams guardParams(const config::MapperConfig& config, double writer_silence_s) {
-  return {seconds(config.max_sample_age_s).count(), seconds(config.max_clock_skew_s).count(),
-          seconds(writer_silence_s).count()};
+station::StreamGuardParams guardParams(const config::MapperConfig& config, std::chrono::nanoseconds writer_silence) {
+  return {config.max_sample_age.count(), config.max_clock_skew.count(), writer_silence.count()};
 }
 
 // Two endpoints of one participant share the 12-byte GUID prefix.
@@ -63,8 +58,8 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
       status_sub_(participant_, transport::topics::kStatus),
       command_pub_(participant_, transport::topics::kSlaveCartesianCommand),
       status_pub_(participant_, station_name, mapper_config.status_rate_hz),
-      master_guard_(guardParams(mapper_config, mapper_config.master_timeout_s)),
-      slave_guard_(guardParams(mapper_config, mapper_config.slave_state_max_age_s)),
+      master_guard_(guardParams(mapper_config, mapper_config.master_timeout)),
+      slave_guard_(guardParams(mapper_config, mapper_config.slave_state_max_age)),
       q_master_(master_robot_.initial_q),
       q_slave_(slave_robot_.initial_q),
       time_origin_ns_(transport::wallClockNs()) {
@@ -72,10 +67,10 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
     spdlog::warn("mapper '{}': e-stop latched before this start ({}): no engage until an operator RESET", name_,
                  estop_.path());
   }
-  spdlog::info("mapper '{}': master '{}' -> slave '{}', scale C = {} (translation), {} (rotation), placement {}, "
+  spdlog::info("mapper '{}': master '{}' -> slave '{}', scale C = {} (translation), {} (rotation), "
                "domain {}, prefix '{}'",
                name_, master_robot_.model.name(), slave_robot_.model.name(), config_.mapping.scale_translation,
-               config_.mapping.scale_rotation, config_.placement, participant_.config().domain_id,
+               config_.mapping.scale_rotation, participant_.config().domain_id,
                participant_.config().topic_prefix);
 }
 
@@ -214,7 +209,7 @@ int MapperNode::run() {
     if (core_.masterTimedOut() != reported_timeout_) {
       reported_timeout_ = core_.masterTimedOut();
       if (reported_timeout_) {
-        spdlog::warn("mapper '{}': no master sample for {} s, commands stopped", name_, config_.master_timeout_s);
+        spdlog::warn("mapper '{}': no master sample for {} s, commands stopped", name_, config::toSeconds(config_.master_timeout));
       }
     }
     const bool changed = core_.engaged() != was_engaged || core_.estopped() != was_estopped;

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     teleop::config::SlaveStationConfig slave_config = deployment.slave;
     if (!scenario_file.empty()) {
       const auto scenario = teleop::config::loadScenario(scenario_file);
-      if (scenario.slave_ik) slave_config.ik = teleop::config::readSlaveIkParams(*scenario.slave_ik, slave_config.ik);
+      if (scenario.slave_ik) slave_config.ik = teleop::config::applySlaveIkOverrides(*scenario.slave_ik, slave_config.ik);
     }
     teleop::slave::SlaveStation station(deployment, slave_config, transport, options.name, options.state_dir);
     return station.run();

@@ -115,9 +115,9 @@ bool SlaveController::inWorkspace(const kin::Transform& base_T_target) const {
 void SlaveController::refillBudget(std::int64_t now_mono_ns) {
   const double elapsed_s = std::max(0.0, static_cast<double>(now_mono_ns - budget_mono_ns_) * 1e-9);
   budget_mono_ns_ = now_mono_ns;
-  linear_budget_m_ = std::min(config_.max_ee_speed_m_s * config_.ee_burst_s,
+  linear_budget_m_ = std::min(config_.max_ee_speed_m_s * config::toSeconds(config_.ee_burst),
                               linear_budget_m_ + config_.max_ee_speed_m_s * elapsed_s);
-  angular_budget_rad_ = std::min(config_.max_ee_angular_speed_rad_s * config_.ee_burst_s,
+  angular_budget_rad_ = std::min(config_.max_ee_angular_speed_rad_s * config::toSeconds(config_.ee_burst),
                                  angular_budget_rad_ + config_.max_ee_angular_speed_rad_s * elapsed_s);
 }
 
@@ -137,8 +137,8 @@ CommandOutcome SlaveController::onCommand(const kin::Transform& base_T_target, b
     hold_reason_ = HoldReason::kNone;
     // A resumed stream starts with a full burst allowance.
     budget_mono_ns_ = now_mono_ns;
-    linear_budget_m_ = config_.max_ee_speed_m_s * config_.ee_burst_s;
-    angular_budget_rad_ = config_.max_ee_angular_speed_rad_s * config_.ee_burst_s;
+    linear_budget_m_ = config_.max_ee_speed_m_s * config::toSeconds(config_.ee_burst);
+    angular_budget_rad_ = config_.max_ee_angular_speed_rad_s * config::toSeconds(config_.ee_burst);
   } else {
     // Engaged: the target may move only as fast as the EE speed bounds over real time.
     refillBudget(now_mono_ns);
@@ -174,7 +174,7 @@ void SlaveController::update(std::int64_t now_mono_ns, kin::JointVector& q_setpo
   last_update_mono_ns_ = now_mono_ns;
   updated_once_ = true;
   if (state_ == SlaveState::kEngaged &&
-      now_mono_ns - last_command_mono_ns_ > static_cast<std::int64_t>(config_.command_timeout_s * 1e9)) {
+      now_mono_ns - last_command_mono_ns_ > config_.command_timeout.count()) {
     ++timeouts_;
     hold(HoldReason::kTimeout);
   }

@@ -20,7 +20,7 @@ enum class SlaveState {
 /// Why the slave holds (reported in Status).
 enum class HoldReason {
   kNone,
-  kTimeout,          ///< no valid command for command_timeout_s
+  kTimeout,          ///< no valid command for command_timeout
   kTooFast,          ///< the target moved faster than the EE speed bounds allow
   kOutsideWorkspace, ///< the target left the workspace box
   kTrackingError,    ///< the target is farther than max_tracking_error_m from the set-point EE

@@ -60,9 +60,8 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
                     &estop_),
       joint_pub_(participant_, transport::topics::kSlaveJointState),
       status_pub_(participant_, station_name, slave_config.status_rate_hz),
-      command_guard_(station::StreamGuardParams{static_cast<std::int64_t>(slave_config.max_command_age_s * 1e9),
-                                                static_cast<std::int64_t>(slave_config.max_clock_skew_s * 1e9),
-                                                static_cast<std::int64_t>(slave_config.command_timeout_s * 1e9)}),
+      command_guard_(station::StreamGuardParams{slave_config.max_command_age.count(), slave_config.max_clock_skew.count(),
+                                                slave_config.command_timeout.count()}),
       q_setpoint_(robot_.initial_q),
       q_measured_(robot_.initial_q),
       qdot_measured_(kin::JointVector::Zero(robot_.initial_q.size())),
@@ -74,7 +73,7 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
   }
   spdlog::info("slave '{}': robot '{}' ({} joints), IK {} (damping {}), {} Hz, command timeout {} s, domain {}, prefix '{}'",
                name_, robot_.model.name(), robot_.model.jointCount(), ik::toString(config_.ik.method),
-               config_.ik.damping, config_.rate_hz, config_.command_timeout_s, participant_.config().domain_id,
+               config_.ik.damping, config_.rate_hz, config::toSeconds(config_.command_timeout), participant_.config().domain_id,
                participant_.config().topic_prefix);
 }
 

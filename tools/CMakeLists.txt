@@ -22,3 +22,7 @@ configure_file(report/teleop-report.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/teleop-
 add_executable(teleop-hostile teleop_hostile/main.cpp teleop_hostile/hostile_participant.cpp teleop_hostile/attacks.cpp)
 target_link_libraries(teleop-hostile PRIVATE teleop::station CLI11::CLI11)
 target_compile_definitions(teleop-hostile PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# teleop-params: docs/parameters.md from the one declaration of every config key.
+add_executable(teleop-params teleop_params/main.cpp)
+target_link_libraries(teleop-params PRIVATE teleop::config CLI11::CLI11)

@@ -2,11 +2,11 @@
 """Writes a per-run deployment file for deploy/netns/run.sh.
 
 Reads a deployment file (config/deployments/netns_*.yaml), makes every path in it absolute (the
-copy lives in the run folder, far from the files it names), and sets the discovery profiles file,
-the mapper placement and, optionally, the transport.impairment section of one station's
+copy lives in the run folder, far from the files it names), and sets the discovery profiles file
+and, optionally, the transport.impairment section of one station's
 participant. The result is plain YAML (comments are not kept).
 
-    make_deployment.py BASE OUT [--profiles-file F] [--placement master|slave] [--open]
+    make_deployment.py BASE OUT [--profiles-file F] [--open]
                        [--delay-ms D --jitter-ms J --loss-pct P --seed S]
 
 transport.security.pki_dir is made absolute too; --open replaces the security section with
@@ -33,7 +33,6 @@ def main() -> int:
     parser.add_argument("base")
     parser.add_argument("out")
     parser.add_argument("--profiles-file")
-    parser.add_argument("--placement", choices=["master", "slave"])
     parser.add_argument("--open", action="store_true", help="transport.security: open")
     parser.add_argument("--delay-ms", type=float)
     parser.add_argument("--jitter-ms", type=float, default=0.0)
@@ -56,8 +55,6 @@ def main() -> int:
         doc["transport"]["security"] = "open"
     if args.profiles_file:
         doc["transport"]["profiles_file"] = os.path.abspath(args.profiles_file)
-    if args.placement:
-        doc.setdefault("mapper", {})["placement"] = args.placement
     if args.delay_ms is not None:
         # Keys of teleop::transport::ImpairmentParams (docs/impairment.md).
         doc["transport"]["impairment"] = {

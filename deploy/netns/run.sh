@@ -228,7 +228,7 @@ make_deployment() {  # make_deployment OUT [impairment args]
   local file="$1"
   shift
   /usr/bin/python3 "$here/make_deployment.py" "$base" "$file" --profiles-file "$profiles" \
-    --placement "$placement" "${open_flag[@]+"${open_flag[@]}"}" "$@"
+    "${open_flag[@]+"${open_flag[@]}"}" "$@"
 }
 
 impairment_used="none"
@@ -325,7 +325,7 @@ if [[ -n "$intruder" ]]; then
   # An uncredentialed participant on the console host, on the run's domain: it writes every
   # topic (RESET/ENGAGE, Cartesian commands, joint states, a 'slave holding' Status), then reads.
   /usr/bin/python3 "$here/make_deployment.py" "$base" "$out/deployment_intruder.yaml" --profiles-file "$profiles" \
-    --placement "$placement" --open
+    --open
   intruder_args=(--config "$out/deployment_intruder.yaml" ${domain_id:+--domain-id "$domain_id"} --seconds 3)
   (
     sleep 2

@@ -8,7 +8,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   teleop::fuzz::runConfigLoader(data, size, "scenario.yaml", [](const teleop::config::ConfigNode& root) {
     const teleop::config::ScenarioConfig scenario = teleop::config::readScenario(root);
-    if (scenario.slave_ik) (void)teleop::config::readSlaveIkParams(*scenario.slave_ik, teleop::config::SlaveStationConfig().ik);
+    if (scenario.slave_ik) (void)teleop::config::applySlaveIkOverrides(*scenario.slave_ik, teleop::config::SlaveStationConfig().ik);
     (void)teleop::config::applyScenario(scenario, teleop::ik::MasterIkParams{});
     teleop::fuzz::requireFinite(scenario.totalDuration(), "scenario duration");
     teleop::fuzz::requireFinite(scenario.displacementAt(scenario.totalDuration()).sum(), "scenario displacement");

@@ -16,6 +16,7 @@
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/mapping_config.hpp"
 #include "teleop/config/master_ik_config.hpp"
+#include "teleop/config/parameter_reader.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/config/slave_ik_config.hpp"
@@ -68,29 +69,14 @@ TEST(DeploymentConfig, EveryShippedDeploymentLoads) {
     EXPECT_NO_THROW({ ik::MasterIk solver(master.model, master_ik); });
     EXPECT_NO_THROW({ ik::SlaveIk solver(slave.model, d.slave.ik); });
     EXPECT_TRUE(isRotation(d.mapper.mapping.slave_base_R_master_base));
-    EXPECT_TRUE(d.mapper.placement == "master" || d.mapper.placement == "slave");
     // Safety settings a deployment must keep sane.
-    EXPECT_GT(d.slave.command_timeout_s, 0.0);
+    EXPECT_GT(d.slave.command_timeout.count(), 0);
     EXPECT_GT(d.slave.max_resume_jump_m, 0.0);
     EXPECT_LE(d.slave.max_resume_jump_m, 0.05);
     // The transport section, read by the station layer.
     const transport::TransportConfig transport = station::readTransportConfig(d);
     EXPECT_TRUE(std::filesystem::is_regular_file(transport.profiles_file)) << transport.profiles_file;
     EXPECT_FALSE(transport.topic_prefix.empty());
-  }
-}
-
-TEST(DeploymentConfig, PlacementMatchesTheFileName) {
-  // The two-host files exist in both mapper placements; the name says which.
-  for (const auto& file : yamlFilesIn(kSourceDir + "/config/deployments")) {
-    const std::string name = file.filename().string();
-    const DeploymentConfig d = loadDeployment(file.string());
-    if (name.find("mapper_on_slave") != std::string::npos) {
-      EXPECT_EQ(d.mapper.placement, "slave") << name;
-    }
-    if (name.find("mapper_on_master") != std::string::npos) {
-      EXPECT_EQ(d.mapper.placement, "master") << name;
-    }
   }
 }
 
@@ -108,12 +94,12 @@ TEST(DeploymentConfig, LocalDeploymentValues) {
   EXPECT_EQ(ik::toString(d.slave.ik.method), slave["ik"]["method"].asString());
   EXPECT_DOUBLE_EQ(d.slave.ik.damping, slave["ik"]["damping"].asDouble());
   EXPECT_DOUBLE_EQ(d.slave.rate_hz, slave["rate_hz"].asDouble());
-  EXPECT_DOUBLE_EQ(d.slave.command_timeout_s, slave["command_timeout_s"].asDouble());
+  EXPECT_DOUBLE_EQ(toSeconds(d.slave.command_timeout), slave["command_timeout_s"].asDouble());
   EXPECT_DOUBLE_EQ(d.slave.max_resume_jump_m, slave["max_resume_jump_m"].asDouble());
   EXPECT_DOUBLE_EQ(d.slave.time_constant_s, slave["time_constant_s"].asDouble());
   EXPECT_DOUBLE_EQ(d.master.rate_hz, raw["master_station"]["rate_hz"].asDouble());
   EXPECT_EQ(d.master.driver, raw["master_station"]["driver"].asString());
-  EXPECT_DOUBLE_EQ(d.mapper.master_timeout_s, raw["mapper"]["master_timeout_s"].asDouble());
+  EXPECT_DOUBLE_EQ(toSeconds(d.mapper.master_timeout), raw["mapper"]["master_timeout_s"].asDouble());
   EXPECT_DOUBLE_EQ(d.mapper.mapping.scale_translation, raw["mapper"]["scale_translation"].asDouble());
   EXPECT_EQ(d.master.driver == "replay", !d.master.replay_file.empty());
   // Keys the file leaves out keep the struct's defaults.
@@ -140,7 +126,7 @@ TEST(DeploymentConfig, EveryShippedScenarioLoads) {
     for (const TrajectorySegment& segment : s.trajectory) EXPECT_LE(segment.velocity_base.norm(), 0.5);
     // Its slave overrides apply over the deployment defaults, as teleop-slave does.
     if (s.slave_ik) {
-      EXPECT_NO_THROW(readSlaveIkParams(*s.slave_ik, SlaveStationConfig().ik));
+      EXPECT_NO_THROW(applySlaveIkOverrides(*s.slave_ik, SlaveStationConfig().ik));
     }
     EXPECT_NO_THROW(applyScenario(s, constraints).validate());
   }
@@ -208,7 +194,7 @@ void loadAsTheProcessesDo(const std::filesystem::path& file) {
     (void)station::readTransportConfig(d);
   } else if (name.rfind("scenario_", 0) == 0) {
     const ScenarioConfig s = loadScenario(file.string());
-    if (s.slave_ik) (void)readSlaveIkParams(*s.slave_ik, SlaveStationConfig().ik);
+    if (s.slave_ik) (void)applySlaveIkOverrides(*s.slave_ik, SlaveStationConfig().ik);
   } else if (name.rfind("constraints_", 0) == 0) {
     (void)loadMasterIkParams(file.string());
   } else {
@@ -258,13 +244,18 @@ TEST(DeploymentConfig, ResolvePath) {
 // ---------------------------------------------------------------------------------------------
 // Mapping and slave IK sections
 
+/// The mapping keys of a mapper section given as text.
+mapping::MappingParams mappingOf(const ConfigNode& mapper) {
+  return readMappingParams(ParameterReader(mapper, "deployment", "mapper"));
+}
+
 TEST(MappingConfig, IndexRollPitchYawAndMatrixAgree) {
   // Yaw 90 deg about z: the master's x axis is the slave's y axis (R maps master to slave base).
   const ConfigNode rpy = ConfigNode::loadString("index_rpy_deg: [0, 0, 90]\n", "rpy.yaml");
   const ConfigNode matrix =
       ConfigNode::loadString("index_rotation: [[0, -1, 0], [1, 0, 0], [0, 0, 1]]\n", "matrix.yaml");
-  const Eigen::Matrix3d r_rpy = readMappingParams(rpy).slave_base_R_master_base;
-  const Eigen::Matrix3d r_matrix = readMappingParams(matrix).slave_base_R_master_base;
+  const Eigen::Matrix3d r_rpy = mappingOf(rpy).slave_base_R_master_base;
+  const Eigen::Matrix3d r_matrix = mappingOf(matrix).slave_base_R_master_base;
   EXPECT_LT((r_rpy * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
   EXPECT_LT((r_rpy - r_matrix).cwiseAbs().maxCoeff(), 1e-15);
   // Fixed axes: R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -273,11 +264,11 @@ TEST(MappingConfig, IndexRollPitchYawAndMatrixAgree) {
                                     Eigen::AngleAxisd(-45 * M_PI / 180, Eigen::Vector3d::UnitY()) *
                                     Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitX()))
                                        .toRotationMatrix();
-  EXPECT_LT((readMappingParams(combined).slave_base_R_master_base - expected).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((mappingOf(combined).slave_base_R_master_base - expected).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 TEST(MappingConfig, DefaultsWhenKeysAreMissing) {
-  const mapping::MappingParams p = readMappingParams(ConfigNode::loadString("placement: master\n", "m.yaml"));
+  const mapping::MappingParams p = mappingOf(ConfigNode::loadString("slave_name: slave\n", "m.yaml"));
   EXPECT_DOUBLE_EQ(p.scale_translation, mapping::MappingParams().scale_translation);
   EXPECT_TRUE(p.slave_base_R_master_base.isApprox(Eigen::Matrix3d::Identity()));
 }

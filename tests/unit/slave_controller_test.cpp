@@ -307,7 +307,7 @@ TEST(SlaveController, TimeoutRunsOnTheInjectedMonotonicClock) {
   // clock stepped back an hour cannot keep it "engaged" without commands.
   Fixture f;
   f.engageAtEe();
-  const std::int64_t timeout_ns = static_cast<std::int64_t>(f.config.command_timeout_s * 1e9);
+  const std::int64_t timeout_ns = f.config.command_timeout.count();
   f.now_ns += timeout_ns + kMs;
   f.controller.update(f.now_ns, f.q_setpoint);
   EXPECT_EQ(f.controller.state(), SlaveState::kHolding);
@@ -382,7 +382,7 @@ TEST(SlaveController, StoppedCommandStreamHolds) {
     f.cycle();
     ASSERT_EQ(f.controller.state(), SlaveState::kEngaged);
   }
-  const auto timeout_ns = static_cast<std::int64_t>(f.config.command_timeout_s * 1e9);
+  const auto timeout_ns = f.config.command_timeout.count();
   // The stream stops. Until the timeout passes the slave keeps converging on the last target.
   int cycles = 0;
   while (f.now_ns + kMs <= last_command_ns + timeout_ns) {

@@ -16,12 +16,6 @@ std::string childPath(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 /// A value as error messages quote it: short, one line.
 std::string quoted(const std::string& text) { return "'" + printable(text) + "'"; }
 
@@ -92,9 +86,14 @@ ConfigNode ConfigNode::loadFile(const std::string& path) {
   return loadString(text, path);
 }
 
+std::string ConfigNode::where() const {
+  std::string text = location(file_, line_, column_);
+  if (!key_path_.empty()) text += "key '" + key_path_ + "': ";
+  return text;
+}
+
 void ConfigNode::fail(const std::string& problem, const std::string& expected) const {
-  std::string message = location(file_, line_, column_);
-  if (!key_path_.empty()) message += "key '" + key_path_ + "': ";
+  std::string message = where();
   // Loaders quote values into `problem` ("unknown placement '...'"): escaped and capped here so
   // that a value with a newline or of 100,000 characters still gives one short line.
   message += printable(problem, 400);
@@ -147,9 +146,13 @@ std::vector<ConfigNode> ConfigNode::elements(size_t min_size, size_t max_size) c
 }
 
 void ConfigNode::allowOnlyKeys(std::initializer_list<const char*> keys) const {
+  allowOnlyKeys(std::vector<std::string>(keys.begin(), keys.end()));
+}
+
+void ConfigNode::allowOnlyKeys(const std::vector<std::string>& keys) const {
   if (!node_->IsMap()) fail("is not a map", "a YAML map");
   std::string list;
-  for (const char* allowed : keys) list += list.empty() ? allowed : std::string(", ") + allowed;
+  for (const std::string& allowed : keys) list += list.empty() ? allowed : ", " + allowed;
   // Which allowed keys were seen, to refuse duplicates (yaml-cpp keeps both and finds the first).
   std::vector<bool> seen(keys.size(), false);
   for (const auto& entry : *node_) {
@@ -161,7 +164,7 @@ void ConfigNode::allowOnlyKeys(std::initializer_list<const char*> keys) const {
     }
     const std::string& key = entry.first.Scalar();
     size_t index = 0;
-    for (const char* allowed : keys) {
+    for (const std::string& allowed : keys) {
       if (key == allowed) break;
       ++index;
     }
@@ -171,6 +174,20 @@ void ConfigNode::allowOnlyKeys(std::initializer_list<const char*> keys) const {
     if (seen[index]) where.fail("is given twice", "each key once");
     seen[index] = true;
   }
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  if (!node_->IsMap()) fail("is not a map", "a YAML map");
+  std::vector<std::string> result;
+  for (const auto& entry : *node_) {
+    if (!entry.first.IsScalar()) {
+      const YAML::Mark mark = entry.first.Mark();
+      ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, key_path_, mark.line + 1, mark.column + 1);
+      where.fail("has a key that is not a plain name", "names");
+    }
+    result.push_back(entry.first.Scalar());
+  }
+  return result;
 }
 
 std::string ConfigNode::scalarText() const {

@@ -1,97 +1,141 @@
 #include "teleop/config/deployment_config.hpp"
 
 #include <filesystem>
-#include <system_error>
-
-#include "config_text.hpp"
 
 #include "teleop/config/mapping_config.hpp"
+#include "teleop/config/parameter_reader.hpp"
 #include "teleop/config/slave_ik_config.hpp"
 
 namespace teleop::config {
 namespace {
 
-std::string existingFile(const ConfigNode& node, const std::string& deployment_path) {
-  const std::string path = resolvePath(deployment_path, node.asString());
-  // The error_code overload: a name too long for the file system must not throw filesystem_error.
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    node.fail("file '" + printable(path, 300) + "' does not exist", "a readable file");
+const std::string kFile = "deployment";
+
+ImpairmentSettings readImpairment(const ConfigNode& node) {
+  const ParameterReader r(node, kFile, "transport.impairment");
+  ImpairmentSettings p;
+  r.read("enabled", p.enabled);
+  r.read("delay_ms", p.delay_ms);
+  r.read("jitter_ms", p.jitter_ms);
+  r.read("jitter_distribution", p.jitter_distribution);
+  r.read("loss_pct", p.loss_pct);
+  r.read("duplicate_pct", p.duplicate_pct);
+  r.read("reorder_pct", p.reorder_pct);
+  r.read("preserve_order", p.preserve_order);
+  r.read("seed", p.seed);
+  r.read("queue_capacity", p.queue_capacity);
+  // The longest hold (normal jitter is clipped at 3 sigma) must stay within the bound.
+  if (p.delay_ms + 3.0 * p.jitter_ms > kMaxImpairmentDelayMs) {
+    node["jitter_ms"].fail("delay_ms + 3 * jitter_ms exceeds " + std::to_string(kMaxImpairmentDelayMs) + " ms",
+                           "delay_ms + 3 * jitter_ms <= " + std::to_string(kMaxImpairmentDelayMs));
   }
-  return path;
+  return p;
 }
 
-MasterStationConfig readMaster(const ConfigNode& node, const std::string& path) {
-  node.allowOnlyKeys({"rate_hz", "driver", "replay_file", "constraints", "status_rate_hz"});
+// transport.security: the word 'open', or the PKI's location and file names (no default: every
+// deployment says which).
+SecuritySettings readSecurity(const ConfigNode& node) {
+  SecuritySettings security;
+  if (!node.has("protection") && !node.has("pki_dir")) {
+    std::string word;
+    try {
+      word = node.asString();
+    } catch (const ConfigError&) {
+      // a map without the required keys: reported below
+    }
+    if (word == "open") return security;
+    if (!word.empty()) node.fail("'" + word + "'", "'open' or a map with protection, pki_dir, ... (docs/security.md)");
+  }
+  const ParameterReader r(node, kFile, "transport.security");
+  security.open = false;
+  r.read("protection", security.protection);
+  if (r.has("pki_dir")) {
+    security.pki_dir = resolvePath(node.file(), r.text("pki_dir"));
+  } else {
+    try {
+      (void)node["pki_dir"];
+    } catch (const ConfigError& e) {
+      security.pki_dir_missing = e.what();
+    }
+  }
+  r.read("identity_ca", security.identity_ca);
+  r.read("permissions_ca", security.permissions_ca);
+  r.read("governance", security.governance);
+  r.read("certificate", security.certificate);
+  r.read("private_key", security.private_key);
+  r.read("permissions", security.permissions);
+  const ConfigNode identities = r["identities"];
+  security.identities_where = identities.where();
+  security.identities = identities.keys();
+  return security;
+}
+
+TransportSettings readTransport(const ConfigNode& node) {
+  const ParameterReader r(node, kFile, "transport");
+  TransportSettings transport;
+  r.read("domain_id", transport.domain_id);
+  r.read("profiles_file", transport.profiles_file);
+  r.read("participant_profile", transport.participant_profile);
+  r.read("topic_prefix", transport.topic_prefix);
+  if (r.has("impairment")) transport.impairment = readImpairment(r["impairment"]);
+  transport.security = readSecurity(r["security"]);
+  return transport;
+}
+
+MasterStationConfig readMaster(const ConfigNode& node) {
+  const ParameterReader r(node, kFile, "master_station");
   MasterStationConfig master;
-  master.rate_hz = node.getDouble("rate_hz", master.rate_hz, 1.0, 10000.0);
-  master.status_rate_hz = node.getDouble("status_rate_hz", master.status_rate_hz, 0.1, 1000.0);
-  master.driver = node.getString("driver", master.driver);
-  if (master.driver != "sim" && master.driver != "replay") node["driver"].fail("unknown driver '" + master.driver + "'", "sim or replay");
-  if (master.driver == "replay") master.replay_file = existingFile(node["replay_file"], path);
-  master.constraints_file = existingFile(node["constraints"], path);
+  r.read("rate_hz", master.rate_hz);
+  r.read("status_rate_hz", master.status_rate_hz);
+  r.read("driver", master.driver);
+  if (master.driver == "replay") master.replay_file = r.text("replay_file");
+  r.read("constraints", master.constraints_file);
   return master;
 }
 
 MapperConfig readMapper(const ConfigNode& node) {
-  node.allowOnlyKeys({"scale_translation", "scale_rotation", "index_rpy_deg", "index_rotation", "placement",
-                      "master_timeout_s", "slave_name", "status_rate_hz", "max_sample_age_s", "max_clock_skew_s",
-                      "slave_state_max_age_s", "master_jump_factor"});
+  const ParameterReader r(node, kFile, "mapper");
   MapperConfig mapper;
-  mapper.mapping = readMappingParams(node);
-  mapper.placement = node.getString("placement", mapper.placement);
-  if (mapper.placement != "master" && mapper.placement != "slave") {
-    node["placement"].fail("unknown placement '" + mapper.placement + "'", "master or slave");
-  }
-  mapper.master_timeout_s = node.getDouble("master_timeout_s", mapper.master_timeout_s, 1e-3, 10.0);
-  mapper.slave_name = node.getString("slave_name", mapper.slave_name);
-  mapper.status_rate_hz = node.getDouble("status_rate_hz", mapper.status_rate_hz, 0.1, 1000.0);
-  mapper.max_sample_age_s = node.getDouble("max_sample_age_s", mapper.max_sample_age_s, 1e-3, 10.0);
-  mapper.max_clock_skew_s = node.getDouble("max_clock_skew_s", mapper.max_clock_skew_s, 0.0, 10.0);
-  mapper.slave_state_max_age_s = node.getDouble("slave_state_max_age_s", mapper.slave_state_max_age_s, 1e-3, 10.0);
-  mapper.master_jump_factor = node.getDouble("master_jump_factor", mapper.master_jump_factor, 1.0, 100.0);
+  mapper.mapping = readMappingParams(r);
+  r.read("master_timeout_s", mapper.master_timeout);
+  r.read("slave_name", mapper.slave_name);
+  r.read("status_rate_hz", mapper.status_rate_hz);
+  r.read("max_sample_age_s", mapper.max_sample_age);
+  r.read("max_clock_skew_s", mapper.max_clock_skew);
+  r.read("slave_state_max_age_s", mapper.slave_state_max_age);
+  r.read("master_jump_factor", mapper.master_jump_factor);
   return mapper;
 }
 
 SlaveStationConfig readSlave(const ConfigNode& node) {
-  node.allowOnlyKeys({"rate_hz", "ik", "command_timeout_s", "max_command_age_s", "max_resume_jump_m", "driver",
-                      "time_constant_s", "status_rate_hz", "max_cycle_rate_hz", "max_clock_skew_s",
-                      "max_resume_angle_rad", "max_ee_speed_m_s", "max_ee_angular_speed_rad_s", "ee_burst_s",
-                      "max_tracking_error_m", "workspace_min_m", "workspace_max_m"});
+  const ParameterReader r(node, kFile, "slave_station");
   SlaveStationConfig slave;
-  slave.rate_hz = node.getDouble("rate_hz", slave.rate_hz, 1.0, 10000.0);
-  if (node.has("ik")) slave.ik = readSlaveIkParams(node["ik"]);
-  slave.command_timeout_s = node.getDouble("command_timeout_s", slave.command_timeout_s, 1e-3, 10.0);
-  slave.max_command_age_s = node.getDouble("max_command_age_s", slave.max_command_age_s, 1e-3, 10.0);
-  slave.max_resume_jump_m = node.getDouble("max_resume_jump_m", slave.max_resume_jump_m, 0.0, 1.0);
-  slave.max_cycle_rate_hz = node.getDouble("max_cycle_rate_hz", slave.max_cycle_rate_hz, 1.0, 10000.0);
+  r.read("rate_hz", slave.rate_hz);
+  if (r.has("ik")) slave.ik = readSlaveIkParams(r["ik"]);
+  r.read("command_timeout_s", slave.command_timeout);
+  r.read("max_command_age_s", slave.max_command_age);
+  r.read("max_resume_jump_m", slave.max_resume_jump_m);
+  r.read("max_cycle_rate_hz", slave.max_cycle_rate_hz);
   if (slave.max_cycle_rate_hz < slave.rate_hz) {
     node["max_cycle_rate_hz"].fail("is below rate_hz (" + std::to_string(slave.rate_hz) + ")", "a ceiling >= rate_hz");
   }
-  slave.max_clock_skew_s = node.getDouble("max_clock_skew_s", slave.max_clock_skew_s, 0.0, 10.0);
-  slave.max_resume_angle_rad = node.getDouble("max_resume_angle_rad", slave.max_resume_angle_rad, 0.0, 3.2);
-  slave.max_ee_speed_m_s = node.getDouble("max_ee_speed_m_s", slave.max_ee_speed_m_s, 1e-3, 10.0);
-  slave.max_ee_angular_speed_rad_s =
-      node.getDouble("max_ee_angular_speed_rad_s", slave.max_ee_angular_speed_rad_s, 1e-3, 100.0);
-  slave.ee_burst_s = node.getDouble("ee_burst_s", slave.ee_burst_s, 0.0, 10.0);
-  slave.max_tracking_error_m = node.getDouble("max_tracking_error_m", slave.max_tracking_error_m, 1e-4, 10.0);
-  for (const char* key : {"workspace_min_m", "workspace_max_m"}) {
-    if (!node.has(key)) continue;
-    const std::vector<double> corner = node[key].asDoubles(3);
-    auto& target = std::string(key) == "workspace_min_m" ? slave.workspace_min_m : slave.workspace_max_m;
-    for (std::size_t i = 0; i < 3; ++i) target[i] = corner[i];
-  }
+  r.read("max_clock_skew_s", slave.max_clock_skew);
+  r.read("max_resume_angle_rad", slave.max_resume_angle_rad);
+  r.read("max_ee_speed_m_s", slave.max_ee_speed_m_s);
+  r.read("max_ee_angular_speed_rad_s", slave.max_ee_angular_speed_rad_s);
+  r.read("ee_burst_s", slave.ee_burst);
+  r.read("max_tracking_error_m", slave.max_tracking_error_m);
+  r.read("workspace_min_m", slave.workspace_min_m);
+  r.read("workspace_max_m", slave.workspace_max_m);
   for (std::size_t i = 0; i < 3; ++i) {
     if (slave.workspace_min_m[i] >= slave.workspace_max_m[i]) {
       node.fail("workspace_min_m is not below workspace_max_m on axis " + std::to_string(i),
                 "a box with min < max on every axis");
     }
   }
-  slave.driver = node.getString("driver", slave.driver);
-  if (slave.driver != "sim" && slave.driver != "kinematic")
-    node["driver"].fail("unknown driver '" + slave.driver + "'", "sim or kinematic");
-  slave.time_constant_s = node.getDouble("time_constant_s", slave.time_constant_s, 0.0, 10.0);
-  slave.status_rate_hz = node.getDouble("status_rate_hz", slave.status_rate_hz, 0.1, 1000.0);
+  r.read("driver", slave.driver);
+  r.read("time_constant_s", slave.time_constant_s);
+  r.read("status_rate_hz", slave.status_rate_hz);
   return slave;
 }
 
@@ -106,14 +150,16 @@ std::string resolvePath(const std::string& file, const std::string& relative) {
 DeploymentConfig loadDeployment(const std::string& path) { return readDeployment(ConfigNode::loadFile(path)); }
 
 DeploymentConfig readDeployment(const ConfigNode& root) {
-  const std::string& path = root.file();
-  root.allowOnlyKeys({"description", "transport", "robots", "master_station", "mapper", "slave_station"});
-  const ConfigNode robots = root["robots"];
-  robots.allowOnlyKeys({"master", "slave"});
-  DeploymentConfig deployment{path, root, existingFile(robots["master"], path), existingFile(robots["slave"], path),
-                              readMaster(root["master_station"], path), readMapper(root["mapper"]),
-                              readSlave(root["slave_station"])};
-  (void)root["transport"];  // required; read by the transport layer
+  const ParameterReader r(root, kFile, "");
+  const ParameterReader robots(r["robots"], kFile, "robots");
+  DeploymentConfig deployment;
+  deployment.path = root.file();
+  robots.read("master", deployment.master_robot_file);
+  robots.read("slave", deployment.slave_robot_file);
+  deployment.master = readMaster(r["master_station"]);
+  deployment.mapper = readMapper(r["mapper"]);
+  deployment.slave = readSlave(r["slave_station"]);
+  deployment.transport = readTransport(r["transport"]);
   return deployment;
 }
 

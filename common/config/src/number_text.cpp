@@ -1,5 +1,7 @@
 #include "number_text.hpp"
 
+#include <sstream>
+
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -124,6 +126,12 @@ ParseStatus parseAngle(std::string_view text, double& value) {
   if (!std::isfinite(result)) return ParseStatus::kNotFinite;
   value = result;
   return ParseStatus::kOk;
+}
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 }  // namespace teleop::config

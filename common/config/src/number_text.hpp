@@ -2,6 +2,7 @@
 // Numbers written in a config file, parsed without locale, exceptions or recursion: every byte
 // of the text must belong to the number, and a value that does not fit a double (or long long) is
 // reported as out of range instead of thrown (std::stod) or rounded to infinity.
+#include <string>
 #include <string_view>
 
 namespace teleop::config {
@@ -26,5 +27,8 @@ ParseStatus parseInteger(std::string_view text, long long& value);
 /// decimals (digits [. digits]) and spaces may separate the parts: "pi/2", "-pi/2", "2*pi/3",
 /// "-0.5pi". The result must be finite.
 ParseStatus parseAngle(std::string_view text, double& value);
+
+/// A number as error messages and the docs print it: shortest of %g with 6 digits ("0.25", "1e+06").
+std::string formatNumber(double value);
 
 }  // namespace teleop::config

@@ -4,27 +4,26 @@
 #include <stdexcept>
 
 #include "teleop/config/config_node.hpp"
+#include "teleop/config/parameter_reader.hpp"
 
 namespace teleop::config {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-constexpr double kMaxLength = 10.0;  // [m] a D-H length beyond this is a typo, not a robot
 
 kin::DhRow readDhRow(const ConfigNode& node, int expected_joint) {
-  node.allowOnlyKeys({"frame", "a", "alpha", "d", "theta_offset", "joint"});
+  const ParameterReader r(node, "robot", "dh[]");
   kin::DhRow row;
-  row.frame = node["frame"].asString();
-  row.a = node["a"].asDouble(-kMaxLength, kMaxLength);
-  row.alpha = node["alpha"].asAngle();
-  row.d = node["d"].asDouble(-kMaxLength, kMaxLength);
-  row.theta_offset = node.has("theta_offset") ? node["theta_offset"].asAngle() : 0.0;
-  if (node.has("joint")) {
-    const ConfigNode joint = node["joint"];
-    const int number = joint.asInt(1, kin::kMaxJoints);
+  row.frame = r.text("frame");
+  row.a = r.number("a");
+  row.alpha = r["alpha"].asAngle();
+  row.d = r.number("d");
+  row.theta_offset = r.has("theta_offset") ? r["theta_offset"].asAngle() : 0.0;
+  if (r.has("joint")) {
+    const int number = r.integer("joint");
     if (number != expected_joint) {
-      joint.fail("joint q" + std::to_string(number) + " out of table order",
-                 "q" + std::to_string(expected_joint) + " (joints numbered 1..N in table order)");
+      r["joint"].fail("joint q" + std::to_string(number) + " out of table order",
+                      "q" + std::to_string(expected_joint) + " (joints numbered 1..N in table order)");
     }
     row.joint = number - 1;
   }
@@ -32,14 +31,13 @@ kin::DhRow readDhRow(const ConfigNode& node, int expected_joint) {
 }
 
 kin::JointLimits readJointLimits(const ConfigNode& node, std::string& name) {
-  node.allowOnlyKeys({"name", "position_min_deg", "position_max_deg", "velocity_max_deg_s"});
-  name = node["name"].asString();
+  const ParameterReader r(node, "robot", "joints[]");
+  name = r.text("name");
   kin::JointLimits limits;
-  const ConfigNode max = node["position_max_deg"];
-  limits.position_min = node["position_min_deg"].asDouble(-720.0, 720.0) * kDegToRad;
-  limits.position_max = max.asDouble(-720.0, 720.0) * kDegToRad;
-  if (!(limits.position_min < limits.position_max)) max.fail("is not above position_min_deg", "max > min");
-  limits.velocity_max = node["velocity_max_deg_s"].asDouble(1e-3, 3600.0) * kDegToRad;
+  r.readDegrees("position_min_deg", limits.position_min);
+  r.readDegrees("position_max_deg", limits.position_max);
+  if (!(limits.position_min < limits.position_max)) node["position_max_deg"].fail("is not above position_min_deg", "max > min");
+  r.readDegrees("velocity_max_deg_s", limits.velocity_max);
   return limits;
 }
 
@@ -49,8 +47,8 @@ RobotConfig loadRobotConfig(const std::string& path) { return readRobotConfig(Co
 
 RobotConfig readRobotConfig(const ConfigNode& root) {
   const std::string& path = root.file();
-  root.allowOnlyKeys({"name", "dh", "joints", "initial_deg"});
-  const std::string name = root["name"].asString();
+  const ParameterReader r(root, "robot", "");
+  const std::string name = r.text("name");
 
   std::vector<kin::DhRow> rows;
   int joint_count = 0;

@@ -1,36 +1,76 @@
 #include "teleop/config/slave_ik_config.hpp"
 
 #include <stdexcept>
+#include <utility>
+
+#include "teleop/config/config_error.hpp"
+#include "teleop/config/parameter_reader.hpp"
 
 namespace teleop::config {
+namespace {
 
-ik::SlaveIkParams readSlaveIkParams(const ConfigNode& node, const ik::SlaveIkParams& defaults) {
-  node.allowOnlyKeys({"method", "orientation_weight", "tolerance", "max_iterations", "max_step_rad",
-                      "condition_number_cutoff", "max_halvings", "damping", "transpose_gain",
-                      "singular_threshold", "max_damping"});
-  ik::SlaveIkParams params = defaults;
-  if (node.has("method")) {
-    const ConfigNode method = node["method"];
-    const auto parsed = ik::slaveIkMethodFromString(method.asString());
-    if (!parsed) method.fail("unknown IK method '" + method.asString() + "'", "pinv, dls, transpose or adaptive_dls");
-    params.method = *parsed;
-  }
-  params.orientation_weight = node.getDouble("orientation_weight", params.orientation_weight, 0.0, 100.0);
-  params.tolerance = node.getDouble("tolerance", params.tolerance, 1e-12, 1.0);
-  params.max_iterations = node.getInt("max_iterations", params.max_iterations, 1, 100000);
-  params.max_step_rad = node.getDouble("max_step_rad", params.max_step_rad, 1e-6, 3.2);
-  params.condition_number_cutoff = node.getDouble("condition_number_cutoff", params.condition_number_cutoff, 1.0, 1e12);
-  params.max_halvings = node.getInt("max_halvings", params.max_halvings, 0, 60);
-  params.damping = node.getDouble("damping", params.damping, 0.0, 1e3);
-  params.transpose_gain = node.getDouble("transpose_gain", params.transpose_gain, 0.0, 1.0);
-  params.singular_threshold = node.getDouble("singular_threshold", params.singular_threshold, 0.0, 1e3);
-  params.max_damping = node.getDouble("max_damping", params.max_damping, 0.0, 1e3);
+// The key of each field (the table declares the key's type, bounds and meaning).
+const std::pair<const char*, double ik::SlaveIkParams::*> kNumberFields[] = {
+    {"orientation_weight", &ik::SlaveIkParams::orientation_weight},
+    {"tolerance", &ik::SlaveIkParams::tolerance},
+    {"max_step_rad", &ik::SlaveIkParams::max_step_rad},
+    {"condition_number_cutoff", &ik::SlaveIkParams::condition_number_cutoff},
+    {"damping", &ik::SlaveIkParams::damping},
+    {"transpose_gain", &ik::SlaveIkParams::transpose_gain},
+    {"singular_threshold", &ik::SlaveIkParams::singular_threshold},
+    {"max_damping", &ik::SlaveIkParams::max_damping},
+};
+const std::pair<const char*, int ik::SlaveIkParams::*> kIntegerFields[] = {
+    {"max_iterations", &ik::SlaveIkParams::max_iterations},
+    {"max_halvings", &ik::SlaveIkParams::max_halvings},
+};
+
+void readInto(const ParameterReader& r, ik::SlaveIkParams& params) {
+  if (r.has("method")) params.method = *ik::slaveIkMethodFromString(r.text("method"));
+  for (const auto& [key, field] : kNumberFields) r.read(key, params.*field);
+  for (const auto& [key, field] : kIntegerFields) r.read(key, params.*field);
+}
+
+// The table's bounds lie within the solver's preconditions (parameter_table_test proves it for
+// each key alone); combinations are checked here, naming the section.
+void validateAt(const ik::SlaveIkParams& params, const std::string& where) {
   try {
     params.validate();
   } catch (const std::invalid_argument& e) {
-    node.fail(e.what());
+    throw ConfigError(where + e.what());
   }
+}
+
+}  // namespace
+
+ik::SlaveIkParams readSlaveIkParams(const ConfigNode& node, const ik::SlaveIkParams& defaults) {
+  ik::SlaveIkParams params = defaults;
+  readInto(ParameterReader(node, "deployment", "slave_station.ik"), params);
+  validateAt(params, node.where());
   return params;
+}
+
+SlaveIkOverrides readSlaveIkOverrides(const ConfigNode& node) {
+  const ParameterReader r(node, "scenario", "slave_ik");
+  SlaveIkOverrides overrides;
+  overrides.where = node.where();
+  readInto(r, overrides.values);
+  for (const Parameter& p : r.section().parameters) {
+    if (node.has(p.key)) overrides.keys.push_back(p.key);
+  }
+  return overrides;
+}
+
+ik::SlaveIkParams applySlaveIkOverrides(const SlaveIkOverrides& overrides, ik::SlaveIkParams base) {
+  for (const std::string& key : overrides.keys) {
+    if (key == "method") base.method = overrides.values.method;
+    for (const auto& [name, field] : kNumberFields)
+      if (key == name) base.*field = overrides.values.*field;
+    for (const auto& [name, field] : kIntegerFields)
+      if (key == name) base.*field = overrides.values.*field;
+  }
+  validateAt(base, overrides.where);
+  return base;
 }
 
 }  // namespace teleop::config

@@ -1,40 +1,32 @@
 #include "teleop/station/transport_config_reader.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "teleop/config/config_error.hpp"
+
 namespace teleop::station {
 namespace {
 
-// transport.impairment (docs/impairment.md): delay, jitter, loss, duplication and reordering of
-// every datagram this process sends. Off unless enabled.
-transport::ImpairmentParams readImpairment(const config::ConfigNode& node) {
-  node.allowOnlyKeys({"enabled", "delay_ms", "jitter_ms", "jitter_distribution", "loss_pct", "duplicate_pct",
-                      "reorder_pct", "preserve_order", "seed", "queue_capacity"});
+static_assert(config::kMaxImpairmentDelayMs == transport::ImpairmentParams::kMaxDelayMs,
+              "the deployment file's impairment bound is the transport's");
+static_assert(config::kMaxImpairmentQueueCapacity == transport::ImpairmentParams::kMaxQueueCapacity,
+              "the deployment file's queue bound is the transport's");
+
+transport::ImpairmentParams toImpairment(const config::ImpairmentSettings& s) {
   transport::ImpairmentParams p;
-  p.enabled = node.getBool("enabled", p.enabled);
-  p.delay_ms = node.getDouble("delay_ms", p.delay_ms, 0.0, transport::ImpairmentParams::kMaxDelayMs);
-  p.jitter_ms = node.getDouble("jitter_ms", p.jitter_ms, 0.0, transport::ImpairmentParams::kMaxDelayMs);
-  if (node.has("jitter_distribution")) {
-    const config::ConfigNode distribution = node["jitter_distribution"];
-    const std::string name = distribution.asString();
-    if (name != "uniform" && name != "normal") distribution.fail("unknown distribution '" + name + "'", "uniform or normal");
-    p.jitter_distribution = transport::parseJitterDistribution(name);
-  }
-  p.loss_pct = node.getDouble("loss_pct", p.loss_pct, 0.0, 100.0);
-  p.duplicate_pct = node.getDouble("duplicate_pct", p.duplicate_pct, 0.0, 100.0);
-  p.reorder_pct = node.getDouble("reorder_pct", p.reorder_pct, 0.0, 100.0);
-  p.preserve_order = node.getBool("preserve_order", p.preserve_order);
-  p.seed = static_cast<std::uint32_t>(node.getInt("seed", static_cast<int>(p.seed), 0, 2147483647));
-  p.queue_capacity = static_cast<std::uint32_t>(
-      node.getInt("queue_capacity", static_cast<int>(p.queue_capacity), 1,
-                  static_cast<int>(transport::ImpairmentParams::kMaxQueueCapacity)));
-  try {
-    p.validate();
-  } catch (const std::exception& e) {
-    node.fail(e.what());
-  }
+  p.enabled = s.enabled;
+  p.delay_ms = s.delay_ms;
+  p.jitter_ms = s.jitter_ms;
+  p.jitter_distribution = transport::parseJitterDistribution(s.jitter_distribution);
+  p.loss_pct = s.loss_pct;
+  p.duplicate_pct = s.duplicate_pct;
+  p.reorder_pct = s.reorder_pct;
+  p.preserve_order = s.preserve_order;
+  p.seed = s.seed;
+  p.queue_capacity = s.queue_capacity;
   return p;
 }
 
@@ -45,34 +37,18 @@ std::string replaceName(std::string pattern, const std::string& name) {
   return pattern;
 }
 
-// transport.security (docs/security.md): either the word 'open' (no DDS Security: trusted networks
-// only) or the PKI's location and file names. Deployments must say which: there is no default.
-transport::SecurityConfig readSecurity(const config::DeploymentConfig& deployment, const config::ConfigNode& node,
-                                       const TransportOverrides& overrides, const std::string& station_name) {
-  if (!node.has("protection") && !node.has("pki_dir")) {
-    std::string word;
-    try {
-      word = node.asString();
-    } catch (const config::ConfigError&) {
-      // a map without the required keys: reported below
-    }
-    if (word == "open") return {};
-    if (!word.empty()) node.fail("'" + word + "'", "'open' or a map with protection, pki_dir, ... (docs/security.md)");
-  }
-  node.allowOnlyKeys({"protection", "pki_dir", "identity_ca", "permissions_ca", "governance", "certificate",
-                      "private_key", "permissions", "domains", "identities"});
-  const config::ConfigNode protection = node["protection"];
-  if (protection.asString() != "encrypt" && protection.asString() != "sign") {
-    protection.fail("'" + protection.asString() + "'", "encrypt or sign");
-  }
+transport::SecurityConfig toSecurity(const config::SecuritySettings& s, const TransportOverrides& overrides,
+                                     const std::string& station_name) {
+  if (s.open) return {};
   transport::SecurityConfig security;
   security.enabled = true;
   security.identity = station_name;
   // Without a station name the section is only validated; the participant then refuses to start.
-  const config::ConfigNode identities = node["identities"];
-  if (!station_name.empty() && !identities.has(station_name)) {
-    identities.fail("no identity for station name '" + station_name + "'",
-                    "an entry '" + station_name + ": ROLE', and a PKI made with it (deploy/security/make_pki.sh)");
+  if (!station_name.empty() &&
+      std::find(s.identities.begin(), s.identities.end(), station_name) == s.identities.end()) {
+    throw config::ConfigError(s.identities_where + "no identity for station name '" + station_name +
+                              "' (expected an entry '" + station_name +
+                              ": ROLE', and a PKI made with it (deploy/security/make_pki.sh))");
   }
   // Where the PKI is: --pki-dir, else $TELEOP_PKI_DIR, else pki_dir relative to the deployment file.
   std::string pki_dir;
@@ -80,19 +56,21 @@ transport::SecurityConfig readSecurity(const config::DeploymentConfig& deploymen
     pki_dir = *overrides.pki_dir;
   } else if (const char* env = std::getenv("TELEOP_PKI_DIR"); env != nullptr && *env != '\0') {
     pki_dir = env;
+  } else if (!s.pki_dir.empty()) {
+    pki_dir = s.pki_dir;
   } else {
-    pki_dir = config::resolvePath(deployment.path, node["pki_dir"].asString());
+    throw config::ConfigError(s.pki_dir_missing);
   }
-  auto file = [&](const char* key, const char* fallback) {
-    const std::filesystem::path relative = replaceName(node.getString(key, fallback), station_name);
+  auto file = [&](const std::string& pattern) {
+    const std::filesystem::path relative = replaceName(pattern, station_name);
     return (relative.is_absolute() ? relative : std::filesystem::path(pki_dir) / relative).lexically_normal().string();
   };
-  security.identity_ca = file("identity_ca", "identity_ca.pem");
-  security.permissions_ca = file("permissions_ca", "permissions_ca.pem");
-  security.governance = file("governance", "governance.p7s");
-  security.certificate = file("certificate", "identities/{name}/cert.pem");
-  security.private_key = file("private_key", "identities/{name}/key.pem");
-  security.permissions = file("permissions", "identities/{name}/permissions.p7s");
+  security.identity_ca = file(s.identity_ca);
+  security.permissions_ca = file(s.permissions_ca);
+  security.governance = file(s.governance);
+  security.certificate = file(s.certificate);
+  security.private_key = file(s.private_key);
+  security.permissions = file(s.permissions);
   return security;
 }
 
@@ -100,24 +78,18 @@ transport::SecurityConfig readSecurity(const config::DeploymentConfig& deploymen
 
 transport::TransportConfig readTransportConfig(const config::DeploymentConfig& deployment,
                                                const TransportOverrides& overrides, const std::string& station_name) {
-  const config::ConfigNode node = deployment.root["transport"];
-  node.allowOnlyKeys({"domain_id", "profiles_file", "participant_profile", "topic_prefix", "impairment", "security"});
+  const config::TransportSettings& settings = deployment.transport;
   transport::TransportConfig transport;
-  transport.domain_id = static_cast<std::uint32_t>(node["domain_id"].asInt(0, 232));
-  const config::ConfigNode profiles = node["profiles_file"];
-  transport.profiles_file = config::resolvePath(deployment.path, profiles.asString());
-  std::error_code error;  // a name too long for the file system is "does not exist", not an exception
-  if (!std::filesystem::is_regular_file(transport.profiles_file, error)) {
-    profiles.fail("file '" + transport.profiles_file + "' does not exist", "a Fast DDS XML profiles file");
-  }
-  transport.participant_profile = node.getString("participant_profile", transport.participant_profile);
-  transport.topic_prefix = node.getString("topic_prefix", transport.topic_prefix);
-  if (node.has("impairment")) transport.impairment = readImpairment(node["impairment"]);
+  transport.domain_id = static_cast<std::uint32_t>(settings.domain_id);
+  transport.profiles_file = settings.profiles_file;
+  transport.participant_profile = settings.participant_profile;
+  transport.topic_prefix = settings.topic_prefix;
+  transport.impairment = toImpairment(settings.impairment);
   if (overrides.domain_id) transport.domain_id = static_cast<std::uint32_t>(*overrides.domain_id);
   if (overrides.topic_prefix) transport.topic_prefix = *overrides.topic_prefix;
   if (overrides.participant_profile) transport.participant_profile = *overrides.participant_profile;
   transport.station_name = station_name;
-  transport.security = readSecurity(deployment, node["security"], overrides, station_name);
+  transport.security = toSecurity(settings.security, overrides, station_name);
   return transport;
 }
 

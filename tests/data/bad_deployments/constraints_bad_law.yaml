@@ -1,4 +1,4 @@
-# expect: key 'law': unknown law 'newton' (expected transpose or dls)
+# expect: key 'law': value 'newton' is unknown (expected transpose or dls)
 law: newton
 alpha: 1.0
 position_gain: 300.0

@@ -1,4 +1,4 @@
-# expect: key 'joint_limit.side': unknown side 'below' (expected lower or upper)
+# expect: key 'joint_limit.side': value 'below' is unknown (expected lower or upper)
 law: transpose
 alpha: 1.0
 position_gain: 300.0

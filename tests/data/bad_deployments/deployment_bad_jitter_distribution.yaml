@@ -1,4 +1,4 @@
-# expect: key 'transport.impairment.jitter_distribution': unknown distribution 'pareto'
+# expect: key 'transport.impairment.jitter_distribution': value 'pareto' is unknown
 description: a deployment with one defect (see the first line)
 
 transport:
@@ -21,7 +21,6 @@ master_station:
   constraints: ../../../config/master/wam_constraints.yaml
 
 mapper:
-  placement: master
   scale_translation: 1.0
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]

@@ -1,4 +1,4 @@
-# expect: key 'master_station.driver': unknown driver 'hardware' (expected sim or replay)
+# expect: key 'master_station.driver': value 'hardware' is unknown (expected sim or replay)
 description: a deployment with one defect (see the first line)
 
 transport:
@@ -17,7 +17,6 @@ master_station:
   constraints: ../../../config/master/wam_constraints.yaml
 
 mapper:
-  placement: master
   scale_translation: 1.0
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]

@@ -1,4 +1,4 @@
-# expect: key 'slave_station.driver': unknown driver 'titan_can' (expected sim or kinematic)
+# expect: key 'slave_station.driver': value 'titan_can' is unknown (expected sim or kinematic)
 description: a deployment with one defect (see the first line)
 
 transport:
@@ -17,7 +17,6 @@ master_station:
   constraints: ../../../config/master/wam_constraints.yaml
 
 mapper:
-  placement: master
   scale_translation: 1.0
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]

@@ -17,7 +17,6 @@ master_station:
   constraints: ../../../config/master/wam_constraints.yaml
 
 mapper:
-  placement: master
   scale_translation: 1.0
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]

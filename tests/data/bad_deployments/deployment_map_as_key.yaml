@@ -1,4 +1,4 @@
-# expect: deployment_map_as_key.yaml:21:3: key 'mapper': has a key that is not a plain name
+# expect: deployment_map_as_key.yaml:20:3: key 'mapper': has a key that is not a plain name
 description: a deployment with one defect (see the first line)
 
 transport:
@@ -17,7 +17,6 @@ master_station:
   constraints: ../../../config/master/wam_constraints.yaml
 
 mapper:
-  placement: master
   {a: 1}: 2
   scale_translation: 1.0
   scale_rotation: 1.0

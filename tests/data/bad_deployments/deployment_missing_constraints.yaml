@@ -16,7 +16,6 @@ master_station:
   driver: sim
 
 mapper:
-  placement: master
   scale_translation: 1.0
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]

@@ -1,4 +1,4 @@
-# expect: key 'master_law': unknown law 'pinv' (expected transpose or dls)
+# expect: key 'master_law': value 'pinv' is unknown (expected transpose or dls)
 name: bad_scenario
 description: a scenario with one defect (see the first line)
 seed_reference: "none"

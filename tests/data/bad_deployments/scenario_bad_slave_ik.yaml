@@ -1,4 +1,4 @@
-# expect: key 'slave_ik.method': unknown IK method 'svd'
+# expect: key 'slave_ik.method': value 'svd' is unknown
 name: bad_scenario
 description: a scenario with one defect (see the first line)
 seed_reference: "none"

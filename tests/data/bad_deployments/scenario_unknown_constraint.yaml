@@ -1,4 +1,4 @@
-# expect: key 'constraint': unknown constraint 'collision' (expected none, joint_limit, obstacle or jvlc)
+# expect: key 'constraint': value 'collision' is unknown (expected none, joint_limit, obstacle or jvlc)
 name: bad_scenario
 description: a scenario with one defect (see the first line)
 seed_reference: "none"

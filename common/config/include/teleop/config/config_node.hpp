@@ -27,15 +27,17 @@ class ConfigNode {
   ~ConfigNode();
 
   const std::string& file() const { return file_; }
-  const std::string& keyPath() const { return key_path_; }
   bool has(const std::string& key) const;
 
   /// Required member of a map.
   ConfigNode operator[](const std::string& key) const;
+  /// The keys of a map, in file order (each must be a plain name).
+  std::vector<std::string> keys() const;
   /// Elements of a sequence, with a size check.
   std::vector<ConfigNode> elements(size_t min_size = 0, size_t max_size = static_cast<size_t>(-1)) const;
   /// Fails on any key of this map that is not listed (catches typos such as 'dampng').
   void allowOnlyKeys(std::initializer_list<const char*> keys) const;
+  void allowOnlyKeys(const std::vector<std::string>& keys) const;
 
   double asDouble() const;
   double asDouble(double min, double max) const;
@@ -51,6 +53,9 @@ class ConfigNode {
   int getInt(const std::string& key, int fallback, int min, int max) const;
   bool getBool(const std::string& key, bool fallback) const;
   std::string getString(const std::string& key, const std::string& fallback) const;
+
+  /// "<file>:<line>:<col>: key '<path>': ", the start of every message about this node.
+  std::string where() const;
 
   /// Throws ConfigError at this node: "<file>:<line>:<col>: <key>: <problem> (expected ...)".
   [[noreturn]] void fail(const std::string& problem, const std::string& expected = "") const;

@@ -1,12 +1,63 @@
 #pragma once
 #include <array>
+#include <chrono>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "teleop/config/config_node.hpp"
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/mapping/mapping_params.hpp"
 
 namespace teleop::config {
+
+// Defaults are the struct initialisers below; keys, bounds, units and meanings are declared once
+// in common/config/src/parameter_table.cpp (docs/parameters.md).
+
+/// transport.impairment: plain settings; the transport layer turns them into its ImpairmentParams.
+struct ImpairmentSettings {
+  bool enabled = false;
+  double delay_ms = 0.0;                         ///< [ms]
+  double jitter_ms = 0.0;                        ///< [ms]
+  std::string jitter_distribution = "uniform";  ///< uniform | normal
+  double loss_pct = 0.0;                         ///< [%]
+  double duplicate_pct = 0.0;                    ///< [%]
+  double reorder_pct = 0.0;                      ///< [%]
+  bool preserve_order = false;
+  std::uint32_t seed = 1;
+  std::uint32_t queue_capacity = 256;
+};
+/// Longest delay + 3 jitter an impairment may hold a datagram [ms], and its queue's bound.
+inline constexpr double kMaxImpairmentDelayMs = 60000.0;
+inline constexpr int kMaxImpairmentQueueCapacity = 65536;
+
+/// transport.security: 'open', or where the PKI's files are ({name}: the station's --name).
+struct SecuritySettings {
+  bool open = true;
+  std::string protection;  ///< encrypt | sign
+  /// pki_dir resolved against the deployment file; empty when the file gives none (then --pki-dir
+  /// or $TELEOP_PKI_DIR must), and pki_dir_missing holds the error to raise in that case.
+  std::string pki_dir;
+  std::string pki_dir_missing;
+  std::string identity_ca = "identity_ca.pem";
+  std::string permissions_ca = "permissions_ca.pem";
+  std::string governance = "governance.p7s";
+  std::string certificate = "identities/{name}/cert.pem";
+  std::string private_key = "identities/{name}/key.pem";
+  std::string permissions = "identities/{name}/permissions.p7s";
+  std::vector<std::string> identities;  ///< station names that have credentials
+  std::string identities_where;         ///< "file:line:col: key 'transport.security.identities': " for errors
+};
+
+/// transport section: how a process of this deployment joins DDS.
+struct TransportSettings {
+  int domain_id = 0;                        ///< 0..232
+  std::string profiles_file;                ///< resolved against the deployment file; exists
+  std::string participant_profile = "teleop_participant";
+  std::string topic_prefix = "teleop";
+  ImpairmentSettings impairment;
+  SecuritySettings security;
+};
 
 /// master_station section.
 struct MasterStationConfig {
@@ -20,13 +71,12 @@ struct MasterStationConfig {
 /// mapper section.
 struct MapperConfig {
   mapping::MappingParams mapping;   ///< scale C and indexing (eq 4.3)
-  std::string placement = "master"; ///< which host runs the mapper: master | slave (deployment record)
-  double master_timeout_s = 0.25;   ///< no master sample for this long: stop commanding
+  std::chrono::nanoseconds master_timeout{250'000'000};  ///< no master sample for this long: stop commanding
   std::string slave_name = "slave"; ///< the slave station whose Status triggers re-anchoring
   double status_rate_hz = 10.0;
-  double max_sample_age_s = 0.25;   ///< master/slave samples whose source is older are stale
-  double max_clock_skew_s = 0.05;   ///< samples stamped later than now + this are future-dated
-  double slave_state_max_age_s = 0.1;  ///< anchor only on a slave JointState that arrived this recently
+  std::chrono::nanoseconds max_sample_age{250'000'000};  ///< master/slave samples whose source is older are stale
+  std::chrono::nanoseconds max_clock_skew{50'000'000};   ///< samples stamped later than now + this are future-dated
+  std::chrono::nanoseconds slave_state_max_age{100'000'000};  ///< anchor only on a slave JointState this recent
   /// A master sample may move each joint by at most velocity_max * dt * this (plus 1 mrad) since
   /// the last accepted one; a larger jump is rejected.
   double master_jump_factor = 1.5;
@@ -37,14 +87,14 @@ struct SlaveStationConfig {
   double rate_hz = 100.0;            ///< control and JointState publish rate
   ik::SlaveIkParams ik;              ///< DLS by default
   double max_cycle_rate_hz = 1000.0;  ///< ceiling of the control rate: faster commands are coalesced
-  double command_timeout_s = 0.25;   ///< no valid command for this long (monotonic): hold still
-  double max_command_age_s = 0.25;   ///< commands whose master sample is older are stale
-  double max_clock_skew_s = 0.05;    ///< commands stamped later than now + this are future-dated
+  std::chrono::nanoseconds command_timeout{250'000'000};  ///< no valid command for this long (monotonic): hold
+  std::chrono::nanoseconds max_command_age{250'000'000};  ///< commands whose master sample is older are stale
+  std::chrono::nanoseconds max_clock_skew{50'000'000};    ///< commands stamped later than now + this are future-dated
   double max_resume_jump_m = 0.005;  ///< a target farther than this from the EE after a hold is refused
   double max_resume_angle_rad = 0.05;  ///< a target rotated more than this from the EE after a hold is refused
   double max_ee_speed_m_s = 0.25;      ///< commanded EE linear speed bound
   double max_ee_angular_speed_rad_s = 1.0;  ///< commanded EE angular speed bound
-  double ee_burst_s = 0.1;             ///< the target may run ahead of the speed bounds by this much time
+  std::chrono::nanoseconds ee_burst{100'000'000};  ///< the target may run ahead of the speed bounds by this much
   double max_tracking_error_m = 0.05;  ///< target farther than this from the set-point EE: hold
   std::array<double, 3> workspace_min_m{0.2, -1.6, -0.8};  ///< target box, slave base frame
   std::array<double, 3> workspace_max_m{2.3, 1.6, 1.6};
@@ -57,7 +107,7 @@ struct SlaveStationConfig {
 /// DDS settings and its per-deployment tuning. Paths inside are relative to the file.
 struct DeploymentConfig {
   std::string path;
-  ConfigNode root;  ///< kept for sections read by higher layers (transport)
+  TransportSettings transport;
   std::string master_robot_file;
   std::string slave_robot_file;
   MasterStationConfig master;
@@ -72,5 +122,12 @@ DeploymentConfig readDeployment(const ConfigNode& root);
 
 /// `relative` resolved against the directory of `file` (absolute paths are kept).
 std::string resolvePath(const std::string& file, const std::string& relative);
+
+/// Seconds as a duration (rounded to the nanosecond).
+inline std::chrono::nanoseconds secondsToDuration(double seconds) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(seconds * 1e9 + (seconds >= 0 ? 0.5 : -0.5)));
+}
+/// A duration in seconds (for logs and arithmetic in seconds).
+inline double toSeconds(std::chrono::nanoseconds d) { return std::chrono::duration<double>(d).count(); }
 
 }  // namespace teleop::config

@@ -8,6 +8,9 @@
 
 namespace teleop::config {
 
+/// A D-H length (a, d) beyond this [m] is a typo, not a robot.
+inline constexpr double kMaxDhLength = 10.0;
+
 /// A robot as described by a file under config/robots/: its validated chain model, the names of
 /// its joints (q1..qN) and its initial configuration.
 struct RobotConfig {

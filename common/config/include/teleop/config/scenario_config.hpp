@@ -5,6 +5,7 @@
 
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/robot_config.hpp"
+#include "teleop/config/slave_ik_config.hpp"
 #include "teleop/ik/master_constraint.hpp"
 #include "teleop/ik/master_ik_params.hpp"
 #include "teleop/kinematics/types.hpp"
@@ -30,11 +31,12 @@ struct ScenarioConfig {
   /// The master's start configuration [rad] (key master_initial_deg, degrees in the file); unset:
   /// the robot file's initial configuration. The seed fixes none: each scenario says why it chose one.
   std::optional<std::vector<double>> master_initial_q;
-  std::optional<ConfigNode> master_initial_node;  ///< where it was read (for errors)
+  std::string master_initial_where;  ///< "file:line:col: key 'master_initial_deg': " (for errors)
   ik::MasterConstraint constraint = ik::MasterConstraint::kNone;  ///< constraint: none | joint_limit | obstacle | jvlc
   std::optional<ik::MasterIkLaw> master_law;
-  /// Slave IK overrides (keys of SlaveIkParams), applied over the deployment's slave settings.
-  std::optional<ConfigNode> slave_ik;
+  /// Slave IK overrides (keys of SlaveIkParams), applied over the deployment's slave settings
+  /// with applySlaveIkOverrides().
+  std::optional<SlaveIkOverrides> slave_ik;
   std::string source_path;
 
   double motionDuration() const;

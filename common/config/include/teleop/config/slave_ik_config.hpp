@@ -1,11 +1,29 @@
 #pragma once
+#include <string>
+#include <vector>
+
 #include "teleop/config/config_node.hpp"
 #include "teleop/ik/slave_ik_params.hpp"
 
 namespace teleop::config {
 
-/// Reads a slave IK section (keys named after the SlaveIkParams fields; `method` is pinv, dls,
-/// transpose or adaptive_dls). Missing keys keep the values of `defaults`. Validates.
+/// A slave IK section that overrides only the keys it names (a scenario's slave_ik), parsed at
+/// load time: the values, which keys were given, and where the section is (for errors).
+struct SlaveIkOverrides {
+  ik::SlaveIkParams values;
+  std::vector<std::string> keys;
+  std::string where;  ///< "file:line:col: key 'slave_ik': "
+};
+
+/// Reads a deployment's slave_station.ik (keys named after the SlaveIkParams fields; `method` is
+/// pinv, dls, transpose or adaptive_dls). Missing keys keep the values of `defaults`. Validates.
 ik::SlaveIkParams readSlaveIkParams(const ConfigNode& node, const ik::SlaveIkParams& defaults = {});
+
+/// Reads a scenario's slave_ik section (the same keys).
+SlaveIkOverrides readSlaveIkOverrides(const ConfigNode& node);
+
+/// `base` with the overridden keys replaced; throws ConfigError (at the overriding section) when
+/// the result is not a valid set of IK parameters. Set-up only.
+ik::SlaveIkParams applySlaveIkOverrides(const SlaveIkOverrides& overrides, ik::SlaveIkParams base);
 
 }  // namespace teleop::config

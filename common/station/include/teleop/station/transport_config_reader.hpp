@@ -5,8 +5,8 @@
 
 namespace teleop::station {
 
-/// The `transport` section of a deployment file: domain_id, profiles_file (relative to the
-/// deployment file), participant_profile, topic_prefix, security, then the command-line overrides.
+/// The transport settings of a deployment (parsed with the file by common/config) as the
+/// transport layer's TransportConfig, with the command-line overrides applied.
 /// `station_name` is who this process is (a station's --name; "console" for teleopctl,
 /// "observer" for a recorder): it names the Status partition and, in a secured deployment, picks
 /// the certificate, key and permissions ({name} in the file names of transport.security).
