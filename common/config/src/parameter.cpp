@@ -1,5 +1,6 @@
 #include "teleop/config/parameter.hpp"
 
+#include <climits>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,7 +38,12 @@ std::string Parameter::expected() const {
   };
   switch (type) {
     case ParameterType::kNumber: return "a number" + range();
-    case ParameterType::kInteger: return "an integer" + range();
+    case ParameterType::kInteger: {
+      // As inclusive integers, the way ConfigNode::asInt states its range.
+      const long long low = min ? static_cast<long long>(min->inclusive ? min->value : min->value + 1) : INT_MIN;
+      const long long high = max ? static_cast<long long>(max->inclusive ? max->value : max->value - 1) : INT_MAX;
+      return "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+    }
     case ParameterType::kBoolean: return "true or false";
     case ParameterType::kText: return "a non-empty string";
     case ParameterType::kChoice: return orList(choices);
