@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/kinematics/joint_step.hpp"
 
 namespace teleop::slave {
 namespace {
@@ -183,15 +184,7 @@ void SlaveController::update(std::int64_t now_mono_ns, kin::JointVector& q_setpo
     last_solve_ = ik_.solve(base_T_target_, q_ik_);
     // Never faster than the velocity limits: scale the whole step, keeping its direction.
     kin::JointVector step = q_ik_ - q_setpoint_;
-    double scale = 1.0;
-    for (Eigen::Index j = 0; j < step.size(); ++j) {
-      const double max_step = velocity_max_[j] * last_dt_s_;
-      if (std::abs(step[j]) > max_step) scale = std::min(scale, max_step / std::abs(step[j]));
-    }
-    if (scale < 1.0) {
-      ++velocity_limited_cycles_;
-      step *= scale;
-    }
+    if (kin::scaleStepWithinBounds(step, velocity_max_ * last_dt_s_)) ++velocity_limited_cycles_;
     q_setpoint_ += step;
     kin::forwardKinematics(model_, q_setpoint_, data_);
   }

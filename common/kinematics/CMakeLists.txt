@@ -3,7 +3,9 @@ add_library(teleop_kinematics
   src/chain_model.cpp
   src/forward_kinematics.cpp
   src/jacobian.cpp
-  src/pose_error.cpp)
+  src/joint_step.cpp
+  src/pose_error.cpp
+  src/rigid_transform.cpp)
 add_library(teleop::kinematics ALIAS teleop_kinematics)
 target_include_directories(teleop_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(teleop_kinematics PUBLIC Eigen3::Eigen)

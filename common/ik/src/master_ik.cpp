@@ -1,5 +1,8 @@
 #include "teleop/ik/master_ik.hpp"
 
+#include "teleop/kinematics/joint_step.hpp"
+#include "teleop/kinematics/rigid_transform.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,13 +21,6 @@ constexpr int kConstraintRow = 6;  // index of the single constraint row in J_e 
 const MasterIkParams& validated(const MasterIkParams& params) {
   params.validate();
   return params;
-}
-
-bool isRigidTransform(const kin::Transform& t) {
-  if (!t.translation().allFinite() || !t.linear().allFinite()) return false;
-  const Eigen::Matrix3d r = t.linear();
-  const double orthogonality = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  return orthogonality < 1e-6 && r.determinant() > 0.0;
 }
 
 }  // namespace
@@ -208,7 +204,7 @@ void MasterIk::solveRate(int rows, kin::JointVector& q_dot) {
 MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, kin::JointVector& q) {
   MasterIkResult result;
   const int n = model_.jointCount();
-  if (!isRigidTransform(base_T_desired) || !std::isfinite(dt) || !(dt > 0.0) || q.size() != n ||
+  if (!kin::isRigidTransform(base_T_desired) || !std::isfinite(dt) || !(dt > 0.0) || q.size() != n ||
       !q.allFinite()) {
     result.input_rejected = true;
     result.solve.status = SolveStatus::kNotConverged;
@@ -282,11 +278,7 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
     if (!q_dot_.allFinite()) q_dot_.setZero();  // cannot happen with finite inputs; never integrate NaN
 
     // Keep the direction, bound the speed by the model's velocity limits.
-    const double ratio = (q_dot_.cwiseAbs().array() / v_max.array()).maxCoeff();
-    if (ratio > 1.0) {
-      q_dot_ /= ratio;
-      velocity_scaled = true;
-    }
+    if (kin::scaleStepWithinBounds(q_dot_, v_max)) velocity_scaled = true;
     if (params_.max_ee_speed > 0.0) {
       // Bound the EE's linear speed: a cycle then never jolts the EE by more than max_ee_speed dt.
       const double ee_speed = (jacobian_.topRows<3>() * q_dot_).norm();

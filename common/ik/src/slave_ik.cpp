@@ -1,5 +1,8 @@
 #include "teleop/ik/slave_ik.hpp"
 
+#include "teleop/kinematics/joint_step.hpp"
+#include "teleop/kinematics/rigid_transform.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,15 +19,6 @@ namespace {
 constexpr int kTaskDim = 6;
 /// A step whose norm falls below this [rad] cannot move the EE measurably: stop iterating.
 constexpr double kVanishingStep = 1e-14;
-/// Largest deviation of R^T R from I accepted for a target rotation.
-constexpr double kOrthonormalTolerance = 1e-6;
-
-bool isRigid(const kin::Transform& base_T_target) {
-  if (!base_T_target.matrix().topRows<3>().allFinite()) return false;
-  const Eigen::Matrix3d r = base_T_target.linear();
-  const double deviation = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  return deviation < kOrthonormalTolerance && r.determinant() > 0.0;
-}
 
 }  // namespace
 
@@ -153,7 +147,7 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   SolveResult result;
   result.status = SolveStatus::kNotConverged;
   result.residual = std::numeric_limits<double>::infinity();
-  if (q.size() != joint_count_ || !q.allFinite() || !isRigid(base_T_target)) return result;
+  if (q.size() != joint_count_ || !q.allFinite() || !kin::isRigidTransform(base_T_target)) return result;
 
   // A seed outside the limits is first brought inside them.
   bool last_step_clamped = (q.array() < q_min_.array()).any() || (q.array() > q_max_.array()).any();
@@ -189,11 +183,7 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
         break;
     }
     if (!step_.allFinite()) step_.setZero();  // defensive: never let a NaN reach q
-    const double largest = step_.cwiseAbs().maxCoeff();
-    if (largest > params_.max_step_rad) {
-      step_ *= params_.max_step_rad / largest;
-      step_limited = true;
-    }
+    if (kin::scaleStepWithinBound(step_, params_.max_step_rad)) step_limited = true;
     limited = limited || step_limited;
     ++iterations;
     q += step_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "teleop/kinematics/pose_error.hpp"
+#include "teleop/kinematics/rigid_transform.hpp"
 #include "teleop/mapping/cspm_step.hpp"
 
 namespace teleop::mapping {
@@ -11,17 +12,14 @@ namespace {
 
 MappingStatus checkPose(const kin::Transform& pose) {
   if (!pose.matrix().allFinite()) return MappingStatus::kRejectedNonFinitePose;
-  const Eigen::Matrix3d r = pose.linear();
-  const double deviation = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (!(deviation <= CartesianMapper::kPoseRotationTolerance) || !(r.determinant() > 0.0))
-    return MappingStatus::kRejectedInvalidRotation;
+  if (!kin::isRotation(pose.linear())) return MappingStatus::kRejectedInvalidRotation;
   return MappingStatus::kEngaged;  // "acceptable"; the caller decides the final status
 }
 
 MappingParams orthonormalised(const MappingParams& params) {
   validateMappingParams(params);
   MappingParams stored = params;
-  // Validated to within kIndexRotationTolerance; store an exact rotation so the slave path is an
+  // Validated to within kin::kRotationTolerance; store an exact rotation so the slave path is an
   // exact rigid image of the master path.
   stored.slave_base_R_master_base =
       Eigen::Quaterniond(params.slave_base_R_master_base).normalized().toRotationMatrix();

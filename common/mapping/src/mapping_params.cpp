@@ -1,5 +1,7 @@
 #include "teleop/mapping/mapping_params.hpp"
 
+#include "teleop/kinematics/rigid_transform.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <sstream>
@@ -32,12 +34,10 @@ void validateMappingParams(const MappingParams& params) {
   const Eigen::Matrix3d& r = params.slave_base_R_master_base;
   const char* field = "mapping parameter 'slave_base_R_master_base'";
   if (!r.allFinite()) throw std::invalid_argument(std::string(field) + " has a non-finite entry");
-  const double orthonormality = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  const double determinant = r.determinant();
-  if (orthonormality > kIndexRotationTolerance || std::abs(determinant - 1.0) > kIndexRotationTolerance) {
+  if (!kin::isRotation(r)) {
     std::ostringstream message;
-    message << field << " is not a rotation matrix (max |R^T R - I| = " << orthonormality
-            << ", det = " << determinant << ", tolerance " << kIndexRotationTolerance << ")";
+    message << field << " is not a rotation matrix (max |R^T R - I| = " << kin::orthonormalityError(r)
+            << ", det = " << r.determinant() << ", tolerance " << kin::kRotationTolerance << ")";
     throw std::invalid_argument(message.str());
   }
 }

@@ -21,10 +21,6 @@ namespace teleop::mapping {
 /// input returns a rejected status and leaves the state unchanged.
 class CartesianMapper {
  public:
-  /// Largest |R^T R - I| entry accepted in an input pose's rotation block. ASSUMPTION: FK
-  /// products stay within 1e-12 of orthonormal; 1e-6 still catches corrupted samples.
-  static constexpr double kPoseRotationTolerance = 1e-6;
-
   /// Validates `params` (throws std::invalid_argument naming the field). Starts disengaged.
   explicit CartesianMapper(const MappingParams& params);
 

@@ -28,17 +28,12 @@ inline constexpr double kScaleMax = 100.0;
 /// True when `scale` is a finite number in [kScaleMin, kScaleMax]. Real-time safe.
 inline bool scaleInRange(double scale) { return scale >= kScaleMin && scale <= kScaleMax; }
 
-/// Largest deviation ||R^T R - I||_max and |det R - 1| accepted for slave_base_R_master_base.
-/// ASSUMPTION: loose enough for matrices typed with 7 significant digits; the mapper
-/// re-orthonormalises the matrix it stores.
-constexpr double kIndexRotationTolerance = 1e-6;
-
 /// Rotation matrix from fixed-axis roll, pitch, yaw [rad]: R = Rz(yaw) * Ry(pitch) * Rx(roll).
 Eigen::Matrix3d rotationFromRollPitchYaw(double roll, double pitch, double yaw);
 
 /// Throws std::invalid_argument naming the offending field (scale_translation, scale_rotation,
 /// slave_base_R_master_base) and its value. Scales must be in [kScaleMin, kScaleMax]; the index rotation
-/// finite, orthonormal and proper (det +1) within kIndexRotationTolerance. Set-up only.
+/// finite, orthonormal and proper (kin::isRotation: within kin::kRotationTolerance; the mapper re-orthonormalises the matrix it stores). Set-up only.
 void validateMappingParams(const MappingParams& params);
 
 }  // namespace teleop::mapping
