@@ -44,6 +44,7 @@ mapper:
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]           # ASSUMPTION: master base axes aligned with the slave base axes
   master_timeout_s: 0.25             # ASSUMPTION: master stalls of >100 ms were seen under load
+  max_sample_age_s: 0.25             # ASSUMPTION: master/slave samples older at arrival are stale (as the slave's max_command_age_s)
   status_rate_hz: 10
 
 slave_station:

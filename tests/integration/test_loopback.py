@@ -531,15 +531,17 @@ class StartupFailure(unittest.TestCase):
     """A station that fails at start-up: the launcher stops the others and exits non-zero naming it."""
 
     def test_slave_fails_at_startup(self):
-        # The scenario's slave_ik section is read by the slave station only (damping < 0 is refused
-        # by readSlaveIkParams): master and mapper start normally, the slave exits 1.
-        run = lh.LaunchRun("startup_failure_slave", os.path.join(DATA, "bad_slave_ik_scenario.yaml"),
-                           domain_id(), timeout_s=60.0).run()
+        # Only the slave is pointed at a PKI that does not exist (its credentials are checked when
+        # its participant is made): master and mapper start normally, the slave exits 1.
+        run = lh.LaunchRun("startup_failure_slave", "config/scenarios/demo.yaml", domain_id(),
+                           extra_args=["--station-env", "slave=TELEOP_PKI_DIR=/nonexistent/teleop-pki"],
+                           timeout_s=60.0).run()
         info = run.describe()
         self.assertFalse(run.timed_out, info)
         self.assertNotEqual(run.returncode, 0, info)
         self.assertIn("slave failed to start", run.stderr, info)
-        self.assertIn("damping", run.stderr, "the launcher's message does not carry the slave's error\n" + info)
+        self.assertIn("/nonexistent/teleop-pki", run.stderr,
+                      "the launcher's message does not carry the slave's error\n" + info)
         codes = run.run_json()["exit_codes"]
         self.assertEqual(codes.get("slave"), 1, codes)
         self.assertEqual(run.run_json()["result"], "failed")
@@ -550,6 +552,19 @@ class StartupFailure(unittest.TestCase):
         self.assertIn("start-up failed", run.log("slave"))
         self.assertEqual(run.leftover, [])
         self.assertEqual([n for n, o in run.new_shm.items() if o == "ours"], [])
+
+    def test_bad_scenario_refused_before_start(self):
+        # A scenario's slave_ik is parsed with the scenario (common/config), so the launcher refuses
+        # an invalid one (damping < 0) with file, line and key before it starts anything.
+        run = lh.LaunchRun("startup_failure_scenario", os.path.join(DATA, "bad_slave_ik_scenario.yaml"),
+                           domain_id(), timeout_s=30.0).run()
+        info = run.describe()
+        self.assertFalse(run.timed_out, info)
+        self.assertNotEqual(run.returncode, 0, info)
+        self.assertIn("bad_slave_ik_scenario.yaml", run.stderr, info)
+        self.assertIn("slave_ik.damping", run.stderr, info)
+        self.assertEqual(run.leftover, [])
+        self.assertEqual(run.station_pids, {s: set() for s in lh.STATIONS}, "a station was started")
 
     def test_bad_deployment_refused_before_start(self):
         # The launcher validates the deployment itself (loadDeployment) before starting anything:

@@ -1,6 +1,6 @@
 # Deployment file of the master host (192.0.2.10), installed as /etc/teleop/deployment.yaml.
-# Units on this host: teleop-master@ and teleop-mapper@ (deploy/systemd). Mapper on the master host; to move it, set
-# mapper.placement and enable teleop-mapper@ on the slave host instead. The repository's config/
+# Units on this host: teleop-master@ and teleop-mapper@ (deploy/systemd). Mapper on the master host; to move it,
+# enable teleop-mapper@ on the slave host instead (and not here). The repository's config/
 # tree is installed as /opt/teleop/config (docs/deployment.md).
 description: master host of a two- or three-host deployment with unicast discovery
 
@@ -40,7 +40,6 @@ master_station:
   status_rate_hz: 10
 
 mapper:
-  placement: master                  # teleop-mapper@ runs on the master host
   scale_translation: 1.0             # C of eq 4.3 (the seed uses 1)
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]           # ASSUMPTION: master base axes aligned with the slave base axes

@@ -38,7 +38,6 @@ master_station:
   status_rate_hz: 10
 
 mapper:
-  placement: master                  # runs next to the master station
   scale_translation: 0.5             # C of eq 4.3: half the master motion
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 90]          # master base = slave base turned +90 deg about z: master X -> slave Y

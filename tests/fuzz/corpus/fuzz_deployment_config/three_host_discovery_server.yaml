@@ -21,7 +21,6 @@ master_station:
   status_rate_hz: 10
 
 mapper:
-  placement: master                  # teleop-mapper@ runs on the master host
   scale_translation: 1.0             # C of eq 4.3 (the seed uses 1)
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]           # ASSUMPTION: master base axes aligned with the slave base axes
