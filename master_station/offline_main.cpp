@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "sim_master_driver.hpp"
+#include "teleop/config/duration.hpp"
 #include "teleop/config/config_error.hpp"
 #include "teleop/config/master_ik_config.hpp"
 #include "teleop/config/robot_config.hpp"
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
     teleop::master::SimMasterDriver driver(robot.model, q0, params, scenario);
     driver.start(0);
     teleop::kin::JointVector q(q0.size()), qdot(q0.size());
-    const auto step_ns = static_cast<std::int64_t>(scenario.time_step_s * 1e9);
+    const std::int64_t step_ns = teleop::config::secondsToDuration(scenario.time_step_s).count();
     for (std::int64_t t = 0; !driver.finished(); t += step_ns) driver.read(t, q, qdot);
     driver.writeLog(out_file);
   } catch (const std::exception& e) {

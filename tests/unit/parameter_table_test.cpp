@@ -17,6 +17,8 @@
 #include "teleop/config/parameter_table.hpp"
 #include "teleop/config/slave_ik_config.hpp"
 #include "teleop/mapping/mapping_params.hpp"
+#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/transport/impairment_params.hpp"
 
 namespace teleop::config {
 namespace {
@@ -193,6 +195,35 @@ TEST(ParameterTable, ScaleCommandsUseTheDeclaredRange) {
     EXPECT_EQ(translation.inRange(scale), mapping::scaleInRange(scale)) << scale;
     EXPECT_EQ(rotation.inRange(scale), mapping::scaleInRange(scale)) << scale;
   }
+}
+
+// The transport layer keeps its own defaults for code that builds an ImpairmentParams directly;
+// a deployment that gives no impairment must get exactly those.
+TEST(ParameterTable, TransportSettingsDefaultsAreTheTransportLayers) {
+  const DeploymentConfig d = loadDeployment(kSourceDir + "/tests/data/minimal_deployment.yaml");
+  const transport::TransportConfig t = station::readTransportConfig(d);
+  const transport::ImpairmentParams expected;
+  EXPECT_EQ(t.impairment.enabled, expected.enabled);
+  EXPECT_EQ(t.impairment.delay_ms, expected.delay_ms);
+  EXPECT_EQ(t.impairment.jitter_ms, expected.jitter_ms);
+  EXPECT_EQ(t.impairment.jitter_distribution, expected.jitter_distribution);
+  EXPECT_EQ(t.impairment.loss_pct, expected.loss_pct);
+  EXPECT_EQ(t.impairment.duplicate_pct, expected.duplicate_pct);
+  EXPECT_EQ(t.impairment.reorder_pct, expected.reorder_pct);
+  EXPECT_EQ(t.impairment.preserve_order, expected.preserve_order);
+  EXPECT_EQ(t.impairment.seed, expected.seed);
+  EXPECT_EQ(t.impairment.queue_capacity, expected.queue_capacity);
+  EXPECT_EQ(t.participant_profile, transport::TransportConfig().participant_profile);
+  EXPECT_EQ(t.topic_prefix, transport::TransportConfig().topic_prefix);
+  EXPECT_EQ(t.domain_id, 80u);
+  EXPECT_FALSE(t.security.enabled);
+}
+
+TEST(ParameterTable, DurationsKeepTheFilesSeconds) {
+  EXPECT_EQ(secondsToDuration(0.25).count(), 250'000'000);
+  EXPECT_EQ(secondsToDuration(0.001).count(), 1'000'000);
+  EXPECT_EQ(secondsToDuration(0.1).count(), 100'000'000);
+  EXPECT_DOUBLE_EQ(toSeconds(std::chrono::milliseconds(50)), 0.05);
 }
 
 TEST(ParameterTable, MarkdownListsEverySection) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "teleop/config/parameter_table.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/mapping/mapping_params.hpp"
 #include "teleop/station/station_name.hpp"
@@ -83,18 +84,22 @@ int main(int argc, char** argv) {
   CLI::App* estop = add_command("estop", "emergency stop: every station holds and refuses to engage until reset (an e-stop is never addressed to one station; it survives station restarts)");
   CLI::App* reset = add_command("reset", "clear an emergency stop");
   CLI::App* scale = add_command("scale", "set scale C of eq 4.3 (translation, rotation)");
-  // The one declared range of C (mapping_params.hpp); written so NaN fails too.
-  const auto scale_range = [](const std::string& text) -> std::string {
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !teleop::mapping::scaleInRange(value)) {
-      return "scale '" + text + "' is not a number in [" + std::to_string(teleop::mapping::kScaleMin) + ", " +
-             std::to_string(teleop::mapping::kScaleMax) + "]";
-    }
-    return {};
+  // The declared range of C (parameter_table.cpp: mapper.scale_translation / scale_rotation, the
+  // range SET_SCALE is checked against); inRange refuses NaN too.
+  const auto scale_range = [](const teleop::config::Parameter& declared) {
+    return [&declared](const std::string& text) -> std::string {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !declared.inRange(value)) {
+        return "scale '" + text + "' is out of range (expected " + declared.expected() + ")";
+      }
+      return {};
+    };
   };
-  scale->add_option("translation", translation_scale, "translation scale C")->required()->check(scale_range);
-  scale->add_option("rotation", rotation_scale, "rotation scale (default 1)")->check(scale_range);
+  scale->add_option("translation", translation_scale, "translation scale C")->required()->check(
+      scale_range(teleop::config::parameter("deployment", "mapper", "scale_translation")));
+  scale->add_option("rotation", rotation_scale, "rotation scale (default 1)")
+      ->check(scale_range(teleop::config::parameter("deployment", "mapper", "scale_rotation")));
   CLI::App* status = app.add_subcommand("status", "show each station's last status");
   status->add_option("--wait", wait_s, "seconds to collect status reports")
       ->capture_default_str()

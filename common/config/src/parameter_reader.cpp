@@ -105,7 +105,7 @@ void ParameterReader::read(const std::string& key, std::chrono::nanoseconds& val
   if (p.unit != "s") throw std::logic_error("config key '" + key + "' is read as a duration but its unit is not s");
   if (!p.required && !node_.has(key)) return;
   const double seconds = checkedNumber(node_[key], p);
-  value = std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(seconds * 1e9)));
+  value = secondsToDuration(seconds);
 }
 
 void ParameterReader::read(const std::string& key, Eigen::Vector3d& value) const {

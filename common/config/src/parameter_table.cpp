@@ -26,7 +26,7 @@ Bound atLeast(double v) { return {v, true}; }
 Bound above(double v) { return {v, false}; }
 Bound atMost(double v) { return {v, true}; }
 
-double seconds(std::chrono::nanoseconds d) { return static_cast<double>(d.count()) * 1e-9; }
+double seconds(std::chrono::nanoseconds d) { return toSeconds(d); }
 
 Parameter number(std::string key, double fallback, std::string unit, Bound min, Bound max, std::string description) {
   Parameter p;

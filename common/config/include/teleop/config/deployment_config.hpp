@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "teleop/config/config_node.hpp"
+#include "teleop/config/duration.hpp"
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/mapping/mapping_params.hpp"
 
@@ -122,12 +123,5 @@ DeploymentConfig readDeployment(const ConfigNode& root);
 
 /// `relative` resolved against the directory of `file` (absolute paths are kept).
 std::string resolvePath(const std::string& file, const std::string& relative);
-
-/// Seconds as a duration (rounded to the nanosecond).
-inline std::chrono::nanoseconds secondsToDuration(double seconds) {
-  return std::chrono::nanoseconds(static_cast<std::int64_t>(seconds * 1e9 + (seconds >= 0 ? 0.5 : -0.5)));
-}
-/// A duration in seconds (for logs and arithmetic in seconds).
-inline double toSeconds(std::chrono::nanoseconds d) { return std::chrono::duration<double>(d).count(); }
 
 }  // namespace teleop::config

@@ -1,0 +1,19 @@
+#pragma once
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+
+namespace teleop::config {
+
+// Config files give durations in seconds (keys ending in _s); params structs hold
+// std::chrono::nanoseconds. These are the one conversion between the two.
+
+/// Seconds as a duration, rounded to the nanosecond. Real-time safe.
+inline std::chrono::nanoseconds secondsToDuration(double seconds) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(seconds * 1e9)));
+}
+
+/// A duration in seconds (for logs and arithmetic in seconds). Real-time safe.
+inline double toSeconds(std::chrono::nanoseconds d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace teleop::config
