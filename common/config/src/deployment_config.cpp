@@ -24,11 +24,9 @@ ImpairmentSettings readImpairment(const ConfigNode& node) {
   r.read("preserve_order", p.preserve_order);
   r.read("seed", p.seed);
   r.read("queue_capacity", p.queue_capacity);
-  // The longest hold (normal jitter is clipped at 3 sigma) must stay within the bound.
-  if (p.delay_ms + 3.0 * p.jitter_ms > kMaxImpairmentDelayMs) {
-    node["jitter_ms"].fail("delay_ms + 3 * jitter_ms exceeds " + std::to_string(kMaxImpairmentDelayMs) + " ms",
-                           "delay_ms + 3 * jitter_ms <= " + std::to_string(kMaxImpairmentDelayMs));
-  }
+  // Rules across keys (reorder needs a delay, delay + 3 jitter within the bound) are the transport
+  // layer's ImpairmentParams::validate(), applied with this location when the settings are converted.
+  p.where = node.where();
   return p;
 }
 

@@ -27,6 +27,13 @@ transport::ImpairmentParams toImpairment(const config::ImpairmentSettings& s) {
   p.preserve_order = s.preserve_order;
   p.seed = s.seed;
   p.queue_capacity = s.queue_capacity;
+  // The rules across keys live in ImpairmentParams::validate(); its message gets the section's
+  // file, line and key.
+  try {
+    p.validate();
+  } catch (const transport::TransportError& e) {
+    throw config::ConfigError(s.where + e.what());
+  }
   return p;
 }
 

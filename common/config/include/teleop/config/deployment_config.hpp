@@ -27,6 +27,7 @@ struct ImpairmentSettings {
   bool preserve_order = false;
   std::uint32_t seed = 1;
   std::uint32_t queue_capacity = 256;
+  std::string where;  ///< "file:line:col: key 'transport.impairment': " (empty: the file has none)
 };
 /// Longest delay + 3 jitter an impairment may hold a datagram [ms], and its queue's bound.
 inline constexpr double kMaxImpairmentDelayMs = 60000.0;
