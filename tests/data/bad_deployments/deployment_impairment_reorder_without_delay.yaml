@@ -1,4 +1,4 @@
-# expect: key 'mapper.placement': unknown placement 'cloud' (expected master or slave)
+# expect: deployment_impairment_reorder_without_delay.yaml:10:5: key 'transport.impairment': impairment.reorder_pct = 10.000000 needs impairment.delay_ms > 0
 description: a deployment with one defect (see the first line)
 
 transport:
@@ -6,6 +6,10 @@ transport:
   profiles_file: ../../../config/dds/profiles.xml
   participant_profile: teleop_participant
   topic_prefix: teleop
+  impairment:
+    enabled: true
+    reorder_pct: 10
+  security: open
 
 robots:
   master: ../../../config/robots/wam.yaml
@@ -17,7 +21,6 @@ master_station:
   constraints: ../../../config/master/wam_constraints.yaml
 
 mapper:
-  placement: cloud
   scale_translation: 1.0
   scale_rotation: 1.0
   index_rpy_deg: [0, 0, 0]
