@@ -43,9 +43,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(common)
 foreach(station master_station mapper slave_station)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${station}/CMakeLists.txt)
-    add_subdirectory(${station})
-  endif()
+  add_subdirectory(${station})
 endforeach()
 add_subdirectory(tools)
 # Build-tree development PKIs for the secured default deployments (docs/security.md).

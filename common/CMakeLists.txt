@@ -1,7 +1,10 @@
-# Libraries, one-way layers: kinematics <- ik <- mapping <- config <- transport <- station (app support).
+# Libraries, one-way layers (each links only the ones named before it):
+#   kinematics                     D-H chains, FK, Jacobians (Eigen only)
+#   ik, mapping       <- kinematics  the solvers; the CSPM step
+#   config            <- ik, mapping the files into those layers' params structs (yaml-cpp, no DDS)
+#   transport                      Fast DDS participants, topics, QoS, security (no config types)
+#   station           <- config, transport  what the station applications share
 add_subdirectory(kinematics)
 foreach(layer ik mapping config transport station)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+  add_subdirectory(${layer})
 endforeach()

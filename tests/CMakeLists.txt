@@ -4,12 +4,9 @@ file(GLOB unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.c
 foreach(test_source ${unit_tests})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE teleop::kinematics GTest::gtest_main)
-  foreach(lib ik mapping config transport station slave_core master_core mapper_core)
-    if(TARGET teleop::${lib})
-      target_link_libraries(${test_name} PRIVATE teleop::${lib})
-    endif()
-  endforeach()
+  target_link_libraries(${test_name} PRIVATE teleop::kinematics teleop::ik teleop::mapping teleop::config
+                        teleop::transport teleop::station teleop::slave_core teleop::master_core teleop::mapper_core
+                        GTest::gtest_main)
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${test_name} PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30)

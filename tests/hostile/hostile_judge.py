@@ -147,6 +147,12 @@ def station_rows(run, station, time_column="t_ns"):
     return sorted(rows, key=lambda r: r[0])
 
 
+def last_master_sample_ns(run):
+    """Time stamp of the last master JointState recorded: after it the scenario is over and the
+    slave, by design, times out and holds."""
+    return int(np.max(run.table("master_joint_state.csv", {"t_ns": lh.INT})["t_ns"]))
+
+
 def hostile_events(run, log_name):
     """The JSON lines teleop-hostile printed into the launcher's run_K.log, by event name (a list
     each: an event may repeat, e.g. 'writer')."""

@@ -395,7 +395,9 @@ class SeqTimeLockout(HostileCase):
         rejected = after[-1][3] - before[-1][3]
         self.assertLessEqual(rejected, self.ATTACK_SAMPLES + 2,
                              f"the slave rejected {rejected} commands after the lockout attempt")
-        states = sorted(set(st for _, st, *_ in after))
+        # While the master streamed: after its end the slave times out and holds, by design.
+        streaming = judge.last_master_sample_ns(self.run_)
+        states = sorted(set(st for t, st, *_ in after if t <= streaming))
         self.assertNotIn("holding", states, f"the slave timed out after the lockout attempt: {states}")
 
 

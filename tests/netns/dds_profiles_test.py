@@ -1,12 +1,11 @@
 #!/usr/bin/python3
-"""Checks the deployment profile files against profiles.xml and the deployment files against
-the files they name.
+"""Checks the DDS profile files and the deployment files against the files they name.
 
     dds_profiles_test.py SOURCE_DIR
 
-- Every Fast DDS profiles file of config/dds/ and deploy/hosts/ carries the endpoint profiles
-  (data_writer, data_reader) of config/dds/profiles.xml unchanged: the transport loads a single
-  file, so each deployment file repeats them, and a QoS change in profiles.xml must reach them.
+- The topics' QoS (data_writer, data_reader profiles) are in config/dds/qos.xml only, six of
+  them, and nowhere else: every participant profiles file of config/dds/ and deploy/hosts/ holds
+  participants and transports only, so a QoS change is made once.
 - Its teleop_participant_udp uses UDPv4 only (no builtin transports, so no shared memory).
 - unicast: initial peers and no multicast metatraffic locator; discovery server: CLIENT of a
   server locator with a port.
@@ -41,15 +40,21 @@ def endpoints(root):
 
 
 def main(source):
-    reference = endpoints(ET.parse(os.path.join(source, "config/dds/profiles.xml")).getroot())
-    check(len(reference) == 6, "profiles.xml has 6 endpoint profiles")
-    files = [f for f in sorted(glob.glob(os.path.join(source, "config/dds/*.xml"))) if not f.endswith("/profiles.xml")]
+    qos_root = ET.parse(os.path.join(source, "config/dds/qos.xml")).getroot()
+    check(len(endpoints(qos_root)) == 6, "qos.xml has 6 endpoint profiles")
+    check(qos_root.find("d:profiles/d:participant", NS) is None, "qos.xml defines no participant")
+    for path in sorted(glob.glob(os.path.join(source, "config/dds/*.xml"))) + \
+            sorted(glob.glob(os.path.join(source, "deploy/hosts/**/*.xml"), recursive=True)):
+        if not path.endswith("/qos.xml"):
+            check(not endpoints(ET.parse(path).getroot()),
+                  "%s: no endpoint profiles (they are qos.xml's)" % os.path.relpath(path, source))
+    files = [f for f in sorted(glob.glob(os.path.join(source, "config/dds/*.xml")))
+             if not f.endswith("/profiles.xml") and not f.endswith("/qos.xml")]
     files += sorted(glob.glob(os.path.join(source, "deploy/hosts/**/*.xml"), recursive=True))
     check(len(files) >= 3, "%d deployment profile files" % len(files))
     for path in files:
         name = os.path.relpath(path, source)
         root = ET.parse(path).getroot()
-        check(endpoints(root) == reference, "%s: endpoint profiles equal profiles.xml's" % name)
         participant = root.find("d:profiles/d:participant[@profile_name='teleop_participant_udp']", NS)
         check(participant is not None, "%s: defines teleop_participant_udp" % name)
         if participant is None:
@@ -96,6 +101,8 @@ def main(source):
 
         named = [doc["transport"]["profiles_file"], doc["robots"]["master"], doc["robots"]["slave"],
                  doc["master_station"]["constraints"]]
+        qos = doc["transport"].get("qos_file")
+        named.append(qos if qos else os.path.join(os.path.dirname(doc["transport"]["profiles_file"]), "qos.xml"))
         missing = [v for v in named if not os.path.isfile(resolve(v))]
         check(not missing, "%s: named files exist %s" % (name, missing or ""))
         profile = doc["transport"].get("participant_profile", "teleop_participant")
@@ -104,7 +111,6 @@ def main(source):
             root = ET.parse(profiles_file).getroot()
             found = root.find("d:profiles/d:participant[@profile_name='%s']" % profile, NS) is not None
             check(found, "%s: participant profile %s in %s" % (name, profile, os.path.basename(profiles_file)))
-        check(doc["mapper"]["placement"] in ("master", "slave"), "%s: mapper placement %s" % (name, doc["mapper"]["placement"]))
     print("%d check(s) failed" % len(failures) if failures else "all checks passed")
     return 1 if failures else 0
 

@@ -506,6 +506,22 @@ TEST(TransportErrors, InvalidProfilesFilesThrowNamingThem) {
   }
 }
 
+TEST(TransportErrors, MissingQosFileThrowsNamingIt) {
+  TransportConfig config = makeConfig(204);
+  config.qos_file = kBadProfilesDir + "no_such_qos.xml";
+  const std::string message = errorOf([&] { Participant participant(config); });
+  EXPECT_NE(message.find("no_such_qos.xml"), std::string::npos) << message;
+  EXPECT_NE(message.find("does not exist"), std::string::npos) << message;
+}
+
+TEST(TransportErrors, TheQosFileDefaultsToQosXmlNextToTheProfilesFile) {
+  TransportConfig config = makeConfig(205);
+  config.profiles_file = "/etc/teleop/unicast_peers.xml";
+  EXPECT_EQ(qosFile(config), "/etc/teleop/qos.xml");
+  config.qos_file = "/opt/teleop/config/dds/qos.xml";
+  EXPECT_EQ(qosFile(config), "/opt/teleop/config/dds/qos.xml");
+}
+
 TEST(TransportErrors, UnknownParticipantProfileThrowsNamingIt) {
   const std::string message =
       errorOf([] { Participant participant(makeConfig(202, "teleop", "no_such_participant")); });

@@ -71,6 +71,9 @@ HostileParticipant::HostileParticipant(const transport::TransportConfig& config,
   if (factory->load_XML_profiles_file(config_.profiles_file) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("cannot load DDS profiles file '" + config_.profiles_file + "'");
   }
+  if (factory->load_XML_profiles_file(transport::qosFile(config_)) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot load DDS QoS file '" + transport::qosFile(config_) + "'");
+  }
   participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(config_.domain_id),
                                                           config_.participant_profile);
   if (participant_ == nullptr) {

@@ -60,7 +60,7 @@ struct Options {
   double startup_timeout_s = 20.0;
   // A secured start in which one pair of participants never finishes the PKI-DH handshake
   // (Fast DDS 2.9.1, docs/security.md "Known problems") is stopped and started again.
-  int start_attempts = 2;
+  int start_attempts = 3;
   bool engage = true;
   teleop::station::TransportOverrides overrides;
 };
@@ -195,7 +195,26 @@ class Launcher {
     // Written now and at the end: a launcher killed mid-run leaves a run.json saying "running".
     writeRunJson(recorder, "running");
     std::string failure = waitForStations(console, recorder);
-    if (failure.empty() && options_.engage) failure = engageInOrder(console, recorder);
+    if (failure.empty() && options_.engage) {
+      // The clutch closes before the scripted master moves: the slave and the mapper first, the
+      // master once the mapper has anchored (it needs a fresh slave pose, which under DDS
+      // Security can take a moment after discovery); without the wait the start of the master's
+      // motion would be lost. A mapper that does not anchor may not hear the slave (a stalled
+      // pair): another start, if there is one; otherwise the run goes on and its record shows it.
+      console.send(teleop::msg::OPERATOR_ENGAGE, "slave");
+      console.send(teleop::msg::OPERATOR_ENGAGE, "mapper");
+      if (!mapperAnchors(console, recorder)) {
+        const std::string what = kNotReady + std::string(": the mapper did not anchor on the slave within ") +
+                                 std::to_string(std::chrono::duration<double>(kAnchorTimeout).count()) +
+                                 " s of the engage";
+        if (attempt < options_.start_attempts) {
+          failure = what;
+        } else {
+          std::fprintf(stderr, "[launch] warning: %s; running the scenario all the same\n", what.c_str());
+        }
+      }
+      if (failure.empty()) console.send(teleop::msg::OPERATOR_ENGAGE, "master");
+    }
     if (failure.rfind(kNotReady, 0) == 0 && attempt < options_.start_attempts &&
         !teleop::station::ShutdownSignal::requested()) {
       std::fprintf(stderr, "[launch] %s; start %d of %d: stopping everything and starting again\n", failure.c_str(),
@@ -352,32 +371,18 @@ class Launcher {
     }
   }
 
-  /// The clutch closes before the scripted master moves: engage the slave and the mapper, wait
-  /// until the mapper reports it has anchored (it needs a fresh slave pose, which under DDS
-  /// Security can take a moment after discovery), then engage the master, whose sim driver then
-  /// starts its trajectory. Without the wait the start of the master's motion would be lost.
-  /// Returns an error (starting with kNotReady) when the mapper did not anchor in time: it hears
-  /// no slave joint state, the one pair waitForStations cannot see working before the engage.
-  std::string engageInOrder(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
-    console.send(teleop::msg::OPERATOR_ENGAGE, "slave");
-    console.send(teleop::msg::OPERATOR_ENGAGE, "mapper");
+  /// Waits up to kAnchorTimeout for the mapper to report engaged (anchored on the slave's pose).
+  bool mapperAnchors(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
     const auto deadline = Clock::now() + kAnchorTimeout;
-    bool anchored = false;
-    while (!anchored && Clock::now() < deadline) {
-      if (teleop::station::ShutdownSignal::requested()) return "interrupted during start-up";
+    while (Clock::now() < deadline && !teleop::station::ShutdownSignal::requested()) {
       console.pollStatus();
       recorder.poll();
       const auto& statuses = console.lastStatus();
       const auto mapper = statuses.find("mapper");
-      anchored = mapper != statuses.end() && mapper->second.state() == teleop::msg::STATION_ENGAGED;
-      if (!anchored) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (mapper != statuses.end() && mapper->second.state() == teleop::msg::STATION_ENGAGED) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    if (!anchored) {
-      return kNotReady + std::string(": the mapper did not anchor on the slave within ") +
-             std::to_string(std::chrono::duration<double>(kAnchorTimeout).count()) + " s of the engage";
-    }
-    console.send(teleop::msg::OPERATOR_ENGAGE, "master");
-    return "";
+    return false;
   }
 
   void flushIfDue(teleop::launch::Recorder& recorder) {

@@ -73,6 +73,7 @@ TransportSettings readTransport(const ConfigNode& node) {
   TransportSettings transport;
   r.read("domain_id", transport.domain_id);
   r.read("profiles_file", transport.profiles_file);
+  if (r.has("qos_file")) r.read("qos_file", transport.qos_file);
   r.read("participant_profile", transport.participant_profile);
   r.read("topic_prefix", transport.topic_prefix);
   if (r.has("impairment")) transport.impairment = readImpairment(r["impairment"]);

@@ -167,7 +167,8 @@ std::vector<ParameterSection> deploymentSections() {
           p.default_text.clear();
           return p;
         }(),
-        file("profiles_file", true, "Fast DDS XML profiles file"),
+        file("profiles_file", true, "Fast DDS XML file of the participant profiles (transports, discovery)"),
+        file("qos_file", false, "Fast DDS XML file of the topics' writer and reader QoS (default: qos.xml next to profiles_file)"),
         text("participant_profile", transport.participant_profile, "participant profile of profiles_file to create the participant from"),
         text("topic_prefix", transport.topic_prefix, "first part of every topic name"),
         section("impairment", false, "delay, jitter, loss of every datagram this process sends (docs/impairment.md)"),

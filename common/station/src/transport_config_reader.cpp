@@ -89,6 +89,7 @@ transport::TransportConfig readTransportConfig(const config::DeploymentConfig& d
   transport::TransportConfig transport;
   transport.domain_id = static_cast<std::uint32_t>(settings.domain_id);
   transport.profiles_file = settings.profiles_file;
+  transport.qos_file = settings.qos_file;
   transport.participant_profile = settings.participant_profile;
   transport.topic_prefix = settings.topic_prefix;
   transport.impairment = toImpairment(settings.impairment);

@@ -140,9 +140,15 @@ void installSecurity(dds::DomainParticipantQos& qos, const SecurityConfig& secur
 
 }  // namespace
 
+std::string qosFile(const TransportConfig& config) {
+  if (!config.qos_file.empty()) return config.qos_file;
+  return (std::filesystem::path(config.profiles_file).parent_path() / "qos.xml").string();
+}
+
 Participant::Participant(TransportConfig config) : config_(std::move(config)) {
   validate(config_);
   loadProfiles(config_.profiles_file);
+  loadProfiles(qosFile(config_));
 
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
@@ -267,8 +273,8 @@ dds::Topic& Participant::topic(const char* suffix, dds::TypeSupport type) {
 dds::DataWriterQos Participant::writerQos(const std::string& profile) const {
   dds::DataWriterQos qos;
   if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw TransportError("no <data_writer profile_name=\"" + profile +
-                         "\"> in DDS profiles file '" + config_.profiles_file + "'");
+    throw TransportError("no <data_writer profile_name=\"" + profile + "\"> in DDS QoS file '" +
+                         qosFile(config_) + "'");
   }
   if (!data_sharing_allowed_) {
     qos.data_sharing().off();
@@ -279,8 +285,8 @@ dds::DataWriterQos Participant::writerQos(const std::string& profile) const {
 dds::DataReaderQos Participant::readerQos(const std::string& profile) const {
   dds::DataReaderQos qos;
   if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw TransportError("no <data_reader profile_name=\"" + profile +
-                         "\"> in DDS profiles file '" + config_.profiles_file + "'");
+    throw TransportError("no <data_reader profile_name=\"" + profile + "\"> in DDS QoS file '" +
+                         qosFile(config_) + "'");
   }
   if (!data_sharing_allowed_) {
     qos.data_sharing().off();

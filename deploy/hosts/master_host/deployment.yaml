@@ -7,6 +7,7 @@ description: master host of a two- or three-host deployment with unicast discove
 transport:
   domain_id: 42                      # ASSUMPTION: any id 0..232 not used by another deployment on this network
   profiles_file: /etc/teleop/unicast_peers.xml  # this host's copy of deploy/hosts/master_host/unicast_peers.xml
+  qos_file: /opt/teleop/config/dds/qos.xml     # the topics' QoS, the same on every host
   participant_profile: teleop_participant_udp
   topic_prefix: teleop
   # DDS Security (docs/security.md): authenticated discovery, per-topic permissions (deny by

@@ -55,6 +55,7 @@ struct SecuritySettings {
 struct TransportSettings {
   int domain_id = 0;                        ///< 0..232
   std::string profiles_file;                ///< resolved against the deployment file; exists
+  std::string qos_file;                     ///< resolved, exists; empty: the transport layer's default
   std::string participant_profile = "teleop_participant";
   std::string topic_prefix = "teleop";
   ImpairmentSettings impairment;

@@ -80,7 +80,6 @@ class MasterIk {
 
   const MasterIkParams& params() const { return params_; }
   const kin::ChainModel& model() const { return model_; }
-  MasterConstraint activeConstraint() const { return active_; }
   /// The JVLC centre c in the base frame [m] (valid after reset()).
   const Eigen::Vector3d& jointVolumeCentre() const { return joint_volume_.centre(); }
   /// The obstacle's avoiding point p_o [m] at q (set-up/diagnostic helper; real-time safe).

@@ -14,7 +14,6 @@ class RateLoop {
   /// sleeping, so slow rates still stop promptly).
   bool waitNext();
 
-  double periodSeconds() const { return std::chrono::duration<double>(period_).count(); }
   std::uint64_t overruns() const { return overruns_; }
   std::uint64_t cycles() const { return cycles_; }
 

@@ -76,7 +76,6 @@ class Participant {
     return impairment_counters_ ? impairment_counters_->snapshot() : ImpairmentStats{};
   }
 
-  eprosima::fastdds::dds::DomainParticipant& native() { return *participant_; }
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
   /// The DDS publisher / subscriber for writers / readers of the topic `suffix`: the Status

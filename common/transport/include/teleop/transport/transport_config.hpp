@@ -16,7 +16,8 @@ namespace teleop::transport {
 struct TransportConfig {
   /// DDS domain id, 0..232 (the largest id the default RTPS port mapping supports).
   std::uint32_t domain_id = 0;
-  /// Path of the Fast DDS XML profiles file (normally config/dds/profiles.xml). Required.
+  /// Path of the Fast DDS XML file of the participant profiles: transports and discovery, what
+  /// differs between deployments (normally config/dds/profiles.xml). Required.
   std::string profiles_file;
   /// Name of the <participant> profile in profiles_file to create the participant from.
   std::string participant_profile = "teleop_participant";
@@ -32,6 +33,14 @@ struct TransportConfig {
   std::string station_name;
   /// DDS Security credentials; disabled only in deployments that say `security: open`.
   SecurityConfig security;
+  /// Path of the Fast DDS XML file of the topics' writer and reader profiles (the QoS of
+  /// topics.hpp), the same in every deployment. Empty: qos.xml in the folder of profiles_file.
+  /// (Last, so that positional initialisers of the fields above keep their meaning.)
+  std::string qos_file;
 };
+
+/// The QoS file a participant of `config` loads: config.qos_file, or qos.xml next to
+/// config.profiles_file.
+std::string qosFile(const TransportConfig& config);
 
 }  // namespace teleop::transport
