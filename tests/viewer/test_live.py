@@ -1,8 +1,14 @@
-"""teleop-view attached to a running loopback system (teleop-launch, the secured local
-deployment, a private DDS domain): the page's EE positions are the recorded ones, sample for
-sample; with a second viewer attached (two WebSocket clients, one dropped mid-run), the run completes, it
-lost no samples, and the stations ran as without a viewer (judged from the run's own record, not
-from timings). The viewer joins as the observer identity, as the launcher's recorder does.
+"""teleop-view attached to a running loopback system (teleop-launch on a private DDS domain):
+the page's EE positions are the recorded ones, sample for sample; with a second viewer attached
+(two WebSocket clients, one dropped mid-run), the run completes, it lost no samples, and the
+stations ran as without a viewer (judged from the run's own record, not from timings).
+
+On the open deployment (local_open.yaml, launch_harness.open_deployment()): a viewer is a DDS
+participant of its own, started before the run, and Fast DDS 2.9.1 sometimes never finishes the
+DDS Security handshake of one pair of participants (docs/security.md "Known problems");
+teleop-launch starts its own stations again when that happens, but a viewer that never hears the
+master would fail this test for a reason that is not the viewer's. The observer identity the
+viewer uses under security is the one security_access reads the streams with.
 """
 import json
 import os
@@ -55,7 +61,7 @@ class LiveViewer(unittest.TestCase):
         if not os.path.exists(os.environ.get("TELEOP_CHROMIUM", "/usr/bin/chromium")):
             raise unittest.SkipTest("no /usr/bin/chromium (Debian package chromium)")
         source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
-        deployment = os.path.join(source, "config", "deployments", "local.yaml")
+        deployment = lh.open_deployment()
         domain_id = lh.test_domain_id()
         work = lh.env_path("TELEOP_ITEST_WORK_DIR")
         os.makedirs(work, exist_ok=True)
@@ -65,8 +71,7 @@ class LiveViewer(unittest.TestCase):
         cls.viewers = [start_viewer(deployment, domain_id, os.path.join(work, f"viewer_{n}.log")) for n in "ab"]
         node = os.environ.get("TELEOP_NODE", "node")
         # The browser is the test's own instrument: niced and fed 10 frames/s, so its software
-        # WebGL does not take the cores from the stations it watches on 2 cores (their secured
-        # start-up, many DDS Security handshakes, is the most CPU-hungry moment of a run).
+        # WebGL does not take the cores from the stations it watches on 2 cores.
         cls.pages = subprocess.Popen([node, os.path.join(HERE, "live_pages.mjs"), cls.viewers[0][1], cls.viewers[1][1],
                                       cls.pages_path], preexec_fn=lambda: os.nice(15))
         deadline = time.monotonic() + 150
