@@ -24,7 +24,7 @@ if [ "$view" -eq 1 ]; then
   echo "[demo] watch it live: http://127.0.0.1:$port/ (starting in ${TELEOP_VIEW_WAIT:-10} s)"
   sleep "${TELEOP_VIEW_WAIT:-10}"
 fi
-# teleop-launch starts the run once more by itself if the stations are not ready in time (a
+# teleop-launch starts the run again by itself if the stations are not ready in time (a
 # stalled DDS Security handshake, docs/security.md "Known problems").
 "$root/build/bin/teleop-launch" --scenario "$root/config/scenarios/demo.yaml" \
   --config "$root/config/deployments/local.yaml" --out "$out"

@@ -173,7 +173,7 @@ class StationEnvFaketime(unittest.TestCase):
 class StartAgainWhenNotReady(unittest.TestCase):
     """--start-attempts: a start whose stations are not ready within --startup-timeout (in the
     field, a stalled DDS Security handshake, docs/security.md "Known problems") is stopped whole
-    and started again, once by default. Here the slave's first start only sleeps
+    and started again (up to twice more by default). Here the slave's first start only sleeps
     (data/first_start_stalls.sh); the second start runs it, and the run must then be complete."""
 
     STARTUP_TIMEOUT_S = "5"
