@@ -68,12 +68,7 @@ void report(const std::string& event, const std::string& extra_json_fields) {
 HostileParticipant::HostileParticipant(const transport::TransportConfig& config, const config::RobotConfig& slave_robot)
     : config_(config), slave_robot_(slave_robot), slave_data_(slave_robot.model) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  if (factory->load_XML_profiles_file(config_.profiles_file) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("cannot load DDS profiles file '" + config_.profiles_file + "'");
-  }
-  if (factory->load_XML_profiles_file(transport::qosFile(config_)) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("cannot load DDS QoS file '" + transport::qosFile(config_) + "'");
-  }
+  transport::loadProfiles(config_);
   participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(config_.domain_id),
                                                           config_.participant_profile);
   if (participant_ == nullptr) {

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   auto add_command = [&](const char* name, const char* help) {
     CLI::App* sub = app.add_subcommand(name, help);
     sub->add_option("--target", target, "station name (default: all stations; an e-stop always stops all)")
-        ->check([](const std::string& name) { return teleop::station::stationNameProblem(name); });
+        ->check([](const std::string& station) { return teleop::station::stationNameProblem(station); });
     sub->add_option("--wait-readers", wait_readers, "stations that must be listening before the command is sent")
         ->capture_default_str()
         ->check(CLI::Range(1, 64));

@@ -63,7 +63,7 @@ void validate(const TransportConfig& config) {
   config.impairment.validate();
 }
 
-void loadProfiles(const std::string& path) {
+void loadProfileFile(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
     throw TransportError("DDS profiles file '" + path + "' does not exist or is not a file");
@@ -145,10 +145,14 @@ std::string qosFile(const TransportConfig& config) {
   return (std::filesystem::path(config.profiles_file).parent_path() / "qos.xml").string();
 }
 
+void loadProfiles(const TransportConfig& config) {
+  loadProfileFile(config.profiles_file);
+  loadProfileFile(qosFile(config));
+}
+
 Participant::Participant(TransportConfig config) : config_(std::move(config)) {
   validate(config_);
-  loadProfiles(config_.profiles_file);
-  loadProfiles(qosFile(config_));
+  loadProfiles(config_);
 
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;

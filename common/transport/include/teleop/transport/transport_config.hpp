@@ -43,4 +43,9 @@ struct TransportConfig {
 /// config.profiles_file.
 std::string qosFile(const TransportConfig& config);
 
+/// Loads config.profiles_file and qosFile(config) into Fast DDS's profile registry (what a
+/// Participant does first; for code that creates DDS entities itself). Throws TransportError
+/// naming the file that is missing or not a valid Fast DDS XML file.
+void loadProfiles(const TransportConfig& config);
+
 }  // namespace teleop::transport
