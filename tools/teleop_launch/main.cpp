@@ -285,14 +285,14 @@ class Launcher {
       // authenticates with each station separately, so wait until it hears both arms too.
       flushIfDue(recorder);
       // Every pair of participants that must talk before the engage, each seen working: the
-      // console reaches the three stations, the recorder hears both arms and every Status, and the
-      // mapper hears the master (its Status counts the master samples it received).
+      // console reaches the three stations, the recorder hears both arms and the mapper (whose
+      // commands it records), and the mapper hears the master (its Status counts the samples).
       const auto& statuses = console.lastStatus();
       const auto mapper = statuses.find("mapper");
       mapper_hears_master = mapper != statuses.end() && mapper->second.received_count() > 0;
       if (seen.count("master") && seen.count("mapper") && seen.count("slave") &&
           console.waitForReaders(3, std::chrono::milliseconds(0)) && recorder.masterSamples() > 0 &&
-          recorder.slaveSamples() > 0 && mapper_hears_master) {
+          recorder.slaveSamples() > 0 && recorder.heardStation("mapper") && mapper_hears_master) {
         return "";
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -309,7 +309,8 @@ class Launcher {
     return kNotReady + std::string(" after ") + std::to_string(options_.startup_timeout_s) +
            " s (every status heard; operator command readers matched: " + std::to_string(console.matchedReaders()) +
            " of 3; recorder: " + std::to_string(recorder.masterSamples()) + " master and " +
-           std::to_string(recorder.slaveSamples()) + " slave samples; mapper " +
+           std::to_string(recorder.slaveSamples()) + " slave samples, mapper Status " +
+           (recorder.heardStation("mapper") ? "heard" : "not heard") + "; mapper " +
            (mapper_hears_master ? "hears" : "does not hear") + " the master)";
   }
 

@@ -158,6 +158,7 @@ void Recorder::writeCommand(const msg::CartesianCommand& sample) {
 }
 
 void Recorder::writeStatus(const msg::StationStatus& s) {
+  stations_heard_.insert(s.station_name().to_string());
   status_csv_ << s.publish_time_ns() << ',' << quoted(s.station_name().to_string()) << ',' << station::toString(s.state())
               << ',' << station::toString(s.solver_status()) << ',' << s.residual() << ',' << s.min_singular_value()
               << ',' << s.tracking_error_m() << ',' << s.received_count() << ',' << s.rejected_count() << ','

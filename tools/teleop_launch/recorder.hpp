@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ class Recorder {
   std::uint64_t masterSamples() const { return master_rows_; }
   std::uint64_t slaveSamples() const { return slave_rows_; }
   std::uint64_t commandSamples() const { return command_rows_; }
+  /// Whether a Status of this station was recorded (its participant and the recorder's talk).
+  bool heardStation(const std::string& name) const { return stations_heard_.count(name) > 0; }
   /// End-to-end latencies seen so far [ns], for progress lines.
   const std::vector<std::int64_t>& latencies() const { return latencies_ns_; }
 
@@ -53,6 +56,7 @@ class Recorder {
   msg::JointState joint_msg_;
   msg::CartesianCommand command_msg_;
   msg::StationStatus status_msg_;
+  std::set<std::string> stations_heard_;
   transport::SampleOrigin origin_;  ///< of the sample being written
   std::string writer_text_;         ///< toString(origin_.writer_guid)
   std::uint64_t master_rows_ = 0, slave_rows_ = 0, command_rows_ = 0;
