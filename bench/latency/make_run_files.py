@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Writes the deployment and scenario files of one latency run into its run folder.
 
-The deployment is the base deployment (config/deployments/local.yaml by default) with every path
-made absolute, the given DDS domain, and master_station.rate_hz = slave_station.rate_hz = the
-run's rate. The scenario is a +X/-X line under no constraint whose time step is 1 / rate (the
+The deployment is built on the base deployment (config/deployments/local.yaml by default; `base:`
+with its absolute path) and changes the DDS domain, the protection, and master_station.rate_hz =
+slave_station.rate_hz = the run's rate. The scenario is a +X/-X line under no constraint whose time step is 1 / rate (the
 sim master driver steps its trajectory by time_step_s, independent of rate_hz, so both must
 change together), back and forth in 10 s legs so a long run stays in the workspace.
 """
@@ -16,11 +16,8 @@ import sys
 
 import yaml
 
-
-def absolutize(section, keys, base_dir):
-    for key in keys:
-        if key in section and not os.path.isabs(section[key]):
-            section[key] = os.path.normpath(os.path.join(base_dir, section[key]))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "deploy"))
+import deployment_file  # noqa: E402  (deploy/deployment_file.py: files built on a base)
 
 
 def main():
@@ -40,19 +37,13 @@ def main():
     os.makedirs(args.out_dir, exist_ok=True)
 
     base = os.path.abspath(args.base_deployment)
-    base_dir = os.path.dirname(base)
-    with open(base) as f:
-        deployment = yaml.safe_load(f)
-    deployment["description"] = f"latency benchmark at {args.rate_hz:g} Hz (from {base})"
-    absolutize(deployment["transport"], ["profiles_file"], base_dir)
-    absolutize(deployment["robots"], ["master", "slave"], base_dir)
-    absolutize(deployment["master_station"], ["constraints", "replay_file"], base_dir)
-    deployment["transport"]["domain_id"] = args.domain_id
+    deployment = {"base": base, "description": f"latency benchmark at {args.rate_hz:g} Hz (from {base})",
+                  "transport": {"domain_id": args.domain_id}, "master_station": {}, "slave_station": {}}
     if args.protection:
-        security = deployment["transport"].get("security")
+        security = deployment_file.load(base)["transport"].get("security")
         if not isinstance(security, dict):
             parser.error(f"--protection needs a secured base deployment; {base} has security: {security!r}")
-        security["protection"] = args.protection
+        deployment["transport"]["security"] = {"protection": args.protection}
     deployment["master_station"]["rate_hz"] = args.rate_hz
     deployment["master_station"]["driver"] = "sim"
     if args.replay_run:

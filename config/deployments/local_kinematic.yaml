@@ -1,73 +1,7 @@
-# All three stations on this machine (multi-process loopback). Paths are relative to this file.
+# local.yaml with the kinematic slave driver (no servo lag), as the seed simulated the Titan:
+# the chapter-6 reproduction runs (deploy/run_scenarios.sh) use it.
+base: local.yaml
 description: as local.yaml, with the kinematic slave driver (no servo lag), as the seed simulated the Titan
 
-transport:
-  domain_id: 42                      # ASSUMPTION: any id 0..232 not used by another deployment
-  profiles_file: ../dds/profiles.xml
-  participant_profile: teleop_participant
-  topic_prefix: teleop
-  # DDS Security (docs/security.md): authenticated discovery, per-topic permissions (deny by
-  # default), streams encrypted. The development PKI is made on first use by deploy/demo.sh and
-  # the test set-up (deploy/security/make_pki.sh BUILD/pki/local --deployment THIS_FILE); it is
-  # never committed. TELEOP_PKI_DIR or --pki-dir points a run at another PKI.
-  security:
-    protection: encrypt              # encrypt | sign: what AES-GCM-GMAC does to data and discovery
-    pki_dir: ../../build/pki/local   # relative to this file; the build tree, not committed
-    identity_ca: identity_ca.pem     # the rest relative to pki_dir; {name} = the station's --name
-    permissions_ca: permissions_ca.pem
-    governance: governance.p7s
-    certificate: identities/{name}/cert.pem
-    private_key: identities/{name}/key.pem
-    permissions: identities/{name}/permissions.p7s
-    # ASSUMPTION: the development PKI grants every domain, so tests and benchmarks can move a run
-    # to a private domain with --domain-id; a production deployment grants only its own.
-    domains: [0, 232]
-    identities:                      # station name (--name): role; one certificate each
-      master: master
-      mapper: mapper
-      slave: slave
-      console: console               # teleopctl, and teleop-launch's operator commands
-      observer: observer             # teleop-launch's recorder: reads everything, writes nothing
-      slave2: slave                  # bench/latency growth runs: several slaves on one master
-      slave3: slave
-      slave4: slave
-      slave5: slave
-      slave6: slave
-      slave7: slave
-      slave8: slave
-
-
-robots:
-  master: ../robots/wam.yaml
-  slave: ../robots/titan.yaml
-
-master_station:
-  rate_hz: 100                       # the seed's 10 ms time step
-  driver: sim                        # sim: autonomous mode of chapter 6 | replay: a recorded CSV
-  constraints: ../master/wam_constraints.yaml
-  status_rate_hz: 10
-
-mapper:
-  scale_translation: 1.0             # C of eq 4.3 (the seed uses 1)
-  scale_rotation: 1.0
-  index_rpy_deg: [0, 0, 0]           # ASSUMPTION: master base axes aligned with the slave base axes
-  master_timeout_s: 0.25             # ASSUMPTION: master stalls of >100 ms were seen under load
-  max_sample_age_s: 0.25             # ASSUMPTION: master/slave samples older at arrival are stale (as the slave's max_command_age_s)
-  status_rate_hz: 10
-
 slave_station:
-  rate_hz: 100
-  ik:
-    method: dls                      # eq 4.11, iterated per cycle
-    # The seed's 3.5 (chapter 6.2, used by the titan_dls_* scenarios) damps every direction of
-    # the Titan's Jacobian: ~93 iterations and 540 us per cycle, 28 % of cycles short of the
-    # tolerance (docs/benchmarks.md). 0.05 m converges in one iteration (7 us) and still bounds
-    # the step near singularities; ASSUMPTION chosen for the default deployment.
-    damping: 0.05
-    max_iterations: 100
-  command_timeout_s: 0.25            # ASSUMPTION: 25 missed master samples, then hold (0.1 s held spuriously under load on 2 cores)
-  max_command_age_s: 0.25            # ASSUMPTION: older commands are stale
-  max_resume_jump_m: 0.005           # ASSUMPTION: after a hold, refuse targets farther than 5 mm
   driver: kinematic                  # no servo lag: the seed's kinematic (RoboWorks) simulation, for like-for-like Titan errors
-  time_constant_s: 0.03              # ASSUMPTION: hydraulic joint servo lag
-  status_rate_hz: 10

@@ -1,46 +1,8 @@
-# OPEN deployment: like local.yaml but WITHOUT DDS Security. For trusted, isolated networks only
+# OPEN deployment: local.yaml WITHOUT DDS Security. For trusted, isolated networks only
 # (a developer's own machine): any process on the domain can command the arms and read their
 # streams. Tools that hold no credentials use it; see docs/security.md.
+base: local.yaml
 description: master station, mapper and slave station on one host, without DDS Security (trusted networks only)
 
 transport:
-  domain_id: 42                      # ASSUMPTION: any id 0..232 not used by another deployment
-  profiles_file: ../dds/profiles.xml
-  participant_profile: teleop_participant
-  topic_prefix: teleop
   security: open                     # no authentication, no access control, no encryption
-
-robots:
-  master: ../robots/wam.yaml
-  slave: ../robots/titan.yaml
-
-master_station:
-  rate_hz: 100                       # the seed's 10 ms time step
-  driver: sim                        # sim: autonomous mode of chapter 6 | replay: a recorded CSV
-  constraints: ../master/wam_constraints.yaml
-  status_rate_hz: 10
-
-mapper:
-  scale_translation: 1.0             # C of eq 4.3 (the seed uses 1)
-  scale_rotation: 1.0
-  index_rpy_deg: [0, 0, 0]           # ASSUMPTION: master base axes aligned with the slave base axes
-  master_timeout_s: 0.25             # ASSUMPTION: master stalls of >100 ms were seen under load
-  max_sample_age_s: 0.25             # ASSUMPTION: master/slave samples older at arrival are stale (as the slave's max_command_age_s)
-  status_rate_hz: 10
-
-slave_station:
-  rate_hz: 100
-  ik:
-    method: dls                      # eq 4.11, iterated per cycle
-    # The seed's 3.5 (chapter 6.2, used by the titan_dls_* scenarios) damps every direction of
-    # the Titan's Jacobian: ~93 iterations and 540 us per cycle, 28 % of cycles short of the
-    # tolerance (docs/benchmarks.md). 0.05 m converges in one iteration (7 us) and still bounds
-    # the step near singularities; ASSUMPTION chosen for the default deployment.
-    damping: 0.05
-    max_iterations: 100
-  command_timeout_s: 0.25            # ASSUMPTION: 25 missed master samples, then hold (0.1 s held spuriously under load on 2 cores)
-  max_command_age_s: 0.25            # ASSUMPTION: older commands are stale
-  max_resume_jump_m: 0.005           # ASSUMPTION: after a hold, refuse targets farther than 5 mm
-  driver: sim
-  time_constant_s: 0.03              # ASSUMPTION: hydraulic joint servo lag
-  status_rate_hz: 10

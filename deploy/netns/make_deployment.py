@@ -1,31 +1,21 @@
 #!/usr/bin/python3
 """Writes a per-run deployment file for deploy/netns/run.sh.
 
-Reads a deployment file (config/deployments/netns_*.yaml), makes every path in it absolute (the
-copy lives in the run folder, far from the files it names), and sets the discovery profiles file
-and, optionally, the transport.impairment section of one station's
-participant. The result is plain YAML (comments are not kept).
+The file is built on a deployment file (config/deployments/netns_*.yaml, `base:` with its
+absolute path, docs/parameters.md) and changes only the discovery profiles file and,
+optionally, the transport.impairment section of one station's participant.
 
     make_deployment.py BASE OUT [--profiles-file F] [--open]
                        [--delay-ms D --jitter-ms J --loss-pct P --seed S]
 
-transport.security.pki_dir is made absolute too; --open replaces the security section with
-'open' (no DDS Security: for the discovery-server runs, which Fast DDS 2.9 cannot secure).
+--open replaces the security section with 'open' (no DDS Security: for the discovery-server
+runs, which Fast DDS 2.9 cannot secure).
 """
 import argparse
 import os
 import sys
 
 import yaml
-
-# Keys whose values are paths relative to the deployment file (docs of each section).
-PATH_KEYS = [
-    ("transport", "profiles_file"),
-    ("robots", "master"),
-    ("robots", "slave"),
-    ("master_station", "constraints"),
-    ("master_station", "replay_file"),
-]
 
 
 def main() -> int:
@@ -40,24 +30,14 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=1)
     args = parser.parse_args()
 
-    with open(args.base, encoding="utf-8") as f:
-        doc = yaml.safe_load(f)
-    base_dir = os.path.dirname(os.path.abspath(args.base))
-    for section, key in PATH_KEYS:
-        value = doc.get(section, {}).get(key)
-        if isinstance(value, str) and value and not os.path.isabs(value):
-            doc[section][key] = os.path.normpath(os.path.join(base_dir, value))
-    security = doc.get("transport", {}).get("security")
-    if isinstance(security, dict) and isinstance(security.get("pki_dir"), str) \
-            and not os.path.isabs(security["pki_dir"]):
-        security["pki_dir"] = os.path.normpath(os.path.join(base_dir, security["pki_dir"]))
+    transport = {}
     if args.open:
-        doc["transport"]["security"] = "open"
+        transport["security"] = "open"
     if args.profiles_file:
-        doc["transport"]["profiles_file"] = os.path.abspath(args.profiles_file)
+        transport["profiles_file"] = os.path.abspath(args.profiles_file)
     if args.delay_ms is not None:
         # Keys of teleop::transport::ImpairmentParams (docs/impairment.md).
-        doc["transport"]["impairment"] = {
+        transport["impairment"] = {
             "enabled": True,
             "delay_ms": args.delay_ms,
             "jitter_ms": args.jitter_ms,
@@ -66,8 +46,11 @@ def main() -> int:
             "reorder_pct": 0.0,
             "seed": args.seed,
         }
+    doc = {"base": os.path.abspath(args.base), "description": "per-run file of deploy/netns/run.sh"}
+    if transport:
+        doc["transport"] = transport
     with open(args.out, "w", encoding="utf-8") as f:
-        f.write("# Written by deploy/netns/make_deployment.py from %s\n" % os.path.abspath(args.base))
+        f.write("# Written by deploy/netns/make_deployment.py: %s with these changes\n" % os.path.abspath(args.base))
         yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None)
     return 0
 

@@ -17,10 +17,12 @@ Roles and what each may write and read (deny by default):
   console  writes operator/command; reads status (every partition)
   observer writes nothing; reads every topic (status: every partition)
 """
+import os
 import sys
 from xml.sax.saxutils import escape
 
-import yaml
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import deployment_file  # noqa: E402  (deploy/deployment_file.py: files built on a base)
 
 MASTER_JS = "master/joint_state"
 CART_CMD = "slave/cartesian_command"
@@ -46,9 +48,8 @@ def fail(path, message):
 
 def load(path):
     try:
-        with open(path, encoding="utf-8") as f:
-            root = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
+        root = deployment_file.load(path)
+    except deployment_file.DeploymentError as e:
         fail(path, f"cannot read the deployment: {e}")
     transport = (root or {}).get("transport") if isinstance(root, dict) else None
     if not isinstance(transport, dict):

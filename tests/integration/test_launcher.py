@@ -227,15 +227,13 @@ class SignProtection(unittest.TestCase):
         source = lh.env_path("TELEOP_SOURCE_DIR")
         work = os.path.join(lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs")), "sign")
         os.makedirs(work, exist_ok=True)
-        deployments = os.path.join(source, "config", "deployments")
-        with open(os.path.join(deployments, "local.yaml")) as f:
-            text = f.read()
-        cls.base_encrypts = "protection: encrypt" in text
-        # Relative paths of the copy resolved against the original's folder.
-        text = text.replace("protection: encrypt", "protection: sign").replace(": ../", f": {deployments}/../")
+        base = os.path.join(source, "config", "deployments", "local.yaml")
+        with open(base) as f:
+            cls.base_encrypts = "protection: encrypt" in f.read()
+        # The default deployment with only the protection changed (a file built on it).
         cls.deployment = os.path.join(work, "local_sign.yaml")
         with open(cls.deployment, "w") as f:
-            f.write(text)
+            f.write(f"base: {base}\ntransport:\n  security:\n    protection: sign\n")
         cls.pki = os.path.join(work, "pki")
         subprocess.run([os.path.join(source, "deploy", "security", "make_pki.sh"), cls.pki, "--deployment",
                         cls.deployment], check=True, capture_output=True, timeout=120)

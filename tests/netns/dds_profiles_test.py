@@ -17,7 +17,8 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 
-import yaml
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "deploy"))
+import deployment_file  # noqa: E402  (deploy/deployment_file.py: files built on a base)
 
 NS = {"d": "http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"}
 failures = []
@@ -86,27 +87,29 @@ def main(source):
     check(len(deployments) >= 2, "%d deployment files" % len(deployments))
     for path in deployments:
         name = os.path.relpath(path, source)
-        with open(path, encoding="utf-8") as f:
-            doc = yaml.safe_load(f)
-        base = os.path.dirname(path)
+        host_dir = os.path.dirname(path)
 
-        def resolve(value):
-            # Host files name an install location (/opt/teleop/...), the repository's tree below it.
+        def installed(value):
+            # Host files name an install location (/opt/teleop/...), the repository's tree below it,
             # and /etc/teleop/ the host's own folder of deploy/hosts.
             if value.startswith("/opt/teleop/"):
                 return os.path.join(source, value[len("/opt/teleop/"):])
             if value.startswith("/etc/teleop/"):
-                return os.path.join(base, value[len("/etc/teleop/"):])
-            return value if os.path.isabs(value) else os.path.normpath(os.path.join(base, value))
+                return os.path.join(host_dir, value[len("/etc/teleop/"):])
+            return value
 
-        named = [doc["transport"]["profiles_file"], doc["robots"]["master"], doc["robots"]["slave"],
-                 doc["master_station"]["constraints"]]
-        qos = doc["transport"].get("qos_file")
-        named.append(qos if qos else os.path.join(os.path.dirname(doc["transport"]["profiles_file"]), "qos.xml"))
-        missing = [v for v in named if not os.path.isfile(resolve(v))]
+        def named(*keys):
+            value = deployment_file.resolve(path, keys, installed)
+            return installed(value) if value else value
+
+        profiles_file = named("transport", "profiles_file")
+        files = [profiles_file, named("robots", "master"), named("robots", "slave"),
+                 named("master_station", "constraints"),
+                 named("transport", "qos_file") or os.path.join(os.path.dirname(profiles_file), "qos.xml")]
+        missing = [v for v in files if not v or not os.path.isfile(v)]
         check(not missing, "%s: named files exist %s" % (name, missing or ""))
-        profile = doc["transport"].get("participant_profile", "teleop_participant")
-        profiles_file = resolve(doc["transport"]["profiles_file"])
+        profile = deployment_file.lookup(path, ("transport", "participant_profile"), installed)[0] \
+            or "teleop_participant"
         if os.path.isfile(profiles_file):
             root = ET.parse(profiles_file).getroot()
             found = root.find("d:profiles/d:participant[@profile_name='%s']" % profile, NS) is not None

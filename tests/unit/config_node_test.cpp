@@ -241,10 +241,10 @@ TEST(ConfigNode, MessageFormatIsUnchanged) {
 }
 
 TEST(DeploymentConfigHostile, OverlongFileNamesAreConfigErrors) {
-  const std::string dir = kSourceDir + "/config/deployments";
-  std::ifstream in(dir + "/local.yaml");
+  const std::string dir = kSourceDir + "/tests/data";
+  std::ifstream in(dir + "/minimal_deployment.yaml");  // a whole deployment in one file (no base)
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string wam = "../robots/wam.yaml";
+  const std::string wam = "../../config/robots/wam.yaml";
   text.replace(text.find(wam), wam.size(), std::string(70000, 'w'));
   try {
     (void)config::readDeployment(ConfigNode::loadString(text, dir + "/long_name.yaml"));

@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -23,6 +25,22 @@ std::string location(const std::string& file, int line, int column) {
   return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
 }
 
+std::string readFileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open file");
+  // Read at most one byte more than a config file may have: /dev/zero or a huge file must not
+  // fill the memory before loadString refuses it.
+  std::string text(kMaxConfigFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw ConfigError(path + ": cannot read file (is it a directory?)");
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxConfigFileBytes) {
+    throw ConfigError(path + ":1:1: file is larger than " + std::to_string(kMaxConfigFileBytes) +
+                      " bytes (expected a config file of at most " + std::to_string(kMaxConfigFileBytes) + " bytes)");
+  }
+  return text;
+}
+
 }  // namespace
 
 ConfigNode::ConfigNode(std::unique_ptr<YAML::Node> node, std::string file, std::string key_path, int line,
@@ -34,7 +52,8 @@ ConfigNode::ConfigNode(const ConfigNode& other)
       file_(other.file_),
       key_path_(other.key_path_),
       line_(other.line_),
-      column_(other.column_) {}
+      column_(other.column_),
+      base_(other.base_) {}
 
 ConfigNode& ConfigNode::operator=(const ConfigNode& other) {
   if (this != &other) {
@@ -43,6 +62,7 @@ ConfigNode& ConfigNode::operator=(const ConfigNode& other) {
     key_path_ = other.key_path_;
     line_ = other.line_;
     column_ = other.column_;
+    base_ = other.base_;
   }
   return *this;
 }
@@ -50,6 +70,10 @@ ConfigNode& ConfigNode::operator=(const ConfigNode& other) {
 ConfigNode::~ConfigNode() = default;
 
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& file) {
+  return loadString(text, file, /*allow_base=*/false);
+}
+
+ConfigNode ConfigNode::loadString(const std::string& text, const std::string& file, bool allow_base) {
   if (const std::optional<TextProblem> problem = findTextProblem(text)) {
     throw ConfigError(location(file, problem->line, problem->column) + problem->problem + " (expected " +
                       problem->expected + ")");
@@ -67,23 +91,46 @@ ConfigNode ConfigNode::loadString(const std::string& text, const std::string& fi
     throw ConfigError(file + ":1:1: the file must hold a YAML map of keys (it is empty or not a map)");
   }
   const YAML::Mark mark = root->Mark();
-  return ConfigNode(std::move(root), file, "", mark.line + 1, mark.column + 1);
+  ConfigNode node(std::move(root), file, "", mark.line + 1, mark.column + 1);
+  if (!allow_base && node.sets("base")) node["base"].fail("names a base file in text that is not a file", "no 'base' key");
+  return node;
 }
 
 ConfigNode ConfigNode::loadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  // Read at most one byte more than a config file may have: /dev/zero or a huge file must not
-  // fill the memory before loadString refuses it.
-  std::string text(kMaxConfigFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) throw ConfigError(path + ": cannot read file (is it a directory?)");
-  text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > kMaxConfigFileBytes) {
-    throw ConfigError(path + ":1:1: file is larger than " + std::to_string(kMaxConfigFileBytes) +
-                      " bytes (expected a config file of at most " + std::to_string(kMaxConfigFileBytes) + " bytes)");
+  std::vector<std::string> chain;
+  return loadChain(path, chain);
+}
+
+// `chain`: the files already on the way down from the file the caller named, to refuse loops.
+ConfigNode ConfigNode::loadChain(const std::string& path, std::vector<std::string>& chain) {
+  ConfigNode root = loadString(readFileText(path), path, /*allow_base=*/true);
+  if (!root.sets("base")) return root;
+  const ConfigNode base_key = root["base"];
+  const std::filesystem::path relative(base_key.asString());
+  const std::string base_path = relative.is_absolute()
+                                    ? relative.string()
+                                    : (std::filesystem::path(path).parent_path() / relative).lexically_normal().string();
+  std::error_code ignored;
+  chain.push_back(std::filesystem::weakly_canonical(path, ignored).string());
+  const std::string canonical_base = std::filesystem::weakly_canonical(base_path, ignored).string();
+  if (std::find(chain.begin(), chain.end(), canonical_base) != chain.end()) {
+    base_key.fail("'" + base_path + "' is already in the chain of bases (a loop)", "a chain of base files that ends");
   }
-  return loadString(text, path);
+  if (static_cast<int>(chain.size()) >= kMaxBaseDepth) {
+    base_key.fail("is the " + std::to_string(chain.size() + 1) + "th file of a chain of bases",
+                  "at most " + std::to_string(kMaxBaseDepth) + " files in a chain");
+  }
+  ConfigNode base = [&] {
+    try {
+      return loadChain(base_path, chain);
+    } catch (const ConfigError& e) {
+      // The base's own location comes first in its message; say which file asked for it.
+      throw ConfigError(std::string(e.what()) + " (the base of " + path + ")");
+    }
+  }();
+  root.node_->remove("base");
+  root.base_ = std::make_shared<const ConfigNode>(std::move(base));
+  return root;
 }
 
 std::string ConfigNode::where() const {
@@ -103,25 +150,35 @@ void ConfigNode::fail(const std::string& problem, const std::string& expected) c
 
 // Lookups go through a const YAML::Node: yaml-cpp's non-const operator[] turns a sequence into a
 // map and throws on a scalar.
-bool ConfigNode::has(const std::string& key) const {
+bool ConfigNode::sets(const std::string& key) const {
   const YAML::Node& node = *node_;
-  if (!node.IsMap()) return false;
-  const YAML::Node child = node[key];
-  return child.IsDefined() && !child.IsNull();
+  return node.IsMap() && node[key].IsDefined();
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  if (sets(key)) return !static_cast<const YAML::Node&>(*node_)[key].IsNull();
+  return base_ && base_->has(key);
 }
 
 ConfigNode ConfigNode::operator[](const std::string& key) const {
   const YAML::Node& node = *node_;
   if (!node.IsMap()) fail("is not a map", "a map with key '" + key + "'");
-  const YAML::Node child = node[key];
-  if (!child.IsDefined() || child.IsNull()) {
+  if (!has(key)) {
     ConfigNode where = *this;
     where.key_path_ = childPath(key_path_, key);
     where.fail("missing", "a value for '" + key + "'");
   }
+  if (!sets(key)) return (*base_)[key];
+  const YAML::Node child = node[key];
   const YAML::Mark mark = child.Mark();
-  return ConfigNode(std::make_unique<YAML::Node>(child), file_, childPath(key_path_, key), mark.line + 1,
+  ConfigNode result(std::make_unique<YAML::Node>(child), file_, childPath(key_path_, key), mark.line + 1,
                     mark.column + 1);
+  // A map over a map of the base: the changes of this file to that map.
+  if (child.IsMap() && base_ && base_->has(key)) {
+    ConfigNode base_child = (*base_)[key];
+    if (base_child.node_->IsMap()) result.base_ = std::make_shared<const ConfigNode>(std::move(base_child));
+  }
+  return result;
 }
 
 std::vector<ConfigNode> ConfigNode::elements(size_t min_size, size_t max_size) const {
@@ -174,18 +231,28 @@ void ConfigNode::allowOnlyKeys(const std::vector<std::string>& keys) const {
     if (seen[index]) where.fail("is given twice", "each key once");
     seen[index] = true;
   }
+  if (base_) base_->allowOnlyKeys(keys);
 }
 
 std::vector<std::string> ConfigNode::keys() const {
   if (!node_->IsMap()) fail("is not a map", "a YAML map");
+  // The base's keys in its order, less those this file removes, then this file's new ones.
   std::vector<std::string> result;
+  if (base_) {
+    for (std::string& key : base_->keys()) {
+      if (has(key)) result.push_back(std::move(key));
+    }
+  }
   for (const auto& entry : *node_) {
     if (!entry.first.IsScalar()) {
       const YAML::Mark mark = entry.first.Mark();
       ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, key_path_, mark.line + 1, mark.column + 1);
       where.fail("has a key that is not a plain name", "names");
     }
-    result.push_back(entry.first.Scalar());
+    if (base_ && entry.second.IsNull()) continue;  // removes the base's key
+    if (std::find(result.begin(), result.end(), entry.first.Scalar()) == result.end()) {
+      result.push_back(entry.first.Scalar());
+    }
   }
   return result;
 }

@@ -48,7 +48,7 @@ SecuritySettings readSecurity(const ConfigNode& node) {
   security.open = false;
   r.read("protection", security.protection);
   if (r.has("pki_dir")) {
-    security.pki_dir = resolvePath(node.file(), r.text("pki_dir"));
+    security.pki_dir = resolvePath(node["pki_dir"].file(), r.text("pki_dir"));
   } else {
     try {
       (void)node["pki_dir"];

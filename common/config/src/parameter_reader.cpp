@@ -90,7 +90,7 @@ void ParameterReader::read(const std::string& key, std::string& value) const {
     for (const std::string& choice : p.choices) known = known || choice == text;
     if (!known) value_node.fail("value '" + text + "' is unknown", p.expected());
   } else if (p.type == ParameterType::kFile) {
-    text = resolvePath(node_.file(), text);
+    text = resolvePath(value_node.file(), text);  // against the file that set it (this one or a base)
     // The error_code overload: a name too long for the file system must not throw filesystem_error.
     std::error_code error;
     if (!std::filesystem::is_regular_file(text, error)) {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "number_text.hpp"
+#include "teleop/config/config_node.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/ik/master_ik_params.hpp"
@@ -450,7 +451,15 @@ std::string parameterTableMarkdown() {
       << "Ranges: `[a, b]` includes both ends, `(a, b]` excludes a. Default `-`: the key is optional\n"
       << "and has no default value (see its description); no default: the key is required. Every\n"
       << "error names file, line, key and value: `file:line:col: key 'k': value V is out of range\n"
-      << "(expected a number in [a, b])`.\n";
+      << "(expected a number in [a, b])`.\n\n"
+      << "## Files built on a base\n\n"
+      << "Any of these files may start from another one: a top-level `base: PATH` (relative to the\n"
+      << "file) makes each map of the file a set of changes to the same map of the base file, key by\n"
+      << "key, to any depth. A scalar or a list replaces the base's value, and `key: ~` removes it.\n"
+      << "A value keeps the file that set it: its errors name that file and line, and a relative path\n"
+      << "in it is relative to that file. Chains of up to " << ConfigNode::kMaxBaseDepth
+      << " files; a loop is an error. The deployments of\n"
+      << "config/deployments/ all start from `shared/stations.yaml` and change only what differs.\n";
   std::string file;
   for (const ParameterSection& s : parameterTable()) {
     if (s.file != file) {

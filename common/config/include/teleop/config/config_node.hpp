@@ -15,10 +15,17 @@ namespace teleop::config {
 /// A YAML node that knows where it came from (file, line, key path), so every error it raises
 /// names them. Readers check type, range and finiteness; all failures throw ConfigError.
 /// Set-up only: nothing here belongs in a control loop.
+///
+/// A file may start from another one: a top-level `base: <path>` (relative to the file) makes
+/// every map of the file a set of changes to the same map of the base file, key by key, to any
+/// depth. Scalars and lists replace the base's value; `key: ~` removes it. Each value keeps the
+/// file that set it, so messages and relative paths refer to that file.
 class ConfigNode {
  public:
-  /// Parses a file. Throws ConfigError if it cannot be read or is not valid YAML.
+  /// Parses a file and the chain of files it is based on. Throws ConfigError if one cannot be
+  /// read, is not valid YAML, or the chain loops or is deeper than kMaxBaseDepth.
   static ConfigNode loadFile(const std::string& path);
+  static constexpr int kMaxBaseDepth = 8;
   /// Parses text (for tests); `file` names it in messages.
   static ConfigNode loadString(const std::string& text, const std::string& file);
 
@@ -62,13 +69,19 @@ class ConfigNode {
 
  private:
   ConfigNode(std::unique_ptr<YAML::Node> node, std::string file, std::string key_path, int line, int column);
+  static ConfigNode loadChain(const std::string& path, std::vector<std::string>& chain);
+  static ConfigNode loadString(const std::string& text, const std::string& file, bool allow_base);
   std::string scalarText() const;
+  /// This map sets `key` (to a value, or to ~ to remove the base's value).
+  bool sets(const std::string& key) const;
 
   std::unique_ptr<YAML::Node> node_;
   std::string file_;
   std::string key_path_;
   int line_ = 0;    ///< 1-based
   int column_ = 0;  ///< 1-based
+  /// The same map in the base file (only for maps of a file that has a base).
+  std::shared_ptr<const ConfigNode> base_;
 };
 
 }  // namespace teleop::config
