@@ -49,12 +49,13 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
       master_robot_(config::loadRobotConfig(deployment.master_robot_file)),
       slave_robot_(config::loadRobotConfig(deployment.slave_robot_file)),
       core_(master_robot_.model, slave_robot_.model, coreParams(mapper_config)),
-      estop_(state_dir, station_name),
       participant_(transport_config),
+      // Commands from before this start are the console's history (transient local): the
+      // operator's engage is still in force, a scale still applies, a reset still clears.
+      operator_(participant_, state_dir, station_name,
+                {std::numeric_limits<std::int64_t>::min(), /*disengage_from_any_station=*/true}),
       master_sub_(participant_, transport::topics::kMasterJointState),
       slave_sub_(participant_, transport::topics::kSlaveJointState),
-      operator_sub_(participant_, transport::topics::kOperatorCommand, &station::EstopLatch::onOperatorCommandArrival,
-                    &estop_),
       status_sub_(participant_, transport::topics::kStatus),
       command_pub_(participant_, transport::topics::kSlaveCartesianCommand),
       status_pub_(participant_, station_name, mapper_config.status_rate_hz),
@@ -63,9 +64,9 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
       q_master_(master_robot_.initial_q),
       q_slave_(slave_robot_.initial_q),
       time_origin_ns_(transport::wallClockNs()) {
-  if (estop_.latchedAtStart()) {
+  if (operator_.latchedAtStart()) {
     spdlog::warn("mapper '{}': e-stop latched before this start ({}): no engage until an operator RESET", name_,
-                 estop_.path());
+                 operator_.statePath());
   }
   spdlog::info("mapper '{}': master '{}' -> slave '{}', scale C = {} (translation), {} (rotation), "
                "domain {}, prefix '{}'",
@@ -74,47 +75,22 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
                participant_.config().topic_prefix);
 }
 
-void MapperNode::enterEstop() {
-  core_.estop();
-  if (!estop_.persistEstop()) ++estop_persist_failures_;
-}
-
-void MapperNode::handleOperatorCommands() {
-  if (estop_.takeTrip()) enterEstop();
-  while (operator_sub_.take(operator_msg_)) {
-    const msg::OperatorCommandKind kind = operator_msg_.kind();
+void MapperNode::onCommand(const msg::OperatorCommand& command) {
+  switch (command.kind()) {
+    case msg::OPERATOR_ENGAGE: core_.engage(); break;
     // E-stop and disengage end the operator's engage whichever station they name: the mapper
-    // commands the slave only while the operator wants it to.
-    if (kind == msg::OPERATOR_ESTOP) {
-      enterEstop();
-      continue;
-    }
-    if (kind == msg::OPERATOR_DISENGAGE) {
-      core_.disengage();
-      continue;
-    }
-    // Commands from before this start are the console's history (transient local): the
-    // operator's engage is still in force, a scale still applies, a reset still clears.
-    if (!station::isForStation(operator_msg_, name_, std::numeric_limits<std::int64_t>::min())) continue;
-    switch (kind) {
-      case msg::OPERATOR_ENGAGE: core_.engage(); break;
-      case msg::OPERATOR_RESET:
-        if (core_.estopped() && !estop_.persistReset()) ++estop_persist_failures_;
-        core_.reset();
-        break;
-      case msg::OPERATOR_SET_SCALE:
-        if (core_.setScale(operator_msg_.translation_scale(), operator_msg_.rotation_scale())) {
-          spdlog::info("mapper '{}': scale set to {} / {}", name_, operator_msg_.translation_scale(),
-                       operator_msg_.rotation_scale());
-        } else {
-          spdlog::warn("mapper '{}': set_scale {} / {} refused: outside [{}, {}]", name_,
-                       operator_msg_.translation_scale(), operator_msg_.rotation_scale(), mapping::kScaleMin,
-                       mapping::kScaleMax);
-        }
-        break;
-      case msg::OPERATOR_DISENGAGE:
-      case msg::OPERATOR_ESTOP: break;  // handled above
-    }
+    // commands the slave only while the operator wants it to (OperatorChannel::Options).
+    case msg::OPERATOR_DISENGAGE: core_.disengage(); break;
+    case msg::OPERATOR_SET_SCALE:
+      if (core_.setScale(command.translation_scale(), command.rotation_scale())) {
+        spdlog::info("mapper '{}': scale set to {} / {}", name_, command.translation_scale(), command.rotation_scale());
+      } else {
+        spdlog::warn("mapper '{}': set_scale {} / {} refused: outside [{}, {}]", name_, command.translation_scale(),
+                     command.rotation_scale(), mapping::kScaleMin, mapping::kScaleMax);
+      }
+      break;
+    case msg::OPERATOR_RESET:
+    case msg::OPERATOR_ESTOP: break;  // OperatorChannel calls onReset / onEstop
   }
 }
 
@@ -180,7 +156,7 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
                                  : msg::STATION_IDLE);
   status_pub_.setStream(master_guard_);
   status.unsafe_count(core_.rejectedJumps() + core_.refusedScales());
-  status.dropped_count(operator_sub_.overwrittenCount());
+  status.dropped_count(operator_.overwrittenCount());
   status.foreign_writer_count(master_guard_.counters().second_writer + slave_guard_.counters().second_writer +
                               foreign_status_);
   if (force) {
@@ -188,7 +164,7 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
                           std::to_string(core_.masterTimeouts()) + ", master jumps rejected " +
                           std::to_string(core_.rejectedJumps()) + ", scales refused " +
                           std::to_string(core_.refusedScales());
-    if (estop_persist_failures_ > 0) message += ", E-STOP STATE FILE NOT WRITTEN";
+    if (operator_.persistFailures() > 0) message += ", E-STOP STATE FILE NOT WRITTEN";
     status_pub_.setMessage(message);
   }
   if (status_pub_.publishIfDue(now_wall_ns, force)) master_guard_.resetMaxima();
@@ -201,7 +177,7 @@ int MapperNode::run() {
   while (!station::ShutdownSignal::requested()) {
     master_sub_.waitUntil(std::chrono::steady_clock::now() + kIdleWake);
     const std::int64_t now_wall_ns = transport::wallClockNs();
-    handleOperatorCommands();
+    operator_.poll(*this);
     handleSlaveJointState(now_wall_ns);
     handleSlaveStatus();
     handleMasterJointState(now_wall_ns);
@@ -232,7 +208,7 @@ int MapperNode::run() {
                name_, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
                counters.second_writer, counters.writer_changes, core_.rejectedJumps(), command_sequence_,
                write_failures_, core_.anchors(), core_.masterTimeouts(), foreign_status_,
-               operator_sub_.overwrittenCount());
+               operator_.overwrittenCount());
   return 0;
 }
 

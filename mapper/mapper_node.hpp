@@ -8,7 +8,7 @@
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/StationStatus.h"
-#include "teleop/station/estop_latch.hpp"
+#include "teleop/station/operator_channel.hpp"
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/station/stream_guard.hpp"
 #include "teleop/transport/participant.hpp"
@@ -32,8 +32,11 @@ class MapperNode {
   int run();
 
  private:
-  void handleOperatorCommands();
-  void enterEstop();
+  friend class station::OperatorChannel;  // calls the four reactions below
+  void onEstop() { core_.estop(); }
+  bool estopped() const { return core_.estopped(); }
+  void onReset() { core_.reset(); }
+  void onCommand(const msg::OperatorCommand& command);
   void handleSlaveJointState(std::int64_t now_wall_ns);
   void handleSlaveStatus();
   void handleMasterJointState(std::int64_t now_wall_ns);
@@ -45,12 +48,11 @@ class MapperNode {
   config::RobotConfig master_robot_;
   config::RobotConfig slave_robot_;
   MapperCore core_;
-  station::EstopLatch estop_;
 
   transport::Participant participant_;
+  station::OperatorChannel operator_;
   transport::Subscriber<msg::JointState> master_sub_;
   transport::Subscriber<msg::JointState> slave_sub_;
-  transport::Subscriber<msg::OperatorCommand> operator_sub_;
   transport::Subscriber<msg::StationStatus> status_sub_;
   transport::Publisher<msg::CartesianCommand> command_pub_;
   station::StatusPublisher status_pub_;
@@ -59,7 +61,6 @@ class MapperNode {
 
   msg::JointState master_msg_, slave_msg_;
   transport::SampleOrigin master_origin_, slave_origin_, status_origin_;
-  msg::OperatorCommand operator_msg_;
   msg::StationStatus slave_status_msg_;
   msg::CartesianCommand command_msg_;
   kin::JointVector q_master_, q_slave_;
@@ -67,7 +68,6 @@ class MapperNode {
   std::uint64_t command_sequence_ = 0;
   std::uint64_t write_failures_ = 0;
   std::uint64_t foreign_status_ = 0;
-  std::uint64_t estop_persist_failures_ = 0;
   bool reported_timeout_ = false;
 };
 

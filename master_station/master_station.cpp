@@ -18,45 +18,32 @@ MasterStation::MasterStation(const config::DeploymentConfig& deployment, const c
       joint_count_(robot.model.jointCount()),
       driver_(std::move(driver)),
       exit_at_end_(exit_at_end),
-      estop_(state_dir, station_name),
       participant_(transport_config),
-      operator_sub_(participant_, transport::topics::kOperatorCommand, &station::EstopLatch::onOperatorCommandArrival,
-                    &estop_),
+      started_ns_(transport::wallClockNs()),
+      operator_(participant_, state_dir, station_name, {started_ns_}),
       joint_pub_(participant_, transport::topics::kMasterJointState),
       status_pub_(participant_, station_name, deployment.master.status_rate_hz),
       q_(robot.initial_q),
-      qdot_(kin::JointVector::Zero(robot.initial_q.size())),
-      started_ns_(transport::wallClockNs()) {
+      qdot_(kin::JointVector::Zero(robot.initial_q.size())) {
   joint_msg_.station_id(name_);
   spdlog::info("master '{}': robot '{}' ({} joints), driver {}, {} Hz, domain {}, prefix '{}'", name_,
                robot.model.name(), joint_count_, config_.driver, config_.rate_hz, participant_.config().domain_id,
                participant_.config().topic_prefix);
 }
 
-void MasterStation::enterEstop() {
-  if (!estopped_) spdlog::warn("master '{}': e-stop latched ({})", name_, estop_.path());
+void MasterStation::onEstop() {
+  if (!estopped_) spdlog::warn("master '{}': e-stop latched ({})", name_, operator_.statePath());
   estopped_ = true;
-  if (!estop_.persistEstop()) spdlog::error("master '{}': cannot write {}", name_, estop_.path());
 }
 
-void MasterStation::handleOperatorCommands(std::int64_t now_ns) {
-  if (estop_.takeTrip()) enterEstop();
-  while (operator_sub_.take(operator_msg_)) {
-    if (operator_msg_.kind() == msg::OPERATOR_ESTOP) {
-      enterEstop();  // any e-stop, whichever station it names and however old
-      continue;
-    }
-    if (!station::isForStation(operator_msg_, name_, started_ns_)) continue;
-    if (operator_msg_.kind() == msg::OPERATOR_RESET && estopped_) {
-      estopped_ = false;
-      estop_.persistReset();
-    }
-    // The autonomous (sim) master does not start its motion while e-stopped.
-    if (operator_msg_.kind() == msg::OPERATOR_ENGAGE && !engaged_ && !estopped_) {
-      engaged_ = true;
-      driver_->start(now_ns);
-      spdlog::info("master '{}': engaged, driver started", name_);
-    }
+void MasterStation::onReset() { estopped_ = false; }
+
+void MasterStation::onCommand(const msg::OperatorCommand& command) {
+  // The autonomous (sim) master does not start its motion while e-stopped.
+  if (command.kind() == msg::OPERATOR_ENGAGE && !engaged_ && !estopped_) {
+    engaged_ = true;
+    driver_->start(transport::wallClockNs());
+    spdlog::info("master '{}': engaged, driver started", name_);
   }
 }
 
@@ -66,7 +53,7 @@ int MasterStation::run() {
   status_pub_.publishIfDue(transport::wallClockNs(), true);
   while (loop.waitNext()) {
     const std::int64_t now_ns = transport::wallClockNs();
-    handleOperatorCommands(now_ns);
+    operator_.poll(*this);
     if (driver_->read(now_ns, q_, qdot_)) {
       joint_msg_.sequence_number(++sequence_);
       joint_msg_.source_time_ns(now_ns);  // this sample is the source every later one derives from
@@ -86,8 +73,9 @@ int MasterStation::run() {
       break;
     }
   }
-  spdlog::info("master '{}': stopped after {} cycles ({} overruns), {} samples published, {} write failures", name_,
-               loop.cycles(), loop.overruns(), sequence_, write_failures_);
+  spdlog::info("master '{}': stopped after {} cycles ({} overruns), {} samples published, {} write failures, "
+               "{} e-stop state file failures",
+               name_, loop.cycles(), loop.overruns(), sequence_, write_failures_, operator_.persistFailures());
   return 0;
 }
 

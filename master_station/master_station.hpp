@@ -7,7 +7,7 @@
 #include "teleop/config/robot_config.hpp"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
-#include "teleop/station/estop_latch.hpp"
+#include "teleop/station/operator_channel.hpp"
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
@@ -28,8 +28,11 @@ class MasterStation {
   int run();
 
  private:
-  void handleOperatorCommands(std::int64_t now_ns);
-  void enterEstop();
+  friend class station::OperatorChannel;  // calls the four reactions below
+  void onEstop();
+  bool estopped() const { return estopped_; }
+  void onReset();
+  void onCommand(const msg::OperatorCommand& command);
 
   std::string name_;
   config::MasterStationConfig config_;
@@ -39,16 +42,14 @@ class MasterStation {
   bool engaged_ = false;
   bool estopped_ = false;
 
-  station::EstopLatch estop_;
   transport::Participant participant_;
-  transport::Subscriber<msg::OperatorCommand> operator_sub_;
+  std::int64_t started_ns_;
+  station::OperatorChannel operator_;
   transport::Publisher<msg::JointState> joint_pub_;
   station::StatusPublisher status_pub_;
 
-  msg::OperatorCommand operator_msg_;
   msg::JointState joint_msg_;
   kin::JointVector q_, qdot_;
-  std::int64_t started_ns_;
   std::uint64_t sequence_ = 0;
   std::uint64_t write_failures_ = 0;
 };

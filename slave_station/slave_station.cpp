@@ -53,23 +53,21 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
                   : std::make_unique<SimSlaveDriver>(robot_.model, robot_.initial_q, slave_config.time_constant_s)),
       controller_(robot_.model, slave_config, robot_.initial_q),
       measured_data_(robot_.model),
-      estop_(state_dir, station_name),
       participant_(transport_config),
+      started_wall_ns_(transport::wallClockNs()),
       command_sub_(participant_, transport::topics::kSlaveCartesianCommand),
-      operator_sub_(participant_, transport::topics::kOperatorCommand, &station::EstopLatch::onOperatorCommandArrival,
-                    &estop_),
+      operator_(participant_, state_dir, station_name, {started_wall_ns_}),
       joint_pub_(participant_, transport::topics::kSlaveJointState),
       status_pub_(participant_, station_name, slave_config.status_rate_hz),
       command_guard_(station::StreamGuardParams{slave_config.max_command_age.count(), slave_config.max_clock_skew.count(),
                                                 slave_config.command_timeout.count()}),
       q_setpoint_(robot_.initial_q),
       q_measured_(robot_.initial_q),
-      qdot_measured_(kin::JointVector::Zero(robot_.initial_q.size())),
-      started_wall_ns_(transport::wallClockNs()) {
+      qdot_measured_(kin::JointVector::Zero(robot_.initial_q.size())) {
   joint_msg_.station_id(name_);
-  if (estop_.latchedAtStart()) {
+  if (operator_.latchedAtStart()) {
     spdlog::warn("slave '{}': e-stop latched before this start ({}): estopped until an operator RESET", name_,
-                 estop_.path());
+                 operator_.statePath());
   }
   spdlog::info("slave '{}': robot '{}' ({} joints), IK {} (damping {}), {} Hz, command timeout {} s, domain {}, prefix '{}'",
                name_, robot_.model.name(), robot_.model.jointCount(), ik::toString(config_.ik.method),
@@ -79,30 +77,13 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
 
 SlaveStation::~SlaveStation() = default;
 
-void SlaveStation::enterEstop() {
-  controller_.estop(q_measured_);
-  if (!estop_.persistEstop()) ++estop_persist_failures_;
-}
-
-void SlaveStation::handleOperatorCommands() {
-  // The latch was set on the reception thread: no queue can hold an e-stop back or drop it.
-  if (estop_.takeTrip()) enterEstop();
-  while (operator_sub_.take(operator_msg_)) {
-    if (operator_msg_.kind() == msg::OPERATOR_ESTOP) {
-      enterEstop();  // any e-stop, whichever station it names and however old
-      continue;
-    }
-    if (!station::isForStation(operator_msg_, name_, started_wall_ns_)) continue;
-    switch (operator_msg_.kind()) {
-      case msg::OPERATOR_ENGAGE: controller_.engage(); break;
-      case msg::OPERATOR_DISENGAGE: controller_.disengage(); break;
-      case msg::OPERATOR_RESET:
-        if (controller_.state() == SlaveState::kEstopped && !estop_.persistReset()) ++estop_persist_failures_;
-        controller_.reset();
-        break;
-      case msg::OPERATOR_ESTOP:
-      case msg::OPERATOR_SET_SCALE: break;  // scaling is the mapper's
-    }
+void SlaveStation::onCommand(const msg::OperatorCommand& command) {
+  switch (command.kind()) {
+    case msg::OPERATOR_ENGAGE: controller_.engage(); break;
+    case msg::OPERATOR_DISENGAGE: controller_.disengage(); break;
+    case msg::OPERATOR_RESET:
+    case msg::OPERATOR_ESTOP: break;  // OperatorChannel calls onReset / onEstop
+    case msg::OPERATOR_SET_SCALE: break;  // scaling is the mapper's
   }
 }
 
@@ -154,14 +135,14 @@ void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
   status.tracking_error_m((controller_.target().translation() - measured_data_.base_T_ee().translation()).norm());
   status_pub_.setStream(command_guard_);
   status.unsafe_count(controller_.unsafeCommands());
-  status.dropped_count(operator_sub_.overwrittenCount());
+  status.dropped_count(operator_.overwrittenCount());
   status.hold_reason(controller_.state() == SlaveState::kHolding ? toString(controller_.holdReason()) : "");
   if (force) {
     std::string message = std::string("state ") + toString(controller_.state());
     if (controller_.state() == SlaveState::kHolding) message += " (" + std::string(toString(controller_.holdReason())) + ")";
     message += ", refused jumps " + std::to_string(controller_.refusedJumps()) + ", unsafe commands " +
                std::to_string(controller_.unsafeCommands()) + ", timeouts " + std::to_string(controller_.timeouts());
-    if (estop_persist_failures_ > 0) message += ", E-STOP STATE FILE NOT WRITTEN";
+    if (operator_.persistFailures() > 0) message += ", E-STOP STATE FILE NOT WRITTEN";
     status_pub_.setMessage(message);
   }
   if (status_pub_.publishIfDue(now_wall_ns, force)) command_guard_.resetMaxima();
@@ -191,7 +172,7 @@ int SlaveStation::run() {
     auto now = Clock::now();
     if (!arrived && now < next_tick) continue;
     const bool early = now < next_tick;
-    handleOperatorCommands();
+    operator_.poll(*this);
     // An early cycle runs only for an accepted command: samples that are all refused (a second
     // writer's flood, stale or future-dated ones) are counted but start no cycle.
     bool accepted = handleCartesianCommands(transport::wallClockNs());
@@ -200,7 +181,7 @@ int SlaveStation::run() {
       // The rate ceiling: wait, then take what arrived meanwhile too (the newest wins).
       std::this_thread::sleep_until(last_cycle + min_cycle);
       now = Clock::now();
-      handleOperatorCommands();
+      operator_.poll(*this);
       accepted = handleCartesianCommands(transport::wallClockNs()) || accepted;
     }
     last_cycle = now;
@@ -231,7 +212,7 @@ int SlaveStation::run() {
                name_, cycles, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
                counters.second_writer, counters.writer_changes, controller_.refusedJumps(),
                controller_.unsafeCommands(), controller_.timeouts(), controller_.velocityLimitedCycles(),
-               joint_write_failures_, operator_sub_.overwrittenCount());
+               joint_write_failures_, operator_.overwrittenCount());
   return 0;
 }
 

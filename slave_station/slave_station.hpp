@@ -10,7 +10,7 @@
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
-#include "teleop/station/estop_latch.hpp"
+#include "teleop/station/operator_channel.hpp"
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/station/stream_guard.hpp"
 #include "teleop/transport/participant.hpp"
@@ -33,8 +33,11 @@ class SlaveStation {
   int run();
 
  private:
-  void handleOperatorCommands();
-  void enterEstop();
+  friend class station::OperatorChannel;  // calls the four reactions below
+  void onEstop() { controller_.estop(q_measured_); }
+  bool estopped() const { return controller_.state() == SlaveState::kEstopped; }
+  void onReset() { controller_.reset(); }
+  void onCommand(const msg::OperatorCommand& command);
   /// Takes every command waiting; each is judged and counted, the newest accepted one wins.
   /// True if one was accepted by the stream guard.
   bool handleCartesianCommands(std::int64_t now_wall_ns);
@@ -48,24 +51,21 @@ class SlaveStation {
   SlaveController controller_;
   kin::ChainData measured_data_;
 
-  station::EstopLatch estop_;
   transport::Participant participant_;
+  std::int64_t started_wall_ns_;
   transport::Subscriber<msg::CartesianCommand> command_sub_;
-  transport::Subscriber<msg::OperatorCommand> operator_sub_;
+  station::OperatorChannel operator_;
   transport::Publisher<msg::JointState> joint_pub_;
   station::StatusPublisher status_pub_;
   station::StreamGuard command_guard_;
 
   msg::CartesianCommand command_msg_;
   transport::SampleOrigin command_origin_;
-  msg::OperatorCommand operator_msg_;
   msg::JointState joint_msg_;
   kin::JointVector q_setpoint_, q_measured_, qdot_measured_;
-  std::int64_t started_wall_ns_;
   std::int64_t last_source_time_ns_ = 0;
   std::uint64_t joint_sequence_ = 0;
   std::uint64_t joint_write_failures_ = 0;
-  std::uint64_t estop_persist_failures_ = 0;
   SlaveState reported_state_ = SlaveState::kIdle;
 };
 
