@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 
+#include "teleop/config/duration.hpp"
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/station/operator_command_filter.hpp"
 #include "teleop/station/shutdown_signal.hpp"
@@ -128,7 +129,7 @@ void MapperNode::handleMasterJointState(std::int64_t now_wall_ns) {
         master_guard_.check({master_msg_.sequence_number(), master_msg_.source_time_ns(), master_msg_.publish_time_ns()},
                             master_origin_, now_wall_ns, valid);
     if (!station::isAccepted(verdict)) continue;
-    const double time_s = static_cast<double>(master_msg_.source_time_ns() - time_origin_ns_) * 1e-9;
+    const double time_s = config::secondsBetween(time_origin_ns_, master_msg_.source_time_ns());
     mapping::MappingOutput output;
     const MasterOutcome outcome =
         core_.onMasterSample(q_master_, master_msg_.publish_time_ns(), time_s, master_origin_.arrival_mono_ns,

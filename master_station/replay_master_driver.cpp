@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "teleop/config/duration.hpp"
 #include "teleop/config/config_error.hpp"
 
 namespace teleop::master {
@@ -90,7 +91,7 @@ bool ReplayMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::Joi
   }
   q = positions_[index_];
   if (index_ > 0 && started_ && !finished_) {
-    const double dt = static_cast<double>(times_ns_[index_] - times_ns_[index_ - 1]) * 1e-9;
+    const double dt = config::secondsBetween(times_ns_[index_ - 1], times_ns_[index_]);
     qdot = (positions_[index_] - positions_[index_ - 1]) / dt;
   } else {
     qdot = kin::JointVector::Zero(q.size());

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "teleop/config/duration.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/kinematics/joint_step.hpp"
 
@@ -170,7 +171,7 @@ CommandOutcome SlaveController::onCommand(const kin::Transform& base_T_target, b
 void SlaveController::update(std::int64_t now_mono_ns, kin::JointVector& q_setpoint) {
   // Real elapsed time since the previous set-point: no lower bound (a flood of cycles gets
   // proportionally small steps); the upper bound only shortens the step after a stall.
-  last_dt_s_ = updated_once_ ? std::clamp(static_cast<double>(now_mono_ns - last_update_mono_ns_) * 1e-9, 0.0, max_dt_s_)
+  last_dt_s_ = updated_once_ ? std::clamp(config::secondsBetween(last_update_mono_ns_, now_mono_ns), 0.0, max_dt_s_)
                              : 0.0;
   last_update_mono_ns_ = now_mono_ns;
   updated_once_ = true;

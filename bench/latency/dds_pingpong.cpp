@@ -27,6 +27,7 @@
 #include <fstream>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -37,6 +38,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "latency_stats.hpp"
+#include "teleop/station/command_line.hpp"
 #include "teleop/station/rate_loop.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/transport/participant.hpp"
@@ -342,11 +344,7 @@ int main(int argc, char** argv) {
   app.add_option("--participant-profile", o.participant_profile, "participant profile in that file")
       ->capture_default_str();
   app.add_option("--out", o.out, "JSON result file (orchestrator); role result file (internal)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
   ShutdownSignal::install();
   try {
     if (o.role == "source") return runSource(o);

@@ -13,10 +13,12 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "latency_stats.hpp"
 #include "teleop/config/deployment_config.hpp"
+#include "teleop/station/command_line.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/participant.hpp"
@@ -52,11 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "JSON result file")->required();
   app.add_option("--expected-s", expected_s, "longest run, to size the buffers")->capture_default_str();
   app.add_option("--rate-hz", rate_hz, "slave sample rate, to size the buffers")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
   teleop::station::ShutdownSignal::install();
   try {
     const auto expected = static_cast<std::size_t>(expected_s * rate_hz) + 1024;

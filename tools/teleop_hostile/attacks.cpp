@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "teleop/config/duration.hpp"
 #include "teleop/transport/topics.hpp"
 
 namespace teleop::hostile {
@@ -134,7 +135,7 @@ int futureTimestamps(HostileParticipant& p, const AttackOptions& o) {
   kin::Transform ee;
   if (!slavePose(p, ee)) return 1;
   return commandStream(p, o, "future", ee.translation() + o.distance_m * unit(o.direction),
-                       Eigen::Quaterniond(ee.linear()), static_cast<std::int64_t>(o.future_s * 1e9));
+                       Eigen::Quaterniond(ee.linear()), config::secondsToDuration(o.future_s).count());
 }
 
 int commandFlood(HostileParticipant& p, const AttackOptions& o) {

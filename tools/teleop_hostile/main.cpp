@@ -8,11 +8,13 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "attacks.hpp"
 #include "hostile_participant.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
+#include "teleop/station/command_line.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 
 namespace {
@@ -127,11 +129,7 @@ int main(int argc, char** argv) {
   stream_options(nan, 0.2);
   runs["nan-target"] = [&](auto& p, auto&) { return nanTarget(p, o); };
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
   // Per-attack defaults that differ from the shared options' defaults.
   CLI::App* chosen = app.get_subcommands().front();
   const std::string attack = chosen->get_name();

@@ -24,6 +24,7 @@
 #include "shm_cleanup.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/scenario_config.hpp"
+#include "teleop/station/command_line.hpp"
 #include "teleop/station/operator_console.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
@@ -548,11 +549,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 5));
   app.add_flag("!--no-engage", options.engage, "do not engage at the start (use --at T=engage)");
   teleop::station::addTransportOptions(app, options.overrides);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
   teleop::station::ShutdownSignal::install();
   try {
     int code = 0;

@@ -20,6 +20,7 @@
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/config/scenario_config.hpp"
+#include "teleop/station/command_line.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
@@ -203,11 +204,7 @@ int main(int argc, char** argv) {
   app.add_flag("--paused", options.paused, "replay: start paused at t = 0");
   app.add_flag("--print-robots", options.print_robots, "print what GET /robots serves and exit");
   teleop::station::addTransportOptions(app, options.overrides);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
   teleop::station::ShutdownSignal::install();
   try {
     return run(options);

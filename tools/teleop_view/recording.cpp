@@ -7,6 +7,8 @@
 
 #include "csv_table.hpp"
 
+#include "teleop/config/duration.hpp"
+
 namespace teleop::view {
 namespace {
 
@@ -64,7 +66,7 @@ Recording::Recording(const std::string& dir, int master_joints, int slave_joints
     first = last = 0;
   }
   start_ns_ = first;
-  duration_s_ = static_cast<double>(last - first) * 1e-9;
+  duration_s_ = config::secondsBetween(first, last);
 }
 
 void Recording::loadJoints(const std::string& file, int joints, bool slave, Stream<JointSample>& out) {
@@ -187,7 +189,7 @@ ViewFrame Recording::frameAt(double t_s) const {
   f.mode = "replay";
   f.t_s = t_s;
   f.duration_s = duration_s_;
-  const std::int64_t t = start_ns_ + static_cast<std::int64_t>(t_s * 1e9);
+  const std::int64_t t = start_ns_ + config::secondsToDuration(t_s).count();
   if (const long i = lastAtOrBefore(master_.t_ns, t); i >= 0) {
     f.master = master_.rows[static_cast<std::size_t>(i)];
     f.lost.master = master_.lost[static_cast<std::size_t>(i)];
@@ -212,7 +214,7 @@ ViewFrame Recording::frameAt(double t_s) const {
 }
 
 nlohmann::json Recording::pathsJson() const {
-  auto seconds = [&](std::int64_t t) { return static_cast<double>(t - start_ns_) * 1e-9; };
+  auto seconds = [&](std::int64_t t) { return config::secondsBetween(start_ns_, t); };
   nlohmann::json desired = nlohmann::json::array(), actual = nlohmann::json::array(),
                  commanded = nlohmann::json::array();
   for (std::size_t i = 0; i < desired_.rows.size(); ++i) {
@@ -231,7 +233,7 @@ nlohmann::json Recording::jointsJson() const {
   auto rows = [&](const Stream<JointSample>& s) {
     nlohmann::json out = nlohmann::json::array();
     for (std::size_t i = 0; i < s.rows.size(); ++i) {
-      nlohmann::json row = {static_cast<double>(s.t_ns[i] - start_ns_) * 1e-9};
+      nlohmann::json row = {config::secondsBetween(start_ns_, s.t_ns[i])};
       for (double q : s.rows[i].q) row.push_back(q);
       out.push_back(row);
     }

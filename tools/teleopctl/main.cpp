@@ -6,11 +6,13 @@
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "teleop/config/parameter_table.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/mapping/mapping_params.hpp"
+#include "teleop/station/command_line.hpp"
 #include "teleop/station/station_name.hpp"
 #include "teleop/station/operator_console.hpp"
 #include "teleop/station/transport_config_reader.hpp"
@@ -107,11 +109,7 @@ int main(int argc, char** argv) {
   status->add_option("--watch", watch_s, "keep printing for this many seconds")->check(CLI::Range(0.0, 86400.0));
   status->add_flag("--json", as_json, "print JSON instead of a table");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
 
   try {
     const auto deployment = teleop::config::loadDeployment(deployment_file);

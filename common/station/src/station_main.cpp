@@ -1,8 +1,10 @@
 #include "teleop/station/station_main.hpp"
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <spdlog/spdlog.h>
 
+#include "teleop/station/command_line.hpp"
 #include "teleop/station/estop_latch.hpp"
 #include "teleop/station/logging.hpp"
 #include "teleop/station/station_name.hpp"
@@ -29,11 +31,7 @@ void addStationOptions(CLI::App& app, StationOptions& options, const std::string
 
 int runStation(CLI::App& app, int argc, char** argv, const std::string& process, const StationOptions& options,
                const std::function<int(const config::DeploymentConfig&, const transport::TransportConfig&)>& body) {
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
   initLogging(process);
   ShutdownSignal::install();
   try {

@@ -1,3 +1,4 @@
+#include "teleop/config/duration.hpp"
 #include "teleop/station/status_publisher.hpp"
 
 #include "teleop/transport/topics.hpp"
@@ -5,7 +6,7 @@
 namespace teleop::station {
 
 StatusPublisher::StatusPublisher(transport::Participant& participant, const std::string& station_name, double rate_hz)
-    : publisher_(participant, transport::topics::kStatus), period_ns_(static_cast<std::int64_t>(1e9 / rate_hz)) {
+    : publisher_(participant, transport::topics::kStatus), period_ns_(config::secondsToDuration(1.0 / rate_hz).count()) {
   status_.station_name(station_name.substr(0, 32));
   status_.state(msg::STATION_STARTING);
   status_.solver_status(msg::SOLVER_NONE);

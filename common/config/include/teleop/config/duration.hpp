@@ -16,4 +16,9 @@ inline std::chrono::nanoseconds secondsToDuration(double seconds) {
 /// A duration in seconds (for logs and arithmetic in seconds). Real-time safe.
 inline double toSeconds(std::chrono::nanoseconds d) { return std::chrono::duration<double>(d).count(); }
 
+/// The time from one nanosecond time stamp to another, in seconds. Real-time safe.
+inline double secondsBetween(std::int64_t from_ns, std::int64_t to_ns) {
+  return toSeconds(std::chrono::nanoseconds(to_ns - from_ns));
+}
+
 }  // namespace teleop::config
