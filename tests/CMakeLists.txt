@@ -37,6 +37,9 @@ add_subdirectory(hostile)
 add_test(NAME report_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
 set_tests_properties(report_analysis PROPERTIES TIMEOUT 300 LABELS report
                      ENVIRONMENT TELEOP_REPORT_EXE=${CMAKE_BINARY_DIR}/bin/teleop-report)
+# The one Python percentile rule (the C++ one: tests/unit/percentile_test.cpp).
+add_test(NAME report_percentile COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_percentile.py)
+set_tests_properties(report_percentile PROPERTIES LABELS report)
 
 # Network-namespace tests (root only; skipped otherwise): tests/netns/CMakeLists.txt.
 add_subdirectory(netns)

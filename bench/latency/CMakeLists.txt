@@ -39,7 +39,7 @@ find_package(CLI11 REQUIRED)
 
 add_library(teleop_latency_stats STATIC latency_stats.cpp)
 target_include_directories(teleop_latency_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(teleop_latency_stats PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(teleop_latency_stats PUBLIC nlohmann_json::nlohmann_json teleop::station)
 
 add_executable(teleop_dds_pingpong dds_pingpong.cpp)
 target_link_libraries(teleop_dds_pingpong PRIVATE teleop_latency_stats teleop::station teleop::transport

@@ -14,25 +14,18 @@
 import argparse
 import csv
 import json
-import math
 import os
 import sys
 
-
-def pct(values, p):
-    """Nearest-rank percentile, as the C++ tools compute it."""
-    if not values:
-        return None
-    v = sorted(values)
-    k = max(1, min(len(v), math.ceil(p * len(v))))
-    return v[k - 1]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "tools", "report"))
+from recording_report.percentile import percentile  # noqa: E402
 
 
 def summary_us(values_ns):
     if not values_ns:
         return {"count": 0, "p50_us": None, "p90_us": None, "p99_us": None, "max_us": None, "mean_us": None}
-    return {"count": len(values_ns), "p50_us": pct(values_ns, 0.5) / 1e3, "p90_us": pct(values_ns, 0.9) / 1e3,
-            "p99_us": pct(values_ns, 0.99) / 1e3, "max_us": max(values_ns) / 1e3,
+    return {"count": len(values_ns), "p50_us": percentile(values_ns, 0.5) / 1e3,
+            "p90_us": percentile(values_ns, 0.9) / 1e3, "p99_us": percentile(values_ns, 0.99) / 1e3, "max_us": max(values_ns) / 1e3,
             "mean_us": sum(values_ns) / len(values_ns) / 1e3}
 
 

@@ -1,8 +1,9 @@
 #include "latency_stats.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
+
+#include "teleop/station/percentile.hpp"
 
 namespace teleop::bench {
 
@@ -11,11 +12,8 @@ LatencySummary summarize(std::vector<std::int64_t>& latencies_ns) {
   if (latencies_ns.empty()) return summary;
   std::sort(latencies_ns.begin(), latencies_ns.end());
   const std::size_t n = latencies_ns.size();
-  // Nearest rank: the smallest value with at least p*n values at or below it.
-  auto rank = [&](double p) {
-    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
-    return static_cast<double>(latencies_ns[std::clamp<std::size_t>(k, 1, n) - 1]) * 1e-3;
-  };
+  // The project's one percentile rule (linear interpolation between the closest ranks).
+  auto rank = [&](double p) { return teleop::station::percentileOfSorted(latencies_ns, p) * 1e-3; };
   summary.count = n;
   summary.p50_us = rank(0.50);
   summary.p90_us = rank(0.90);

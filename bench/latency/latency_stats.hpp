@@ -15,7 +15,8 @@ struct LatencySummary {
   double mean_us = 0.0;
 };
 
-/// Nearest-rank percentiles of `latencies_ns` (sorted in place). All zero when empty.
+/// Percentiles of `latencies_ns` (sorted in place) by the project's one rule
+/// (teleop/station/percentile.hpp: linear interpolation between the closest ranks). All zero when empty.
 LatencySummary summarize(std::vector<std::int64_t>& latencies_ns);
 
 /// `{"count": .., "p50_us": .., "p90_us": .., "p99_us": .., "max_us": .., "mean_us": ..}`.

@@ -43,6 +43,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 
 import launch_harness as lh  # noqa: E402
+from recording_report.percentile import percentile  # noqa: E402
 
 EE_STEP_BOUND_M = 0.0015 + 1e-5
 JLA_LIMIT_DEG = -30.0
@@ -165,7 +166,7 @@ class TitanKinematic(JvlcCase):
         errors = [np.linalg.norm(np.array([x, y, z]) - np.array(target[int(s)]))
                   for s, x, y, z in zip(slave["source_t_ns"], slave["x"], slave["y"], slave["z"]) if int(s) in target]
         self.assertGreater(len(errors), 300)
-        p99 = float(np.percentile(errors, 99))
+        p99 = percentile(errors, 0.99)
         self.assertLessEqual(p99, TITAN_KINEMATIC_BOUND_M, f"99th percentile Titan error {p99 * 1e3:.2f} mm")
 
 

@@ -25,6 +25,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools", "report"))
 import synthetic_recording as syn  # noqa: E402
 from recording_report.analysis import analyse, point_to_polyline_distance, seq_stats  # noqa: E402
 from recording_report.csv_table import RecordingError  # noqa: E402
+from recording_report.percentile import percentile  # noqa: E402
 from recording_report.recording import load_recording  # noqa: E402
 
 DT_S = syn.DT_NS * 1e-9
@@ -39,15 +40,6 @@ def run_cli(*args, exe=None):
 def rms(values):
     values = list(values)
     return math.sqrt(sum(v * v for v in values) / len(values))
-
-
-def percentile_linear(values, p):
-    """The linear-interpolation percentile, written out (numpy's default definition)."""
-    s = sorted(values)
-    rank = p / 100.0 * (len(s) - 1)
-    lo = int(math.floor(rank))
-    hi = min(lo + 1, len(s) - 1)
-    return s[lo] + (rank - lo) * (s[hi] - s[lo])
 
 
 class Folder(unittest.TestCase):
@@ -150,8 +142,8 @@ class KnownErrors(Folder):
         values_ms = [self.m.e2e_ns[j] * 1e-6 for j in self.m.latency_rows]
         lat = self.s["latency"]
         self.assertEqual(lat["samples"], len(values_ms))
-        self.assertAlmostEqual(lat["p50_ms"], percentile_linear(values_ms, 50), places=9)
-        self.assertAlmostEqual(lat["p99_ms"], percentile_linear(values_ms, 99), places=9)
+        self.assertAlmostEqual(lat["p50_ms"], percentile(values_ms, 0.50), places=9)
+        self.assertAlmostEqual(lat["p99_ms"], percentile(values_ms, 0.99), places=9)
         self.assertAlmostEqual(lat["max_ms"], max(values_ms), places=9)
         c = self.s["counts"]
         self.assertEqual(c["master_samples"], syn.N - len(syn.LOST_MASTER))

@@ -2,6 +2,7 @@
 import numpy as np
 
 from .csv_table import RecordingError
+from .percentile import percentile
 
 XYZ = ["x", "y", "z"]
 QUAT = ["qw", "qx", "qy", "qz"]
@@ -380,9 +381,9 @@ class Analysis:
         if np.any(e2e_ms < 0):
             self.warnings.append("latency.csv: negative e2e_ns (clocks of the hosts disagree)")
         return {"available": True, "samples": int(len(e2e_ms)),
-                "p50_ms": float(np.percentile(e2e_ms, 50)),
-                "p90_ms": float(np.percentile(e2e_ms, 90)),
-                "p99_ms": float(np.percentile(e2e_ms, 99)),
+                "p50_ms": percentile(e2e_ms, 0.50),
+                "p90_ms": percentile(e2e_ms, 0.90),
+                "p99_ms": percentile(e2e_ms, 0.99),
                 "max_ms": float(np.max(e2e_ms)), "min_ms": float(np.min(e2e_ms)),
                 "mean_ms": float(np.mean(e2e_ms))}
 
