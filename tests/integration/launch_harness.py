@@ -1,12 +1,13 @@
 """Runs teleop-launch once (three stations as separate processes on a private DDS domain) and
 checks what the run leaves behind: station processes, shared-memory files, logs, exit codes.
+Which processes and shared-memory files are the run's comes from teleop-launch's run record
+(run.json: processes, shm_files; tools/teleop_launch/run_record.py), not from watching /proc.
 
 Used by test_loopback.py. Every run gets its own DDS domain id, so runs in parallel (ctest -j2)
 and other users' runs on the same host do not see each other.
 """
 import json
 import os
-import re
 import signal
 import subprocess
 import sys
@@ -18,22 +19,15 @@ import numpy as np
 HERE = os.path.dirname(os.path.realpath(__file__))
 SOURCE_DIR = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tools", "report"))
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tools", "teleop_launch"))
 
 from recording_report.csv_table import BOOL, INT, FLOAT, STR, read_table  # noqa: E402
+import process_stop  # noqa: E402
+import shm_files  # noqa: E402
+from run_record import STATIONS, RunRecord  # noqa: E402
 
-STATIONS = ("master", "mapper", "slave")
 STATION_EXES = tuple("teleop-" + s for s in STATIONS)
-SHM_DIR = "/dev/shm"
-SHM_PREFIXES = ("fastrtps_", "sem.fastrtps_", "fast_datasharing_")
-# Fast DDS port numbering (RTPS spec defaults, PB = 7400, DG = 250): every port of domain d lies
-# in [PB + DG d, PB + DG (d + 1)), and shared-memory port files are named after the port.
-PORT_BASE, DOMAIN_GAIN = 7400, 250
-PORT_FILE = re.compile(r"^(?:sem\.)?fastrtps_port(\d+)(?:_mutex|_el)?$")
-# Data-sharing file names carry the writer's GUID prefix; octets 4 and 5 of a Fast DDS 2.9 GUID
-# prefix are the low 16 bits of the process id (little endian), octets 6 and 7 are random.
-# Shared-memory segments (fastrtps_<random>) carry no owner: they are attributed by watching the
-# run's processes map them (/proc/PID/maps) while the run goes on.
-GUID_FILE = re.compile(r"^(?:sem\.)?fast_datasharing_((?:[0-9a-f]{2}\.){11}[0-9a-f]{2})_")
+SHM_DIR = shm_files.SHM_DIR
 
 
 def env_path(name, default=None):
@@ -80,30 +74,6 @@ def test_domain_id():
     return (base + int(os.environ.get("TELEOP_TEST_DOMAIN_OFFSET", "0"))) % 233
 
 
-def shm_names():
-    try:
-        return {n for n in os.listdir(SHM_DIR) if n.startswith(SHM_PREFIXES)}
-    except FileNotFoundError:
-        return set()
-
-
-def shm_owner(name, domain_id, pids, mapped=()):
-    """'ours' when the file belongs to this run's domain or processes (or one of them mapped it),
-    'other' when it belongs to another domain or process, 'unknown' otherwise."""
-    if name in mapped:
-        return "ours"
-    match = PORT_FILE.match(name)
-    if match:
-        port = int(match.group(1))
-        return "ours" if (port - PORT_BASE) // DOMAIN_GAIN == domain_id else "other"
-    match = GUID_FILE.match(name)
-    if match:
-        octets = [int(o, 16) for o in match.group(1).split(".")]
-        pid16 = octets[4] | octets[5] << 8
-        return "ours" if pid16 in {p & 0xFFFF for p in pids} else "other"
-    return "unknown"
-
-
 def process_table():
     """{pid: (ppid, argv)} of every process visible now."""
     table = {}
@@ -122,29 +92,8 @@ def process_table():
     return table
 
 
-def shm_mapped_by(pid):
-    """Names of the /dev/shm files the process maps now."""
-    names = set()
-    try:
-        with open(f"/proc/{pid}/maps") as f:
-            for line in f:
-                path = line.rstrip("\n").split(" ", 5)[-1].strip()
-                if path.startswith(SHM_DIR + "/"):
-                    name = path[len(SHM_DIR) + 1:].replace(" (deleted)", "")
-                    if name.startswith(SHM_PREFIXES):
-                        names.add(name)
-    except OSError:
-        pass
-    return names
-
-
 def is_zombie_or_gone(pid):
-    try:
-        with open(f"/proc/{pid}/stat") as f:
-            stat = f.read()
-        return stat[stat.rindex(")") + 2] == "Z"
-    except OSError:
-        return True
+    return not process_stop.alive(pid)
 
 
 def station_processes_of_domain(domain_id):
@@ -177,11 +126,11 @@ class LaunchRun:
         self.timeout_s = timeout_s
         self.returncode = None
         self.stdout = self.stderr = ""
-        self.pids = set()           # every process of this run seen while it ran
-        self.station_pids = {s: set() for s in STATIONS}  # by station, from the executable's name
+        self.record = RunRecord({})  # run.json, read once the launcher returned
+        self.pids = set()           # the launcher and every process it started (run.json)
+        self.station_pids = {s: set() for s in STATIONS}  # by station (run.json's processes)
         self.leftover = []          # (pid, argv) alive after the launcher returned
-        self.new_shm = {}           # name -> "ours" | "other" | "unknown"
-        self.shm_mapped = {}        # pid -> /dev/shm files that process of this run was seen to map
+        self.new_shm = {}           # new /dev/shm file -> "ours" (in run.json's shm_files) | "unknown"
         self.timed_out = False
 
     def command(self):
@@ -201,28 +150,18 @@ class LaunchRun:
         return self
 
     def _run_once(self):
-        self.pids = set()
-        self.station_pids = {s: set() for s in STATIONS}
-        self.shm_mapped = {}
         if os.path.isdir(self.out_dir):
             for entry in os.listdir(self.out_dir):  # a previous run's files must not pass for this one's
                 path = os.path.join(self.out_dir, entry)
                 if os.path.isfile(path):
                     os.remove(path)
         os.makedirs(self.out_dir, exist_ok=True)
-        shm_before = shm_names()
+        shm_before = shm_files.names()
         stdout_path, stderr_path = (os.path.join(self.out_dir, f"launch.{s}") for s in ("stdout", "stderr"))
         with open(stdout_path, "w") as out, open(stderr_path, "w") as err:
             proc = subprocess.Popen(self.command(), stdout=out, stderr=err)
-            self.pids.add(proc.pid)
             deadline = time.monotonic() + self.timeout_s
-            next_maps = time.monotonic()
             while proc.poll() is None:
-                self._collect_descendants()
-                if time.monotonic() >= next_maps:
-                    next_maps += 0.25
-                    for pid in self.pids:
-                        self.shm_mapped.setdefault(pid, set()).update(shm_mapped_by(pid))
                 if time.monotonic() > deadline:
                     self.timed_out = True
                     self._terminate(proc)
@@ -234,60 +173,30 @@ class LaunchRun:
         with open(stderr_path) as f:
             self.stderr = f.read()
         time.sleep(0.2)  # let the kernel reap and unlink
+        self.record = RunRecord.load(self.out_dir)
+        self.pids = {proc.pid} | self.record.pids()
+        self.station_pids = self.record.station_pids()
         self.leftover = [(pid, argv) for pid, argv in station_processes_of_domain(self.domain_id)]
         for pid, (_, argv) in process_table().items():
-            if pid in self.pids and not is_zombie_or_gone(pid) and argv and \
-                    os.path.basename(argv[0]).startswith("teleop-") and pid not in dict(self.leftover):
+            if pid in self.pids and not is_zombie_or_gone(pid) and argv and pid not in dict(self.leftover):
                 self.leftover.append((pid, " ".join(argv)))
-        mapped = set().union(*self.shm_mapped.values()) if self.shm_mapped else set()
-        self.new_shm = {n: shm_owner(n, self.domain_id, self.pids, mapped)
-                        for n in sorted(shm_names() - shm_before)}
+        ours = self.record.shm_files()
+        self.new_shm = {n: "ours" if n in ours else "unknown" for n in sorted(shm_files.names() - shm_before)}
         return self
 
     def files_of(self, stations):
-        """New /dev/shm files of this run that the given stations mapped or that carry their pid."""
-        pids = set().union(*(self.station_pids[s] for s in stations)) if stations else set()
-        mapped = set().union(*(self.shm_mapped.get(p, set()) for p in pids)) if pids else set()
-        # A port's lock file and named mutex go with the port segment the station mapped.
-        mapped |= {f"sem.{n}_mutex" for n in mapped} | {f"{n}_el" for n in mapped}
-        return {n for n, owner in self.new_shm.items()
-                if owner == "ours" and (n in mapped or shm_owner(n, -1, pids) == "ours")}
+        """New /dev/shm files of this run that run.json says the given stations held."""
+        held = self.record.shm_files(stations)
+        return {n for n, owner in self.new_shm.items() if owner == "ours" and n in held}
 
     def remove_files_of(self, stations):
         """Removes the files_of(stations) that no live process maps: what a killed station leaves
         (Fast DDS cannot clean up after SIGKILL). Only this run's files, never others'."""
-        in_use = set()
-        for pid in process_table():
-            in_use |= shm_mapped_by(pid)
-        removed = []
-        for name in sorted(self.files_of(stations) - in_use):
-            try:
-                os.remove(os.path.join(SHM_DIR, name))
-                removed.append(name)
-            except OSError:
-                pass
-        return removed
-
-    def _collect_descendants(self):
-        table = process_table()
-        changed = True
-        while changed:
-            changed = False
-            for pid, (ppid, argv) in table.items():
-                if ppid in self.pids and pid not in self.pids:
-                    self.pids.add(pid)
-                    changed = True
-                    exe = os.path.basename(argv[0]) if argv else ""
-                    if exe in STATION_EXES:
-                        self.station_pids[exe[len("teleop-"):]].add(pid)
+        return shm_files.remove_unused(self.files_of(stations))
 
     def _terminate(self, proc):
         """A hung run: stop the launcher, then any station of this run it left (by pid only)."""
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        process_stop.stop_process(proc.pid, 10.0, signal.SIGINT, proc)
         for pid, _ in station_processes_of_domain(self.domain_id):
             try:
                 os.kill(pid, signal.SIGKILL)
@@ -305,8 +214,8 @@ class LaunchRun:
     def start_attempts(self):
         """How often teleop-launch started the run (run.json; 1 when it wrote none)."""
         try:
-            return int(self.run_json().get("start_attempts", 1))
-        except (OSError, ValueError):
+            return RunRecord.load(self.out_dir).start_attempts
+        except ValueError:
             return 1
 
     def log(self, station):

@@ -25,6 +25,7 @@
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/station/operator_console.hpp"
+#include "teleop/station/percentile.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
@@ -78,13 +79,6 @@ std::vector<std::string> transportArgs(const teleop::station::TransportOverrides
   if (o.participant_profile) args.insert(args.end(), {"--participant-profile", *o.participant_profile});
   if (o.pki_dir) args.insert(args.end(), {"--pki-dir", *o.pki_dir});
   return args;
-}
-
-double percentile(std::vector<std::int64_t> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const size_t index = std::min(values.size() - 1, static_cast<size_t>(p * static_cast<double>(values.size())));
-  return static_cast<double>(values[index]);
 }
 
 class Launcher {
@@ -220,6 +214,7 @@ class Launcher {
       std::fprintf(stderr, "[launch] %s; start %d of %d: stopping everything and starting again\n", failure.c_str(),
                    attempt, options_.start_attempts);
       stopAll();
+      for (const auto& [name, child] : children_) recordExit(*child);
       children_.clear();
       events_done_ = nlohmann::json::array();
       return std::nullopt;
@@ -261,10 +256,36 @@ class Launcher {
   }
 
   void start(const std::string& name) {
+    if (const auto old = children_.find(name); old != children_.end()) recordExit(*old->second);
     children_[name] = std::make_unique<ChildProcess>(name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string(),
                                                      env_[name]);
-    pids_.push_back(static_cast<int>(children_[name]->pid()));
+    recordStart(*children_[name]);
     intentionally_stopped_.erase(name);
+  }
+
+  /// run.json's "processes": every station and run: command started, in start order.
+  void recordStart(const ChildProcess& child) {
+    pids_.push_back(static_cast<int>(child.pid()));
+    processes_.push_back({{"name", child.name()}, {"pid", child.pid()}, {"start", start_attempts_}, {"exit_code", -1}});
+  }
+  void recordExit(const ChildProcess& child) {
+    for (auto& process : processes_) {
+      if (process["pid"] == child.pid()) process["exit_code"] = child.exitCode();
+    }
+  }
+
+  /// run.json's "shm_files": the Fast DDS shared-memory files each station (and the launcher)
+  /// was seen to hold, sampled while they run and before any stop or kill, so a killed
+  /// station's leftovers are known to be this run's (tests, deploy/netns read them); "domain":
+  /// those named after the run's domain or its processes' pids (shm_cleanup.hpp).
+  void sampleShmFiles() {
+    std::vector<int> pids = pids_;
+    pids.push_back(static_cast<int>(::getpid()));
+    shm_files_["domain"].merge(teleop::launch::shmFilesOfRun(transport_config_.domain_id, pids));
+    shm_files_["launcher"].merge(teleop::launch::shmFilesOfProcess(static_cast<int>(::getpid())));
+    for (auto& [name, child] : children_) {
+      if (child->running()) shm_files_[name].merge(teleop::launch::shmFilesOfProcess(static_cast<int>(child->pid())));
+    }
   }
 
   std::string waitForStations(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
@@ -330,10 +351,12 @@ class Launcher {
         console.send(teleop::msg::OPERATOR_SET_SCALE, "", event.translation_scale, event.rotation_scale);
         break;
       case Kind::kStop:
+        sampleShmFiles();
         intentionally_stopped_.insert(event.station);
         children_.at(event.station)->signal(SIGTERM);
         break;
       case Kind::kKill:
+        sampleShmFiles();
         intentionally_stopped_.insert(event.station);
         children_.at(event.station)->signal(SIGKILL);
         break;
@@ -354,6 +377,7 @@ class Launcher {
                                               "TELEOP_LAUNCH_OUT=" + fs::absolute(options_.out_dir).string()};
         run_children_.push_back(
             std::make_unique<ChildProcess>(name, argv, (fs::path(options_.out_dir) / (name + ".log")).string(), env));
+        recordStart(*run_children_.back());
         events_done_.back()["log"] = name + ".log";
         break;
       }
@@ -378,6 +402,7 @@ class Launcher {
     while (Clock::now() < deadline && !teleop::station::ShutdownSignal::requested()) {
       console.pollStatus();
       recorder.poll();
+      flushIfDue(recorder);
       const auto& statuses = console.lastStatus();
       const auto mapper = statuses.find("mapper");
       if (mapper != statuses.end() && mapper->second.state() == teleop::msg::STATION_ENGAGED) return true;
@@ -389,6 +414,7 @@ class Launcher {
   void flushIfDue(teleop::launch::Recorder& recorder) {
     if (Clock::now() < next_flush_) return;
     recorder.flush();
+    sampleShmFiles();
     next_flush_ = Clock::now() + kFlushPeriod;
   }
 
@@ -440,7 +466,8 @@ class Launcher {
         std::printf("[launch] t=%4.1f/%.1f s  master %llu  commands %llu  slave %llu  e2e p50 %.2f ms\n", t,
                     scenario_.totalDuration(), static_cast<unsigned long long>(recorder.masterSamples()),
                     static_cast<unsigned long long>(recorder.commandSamples()),
-                    static_cast<unsigned long long>(recorder.slaveSamples()), percentile(latencies, 0.5) * 1e-6);
+                    static_cast<unsigned long long>(recorder.slaveSamples()),
+                    latencies.empty() ? 0.0 : teleop::station::percentile(latencies, 0.5) * 1e-6);
         std::fflush(stdout);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -449,6 +476,7 @@ class Launcher {
   }
 
   void stopAll() {
+    sampleShmFiles();
     // Slave last: it holds still when the mapper goes away.
     for (const char* name : {"master", "mapper", "slave"}) {
       auto it = children_.find(name);
@@ -458,12 +486,14 @@ class Launcher {
 
   /// run.json; `result` is "running" (written at the start), "ok" or "failed". Written to a
   /// temporary file and renamed over the old one, so a kill at any moment leaves a whole file.
-  void writeRunJson(const teleop::launch::Recorder& recorder, const std::string& result) const {
+  void writeRunJson(const teleop::launch::Recorder& recorder, const std::string& result) {
     const auto& r = deployment_.mapper.mapping.slave_base_R_master_base;
     nlohmann::json codes;
     for (const auto& [name, child] : children_) codes[name] = child->exitCode();
     for (const auto& child : run_children_) codes[child->name()] = child->exitCode();
-    const nlohmann::json run = {
+    for (const auto& [name, child] : children_) recordExit(*child);
+    for (const auto& child : run_children_) recordExit(*child);
+    run_json_ = {
         {"scenario", scenario_.name},
         {"scenario_file", fs::absolute(options_.scenario_file).string()},
         {"seed_reference", scenario_.seed_reference},
@@ -488,8 +518,30 @@ class Launcher {
         {"station_env", env_},
         {"exit_codes", codes},
         {"start_attempts", start_attempts_},
+        {"launcher_pid", ::getpid()},
+        {"processes", processes_},
+        {"shm_files", shm_files_},
         {"samples", {{"master", recorder.masterSamples()}, {"slave", recorder.slaveSamples()}, {"commands", recorder.commandSamples()}}},
         {"result", result}};
+    saveRunJson();
+  }
+
+ public:
+  /// After the run's shared-memory clean-up: run.json's "shm_left", the files of shm_files still
+  /// in /dev/shm (held by a process outside the run, or not removable). Only once run.json exists.
+  void recordShmLeft() {
+    if (run_json_.is_null()) return;
+    sampleShmFiles();
+    run_json_["shm_files"] = shm_files_;
+    std::set<std::string> all;
+    for (const auto& [name, files] : shm_files_) all.insert(files.begin(), files.end());
+    run_json_["shm_left"] = teleop::launch::existingShmFiles(all);
+    saveRunJson();
+  }
+
+ private:
+  void saveRunJson() const {
+    const nlohmann::json& run = run_json_;
     const fs::path path = fs::path(options_.out_dir) / "run.json";
     const fs::path temporary = fs::path(options_.out_dir) / "run.json.tmp";
     {
@@ -514,6 +566,9 @@ class Launcher {
   std::map<std::string, std::unique_ptr<ChildProcess>> children_;
   std::set<std::string> intentionally_stopped_;
   std::vector<int> pids_;
+  nlohmann::json processes_ = nlohmann::json::array();
+  std::map<std::string, std::set<std::string>> shm_files_;
+  nlohmann::json run_json_;
   nlohmann::json events_done_ = nlohmann::json::array();
   std::int64_t engage_ns_ = 0;
   int start_attempts_ = 1;
@@ -555,21 +610,15 @@ int main(int argc, char** argv) {
   }
   teleop::station::ShutdownSignal::install();
   try {
-    int code = 0;
-    std::uint32_t domain_id = 0;
-    std::vector<int> station_pids;
-    {
-      Launcher launcher(options);
-      domain_id = launcher.domainId();
-      code = launcher.run();
-      station_pids = launcher.stationPids();
-    }
+    Launcher launcher(options);
+    const int code = launcher.run();
     // Every participant of the run is gone: remove the shared-memory files Fast DDS left behind.
     if (std::system("command -v fastdds >/dev/null 2>&1 && fastdds shm clean >/dev/null 2>&1") != 0) {
       std::fprintf(stderr, "[launch] note: 'fastdds shm clean' unavailable\n");
     }
-    teleop::launch::removeUnusedPortFiles(domain_id);
-    teleop::launch::removeUnusedDataSharingFiles(station_pids);
+    teleop::launch::removeUnusedPortFiles(launcher.domainId());
+    teleop::launch::removeUnusedDataSharingFiles(launcher.stationPids());
+    launcher.recordShmLeft();
     return code;
   } catch (const CLI::ValidationError& e) {
     std::fprintf(stderr, "teleop-launch: %s\n", e.what());

@@ -1,0 +1,47 @@
+"""Stopping a process, in one place (Python side; teleop-launch's C++ one is
+ChildProcess::stop): a stop signal, a grace period, then SIGKILL. Used by deploy/netns/netns_run.py
+and tests/integration/launch_harness.py."""
+import os
+import signal
+import time
+
+
+def alive(pid):
+    """True while the process exists and is not a zombie."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            stat = f.read()
+        return stat[stat.rindex(")") + 2] != "Z"
+    except (OSError, ValueError, IndexError):
+        return False
+
+
+def stop_process(pid, grace_s, first_signal=signal.SIGTERM, proc=None):
+    """Sends first_signal, waits up to grace_s for the process to end, then SIGKILL. `proc`, a
+    subprocess.Popen of it, is reaped too. Returns True when it had to be killed."""
+    def gone():
+        if proc is not None:
+            return proc.poll() is not None
+        return not alive(pid)
+
+    if gone():
+        return False
+    try:
+        os.kill(pid, first_signal)
+    except OSError:
+        return False
+    deadline = time.monotonic() + grace_s
+    while time.monotonic() < deadline:
+        if gone():
+            return False
+        time.sleep(0.05)
+    try:
+        os.kill(pid, signal.SIGKILL)
+    except OSError:
+        return False
+    if proc is not None:
+        proc.wait()
+    else:
+        while alive(pid):
+            time.sleep(0.01)
+    return True
