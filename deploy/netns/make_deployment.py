@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Writes a per-run deployment file for deploy/netns/run.sh.
+"""Writes a per-run deployment file for deploy/netns/run.sh (deploy/netns/netns_run.py).
 
 Reads a deployment file (config/deployments/netns_*.yaml), makes every path in it absolute (the
 copy lives in the run folder, far from the files it names), and sets the discovery profiles file
-and, optionally, the transport.impairment section of one station's
-participant. The result is plain YAML (comments are not kept).
+and, optionally, the transport.impairment section of one station's participant. The result is
+plain YAML (comments are not kept).
 
     make_deployment.py BASE OUT [--profiles-file F] [--open]
                        [--delay-ms D --jitter-ms J --loss-pct P --seed S]
@@ -21,11 +21,43 @@ import yaml
 # Keys whose values are paths relative to the deployment file (docs of each section).
 PATH_KEYS = [
     ("transport", "profiles_file"),
+    ("transport", "qos_file"),
     ("robots", "master"),
     ("robots", "slave"),
     ("master_station", "constraints"),
     ("master_station", "replay_file"),
 ]
+
+
+def impairment_section(delay_ms, jitter_ms=0.0, loss_pct=0.0, seed=1):
+    """transport.impairment with the keys of teleop::transport::ImpairmentParams (docs/impairment.md)."""
+    return {"enabled": True, "delay_ms": float(delay_ms), "jitter_ms": float(jitter_ms),
+            "loss_pct": float(loss_pct), "duplicate_pct": 0.0, "reorder_pct": 0.0, "seed": int(seed)}
+
+
+def write_deployment(base, out, profiles_file=None, open_security=False, impairment=None):
+    """Writes OUT from BASE: paths absolute, profiles_file, security 'open' if asked, and the
+    impairment section (impairment_section()) if given."""
+    with open(base, encoding="utf-8") as f:
+        doc = yaml.safe_load(f)
+    base_dir = os.path.dirname(os.path.abspath(base))
+    for section, key in PATH_KEYS:
+        value = (doc.get(section) or {}).get(key)
+        if isinstance(value, str) and value and not os.path.isabs(value):
+            doc[section][key] = os.path.normpath(os.path.join(base_dir, value))
+    security = doc.get("transport", {}).get("security")
+    if isinstance(security, dict) and isinstance(security.get("pki_dir"), str) \
+            and not os.path.isabs(security["pki_dir"]):
+        security["pki_dir"] = os.path.normpath(os.path.join(base_dir, security["pki_dir"]))
+    if open_security:
+        doc["transport"]["security"] = "open"
+    if profiles_file:
+        doc["transport"]["profiles_file"] = os.path.abspath(profiles_file)
+    if impairment is not None:
+        doc["transport"]["impairment"] = impairment
+    with open(out, "w", encoding="utf-8") as f:
+        f.write("# Written by deploy/netns/make_deployment.py from %s\n" % os.path.abspath(base))
+        yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None)
 
 
 def main() -> int:
@@ -39,36 +71,9 @@ def main() -> int:
     parser.add_argument("--loss-pct", type=float, default=0.0)
     parser.add_argument("--seed", type=int, default=1)
     args = parser.parse_args()
-
-    with open(args.base, encoding="utf-8") as f:
-        doc = yaml.safe_load(f)
-    base_dir = os.path.dirname(os.path.abspath(args.base))
-    for section, key in PATH_KEYS:
-        value = doc.get(section, {}).get(key)
-        if isinstance(value, str) and value and not os.path.isabs(value):
-            doc[section][key] = os.path.normpath(os.path.join(base_dir, value))
-    security = doc.get("transport", {}).get("security")
-    if isinstance(security, dict) and isinstance(security.get("pki_dir"), str) \
-            and not os.path.isabs(security["pki_dir"]):
-        security["pki_dir"] = os.path.normpath(os.path.join(base_dir, security["pki_dir"]))
-    if args.open:
-        doc["transport"]["security"] = "open"
-    if args.profiles_file:
-        doc["transport"]["profiles_file"] = os.path.abspath(args.profiles_file)
-    if args.delay_ms is not None:
-        # Keys of teleop::transport::ImpairmentParams (docs/impairment.md).
-        doc["transport"]["impairment"] = {
-            "enabled": True,
-            "delay_ms": args.delay_ms,
-            "jitter_ms": args.jitter_ms,
-            "loss_pct": args.loss_pct,
-            "duplicate_pct": 0.0,
-            "reorder_pct": 0.0,
-            "seed": args.seed,
-        }
-    with open(args.out, "w", encoding="utf-8") as f:
-        f.write("# Written by deploy/netns/make_deployment.py from %s\n" % os.path.abspath(args.base))
-        yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None)
+    impairment = (None if args.delay_ms is None
+                  else impairment_section(args.delay_ms, args.jitter_ms, args.loss_pct, args.seed))
+    write_deployment(args.base, args.out, args.profiles_file, args.open, impairment)
     return 0
 
 

@@ -6,8 +6,13 @@
 # file, which may differ in transport.impairment), then execs `ip netns exec`, so the station
 # keeps this process's pid and receives the launcher's signals itself.
 set -euo pipefail
+usage="usage: $0 NAMESPACE CONFIG PROGRAM ARGS...  (runs PROGRAM in NAMESPACE with --config CONFIG)"
+if [[ "${1:-}" == -h || "${1:-}" == --help ]]; then
+  echo "$usage"
+  exit 0
+fi
 if (($# < 3)); then
-  echo "usage: $0 NAMESPACE CONFIG PROGRAM ARGS..." >&2
+  echo "$usage" >&2
   exit 2
 fi
 ns="$1"

@@ -36,6 +36,9 @@ def row(run_dir):
 
 
 if __name__ == "__main__":
+    if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0 if len(sys.argv) > 1 else 2)
     print("| mapper on | discovery | delay / jitter / loss [ms, ms, %] | slave tracking max / RMS [mm] | "
           "lag-free max [mm] | latency min / p50 / p99 / max [ms] | lost master / slave / commands |")
     print("|---|---|---|---|---|---|---|")

@@ -20,7 +20,7 @@ add_netns_test(netns_mapper_on_slave --scenario ${netns_scenario} --placement sl
 add_netns_test(netns_unicast_discovery --scenario ${netns_scenario} --placement master --discovery unicast)
 add_netns_test(netns_discovery_server --scenario ${netns_scenario} --placement slave --discovery server)
 # 50 ms one-way delay, +-10 ms jitter, 5 % loss on the master-host <-> slave-host link (netem
-# when the kernel has it, else the transport's built-in impairment; skipped when neither).
+# when the kernel has it, else the transport's built-in impairment).
 foreach(placement master slave)
   add_netns_test(netns_impaired_mapper_on_${placement} --scenario ${netns_scenario} --placement ${placement}
                  --delay-ms 50 --jitter-ms 10 --loss-pct 5

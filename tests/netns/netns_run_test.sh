@@ -2,8 +2,8 @@
 # One ctest case over network namespaces (tests/netns/CMakeLists.txt):
 #   netns_run_test.sh SOURCE_DIR BIN_DIR OUT_DIR [run.sh options] -- [check_run.py options]
 # Runs deploy/netns/run.sh into OUT_DIR (emptied first), then tests/netns/check_run.py on it.
-# Exits 77 (ctest SKIP_RETURN_CODE) when run.sh skips: not root, no network namespaces, or an
-# impairment that neither netem nor the built-in transport can apply.
+# Exits 77 (ctest SKIP_RETURN_CODE) when run.sh skips: not root, no network namespaces, or
+# --impairment netem on a kernel without netem.
 set -uo pipefail
 source_dir="$1" bin_dir="$2" out="$3"
 shift 3

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# deploy/netns/run.sh as a user meets it: --help, argument errors (exit 2), the skip code 77 for a
-# user who is not root, and the teardown when the run is interrupted (SIGTERM mid-run: no
-# namespace, process or shared-memory file of the run may remain).
+# deploy/netns/run.sh as a user meets it: --help (of run.sh and of its helper commands), argument
+# errors (exit 2), the skip code 77 for a user who is not root, and the teardown on every exit
+# path: SIGTERM mid-run, Ctrl-C (SIGINT) during the start, a run that teleop-launch refuses, and
+# --timeout (no namespace or process of the run may remain).
 #   run_sh_cli_test.sh SOURCE_DIR BIN_DIR OUT_DIR
 set -uo pipefail
 source_dir="$1" bin_dir="$2" out="$3"
@@ -17,6 +18,9 @@ expect() {  # expect CODE TEXT COMMAND...
     echo "FAIL $text: exit $got, expected $want"; sed 's/^/    /' /tmp/run_sh_cli_$$.log; failures=$((failures + 1)); fi
 }
 expect 0 "--help" "$run" --help
+for helper in netns_run.py make_deployment.py station_exec.sh summarize.py; do
+  expect 0 "$helper --help" "$source_dir/deploy/netns/$helper" --help
+done
 "$run" --help | grep -q -- "--placement" || { echo "FAIL --help does not describe --placement"; failures=$((failures + 1)); }
 expect 2 "missing --scenario" "$run" --out "$out/x" --bin-dir "$bin_dir"
 expect 2 "unknown option" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --frobnicate
@@ -62,11 +66,36 @@ alive=0
 for p in $station_pids; do kill -0 "$p" 2>/dev/null && alive=$((alive + 1)); done
 [[ -n "$station_pids" && "$alive" == 0 ]] && echo "PASS the $(wc -w <<<"$station_pids") processes of the run are gone" ||
   { echo "FAIL $alive of the run's processes ($station_pids) still alive"; failures=$((failures + 1)); }
+namespaces_of() {  # namespaces_of LOG: the tl<pid>_ tag the run's log names
+  grep -o 'namespaces: tl[0-9]*_' "$1" | head -1 | sed 's/namespaces: //'
+}
+# Ctrl-C while the run starts (right after the namespaces exist): exit 130, nothing left.
+"$run" --scenario "$scenario" --out "$out/ctrl_c" --bin-dir "$bin_dir" >"$out/ctrl_c.log" 2>&1 &
+pid=$!
+for ((i = 0; i < 300; i++)); do
+  grep -q "namespaces: tl" "$out/ctrl_c.log" 2>/dev/null && break
+  sleep 0.05
+done
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+[[ "$rc" == 130 ]] && echo "PASS Ctrl-C during the start exits 130" || { echo "FAIL Ctrl-C during the start: exit $rc"; failures=$((failures + 1)); }
+left="$(ip netns list | grep -c "^tl${pid}_" || true)"
+[[ "$left" == 0 ]] && echo "PASS no namespace left after Ctrl-C" || { echo "FAIL $left namespaces left after Ctrl-C"; failures=$((failures + 1)); }
+# A run that fails to start (teleop-launch refuses the scenario's slave_ik before any station
+# starts): teleop-launch's exit code 1, nothing left.
+"$run" --scenario "$source_dir/tests/integration/data/bad_slave_ik_scenario.yaml" --out "$out/failed_start" \
+  --bin-dir "$bin_dir" >"$out/failed_start.log" 2>&1
+rc=$?
+tag="$(namespaces_of "$out/failed_start.log")"
+[[ "$rc" == 1 ]] && echo "PASS a refused start exits 1" || { echo "FAIL a refused start: exit $rc"; failures=$((failures + 1)); }
+if [[ -n "$tag" ]] && ! ip netns list | grep -q "^$tag"; then echo "PASS no namespace left after the refused start"; else
+  echo "FAIL namespaces '$tag' left after the refused start"; failures=$((failures + 1)); fi
 # Its own timeout ends a run and tears down (an outer SIGKILL could not).
 "$run" --scenario "$scenario" --out "$out/timeout" --bin-dir "$bin_dir" --timeout 4 >"$out/timeout.log" 2>&1
 rc=$?
 [[ "$rc" == 124 ]] && echo "PASS --timeout 4 ends the run with 124" || { echo "FAIL --timeout 4: exit $rc"; failures=$((failures + 1)); }
-tag="$(grep -o 'namespaces: tl[0-9]*_' "$out/timeout.log" | head -1 | sed 's/namespaces: //')"
+tag="$(namespaces_of "$out/timeout.log")"
 if [[ -n "$tag" ]] && ! ip netns list | grep -q "^$tag"; then echo "PASS no namespace left after the timeout"; else
   echo "FAIL namespaces '$tag' left after the timeout"; failures=$((failures + 1)); fi
 rm -f /tmp/run_sh_cli_$$.log
