@@ -5,9 +5,11 @@ import datetime
 import json
 import os
 import platform
-import statistics
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "tools", "report"))
+from recording_report.percentile import percentile  # noqa: E402
 
 
 def load(path):
@@ -98,7 +100,7 @@ def growth_row(out_root, rate, n):
         "rate_hz": float(rate),
         "slaves": n,
         "slaves_reporting": len(p50s),
-        "e2e_p50_us_median": statistics.median(p50s) if p50s else None,
+        "e2e_p50_us_median": percentile(p50s, 0.5) if p50s else None,
         "e2e_p99_us_worst": max(p99s) if p99s else None,
         "per_slave": slaves,
         "cpu_pct": {k: v["cpu_pct"] for k, v in procs.items()},

@@ -140,7 +140,7 @@ def parse_args(argv):
     return args
 
 
-def ip(*words, check=True, quiet=False):
+def ip(*words, check=True):
     """Runs `ip WORDS`; returns its stdout."""
     done = subprocess.run(["ip", *words], capture_output=True, text=True)
     if check and done.returncode != 0:
@@ -170,8 +170,7 @@ class Testbed:
     """The namespaces, the processes started in them and the files of one run; teardown() undoes
     all of it and is safe to call at any point of the set-up."""
 
-    def __init__(self, args):
-        self.args = args
+    def __init__(self):
         self.tag = f"tl{os.getpid()}"
         self.ns = {host: f"{self.tag}_{host}" for host in ("br",) + HOSTS}
         self.created = []
@@ -453,7 +452,7 @@ def main(argv):
 
     signal.signal(signal.SIGINT, interrupt)
     signal.signal(signal.SIGTERM, interrupt)
-    bed = Testbed(args)
+    bed = Testbed()
     try:
         return run(args, bed)
     except Skip as e:
