@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "teleop/ik/smallest_eigenvalue.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/kinematics/jacobian.hpp"
 #include "teleop/kinematics/pose_error.hpp"
@@ -52,18 +53,20 @@ double SlaveIk::taskError(const kin::Transform& base_T_target, const kin::JointV
   return error_w_.norm();
 }
 
-void SlaveIk::weightedJacobian(Decomposition decomposition) {
+void SlaveIk::weightedJacobian() {
   kin::jacobianBase(model_, data_, jacobian_);
   jacobian_w_ = task_weight_.asDiagonal() * jacobian_;
-  gram_.noalias() = jacobian_w_ * jacobian_w_.transpose();  // also the dls rule's system matrix
-  if (decomposition == Decomposition::kNone) return;
+  gram_.noalias() = jacobian_w_ * jacobian_w_.transpose();  // the damped rules' system matrix
+}
+
+void SlaveIk::decomposeGram() {
   // J_w = U S V^T gives J_w J_w^T = U S^2 U^T: a 6x6 symmetric eigenproblem whatever N is, about
-  // a third of the cost of an SVD of J_w. The rules that step along U need the vectors; dls and
-  // transpose only report the conditioning.
-  eigen_.compute(gram_,
-                 decomposition == Decomposition::kFull ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+  // a third of the cost of an SVD of J_w.
+  eigen_.compute(gram_, Eigen::ComputeEigenvectors);
   sigma_sq_ = eigen_.eigenvalues().cwiseMax(0.0);  // rounding can leave a zero eigenvalue slightly negative
 }
+
+double SlaveIk::minSingularValueOfGram() const { return std::sqrt(smallestEigenvalue(gram_)); }
 
 void SlaveIk::stepAlongSingularDirections(const Vector6d& gain) {
   const Matrix6d& u = eigen_.eigenvectors();
@@ -99,14 +102,13 @@ bool SlaveIk::pseudoInverseStep() {
   return dropped || halvings > 0;
 }
 
-bool SlaveIk::dampedLeastSquaresStep() {
-  // eq 4.11: dq = J^T (J J^T + lambda^2 I)^-1 e; the 6x6 matrix is SPD for lambda > 0.
-  const double lambda2 = params_.damping * params_.damping;
-  Matrix6d damped = gram_;
-  damped.diagonal().array() += lambda2;
-  llt_.compute(damped);
-  step_.noalias() = jacobian_w_.transpose() * llt_.solve(error_w_);
-  return true;  // constant damping shortens every step
+bool SlaveIk::dampedStep(double lambda2) {
+  if (!ldlt_.compute(gram_, -lambda2)) {
+    step_.setZero();
+    return false;
+  }
+  step_.noalias() = jacobian_w_.transpose() * ldlt_.solve(error_w_);
+  return true;
 }
 
 bool SlaveIk::transposeStep() {
@@ -123,23 +125,19 @@ bool SlaveIk::transposeStep() {
   return false;
 }
 
-bool SlaveIk::adaptiveDampingStep() {
+bool SlaveIk::adaptiveDampingStep(double sigma_min) {
   // eq 4.12 with lambda^2 = 0 for sigma_min >= eps, else (1 - (sigma_min/eps)^2) lambda_max^2
   // (Nakamura & Hanafusa 1986; Maciejewski & Klein 1988): exact pseudo-inverse away from
-  // singularities, damping that grows smoothly to lambda_max as sigma_min -> 0.
-  const double sigma_min = minSingularValue();
+  // singularities, damping that grows smoothly to lambda_max as sigma_min -> 0. The step
+  // J^T U diag(1 / (sigma_i^2 + lambda^2)) U^T e is J^T (J J^T + lambda^2 I)^-1 e, solved without U;
+  // with lambda = 0 the system is SPD because sigma_min >= eps > 0.
   const double eps = params_.singular_threshold;
   double lambda2 = 0.0;
   if (sigma_min < eps) {
     const double ratio = sigma_min / eps;
     lambda2 = (1.0 - ratio * ratio) * params_.max_damping * params_.max_damping;
   }
-  Vector6d gain;
-  for (int i = 0; i < kTaskDim; ++i) {
-    const double denominator = sigma_sq_(i) + lambda2;
-    gain(i) = denominator > 0.0 ? 1.0 / denominator : 0.0;
-  }
-  stepAlongSingularDirections(gain);
+  dampedStep(lambda2);
   return lambda2 > 0.0;
 }
 
@@ -157,34 +155,46 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   double min_sigma = std::numeric_limits<double>::infinity();
   double residual = taskError(base_T_target, q);
   int iterations = 0;
-  // pinv and adaptive damping step along the singular directions; dls and transpose only report
-  // the conditioning, taken once at the seed (a solve moves the joints little).
-  const bool step_uses_directions =
-      params_.method == SlaveIkMethod::kPseudoInverse || params_.method == SlaveIkMethod::kAdaptiveDamping;
+  // pinv steps along the singular directions and adaptive damping needs sigma_min every
+  // iteration; dls and transpose only report the conditioning, taken once at the seed (a solve
+  // moves the joints little).
+  const bool is_pinv = params_.method == SlaveIkMethod::kPseudoInverse;
+  const bool is_adaptive = params_.method == SlaveIkMethod::kAdaptiveDamping;
+  const bool is_dls = params_.method == SlaveIkMethod::kDampedLeastSquares;
   while (residual > params_.tolerance && iterations < params_.max_iterations) {
-    const Decomposition decomposition =
-        step_uses_directions ? Decomposition::kFull
-                             : (iterations == 0 ? Decomposition::kSingularValues : Decomposition::kNone);
-    weightedJacobian(decomposition);
-    if (decomposition != Decomposition::kNone) min_sigma = std::min(min_sigma, minSingularValue());
+    weightedJacobian();
+    double sigma_min = std::numeric_limits<double>::infinity();
+    if (is_pinv) {
+      decomposeGram();
+      sigma_min = std::sqrt(sigma_sq_(0));
+    } else if (is_adaptive || (iterations == 0 && !is_dls)) {
+      sigma_min = minSingularValueOfGram();
+    }
     bool step_limited = false;
     switch (params_.method) {
       case SlaveIkMethod::kPseudoInverse:
         step_limited = pseudoInverseStep();
         break;
-      case SlaveIkMethod::kDampedLeastSquares:
-        step_limited = dampedLeastSquaresStep();
+      case SlaveIkMethod::kDampedLeastSquares: {
+        // eq 4.11: dq = J^T (J J^T + lambda^2 I)^-1 e; the 6x6 matrix is SPD for lambda > 0.
+        const bool factored = dampedStep(dlsLambda2());
+        step_limited = true;  // constant damping shortens every step
+        // That factorization of J J^T + lambda^2 I starts the search for sigma_min.
+        if (iterations == 0)
+          sigma_min = factored ? std::sqrt(smallestEigenvalue(gram_, ldlt_, -dlsLambda2())) : minSingularValueOfGram();
         break;
+      }
       case SlaveIkMethod::kJacobianTranspose:
         step_limited = transposeStep();
         break;
       case SlaveIkMethod::kAdaptiveDamping:
-        step_limited = adaptiveDampingStep();
+        step_limited = adaptiveDampingStep(sigma_min);
         break;
     }
     if (!step_.allFinite()) step_.setZero();  // defensive: never let a NaN reach q
     if (kin::scaleStepWithinBound(step_, params_.max_step_rad)) step_limited = true;
     limited = limited || step_limited;
+    min_sigma = std::min(min_sigma, sigma_min);
     ++iterations;
     q += step_;
     last_step_clamped = (q.array() < q_min_.array()).any() || (q.array() > q_max_.array()).any();
@@ -192,10 +202,9 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
     residual = taskError(base_T_target, q);
     if (step_.norm() < kVanishingStep) break;
   }
-  if (iterations == 0) {
-    weightedJacobian(
-        Decomposition::kSingularValues);  // report the conditioning of the seed even when no step was needed
-    min_sigma = minSingularValue();
+  if (iterations == 0) {  // report the conditioning of the seed even when no step was needed
+    weightedJacobian();
+    min_sigma = minSingularValueOfGram();
   }
 
   result.residual = residual;

@@ -1,11 +1,11 @@
 #pragma once
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/ik/solve_result.hpp"
+#include "teleop/ik/task_ldlt.hpp"
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/kinematics/chain_model.hpp"
 #include "teleop/kinematics/types.hpp"
@@ -48,21 +48,27 @@ class SlaveIk {
 
   /// Weighted error e_w and its norm at q (forward kinematics into data_).
   double taskError(const kin::Transform& base_T_target, const kin::JointVector& q);
-  enum class Decomposition { kNone, kSingularValues, kFull };
-  /// Fills jacobian_w_ (weighted) and gram_ at the current data_ and, as asked, the eigen-decomposition
-  /// J_w J_w^T = U diag(sigma^2) U^T (sigma_sq_ ascending, eigen_ holding U).
-  void weightedJacobian(Decomposition decomposition);
-  /// Smallest singular value of J_w, from the last decomposition.
-  double minSingularValue() const { return std::sqrt(sigma_sq_(0)); }
+  /// Fills jacobian_w_ (weighted) and gram_ = J_w J_w^T at the current data_.
+  void weightedJacobian();
+  /// J_w J_w^T = U diag(sigma^2) U^T (sigma_sq_ ascending, eigen_ holding U): the rule of pinv only,
+  /// which steps along U and drops directions by their singular values.
+  void decomposeGram();
+  /// Smallest singular value of J_w from gram_ (smallestEigenvalue: a few LDL^T factorizations,
+  /// not an eigen-decomposition).
+  double minSingularValueOfGram() const;
 
-  // One step per rule, from error_w_ and jacobian_w_/the decomposition; each writes step_ and
-  // returns true when damping, cut-off or halving limited it.
+  // One step per rule, from error_w_ and jacobian_w_/gram_; each writes step_ and returns true
+  // when damping, cut-off or halving limited it (dls: dampedStep() in solve()).
   bool pseudoInverseStep();
-  bool dampedLeastSquaresStep();
+  /// lambda^2 of the dls rule (eq 4.11).
+  double dlsLambda2() const { return params_.damping * params_.damping; }
   bool transposeStep();
-  bool adaptiveDampingStep();
-  /// step_ = J_w^T U diag(gain) U^T e_w: with gain_i = 1 / sigma_i^2 this is J^+ e (eq 4.6),
-  /// with 1 / (sigma_i^2 + lambda^2) the damped step (eq 4.12).
+  bool adaptiveDampingStep(double sigma_min);
+  /// step_ = J_w^T (J_w J_w^T + lambda^2 I)^{-1} e_w (eq 4.11/4.12) through an LDL^T of the
+  /// 6x6 system; false (step_ zero) if that system is not positive definite (lambda = 0 at a
+  /// singularity).
+  bool dampedStep(double lambda2);
+  /// step_ = J_w^T U diag(gain) U^T e_w: with gain_i = 1 / sigma_i^2 this is J^+ e (eq 4.6).
   void stepAlongSingularDirections(const Vector6d& gain);
 
   kin::ChainModel model_;
@@ -76,9 +82,9 @@ class SlaveIk {
   kin::Jacobian jacobian_;
   kin::Jacobian jacobian_w_;
   Matrix6d gram_;  ///< J_w J_w^T
-  Eigen::SelfAdjointEigenSolver<Matrix6d> eigen_;
-  Vector6d sigma_sq_;  ///< eigenvalues of J_w J_w^T (squared singular values of J_w), ascending, >= 0
-  Eigen::LLT<Matrix6d> llt_;
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eigen_;  ///< pinv only
+  Vector6d sigma_sq_;  ///< pinv: eigenvalues of J_w J_w^T (squared singular values of J_w), ascending, >= 0
+  TaskLdlt ldlt_;      ///< the damped system of dls and adaptive_dls
   Vector6d error_w_;
   kin::JointVector step_;
 };
