@@ -28,6 +28,9 @@ Bound atMost(double v) { return {v, true}; }
 
 double seconds(std::chrono::nanoseconds d) { return toSeconds(d); }
 
+Bound lowerOf(const ik::ParamRange& r) { return {r.min.value, r.min.inclusive}; }
+Bound upperOf(const ik::ParamRange& r) { return {r.max.value, r.max.inclusive}; }
+
 Parameter number(std::string key, double fallback, std::string unit, Bound min, Bound max, std::string description) {
   Parameter p;
   p.key = std::move(key);
@@ -51,6 +54,16 @@ Parameter integer(std::string key, int fallback, Bound min, Bound max, std::stri
   Parameter p = number(std::move(key), fallback, "", min, max, std::move(description));
   p.type = T::kInteger;
   return p;
+}
+
+// A key whose bounds are declared with its field in the IK params (validate() checks the same).
+Parameter number(std::string key, double fallback, std::string unit, const ik::ParamRange& range,
+                 std::string description) {
+  return number(std::move(key), fallback, std::move(unit), lowerOf(range), upperOf(range), std::move(description));
+}
+
+Parameter integer(std::string key, int fallback, const ik::ParamRange& range, std::string description) {
+  return integer(std::move(key), fallback, lowerOf(range), upperOf(range), std::move(description));
 }
 
 Parameter boolean(std::string key, bool fallback, std::string description) {
@@ -121,25 +134,26 @@ std::string vector3Text(double x, double y, double z) {
 // ---- deployment file -----------------------------------------------------------------------
 
 std::vector<Parameter> slaveIkKeys() {
-  const ik::SlaveIkParams d;
+  using S = ik::SlaveIkParams;
+  const S d;
   return {
       choice("method", ik::toString(d.method), {"pinv", "dls", "transpose", "adaptive_dls"},
              "update rule: pseudo-inverse (4.2.1), damped least squares (eq 4.11), Jacobian transpose (eq 4.18), "
              "adaptive damping"),
-      number("orientation_weight", d.orientation_weight, "m/rad", above(0), atMost(100),
+      number("orientation_weight", d.orientation_weight, "m/rad", S::kOrientationWeightRange,
              "w: 1 rad of orientation error weighs as much as w metres of position error"),
-      number("tolerance", d.tolerance, "m", atLeast(1e-12), atMost(1), "converged when the weighted error is below this"),
-      integer("max_iterations", d.max_iterations, atLeast(1), atMost(100000), "iterations per solve (per cycle)"),
-      number("max_step_rad", d.max_step_rad, "rad", atLeast(1e-6), atMost(3.2),
+      number("tolerance", d.tolerance, "m", S::kToleranceRange, "converged when the weighted error is below this"),
+      integer("max_iterations", d.max_iterations, S::kMaxIterationsRange, "iterations per solve (per cycle)"),
+      number("max_step_rad", d.max_step_rad, "rad", S::kMaxStepRadRange,
              "largest change of any joint in one iteration; a larger step is scaled down as a whole"),
-      number("condition_number_cutoff", d.condition_number_cutoff, "", above(1), atMost(1e12),
+      number("condition_number_cutoff", d.condition_number_cutoff, "", S::kConditionNumberCutoffRange,
              "pinv: singular values below sigma_max / this are dropped (the seed's 25)"),
-      integer("max_halvings", d.max_halvings, atLeast(0), atMost(60), "pinv: halvings of dx per iteration"),
-      number("damping", d.damping, "m", above(0), atMost(1e3), "dls: lambda of eq 4.11 (the seed's 3.5)"),
-      number("transpose_gain", d.transpose_gain, "", above(0), atMost(1), "transpose: multiplier on Buss's step length"),
-      number("singular_threshold", d.singular_threshold, "m", above(0), atMost(1e3),
+      integer("max_halvings", d.max_halvings, S::kMaxHalvingsRange, "pinv: halvings of dx per iteration"),
+      number("damping", d.damping, "m", S::kDampingRange, "dls: lambda of eq 4.11 (the seed's 3.5)"),
+      number("transpose_gain", d.transpose_gain, "", S::kTransposeGainRange, "transpose: multiplier on Buss's step length"),
+      number("singular_threshold", d.singular_threshold, "m", S::kSingularThresholdRange,
              "adaptive_dls: damping switches on below this smallest singular value"),
-      number("max_damping", d.max_damping, "m", above(0), atMost(1e3), "adaptive_dls: largest lambda"),
+      number("max_damping", d.max_damping, "m", S::kMaxDampingRange, "adaptive_dls: largest lambda"),
   };
 }
 
@@ -336,7 +350,8 @@ std::vector<Parameter> marginKeys(double activation, double release, double gain
 }
 
 std::vector<ParameterSection> constraintSections() {
-  const ik::MasterIkParams d;
+  using M = ik::MasterIkParams;
+  const M d;
   const std::string f = "constraints";
   std::vector<Parameter> joint_limit{
       boolean("enabled", d.joint_limit.enabled, "a scenario's constraint key enables exactly one"),
@@ -375,18 +390,18 @@ std::vector<ParameterSection> constraintSections() {
   return {
       {f, "", "the master's constrained closed-loop IK (config/master/, docs/ik_master.md)",
        {choice("law", ik::toString(d.law), {"transpose", "dls"}, "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),
-        number("alpha", d.alpha, "", above(0), atMost(1e6), "alpha of eq 4.31"),
-        number("position_gain", d.position_gain, "1/s", above(0), atMost(1e9), "K entries of the 3 position rows"),
-        number("orientation_gain", d.orientation_gain, "1/s", above(0), atMost(1e9), "K entries of the 3 orientation rows"),
-        integer("substeps", d.substeps, atLeast(1), atMost(1000), "integration sub-steps per cycle"),
-        number("damping", d.damping, "m", above(0), atMost(1e3), "lambda of the dls law"),
-        number("constraint_weight", d.constraint_weight, "", above(0), atMost(1e6), "dls law: weight of the active constraint row"),
-        number("velocity_limit_scale", d.velocity_limit_scale, "", above(0), atMost(1),
+        number("alpha", d.alpha, "", M::kAlphaRange, "alpha of eq 4.31"),
+        number("position_gain", d.position_gain, "1/s", M::kPositionGainRange, "K entries of the 3 position rows"),
+        number("orientation_gain", d.orientation_gain, "1/s", M::kOrientationGainRange, "K entries of the 3 orientation rows"),
+        integer("substeps", d.substeps, M::kSubstepsRange, "integration sub-steps per cycle"),
+        number("damping", d.damping, "m", M::kDampingRange, "lambda of the dls law"),
+        number("constraint_weight", d.constraint_weight, "", M::kConstraintWeightRange, "dls law: weight of the active constraint row"),
+        number("velocity_limit_scale", d.velocity_limit_scale, "", M::kVelocityLimitScaleRange,
                "joint speeds capped at this fraction of the robot's velocity limits"),
-        number("max_ee_speed", d.max_ee_speed, "m/s", atLeast(0), atMost(100), "EE speed bound in every sub-step; 0: none"),
+        number("max_ee_speed", d.max_ee_speed, "m/s", M::kMaxEeSpeedRange, "EE speed bound in every sub-step; 0: none"),
         choice("activation", ik::toString(d.activation), {"switch", "blend"}, "how constraint rows are switched in"),
-        number("position_tolerance", d.position_tolerance, "m", above(0), atMost(1), "converged below this EE position error"),
-        number("orientation_tolerance", d.orientation_tolerance, "rad", above(0), atMost(3.2),
+        number("position_tolerance", d.position_tolerance, "m", M::kPositionToleranceRange, "converged below this EE position error"),
+        number("orientation_tolerance", d.orientation_tolerance, "rad", M::kOrientationToleranceRange,
                "converged below this EE orientation error"),
         section("joint_limit", false, "joint-limit avoidance (4.3.2, eqs 4.22-4.24)"),
         section("obstacle", false, "obstacle avoidance (4.3.3, eqs 4.25-4.28)"),

@@ -13,6 +13,10 @@ void require(bool ok, const std::string& field, const char* expected) {
 
 bool finite(double v) { return std::isfinite(v); }
 
+void require(double value, const ParamRange& range, const std::string& field) {
+  if (!range.contains(value)) throw std::invalid_argument("master IK params: '" + field + "' must be " + range.text());
+}
+
 void requireMargins(const std::string& prefix, double activation_margin, double release_margin) {
   require(finite(activation_margin) && activation_margin <= 0.0, prefix + "activation_margin",
           "finite and <= 0 (a row switched in before its threshold would pull towards it)");
@@ -98,22 +102,18 @@ void JointVolumeConstraintParams::validate() const {
 void MasterIkParams::validate() const {
   require(law == MasterIkLaw::kJacobianTranspose || law == MasterIkLaw::kDampedLeastSquares, "law",
           "transpose or dls");
-  require(finite(alpha) && alpha > 0.0, "alpha", "finite and > 0");
-  require(finite(position_gain) && position_gain > 0.0, "position_gain", "finite and > 0");
-  require(finite(orientation_gain) && orientation_gain > 0.0, "orientation_gain", "finite and > 0");
-  require(substeps >= 1 && substeps <= 1000, "substeps", "in [1, 1000]");
-  require(finite(damping) && damping > 0.0, "damping", "finite and > 0");
-  require(finite(constraint_weight) && constraint_weight > 0.0, "constraint_weight",
-          "finite and > 0");
-  require(finite(velocity_limit_scale) && velocity_limit_scale > 0.0 && velocity_limit_scale <= 1.0,
-          "velocity_limit_scale", "in (0, 1]");
-  require(finite(max_ee_speed) && max_ee_speed >= 0.0, "max_ee_speed", "finite and >= 0 (0: no bound)");
+  require(alpha, kAlphaRange, "alpha");
+  require(position_gain, kPositionGainRange, "position_gain");
+  require(orientation_gain, kOrientationGainRange, "orientation_gain");
+  require(substeps, kSubstepsRange, "substeps");
+  require(damping, kDampingRange, "damping");
+  require(constraint_weight, kConstraintWeightRange, "constraint_weight");
+  require(velocity_limit_scale, kVelocityLimitScaleRange, "velocity_limit_scale");
+  require(max_ee_speed, kMaxEeSpeedRange, "max_ee_speed");  // 0: no bound
   require(activation == ConstraintActivation::kSwitch || activation == ConstraintActivation::kBlend, "activation",
           "switch or blend");
-  require(finite(position_tolerance) && position_tolerance > 0.0, "position_tolerance",
-          "finite and > 0");
-  require(finite(orientation_tolerance) && orientation_tolerance > 0.0, "orientation_tolerance",
-          "finite and > 0");
+  require(position_tolerance, kPositionToleranceRange, "position_tolerance");
+  require(orientation_tolerance, kOrientationToleranceRange, "orientation_tolerance");
   joint_limit.validate();
   obstacle.validate();
   joint_volume.validate();

@@ -7,13 +7,11 @@
 namespace teleop::ik {
 namespace {
 
-void require(bool ok, const char* field, const std::string& expected, double value) {
-  if (!ok)
-    throw std::invalid_argument(std::string("SlaveIkParams.") + field + " = " + std::to_string(value) +
-                                ": expected " + expected);
+void require(double value, const ParamRange& range, const char* field) {
+  if (!range.contains(value))
+    throw std::invalid_argument(std::string("SlaveIkParams.") + field + " = " + std::to_string(value) + ": expected " +
+                                range.text());
 }
-
-bool finitePositive(double v) { return std::isfinite(v) && v > 0.0; }
 
 }  // namespace
 
@@ -36,22 +34,19 @@ std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name) {
 
 void SlaveIkParams::validate() const {
   const int m = static_cast<int>(method);
-  require(m >= 0 && m <= static_cast<int>(SlaveIkMethod::kAdaptiveDamping), "method",
-          "one of pinv, dls, transpose, adaptive_dls", m);
-  require(finitePositive(orientation_weight), "orientation_weight", "finite and > 0 [m/rad]",
-          orientation_weight);
-  require(finitePositive(tolerance), "tolerance", "finite and > 0 [m]", tolerance);
-  require(max_iterations >= 1, "max_iterations", ">= 1", max_iterations);
-  require(finitePositive(max_step_rad), "max_step_rad", "finite and > 0 [rad]", max_step_rad);
-  require(std::isfinite(condition_number_cutoff) && condition_number_cutoff > 1.0,
-          "condition_number_cutoff", "finite and > 1", condition_number_cutoff);
-  require(max_halvings >= 0 && max_halvings <= 60, "max_halvings", "in [0, 60]", max_halvings);
-  require(finitePositive(damping), "damping", "finite and > 0 [m]", damping);
-  require(finitePositive(transpose_gain) && transpose_gain <= 1.0, "transpose_gain", "in (0, 1]",
-          transpose_gain);
-  require(finitePositive(singular_threshold), "singular_threshold", "finite and > 0 [m]",
-          singular_threshold);
-  require(finitePositive(max_damping), "max_damping", "finite and > 0 [m]", max_damping);
+  if (m < 0 || m > static_cast<int>(SlaveIkMethod::kAdaptiveDamping))
+    throw std::invalid_argument("SlaveIkParams.method = " + std::to_string(m) +
+                                ": expected one of pinv, dls, transpose, adaptive_dls");
+  require(orientation_weight, kOrientationWeightRange, "orientation_weight");
+  require(tolerance, kToleranceRange, "tolerance");
+  require(max_iterations, kMaxIterationsRange, "max_iterations");
+  require(max_step_rad, kMaxStepRadRange, "max_step_rad");
+  require(condition_number_cutoff, kConditionNumberCutoffRange, "condition_number_cutoff");
+  require(max_halvings, kMaxHalvingsRange, "max_halvings");
+  require(damping, kDampingRange, "damping");
+  require(transpose_gain, kTransposeGainRange, "transpose_gain");
+  require(singular_threshold, kSingularThresholdRange, "singular_threshold");
+  require(max_damping, kMaxDampingRange, "max_damping");
 }
 
 }  // namespace teleop::ik

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "teleop/ik/param_range.hpp"
+
 namespace teleop::ik {
 
 /// Update law of the master's closed-loop IK (section 4.3 of the seed).
@@ -148,6 +150,17 @@ struct JointVolumeConstraintParams {
 /// constructor does), then the loop trusts it. Field names are the keys of
 /// config/master/wam_constraints.yaml.
 struct MasterIkParams {
+  // The one bound declaration of each top-level field (validate() and the parameter table).
+  static constexpr ParamRange kAlphaRange{above(0), atMost(1e6)};
+  static constexpr ParamRange kPositionGainRange{above(0), atMost(1e9)};
+  static constexpr ParamRange kOrientationGainRange{above(0), atMost(1e9)};
+  static constexpr ParamRange kSubstepsRange{atLeast(1), atMost(1000)};
+  static constexpr ParamRange kDampingRange{above(0), atMost(1e3)};
+  static constexpr ParamRange kConstraintWeightRange{above(0), atMost(1e6)};
+  static constexpr ParamRange kVelocityLimitScaleRange{above(0), atMost(1)};
+  static constexpr ParamRange kMaxEeSpeedRange{atLeast(0), atMost(100)};
+  static constexpr ParamRange kPositionToleranceRange{above(0), atMost(1)};
+  static constexpr ParamRange kOrientationToleranceRange{above(0), atMost(3.2)};
   MasterIkLaw law = MasterIkLaw::kJacobianTranspose;
   /// alpha in eq 4.31 (scalar in front of J_e^T K e_y). ASSUMPTION: 1, the gains live in K.
   double alpha = 1.0;

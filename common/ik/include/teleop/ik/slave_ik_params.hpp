@@ -2,6 +2,8 @@
 #include <optional>
 #include <string_view>
 
+#include "teleop/ik/param_range.hpp"
+
 namespace teleop::ik {
 
 /// Which update rule SlaveIk iterates (section 4.2 of the seed, plus one singularity-robust rule).
@@ -21,8 +23,21 @@ std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name);
 ///   e_w = [p_d - p; w * rotvec(R_d R^T)],  J_w = diag(1, 1, 1, w, w, w) J,
 /// base frame, with w = orientation_weight, so every task quantity (residual, tolerance, damping,
 /// singular values) is in metres (linear rows: [m], [m/rad]; angular rows scaled by w [m/rad]).
-/// Plain struct: fill it, call validate() once at set-up, then the loop trusts it.
+/// Plain struct: fill it, call validate() once at set-up, then the loop trusts it. Each field's
+/// k...Range is its one bound declaration (validate() and the parameter table use it).
 struct SlaveIkParams {
+  static constexpr ParamRange kOrientationWeightRange{above(0), atMost(100)};
+  static constexpr ParamRange kToleranceRange{atLeast(1e-12), atMost(1)};
+  static constexpr ParamRange kMaxIterationsRange{atLeast(1), atMost(100000)};
+  /// Up to 10 rad: a bound above every joint's range switches the clamp off.
+  static constexpr ParamRange kMaxStepRadRange{atLeast(1e-6), atMost(10)};
+  static constexpr ParamRange kConditionNumberCutoffRange{above(1), atMost(1e12)};
+  static constexpr ParamRange kMaxHalvingsRange{atLeast(0), atMost(60)};
+  static constexpr ParamRange kDampingRange{above(0), atMost(1e3)};
+  static constexpr ParamRange kTransposeGainRange{above(0), atMost(1)};
+  static constexpr ParamRange kSingularThresholdRange{above(0), atMost(1e3)};
+  static constexpr ParamRange kMaxDampingRange{above(0), atMost(1e3)};
+
   SlaveIkMethod method = SlaveIkMethod::kDampedLeastSquares;
 
   /// w [m/rad]: 1 rad of orientation error weighs as much as w metres of position error.
@@ -66,7 +81,7 @@ struct SlaveIkParams {
   double singular_threshold = 0.05;
   double max_damping = 0.05;
 
-  /// Throws std::invalid_argument naming the first invalid field. Set-up only.
+  /// Throws std::invalid_argument naming the first field outside its k...Range. Set-up only.
   void validate() const;
 };
 

@@ -1,0 +1,102 @@
+// The IK params' bounds are declared once (SlaveIkParams / MasterIkParams k...Range): the parameter
+// table publishes exactly those bounds, and validate() accepts a value exactly where the table
+// does, at and just past every bound of every numeric key. A key added to the table without its
+// field here, or a bound changed on one side only, fails.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "teleop/config/parameter_table.hpp"
+#include "teleop/ik/master_ik_params.hpp"
+#include "teleop/ik/slave_ik_params.hpp"
+
+namespace teleop {
+namespace {
+
+template <typename Params>
+using Setter = std::function<void(Params&, double)>;
+
+template <typename Params, typename Field>
+Setter<Params> field(Field Params::*member) {
+  return [member](Params& p, double v) { p.*member = static_cast<Field>(v); };
+}
+
+/// Values just inside and just outside a bound (direction -1: a lower bound, +1: an upper one).
+double inside(const config::Bound& b, double direction, bool integer) {
+  if (b.inclusive) return b.value;
+  return b.value - direction * (integer ? 1.0 : std::max(1e-12, std::abs(b.value) * 1e-9));
+}
+double outside(const config::Bound& b, double direction, bool integer) {
+  if (!b.inclusive) return b.value;
+  return b.value + direction * (integer ? 1.0 : std::max(1e-12, std::abs(b.value) * 1e-9));
+}
+
+template <typename Params>
+void expectValidateMatchesTable(const config::ParameterSection& section,
+                                const std::map<std::string, Setter<Params>>& fields) {
+  int checked = 0;
+  for (const config::Parameter& p : section.parameters) {
+    if (p.type != config::ParameterType::kNumber && p.type != config::ParameterType::kInteger) continue;
+    SCOPED_TRACE(section.path + "." + p.key);
+    const auto it = fields.find(p.key);
+    ASSERT_NE(it, fields.end()) << "a numeric key of the table with no field in this test";
+    ASSERT_TRUE(p.min && p.max);
+    const bool integer = p.type == config::ParameterType::kInteger;
+    for (const auto& [bound, direction] : {std::pair{*p.min, -1.0}, std::pair{*p.max, +1.0}}) {
+      Params accepted;
+      it->second(accepted, inside(bound, direction, integer));
+      EXPECT_NO_THROW(accepted.validate()) << "inside " << bound.value;
+      Params refused;
+      it->second(refused, outside(bound, direction, integer));
+      EXPECT_THROW(refused.validate(), std::invalid_argument) << "outside " << bound.value;
+    }
+    Params not_a_number;
+    if (!integer) {
+      it->second(not_a_number, std::nan(""));
+      EXPECT_THROW(not_a_number.validate(), std::invalid_argument);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(fields.size())) << "a field here that the table does not declare";
+}
+
+TEST(IkParamRanges, SlaveIkValidateAcceptsExactlyWhatTheTableDeclares) {
+  using P = ik::SlaveIkParams;
+  const std::map<std::string, Setter<P>> fields{
+      {"orientation_weight", field(&P::orientation_weight)},
+      {"tolerance", field(&P::tolerance)},
+      {"max_iterations", field(&P::max_iterations)},
+      {"max_step_rad", field(&P::max_step_rad)},
+      {"condition_number_cutoff", field(&P::condition_number_cutoff)},
+      {"max_halvings", field(&P::max_halvings)},
+      {"damping", field(&P::damping)},
+      {"transpose_gain", field(&P::transpose_gain)},
+      {"singular_threshold", field(&P::singular_threshold)},
+      {"max_damping", field(&P::max_damping)},
+  };
+  expectValidateMatchesTable(config::parameterSection("deployment", "slave_station.ik"), fields);
+  expectValidateMatchesTable(config::parameterSection("scenario", "slave_ik"), fields);
+}
+
+TEST(IkParamRanges, MasterIkValidateAcceptsExactlyWhatTheTableDeclares) {
+  using P = ik::MasterIkParams;
+  const std::map<std::string, Setter<P>> fields{
+      {"alpha", field(&P::alpha)},
+      {"position_gain", field(&P::position_gain)},
+      {"orientation_gain", field(&P::orientation_gain)},
+      {"substeps", field(&P::substeps)},
+      {"damping", field(&P::damping)},
+      {"constraint_weight", field(&P::constraint_weight)},
+      {"velocity_limit_scale", field(&P::velocity_limit_scale)},
+      {"max_ee_speed", field(&P::max_ee_speed)},
+      {"position_tolerance", field(&P::position_tolerance)},
+      {"orientation_tolerance", field(&P::orientation_tolerance)},
+  };
+  expectValidateMatchesTable(config::parameterSection("constraints", ""), fields);
+}
+
+}  // namespace
+}  // namespace teleop
