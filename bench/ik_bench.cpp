@@ -14,6 +14,7 @@
 #include "kdl_chain.hpp"
 #include "teleop/config/master_ik_config.hpp"
 #include "teleop/ik/master_ik.hpp"
+#include "teleop/ik/position_ik.hpp"
 #include "teleop/ik/slave_ik.hpp"
 
 namespace teleop::bench {
@@ -144,6 +145,33 @@ void registerSlaveIk(const std::string& name, const BenchRobot& robot, const ik:
                                });
 }
 
+/// PositionIk (Levenberg-Marquardt on the weighted task) to tolerance, with success counters.
+void registerPositionIk(const std::string& name, const BenchRobot& robot, const std::string& label) {
+  const ik::SlaveIkParams params = slaveParams(ik::SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, kMaxIterations);
+  SolveStats stats;
+  {
+    ik::PositionIk solver(robot.model, params);
+    stats = measureStats(robot, [&](const IkProblem& problem, kin::JointVector& q_out) {
+      q_out = problem.seed;
+      return solver.solve(problem.base_T_target, q_out).iterations;
+    });
+  }
+  benchmark::RegisterBenchmark(name.c_str(), [&robot, params, stats, label](benchmark::State& state) {
+    ik::PositionIk solver(robot.model, params);
+    kin::JointVector q;
+    size_t i = 0;
+    for (auto _ : state) {
+      const IkProblem& problem = robot.problems[i];
+      q = problem.seed;
+      benchmark::DoNotOptimize(solver.solve(problem.base_T_target, q));
+      benchmark::DoNotOptimize(q);
+      i = (i + 1) % robot.problems.size();
+    }
+    setCounters(state, stats);
+    state.SetLabel(label);
+  });
+}
+
 enum class KdlVelocity { kPinv, kWdls };
 
 std::unique_ptr<KDL::ChainIkSolverVel> makeVelocitySolver(const KDL::Chain& chain, KdlVelocity kind) {
@@ -270,6 +298,10 @@ void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam) {
                 "ChainIkSolverPos_NR + ChainIkSolverVel_wdls (same adaptive-damping rule)");
   registerProjectDlsSolve("titan/ik_position_dls/project", titan, "SlaveIk dls lambda 0.05 m to tolerance");
   registerKdlLma("titan/ik_position_dls/kdl", titan, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
+  // The position-solve mode (not a seed rule, not used by the stations) against the same LMA.
+  registerPositionIk("titan/ik_position_lm/project", titan,
+                     "PositionIk: Levenberg-Marquardt on e_w, adaptive mu, step clamp, joint limits");
+  registerKdlLma("titan/ik_position_lm/kdl", titan, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
   // The seed's lambda = 3.5 (chapter 6.2). KDL has no constant-damping solver, so this case is
   // project-only.
   registerSlaveIk("titan/ik_position_dls_seed/project", titan,
@@ -313,6 +345,8 @@ void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam) {
   registerProjectDlsSolve("wam/ik_position_dls/project", wam,
                           "SlaveIk dls lambda 0.05 m (7 joints) to tolerance");
   registerKdlLma("wam/ik_position_dls/kdl", wam, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
+  registerPositionIk("wam/ik_position_lm/project", wam, "PositionIk (7 joints, minimum norm) to tolerance");
+  registerKdlLma("wam/ik_position_lm/kdl", wam, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
 }
 
 }  // namespace teleop::bench
