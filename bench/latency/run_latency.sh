@@ -57,15 +57,10 @@ PROFILES="$ROOT/config/dds/profiles.xml"
 
 # ---- process bookkeeping: everything started here is stopped here, by PID ----
 STARTED=()
+STOP="$ROOT/tools/teleop_launch/process_stop.py"
 cleanup() {
-  local pid
-  for pid in "${STARTED[@]+"${STARTED[@]}"}"; do
-    if kill -0 "$pid" 2>/dev/null; then kill -TERM "$pid" 2>/dev/null || true; fi
-  done
-  sleep 1
-  for pid in "${STARTED[@]+"${STARTED[@]}"}"; do
-    if kill -0 "$pid" 2>/dev/null; then kill -KILL "$pid" 2>/dev/null || true; fi
-  done
+  # tools/teleop_launch/process_stop.py: SIGTERM, a grace period, SIGKILL (the one stop rule).
+  if (( ${#STARTED[@]} )); then /usr/bin/python3 "$STOP" --grace-s 1 "${STARTED[@]}" || true; fi
   # Segments of crashed or killed processes (only those no live process holds are removed).
   fastdds shm clean >/dev/null 2>&1 || true
   # Fast DDS 2.9 sometimes leaves bare port segments (fastrtps_port<P>, no _el lock file) that
@@ -84,12 +79,9 @@ trap cleanup EXIT
 trap 'exit 130' INT TERM
 
 started() { STARTED+=("$1"); }
-stop_pid() {  # stop_pid PID: SIGTERM, wait up to 10 s, then SIGKILL
-  local pid=$1 i
-  kill -TERM "$pid" 2>/dev/null || return 0
-  for i in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-  kill -KILL "$pid" 2>/dev/null || true
-  wait "$pid" 2>/dev/null || true
+stop_pid() {  # stop_pid PID: SIGTERM, wait up to 10 s, then SIGKILL; then reap it
+  /usr/bin/python3 "$STOP" --grace-s 10 "$1" || true
+  wait "$1" 2>/dev/null || true
 }
 next_domain() { DOMAIN=$DOMAIN_NEXT; DOMAIN_NEXT=$((DOMAIN_NEXT + 1)); }
 

@@ -45,3 +45,19 @@ def stop_process(pid, grace_s, first_signal=signal.SIGTERM, proc=None):
         while alive(pid):
             time.sleep(0.01)
     return True
+
+
+def main(argv=None):
+    import argparse
+    parser = argparse.ArgumentParser(
+        description="Stops processes the one way: SIGTERM, up to --grace-s for each to end, then SIGKILL.")
+    parser.add_argument("pids", nargs="+", type=int, metavar="PID")
+    parser.add_argument("--grace-s", type=float, default=10.0, help="seconds each may take to end (default 10)")
+    args = parser.parse_args(argv)
+    for pid in args.pids:
+        stop_process(pid, args.grace_s)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
