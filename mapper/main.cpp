@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   teleop::station::StationOptions options;
   teleop::station::addStationOptions(app, options, "mapper");
   return teleop::station::runStation(app, argc, argv, "mapper", options, [&](const auto& deployment, const auto& transport) {
+    teleop::station::useRealtime(deployment.mapper.realtime, "mapper");
     teleop::mapper::MapperNode node(deployment, deployment.mapper, transport, options.name, options.state_dir);
     return node.run();
   });

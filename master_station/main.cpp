@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app.add_flag("--exit-at-end", exit_at_end, "exit once the sim or replay driver has played everything");
   app.add_option("--log-dir", log_dir, "sim driver: write master_desired.csv (desired/actual EE, constraints) here");
   return teleop::station::runStation(app, argc, argv, "master", options, [&](const auto& deployment, const auto& transport) {
+    teleop::station::useRealtime(deployment.master.realtime, "master");
     const auto robot = teleop::config::loadRobotConfig(deployment.master_robot_file);
     std::unique_ptr<teleop::master::MasterDriver> driver;
     teleop::master::SimMasterDriver* sim = nullptr;

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_file, "scenario file whose slave_ik section overrides the deployment's")
       ->check(CLI::ExistingFile);
   return teleop::station::runStation(app, argc, argv, "slave", options, [&](const auto& deployment, const auto& transport) {
+    teleop::station::useRealtime(deployment.slave.realtime, "slave");
     teleop::config::SlaveStationConfig slave_config = deployment.slave;
     if (!scenario_file.empty()) {
       const auto scenario = teleop::config::loadScenario(scenario_file);

@@ -68,6 +68,18 @@ SecuritySettings readSecurity(const ConfigNode& node) {
   return security;
 }
 
+// <station>.realtime: cpus is a list of any length, checked here.
+RealtimeSettings readRealtime(const ConfigNode& node, const std::string& path) {
+  const ParameterReader r(node, kFile, path);
+  RealtimeSettings realtime;
+  r.read("priority", realtime.priority);
+  r.read("lock_memory", realtime.lock_memory);
+  if (r.has("cpus")) {
+    for (const ConfigNode& cpu : r["cpus"].elements(0, 1024)) realtime.cpus.push_back(cpu.asInt(0, 1023));
+  }
+  return realtime;
+}
+
 TransportSettings readTransport(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "transport");
   TransportSettings transport;
@@ -89,6 +101,7 @@ MasterStationConfig readMaster(const ConfigNode& node) {
   r.read("driver", master.driver);
   if (master.driver == "replay") master.replay_file = r.text("replay_file");
   r.read("constraints", master.constraints_file);
+  if (r.has("realtime")) master.realtime = readRealtime(r["realtime"], "master_station.realtime");
   return master;
 }
 
@@ -103,6 +116,7 @@ MapperConfig readMapper(const ConfigNode& node) {
   r.read("max_clock_skew_s", mapper.max_clock_skew);
   r.read("slave_state_max_age_s", mapper.slave_state_max_age);
   r.read("master_jump_factor", mapper.master_jump_factor);
+  if (r.has("realtime")) mapper.realtime = readRealtime(r["realtime"], "mapper.realtime");
   return mapper;
 }
 
@@ -135,6 +149,7 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   r.read("driver", slave.driver);
   r.read("time_constant_s", slave.time_constant_s);
   r.read("status_rate_hz", slave.status_rate_hz);
+  if (r.has("realtime")) slave.realtime = readRealtime(r["realtime"], "slave_station.realtime");
   return slave;
 }
 

@@ -158,6 +158,19 @@ std::vector<Parameter> slaveIkKeys() {
   };
 }
 
+const char* const kRealtimeDescription =
+    "optional real-time settings of the station's process, applied before it joins DDS (its DDS threads inherit "
+    "them); each one it may not use is a warning and the station runs without it (docs/deployment.md)";
+
+std::vector<Parameter> realtimeKeys() {
+  const RealtimeSettings d;
+  return {integer("priority", d.priority, atLeast(0), atMost(98),
+                  "SCHED_FIFO priority of the process's threads; 0: normal scheduling. The kernel's RT throttling "
+                  "(sched_rt_runtime_us) keeps a share of every core for the rest of the host"),
+          structured("cpus", T::kAny, false, "CPU indices (0..1023) the process may run on; absent or []: any"),
+          boolean("lock_memory", d.lock_memory, "mlockall: every page of the process stays in memory")};
+}
+
 std::vector<ParameterSection> deploymentSections() {
   const MasterStationConfig master;
   const MapperConfig mapper;
@@ -221,7 +234,8 @@ std::vector<ParameterSection> deploymentSections() {
         choice("driver", master.driver, {"sim", "replay"}, "sim: the scenario through the constrained IK; replay: a CSV"),
         file("replay_file", false, "replay driver: CSV t_ns,seq,q1..qN (required with driver: replay)"),
         file("constraints", true, "master IK / constraints file (config/master/wam_constraints.yaml)"),
-        number("status_rate_hz", master.status_rate_hz, "Hz", atLeast(0.1), atMost(1000), "Status publish rate")}},
+        number("status_rate_hz", master.status_rate_hz, "Hz", atLeast(0.1), atMost(1000), "Status publish rate"),
+        section("realtime", false, "real-time settings of the process")}},
       {f, "mapper", "teleop-mapper: scale C, indexing, clutch",
        {number("scale_translation", mapping.scale_translation, "m/m", atLeast(mapping::kScaleMin),
                atMost(mapping::kScaleMax), "translation part of C (eq 4.3); SET_SCALE and teleopctl scale use the same range"),
@@ -242,7 +256,8 @@ std::vector<ParameterSection> deploymentSections() {
         number("slave_state_max_age_s", seconds(mapper.slave_state_max_age), "s", atLeast(1e-3), atMost(10),
                "anchor only on a slave JointState that arrived this recently"),
         number("master_jump_factor", mapper.master_jump_factor, "", atLeast(1), atMost(100),
-               "a master sample may move a joint by at most velocity_max * dt * this (+1 mrad)")}},
+               "a master sample may move a joint by at most velocity_max * dt * this (+1 mrad)"),
+        section("realtime", false, "real-time settings of the process")}},
       {f, "slave_station", "teleop-slave: IK, safety limits, driver (docs/safety.md)",
        {number("rate_hz", slave.rate_hz, "Hz", atLeast(1), atMost(10000), "control and JointState publish rate"),
         section("ik", false, "the slave IK"),
@@ -273,8 +288,12 @@ std::vector<ParameterSection> deploymentSections() {
                 std::nullopt, std::nullopt, "target box, slave base frame: lower corner (below workspace_max_m)"),
         numbers("workspace_max_m", 3,
                 vector3Text(slave.workspace_max_m[0], slave.workspace_max_m[1], slave.workspace_max_m[2]), "m",
-                std::nullopt, std::nullopt, "target box, slave base frame: upper corner")}},
+                std::nullopt, std::nullopt, "target box, slave base frame: upper corner"),
+        section("realtime", false, "real-time settings of the process")}},
       {f, "slave_station.ik", "the slave IK (docs/ik_slave.md); a scenario's slave_ik overrides these keys", slaveIkKeys()},
+      {f, "master_station.realtime", kRealtimeDescription, realtimeKeys()},
+      {f, "mapper.realtime", kRealtimeDescription, realtimeKeys()},
+      {f, "slave_station.realtime", kRealtimeDescription, realtimeKeys()},
   };
 }
 

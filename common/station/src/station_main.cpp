@@ -7,6 +7,7 @@
 #include "teleop/station/command_line.hpp"
 #include "teleop/station/estop_latch.hpp"
 #include "teleop/station/logging.hpp"
+#include "teleop/station/realtime.hpp"
 #include "teleop/station/station_name.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
@@ -27,6 +28,15 @@ void addStationOptions(CLI::App& app, StationOptions& options, const std::string
                  "directory for state that survives a restart (the e-stop latch); $TELEOP_STATE_DIR overrides the default")
       ->capture_default_str();
   addTransportOptions(app, options.overrides);
+}
+
+void useRealtime(const config::RealtimeSettings& settings, const std::string& process) {
+  const std::vector<std::string> warnings = applyRealtime(settings);
+  for (const std::string& warning : warnings) spdlog::warn("{}: {}", process, warning);
+  if (warnings.empty() && (settings.priority > 0 || !settings.cpus.empty() || settings.lock_memory)) {
+    spdlog::info("{}: real-time settings applied (SCHED_FIFO priority {}, {} CPU(s) listed, memory {})", process,
+                 settings.priority, settings.cpus.size(), settings.lock_memory ? "locked" : "not locked");
+  }
 }
 
 int runStation(CLI::App& app, int argc, char** argv, const std::string& process, const StationOptions& options,

@@ -62,6 +62,14 @@ struct TransportSettings {
   SecuritySettings security;
 };
 
+/// <station>.realtime: optional real-time settings of a station's process (docs/deployment.md,
+/// "Real-time settings"). The defaults leave the process as the OS starts it.
+struct RealtimeSettings {
+  int priority = 0;          ///< 1..98: SCHED_FIFO at this priority; 0: normal scheduling
+  std::vector<int> cpus;     ///< CPU indices the process may run on; empty: any
+  bool lock_memory = false;  ///< mlockall: no page faults in the loop once it runs
+};
+
 /// master_station section.
 struct MasterStationConfig {
   double rate_hz = 100.0;           ///< JointState publish rate (the seed's 10 ms step)
@@ -69,6 +77,7 @@ struct MasterStationConfig {
   std::string replay_file;          ///< CSV t_ns,seq,q1..qN for the replay driver
   std::string constraints_file;     ///< MasterIkParams file for the sim driver
   double status_rate_hz = 10.0;
+  RealtimeSettings realtime;
 };
 
 /// mapper section.
@@ -83,6 +92,7 @@ struct MapperConfig {
   /// A master sample may move each joint by at most velocity_max * dt * this (plus 1 mrad) since
   /// the last accepted one; a larger jump is rejected.
   double master_jump_factor = 1.5;
+  RealtimeSettings realtime;
 };
 
 /// slave_station section.
@@ -104,6 +114,7 @@ struct SlaveStationConfig {
   std::string driver = "sim";        ///< sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | hardware later
   double time_constant_s = 0.03;     ///< sim: first-order lag of each joint [s]
   double status_rate_hz = 10.0;
+  RealtimeSettings realtime;
 };
 
 /// A deployment file under config/deployments/: where every station finds its robots, its

@@ -28,6 +28,10 @@ void addStationOptions(CLI::App& app, StationOptions& options, const std::string
 /// up logging as `process` and the SIGINT/SIGTERM handler, loads the deployment, then runs
 /// `body(deployment, transport)` and returns its exit code. Any set-up exception is logged as one
 /// "start-up failed: ..." line and gives exit code 1.
+/// Applies the station's real-time settings (applyRealtime), first thing in a station's body:
+/// logs what it applied, and each setting it could not as a warning. Set-up only.
+void useRealtime(const config::RealtimeSettings& settings, const std::string& process);
+
 int runStation(CLI::App& app, int argc, char** argv, const std::string& process, const StationOptions& options,
                const std::function<int(const config::DeploymentConfig&, const transport::TransportConfig&)>& body);
 
