@@ -24,54 +24,26 @@ constexpr double kVanishingStep = 1e-14;
 }  // namespace
 
 SlaveIk::SlaveIk(const kin::ChainModel& model, const SlaveIkParams& params)
-    : model_(model),
-      params_(params),
-      joint_count_(model.jointCount()),
-      q_min_(model.positionMin()),
-      q_max_(model.positionMax()),
-      data_(model_),
-      jacobian_(kTaskDim, model.jointCount()),
-      jacobian_w_(kTaskDim, model.jointCount()),
-      eigen_(kTaskDim),
-      step_(model.jointCount()) {
+    : params_(params), task_(model, params.orientation_weight, "SlaveIk"), eigen_(kTaskDim), step_(model.jointCount()) {
   params_.validate();
-  if (joint_count_ < kTaskDim)
-    throw std::invalid_argument("SlaveIk: chain '" + model_.name() + "' has " + std::to_string(joint_count_) +
-                                " joints; the slave IK tracks a full 6-D pose and needs at least 6");
-  const double w = params_.orientation_weight;
-  task_weight_ << 1.0, 1.0, 1.0, w, w, w;
-  jacobian_w_.setZero();
-  gram_.setZero();
   sigma_sq_.setZero();
   error_w_.setZero();
   step_.setZero();
 }
 
-double SlaveIk::taskError(const kin::Transform& base_T_target, const kin::JointVector& q) {
-  kin::forwardKinematics(model_, q, data_);
-  error_w_ = kin::poseError(base_T_target, data_.base_T_ee()).cwiseProduct(task_weight_);
-  return error_w_.norm();
-}
-
-void SlaveIk::weightedJacobian() {
-  kin::jacobianBase(model_, data_, jacobian_);
-  jacobian_w_ = task_weight_.asDiagonal() * jacobian_;
-  gram_.noalias() = jacobian_w_ * jacobian_w_.transpose();  // the damped rules' system matrix
-}
-
 void SlaveIk::decomposeGram() {
   // J_w = U S V^T gives J_w J_w^T = U S^2 U^T: a 6x6 symmetric eigenproblem whatever N is, about
   // a third of the cost of an SVD of J_w.
-  eigen_.compute(gram_, Eigen::ComputeEigenvectors);
+  eigen_.compute(task_.gram(), Eigen::ComputeEigenvectors);
   sigma_sq_ = eigen_.eigenvalues().cwiseMax(0.0);  // rounding can leave a zero eigenvalue slightly negative
 }
 
-double SlaveIk::minSingularValueOfGram() const { return std::sqrt(smallestEigenvalue(gram_)); }
+double SlaveIk::minSingularValueOfGram() const { return std::sqrt(smallestEigenvalue(task_.gram())); }
 
 void SlaveIk::stepAlongSingularDirections(const Vector6d& gain) {
   const Matrix6d& u = eigen_.eigenvectors();
   const Vector6d task_coefficients = gain.cwiseProduct(u.transpose() * error_w_);
-  step_.noalias() = jacobian_w_.transpose() * (u * task_coefficients);
+  step_.noalias() = task_.jacobianW().transpose() * (u * task_coefficients);
 }
 
 bool SlaveIk::pseudoInverseStep() {
@@ -91,7 +63,7 @@ bool SlaveIk::pseudoInverseStep() {
   }
   stepAlongSingularDirections(gain);
   // e_p = |(I - J J^+) dx|; halving dx halves e_p, so halve until e_p <= e (seed's steps 5-6).
-  const double e_p = (error_w_ - jacobian_w_ * step_).norm();
+  const double e_p = (error_w_ - task_.jacobianW() * step_).norm();
   double scale = 1.0;
   int halvings = 0;
   while (e_p * scale > params_.tolerance && halvings < params_.max_halvings) {
@@ -103,19 +75,19 @@ bool SlaveIk::pseudoInverseStep() {
 }
 
 bool SlaveIk::dampedStep(double lambda2) {
-  if (!ldlt_.compute(gram_, -lambda2)) {
+  if (!ldlt_.compute(task_.gram(), -lambda2)) {
     step_.setZero();
     return false;
   }
-  step_.noalias() = jacobian_w_.transpose() * ldlt_.solve(error_w_);
+  step_.noalias() = task_.jacobianW().transpose() * ldlt_.solve(error_w_);
   return true;
 }
 
 bool SlaveIk::transposeStep() {
   // eq 4.18: dq = alpha J^T K e with K = I on the weighted task. Buss's alpha minimises the
   // linearised error |e - alpha J J^T e|, so each step cannot increase it (to first order).
-  step_.noalias() = jacobian_w_.transpose() * error_w_;
-  const Vector6d jt_e_image = jacobian_w_ * step_;  // J J^T e
+  step_.noalias() = task_.jacobianW().transpose() * error_w_;
+  const Vector6d jt_e_image = task_.jacobianW() * step_;  // J J^T e
   const double denominator = jt_e_image.squaredNorm();
   if (!(denominator > std::numeric_limits<double>::min())) {
     step_.setZero();  // e in N(J^T): the deadlock the seed describes after eq 4.20
@@ -145,15 +117,14 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   SolveResult result;
   result.status = SolveStatus::kNotConverged;
   result.residual = std::numeric_limits<double>::infinity();
-  if (q.size() != joint_count_ || !q.allFinite() || !kin::isRigidTransform(base_T_target)) return result;
+  if (q.size() != task_.jointCount() || !q.allFinite() || !kin::isRigidTransform(base_T_target)) return result;
 
   // A seed outside the limits is first brought inside them.
-  bool last_step_clamped = (q.array() < q_min_.array()).any() || (q.array() > q_max_.array()).any();
-  q = q.cwiseMax(q_min_).cwiseMin(q_max_);
+  bool last_step_clamped = task_.clampToLimits(q);
 
   bool limited = false;
   double min_sigma = std::numeric_limits<double>::infinity();
-  double residual = taskError(base_T_target, q);
+  double residual = task_.error(base_T_target, q, error_w_);
   int iterations = 0;
   // pinv steps along the singular directions and adaptive damping needs sigma_min every
   // iteration; dls and transpose only report the conditioning, taken once at the seed (a solve
@@ -162,7 +133,7 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   const bool is_adaptive = params_.method == SlaveIkMethod::kAdaptiveDamping;
   const bool is_dls = params_.method == SlaveIkMethod::kDampedLeastSquares;
   while (residual > params_.tolerance && iterations < params_.max_iterations) {
-    weightedJacobian();
+    task_.formJacobian();
     double sigma_min = std::numeric_limits<double>::infinity();
     if (is_pinv) {
       decomposeGram();
@@ -181,7 +152,7 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
         step_limited = true;  // constant damping shortens every step
         // That factorization of J J^T + lambda^2 I starts the search for sigma_min.
         if (iterations == 0)
-          sigma_min = factored ? std::sqrt(smallestEigenvalue(gram_, ldlt_, -dlsLambda2())) : minSingularValueOfGram();
+          sigma_min = factored ? std::sqrt(smallestEigenvalue(task_.gram(), ldlt_, -dlsLambda2())) : minSingularValueOfGram();
         break;
       }
       case SlaveIkMethod::kJacobianTranspose:
@@ -197,13 +168,12 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
     min_sigma = std::min(min_sigma, sigma_min);
     ++iterations;
     q += step_;
-    last_step_clamped = (q.array() < q_min_.array()).any() || (q.array() > q_max_.array()).any();
-    q = q.cwiseMax(q_min_).cwiseMin(q_max_);
-    residual = taskError(base_T_target, q);
+    last_step_clamped = task_.clampToLimits(q);
+    residual = task_.error(base_T_target, q, error_w_);
     if (step_.norm() < kVanishingStep) break;
   }
   if (iterations == 0) {  // report the conditioning of the seed even when no step was needed
-    weightedJacobian();
+    task_.formJacobian();
     min_sigma = minSingularValueOfGram();
   }
 

@@ -4,6 +4,7 @@
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/ik/solve_result.hpp"
 #include "teleop/ik/task_ldlt.hpp"
+#include "teleop/ik/weighted_task.hpp"
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/kinematics/chain_model.hpp"
 #include "teleop/kinematics/types.hpp"
@@ -39,19 +40,8 @@ class PositionIk {
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-  double taskError(const kin::Transform& base_T_target, const kin::JointVector& q, Vector6d& error_w);
-  void weightedJacobian();
-
-  kin::ChainModel model_;
   SlaveIkParams params_;
-  int joint_count_;
-  kin::JointVector q_min_, q_max_;
-  Vector6d task_weight_;
-
-  kin::ChainData data_;
-  kin::Jacobian jacobian_;
-  kin::Jacobian jacobian_w_;
-  Matrix6d gram_;
+  WeightedTask task_;  ///< e_w, J_w, J_w J_w^T and the limits, as SlaveIk's
   TaskLdlt ldlt_;
   Vector6d error_w_, trial_error_w_;
   kin::JointVector step_, trial_q_;

@@ -6,6 +6,7 @@
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/ik/solve_result.hpp"
 #include "teleop/ik/task_ldlt.hpp"
+#include "teleop/ik/weighted_task.hpp"
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/kinematics/chain_model.hpp"
 #include "teleop/kinematics/types.hpp"
@@ -40,20 +41,16 @@ class SlaveIk {
   SolveResult solve(const kin::Transform& base_T_target, kin::JointVector& q);
 
   const SlaveIkParams& params() const { return params_; }
-  const kin::ChainModel& model() const { return model_; }
+  const kin::ChainModel& model() const { return task_.model(); }
 
  private:
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-  /// Weighted error e_w and its norm at q (forward kinematics into data_).
-  double taskError(const kin::Transform& base_T_target, const kin::JointVector& q);
-  /// Fills jacobian_w_ (weighted) and gram_ = J_w J_w^T at the current data_.
-  void weightedJacobian();
   /// J_w J_w^T = U diag(sigma^2) U^T (sigma_sq_ ascending, eigen_ holding U): the rule of pinv only,
   /// which steps along U and drops directions by their singular values.
   void decomposeGram();
-  /// Smallest singular value of J_w from gram_ (smallestEigenvalue: a few LDL^T factorizations,
+  /// Smallest singular value of J_w from J_w J_w^T (smallestEigenvalue: a few LDL^T factorizations,
   /// not an eigen-decomposition).
   double minSingularValueOfGram() const;
 
@@ -71,17 +68,9 @@ class SlaveIk {
   /// step_ = J_w^T U diag(gain) U^T e_w: with gain_i = 1 / sigma_i^2 this is J^+ e (eq 4.6).
   void stepAlongSingularDirections(const Vector6d& gain);
 
-  kin::ChainModel model_;
   SlaveIkParams params_;
-  int joint_count_;
-  kin::JointVector q_min_, q_max_;
-  Vector6d task_weight_;  ///< diag(1, 1, 1, w, w, w)
-
   // Workspace (allocated here, reused by solve()).
-  kin::ChainData data_;
-  kin::Jacobian jacobian_;
-  kin::Jacobian jacobian_w_;
-  Matrix6d gram_;  ///< J_w J_w^T
+  WeightedTask task_;  ///< e_w, J_w, J_w J_w^T and the limits
   Eigen::SelfAdjointEigenSolver<Matrix6d> eigen_;  ///< pinv only
   Vector6d sigma_sq_;  ///< pinv: eigenvalues of J_w J_w^T (squared singular values of J_w), ascending, >= 0
   TaskLdlt ldlt_;      ///< the damped system of dls and adaptive_dls

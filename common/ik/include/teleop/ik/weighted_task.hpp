@@ -1,0 +1,47 @@
+#pragma once
+#include <Eigen/Dense>
+
+#include "teleop/kinematics/chain_model.hpp"
+#include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/kinematics/jacobian.hpp"
+
+namespace teleop::ik {
+
+/// The slave IK's task, shared by SlaveIk and PositionIk: the EE pose error and the base-frame
+/// Jacobian weighted by W = diag(1, 1, 1, w, w, w) (w [m/rad] = orientation_weight, so one
+/// residual in metres judges position and orientation), the 6x6 matrix J_w J_w^T the damped
+/// rules solve with, and the joints' position limits. One object per thread.
+class WeightedTask {
+ public:
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  static constexpr int kDim = 6;
+
+  /// Throws std::invalid_argument naming `solver` for a chain of fewer than 6 joints. Set-up only.
+  WeightedTask(const kin::ChainModel& model, double orientation_weight, const char* solver);
+
+  /// e_w = W poseError(target, FK(q)) into `error_w` (FK into the workspace); returns |e_w|.
+  /// Real-time safe.
+  double error(const kin::Transform& base_T_target, const kin::JointVector& q, Vector6d& error_w);
+  /// J_w and J_w J_w^T at the configuration of the last error() call. Real-time safe.
+  void formJacobian();
+  /// Brings q within the position limits; true if it was outside them. Real-time safe.
+  bool clampToLimits(kin::JointVector& q) const;
+
+  const kin::ChainModel& model() const { return model_; }
+  int jointCount() const { return joint_count_; }
+  const kin::Jacobian& jacobianW() const { return jacobian_w_; }
+  const Matrix6d& gram() const { return gram_; }  ///< J_w J_w^T
+
+ private:
+  kin::ChainModel model_;
+  int joint_count_;
+  kin::JointVector q_min_, q_max_;
+  Vector6d weight_;  ///< diag of W
+  kin::ChainData data_;
+  kin::Jacobian jacobian_;
+  kin::Jacobian jacobian_w_;
+  Matrix6d gram_;
+};
+
+}  // namespace teleop::ik
