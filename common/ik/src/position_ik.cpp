@@ -10,7 +10,6 @@
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/kinematics/jacobian.hpp"
 #include "teleop/kinematics/pose_error.hpp"
-#include "teleop/kinematics/rigid_transform.hpp"
 
 namespace teleop::ik {
 namespace {
@@ -38,7 +37,7 @@ SolveResult PositionIk::solve(const kin::Transform& base_T_target, kin::JointVec
   SolveResult result;
   result.status = SolveStatus::kNotConverged;
   result.residual = std::numeric_limits<double>::infinity();
-  if (q.size() != task_.jointCount() || !q.allFinite() || !kin::isRigidTransform(base_T_target)) return result;
+  if (!task_.accepts(base_T_target, q)) return result;
 
   bool last_clamped = task_.clampToLimits(q);
   double residual = task_.error(base_T_target, q, error_w_);

@@ -1,7 +1,6 @@
 #include "teleop/ik/slave_ik.hpp"
 
 #include "teleop/kinematics/joint_step.hpp"
-#include "teleop/kinematics/rigid_transform.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -117,7 +116,7 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   SolveResult result;
   result.status = SolveStatus::kNotConverged;
   result.residual = std::numeric_limits<double>::infinity();
-  if (q.size() != task_.jointCount() || !q.allFinite() || !kin::isRigidTransform(base_T_target)) return result;
+  if (!task_.accepts(base_T_target, q)) return result;
 
   // A seed outside the limits is first brought inside them.
   bool last_step_clamped = task_.clampToLimits(q);
