@@ -117,20 +117,25 @@ SolveStats measureStats(const BenchRobot& robot, Solve&& solve) {
   return stats;
 }
 
+/// Success, in-limits rate and iterations of one of the project's solvers (SlaveIk, PositionIk)
+/// on the robot's problems.
+template <class Solver>
 SolveStats projectStats(const BenchRobot& robot, const ik::SlaveIkParams& params) {
-  ik::SlaveIk solver(robot.model, params);
+  Solver solver(robot.model, params);
   return measureStats(robot, [&](const IkProblem& problem, kin::JointVector& q_out) {
     q_out = problem.seed;
     return solver.solve(problem.base_T_target, q_out).iterations;
   });
 }
 
-void registerSlaveIk(const std::string& name, const BenchRobot& robot, const ik::SlaveIkParams& params,
-                     bool with_stats, const std::string& label) {
-  const SolveStats stats = with_stats ? projectStats(robot, params) : SolveStats{};
+/// One of the project's solvers on the robot's problems in turn, each from its seed.
+template <class Solver>
+void registerProjectSolver(const std::string& name, const BenchRobot& robot, const ik::SlaveIkParams& params,
+                           bool with_stats, const std::string& label) {
+  const SolveStats stats = with_stats ? projectStats<Solver>(robot, params) : SolveStats{};
   benchmark::RegisterBenchmark(name.c_str(),
                                [&robot, params, stats, with_stats, label](benchmark::State& state) {
-                                 ik::SlaveIk solver(robot.model, params);
+                                 Solver solver(robot.model, params);
                                  kin::JointVector q;
                                  size_t i = 0;
                                  for (auto _ : state) {
@@ -145,31 +150,15 @@ void registerSlaveIk(const std::string& name, const BenchRobot& robot, const ik:
                                });
 }
 
+void registerSlaveIk(const std::string& name, const BenchRobot& robot, const ik::SlaveIkParams& params,
+                     bool with_stats, const std::string& label) {
+  registerProjectSolver<ik::SlaveIk>(name, robot, params, with_stats, label);
+}
+
 /// PositionIk (Levenberg-Marquardt on the weighted task) to tolerance, with success counters.
 void registerPositionIk(const std::string& name, const BenchRobot& robot, const std::string& label) {
-  const ik::SlaveIkParams params = slaveParams(ik::SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, kMaxIterations);
-  SolveStats stats;
-  {
-    ik::PositionIk solver(robot.model, params);
-    stats = measureStats(robot, [&](const IkProblem& problem, kin::JointVector& q_out) {
-      q_out = problem.seed;
-      return solver.solve(problem.base_T_target, q_out).iterations;
-    });
-  }
-  benchmark::RegisterBenchmark(name.c_str(), [&robot, params, stats, label](benchmark::State& state) {
-    ik::PositionIk solver(robot.model, params);
-    kin::JointVector q;
-    size_t i = 0;
-    for (auto _ : state) {
-      const IkProblem& problem = robot.problems[i];
-      q = problem.seed;
-      benchmark::DoNotOptimize(solver.solve(problem.base_T_target, q));
-      benchmark::DoNotOptimize(q);
-      i = (i + 1) % robot.problems.size();
-    }
-    setCounters(state, stats);
-    state.SetLabel(label);
-  });
+  registerProjectSolver<ik::PositionIk>(
+      name, robot, slaveParams(ik::SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, kMaxIterations), true, label);
 }
 
 enum class KdlVelocity { kPinv, kWdls };
