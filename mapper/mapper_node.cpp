@@ -9,7 +9,6 @@
 
 #include "teleop/config/duration.hpp"
 #include "teleop/station/message_conversions.hpp"
-#include "teleop/station/operator_command_filter.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/topics.hpp"

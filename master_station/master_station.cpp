@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include "teleop/station/message_conversions.hpp"
-#include "teleop/station/operator_command_filter.hpp"
 #include "teleop/station/rate_loop.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"

@@ -11,7 +11,6 @@
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
-#include "teleop/transport/subscriber.hpp"
 
 namespace teleop::master {
 

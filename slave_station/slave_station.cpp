@@ -10,7 +10,6 @@
 #include "sim_slave_driver.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/station/message_conversions.hpp"
-#include "teleop/station/operator_command_filter.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/topics.hpp"

@@ -106,10 +106,7 @@ ConfigNode ConfigNode::loadChain(const std::string& path, std::vector<std::strin
   ConfigNode root = loadString(readFileText(path), path, /*allow_base=*/true);
   if (!root.sets("base")) return root;
   const ConfigNode base_key = root["base"];
-  const std::filesystem::path relative(base_key.asString());
-  const std::string base_path = relative.is_absolute()
-                                    ? relative.string()
-                                    : (std::filesystem::path(path).parent_path() / relative).lexically_normal().string();
+  const std::string base_path = resolvePath(path, base_key.asString());
   std::error_code ignored;
   chain.push_back(std::filesystem::weakly_canonical(path, ignored).string());
   const std::string canonical_base = std::filesystem::weakly_canonical(base_path, ignored).string();
@@ -342,6 +339,12 @@ bool ConfigNode::getBool(const std::string& key, bool fallback) const {
 
 std::string ConfigNode::getString(const std::string& key, const std::string& fallback) const {
   return has(key) ? (*this)[key].asString() : fallback;
+}
+
+std::string resolvePath(const std::string& file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return relative;
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
 }
 
 }  // namespace teleop::config

@@ -155,12 +155,6 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
 
 }  // namespace
 
-std::string resolvePath(const std::string& file, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) return relative;
-  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
-}
-
 DeploymentConfig loadDeployment(const std::string& path) { return readDeployment(ConfigNode::loadFile(path)); }
 
 DeploymentConfig readDeployment(const ConfigNode& root) {

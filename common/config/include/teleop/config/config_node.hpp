@@ -84,4 +84,8 @@ class ConfigNode {
   std::shared_ptr<const ConfigNode> base_;
 };
 
+/// `relative` resolved against the directory of `file` (absolute paths are kept): how a path in
+/// a file, a base file's path among them, names another file.
+std::string resolvePath(const std::string& file, const std::string& relative);
+
 }  // namespace teleop::config

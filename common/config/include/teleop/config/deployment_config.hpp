@@ -134,7 +134,4 @@ DeploymentConfig loadDeployment(const std::string& path);
 /// The same from a parsed file; its file() is the path that relative file names resolve against.
 DeploymentConfig readDeployment(const ConfigNode& root);
 
-/// `relative` resolved against the directory of `file` (absolute paths are kept).
-std::string resolvePath(const std::string& file, const std::string& relative);
-
 }  // namespace teleop::config
