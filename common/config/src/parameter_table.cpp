@@ -24,7 +24,6 @@ using T = ParameterType;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 Bound atLeast(double v) { return {v, true}; }
-Bound above(double v) { return {v, false}; }
 Bound atMost(double v) { return {v, true}; }
 
 double seconds(std::chrono::nanoseconds d) { return toSeconds(d); }
@@ -358,55 +357,61 @@ std::vector<ParameterSection> robotSections() {
 
 // ---- constraints file (master IK) --------------------------------------------------------------
 
-std::vector<Parameter> marginKeys(double activation, double release, double gain, double correction, double blend,
-                                  const std::string& unit, double span) {
+/// The activation-rule keys of one constraint, bounds from its kRuleRanges. `to_file` converts
+/// the struct's unit to the file's (the joint limit's margins are degrees in the file).
+template <class Params>
+std::vector<Parameter> activationRuleKeys(const Params& d, const std::string& unit, double to_file) {
+  const ik::ActivationRuleRanges& r = Params::kRuleRanges;
+  const std::string suffix = unit == "deg" ? "_deg" : "";
   return {
-      number("activation_margin", activation, unit, atLeast(-span), atMost(0), "margin at which the row switches in (<= 0)"),
-      number("release_margin", release, unit, atLeast(0), atMost(span), "margin above which the row is always released"),
-      number("gain", gain, "", above(0), atMost(1e9), "K entry of the added row"),
-      number("correction_limit", correction, unit, atLeast(0), atMost(span), "largest violation fed to the row; 0: no clamp"),
-      number("blend_width", blend, unit, above(0), atMost(span), "activation blend: margin over which the row's weight rises"),
+      number("activation_margin" + suffix, d.activation_margin * to_file, unit, r.activation_margin.scaled(to_file),
+             "margin at which the row switches in (<= 0)"),
+      number("release_margin" + suffix, d.release_margin * to_file, unit, r.release_margin.scaled(to_file),
+             "margin above which the row is always released"),
+      number("gain", d.gain, "", r.gain, "K entry of the added row"),
+      number("correction_limit" + suffix, d.correction_limit * to_file, unit, r.correction_limit.scaled(to_file),
+             "largest violation fed to the row; 0: no clamp"),
+      number("blend_width" + suffix, d.blend_width * to_file, unit, r.blend_width.scaled(to_file),
+             "activation blend: margin over which the row's weight rises"),
   };
 }
 
+void append(std::vector<Parameter>& to, const std::vector<Parameter>& more) { to.insert(to.end(), more.begin(), more.end()); }
+
 std::vector<ParameterSection> constraintSections() {
   using M = ik::MasterIkParams;
+  using JL = ik::JointLimitConstraintParams;
+  using OB = ik::ObstacleConstraintParams;
+  using JV = ik::JointVolumeConstraintParams;
   const M d;
   const std::string f = "constraints";
   std::vector<Parameter> joint_limit{
       boolean("enabled", d.joint_limit.enabled, "a scenario's constraint key enables exactly one"),
-      integer("joint_index", d.joint_limit.joint_index, atLeast(0), atMost(11), "constrained joint, 0-based (1 = q2)"),
+      integer("joint_index", d.joint_limit.joint_index, JL::kJointIndexRange, "constrained joint, 0-based (1 = q2)"),
       choice("side", ik::toString(d.joint_limit.side), {"lower", "upper"}, "which limit is guarded"),
-      number("limit_deg", d.joint_limit.limit * kRadToDeg, "deg", atLeast(-720), atMost(720), "the limit (the seed's -30 deg)"),
-      number("threshold_deg", d.joint_limit.threshold * kRadToDeg, "deg", atLeast(0), atMost(360),
+      number("limit_deg", d.joint_limit.limit * kRadToDeg, "deg", JL::kLimitRange.scaled(kRadToDeg),
+             "the limit (the seed's -30 deg)"),
+      number("threshold_deg", d.joint_limit.threshold * kRadToDeg, "deg", JL::kThresholdRange.scaled(kRadToDeg),
              "d_hat_q (eq 4.22): the joint is held at limit + threshold"),
   };
-  // The margins of the joint limit are angles: the same keys with _deg.
-  for (Parameter p : marginKeys(d.joint_limit.activation_margin * kRadToDeg, d.joint_limit.release_margin * kRadToDeg,
-                                d.joint_limit.gain, d.joint_limit.correction_limit * kRadToDeg,
-                                d.joint_limit.blend_width * kRadToDeg, "deg", 360)) {
-    if (p.unit == "deg") p.key += "_deg";
-    joint_limit.push_back(p);
-  }
+  append(joint_limit, activationRuleKeys(d.joint_limit, "deg", kRadToDeg));
   std::vector<Parameter> obstacle{
       boolean("enabled", d.obstacle.enabled, "a scenario's constraint key enables exactly one"),
       numbers("centre_base", 3, vector3Text(d.obstacle.centre_base.x(), d.obstacle.centre_base.y(), d.obstacle.centre_base.z()),
               "m", std::nullopt, std::nullopt, "c: centre of the spherical obstacle, WAM base frame"),
-      number("radius", d.obstacle.radius, "m", above(0), atMost(10), "d_hat_o: the sphere's radius (8 in)"),
-      integer("line_frame", d.obstacle.line_frame, atLeast(1), atMost(24), "frame whose origin, with the base's, defines the upper-arm line"),
-      number("point_distance", d.obstacle.point_distance, "m", atLeast(0), atMost(10), "avoiding point's distance along that line"),
+      number("radius", d.obstacle.radius, "m", OB::kRadiusRange, "d_hat_o: the sphere's radius (8 in)"),
+      integer("line_frame", d.obstacle.line_frame, OB::kLineFrameRange,
+              "frame whose origin, with the base's, defines the upper-arm line"),
+      number("point_distance", d.obstacle.point_distance, "m", OB::kPointDistanceRange,
+             "avoiding point's distance along that line"),
   };
-  for (const Parameter& p : marginKeys(d.obstacle.activation_margin, d.obstacle.release_margin, d.obstacle.gain,
-                                       d.obstacle.correction_limit, d.obstacle.blend_width, "m", 10))
-    obstacle.push_back(p);
+  append(obstacle, activationRuleKeys(d.obstacle, "m", 1.0));
   std::vector<Parameter> joint_volume{
       boolean("enabled", d.joint_volume.enabled, "a scenario's constraint key enables exactly one"),
-      integer("frame", d.joint_volume.frame, atLeast(1), atMost(24), "frame whose origin stays inside the sphere (3: joint four)"),
-      number("radius", d.joint_volume.radius, "m", above(0), atMost(10), "d_hat_o (6 in)"),
+      integer("frame", d.joint_volume.frame, JV::kFrameRange, "frame whose origin stays inside the sphere (3: joint four)"),
+      number("radius", d.joint_volume.radius, "m", JV::kRadiusRange, "d_hat_o (6 in)"),
   };
-  for (const Parameter& p : marginKeys(d.joint_volume.activation_margin, d.joint_volume.release_margin, d.joint_volume.gain,
-                                       d.joint_volume.correction_limit, d.joint_volume.blend_width, "m", 10))
-    joint_volume.push_back(p);
+  append(joint_volume, activationRuleKeys(d.joint_volume, "m", 1.0));
   return {
       {f, "", "the master's constrained closed-loop IK (config/master/, docs/ik_master.md)",
        {choice("law", ik::toString(d.law), {"transpose", "dls"}, "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),

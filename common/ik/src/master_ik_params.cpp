@@ -1,6 +1,5 @@
 #include "teleop/ik/master_ik_params.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -11,17 +10,19 @@ void require(bool ok, const std::string& field, const char* expected) {
   if (!ok) throw std::invalid_argument("master IK params: '" + field + "' must be " + expected);
 }
 
-bool finite(double v) { return std::isfinite(v); }
-
 void require(double value, const ParamRange& range, const std::string& field) {
   if (!range.contains(value)) throw std::invalid_argument("master IK params: '" + field + "' must be " + range.text());
 }
 
-void requireMargins(const std::string& prefix, double activation_margin, double release_margin) {
-  require(finite(activation_margin) && activation_margin <= 0.0, prefix + "activation_margin",
-          "finite and <= 0 (a row switched in before its threshold would pull towards it)");
-  require(finite(release_margin) && release_margin >= 0.0, prefix + "release_margin",
-          "finite and >= 0");
+/// The activation-rule fields every constraint has, against its kRuleRanges.
+template <class Params>
+void requireRule(const Params& p, const std::string& prefix) {
+  const ActivationRuleRanges& r = Params::kRuleRanges;
+  require(p.activation_margin, r.activation_margin, prefix + "activation_margin");
+  require(p.release_margin, r.release_margin, prefix + "release_margin");
+  require(p.gain, r.gain, prefix + "gain");
+  require(p.correction_limit, r.correction_limit, prefix + "correction_limit");
+  require(p.blend_width, r.blend_width, prefix + "blend_width");
 }
 
 }  // namespace
@@ -69,34 +70,24 @@ std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name) {
 }
 
 void JointLimitConstraintParams::validate() const {
-  require(joint_index >= 0, "joint_limit.joint_index", ">= 0");
-  require(finite(limit), "joint_limit.limit", "finite");
-  require(finite(threshold) && threshold >= 0.0, "joint_limit.threshold", "finite and >= 0");
-  requireMargins("joint_limit.", activation_margin, release_margin);
-  require(finite(gain) && gain > 0.0, "joint_limit.gain", "finite and > 0");
-  require(finite(correction_limit) && correction_limit >= 0.0, "joint_limit.correction_limit", "finite and >= 0");
-  require(finite(blend_width) && blend_width > 0.0, "joint_limit.blend_width", "finite and > 0");
+  require(joint_index, kJointIndexRange, "joint_limit.joint_index");
+  require(limit, kLimitRange, "joint_limit.limit");
+  require(threshold, kThresholdRange, "joint_limit.threshold");
+  requireRule(*this, "joint_limit.");
 }
 
 void ObstacleConstraintParams::validate() const {
   require(centre_base.allFinite(), "obstacle.centre_base", "finite");
-  require(finite(radius) && radius > 0.0, "obstacle.radius", "finite and > 0");
-  require(line_frame >= 1, "obstacle.line_frame", ">= 1");
-  require(finite(point_distance) && point_distance >= 0.0, "obstacle.point_distance",
-          "finite and >= 0");
-  requireMargins("obstacle.", activation_margin, release_margin);
-  require(finite(gain) && gain > 0.0, "obstacle.gain", "finite and > 0");
-  require(finite(correction_limit) && correction_limit >= 0.0, "obstacle.correction_limit", "finite and >= 0");
-  require(finite(blend_width) && blend_width > 0.0, "obstacle.blend_width", "finite and > 0");
+  require(radius, kRadiusRange, "obstacle.radius");
+  require(line_frame, kLineFrameRange, "obstacle.line_frame");
+  require(point_distance, kPointDistanceRange, "obstacle.point_distance");
+  requireRule(*this, "obstacle.");
 }
 
 void JointVolumeConstraintParams::validate() const {
-  require(frame >= 1, "joint_volume.frame", ">= 1");
-  require(finite(radius) && radius > 0.0, "joint_volume.radius", "finite and > 0");
-  requireMargins("joint_volume.", activation_margin, release_margin);
-  require(finite(gain) && gain > 0.0, "joint_volume.gain", "finite and > 0");
-  require(finite(correction_limit) && correction_limit >= 0.0, "joint_volume.correction_limit", "finite and >= 0");
-  require(finite(blend_width) && blend_width > 0.0, "joint_volume.blend_width", "finite and > 0");
+  require(frame, kFrameRange, "joint_volume.frame");
+  require(radius, kRadiusRange, "joint_volume.radius");
+  requireRule(*this, "joint_volume.");
 }
 
 void MasterIkParams::validate() const {

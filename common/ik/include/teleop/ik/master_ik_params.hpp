@@ -48,6 +48,21 @@ enum class JointLimitSide {
 const char* toString(JointLimitSide side);
 std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name);
 
+/// Bounds of the activation-rule fields every constraint has (activation_margin, release_margin,
+/// gain, correction_limit, blend_width), for margins in a unit whose largest sensible value is
+/// `span`: rad for the joint limit, m for the two sphere constraints.
+struct ActivationRuleRanges {
+  ParamRange activation_margin;
+  ParamRange release_margin;
+  ParamRange gain;
+  ParamRange correction_limit;
+  ParamRange blend_width;
+};
+constexpr ActivationRuleRanges activationRuleRanges(double span) {
+  return {{atLeast(-span), atMost(0)}, {atLeast(0), atMost(span)}, {above(0), atMost(1e9)},
+          {atLeast(0), atMost(span)}, {above(0), atMost(span)}};
+}
+
 // Activation rule shared by the three constraints. Each constraint has a signed margin m
 // (positive on the allowed side, 0 on its threshold) and an error e_c that is 0 where m = 0:
 //   inactive -> active  when m <= activation_margin   (activation_margin <= 0)
@@ -58,6 +73,11 @@ std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name);
 
 /// Joint-limit avoidance (section 4.3.2, eqs 4.22-4.24, chapter 6.1.1).
 struct JointLimitConstraintParams {
+  // The one bound declaration of each field (validate() and the parameter table, in degrees).
+  static constexpr ParamRange kJointIndexRange{atLeast(0), atMost(11)};
+  static constexpr ParamRange kLimitRange{atLeast(-4.0 * 3.14159265358979323846), atMost(4.0 * 3.14159265358979323846)};
+  static constexpr ParamRange kThresholdRange{atLeast(0), atMost(2.0 * 3.14159265358979323846)};
+  static constexpr ActivationRuleRanges kRuleRanges = activationRuleRanges(2.0 * 3.14159265358979323846);
   bool enabled = false;
   /// Constrained joint, 0-based (1 = q2, the shoulder pitch, as the seed chooses).
   int joint_index = 1;
@@ -88,6 +108,11 @@ struct JointLimitConstraintParams {
 
 /// Obstacle avoidance by one point on the upper arm (section 4.3.3, eqs 4.25-4.28, ch 6.1.2).
 struct ObstacleConstraintParams {
+  // The one bound declaration of each field (validate() and the parameter table).
+  static constexpr ParamRange kRadiusRange{above(0), atMost(10)};
+  static constexpr ParamRange kLineFrameRange{atLeast(1), atMost(24)};
+  static constexpr ParamRange kPointDistanceRange{atLeast(0), atMost(10)};
+  static constexpr ActivationRuleRanges kRuleRanges = activationRuleRanges(10.0);
   bool enabled = false;
   /// c: centre of the spherical obstacle in the WAM base frame [m].
   /// ASSUMPTION: the seed puts it at the armrest without coordinates; placed so the sphere's
@@ -122,6 +147,10 @@ struct ObstacleConstraintParams {
 /// Joint volume limitation constraint, JVLC (section 4.3.4, chapter 6.1.3): joint four's centre
 /// stays within `radius` of where it was at MasterIk::reset().
 struct JointVolumeConstraintParams {
+  // The one bound declaration of each field (validate() and the parameter table).
+  static constexpr ParamRange kFrameRange{atLeast(1), atMost(24)};
+  static constexpr ParamRange kRadiusRange{above(0), atMost(10)};
+  static constexpr ActivationRuleRanges kRuleRanges = activationRuleRanges(10.0);
   bool enabled = false;
   /// Frame whose origin is kept inside the sphere: 3 = joint four's centre (Table 3.1).
   int frame = 3;

@@ -23,6 +23,10 @@ struct ParamRange {
   constexpr bool contains(double v) const {
     return (min.inclusive ? v >= min.value : v > min.value) && (max.inclusive ? v <= max.value : v < max.value);
   }
+  /// The same range in another unit, for a factor > 0 (degrees from radians: 180 / pi).
+  constexpr ParamRange scaled(double factor) const {
+    return {{min.value * factor, min.inclusive}, {max.value * factor, max.inclusive}};
+  }
   /// "in (0, 100]". Set-up only.
   std::string text() const;
 };
