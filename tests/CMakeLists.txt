@@ -17,6 +17,8 @@ add_test(NAME teleop_kin_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleop_kin_
 # docs/parameters.md is generated from the parameter table; this fails (and says how to
 # regenerate) when it is not current.
 add_test(NAME parameters_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/parameters_doc_test.sh $<TARGET_FILE:teleop-params> ${PROJECT_SOURCE_DIR})
+# The shared-memory clean-up scripts use: unused port files of a domain go, mapped ones stay.
+add_test(NAME shm_clean_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/shm_clean_test.sh $<TARGET_FILE:teleop-shm-clean>)
 
 # libFuzzer harnesses (tests/fuzz/README.md): the test builds them with clang-14 in their own tree
 # (build/fuzz, nothing of it in the normal build) and runs each for a few seconds; SKIPPED when

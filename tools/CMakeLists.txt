@@ -12,6 +12,11 @@ target_compile_definitions(teleop-launch PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SO
 # The launcher starts the stations from its own folder: build them with it.
 add_dependencies(teleop-launch teleop-master teleop-mapper teleop-slave)
 
+# teleop-shm-clean: the launcher's shared-memory clean-up for scripts that start DDS processes
+# themselves (bench/latency/run_latency.sh).
+add_executable(teleop-shm-clean teleop_launch/shm_clean_main.cpp teleop_launch/shm_cleanup.cpp)
+target_link_libraries(teleop-shm-clean PRIVATE CLI11::CLI11)
+
 # teleop-report: the Python analysis of a run folder, wrapped as build/bin/teleop-report.
 configure_file(report/teleop-report.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/teleop-report
                FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE

@@ -64,16 +64,11 @@ cleanup() {
   # Segments of crashed or killed processes (only those no live process holds are removed).
   fastdds shm clean >/dev/null 2>&1 || true
   # Fast DDS 2.9 sometimes leaves bare port segments (fastrtps_port<P>, no _el lock file) that
-  # `fastdds shm clean` does not see: remove those of this script's domains (ports 7400 + 250 d
-  # .. + 249) that no process maps.
-  local d p f
-  for (( d = DOMAIN_FIRST; d < DOMAIN_NEXT; d++ )); do
-    for (( p = 7400 + 250 * d; p < 7650 + 250 * d; p++ )); do
-      for f in "/dev/shm/fastrtps_port$p" "/dev/shm/sem.fastrtps_port${p}_mutex"; do
-        if [[ -e "$f" ]] && ! grep -qs "$f" /proc/[0-9]*/maps; then rm -f "$f"; fi
-      done
-    done
-  done
+  # `fastdds shm clean` does not see: teleop-shm-clean removes those of this script's domains
+  # that no process maps (the naming rule is tools/teleop_launch/shm_cleanup.cpp).
+  if (( DOMAIN_NEXT > DOMAIN_FIRST )) && [[ -x "$BIN/teleop-shm-clean" ]]; then
+    "$BIN/teleop-shm-clean" --quiet $(seq "$DOMAIN_FIRST" $((DOMAIN_NEXT - 1))) || true
+  fi
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
@@ -89,7 +84,7 @@ build() {
   if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
     cmake -S "$HERE" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
   fi
-  cmake --build "$BUILD_DIR" -j "$JOBS" --target teleop-launch teleop-master teleop-mapper teleop-slave \
+  cmake --build "$BUILD_DIR" -j "$JOBS" --target teleop-launch teleop-master teleop-mapper teleop-slave teleop-shm-clean \
     teleop_dds_pingpong teleop_slave_latency_probe
   # The secured runs need a development PKI (this build tree has no pki_local target).
   if [[ ! -f "$TELEOP_PKI_DIR/governance.p7s" ]]; then
