@@ -158,18 +158,11 @@ struct JointVolumeConstraintParams {
   double radius = 0.1524;
   /// Margin m = d_hat_o - |d_o| [m] at which the row switches in (<= 0). ASSUMPTION: 0.
   double activation_margin = 0.0;
-  /// Margin [m] above which the row is always released (>= 0). ASSUMPTION: 5 mm.
+  // The rest as ObstacleConstraintParams, for the same reasons (a sphere of similar size).
+  // ASSUMPTIONS: release after 5 mm, K 1e5 on e_o [m^2], no clamp, 10 mm blend.
   double release_margin = 0.005;
-  /// K entry of the added row, applied to e_o [m^2]. ASSUMPTION: 1e5; the row's norm is about
-  /// d_hat |J_po| ~ 0.1 m^2/rad, so alpha k |row|^2 h ~ 1 at 1 ms sub-steps (stable), and the row
-  /// outweighs the EE rows where the two conflict.
   double gain = 1.0e5;
-  /// Largest violation [m] fed to the row: e_o is clamped to +-radius * correction_limit
-  /// (e_o ~ radius * (violation) near the threshold), so a start inside the obstacle is left at
-  /// a bounded rate. 0: no clamp (default: a clamped row is a saturated spring that an EE task
-  /// pulling hard enough overcomes; max_ee_speed already bounds the jolt of a start inside).
   double correction_limit = 0.0;
-  /// Margin [m] over which the row's weight blends in (activation: blend only).
   double blend_width = 0.01;
 
   void validate() const;
