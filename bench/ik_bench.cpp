@@ -8,7 +8,9 @@
 #include <kdl/chainiksolverpos_nr.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/chainiksolvervel_wdls.hpp>
+#include <cmath>
 #include <memory>
+#include <vector>
 
 #include "benchmarks.hpp"
 #include "kdl_chain.hpp"
@@ -253,6 +255,39 @@ void registerProjectDlsSolve(const std::string& name, const BenchRobot& robot, c
                   label);
 }
 
+/// A tracking cycle as the slave controller runs it: one SlaveIk solve (max_iterations 1) per
+/// target of a smooth path (every joint swings 0.2 rad about the robot's initial configuration,
+/// 2000 targets per period: ~0.6 mrad per step, a 1 kHz stream of a 2 s motion), each seeded
+/// with the previous solve's result.
+void registerSlaveIkTracking(const std::string& name, const BenchRobot& robot, const ik::SlaveIkParams& params,
+                             const std::string& label) {
+  constexpr int kPathSteps = 2000;
+  auto path = std::make_shared<std::vector<kin::Transform>>();
+  kin::ChainData data(robot.model);
+  for (int k = 0; k < kPathSteps; ++k) {
+    kin::JointVector q = robot.initial_q;
+    for (int j = 0; j < q.size(); ++j) q[j] += 0.2 * std::sin(2.0 * M_PI * k / kPathSteps + 0.7 * j);
+    kin::forwardKinematics(robot.model, q, data);
+    path->push_back(data.base_T_ee());
+  }
+  benchmark::RegisterBenchmark(name.c_str(), [&robot, params, path, label](benchmark::State& state) {
+    ik::SlaveIk solver(robot.model, params);
+    kin::JointVector q = robot.initial_q;
+    for (int j = 0; j < q.size(); ++j) q[j] += 0.2 * std::sin(0.7 * j);
+    size_t k = 0;
+    double iterations = 0.0;
+    for (auto _ : state) {
+      const ik::SolveResult result = solver.solve((*path)[k], q);
+      iterations += result.iterations;
+      benchmark::DoNotOptimize(q);
+      k = (k + 1) % path->size();
+    }
+    // A cycle that needed no step (already within tolerance) would be cheaper: show there were none.
+    state.counters["mean_iterations"] = iterations / static_cast<double>(state.iterations());
+    state.SetLabel(label);
+  });
+}
+
 void registerDlsStepPair(const std::string& case_name, const BenchRobot& robot) {
   registerSlaveIk(case_name + "/project", robot,
                   slaveParams(ik::SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, 1), false,
@@ -269,6 +304,9 @@ void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam) {
                   false, "SlaveIk pinv, max_iterations 1");
   registerKdlStep("titan/ik_step_pinv/kdl", titan, KdlVelocity::kPinv, "FK + ChainIkSolverVel_pinv + FK");
   registerDlsStepPair("titan/ik_step_dls", titan);
+  registerSlaveIkTracking("titan/ik_cycle_dls/project", titan,
+                          slaveParams(SlaveIkMethod::kDampedLeastSquares, kTrackingDamping, 1),
+                          "SlaveIk dls, max_iterations 1, seeded with the previous cycle's result");
   registerSlaveIk("titan/ik_step_adaptive/project", titan,
                   slaveParams(SlaveIkMethod::kAdaptiveDamping, 0.0, 1), false,
                   "SlaveIk adaptive_dls, max_iterations 1");

@@ -150,6 +150,7 @@ void MapperNode::publishCommand(const mapping::MappingOutput& output, std::int64
 }
 
 void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
+  if (!force && !status_pub_.due(now_wall_ns)) return;  // filled at the status rate, not per cycle
   msg::StationStatus& status = status_pub_.status();
   status.state(core_.estopped()  ? msg::STATION_ESTOPPED
                : core_.engaged() ? msg::STATION_ENGAGED

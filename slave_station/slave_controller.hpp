@@ -73,6 +73,9 @@ class SlaveController {
   SlaveState state() const { return state_; }
   HoldReason holdReason() const { return hold_reason_; }
   const ik::SolveResult& lastSolve() const { return last_solve_; }
+  /// Smallest singular value of the IK's J_w at the last solve (SlaveIk::minSingularValue(): for
+  /// dls and transpose computed here, when a Status asks, not in the cycle).
+  double minSingularValue() { return ik_.minSingularValue(); }
   /// Set-point EE pose (slave base frame), the pose the arm is driven to.
   const kin::Transform& setpointPose() const { return data_.base_T_ee(); }
   const kin::Transform& target() const { return base_T_target_; }

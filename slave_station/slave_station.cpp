@@ -124,12 +124,13 @@ void SlaveStation::publishJointState(std::int64_t now_wall_ns) {
 }
 
 void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
+  if (!force && !status_pub_.due(now_wall_ns)) return;  // filled at the status rate, not per cycle
   msg::StationStatus& status = status_pub_.status();
   status.state(stationState(controller_.state()));
   const ik::SolveResult& solve = controller_.lastSolve();
   status.solver_status(controller_.state() == SlaveState::kEngaged ? solverStatus(solve.status) : msg::SOLVER_NONE);
   status.residual(solve.residual);
-  status.min_singular_value(solve.min_singular_value);
+  status.min_singular_value(controller_.minSingularValue());
   kin::forwardKinematics(robot_.model, q_measured_, measured_data_);
   status.tracking_error_m((controller_.target().translation() - measured_data_.base_T_ee().translation()).norm());
   status_pub_.setStream(command_guard_);

@@ -157,7 +157,7 @@ TEST(SlaveIkChainLength, OneStepOnARedundantChainIsTheMinimumNormStep) {
         const Eigen::VectorXd step = q - seed;
         EXPECT_LT((step - expected).norm(), 1e-9 * (1.0 + expected.norm()))
             << "n=" << n << " " << toString(method);
-        EXPECT_NEAR(r.min_singular_value, svd.singularValues()(5), 1e-9);
+        EXPECT_NEAR(solver.minSingularValue(), svd.singularValues()(5), 1e-9);
       }
     }
     EXPECT_GE(checked, 3) << "n=" << n;

@@ -494,8 +494,16 @@ TEST(SlaveIkSingular, StepsStayFiniteAndBounded) {
           EXPECT_LE((q - q_prev).cwiseAbs().maxCoeff(), p.max_step_rad + 1e-12);
           EXPECT_TRUE(isValidStatus(r.status));
           EXPECT_TRUE(std::isfinite(r.residual));
-          EXPECT_TRUE(std::isfinite(r.min_singular_value));
-          EXPECT_GE(r.min_singular_value, 0.0);
+          const double sigma = solver.minSingularValue();
+          EXPECT_TRUE(std::isfinite(sigma));
+          EXPECT_GE(sigma, 0.0);
+          // Only the rules that decompose J_w anyway report it in the result.
+          const bool decomposes = method == SlaveIkMethod::kPseudoInverse || method == SlaveIkMethod::kAdaptiveDamping;
+          if (decomposes) {
+            EXPECT_EQ(r.min_singular_value, sigma);
+          } else {
+            EXPECT_TRUE(std::isnan(r.min_singular_value));
+          }
         }
       }
     }
@@ -512,7 +520,7 @@ TEST(SlaveIkSingular, FullSolvesReportTheSingularity) {
       SCOPED_TRACE(toString(method));
       EXPECT_TRUE(q.allFinite());
       EXPECT_TRUE(std::isfinite(r.residual));
-      EXPECT_LT(r.min_singular_value, 1e-6);  // the first Jacobian was singular
+      EXPECT_LT(solver.minSingularValue(), 1e-6);  // the first Jacobian was singular
       EXPECT_GE(r.iterations, 1);
     }
   }

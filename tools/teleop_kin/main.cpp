@@ -173,7 +173,7 @@ int runIk(const Options& options) {
                     {"status", teleop::ik::toString(result.status)},
                     {"residual", result.residual},
                     {"iterations", result.iterations},
-                    {"min_singular_value", result.min_singular_value},
+                    {"min_singular_value", solver.minSingularValue()},
                     {"solver", teleop::ik::toString(params.method)}}
                    .dump()
             << "\n";

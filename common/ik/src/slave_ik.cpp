@@ -26,6 +26,7 @@ SlaveIk::SlaveIk(const kin::ChainModel& model, const SlaveIkParams& params)
     : params_(params), task_(model, params.orientation_weight, "SlaveIk"), eigen_(kTaskDim), step_(model.jointCount()) {
   params_.validate();
   sigma_sq_.setZero();
+  seed_gram_.setZero();
   error_w_.setZero();
   step_.setZero();
 }
@@ -35,6 +36,14 @@ void SlaveIk::decomposeGram() {
   // a third of the cost of an SVD of J_w.
   eigen_.compute(task_.gram(), Eigen::ComputeEigenvectors);
   sigma_sq_ = eigen_.eigenvalues().cwiseMax(0.0);  // rounding can leave a zero eigenvalue slightly negative
+}
+
+double SlaveIk::minSingularValue() {
+  if (seed_sigma_pending_) {
+    min_sigma_ = std::sqrt(smallestEigenvalue(seed_gram_));
+    seed_sigma_pending_ = false;
+  }
+  return min_sigma_;
 }
 
 double SlaveIk::minSingularValueOfGram() const { return std::sqrt(smallestEigenvalue(task_.gram())); }
@@ -116,6 +125,8 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   SolveResult result;
   result.status = SolveStatus::kNotConverged;
   result.residual = std::numeric_limits<double>::infinity();
+  min_sigma_ = 0.0;
+  seed_sigma_pending_ = false;
   if (!task_.accepts(base_T_target, q)) return result;
 
   // A seed outside the limits is first brought inside them.
@@ -126,34 +137,35 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   double residual = task_.error(base_T_target, q, error_w_);
   int iterations = 0;
   // pinv steps along the singular directions and adaptive damping needs sigma_min every
-  // iteration; dls and transpose only report the conditioning, taken once at the seed (a solve
-  // moves the joints little).
+  // iteration; dls and transpose only report the conditioning, that of the seed (a solve moves
+  // the joints little), kept here and computed when minSingularValue() asks.
   const bool is_pinv = params_.method == SlaveIkMethod::kPseudoInverse;
   const bool is_adaptive = params_.method == SlaveIkMethod::kAdaptiveDamping;
-  const bool is_dls = params_.method == SlaveIkMethod::kDampedLeastSquares;
+  const auto keepSeedGram = [this] {
+    seed_gram_ = task_.gram();
+    seed_sigma_pending_ = true;
+  };
   while (residual > params_.tolerance && iterations < params_.max_iterations) {
     task_.formJacobian();
     double sigma_min = std::numeric_limits<double>::infinity();
     if (is_pinv) {
       decomposeGram();
       sigma_min = std::sqrt(sigma_sq_(0));
-    } else if (is_adaptive || (iterations == 0 && !is_dls)) {
+    } else if (is_adaptive) {
       sigma_min = minSingularValueOfGram();
+    } else if (iterations == 0) {
+      keepSeedGram();
     }
     bool step_limited = false;
     switch (params_.method) {
       case SlaveIkMethod::kPseudoInverse:
         step_limited = pseudoInverseStep();
         break;
-      case SlaveIkMethod::kDampedLeastSquares: {
+      case SlaveIkMethod::kDampedLeastSquares:
         // eq 4.11: dq = J^T (J J^T + lambda^2 I)^-1 e; the 6x6 matrix is SPD for lambda > 0.
-        const bool factored = dampedStep(dlsLambda2());
+        dampedStep(dlsLambda2());
         step_limited = true;  // constant damping shortens every step
-        // That factorization of J J^T + lambda^2 I starts the search for sigma_min.
-        if (iterations == 0)
-          sigma_min = factored ? std::sqrt(smallestEigenvalue(task_.gram(), ldlt_, -dlsLambda2())) : minSingularValueOfGram();
         break;
-      }
       case SlaveIkMethod::kJacobianTranspose:
         step_limited = transposeStep();
         break;
@@ -173,12 +185,17 @@ SolveResult SlaveIk::solve(const kin::Transform& base_T_target, kin::JointVector
   }
   if (iterations == 0) {  // report the conditioning of the seed even when no step was needed
     task_.formJacobian();
-    min_sigma = minSingularValueOfGram();
+    if (is_pinv || is_adaptive) {
+      min_sigma = minSingularValueOfGram();
+    } else {
+      keepSeedGram();
+    }
   }
 
   result.residual = residual;
   result.iterations = iterations;
-  result.min_singular_value = min_sigma;
+  min_sigma_ = seed_sigma_pending_ ? 0.0 : min_sigma;
+  result.min_singular_value = seed_sigma_pending_ ? std::numeric_limits<double>::quiet_NaN() : min_sigma;
   if (residual <= params_.tolerance) {
     result.status = SolveStatus::kConverged;
   } else if (last_step_clamped) {

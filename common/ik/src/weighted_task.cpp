@@ -12,6 +12,7 @@ WeightedTask::WeightedTask(const kin::ChainModel& model, double orientation_weig
       q_min_(model.positionMin()),
       q_max_(model.positionMax()),
       data_(model_),
+      fk_q_(kin::JointVector::Zero(model.jointCount())),
       jacobian_(kDim, model.jointCount()),
       jacobian_w_(kDim, model.jointCount()) {
   if (joint_count_ < kDim)

@@ -28,7 +28,7 @@ void StatusPublisher::setStream(const StreamGuard& guard) {
 void StatusPublisher::setMessage(const std::string& text) { status_.message(text.substr(0, 128)); }
 
 bool StatusPublisher::publishIfDue(std::int64_t now_ns, bool force) {
-  if (!force && now_ns - last_publish_ns_ < period_ns_) return false;
+  if (!force && !due(now_ns)) return false;
   last_publish_ns_ = now_ns;
   status_.sequence_number(++sequence_);
   status_.publish_time_ns(now_ns);

@@ -38,7 +38,16 @@ class SlaveIk {
   /// Status: kConverged if |e_w| <= tolerance at the end; else kAtJointLimit if the last step was
   /// clamped by a position limit; else kDegraded if a cut-off, halving, damping or step clamp
   /// limited any step; else kNotConverged.
+  /// The result's min_singular_value is that of pinv and adaptive_dls, which decompose J_w every
+  /// iteration anyway (the smallest seen); dls and transpose need no decomposition and leave it
+  /// NaN: minSingularValue() gives theirs when asked.
   SolveResult solve(const kin::Transform& base_T_target, kin::JointVector& q);
+
+  /// Smallest singular value of J_w for the last solve(): its result's value for pinv and
+  /// adaptive_dls; for dls and transpose that of the seed's J_w, computed on the first call after
+  /// the solve (a station asks once per Status, so a control cycle does not pay for it).
+  /// 0 after a rejected solve or before any. Real-time safe.
+  double minSingularValue();
 
   const SlaveIkParams& params() const { return params_; }
   const kin::ChainModel& model() const { return task_.model(); }
@@ -76,6 +85,9 @@ class SlaveIk {
   TaskLdlt ldlt_;      ///< the damped system of dls and adaptive_dls
   Vector6d error_w_;
   kin::JointVector step_;
+  double min_sigma_ = 0.0;       ///< the last solve's smallest singular value, once known
+  Matrix6d seed_gram_;           ///< dls, transpose: J_w J_w^T at the last solve's seed
+  bool seed_sigma_pending_ = false;  ///< min_sigma_ is still to be taken from seed_gram_
 };
 
 }  // namespace teleop::ik

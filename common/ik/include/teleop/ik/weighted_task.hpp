@@ -30,9 +30,14 @@ class WeightedTask {
     return q.size() == joint_count_ && q.allFinite() && kin::isRigidTransform(base_T_target);
   }
   /// e_w = W poseError(target, FK(q)) into `error_w` (FK into the workspace); returns |e_w|.
-  /// Real-time safe.
+  /// The FK is kept: a call for the q of the previous call (a solve seeded with the last solve's
+  /// result, as a tracking loop does every cycle) does not compute it again. Real-time safe.
   double error(const kin::Transform& base_T_target, const kin::JointVector& q, Vector6d& error_w) {
-    kin::forwardKinematics(model_, q, data_);
+    if (!(fk_valid_ && q == fk_q_)) {
+      kin::forwardKinematics(model_, q, data_);
+      fk_q_ = q;
+      fk_valid_ = true;
+    }
     error_w = kin::poseError(base_T_target, data_.base_T_ee()).cwiseProduct(weight_);
     return error_w.norm();
   }
@@ -59,6 +64,8 @@ class WeightedTask {
   kin::JointVector q_min_, q_max_;
   Vector6d weight_;  ///< diag of W
   kin::ChainData data_;
+  kin::JointVector fk_q_;  ///< the q data_ holds the FK of, when fk_valid_
+  bool fk_valid_ = false;
   kin::Jacobian jacobian_;
   kin::Jacobian jacobian_w_;
   Matrix6d gram_;

@@ -21,6 +21,9 @@ class StatusPublisher {
   void setStream(const StreamGuard& guard);
   /// Sets the message text (truncated to the IDL bound).
   void setMessage(const std::string& text);
+  /// True when at least one period passed since the last write: a station fills the status only
+  /// then (or when it forces a write), not every cycle.
+  bool due(std::int64_t now_ns) const { return now_ns - last_publish_ns_ >= period_ns_; }
   /// Writes if at least one period passed since the last write (or `force`). True if written.
   bool publishIfDue(std::int64_t now_ns, bool force = false);
 
