@@ -81,9 +81,9 @@ stop_pid() {  # stop_pid PID: SIGTERM, wait up to 10 s, then SIGKILL; then reap 
 next_domain() { DOMAIN=$DOMAIN_NEXT; DOMAIN_NEXT=$((DOMAIN_NEXT + 1)); }
 
 build() {
-  if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
-    cmake -S "$HERE" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  fi
+  # Configured every time (quick once configured): a target added since the tree was made must
+  # be known before it is named below.
+  cmake -S "$HERE" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$BUILD_DIR" -j "$JOBS" --target teleop-launch teleop-master teleop-mapper teleop-slave teleop-shm-clean \
     teleop_dds_pingpong teleop_slave_latency_probe
   # The secured runs need a development PKI (this build tree has no pki_local target).
