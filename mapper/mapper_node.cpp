@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstring>
 #include <limits>
+#include <mutex>
 
 #include "teleop/config/duration.hpp"
 #include "teleop/station/message_conversions.hpp"
@@ -74,6 +75,8 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
                config_.mapping.scale_rotation, participant_.config().domain_id,
                participant_.config().topic_prefix);
 }
+
+MapperNode::~MapperNode() { reception_.stop(); }
 
 void MapperNode::onCommand(const msg::OperatorCommand& command) {
   switch (command.kind()) {
@@ -171,37 +174,55 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
   if (status_pub_.publishIfDue(now_wall_ns, force)) master_guard_.resetMaxima();
 }
 
-int MapperNode::run() {
-  publishStatus(transport::wallClockNs(), true);
-  bool was_engaged = false;
-  bool was_estopped = false;
-  while (!station::ShutdownSignal::requested()) {
-    master_sub_.waitUntil(std::chrono::steady_clock::now() + kIdleWake);
-    const std::int64_t now_wall_ns = transport::wallClockNs();
-    operator_.poll(*this);
-    handleSlaveJointState(now_wall_ns);
-    handleSlaveStatus();
-    handleMasterJointState(now_wall_ns);
-    core_.tick(transport::monotonicNs());
-    if (core_.masterTimedOut() != reported_timeout_) {
-      reported_timeout_ = core_.masterTimedOut();
-      if (reported_timeout_) {
-        spdlog::warn("mapper '{}': no master sample for {} s, commands stopped", name_, config::toSeconds(config_.master_timeout));
-      }
+bool MapperNode::onMasterArrival(void* self) {
+  auto& node = *static_cast<MapperNode*>(self);
+  const std::unique_lock<std::mutex> turn = node.reception_.tryReceptionTurn();
+  if (!turn.owns_lock()) return false;  // the loop has the cycle: it takes the sample after it
+  node.cycle();
+  return true;
+}
+
+void MapperNode::cycle() {
+  const std::int64_t now_wall_ns = transport::wallClockNs();
+  operator_.poll(*this);
+  handleSlaveJointState(now_wall_ns);
+  handleSlaveStatus();
+  handleMasterJointState(now_wall_ns);
+  core_.tick(transport::monotonicNs());
+  if (core_.masterTimedOut() != reported_timeout_) {
+    reported_timeout_ = core_.masterTimedOut();
+    if (reported_timeout_) {
+      spdlog::warn("mapper '{}': no master sample for {} s, commands stopped", name_, config::toSeconds(config_.master_timeout));
     }
-    const bool changed = core_.engaged() != was_engaged || core_.estopped() != was_estopped;
-    if (core_.engaged() != was_engaged) {
-      if (core_.engaged()) {
-        const auto p = core_.lastTarget().translation();
-        spdlog::info("mapper '{}': engaged, anchored at slave EE ({:.4f}, {:.4f}, {:.4f})", name_, p.x(), p.y(), p.z());
-      } else {
-        spdlog::info("mapper '{}': disengaged", name_);
-      }
-    }
-    was_engaged = core_.engaged();
-    was_estopped = core_.estopped();
-    publishStatus(now_wall_ns, changed);
   }
+  const bool changed = core_.engaged() != was_engaged_ || core_.estopped() != was_estopped_;
+  if (core_.engaged() != was_engaged_) {
+    if (core_.engaged()) {
+      const auto p = core_.lastTarget().translation();
+      spdlog::info("mapper '{}': engaged, anchored at slave EE ({:.4f}, {:.4f}, {:.4f})", name_, p.x(), p.y(), p.z());
+    } else {
+      spdlog::info("mapper '{}': disengaged", name_);
+    }
+  }
+  was_engaged_ = core_.engaged();
+  was_estopped_ = core_.estopped();
+  publishStatus(now_wall_ns, changed);
+}
+
+int MapperNode::run() {
+  std::unique_lock<std::mutex> turn = reception_.loopTurn();
+  publishStatus(transport::wallClockNs(), true);
+  if (config_.cycle_on_reception) master_sub_.setArrivalCycle(&MapperNode::onMasterArrival, this);
+  while (!station::ShutdownSignal::requested()) {
+    turn.unlock();
+    // Master samples are mostly handled where they arrive; this wakes for the ones the
+    // reception thread left, and every kIdleWake for the rest of the cycle.
+    master_sub_.waitUntil(std::chrono::steady_clock::now() + kIdleWake);
+    turn.lock();
+    cycle();
+  }
+  turn.unlock();
+  reception_.stop();
   const station::StreamCounters& counters = master_guard_.counters();
   spdlog::info("mapper '{}': stopped; master samples received {}, accepted {}, rejected {}, stale {}, future {}, "
                "second writer {}, writer changes {}, jumps rejected {}; commands published {}, write failures {}, "

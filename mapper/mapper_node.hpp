@@ -9,6 +9,7 @@
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/StationStatus.h"
 #include "teleop/station/operator_channel.hpp"
+#include "teleop/station/reception_cycle.hpp"
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/station/stream_guard.hpp"
 #include "teleop/transport/participant.hpp"
@@ -27,6 +28,8 @@ class MapperNode {
   MapperNode(const config::DeploymentConfig& deployment, const config::MapperConfig& mapper_config,
              const transport::TransportConfig& transport_config, const std::string& station_name,
              const std::string& state_dir);
+  /// Stops the reception cycles first: none may run while the members go.
+  ~MapperNode();
 
   /// Loops until SIGINT/SIGTERM. Returns the exit code.
   int run();
@@ -42,6 +45,12 @@ class MapperNode {
   void handleMasterJointState(std::int64_t now_wall_ns);
   void publishCommand(const mapping::MappingOutput& output, std::int64_t source_time_ns, std::int64_t now_wall_ns);
   void publishStatus(std::int64_t now_wall_ns, bool force);
+  /// One cycle: operator commands, slave state and status, master samples (each a command),
+  /// the master timeout, state logs, Status. On the loop thread or, for a master sample, on the
+  /// reception thread that delivered it (onMasterArrival).
+  void cycle();
+  /// master_sub_'s arrival cycle: runs cycle() on the reception thread unless the loop holds it.
+  static bool onMasterArrival(void* self);
 
   std::string name_;
   config::MapperConfig config_;
@@ -50,6 +59,8 @@ class MapperNode {
   MapperCore core_;
 
   transport::Participant participant_;
+  // Before the subscribers: outlives their reception threads.
+  station::ReceptionCycle reception_;
   station::OperatorChannel operator_;
   transport::Subscriber<msg::JointState> master_sub_;
   transport::Subscriber<msg::JointState> slave_sub_;
@@ -69,6 +80,8 @@ class MapperNode {
   std::uint64_t write_failures_ = 0;
   std::uint64_t foreign_status_ = 0;
   bool reported_timeout_ = false;
+  bool was_engaged_ = false;
+  bool was_estopped_ = false;
 };
 
 }  // namespace teleop::mapper

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 #include "kinematic_slave_driver.hpp"
@@ -62,7 +63,10 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
                                                 slave_config.command_timeout.count()}),
       q_setpoint_(robot_.initial_q),
       q_measured_(robot_.initial_q),
-      qdot_measured_(kin::JointVector::Zero(robot_.initial_q.size())) {
+      qdot_measured_(kin::JointVector::Zero(robot_.initial_q.size())),
+      period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / slave_config.rate_hz))),
+      min_cycle_(std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(1.0 / slave_config.max_cycle_rate_hz))) {
   joint_msg_.station_id(name_);
   if (operator_.latchedAtStart()) {
     spdlog::warn("slave '{}': e-stop latched before this start ({}): estopped until an operator RESET", name_,
@@ -74,7 +78,7 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
                participant_.config().topic_prefix);
 }
 
-SlaveStation::~SlaveStation() = default;
+SlaveStation::~SlaveStation() { reception_.stop(); }
 
 void SlaveStation::onCommand(const msg::OperatorCommand& command) {
   switch (command.kind()) {
@@ -148,28 +152,63 @@ void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
   if (status_pub_.publishIfDue(now_wall_ns, force)) command_guard_.resetMaxima();
 }
 
+bool SlaveStation::onCommandArrival(void* self) {
+  auto& station = *static_cast<SlaveStation*>(self);
+  const std::unique_lock<std::mutex> turn = station.reception_.tryReceptionTurn();
+  if (!turn.owns_lock()) return false;  // the loop has the cycle: it takes the commands after it
+  const auto now = Clock::now();
+  // The rate ceiling: sooner than min_cycle after the last cycle, the loop waits it out and
+  // coalesces what arrives meanwhile.
+  if (now < station.last_cycle_ + station.min_cycle_) return false;
+  station.operator_.poll(station);
+  // Commands that are all refused are counted but start no cycle (as in the loop).
+  if (station.handleCartesianCommands(transport::wallClockNs())) station.runCycle(now, true);
+  return true;
+}
+
+void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
+  last_cycle_ = now;
+  last_cycle_had_command_ = had_command;
+  ++cycles_;
+  const std::int64_t now_mono_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
+  controller_.update(now_mono_ns, q_setpoint_);
+  driver_->command(q_setpoint_, controller_.lastDt());
+  driver_->read(q_measured_, qdot_measured_);
+  // Stamped once the driver has the cycle's command: e2e latency (master sample -> command
+  // applied) then includes this cycle's IK and driver step.
+  const std::int64_t now_wall_ns = transport::wallClockNs();
+  publishJointState(now_wall_ns);
+  const bool changed = controller_.state() != reported_state_;
+  if (changed) {
+    spdlog::info("slave '{}': {} -> {}{}", name_, toString(reported_state_), toString(controller_.state()),
+                 controller_.state() == SlaveState::kHolding
+                     ? std::string(" (") + toString(controller_.holdReason()) + ")"
+                     : std::string());
+    reported_state_ = controller_.state();
+  }
+  publishStatus(now_wall_ns, changed);
+}
+
 int SlaveStation::run() {
-  // A cycle runs as soon as a command arrives (lower latency than waiting for a tick), but never
-  // sooner than 1 / max_cycle_rate_hz after the previous one: commands that arrive faster are
-  // coalesced (the newest wins), so a flood cannot multiply the cycles. Without commands a cycle
-  // runs every period (the watchdog tick that times out and holds). All of it on the monotonic
-  // clock; the wall clock only stamps samples.
-  using Clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.rate_hz));
-  const auto min_cycle =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.max_cycle_rate_hz));
+  // A cycle runs as soon as a command arrives (lower latency than waiting for a tick): on the
+  // reception thread that delivered it (onCommandArrival) or, when that thread leaves it, here;
+  // but never sooner than 1 / max_cycle_rate_hz after the previous one: commands that arrive
+  // faster are coalesced (the newest wins), so a flood cannot multiply the cycles. Without
+  // commands a cycle runs every period (the watchdog tick that times out and holds). All of it
+  // on the monotonic clock; the wall clock only stamps samples.
   constexpr auto kShutdownPoll = std::chrono::milliseconds(50);
-  auto last_cycle = Clock::now();
-  bool last_cycle_had_command = false;
-  std::uint64_t cycles = 0;
+  std::unique_lock<std::mutex> turn = reception_.loopTurn();
+  last_cycle_ = Clock::now();
   driver_->read(q_measured_, qdot_measured_);
   publishStatus(transport::wallClockNs(), true);
+  if (config_.cycle_on_reception) command_sub_.setArrivalCycle(&SlaveStation::onCommandArrival, this);
   while (!station::ShutdownSignal::requested()) {
-    // While commands stream in, the watchdog waits half a period longer, so that a command a
-    // little late does not get an extra cycle (and joint-state sample) just before it.
-    const auto next_tick = last_cycle + (last_cycle_had_command ? period + period / 2 : period);
-    const bool arrived = command_sub_.waitUntil(std::min(next_tick, Clock::now() + kShutdownPoll));
+    const auto deadline = std::min(nextTick(), Clock::now() + kShutdownPoll);
+    turn.unlock();
+    const bool arrived = command_sub_.waitUntil(deadline);
+    turn.lock();
     auto now = Clock::now();
+    const auto next_tick = nextTick();  // a reception cycle may have run meanwhile
     if (!arrived && now < next_tick) continue;
     const bool early = now < next_tick;
     operator_.poll(*this);
@@ -177,39 +216,23 @@ int SlaveStation::run() {
     // writer's flood, stale or future-dated ones) are counted but start no cycle.
     bool accepted = handleCartesianCommands(transport::wallClockNs());
     if (early && !accepted) continue;
-    if (early && now < last_cycle + min_cycle) {
-      // The rate ceiling: wait, then take what arrived meanwhile too (the newest wins).
-      std::this_thread::sleep_until(last_cycle + min_cycle);
+    if (early && now < last_cycle_ + min_cycle_) {
+      // The rate ceiling: wait (holding the cycle, so the reception thread leaves what arrives
+      // meanwhile to this loop), then take that too (the newest wins).
+      std::this_thread::sleep_until(last_cycle_ + min_cycle_);
       now = Clock::now();
       operator_.poll(*this);
       accepted = handleCartesianCommands(transport::wallClockNs()) || accepted;
     }
-    last_cycle = now;
-    last_cycle_had_command = accepted;
-    ++cycles;
-    const std::int64_t now_mono_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
-    controller_.update(now_mono_ns, q_setpoint_);
-    driver_->command(q_setpoint_, controller_.lastDt());
-    driver_->read(q_measured_, qdot_measured_);
-    // Stamped once the driver has the cycle's command: e2e latency (master sample -> command
-    // applied) then includes this cycle's IK and driver step.
-    const std::int64_t now_wall_ns = transport::wallClockNs();
-    publishJointState(now_wall_ns);
-    const bool changed = controller_.state() != reported_state_;
-    if (changed) {
-      spdlog::info("slave '{}': {} -> {}{}", name_, toString(reported_state_), toString(controller_.state()),
-                   controller_.state() == SlaveState::kHolding
-                       ? std::string(" (") + toString(controller_.holdReason()) + ")"
-                       : std::string());
-      reported_state_ = controller_.state();
-    }
-    publishStatus(now_wall_ns, changed);
+    runCycle(now, accepted);
   }
+  turn.unlock();
+  reception_.stop();
   const station::StreamCounters& counters = command_guard_.counters();
   spdlog::info("slave '{}': stopped after {} cycles; commands received {}, accepted {}, rejected {}, stale {}, "
                "future {}, second writer {}, writer changes {}; refused jumps {}, unsafe commands {}, timeouts {}, "
                "velocity-limited cycles {}, joint-state write failures {}, operator commands dropped {}",
-               name_, cycles, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
+               name_, cycles_, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
                counters.second_writer, counters.writer_changes, controller_.refusedJumps(),
                controller_.unsafeCommands(), controller_.timeouts(), controller_.velocityLimitedCycles(),
                joint_write_failures_, operator_.overwrittenCount());

@@ -1,4 +1,5 @@
 #pragma once
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/station/operator_channel.hpp"
+#include "teleop/station/reception_cycle.hpp"
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/station/stream_guard.hpp"
 #include "teleop/transport/participant.hpp"
@@ -27,6 +29,7 @@ class SlaveStation {
   SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
                const transport::TransportConfig& transport_config, const std::string& station_name,
                const std::string& state_dir);
+  /// Stops the reception cycles first: none may run while the members go.
   ~SlaveStation();
 
   /// Returns the process exit code.
@@ -44,6 +47,19 @@ class SlaveStation {
   void publishJointState(std::int64_t now_wall_ns);
   void publishStatus(std::int64_t now_wall_ns, bool force);
 
+  using Clock = std::chrono::steady_clock;
+  /// When the watchdog cycle is due: a period after the last cycle, half a period more while
+  /// commands stream in (a command a little late then gets no extra cycle just before it).
+  Clock::time_point nextTick() const {
+    return last_cycle_ + (last_cycle_had_command_ ? period_ + period_ / 2 : period_);
+  }
+  /// One control cycle at `now`: controller (IK, limits, timeout), driver, JointState, Status.
+  void runCycle(Clock::time_point now, bool had_command);
+  /// command_sub_'s arrival cycle: the commands are handled, and the control cycle runs, on the
+  /// reception thread that delivered them, unless the loop holds the cycle or the rate ceiling
+  /// says wait (then the loop does it, as it does every tick).
+  static bool onCommandArrival(void* self);
+
   std::string name_;
   config::SlaveStationConfig config_;
   config::RobotConfig robot_;
@@ -53,6 +69,8 @@ class SlaveStation {
 
   transport::Participant participant_;
   std::int64_t started_wall_ns_;
+  // Before the subscriber: outlives its reception threads.
+  station::ReceptionCycle reception_;
   transport::Subscriber<msg::CartesianCommand> command_sub_;
   station::OperatorChannel operator_;
   transport::Publisher<msg::JointState> joint_pub_;
@@ -67,6 +85,12 @@ class SlaveStation {
   std::uint64_t joint_sequence_ = 0;
   std::uint64_t joint_write_failures_ = 0;
   SlaveState reported_state_ = SlaveState::kIdle;
+  // The cycle's timing (guarded by reception_ like the rest of the state).
+  Clock::duration period_;     ///< 1 / rate_hz: the watchdog tick
+  Clock::duration min_cycle_;  ///< 1 / max_cycle_rate_hz: the rate ceiling
+  Clock::time_point last_cycle_;
+  bool last_cycle_had_command_ = false;
+  std::uint64_t cycles_ = 0;
 };
 
 }  // namespace teleop::slave

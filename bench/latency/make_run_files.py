@@ -3,7 +3,7 @@
 
 The deployment is built on the base deployment (config/deployments/local.yaml by default; `base:`
 with its absolute path) and changes the DDS domain, the protection, and master_station.rate_hz =
-slave_station.rate_hz = the run's rate. The scenario is a +X/-X line under no constraint whose time step is 1 / rate (the
+slave_station.rate_hz = the run's rate (and the slave's max_cycle_rate_hz at least twice it). The scenario is a +X/-X line under no constraint whose time step is 1 / rate (the
 sim master driver steps its trajectory by time_step_s, independent of rate_hz, so both must
 change together), back and forth in 10 s legs so a long run stays in the workspace.
 """
@@ -64,6 +64,11 @@ def main():
         deployment["master_station"]["driver"] = "replay"
         deployment["master_station"]["replay_file"] = replay
     deployment["slave_station"]["rate_hz"] = args.rate_hz
+    # The slave's rate ceiling must be at least the rate, and above it by a margin: a ceiling at
+    # the rate itself coalesces every command that jitter brings in early (they would count as
+    # lost). Twice the rate (the base's ceiling if higher), within the key's bound of 10 kHz.
+    base_ceiling, _ = deployment_file.lookup(base, ("slave_station", "max_cycle_rate_hz"))
+    deployment["slave_station"]["max_cycle_rate_hz"] = min(10000.0, max(float(base_ceiling or 0.0), 2.0 * args.rate_hz))
 
     legs = []
     remaining, sign = args.duration_s, 1.0

@@ -18,6 +18,8 @@
 #                uses the secured local.yaml (protection: encrypt); each of these rates also runs
 #                with local_open.yaml and with local.yaml at protection: sign (docs/security.md);
 #                bench/results/security.{json,md}
+#   BASE_DEPLOYMENT the deployment every system run is built on (default config/deployments/local.yaml),
+#                e.g. a file with `base: .../local.yaml` that changes one setting, to compare it
 #   TELEOP_PKI_DIR DDS Security PKI (default BUILD_DIR/pki/local, made by the build)
 #   DOMAIN_BASE  first private DDS domain id (default random in 100..159; one id per run, up to
 #                20; keep clear of the unit tests' 180..230 and of deployments' ids)
@@ -48,7 +50,7 @@ else
 fi
 OUT_ROOT="${OUT_ROOT:-$ROOT/out/latency/$(date -u +%Y%m%dT%H%M%SZ)}"
 BIN="$BUILD_DIR/bin"
-BASE_DEPLOYMENT="$ROOT/config/deployments/local.yaml"
+BASE_DEPLOYMENT="${BASE_DEPLOYMENT:-$ROOT/config/deployments/local.yaml}"
 OPEN_DEPLOYMENT="$ROOT/config/deployments/local_open.yaml"
 SECURITY_RATES="${SECURITY_RATES-100 1000}"
 # The run folders' deployment copies name the PKI by this, not by a path relative to them.

@@ -112,6 +112,7 @@ MapperConfig readMapper(const ConfigNode& node) {
   r.read("master_timeout_s", mapper.master_timeout);
   r.read("slave_name", mapper.slave_name);
   r.read("status_rate_hz", mapper.status_rate_hz);
+  r.read("cycle_on_reception", mapper.cycle_on_reception);
   r.read("max_sample_age_s", mapper.max_sample_age);
   r.read("max_clock_skew_s", mapper.max_clock_skew);
   r.read("slave_state_max_age_s", mapper.slave_state_max_age);
@@ -149,6 +150,7 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   r.read("driver", slave.driver);
   r.read("time_constant_s", slave.time_constant_s);
   r.read("status_rate_hz", slave.status_rate_hz);
+  r.read("cycle_on_reception", slave.cycle_on_reception);
   if (r.has("realtime")) slave.realtime = readRealtime(r["realtime"], "slave_station.realtime");
   return slave;
 }

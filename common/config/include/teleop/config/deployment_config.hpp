@@ -92,6 +92,9 @@ struct MapperConfig {
   /// A master sample may move each joint by at most velocity_max * dt * this (plus 1 mrad) since
   /// the last accepted one; a larger jump is rejected.
   double master_jump_factor = 1.5;
+  /// Map a master sample on the DDS reception thread that delivered it (no hand-off to the loop
+  /// thread: a thread wake-up less per sample); false: always on the loop thread.
+  bool cycle_on_reception = true;
   RealtimeSettings realtime;
 };
 
@@ -114,6 +117,9 @@ struct SlaveStationConfig {
   std::string driver = "sim";        ///< sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | hardware later
   double time_constant_s = 0.03;     ///< sim: first-order lag of each joint [s]
   double status_rate_hz = 10.0;
+  /// Run a command's cycle (IK, driver) on the DDS reception thread that delivered it; false:
+  /// always on the loop thread (a driver that must not run on a DDS thread).
+  bool cycle_on_reception = true;
   RealtimeSettings realtime;
 };
 

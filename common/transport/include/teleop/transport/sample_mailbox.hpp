@@ -20,9 +20,9 @@ class SampleMailbox {
   /// @param capacity number of slots, at least 1 (allocated here, set-up only).
   explicit SampleMailbox(std::size_t capacity) : slots_(capacity == 0 ? 1 : capacity) {}
 
-  /// Stores `sample` as the newest entry. `sample` receives an unspecified old value (a
-  /// recycled buffer). Real-time safe.
-  void push(T& sample) {
+  /// Stores `sample` as the newest entry and, with `wake`, wakes a waitUntil(). `sample` receives
+  /// an unspecified old value (a recycled buffer). Real-time safe.
+  void push(T& sample, bool wake = true) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::size_t capacity = slots_.size();
     if (count_ == capacity) {
@@ -34,8 +34,11 @@ class SampleMailbox {
     using std::swap;
     swap(slots_[(head_ + count_) % capacity], sample);
     ++count_;
-    arrived_.notify_one();
+    if (wake) arrived_.notify_one();
   }
+
+  /// Wakes a waitUntil() for samples pushed without `wake`. Real-time safe.
+  void wake() { arrived_.notify_one(); }
 
   /// Blocks until a sample is stored or `deadline` passes; true if one is there. Lets a loop
   /// react to a sample at once instead of at its next tick. Real-time safe (no allocation).

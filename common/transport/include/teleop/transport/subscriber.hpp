@@ -31,6 +31,11 @@ class Subscriber {
   /// mailbox: what must not wait for the loop (an e-stop latch) happens here. Must be real-time
   /// safe and must not block.
   using ArrivalHook = void (*)(void* context, const T& sample, const SampleOrigin& origin);
+  /// Called on the reception thread after the samples of one delivery entered the mailbox: the
+  /// application may take and handle them right there (station::ReceptionCycle) instead of on
+  /// its loop thread. Returns true when it did; false wakes the loop's waitUntil() as without
+  /// it. Must not block.
+  using ArrivalCycle = bool (*)(void* context);
 
   /// Creates the reader. Throws TransportError (unknown profile, entity creation failed).
   Subscriber(Participant& participant, const TopicSpec<T>& spec, ArrivalHook hook = nullptr,
@@ -81,6 +86,13 @@ class Subscriber {
     return true;
   }
 
+  /// Sets (or, with nullptr, clears) the arrival cycle. Set-up only; samples that arrive before
+  /// it is set wake the loop.
+  void setArrivalCycle(ArrivalCycle cycle, void* context) {
+    arrival_context_.store(context, std::memory_order_relaxed);
+    arrival_cycle_.store(cycle, std::memory_order_release);
+  }
+
   /// Blocks until a sample is waiting or `deadline` passes; true if one is waiting.
   template <class Clock, class Duration>
   bool waitUntil(const std::chrono::time_point<Clock, Duration>& deadline) {
@@ -110,24 +122,34 @@ class Subscriber {
     explicit Listener(Subscriber& owner) : owner_(owner) {}
 
     void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-      // Reception threads of different transports may call this concurrently.
-      std::lock_guard<std::mutex> lock(mutex_);
-      eprosima::fastdds::dds::SampleInfo info;
-      while (reader->take_next_sample(&scratch_.sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) {
-          continue;  // instance disposed or unregistered: no payload
+      const ArrivalCycle cycle = owner_.arrival_cycle_.load(std::memory_order_acquire);
+      bool pushed = false;
+      {
+        // Reception threads of different transports may call this concurrently.
+        std::lock_guard<std::mutex> lock(mutex_);
+        eprosima::fastdds::dds::SampleInfo info;
+        while (reader->take_next_sample(&scratch_.sample, &info) ==
+               eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+          if (!info.valid_data) {
+            continue;  // instance disposed or unregistered: no payload
+          }
+          if (!fitsBounds(scratch_.sample)) {
+            ++owner_.rejected_;
+            continue;
+          }
+          const eprosima::fastrtps::rtps::GUID_t& guid = info.sample_identity.writer_guid();
+          for (std::size_t i = 0; i < 12; ++i) scratch_.origin.writer_guid[i] = guid.guidPrefix.value[i];
+          for (std::size_t i = 0; i < 4; ++i) scratch_.origin.writer_guid[12 + i] = guid.entityId.value[i];
+          scratch_.origin.arrival_mono_ns = monotonicNs();
+          if (owner_.hook_ != nullptr) owner_.hook_(owner_.hook_context_, scratch_.sample, scratch_.origin);
+          owner_.mailbox_.push(scratch_, /*wake=*/cycle == nullptr);
+          ++owner_.received_;
+          pushed = true;
         }
-        if (!fitsBounds(scratch_.sample)) {
-          ++owner_.rejected_;
-          continue;
-        }
-        const eprosima::fastrtps::rtps::GUID_t& guid = info.sample_identity.writer_guid();
-        for (std::size_t i = 0; i < 12; ++i) scratch_.origin.writer_guid[i] = guid.guidPrefix.value[i];
-        for (std::size_t i = 0; i < 4; ++i) scratch_.origin.writer_guid[12 + i] = guid.entityId.value[i];
-        scratch_.origin.arrival_mono_ns = monotonicNs();
-        if (owner_.hook_ != nullptr) owner_.hook_(owner_.hook_context_, scratch_.sample, scratch_.origin);
-        owner_.mailbox_.push(scratch_);
-        ++owner_.received_;
+      }
+      // Outside the lock: the cycle takes from the mailbox and may write on other topics.
+      if (pushed && cycle != nullptr && !cycle(owner_.arrival_context_.load(std::memory_order_relaxed))) {
+        owner_.mailbox_.wake();
       }
     }
 
@@ -160,6 +182,8 @@ class Subscriber {
   Received taken_;  ///< swapped with a mailbox slot by take(), so buffers recycle
   ArrivalHook hook_;
   void* hook_context_;
+  std::atomic<ArrivalCycle> arrival_cycle_{nullptr};
+  std::atomic<void*> arrival_context_{nullptr};
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> rejected_{0};
   std::atomic<int> matched_writers_{0};
