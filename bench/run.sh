@@ -2,7 +2,8 @@
 # Builds the benchmarks in Release (build-release/, -DTELEOP_BUILD_BENCHMARKS=ON), runs them and
 # writes bench/results/: kinematics.json (Google Benchmark JSON), latest.json and latest.md.
 # Usage: bench/run.sh [extra Google Benchmark flags, e.g. --benchmark_filter=titan]
-# Environment: BUILD_DIR (default <repo>/build-release), JOBS (default 2), REPETITIONS (default 5).
+# Environment: BUILD_DIR (default <repo>/build-release), JOBS (default 2), REPETITIONS (default 5),
+# LATENCY_BUILD_DIR (the latency part's build tree, default <repo>/build-latency).
 #
 # To add a part (e.g. the end-to-end latency): write a run_<part> function that produces
 # "$RESULTS/<part>.json", call it in main below, and pass it to summarize with
@@ -55,7 +56,8 @@ main() {
   run_kinematics "$@"
   # End-to-end latency and rate against raw Fast DDS (bench/latency, about 20 minutes;
   # TELEOP_BENCH_QUICK=1 passes --quick for a short run).
-  "$ROOT/bench/latency/run_latency.sh" ${TELEOP_BENCH_QUICK:+--quick}
+  # Its own build tree: run_latency.sh reads BUILD_DIR too, for a tree of another source folder.
+  BUILD_DIR="${LATENCY_BUILD_DIR:-$ROOT/build-latency}" "$ROOT/bench/latency/run_latency.sh" ${TELEOP_BENCH_QUICK:+--quick}
   SUMMARY_PARTS+=(--part latency="$RESULTS/latency.json")
   summarize "$@"
 }
