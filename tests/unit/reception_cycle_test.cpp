@@ -92,16 +92,25 @@ struct Station {
   }
 };
 
+/// A station with its arrival cycle on one loopback topic.
+class Loopback : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    station.in = &in;
+    in.setArrivalCycle(&Station::onArrival, &station);
+  }
+  void TearDown() override { in.setArrivalCycle(nullptr, nullptr); }
+
+  Station station;  // first: outlives the subscriber's reception threads
+  transport::Participant participant{config()};
+  transport::Publisher<msg::JointState> out{participant, transport::topics::kMasterJointState};
+  transport::Subscriber<msg::JointState> in{participant, transport::topics::kMasterJointState};
+};
+
 // In one process Fast DDS delivers on the writer's thread (intra-process delivery); between
 // processes, as between the stations, on its reception thread. Either way the arrival cycle runs
 // where the sample is delivered, before any loop sees it.
-TEST(ReceptionCycle, SamplesAreHandledWhereTheyAreDeliveredAndNoneIsLeftForTheLoop) {
-  Station station;  // first: outlives the subscriber's reception threads
-  transport::Participant participant(config());
-  transport::Publisher<msg::JointState> out(participant, transport::topics::kMasterJointState);
-  transport::Subscriber<msg::JointState> in(participant, transport::topics::kMasterJointState);
-  station.in = &in;
-  in.setArrivalCycle(&Station::onArrival, &station);
+TEST_F(Loopback, SamplesAreHandledWhereTheyAreDeliveredAndNoneIsLeftForTheLoop) {
   ASSERT_TRUE(writeUntil(out, [&] { return station.handled >= 20; }));
   // Everything received is taken where it arrived, nothing is left for the loop.
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -110,17 +119,10 @@ TEST(ReceptionCycle, SamplesAreHandledWhereTheyAreDeliveredAndNoneIsLeftForTheLo
   EXPECT_EQ(in.receivedCount(), static_cast<std::uint64_t>(station.handled));
   msg::JointState left;
   EXPECT_FALSE(in.take(left));
-  in.setArrivalCycle(nullptr, nullptr);
 }
 
-TEST(ReceptionCycle, ASampleTheArrivalCycleLeavesWakesTheLoop) {
-  Station station;  // first: outlives the subscriber's reception threads
-  transport::Participant participant(config());
-  transport::Publisher<msg::JointState> out(participant, transport::topics::kMasterJointState);
-  transport::Subscriber<msg::JointState> in(participant, transport::topics::kMasterJointState);
-  station.in = &in;
+TEST_F(Loopback, ASampleTheArrivalCycleLeavesWakesTheLoop) {
   station.handle = false;  // as when the loop holds the cycle
-  in.setArrivalCycle(&Station::onArrival, &station);
   std::atomic<bool> woken{false};
   std::thread loop([&] { woken = in.waitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(20)); });
   ASSERT_TRUE(writeUntil(out, [&] { return in.receivedCount() > 0; }));
@@ -129,16 +131,9 @@ TEST(ReceptionCycle, ASampleTheArrivalCycleLeavesWakesTheLoop) {
   EXPECT_EQ(station.handled, 0);
   msg::JointState sample;
   EXPECT_TRUE(in.take(sample));
-  in.setArrivalCycle(nullptr, nullptr);
 }
 
-TEST(ReceptionCycle, WhileTheLoopHoldsTheCycleArrivalsWaitForTheLoop) {
-  Station station;  // first: outlives the subscriber's reception threads
-  transport::Participant participant(config());
-  transport::Publisher<msg::JointState> out(participant, transport::topics::kMasterJointState);
-  transport::Subscriber<msg::JointState> in(participant, transport::topics::kMasterJointState);
-  station.in = &in;
-  in.setArrivalCycle(&Station::onArrival, &station);
+TEST_F(Loopback, WhileTheLoopHoldsTheCycleArrivalsWaitForTheLoop) {
   {
     const auto loop = station.cycle.loopTurn();
     const std::uint64_t before = in.receivedCount();
@@ -146,7 +141,6 @@ TEST(ReceptionCycle, WhileTheLoopHoldsTheCycleArrivalsWaitForTheLoop) {
     EXPECT_EQ(station.handled, 0) << "a reception cycle ran while the loop held the cycle";
     EXPECT_TRUE(in.waitUntil(std::chrono::steady_clock::now()));  // left for the loop
   }
-  in.setArrivalCycle(nullptr, nullptr);
 }
 
 }  // namespace
