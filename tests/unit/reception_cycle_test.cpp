@@ -1,6 +1,8 @@
 // A station's cycle on the reception thread (station::ReceptionCycle, Subscriber::setArrivalCycle):
 // one cycle at a time, the reception thread never waits for the loop, nothing runs after stop(),
 // and a sample the arrival cycle leaves reaches the loop. DDS domain 206.
+#include "teleop/station/reception_cycle.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -8,7 +10,6 @@
 #include <functional>
 #include <thread>
 
-#include "teleop/station/reception_cycle.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
 #include "teleop/transport/subscriber.hpp"
@@ -114,7 +115,8 @@ TEST_F(Loopback, SamplesAreHandledWhereTheyAreDeliveredAndNoneIsLeftForTheLoop) 
   ASSERT_TRUE(writeUntil(out, [&] { return station.handled >= 20; }));
   // Everything received is taken where it arrived, nothing is left for the loop.
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (in.receivedCount() != static_cast<std::uint64_t>(station.handled) && std::chrono::steady_clock::now() < give_up)
+  while (in.receivedCount() != static_cast<std::uint64_t>(station.handled) &&
+         std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_EQ(in.receivedCount(), static_cast<std::uint64_t>(station.handled));
   msg::JointState left;
@@ -124,7 +126,8 @@ TEST_F(Loopback, SamplesAreHandledWhereTheyAreDeliveredAndNoneIsLeftForTheLoop) 
 TEST_F(Loopback, ASampleTheArrivalCycleLeavesWakesTheLoop) {
   station.handle = false;  // as when the loop holds the cycle
   std::atomic<bool> woken{false};
-  std::thread loop([&] { woken = in.waitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(20)); });
+  std::thread loop(
+      [&] { woken = in.waitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(20)); });
   ASSERT_TRUE(writeUntil(out, [&] { return in.receivedCount() > 0; }));
   loop.join();
   EXPECT_TRUE(woken) << "a sample left in the mailbox did not wake the loop's waitUntil()";

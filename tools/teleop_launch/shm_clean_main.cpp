@@ -2,11 +2,10 @@
 // running process maps (the naming rule of tools/teleop_launch/shm_cleanup.cpp), for scripts that
 // start DDS processes without teleop-launch (bench/latency/run_latency.sh). Run it only after
 // every participant of those domains is gone.
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "shm_cleanup.hpp"
 
@@ -14,7 +13,9 @@ int main(int argc, char** argv) {
   CLI::App app{"teleop-shm-clean: remove the unused Fast DDS shared-memory port files of DDS domains"};
   std::vector<std::uint32_t> domains;
   bool quiet = false;
-  app.add_option("domain_ids", domains, "DDS domain ids (ports 7400 + 250 d .. + 249)")->required()->check(CLI::Range(0, 232));
+  app.add_option("domain_ids", domains, "DDS domain ids (ports 7400 + 250 d .. + 249)")
+      ->required()
+      ->check(CLI::Range(0, 232));
   app.add_flag("-q,--quiet", quiet, "print nothing");
   CLI11_PARSE(app, argc, argv);
   int removed = 0;
