@@ -67,6 +67,9 @@ def main():
     # The slave's rate ceiling must be at least the rate, and above it by a margin: a ceiling at
     # the rate itself coalesces every command that jitter brings in early (they would count as
     # lost). Twice the rate (the base's ceiling if higher), within the key's bound of 10 kHz.
+    # The cycles on the DDS reception threads (off by default): docs/benchmarks_latency.md.
+    deployment["mapper"] = {"cycle_on_reception": True}
+    deployment["slave_station"]["cycle_on_reception"] = True
     base_ceiling, _ = deployment_file.lookup(base, ("slave_station", "max_cycle_rate_hz"))
     deployment["slave_station"]["max_cycle_rate_hz"] = min(10000.0, max(float(base_ceiling or 0.0), 2.0 * args.rate_hz))
 

@@ -93,8 +93,10 @@ struct MapperConfig {
   /// the last accepted one; a larger jump is rejected.
   double master_jump_factor = 1.5;
   /// Map a master sample on the DDS reception thread that delivered it (no hand-off to the loop
-  /// thread: a thread wake-up less per sample); false: always on the loop thread.
-  bool cycle_on_reception = true;
+  /// thread: a thread wake-up less per sample); false: always on the loop thread. Off by
+  /// default until two rare test failures around a killed mapper are explained
+  /// (docs/benchmarks_latency.md); the latency benchmark turns it on.
+  bool cycle_on_reception = false;
   RealtimeSettings realtime;
 };
 
@@ -118,8 +120,9 @@ struct SlaveStationConfig {
   double time_constant_s = 0.03;     ///< sim: first-order lag of each joint [s]
   double status_rate_hz = 10.0;
   /// Run a command's cycle (IK, driver) on the DDS reception thread that delivered it; false:
-  /// always on the loop thread (a driver that must not run on a DDS thread).
-  bool cycle_on_reception = true;
+  /// always on the loop thread (also for a driver that must not run on a DDS thread). Off by
+  /// default, as the mapper's.
+  bool cycle_on_reception = false;
   RealtimeSettings realtime;
 };
 
