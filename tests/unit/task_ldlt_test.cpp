@@ -70,7 +70,7 @@ TEST(SmallestEigenvalue, MatchesTheSymmetricEigenSolver) {
     const Matrix6d a = randomGram(rng, 6 + trial % 7);
     const double expected = Eigen::SelfAdjointEigenSolver<Matrix6d>(a, Eigen::EigenvaluesOnly).eigenvalues()(0);
     EXPECT_NEAR(smallestEigenvalue(a), expected, 1e-12 * a.trace()) << "trial " << trial;
-    // Started from a damped factorization, as the dls rule does.
+    // Started from a factorization the caller already has (A - shift I, shift below lambda_min).
     TaskLdlt ldlt;
     ASSERT_TRUE(ldlt.compute(a, -0.0025));
     EXPECT_NEAR(smallestEigenvalue(a, ldlt, -0.0025), expected, 1e-12 * a.trace()) << "trial " << trial;
