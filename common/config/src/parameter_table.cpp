@@ -1,7 +1,8 @@
 // The one declaration of every key of the deployment, scenario, robot and constraints files:
 // type, default, unit, bounds, meaning. Defaults are taken from the structs the keys fill (so a
-// struct's initialiser is the default, stated once); bounds live only here. To change what a
-// file may hold, edit this table; docs/parameters.md is generated from it (teleop-params --markdown).
+// struct's initialiser is the default, stated once); bounds live here, except those of the IK
+// params, which their structs declare (k...Range in common/ik, also checked by validate()) and
+// this table publishes. To change what a file may hold, edit that one declaration; docs/parameters.md is generated from it (teleop-params --markdown).
 #include "teleop/config/parameter_table.hpp"
 
 #include <cmath>
