@@ -14,7 +14,9 @@
 //
 // Without --role the program is the orchestrator: it starts sink, relays and source as child
 // processes (itself, with --role), waits for the source to finish, stops the others and writes
-// one JSON summary to --out.
+// one JSON summary to --out. --netns ROLE=NAME starts a role inside a network namespace (`ip
+// netns exec`, as root), so that the chain crosses the same links as the stations of the netns
+// test bed (bench/latency/netns_baseline.py).
 #include <CLI/CLI.hpp>
 #include <signal.h>
 #include <sys/wait.h>
@@ -26,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -72,6 +75,7 @@ struct Options {
   std::string participant_profile = "teleop_participant";
   std::string out;
   double match_timeout_s = 20.0;
+  std::map<std::string, std::string> netns;  ///< role (source | relay | sink) -> network namespace
 };
 
 std::string hopSuffix(int hop) { return "bench/hop" + std::to_string(hop); }
@@ -229,14 +233,21 @@ int runSink(const Options& o) {
 
 // ---- orchestrator ----
 
-pid_t spawn(const std::vector<std::string>& args) {
+/// Starts `args` (args[0]: this program's path) as a child, inside network namespace `netns`
+/// if not empty. `ip netns exec` execs the program in place, so the pid is the role's.
+pid_t spawn(std::vector<std::string> args, const std::string& netns) {
+  if (!netns.empty()) args.insert(args.begin(), {"ip", "netns", "exec", netns});
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
-    execv("/proc/self/exe", argv.data());
+    if (netns.empty()) {
+      execv("/proc/self/exe", argv.data());
+    } else {
+      execvp("ip", argv.data());
+    }
     _exit(127);
   }
   return pid;
@@ -272,12 +283,14 @@ int orchestrate(const Options& o, const std::string& self) {
                                      std::to_string(o.domain_id), "--profiles", o.profiles_file,
                                      "--participant-profile", o.participant_profile};
     if (!out.empty()) args.insert(args.end(), {"--out", out});
-    return spawn(args);
+    const auto netns = o.netns.find(role);
+    return spawn(args, netns == o.netns.end() ? std::string() : netns->second);
   };
   const pid_t sink = child("sink", o.hops, sink_out);
   std::vector<pid_t> relays;
   for (int i = o.hops - 1; i >= 1; --i) relays.push_back(child("relay", i, ""));
   const pid_t source = child("source", 0, source_out);
+  for (const auto& [role, netns] : o.netns) std::printf("pingpong: %s in network namespace %s\n", role.c_str(), netns.c_str());
   std::printf("pingpong: %d hop(s), %s, %.0f Hz, %.1f s: sink %d, source %d, %zu relay(s)\n", o.hops,
               o.mode.c_str(), o.rate_hz, o.duration_s, static_cast<int>(sink), static_cast<int>(source),
               relays.size());
@@ -305,6 +318,7 @@ int orchestrate(const Options& o, const std::string& self) {
       {"rate_hz", o.rate_hz},
       {"duration_s", o.duration_s},
       {"participant_profile", o.participant_profile},
+      {"netns", o.netns},
       {"sent", counted_sent},
       {"received", received},
       {"lost", counted_sent > received ? counted_sent - received : 0},
@@ -344,7 +358,21 @@ int main(int argc, char** argv) {
   app.add_option("--participant-profile", o.participant_profile, "participant profile in that file")
       ->capture_default_str();
   app.add_option("--out", o.out, "JSON result file (orchestrator); role result file (internal)");
+  std::vector<std::string> netns_args;
+  app.add_option("--netns", netns_args,
+                 "ROLE=NAME: start that role (source, relay, sink; relay: every relay) in network namespace NAME "
+                 "(needs root; repeat per role)")
+      ->check([](const std::string& text) -> std::string {
+        const auto eq = text.find('=');
+        const std::string role = text.substr(0, eq);
+        if (eq == std::string::npos || eq + 1 == text.size()) return "expected ROLE=NAME, got '" + text + "'";
+        if (role != "source" && role != "relay" && role != "sink") {
+          return "ROLE must be source, relay or sink, got '" + role + "'";
+        }
+        return {};
+      });
   if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
+  for (const std::string& text : netns_args) o.netns[text.substr(0, text.find('='))] = text.substr(text.find('=') + 1);
   ShutdownSignal::install();
   try {
     if (o.role == "source") return runSource(o);

@@ -111,6 +111,11 @@ def parse_args(argv):
     parser.add_argument("--discovery", choices=tuple(PROFILES), default="multicast",
                         help="Fast DDS profile file config/dds/udp_multicast.xml, unicast_peers.xml or "
                              "discovery_server_client.xml (server: runs 'fastdds discovery' on the console host)")
+    parser.add_argument("--deployment", metavar="FILE",
+                        help="deployment file the per-host files are built on (default "
+                             "config/deployments/netns_mapper_on_<placement>.yaml)")
+    parser.add_argument("--open", action="store_true",
+                        help="no DDS Security (transport.security: open), e.g. to compare with a raw chain")
     parser.add_argument("--bin-dir", metavar="DIR", default=os.environ.get("TELEOP_BIN_DIR", os.path.join(ROOT, "build", "bin")),
                         help="folder of teleop-launch and the stations (default build/bin)")
     parser.add_argument("--intruder", metavar="PROBE",
@@ -123,6 +128,8 @@ def parse_args(argv):
     args = parser.parse_args(argv)
     if not os.path.isfile(args.scenario):
         parser.error(f"scenario file '{args.scenario}' not found")
+    if args.deployment is not None and not os.path.isfile(args.deployment):
+        parser.error(f"deployment file '{args.deployment}' not found")
     if args.restart_mapper_at is not None and args.kill_mapper_at is None:
         parser.error("--restart-mapper-at needs --kill-mapper-at")
     if args.domain_id is not None and args.domain_id > 232:
@@ -348,12 +355,15 @@ def run(args, bed):
     # (joint state, status); mapper on the slave host -> the master station (joint state).
     crossing = ("mapper", "slave") if args.placement == "master" else ("master",)
     profiles = os.path.join(ROOT, "config", "dds", PROFILES[args.discovery])
-    base = os.path.join(ROOT, "config", "deployments", f"netns_mapper_on_{args.placement}.yaml")
+    base = os.path.realpath(args.deployment or os.path.join(ROOT, "config", "deployments",
+                                                             f"netns_mapper_on_{args.placement}.yaml"))
     # DDS Security as the deployment says (secured, docs/security.md), except with a discovery
     # server: Fast DDS 2.9 cannot secure those runs, so they go open (trusted test bed only).
-    security = "open" if args.discovery == "server" else "secured"
-    if security == "open":
+    security = "open" if args.discovery == "server" or args.open else "secured"
+    if args.discovery == "server":
         log("discovery server: DDS Security off for this run (Fast DDS 2.9 does not combine them)")
+    elif args.open:
+        log("--open: DDS Security off for this run")
 
     def deployment(path, impairment=None, open_security=security == "open"):
         make_deployment.write_deployment(base, path, profiles, open_security, impairment)
@@ -395,7 +405,7 @@ def run(args, bed):
         launch += ["--at", f"{args.restart_mapper_at}=start:mapper"]
 
     info = {
-        "placement": args.placement, "discovery": args.discovery, "profiles_file": profiles,
+        "placement": args.placement, "discovery": args.discovery, "profiles_file": profiles, "deployment": base,
         "security": security, "intruder": bool(args.intruder),
         "impairment": {"requested": args.delay_ms is not None, "mode": impairment_used,
                        "delay_ms": float(args.delay_ms or 0), "jitter_ms": float(args.jitter_ms),
