@@ -18,6 +18,13 @@
 #                uses the secured local.yaml (protection: encrypt); each of these rates also runs
 #                with local_open.yaml and with local.yaml at protection: sign (docs/security.md);
 #                bench/results/security.{json,md}
+#   NETNS_RATES  rates of the runs across the netns test bed's hosts (default "100 1000"): the
+#                stations (deploy/netns/run.sh --open, mapper on the master host, UDPv4) and the
+#                raw 2-hop chain across the same namespaces (netns_baseline.py); needs root, else
+#                skipped (said in the results)
+#   REALTIME_RATES rates of the real-time settings comparison (default "1000"): local_open.yaml
+#                with every station at SCHED_FIFO and mlockall (docs/deployment.md), next to the
+#                open run of SECURITY_RATES
 #   BASE_DEPLOYMENT the deployment every system run is built on (default config/deployments/local.yaml),
 #                e.g. a file with `base: .../local.yaml` that changes one setting, to compare it
 #   TELEOP_PKI_DIR DDS Security PKI (default BUILD_DIR/pki/local, made by the build)
@@ -53,6 +60,9 @@ BIN="$BUILD_DIR/bin"
 BASE_DEPLOYMENT="${BASE_DEPLOYMENT:-$ROOT/config/deployments/local.yaml}"
 OPEN_DEPLOYMENT="$ROOT/config/deployments/local_open.yaml"
 SECURITY_RATES="${SECURITY_RATES-100 1000}"
+NETNS_RATES="${NETNS_RATES-100 1000}"
+REALTIME_RATES="${REALTIME_RATES-1000}"
+NETNS_DEPLOYMENT="$ROOT/config/deployments/netns_mapper_on_master.yaml"
 # The run folders' deployment copies name the PKI by this, not by a path relative to them.
 export TELEOP_PKI_DIR="${TELEOP_PKI_DIR:-$BUILD_DIR/pki/local}"
 PROFILES="$ROOT/config/dds/profiles.xml"
@@ -159,6 +169,40 @@ system_run() {
   "$PYTHON" "$HERE/analyze_run.py" "$dir" --procs "$dir/procs.json" --out "$dir/analysis.json" || true
 }
 
+# netns_runs RATE: the stations and the raw chain across the netns hosts (root only)
+netns_runs() {
+  local rate=$1 dir="$OUT_ROOT/netns_${rate}hz" code=0
+  if (( EUID != 0 )); then
+    echo "not root: network namespaces need root" >"$OUT_ROOT/netns_skipped.txt"; return 0
+  fi
+  next_domain
+  "$PYTHON" "$HERE/netns_baseline.py" --pingpong "$BIN/teleop_dds_pingpong" --rate-hz "$rate" \
+    --duration-s "$BASELINE_S" --domain-id "$DOMAIN" --out "$OUT_ROOT/netns_baseline_${rate}hz.json" \
+    >"$OUT_ROOT/netns_baseline_${rate}hz.log" 2>&1 || code=$?
+  if (( code == 77 )); then
+    tail -1 "$OUT_ROOT/netns_baseline_${rate}hz.log" >"$OUT_ROOT/netns_skipped.txt"; return 0
+  elif (( code != 0 )); then
+    echo "run_latency: netns baseline at $rate Hz failed ($code); see $OUT_ROOT/netns_baseline_${rate}hz.log" >&2
+  fi
+  mkdir -p "$dir"
+  "$PYTHON" "$HERE/make_run_files.py" --base-deployment "$NETNS_DEPLOYMENT" --rate-hz "$rate" \
+    --duration-s "$SYSTEM_S" --domain-id "$DOMAIN" --out-dir "$dir"
+  code=0
+  "$ROOT/deploy/netns/run.sh" --scenario "$dir/bench_scenario.yaml" --deployment "$dir/bench_deployment.yaml" --open \
+    --out "$dir/run" --bin-dir "$BIN" --domain-id "$DOMAIN" --timeout "$((SYSTEM_S + 90))" >"$dir/netns.log" 2>&1 || code=$?
+  if (( code != 0 )); then
+    echo "run_latency: netns system run at $rate Hz exited with $code; see $dir/netns.log" >&2
+  fi
+  "$PYTHON" "$HERE/analyze_run.py" "$dir/run" --out "$dir/analysis.json" || true
+}
+
+# realtime_deployment FILE: local_open.yaml with every station at SCHED_FIFO 50 and mlockall
+realtime_deployment() {
+  local rt="{priority: 50, lock_memory: true}"
+  printf '%s\n' "base: $OPEN_DEPLOYMENT" "description: local_open.yaml with real-time settings (latency benchmark)" \
+    "master_station: {realtime: $rt}" "mapper: {realtime: $rt}" "slave_station: {realtime: $rt}" >"$1"
+}
+
 main() {
   mkdir -p "$RESULTS" "$OUT_ROOT"
   build
@@ -179,12 +223,21 @@ main() {
     system_run "$rate" "open_${rate}hz" -1 "$SYSTEM_S" "" "$OPEN_DEPLOYMENT"
     system_run "$rate" "sign_${rate}hz" -1 "$SYSTEM_S" "" "$BASE_DEPLOYMENT" sign
   done
+  # Real-time settings: the open run above with SCHED_FIFO and mlockall on every station.
+  realtime_deployment "$OUT_ROOT/realtime_open.yaml"
+  for rate in $REALTIME_RATES; do
+    system_run "$rate" "realtime_${rate}hz" -1 "$SYSTEM_S" "" "$OUT_ROOT/realtime_open.yaml"
+  done
+  for rate in $NETNS_RATES; do
+    netns_runs "$rate"
+  done
   for rate in $GROWTH_RATES; do
     for n in $GROWTH_COUNTS; do
       system_run "$rate" "growth_${rate}hz_${n}slaves" "$((n - 1))" "$GROWTH_S"
     done
   done
   local args=(--out-root "$OUT_ROOT" --rates "$RATES" --growth-rates "$GROWTH_RATES" --growth-counts "$GROWTH_COUNTS"
+              --netns-rates "$NETNS_RATES" --realtime-rates "$REALTIME_RATES"
               --load-before "$start_load" --load-after "$(cut -d' ' -f1-3 /proc/loadavg)"
               --command "bench/latency/run_latency.sh${1:+ $1}"
               --out-json "$RESULTS/latency.json" --out-md "$RESULTS/latency.md")

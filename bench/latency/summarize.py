@@ -84,6 +84,32 @@ def rate_row(out_root, rate):
     }
 
 
+def netns_row(out_root, rate):
+    """The stations and the raw 2-hop chain across the netns hosts (run_latency.sh netns_runs)."""
+    a = load(os.path.join(out_root, f"netns_{rate}hz", "analysis.json")) or {}
+    raw = load(os.path.join(out_root, f"netns_baseline_{rate}hz.json")) or {}
+    e2e, lat = a.get("e2e", {}), raw.get("latency", {})
+    return {"rate_hz": float(rate), "e2e_p50_us": e2e.get("p50_us"), "e2e_p99_us": e2e.get("p99_us"),
+            "lost": a.get("lost"), "lost_detail": a.get("lost_detail"),
+            "master_samples_in_window": a.get("master_samples_in_window"),
+            "baseline_p50_us": lat.get("p50_us"), "baseline_p99_us": lat.get("p99_us"), "baseline_lost": raw.get("lost"),
+            "baseline_sent": raw.get("sent"),
+            "overhead_ratio": ratio(e2e.get("p50_us"), lat.get("p50_us")),
+            "overhead_ratio_p99": ratio(e2e.get("p99_us"), lat.get("p99_us")), "result": a.get("result")}
+
+
+def realtime_row(out_root, rate):
+    """local_open.yaml with real-time settings against the same deployment without them."""
+    rows = {}
+    for key, name in (("realtime", f"realtime_{rate}hz"), ("normal", f"open_{rate}hz")):
+        a = load(os.path.join(out_root, name, "analysis.json")) or {}
+        e2e = a.get("e2e", {})
+        rows[key] = {"e2e_p50_us": e2e.get("p50_us"), "e2e_p99_us": e2e.get("p99_us"), "e2e_max_us": e2e.get("max_us"),
+                     "lost": a.get("lost"), "master_samples_in_window": a.get("master_samples_in_window"),
+                     "cpu_us_per_master_sample": a.get("cpu_us_per_master_sample"), "result": a.get("result")}
+    return {"rate_hz": float(rate), **rows}
+
+
 def growth_row(out_root, rate, n):
     d = os.path.join(out_root, f"growth_{rate}hz_{n}slaves")
     probe = load(os.path.join(d, "probe.json")) or {}
@@ -187,6 +213,35 @@ def markdown(doc):
             f"{rp['lost']} / {rp['master_samples_in_window']} | {fmt(ratio(rp['e2e_p50_us'], r['baseline_p50_us']), 2)} | "
             + " / ".join(fmt(c.get(k)) for k in ("master", "mapper", "slave"))
             + f" | {cpus(b['2hop_raw'])} | {cpus(b['2hop_station'])} |")
+    lines += ["", "## Across the netns hosts", "",
+              "The stations on the netns test bed (deploy/netns/run.sh --open: master station and mapper on the "
+              "master host, slave station on the slave host, teleop-launch on the console host, UDPv4 over veths "
+              "and a bridge) against the raw 2-hop chain across the same namespaces (netns_baseline.py: source "
+              "and relay on the master host, sink on the slave host). Both unsecured."]
+    if doc.get("netns_skipped"):
+        lines += ["", f"Skipped: {doc['netns_skipped']}"]
+    lines += ["", "| rate [Hz] | e2e p50 / p99 | raw 2-hop p50 / p99 | ratio p50 (p99) | lost / samples | raw lost / sent |",
+              "|---|---|---|---|---|---|"]
+    for r in doc.get("netns", []):
+        lost = "—" if r["lost"] is None else f"{r['lost']} / {r['master_samples_in_window']}"
+        raw_lost = "—" if r["baseline_lost"] is None else f"{r['baseline_lost']} / {r['baseline_sent']}"
+        lines.append(f"| {r['rate_hz']:g} | {fmt(r['e2e_p50_us'])} / {fmt(r['e2e_p99_us'])} | "
+                     f"{fmt(r['baseline_p50_us'])} / {fmt(r['baseline_p99_us'])} | {fmt(r['overhead_ratio'], 2)} "
+                     f"({fmt(r['overhead_ratio_p99'], 2)}) | {lost} | {raw_lost} |")
+    lines += ["", "## Real-time settings", "",
+              "local_open.yaml with `realtime: {priority: 50, lock_memory: true}` on every station (SCHED_FIFO, "
+              "mlockall; docs/deployment.md) against the open run of the same rate (no real-time settings). The "
+              "launcher (recorder) runs at normal priority in both.", "",
+              "| rate [Hz] | settings | e2e p50 / p99 / max | lost / samples | CPU µs per master sample master / mapper / slave |",
+              "|---|---|---|---|---|"]
+    for r in doc.get("realtime", []):
+        for key, label in (("normal", "none"), ("realtime", "SCHED_FIFO 50 + mlockall")):
+            x = r[key]
+            c = x.get("cpu_us_per_master_sample") or {}
+            lost = "—" if x["lost"] is None else f"{x['lost']} / {x['master_samples_in_window']}"
+            lines.append(f"| {r['rate_hz']:g} | {label} | {fmt(x['e2e_p50_us'])} / {fmt(x['e2e_p99_us'])} / "
+                         f"{fmt(x['e2e_max_us'])} | {lost} | "
+                         + " / ".join(fmt(c.get(k)) for k in ("master", "mapper", "slave")) + " |")
     lines += ["", "## Growth: slave stations following one master", "",
               "Extra `teleop-slave --name slaveK` processes next to the launcher's run; each slave's latency from its "
               "own JointState (station_id) by teleop_slave_latency_probe. A slave that applied far fewer commands "
@@ -211,6 +266,8 @@ def main():
     parser.add_argument("--rates", required=True)
     parser.add_argument("--growth-rates", required=True)
     parser.add_argument("--growth-counts", required=True)
+    parser.add_argument("--netns-rates", default="")
+    parser.add_argument("--realtime-rates", default="")
     parser.add_argument("--load-before", default="?")
     parser.add_argument("--load-after", default="?")
     parser.add_argument("--command", default="bench/latency/run_latency.sh")
@@ -230,7 +287,14 @@ def main():
         "rates": [rate_row(args.out_root, r) for r in args.rates.split()],
         "growth": [growth_row(args.out_root, r, int(n)) for r in args.growth_rates.split()
                    for n in args.growth_counts.split()],
+        "netns": [netns_row(args.out_root, r) for r in args.netns_rates.split()],
+        "realtime": [realtime_row(args.out_root, r) for r in args.realtime_rates.split()],
     }
+    skipped = os.path.join(args.out_root, "netns_skipped.txt")
+    if os.path.exists(skipped):
+        with open(skipped) as f:
+            doc["netns_skipped"] = f.read().strip()
+        doc["netns"] = []
     with open(args.out_json, "w") as f:
         json.dump(doc, f, indent=2)
         f.write("\n")
