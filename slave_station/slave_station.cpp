@@ -65,8 +65,7 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
       q_measured_(robot_.initial_q),
       qdot_measured_(kin::JointVector::Zero(robot_.initial_q.size())),
       period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / slave_config.rate_hz))),
-      min_cycle_(std::chrono::duration_cast<Clock::duration>(
-          std::chrono::duration<double>(1.0 / slave_config.max_cycle_rate_hz))) {
+      ceiling_(slave_config.max_cycle_rate_hz, slave_config.max_cycle_burst) {
   joint_msg_.station_id(name_);
   if (operator_.latchedAtStart()) {
     spdlog::warn("slave '{}': e-stop latched before this start ({}): estopped until an operator RESET", name_,
@@ -157,9 +156,8 @@ bool SlaveStation::onCommandArrival(void* self) {
   const std::unique_lock<std::mutex> turn = station.reception_.tryReceptionTurn();
   if (!turn.owns_lock()) return false;  // the loop has the cycle: it takes the commands after it
   const auto now = Clock::now();
-  // The rate ceiling: sooner than min_cycle after the last cycle, the loop waits it out and
-  // coalesces what arrives meanwhile.
-  if (now < station.last_cycle_ + station.min_cycle_) return false;
+  // The rate ceiling: beyond its burst, the loop waits it out and coalesces what arrives meanwhile.
+  if (!station.ceiling_.allows(now)) return false;
   station.operator_.poll(station);
   // Commands that are all refused are counted but start no cycle (as in the loop).
   if (station.handleCartesianCommands(transport::wallClockNs())) station.runCycle(now, true);
@@ -168,6 +166,7 @@ bool SlaveStation::onCommandArrival(void* self) {
 
 void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
   last_cycle_ = now;
+  ceiling_.consume(now);
   last_cycle_had_command_ = had_command;
   ++cycles_;
   const std::int64_t now_mono_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
@@ -192,8 +191,9 @@ void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
 int SlaveStation::run() {
   // A cycle runs as soon as a command arrives (lower latency than waiting for a tick): on the
   // reception thread that delivered it (onCommandArrival) or, when that thread leaves it, here;
-  // but never sooner than 1 / max_cycle_rate_hz after the previous one: commands that arrive
-  // faster are coalesced (the newest wins), so a flood cannot multiply the cycles. Without
+  // but within the rate ceiling (max_cycle_burst cycles back to back, max_cycle_rate_hz on
+  // average): commands that arrive faster are coalesced (the newest wins), so a flood cannot
+  // multiply the cycles. Without
   // commands a cycle runs every period (the watchdog tick that times out and holds). All of it
   // on the monotonic clock; the wall clock only stamps samples.
   constexpr auto kShutdownPoll = std::chrono::milliseconds(50);
@@ -216,10 +216,10 @@ int SlaveStation::run() {
     // writer's flood, stale or future-dated ones) are counted but start no cycle.
     bool accepted = handleCartesianCommands(transport::wallClockNs());
     if (early && !accepted) continue;
-    if (early && now < last_cycle_ + min_cycle_) {
+    if (early && !ceiling_.allows(now)) {
       // The rate ceiling: wait (holding the cycle, so the reception thread leaves what arrives
       // meanwhile to this loop), then take that too (the newest wins).
-      std::this_thread::sleep_until(last_cycle_ + min_cycle_);
+      std::this_thread::sleep_until(ceiling_.earliest());
       now = Clock::now();
       operator_.poll(*this);
       accepted = handleCartesianCommands(transport::wallClockNs()) || accepted;

@@ -11,6 +11,7 @@
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
+#include "teleop/station/cycle_ceiling.hpp"
 #include "teleop/station/operator_channel.hpp"
 #include "teleop/station/reception_cycle.hpp"
 #include "teleop/station/status_publisher.hpp"
@@ -86,8 +87,8 @@ class SlaveStation {
   std::uint64_t joint_write_failures_ = 0;
   SlaveState reported_state_ = SlaveState::kIdle;
   // The cycle's timing (guarded by reception_ like the rest of the state).
-  Clock::duration period_;     ///< 1 / rate_hz: the watchdog tick
-  Clock::duration min_cycle_;  ///< 1 / max_cycle_rate_hz: the rate ceiling
+  Clock::duration period_;         ///< 1 / rate_hz: the watchdog tick
+  station::CycleCeiling ceiling_;  ///< max_cycle_rate_hz, max_cycle_burst
   Clock::time_point last_cycle_;
   bool last_cycle_had_command_ = false;
   std::uint64_t cycles_ = 0;

@@ -130,6 +130,7 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   r.read("max_command_age_s", slave.max_command_age);
   r.read("max_resume_jump_m", slave.max_resume_jump_m);
   r.read("max_cycle_rate_hz", slave.max_cycle_rate_hz);
+  r.read("max_cycle_burst", slave.max_cycle_burst);
   if (slave.max_cycle_rate_hz < slave.rate_hz) {
     node["max_cycle_rate_hz"].fail("is below rate_hz (" + std::to_string(slave.rate_hz) + ")", "a ceiling >= rate_hz");
   }

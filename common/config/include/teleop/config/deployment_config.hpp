@@ -105,6 +105,7 @@ struct SlaveStationConfig {
   double rate_hz = 100.0;            ///< control and JointState publish rate
   ik::SlaveIkParams ik;              ///< DLS by default
   double max_cycle_rate_hz = 1000.0;  ///< ceiling of the control rate: faster commands are coalesced
+  int max_cycle_burst = 3;            ///< cycles the ceiling lets run back to back (bunched commands)
   std::chrono::nanoseconds command_timeout{250'000'000};  ///< no valid command for this long (monotonic): hold
   std::chrono::nanoseconds max_command_age{250'000'000};  ///< commands whose master sample is older are stale
   std::chrono::nanoseconds max_clock_skew{50'000'000};    ///< commands stamped later than now + this are future-dated
