@@ -14,6 +14,8 @@
 #                deployment file accepts: "as fast as it can go")
 #   GROWTH_RATES rates of the slave-count growth runs (default "100 1000")
 #   GROWTH_COUNTS slave counts of the growth runs (default "1 2 4 8")
+#   GROWTH_DEPLOYMENT the deployment of the growth runs (default config/deployments/local_open.yaml,
+#                unsecured like the raw baseline: secured, every slave decrypts every command)
 #   SECURITY_RATES rates of the secured-vs-open comparison (default "100 1000"): every system run
 #                uses the secured local.yaml (protection: encrypt); each of these rates also runs
 #                with local_open.yaml and with local.yaml at protection: sign (docs/security.md);
@@ -63,6 +65,7 @@ SECURITY_RATES="${SECURITY_RATES-100 1000}"
 NETNS_RATES="${NETNS_RATES-100 1000}"
 REALTIME_RATES="${REALTIME_RATES-1000}"
 NETNS_DEPLOYMENT="$ROOT/config/deployments/netns_mapper_on_master.yaml"
+GROWTH_DEPLOYMENT="${GROWTH_DEPLOYMENT:-$OPEN_DEPLOYMENT}"
 # The run folders' deployment copies name the PKI by this, not by a path relative to them.
 export TELEOP_PKI_DIR="${TELEOP_PKI_DIR:-$BUILD_DIR/pki/local}"
 PROFILES="$ROOT/config/dds/profiles.xml"
@@ -233,11 +236,11 @@ main() {
   done
   for rate in $GROWTH_RATES; do
     for n in $GROWTH_COUNTS; do
-      system_run "$rate" "growth_${rate}hz_${n}slaves" "$((n - 1))" "$GROWTH_S"
+      system_run "$rate" "growth_${rate}hz_${n}slaves" "$((n - 1))" "$GROWTH_S" "" "$GROWTH_DEPLOYMENT"
     done
   done
   local args=(--out-root "$OUT_ROOT" --rates "$RATES" --growth-rates "$GROWTH_RATES" --growth-counts "$GROWTH_COUNTS"
-              --netns-rates "$NETNS_RATES" --realtime-rates "$REALTIME_RATES"
+              --netns-rates "$NETNS_RATES" --realtime-rates "$REALTIME_RATES" --growth-deployment "$GROWTH_DEPLOYMENT"
               --load-before "$start_load" --load-after "$(cut -d' ' -f1-3 /proc/loadavg)"
               --command "bench/latency/run_latency.sh${1:+ $1}"
               --out-json "$RESULTS/latency.json" --out-md "$RESULTS/latency.md")

@@ -8,7 +8,8 @@ import platform
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "tools", "report"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools", "report"))
 from recording_report.percentile import percentile  # noqa: E402
 
 
@@ -245,7 +246,8 @@ def markdown(doc):
     lines += ["", "## Growth: slave stations following one master", "",
               "Extra `teleop-slave --name slaveK` processes next to the launcher's run; each slave's latency from its "
               "own JointState (station_id) by teleop_slave_latency_probe. A slave that applied far fewer commands "
-              "than the master sent was starved of CPU (or armed late and refused to jump).", "",
+              "than the master sent was starved of CPU (or armed late and refused to jump). Deployment: "
+              f"{doc.get('growth_deployment') or 'the base deployment'}.", "",
               "| rate [Hz] | slaves | e2e p50 (median of slaves) | e2e p99 (worst slave) | CPU % of all slaves | "
               "CPU % master / mapper | per-slave p50 [µs] (commands applied) |",
               "|---|---|---|---|---|---|---|"]
@@ -267,6 +269,7 @@ def main():
     parser.add_argument("--growth-rates", required=True)
     parser.add_argument("--growth-counts", required=True)
     parser.add_argument("--netns-rates", default="")
+    parser.add_argument("--growth-deployment", default="")
     parser.add_argument("--realtime-rates", default="")
     parser.add_argument("--load-before", default="?")
     parser.add_argument("--load-after", default="?")
@@ -284,6 +287,7 @@ def main():
         "load_before": args.load_before,
         "load_after": args.load_after,
         "out_root": os.path.abspath(args.out_root),
+        "growth_deployment": os.path.relpath(args.growth_deployment, ROOT) if args.growth_deployment else None,
         "rates": [rate_row(args.out_root, r) for r in args.rates.split()],
         "growth": [growth_row(args.out_root, r, int(n)) for r in args.growth_rates.split()
                    for n in args.growth_counts.split()],
