@@ -50,6 +50,10 @@ constexpr const char* kNotReady = "stations not ready";
 // The mapper anchors on the first fresh slave joint state after its engage: well under a second
 // once the slave's stream reaches it (the slave publishes at its rate, 100 Hz or more).
 constexpr auto kAnchorTimeout = std::chrono::seconds(5);
+// The run loop's period: the recorder takes what arrived, events (--at) fire, children are
+// checked. Each wake-up costs the launcher CPU the stations share; the recorder's mailboxes hold
+// 4096 samples a stream (50 at 10 kHz in this time), and events are timed to this.
+constexpr auto kRunPollPeriod = std::chrono::milliseconds(5);
 
 struct Options {
   std::string scenario_file = std::string(TELEOP_SOURCE_DIR) + "/config/scenarios/demo.yaml";
@@ -471,7 +475,7 @@ class Launcher {
                     latencies.empty() ? 0.0 : teleop::station::percentile(latencies, 0.5) * 1e-6);
         std::fflush(stdout);
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      std::this_thread::sleep_for(kRunPollPeriod);
     }
     return 0;
   }
