@@ -6,6 +6,14 @@
 // last 1), so the only difference from master -> mapper -> slave is the stations' own work.
 // One-way latency = sink receive time - source time of the sample (one host, one clock).
 //
+// Shapes:
+//   chain    source -> relays -> sink, one reader per topic.
+//   system   the data flow of the system with its 2 hops (raw mode only): as chain, plus the
+//            sink writes a feedback sample per sample it takes (the slave's JointState), which
+//            the relay reads (the mapper reads the slave's JointState), and an observer process
+//            reads every topic (the recorder). The stations' CPU and latency against this shape
+//            separate the framework's cost from that of the data flow itself.
+//
 // Modes:
 //   raw      the relays forward and the sink timestamps inside Fast DDS's on_data_available
 //            (a DataReaderListener on the reception thread): the bare middleware.
@@ -28,7 +36,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <atomic>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -70,6 +80,7 @@ struct Options {
   double duration_s = 10.0;
   double warmup_s = 1.0;
   std::string mode = "raw";
+  std::string shape = "chain";
   std::uint32_t domain_id = 150;
   std::string profiles_file = std::string(TELEOP_SOURCE_DIR) + "/config/dds/profiles.xml";
   std::string participant_profile = "teleop_participant";
@@ -79,6 +90,7 @@ struct Options {
 };
 
 std::string hopSuffix(int hop) { return "bench/hop" + std::to_string(hop); }
+const std::string kFeedbackSuffix = "bench/feedback";
 
 teleop::transport::TopicSpec<JointState> hopSpec(const std::string& suffix) {
   // The stations' stream FIFO depth, so that the station-style chain takes samples as they do.
@@ -138,7 +150,9 @@ int runSource(const Options& o) {
   teleop::transport::Participant participant(transportConfig(o));
   const std::string suffix = hopSuffix(0);
   teleop::transport::Publisher<JointState> out(participant, hopSpec(suffix));
-  if (!waitFor([&] { return out.matchedReaders() >= 1; }, o.match_timeout_s)) {
+  // The system shape's observer reads this topic too: wait for it and the first relay.
+  const int readers = o.shape == "system" ? 2 : 1;
+  if (!waitFor([&] { return out.matchedReaders() >= readers; }, o.match_timeout_s)) {
     std::fprintf(stderr, "source: no reader matched within %.0f s\n", o.match_timeout_s);
     return 1;
   }
@@ -173,6 +187,8 @@ int runRelay(const Options& o) {
       sample.publish_time_ns(wallClockNs());
       out.write(sample);
     });
+    std::optional<RawReader> feedback;  // system shape: takes the sink's feedback, as the mapper the slave's state
+    if (o.shape == "system") feedback.emplace(participant, kFeedbackSuffix, [](JointState&) {});
     while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     return 0;
   }
@@ -206,7 +222,16 @@ int runSink(const Options& o) {
   };
   std::uint64_t overwritten = 0;
   if (o.mode == "raw") {
-    RawReader in(participant, suffix, [&](JointState& sample) { record(sample, wallClockNs()); });
+    // System shape: a feedback sample per sample taken, as the slave's JointState per cycle.
+    std::optional<teleop::transport::Publisher<JointState>> feedback;
+    if (o.shape == "system") feedback.emplace(participant, hopSpec(kFeedbackSuffix));
+    RawReader in(participant, suffix, [&](JointState& sample) {
+      record(sample, wallClockNs());
+      if (feedback) {
+        sample.publish_time_ns(wallClockNs());
+        feedback->write(sample);
+      }
+    });
     while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   } else {
     teleop::transport::Subscriber<JointState> in(participant, hopSpec(suffix));
@@ -228,6 +253,21 @@ int runSink(const Options& o) {
                                  {"mailbox_overwritten", overwritten},
                                  {"latency", teleop::bench::toJson(summary)}};
   std::ofstream(o.out) << result.dump() << "\n";
+  return 0;
+}
+
+/// System shape: reads every topic of the chain (as the recorder does) and counts the samples.
+int runObserver(const Options& o) {
+  teleop::transport::Participant participant(transportConfig(o));
+  std::atomic<std::uint64_t> received{0};
+  std::vector<std::unique_ptr<RawReader>> readers;
+  for (int hop = 0; hop < o.hops; ++hop) {
+    readers.push_back(std::make_unique<RawReader>(participant, hopSuffix(hop), [&](JointState&) { ++received; }));
+  }
+  readers.push_back(std::make_unique<RawReader>(participant, kFeedbackSuffix, [&](JointState&) { ++received; }));
+  while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  readers.clear();
+  std::ofstream(o.out) << nlohmann::json{{"received", received.load()}}.dump() << "\n";
   return 0;
 }
 
@@ -281,11 +321,14 @@ int orchestrate(const Options& o, const std::string& self) {
                                      "--duration-s", std::to_string(o.duration_s), "--warmup-s",
                                      std::to_string(o.warmup_s), "--mode", o.mode, "--domain-id",
                                      std::to_string(o.domain_id), "--profiles", o.profiles_file,
-                                     "--participant-profile", o.participant_profile};
+                                     "--participant-profile", o.participant_profile, "--shape", o.shape};
     if (!out.empty()) args.insert(args.end(), {"--out", out});
     const auto netns = o.netns.find(role);
     return spawn(args, netns == o.netns.end() ? std::string() : netns->second);
   };
+  const std::string observer_out = o.out + ".observer.json";
+  fs::remove(observer_out);
+  const pid_t observer = o.shape == "system" ? child("observer", 0, observer_out) : -1;
   const pid_t sink = child("sink", o.hops, sink_out);
   std::vector<pid_t> relays;
   for (int i = o.hops - 1; i >= 1; --i) relays.push_back(child("relay", i, ""));
@@ -299,12 +342,15 @@ int orchestrate(const Options& o, const std::string& self) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last samples drain
   kill(sink, SIGTERM);
   for (pid_t relay : relays) kill(relay, SIGTERM);
+  if (observer > 0) kill(observer, SIGTERM);
   const int sink_code = reap(sink, 10.0);
+  const int observer_code = observer > 0 ? reap(observer, 10.0) : 0;
   int relay_failures = 0;
   for (pid_t relay : relays) relay_failures += reap(relay, 10.0) != 0 ? 1 : 0;
-  if (source_code != 0 || sink_code != 0 || relay_failures != 0 || !fs::exists(sink_out) || !fs::exists(source_out)) {
-    std::fprintf(stderr, "pingpong: failed (source %d, sink %d, relay failures %d)\n", source_code, sink_code,
-                 relay_failures);
+  if (source_code != 0 || sink_code != 0 || relay_failures != 0 || observer_code != 0 || !fs::exists(sink_out) ||
+      !fs::exists(source_out)) {
+    std::fprintf(stderr, "pingpong: failed (source %d, sink %d, relay failures %d, observer %d)\n", source_code,
+                 sink_code, relay_failures, observer_code);
     return 1;
   }
   nlohmann::json sink_json = nlohmann::json::parse(std::ifstream(sink_out));
@@ -315,6 +361,8 @@ int orchestrate(const Options& o, const std::string& self) {
   const nlohmann::json result = {
       {"hops", o.hops},
       {"mode", o.mode},
+      {"shape", o.shape},
+      {"observer_received", observer > 0 ? nlohmann::json::parse(std::ifstream(observer_out))["received"] : nlohmann::json()},
       {"rate_hz", o.rate_hz},
       {"duration_s", o.duration_s},
       {"participant_profile", o.participant_profile},
@@ -328,6 +376,7 @@ int orchestrate(const Options& o, const std::string& self) {
   std::ofstream(o.out) << result.dump(2) << "\n";
   fs::remove(sink_out);
   fs::remove(source_out);
+  fs::remove(observer_out);
   const nlohmann::json& l = result["latency"];
   std::printf("pingpong: %d hop(s) %s %.0f Hz: p50 %.1f us, p99 %.1f us, max %.1f us, lost %llu of %llu\n", o.hops,
               o.mode.c_str(), o.rate_hz, l["p50_us"].get<double>(), l["p99_us"].get<double>(),
@@ -342,7 +391,7 @@ int main(int argc, char** argv) {
   CLI::App app{"teleop_dds_pingpong: one-way latency of a chain of Fast DDS processes with the system's stream QoS"};
   Options o;
   app.add_option("--role", o.role, "source | relay | sink (internal; without it: run the whole chain)")
-      ->check(CLI::IsMember({"source", "relay", "sink"}));
+      ->check(CLI::IsMember({"source", "relay", "sink", "observer"}));
   app.add_option("--index", o.index, "relay: hop number it writes (internal)");
   app.add_option("--hops", o.hops, "DDS hops from source to sink (2 = master -> mapper -> slave)")
       ->capture_default_str()
@@ -353,6 +402,11 @@ int main(int argc, char** argv) {
   app.add_option("--mode", o.mode, "raw (Fast DDS listener) | station (teleop::transport mailbox + waitUntil)")
       ->capture_default_str()
       ->check(CLI::IsMember({"raw", "station"}));
+  app.add_option("--shape", o.shape,
+                 "chain (one reader per topic) | system (raw, 2 hops: plus the sink's feedback to the relay and "
+                 "an observer reading every topic, the system's data flow)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"chain", "system"}));
   app.add_option("--domain-id", o.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 232));
   app.add_option("--profiles", o.profiles_file, "Fast DDS XML profiles file")->capture_default_str();
   app.add_option("--participant-profile", o.participant_profile, "participant profile in that file")
@@ -378,6 +432,10 @@ int main(int argc, char** argv) {
     if (o.role == "source") return runSource(o);
     if (o.role == "relay") return runRelay(o);
     if (o.role == "sink") return runSink(o);
+    if (o.role == "observer") return runObserver(o);
+    if (o.shape == "system" && (o.mode != "raw" || o.hops != 2)) {
+      throw CLI::ValidationError("--shape system", "needs --mode raw and --hops 2");
+    }
     std::error_code error;
     const std::string self = fs::read_symlink("/proc/self/exe", error).string();
     return orchestrate(o, error ? std::string(argv[0]) : self);

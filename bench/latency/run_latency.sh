@@ -107,13 +107,15 @@ build() {
   fi
 }
 
-# baseline RATE HOPS MODE: the raw chain, with the CPU use of its processes
+# baseline RATE HOPS MODE [SHAPE]: the raw chain, with the CPU use of its processes; SHAPE system:
+# the system's data flow (the sink's feedback to the relay, an observer reading every topic)
 baseline() {
-  local rate=$1 hops=$2 mode=$3 pid sampler name="baseline_${1}hz_${2}hop_${3}"
+  local rate=$1 hops=$2 mode=$3 shape=${4:-chain} pid sampler name="baseline_${1}hz_${2}hop_${3}"
+  if [[ "$shape" != chain ]]; then name+="_$shape"; fi
   next_domain
   "$PYTHON" "$HERE/proc_sampler.py" --domain-id "$DOMAIN" --out "$OUT_ROOT/$name.procs.json" &
   sampler=$!; started "$sampler"
-  "$BIN/teleop_dds_pingpong" --hops "$hops" --rate-hz "$rate" --duration-s "$BASELINE_S" --mode "$mode" \
+  "$BIN/teleop_dds_pingpong" --hops "$hops" --rate-hz "$rate" --duration-s "$BASELINE_S" --mode "$mode" --shape "$shape" \
     --domain-id "$DOMAIN" --profiles "$PROFILES" --out "$OUT_ROOT/$name.json" &
   pid=$!; started "$pid"
   wait "$pid" || echo "run_latency: baseline $rate Hz, $hops hop(s), $mode failed" >&2
@@ -216,6 +218,7 @@ main() {
     baseline "$rate" 1 raw
     baseline "$rate" 2 raw
     baseline "$rate" 2 station
+    baseline "$rate" 2 raw system
     system_run "$rate" "system_${rate}hz" -1 "$SYSTEM_S"
     if [[ -f "$OUT_ROOT/system_${rate}hz/master_joint_state.csv" ]]; then
       system_run "$rate" "replay_${rate}hz" -1 "$SYSTEM_S" "$OUT_ROOT/system_${rate}hz"

@@ -43,10 +43,12 @@ def fmt(v, digits=1):
 
 def rate_row(out_root, rate):
     base = {}
-    for key, name in (("1hop_raw", "1hop_raw"), ("2hop_raw", "2hop_raw"), ("2hop_station", "2hop_station")):
+    for key, name in (("1hop_raw", "1hop_raw"), ("2hop_raw", "2hop_raw"), ("2hop_station", "2hop_station"),
+                      ("2hop_raw_system", "2hop_raw_system")):
         b = load(os.path.join(out_root, f"baseline_{rate}hz_{name}.json"))
         procs = load(os.path.join(out_root, f"baseline_{rate}hz_{name}.procs.json")) or {}
         base[key] = None if b is None else {**b["latency"], "lost": b["lost"], "sent": b["sent"],
+                                            "observer_received": b.get("observer_received"),
                                             "cpu_pct": {k: v["cpu_pct"] for k, v in procs.items()
                                                         if k != "orchestrator"}}
     a = load(os.path.join(out_root, f"system_{rate}hz", "analysis.json")) or {}
@@ -58,6 +60,7 @@ def rate_row(out_root, rate):
         "result": rp.get("result")}
     e2e = a.get("e2e", {})
     raw2 = base["2hop_raw"] or {}
+    shaped = base["2hop_raw_system"] or {}
     return {
         "rate_hz": float(rate),
         "e2e_p50_us": e2e.get("p50_us"),
@@ -73,6 +76,13 @@ def rate_row(out_root, rate):
         "achieved_master_rate_hz": a.get("achieved_master_rate_hz"),
         "overhead_ratio": ratio(e2e.get("p50_us"), raw2.get("p50_us")),
         "overhead_ratio_p99": ratio(e2e.get("p99_us"), raw2.get("p99_us")),
+        # Against the raw chain with the system's data flow (feedback, observer): the framework's own cost.
+        "system_shape_p50_us": shaped.get("p50_us"),
+        "system_shape_p99_us": shaped.get("p99_us"),
+        "overhead_ratio_system_shape": ratio(e2e.get("p50_us"), shaped.get("p50_us")),
+        "overhead_ratio_system_shape_p99": ratio(e2e.get("p99_us"), shaped.get("p99_us")),
+        "cpu_ratio_system_shape": cpu_ratios(a, procs_of(out_root, rate, "2hop_raw_system"), rate),
+        "open": open_row(out_root, rate, raw2, shaped),
         "cpu_pct": a.get("cpu_pct"),
         "peak_rss_kb": a.get("peak_rss_kb"),
         "cpu_us_per_master_sample": a.get("cpu_us_per_master_sample"),
@@ -109,6 +119,44 @@ def realtime_row(out_root, rate):
                      "lost": a.get("lost"), "master_samples_in_window": a.get("master_samples_in_window"),
                      "cpu_us_per_master_sample": a.get("cpu_us_per_master_sample"), "result": a.get("result")}
     return {"rate_hz": float(rate), **rows}
+
+
+# Station -> the process of the raw chain in its role (the launcher's recorder: the observer).
+ROLES = {"master": "source", "mapper": "relay1", "slave": "sink", "launcher": "observer"}
+
+
+def procs_of(out_root, rate, name):
+    return load(os.path.join(out_root, f"baseline_{rate}hz_{name}.procs.json")) or {}
+
+
+def cpu_ratios(analysis, procs, rate):
+    """CPU per master sample of each station / that of the raw process in its role (same rate)."""
+    per_sample = analysis.get("cpu_us_per_master_sample") or {}
+    out = {}
+    for station, role in ROLES.items():
+        raw_pct = (procs.get(role) or {}).get("cpu_pct")
+        if per_sample.get(station) is None or not raw_pct:
+            continue
+        # The raw chain runs at the nominal rate: its CPU share / rate is its cost per sample.
+        out[station] = round(per_sample[station] / (raw_pct / 100.0 / float(rate) * 1e6), 2)
+    return out
+
+
+def open_row(out_root, rate, raw2, shaped):
+    """The open run of the same rate (local_open.yaml, unsecured like the raw chain): like for like."""
+    a = load(os.path.join(out_root, f"open_{rate}hz", "analysis.json"))
+    if a is None:
+        return None
+    e2e = a.get("e2e", {})
+    return {"e2e_p50_us": e2e.get("p50_us"), "e2e_p99_us": e2e.get("p99_us"), "lost": a.get("lost"),
+            "master_samples_in_window": a.get("master_samples_in_window"),
+            "ratio_p50": ratio(e2e.get("p50_us"), raw2.get("p50_us")),
+            "ratio_p99": ratio(e2e.get("p99_us"), raw2.get("p99_us")),
+            "ratio_system_shape_p50": ratio(e2e.get("p50_us"), shaped.get("p50_us")),
+            "ratio_system_shape_p99": ratio(e2e.get("p99_us"), shaped.get("p99_us")),
+            "cpu_us_per_master_sample": a.get("cpu_us_per_master_sample"),
+            "cpu_ratio_chain": cpu_ratios(a, procs_of(out_root, rate, "2hop_raw"), rate),
+            "cpu_ratio_system_shape": cpu_ratios(a, procs_of(out_root, rate, "2hop_raw_system"), rate)}
 
 
 def growth_row(out_root, rate, n):
@@ -174,6 +222,31 @@ def markdown(doc):
             f"{fmt(r['overhead_ratio'], 2)} ({fmt(r['overhead_ratio_p99'], 2)}) | {lost} | "
             + " / ".join(fmt(cpu.get(k)) for k in ("master", "mapper", "slave", "launcher")) + " | "
             + " / ".join(fmt(rss[k] / 1024.0) if rss.get(k) else "—" for k in ("master", "mapper", "slave")) + " |")
+    lines += ["", "Like for like: the open runs (local_open.yaml, unsecured as the raw chain; SECURITY_RATES) "
+              "against the raw 2-hop chain and against the raw chain with the system's data flow (`--shape "
+              "system`: the sink's feedback read by the relay, as the mapper reads the slave's JointState, and an "
+              "observer reading every topic, as the recorder does). CPU ratio = CPU µs per master sample of the "
+              "station / that of the raw process in its role (source, relay, sink, observer).", "",
+              "| rate [Hz] | open e2e p50 / p99 | raw 2-hop p50 / p99 | system-shaped raw p50 / p99 | ratio to raw "
+              "2-hop p50 (p99) | ratio to system-shaped p50 (p99) | CPU ratio master / mapper / slave / launcher to "
+              "raw 2-hop | to system-shaped |",
+              "|---|---|---|---|---|---|---|---|"]
+    for r in doc["rates"]:
+        o = r.get("open")
+        if o is None:
+            continue
+        b = r["baseline"]
+
+        def pair2(x):
+            return "—" if not x else f"{fmt(x['p50_us'])} / {fmt(x['p99_us'])}"
+
+        def ratios(x):
+            return " / ".join(fmt((x or {}).get(k), 2) for k in ("master", "mapper", "slave", "launcher"))
+
+        lines.append(f"| {r['rate_hz']:g} | {fmt(o['e2e_p50_us'])} / {fmt(o['e2e_p99_us'])} | {pair2(b['2hop_raw'])} | "
+                     f"{pair2(b.get('2hop_raw_system'))} | {fmt(o['ratio_p50'], 2)} ({fmt(o['ratio_p99'], 2)}) | "
+                     f"{fmt(o['ratio_system_shape_p50'], 2)} ({fmt(o['ratio_system_shape_p99'], 2)}) | "
+                     f"{ratios(o['cpu_ratio_chain'])} | {ratios(o['cpu_ratio_system_shape'])} |")
     lines += ["", "Where the losses are (per rate): mapper_skipped = master samples the mapper never turned into a "
               "command, slave_skipped = commands the slave never applied (overwritten in its mailbox before it took them), "
               "dds_gaps_* = sequence gaps as the recorder saw them.", ""]
