@@ -20,6 +20,16 @@ add_test(NAME parameters_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/parameters_
 # The shared-memory clean-up scripts use: unused port files of a domain go, mapped ones stay.
 add_test(NAME shm_clean_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/shm_clean_test.sh $<TARGET_FILE:teleop-shm-clean>)
 
+# The latency benchmark's tools (bench/latency), built here too so that their tests run with the
+# others; with TELEOP_BUILD_BENCHMARKS bench/ has built them already.
+if(NOT TARGET teleop_dds_pingpong)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/latency ${CMAKE_BINARY_DIR}/bench_latency_tools)
+endif()
+# teleop_dds_pingpong as run_latency.sh runs it: a plain chain and the system's data flow.
+add_test(NAME pingpong_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pingpong_cli_test.sh $<TARGET_FILE:teleop_dds_pingpong>
+                                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pingpong_cli)
+set_tests_properties(pingpong_cli PROPERTIES TIMEOUT 120 LABELS integration)
+
 # libFuzzer harnesses (tests/fuzz/README.md): the test builds them with clang-14 in their own tree
 # (build/fuzz, nothing of it in the normal build) and runs each for a few seconds; SKIPPED when
 # clang-14 or its libFuzzer runtime is missing. The first build instruments every library and

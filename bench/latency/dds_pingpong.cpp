@@ -427,15 +427,16 @@ int main(int argc, char** argv) {
       });
   if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
   for (const std::string& text : netns_args) o.netns[text.substr(0, text.find('='))] = text.substr(text.find('=') + 1);
+  if (o.shape == "system" && (o.mode != "raw" || o.hops != 2)) {
+    std::fprintf(stderr, "teleop_dds_pingpong: --shape system needs --mode raw and --hops 2\n");
+    return 2;
+  }
   ShutdownSignal::install();
   try {
     if (o.role == "source") return runSource(o);
     if (o.role == "relay") return runRelay(o);
     if (o.role == "sink") return runSink(o);
     if (o.role == "observer") return runObserver(o);
-    if (o.shape == "system" && (o.mode != "raw" || o.hops != 2)) {
-      throw CLI::ValidationError("--shape system", "needs --mode raw and --hops 2");
-    }
     std::error_code error;
     const std::string self = fs::read_symlink("/proc/self/exe", error).string();
     return orchestrate(o, error ? std::string(argv[0]) : self);

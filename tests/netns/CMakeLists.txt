@@ -41,6 +41,12 @@ add_test(NAME netns_run_sh_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_sh_cli_test.sh ${PROJECT_SOURCE_DIR} ${netns_bin} ${netns_out}/cli)
 set_tests_properties(netns_run_sh_cli PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 200 LABELS netns)
 
+# The latency benchmark's raw chain across the same namespaces (bench/latency/netns_baseline.py).
+add_test(NAME netns_latency_baseline
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_baseline_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:teleop_dds_pingpong> ${netns_out}/latency_baseline)
+set_tests_properties(netns_latency_baseline PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 120 LABELS netns)
+
 # The profile files of config/dds keep the endpoint QoS of profiles.xml.
 add_test(NAME netns_dds_profiles COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dds_profiles_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns_dds_profiles PROPERTIES LABELS netns)

@@ -26,6 +26,8 @@ expect 2 "missing --scenario" "$run" --out "$out/x" --bin-dir "$bin_dir"
 expect 2 "unknown option" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --frobnicate
 expect 2 "bad --placement" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --placement moon
 expect 2 "bad --delay-ms" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --delay-ms fast
+expect 2 "missing --deployment file" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --deployment /nonexistent.yaml
+"$run" --help | grep -q -- "--open" || { echo "FAIL --help does not describe --open"; failures=$((failures + 1)); }
 expect 2 "restart without kill" "$run" --scenario "$scenario" --out "$out/x" --bin-dir "$bin_dir" --restart-mapper-at 2
 
 if [[ "$(id -u)" -ne 0 ]]; then
