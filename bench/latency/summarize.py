@@ -41,6 +41,11 @@ def fmt(v, digits=1):
     return "—" if v is None else f"{v:.{digits}f}"
 
 
+def pair(x):
+    """'p50 / p99' of a latency summary, or a dash."""
+    return "—" if not x else f"{fmt(x['p50_us'])} / {fmt(x['p99_us'])}"
+
+
 def rate_row(out_root, rate):
     base = {}
     for key, name in (("1hop_raw", "1hop_raw"), ("2hop_raw", "2hop_raw"), ("2hop_station", "2hop_station"),
@@ -207,9 +212,6 @@ def markdown(doc):
     for r in doc["rates"]:
         b = r["baseline"]
 
-        def pair(x):
-            return "—" if not x else f"{fmt(x['p50_us'])} / {fmt(x['p99_us'])}"
-
         cpu = r.get("cpu_pct") or {}
         rss = r.get("peak_rss_kb") or {}
         lost = "—" if r["lost"] is None else f"{r['lost']} / {r['master_samples_in_window']}"
@@ -237,14 +239,11 @@ def markdown(doc):
             continue
         b = r["baseline"]
 
-        def pair2(x):
-            return "—" if not x else f"{fmt(x['p50_us'])} / {fmt(x['p99_us'])}"
-
         def ratios(x):
             return " / ".join(fmt((x or {}).get(k), 2) for k in ("master", "mapper", "slave", "launcher"))
 
-        lines.append(f"| {r['rate_hz']:g} | {fmt(o['e2e_p50_us'])} / {fmt(o['e2e_p99_us'])} | {pair2(b['2hop_raw'])} | "
-                     f"{pair2(b.get('2hop_raw_system'))} | {fmt(o['ratio_p50'], 2)} ({fmt(o['ratio_p99'], 2)}) | "
+        lines.append(f"| {r['rate_hz']:g} | {fmt(o['e2e_p50_us'])} / {fmt(o['e2e_p99_us'])} | {pair(b['2hop_raw'])} | "
+                     f"{pair(b.get('2hop_raw_system'))} | {fmt(o['ratio_p50'], 2)} ({fmt(o['ratio_p99'], 2)}) | "
                      f"{fmt(o['ratio_system_shape_p50'], 2)} ({fmt(o['ratio_system_shape_p99'], 2)}) | "
                      f"{ratios(o['cpu_ratio_chain'])} | {ratios(o['cpu_ratio_system_shape'])} |")
     lines += ["", "Where the losses are (per rate): mapper_skipped = master samples the mapper never turned into a "
