@@ -13,6 +13,10 @@ import json
 import os
 import platform
 import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import targets  # noqa: E402  (bench/targets.py: the issue-13 targets, met or missed)
 
 COUNTERS = ("success_rate", "mean_iterations", "in_limits_rate", "max_position_error_m")
 # Targets the benchmarks are judged against (docs/benchmarks.md).
@@ -119,8 +123,9 @@ def markdown(summary):
             f"{fmt_ns(r['kdl_ns'])}{fmt_rate(r, 'kdl')} | {'' if ratio is None else f'{ratio:.2f}x'} | "
             f"{verdict(r)} | {cell(r.get('project_what', ''))} | {cell(r.get('kdl_what', ''))} |")
     lines.append("")
+    lines += targets.markdown(summary["targets"])
     for name, part in summary.items():
-        if name in ("kinematics", "machine", "date", "command", "time_measure", "source"):
+        if name in ("kinematics", "machine", "date", "command", "time_measure", "source", "targets"):
             continue
         lines.append(f"## {name}")
         lines.append("")
@@ -158,6 +163,7 @@ def main():
         name, _, path = spec.partition("=")
         with open(path) as f:
             summary[name] = json.load(f)
+    summary["targets"] = targets.targets(summary["kinematics"], summary.get("latency"))
     with open(args.out_json, "w") as f:
         json.dump(summary, f, indent=2)
         f.write("\n")
