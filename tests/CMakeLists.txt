@@ -30,6 +30,9 @@ add_test(NAME pingpong_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/pingpong_cli_
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pingpong_cli)
 set_tests_properties(pingpong_cli PROPERTIES TIMEOUT 120 LABELS integration)
 
+# bench/targets.py: the performance targets judged met or missed from a run's numbers.
+add_test(NAME bench_targets COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/targets_test.py)
+
 # libFuzzer harnesses (tests/fuzz/README.md): the test builds them with clang-14 in their own tree
 # (build/fuzz, nothing of it in the normal build) and runs each for a few seconds; SKIPPED when
 # clang-14 or its libFuzzer runtime is missing. The first build instruments every library and
