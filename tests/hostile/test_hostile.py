@@ -103,7 +103,11 @@ class HostileCase(unittest.TestCase):
         cls.hostile_exe = os.path.join(bin_dir, "teleop-hostile")
         events = list(cls.EVENTS)
         for at_s, args in cls.ATTACKS:
-            command = [cls.hostile_exe, "--config", lh.open_deployment(), "--domain-id", str(domain)]
+            # The attacker joins over UDPv4 (an intruder on the network). On shared memory, a
+            # participant started right after a SIGKILLed one can take its port and hear nothing
+            # for many seconds (Fast DDS 2.9; docs/benchmarks_latency.md, "Doubtful or open").
+            command = [cls.hostile_exe, "--config", lh.open_deployment(), "--domain-id", str(domain),
+                       "--participant-profile", "teleop_participant_udp"]
             events.append(f"{at_s}=run:" + " ".join(shlex.quote(a) for a in command + list(args)))
         cls.run_ = lh.LaunchRun(cls.NAME, SCENARIO, domain, events=events, deployment=lh.open_deployment(),
                                 extra_args=cls.extra_args(), timeout_s=90.0).run()
