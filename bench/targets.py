@@ -24,21 +24,29 @@ def _f(value, digits=2):
     return "—" if value is None else f"{value:.{digits}f}"
 
 
+def _open_rates(latency):
+    """(rate row, its open run) for the rates the targets name (100 Hz and 1 kHz) that ran open."""
+    for r in latency.get("rates", []):
+        if r["rate_hz"] <= 1000 and r.get("open") is not None:
+            yield r, r["open"]
+
+
+def _within_e2e(p50, p99):
+    return None if p50 is None or p99 is None else p50 <= E2E_P50_RATIO and p99 <= E2E_P99_RATIO
+
+
 def _e2e_rows(latency):
     rows = []
-    for r in latency.get("rates", []):
-        o = r.get("open")
-        if r["rate_hz"] > 1000 or o is None:
-            continue
+    for r, o in _open_rates(latency):
         p50, p99 = o.get("ratio_p50"), o.get("ratio_p99")
-        met = None if p50 is None or p99 is None else p50 <= E2E_P50_RATIO and p99 <= E2E_P99_RATIO
+        met = _within_e2e(p50, p99)
         rows.append(_row(f"e2e p50 <= {E2E_P50_RATIO}x, p99 <= {E2E_P99_RATIO}x raw 2-hop, {r['rate_hz']:g} Hz, same host",
                          f"open {_f(p50)}x / {_f(p99)}x (system-shaped raw: {_f(o.get('ratio_system_shape_p50'))}x / "
                          f"{_f(o.get('ratio_system_shape_p99'))}x; secured {_f(r.get('overhead_ratio'))}x / "
                          f"{_f(r.get('overhead_ratio_p99'))}x)", met))
     for r in latency.get("netns", []):
         p50, p99 = r.get("overhead_ratio"), r.get("overhead_ratio_p99")
-        met = None if p50 is None or p99 is None else p50 <= E2E_P50_RATIO and p99 <= E2E_P99_RATIO
+        met = _within_e2e(p50, p99)
         rows.append(_row(f"the same across the netns hosts, {r['rate_hz']:g} Hz",
                          f"{_f(p50)}x / {_f(p99)}x", met))
     if not latency.get("netns"):
@@ -48,10 +56,7 @@ def _e2e_rows(latency):
 
 def _cpu_rows(latency):
     rows = []
-    for r in latency.get("rates", []):
-        o = r.get("open")
-        if r["rate_hz"] > 1000 or o is None:
-            continue
+    for r, o in _open_rates(latency):
         chain, shaped = o.get("cpu_ratio_chain") or {}, o.get("cpu_ratio_system_shape") or {}
         values = [chain.get(s) for s in STATIONS]
         met = None if None in values else max(values) <= CPU_RATIO

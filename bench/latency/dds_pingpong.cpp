@@ -1,9 +1,9 @@
 // teleop_dds_pingpong: the Fast DDS baseline of the end-to-end latency benchmark.
 //
-// A chain of processes on one host: a source publishes a master-sized JointState (7 positions,
+// A chain of processes (on one host, or across network namespaces with --netns): a source publishes a master-sized JointState (7 positions,
 // 7 velocities) at a fixed rate, HOPS-1 relays forward it, a sink takes it. Every process uses
 // the system's profiles file and stream QoS (teleop_stream_writer/reader: best effort, keep
-// last 1), so the only difference from master -> mapper -> slave is the stations' own work.
+// last 4), so the only difference from master -> mapper -> slave is the stations' own work.
 // One-way latency = sink receive time - source time of the sample (one host, one clock).
 //
 // Shapes:
@@ -30,13 +30,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -426,7 +426,10 @@ int main(int argc, char** argv) {
         return {};
       });
   if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
-  for (const std::string& text : netns_args) o.netns[text.substr(0, text.find('='))] = text.substr(text.find('=') + 1);
+  for (const std::string& text : netns_args) {
+    const auto eq = text.find('=');  // the option's check made sure there is one
+    o.netns[text.substr(0, eq)] = text.substr(eq + 1);
+  }
   if (o.shape == "system" && (o.mode != "raw" || o.hops != 2)) {
     std::fprintf(stderr, "teleop_dds_pingpong: --shape system needs --mode raw and --hops 2\n");
     return 2;
