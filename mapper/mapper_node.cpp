@@ -31,7 +31,8 @@ MapperCoreParams coreParams(const config::MapperConfig& config) {
   return params;
 }
 
-station::StreamGuardParams guardParams(const config::MapperConfig& config, std::chrono::nanoseconds writer_silence) {
+station::StreamGuardParams guardParams(const config::MapperConfig& config,
+                                       std::chrono::nanoseconds writer_silence) {
   return {config.max_sample_age.count(), config.max_clock_skew.count(), writer_silence.count()};
 }
 
@@ -54,7 +55,8 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
       // Commands from before this start are the console's history (transient local): the
       // operator's engage is still in force, a scale still applies, a reset still clears.
       operator_(participant_, state_dir, station_name,
-                {std::numeric_limits<std::int64_t>::min(), /*disengage_from_any_station=*/true}),
+                {std::numeric_limits<std::int64_t>::min(), /*disengage_from_any_station=*/true,
+                 mapper_config.max_clock_skew.count()}),
       master_sub_(participant_, transport::topics::kMasterJointState),
       slave_sub_(participant_, transport::topics::kSlaveJointState),
       status_sub_(participant_, transport::topics::kStatus),
@@ -66,35 +68,47 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
       q_slave_(slave_robot_.initial_q),
       time_origin_ns_(transport::wallClockNs()) {
   if (operator_.latchedAtStart()) {
-    spdlog::warn("mapper '{}': e-stop latched before this start ({}): no engage until an operator RESET", name_,
-                 operator_.statePath());
+    spdlog::warn(
+        "mapper '{}': e-stop latched before this start ({}{}): no engage until an operator RESET written "
+        "after it",
+        name_, operator_.statePath(),
+        operator_.startProblem().empty() ? "" : ", which " + operator_.startProblem());
   }
-  spdlog::info("mapper '{}': master '{}' -> slave '{}', scale C = {} (translation), {} (rotation), "
-               "domain {}, prefix '{}'",
-               name_, master_robot_.model.name(), slave_robot_.model.name(), config_.mapping.scale_translation,
-               config_.mapping.scale_rotation, participant_.config().domain_id,
-               participant_.config().topic_prefix);
+  spdlog::info(
+      "mapper '{}': master '{}' -> slave '{}', scale C = {} (translation), {} (rotation), "
+      "domain {}, prefix '{}'",
+      name_, master_robot_.model.name(), slave_robot_.model.name(), config_.mapping.scale_translation,
+      config_.mapping.scale_rotation, participant_.config().domain_id, participant_.config().topic_prefix);
 }
 
 MapperNode::~MapperNode() { reception_.stop(); }
 
-void MapperNode::onCommand(const msg::OperatorCommand& command) {
+station::CommandReply MapperNode::onCommand(const msg::OperatorCommand& command) {
   switch (command.kind()) {
-    case msg::OPERATOR_ENGAGE: core_.engage(); break;
+    case msg::OPERATOR_ENGAGE:
+      if (core_.estopped()) return {msg::COMMAND_REFUSED, "e-stopped: RESET first"};
+      core_.engage();
+      return {};
     // E-stop and disengage end the operator's engage whichever station they name: the mapper
     // commands the slave only while the operator wants it to (OperatorChannel::Options).
-    case msg::OPERATOR_DISENGAGE: core_.disengage(); break;
+    case msg::OPERATOR_DISENGAGE:
+      core_.disengage();
+      return {};
     case msg::OPERATOR_SET_SCALE:
       if (core_.setScale(command.translation_scale(), command.rotation_scale())) {
-        spdlog::info("mapper '{}': scale set to {} / {}", name_, command.translation_scale(), command.rotation_scale());
-      } else {
-        spdlog::warn("mapper '{}': set_scale {} / {} refused: outside [{}, {}]", name_, command.translation_scale(),
-                     command.rotation_scale(), mapping::kScaleMin, mapping::kScaleMax);
+        spdlog::info("mapper '{}': scale set to {} / {}", name_, command.translation_scale(),
+                     command.rotation_scale());
+        return {};
       }
-      break;
+      spdlog::warn("mapper '{}': set_scale {} / {} refused: outside [{}, {}]", name_,
+                   command.translation_scale(), command.rotation_scale(), mapping::kScaleMin,
+                   mapping::kScaleMax);
+      return {msg::COMMAND_REFUSED, "scale outside its range"};
     case msg::OPERATOR_RESET:
-    case msg::OPERATOR_ESTOP: break;  // OperatorChannel calls onReset / onEstop
+    case msg::OPERATOR_ESTOP:
+      break;  // OperatorChannel calls onReset / onEstop
   }
+  return {msg::COMMAND_NO_EFFECT, ""};
 }
 
 void MapperNode::handleSlaveJointState(std::int64_t now_wall_ns) {
@@ -103,8 +117,8 @@ void MapperNode::handleSlaveJointState(std::int64_t now_wall_ns) {
     // Slave samples carry the source time of the command they follow (0 before any): judge
     // their age by publish time.
     if (!station::isAccepted(slave_guard_.check(
-            {slave_msg_.sequence_number(), slave_msg_.publish_time_ns(), slave_msg_.publish_time_ns()}, slave_origin_,
-            now_wall_ns, valid))) {
+            {slave_msg_.sequence_number(), slave_msg_.publish_time_ns(), slave_msg_.publish_time_ns()},
+            slave_origin_, now_wall_ns, valid))) {
       continue;
     }
     core_.onSlaveSample(q_slave_, slave_origin_.arrival_mono_ns);
@@ -127,9 +141,9 @@ void MapperNode::handleSlaveStatus() {
 void MapperNode::handleMasterJointState(std::int64_t now_wall_ns) {
   while (master_sub_.take(master_msg_, master_origin_)) {
     const bool valid = station::jointsFromMessage(master_msg_, master_robot_.model.jointCount(), q_master_);
-    const station::SampleVerdict verdict =
-        master_guard_.check({master_msg_.sequence_number(), master_msg_.source_time_ns(), master_msg_.publish_time_ns()},
-                            master_origin_, now_wall_ns, valid);
+    const station::SampleVerdict verdict = master_guard_.check(
+        {master_msg_.sequence_number(), master_msg_.source_time_ns(), master_msg_.publish_time_ns()},
+        master_origin_, now_wall_ns, valid);
     if (!station::isAccepted(verdict)) continue;
     const double time_s = config::secondsBetween(time_origin_ns_, master_msg_.source_time_ns());
     mapping::MappingOutput output;
@@ -159,6 +173,7 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
                : core_.engaged() ? msg::STATION_ENGAGED
                                  : msg::STATION_IDLE);
   status_pub_.setStream(master_guard_);
+  operator_.fillStatus(status);
   status.unsafe_count(core_.rejectedJumps() + core_.refusedScales());
   status.dropped_count(operator_.overwrittenCount());
   status.foreign_writer_count(master_guard_.counters().second_writer + slave_guard_.counters().second_writer +
@@ -184,7 +199,7 @@ bool MapperNode::onMasterArrival(void* self) {
 
 void MapperNode::cycle() {
   const std::int64_t now_wall_ns = transport::wallClockNs();
-  operator_.poll(*this);
+  operator_.poll(*this, now_wall_ns);
   handleSlaveJointState(now_wall_ns);
   handleSlaveStatus();
   handleMasterJointState(now_wall_ns);
@@ -192,14 +207,17 @@ void MapperNode::cycle() {
   if (core_.masterTimedOut() != reported_timeout_) {
     reported_timeout_ = core_.masterTimedOut();
     if (reported_timeout_) {
-      spdlog::warn("mapper '{}': no master sample for {} s, commands stopped", name_, config::toSeconds(config_.master_timeout));
+      spdlog::warn("mapper '{}': no master sample for {} s, commands stopped", name_,
+                   config::toSeconds(config_.master_timeout));
     }
   }
-  const bool changed = core_.engaged() != was_engaged_ || core_.estopped() != was_estopped_;
+  const bool changed =
+      core_.engaged() != was_engaged_ || core_.estopped() != was_estopped_ || operator_.takeReplied();
   if (core_.engaged() != was_engaged_) {
     if (core_.engaged()) {
       const auto p = core_.lastTarget().translation();
-      spdlog::info("mapper '{}': engaged, anchored at slave EE ({:.4f}, {:.4f}, {:.4f})", name_, p.x(), p.y(), p.z());
+      spdlog::info("mapper '{}': engaged, anchored at slave EE ({:.4f}, {:.4f}, {:.4f})", name_, p.x(), p.y(),
+                   p.z());
     } else {
       spdlog::info("mapper '{}': disengaged", name_);
     }
@@ -224,13 +242,14 @@ int MapperNode::run() {
   turn.unlock();
   reception_.stop();
   const station::StreamCounters& counters = master_guard_.counters();
-  spdlog::info("mapper '{}': stopped; master samples received {}, accepted {}, rejected {}, stale {}, future {}, "
-               "second writer {}, writer changes {}, jumps rejected {}; commands published {}, write failures {}, "
-               "anchors {}, master timeouts {}, foreign slave status {}, operator commands dropped {}",
-               name_, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
-               counters.second_writer, counters.writer_changes, core_.rejectedJumps(), command_sequence_,
-               write_failures_, core_.anchors(), core_.masterTimeouts(), foreign_status_,
-               operator_.overwrittenCount());
+  spdlog::info(
+      "mapper '{}': stopped; master samples received {}, accepted {}, rejected {}, stale {}, future {}, "
+      "second writer {}, writer changes {}, jumps rejected {}; commands published {}, write failures {}, "
+      "anchors {}, master timeouts {}, foreign slave status {}, operator commands dropped {}",
+      name_, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
+      counters.second_writer, counters.writer_changes, core_.rejectedJumps(), command_sequence_,
+      write_failures_, core_.anchors(), core_.masterTimeouts(), foreign_status_,
+      operator_.overwrittenCount());
   return 0;
 }
 

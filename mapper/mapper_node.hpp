@@ -35,15 +35,15 @@ class MapperNode {
   int run();
 
  private:
-  friend class station::OperatorChannel;  // calls the four reactions below
+  friend class station::OperatorChannel;  // calls the three reactions below
   void onEstop() { core_.estop(); }
-  bool estopped() const { return core_.estopped(); }
   void onReset() { core_.reset(); }
-  void onCommand(const msg::OperatorCommand& command);
+  station::CommandReply onCommand(const msg::OperatorCommand& command);
   void handleSlaveJointState(std::int64_t now_wall_ns);
   void handleSlaveStatus();
   void handleMasterJointState(std::int64_t now_wall_ns);
-  void publishCommand(const mapping::MappingOutput& output, std::int64_t source_time_ns, std::int64_t now_wall_ns);
+  void publishCommand(const mapping::MappingOutput& output, std::int64_t source_time_ns,
+                      std::int64_t now_wall_ns);
   void publishStatus(std::int64_t now_wall_ns, bool force);
   /// One cycle: operator commands, slave state and status, master samples (each a command),
   /// the master timeout, state logs, Status. On the loop thread or, for a master sample, on the

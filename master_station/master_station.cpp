@@ -10,7 +10,8 @@
 namespace teleop::master {
 
 MasterStation::MasterStation(const config::DeploymentConfig& deployment, const config::RobotConfig& robot,
-                             std::unique_ptr<MasterDriver> driver, const transport::TransportConfig& transport_config,
+                             std::unique_ptr<MasterDriver> driver,
+                             const transport::TransportConfig& transport_config,
                              const std::string& station_name, bool exit_at_end, const std::string& state_dir)
     : name_(station_name),
       config_(deployment.master),
@@ -25,9 +26,17 @@ MasterStation::MasterStation(const config::DeploymentConfig& deployment, const c
       q_(robot.initial_q),
       qdot_(kin::JointVector::Zero(robot.initial_q.size())) {
   joint_msg_.station_id(name_);
+  if (operator_.latchedAtStart()) {
+    spdlog::warn(
+        "master '{}': e-stop latched before this start ({}{}): estopped until an operator RESET written "
+        "after "
+        "it",
+        name_, operator_.statePath(),
+        operator_.startProblem().empty() ? "" : ", which " + operator_.startProblem());
+  }
   spdlog::info("master '{}': robot '{}' ({} joints), driver {}, {} Hz, domain {}, prefix '{}'", name_,
-               robot.model.name(), joint_count_, config_.driver, config_.rate_hz, participant_.config().domain_id,
-               participant_.config().topic_prefix);
+               robot.model.name(), joint_count_, config_.driver, config_.rate_hz,
+               participant_.config().domain_id, participant_.config().topic_prefix);
 }
 
 void MasterStation::onEstop() {
@@ -37,13 +46,16 @@ void MasterStation::onEstop() {
 
 void MasterStation::onReset() { estopped_ = false; }
 
-void MasterStation::onCommand(const msg::OperatorCommand& command) {
+station::CommandReply MasterStation::onCommand(const msg::OperatorCommand& command) {
+  if (command.kind() != msg::OPERATOR_ENGAGE) return {msg::COMMAND_NO_EFFECT, ""};
   // The autonomous (sim) master does not start its motion while e-stopped.
-  if (command.kind() == msg::OPERATOR_ENGAGE && !engaged_ && !estopped_) {
+  if (estopped_) return {msg::COMMAND_REFUSED, "e-stopped: RESET first"};
+  if (!engaged_) {
     engaged_ = true;
     driver_->start(transport::wallClockNs());
     spdlog::info("master '{}': engaged, driver started", name_);
   }
+  return {};
 }
 
 int MasterStation::run() {
@@ -52,7 +64,7 @@ int MasterStation::run() {
   status_pub_.publishIfDue(transport::wallClockNs(), true);
   while (loop.waitNext()) {
     const std::int64_t now_ns = transport::wallClockNs();
-    operator_.poll(*this);
+    operator_.poll(*this, now_ns);
     if (driver_->read(now_ns, q_, qdot_)) {
       joint_msg_.sequence_number(++sequence_);
       joint_msg_.source_time_ns(now_ns);  // this sample is the source every later one derives from
@@ -61,20 +73,26 @@ int MasterStation::run() {
       if (!joint_pub_.write(joint_msg_)) ++write_failures_;
       driver_->prepareNext();
     }
-    status_pub_.status().state(estopped_  ? msg::STATION_ESTOPPED
-                               : engaged_ ? msg::STATION_ENGAGED
-                                          : msg::STATION_IDLE);
     const bool done = exit_at_end_ && driver_->finished();
-    if (done) status_pub_.setMessage("scenario complete");
-    status_pub_.publishIfDue(now_ns, done);
+    // An acknowledged operator command is reported at once (teleopctl waits for it).
+    const bool force = operator_.takeReplied() || done;
+    if (force || status_pub_.due(now_ns)) {
+      status_pub_.status().state(estopped_  ? msg::STATION_ESTOPPED
+                                 : engaged_ ? msg::STATION_ENGAGED
+                                            : msg::STATION_IDLE);
+      operator_.fillStatus(status_pub_.status());
+      if (done) status_pub_.setMessage("scenario complete");
+      status_pub_.publishIfDue(now_ns, force);
+    }
     if (done) {
       spdlog::info("master '{}': driver finished", name_);
       break;
     }
   }
-  spdlog::info("master '{}': stopped after {} cycles ({} overruns), {} samples published, {} write failures, "
-               "{} e-stop state file failures",
-               name_, loop.cycles(), loop.overruns(), sequence_, write_failures_, operator_.persistFailures());
+  spdlog::info(
+      "master '{}': stopped after {} cycles ({} overruns), {} samples published, {} write failures, "
+      "{} e-stop state file failures",
+      name_, loop.cycles(), loop.overruns(), sequence_, write_failures_, operator_.persistFailures());
   return 0;
 }
 

@@ -27,11 +27,10 @@ class MasterStation {
   int run();
 
  private:
-  friend class station::OperatorChannel;  // calls the four reactions below
+  friend class station::OperatorChannel;  // calls the three reactions below
   void onEstop();
-  bool estopped() const { return estopped_; }
   void onReset();
-  void onCommand(const msg::OperatorCommand& command);
+  station::CommandReply onCommand(const msg::OperatorCommand& command);
 
   std::string name_;
   config::MasterStationConfig config_;

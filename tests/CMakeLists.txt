@@ -9,7 +9,8 @@ foreach(test_source ${unit_tests})
                         GTest::gtest_main)
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${test_name} PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30)
+  # A GTEST_SKIP shows as skipped in ctest, not as passed.
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 
 # Command-line tools, run as a user runs them.

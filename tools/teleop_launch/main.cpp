@@ -1,19 +1,19 @@
 // teleop-launch: runs a scenario end to end with the three stations as separate processes on
 // this machine, records what crosses DDS, and stops everything cleanly.
-#include <CLI/CLI.hpp>
 #include <signal.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -25,6 +25,7 @@
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/station/command_line.hpp"
+#include "teleop/station/deployment_stations.hpp"
 #include "teleop/station/operator_console.hpp"
 #include "teleop/station/percentile.hpp"
 #include "teleop/station/shutdown_signal.hpp"
@@ -104,7 +105,8 @@ class Launcher {
       if (!event) throw CLI::ValidationError("--at", error);
       events_.push_back(*event);
     }
-    std::sort(events_.begin(), events_.end(), [](const RunEvent& a, const RunEvent& b) { return a.at_s < b.at_s; });
+    std::sort(events_.begin(), events_.end(),
+              [](const RunEvent& a, const RunEvent& b) { return a.at_s < b.at_s; });
     const std::string bin = options.bin_dir.empty() ? selfDir() : options.bin_dir;
     // Stations keep their e-stop latch in the run's own folder: it survives a station restart
     // within the run (--at T=kill:slave, start:slave), and a new run starts with none.
@@ -117,7 +119,8 @@ class Launcher {
       const size_t equals = text.find('=');
       const std::string station = text.substr(0, equals);
       if (equals == std::string::npos || (station != "master" && station != "mapper" && station != "slave")) {
-        throw CLI::ValidationError("--wrap", "'" + text + "': expected STATION=COMMAND with STATION master, mapper or slave");
+        throw CLI::ValidationError(
+            "--wrap", "'" + text + "': expected STATION=COMMAND with STATION master, mapper or slave");
       }
       std::istringstream words(text.substr(equals + 1));
       for (std::string word; words >> word;) wraps[station].push_back(word);
@@ -130,8 +133,9 @@ class Launcher {
       const size_t name_end = assignment.find('=');
       if (equals == std::string::npos || (station != "master" && station != "mapper" && station != "slave") ||
           name_end == std::string::npos || name_end == 0) {
-        throw CLI::ValidationError("--station-env", "'" + text +
-                                   "': expected STATION=NAME=VALUE with STATION master, mapper or slave");
+        throw CLI::ValidationError(
+            "--station-env",
+            "'" + text + "': expected STATION=NAME=VALUE with STATION master, mapper or slave");
       }
       env_[station].push_back(assignment);
     }
@@ -147,12 +151,14 @@ class Launcher {
     const std::string scenario = fs::absolute(options.scenario_file).string();
     argv_["slave"] = command("teleop-slave", {"--scenario", scenario});
     argv_["mapper"] = command("teleop-mapper", {});
-    argv_["master"] = command("teleop-master", {"--scenario", scenario, "--exit-at-end", "--log-dir", options.out_dir});
+    argv_["master"] =
+        command("teleop-master", {"--scenario", scenario, "--exit-at-end", "--log-dir", options.out_dir});
     for (const auto& [name, argv] : argv_) {
       const std::string& exe = argv[wraps[name].size()];
       if (!fs::exists(exe)) throw std::runtime_error("station executable not found: " + exe);
       if (!wraps[name].empty() && !fs::path(argv.front()).is_absolute()) {
-        throw CLI::ValidationError("--wrap", "the command for " + name + " must start with an absolute path (e.g. /usr/sbin/ip)");
+        throw CLI::ValidationError(
+            "--wrap", "the command for " + name + " must start with an absolute path (e.g. /usr/sbin/ip)");
       }
     }
   }
@@ -174,21 +180,24 @@ class Launcher {
   std::optional<int> runAttempt(int attempt) {
     fs::create_directories(options_.out_dir);
     fs::remove_all(fs::path(options_.out_dir) / "state");
-    for (const char* name : {"master.log", "mapper.log", "slave.log"}) fs::remove(fs::path(options_.out_dir) / name);
+    for (const char* name : {"master.log", "mapper.log", "slave.log"})
+      fs::remove(fs::path(options_.out_dir) / name);
     for (const auto& entry : fs::directory_iterator(options_.out_dir)) {  // an earlier run's run: logs
       const std::string file = entry.path().filename().string();
       if (file.rfind("run_", 0) == 0 && entry.path().extension() == ".log") fs::remove(entry.path());
     }
-    fs::copy_file(options_.scenario_file, fs::path(options_.out_dir) / "scenario.yaml", fs::copy_options::overwrite_existing);
+    fs::copy_file(options_.scenario_file, fs::path(options_.out_dir) / "scenario.yaml",
+                  fs::copy_options::overwrite_existing);
     fs::copy_file(options_.deployment_file, fs::path(options_.out_dir) / "deployment.yaml",
                   fs::copy_options::overwrite_existing);
     teleop::transport::Participant participant(transport_config_);
     teleop::transport::Participant console_participant(console_config_);
     teleop::launch::Recorder recorder(participant, master_robot_, slave_robot_, options_.out_dir);
     teleop::station::OperatorConsole console(console_participant);
-    std::printf("[launch] scenario '%s' (%s), %.1f s, domain %u, prefix '%s', recording to %s\n", scenario_.name.c_str(),
-                scenario_.seed_reference.c_str(), scenario_.totalDuration(), transport_config_.domain_id,
-                transport_config_.topic_prefix.c_str(), options_.out_dir.c_str());
+    std::printf("[launch] scenario '%s' (%s), %.1f s, domain %u, prefix '%s', recording to %s\n",
+                scenario_.name.c_str(), scenario_.seed_reference.c_str(), scenario_.totalDuration(),
+                transport_config_.domain_id, transport_config_.topic_prefix.c_str(),
+                options_.out_dir.c_str());
 
     for (const char* name : {"slave", "mapper", "master"}) start(name);
     // Written now and at the end: a launcher killed mid-run leaves a run.json saying "running".
@@ -216,12 +225,13 @@ class Launcher {
     }
     if (failure.rfind(kNotReady, 0) == 0 && attempt < options_.start_attempts &&
         !teleop::station::ShutdownSignal::requested()) {
-      std::fprintf(stderr, "[launch] %s; start %d of %d: stopping everything and starting again\n", failure.c_str(),
-                   attempt, options_.start_attempts);
+      std::fprintf(stderr, "[launch] %s; start %d of %d: stopping everything and starting again\n",
+                   failure.c_str(), attempt, options_.start_attempts);
       stopAll();
       for (const auto& [name, child] : children_) recordExit(*child);
       children_.clear();
       events_done_ = nlohmann::json::array();
+      tracked_.clear();
       return std::nullopt;
     }
     int exit_code = 0;
@@ -230,6 +240,7 @@ class Launcher {
       exit_code = 1;
     } else {
       exit_code = runScenario(console, recorder);
+      reportConfirmations(console, true);
     }
     stopRunCommands();
     stopAll();
@@ -262,8 +273,8 @@ class Launcher {
 
   void start(const std::string& name) {
     if (const auto old = children_.find(name); old != children_.end()) recordExit(*old->second);
-    children_[name] = std::make_unique<ChildProcess>(name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string(),
-                                                     env_[name]);
+    children_[name] = std::make_unique<ChildProcess>(
+        name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string(), env_[name]);
     recordStart(*children_[name]);
     intentionally_stopped_.erase(name);
   }
@@ -271,7 +282,8 @@ class Launcher {
   /// run.json's "processes": every station and run: command started, in start order.
   void recordStart(const ChildProcess& child) {
     pids_.push_back(static_cast<int>(child.pid()));
-    processes_.push_back({{"name", child.name()}, {"pid", child.pid()}, {"start", start_attempts_}, {"exit_code", -1}});
+    processes_.push_back(
+        {{"name", child.name()}, {"pid", child.pid()}, {"start", start_attempts_}, {"exit_code", -1}});
   }
   void recordExit(const ChildProcess& child) {
     for (auto& process : processes_) {
@@ -289,7 +301,8 @@ class Launcher {
     shm_files_["domain"].merge(teleop::launch::shmFilesOfRun(transport_config_.domain_id, pids));
     shm_files_["launcher"].merge(teleop::launch::shmFilesOfProcess(static_cast<int>(::getpid())));
     for (auto& [name, child] : children_) {
-      if (child->running()) shm_files_[name].merge(teleop::launch::shmFilesOfProcess(static_cast<int>(child->pid())));
+      if (child->running())
+        shm_files_[name].merge(teleop::launch::shmFilesOfProcess(static_cast<int>(child->pid())));
     }
   }
 
@@ -305,7 +318,8 @@ class Launcher {
                  child->logPath() + " ends with:\n" + child->logTail(8);
         }
       }
-      console.pollStatus([&](const teleop::msg::StationStatus& s) { seen.insert(s.station_name().to_string()); });
+      console.pollStatus(
+          [&](const teleop::msg::StationStatus& s) { seen.insert(s.station_name().to_string()); });
       recorder.poll();
       // The recorder is a participant of its own (observer identity): under DDS Security it
       // authenticates with each station separately, so wait until it hears both arms too.
@@ -333,7 +347,8 @@ class Launcher {
     }
     // Which pair did not come up: the one of a stalled DDS Security handshake, for the log.
     return kNotReady + std::string(" after ") + std::to_string(options_.startup_timeout_s) +
-           " s (every status heard; operator command readers matched: " + std::to_string(console.matchedReaders()) +
+           " s (every status heard; operator command readers matched: " +
+           std::to_string(console.matchedReaders()) +
            " of 3; recorder: " + std::to_string(recorder.masterSamples()) + " master and " +
            std::to_string(recorder.slaveSamples()) + " slave samples, mapper Status " +
            (recorder.heardStation("mapper") ? "heard" : "not heard") + "; mapper " +
@@ -347,13 +362,30 @@ class Launcher {
                             {"wall_ns", teleop::transport::wallClockNs()},
                             {"mono_ns", teleop::transport::monotonicNs()}});
     using Kind = RunEvent::Kind;
+    // Operator commands go out through the run's one console participant (no security handshake
+    // per command) and are followed until every station confirms them (reportConfirmations).
+    const auto track = [&](teleop::msg::OperatorCommandKind kind, double translation = 1.0,
+                           double rotation = 1.0) {
+      tracked_.push_back(
+          {events_done_.size() - 1,
+           console.issue(kind, teleop::station::deploymentStations(deployment_), "", translation, rotation),
+           false});
+    };
     switch (event.kind) {
-      case Kind::kEngage: console.send(teleop::msg::OPERATOR_ENGAGE); break;
-      case Kind::kDisengage: console.send(teleop::msg::OPERATOR_DISENGAGE); break;
-      case Kind::kEstop: console.send(teleop::msg::OPERATOR_ESTOP); break;
-      case Kind::kReset: console.send(teleop::msg::OPERATOR_RESET); break;
+      case Kind::kEngage:
+        track(teleop::msg::OPERATOR_ENGAGE);
+        break;
+      case Kind::kDisengage:
+        track(teleop::msg::OPERATOR_DISENGAGE);
+        break;
+      case Kind::kEstop:
+        track(teleop::msg::OPERATOR_ESTOP);
+        break;
+      case Kind::kReset:
+        track(teleop::msg::OPERATOR_RESET);
+        break;
       case Kind::kScale:
-        console.send(teleop::msg::OPERATOR_SET_SCALE, "", event.translation_scale, event.rotation_scale);
+        track(teleop::msg::OPERATOR_SET_SCALE, event.translation_scale, event.rotation_scale);
         break;
       case Kind::kStop:
         sampleShmFiles();
@@ -377,15 +409,43 @@ class Launcher {
         // bash runs a simple command by exec (dash forks): the command itself is the launcher's child
         // and dies with it.
         const std::vector<std::string> argv = {"/bin/bash", "-c", event.command};
-        const std::vector<std::string> env = {"TELEOP_LAUNCH_DOMAIN_ID=" + std::to_string(transport_config_.domain_id),
-                                              "TELEOP_LAUNCH_CONFIG=" + fs::absolute(options_.deployment_file).string(),
-                                              "TELEOP_LAUNCH_OUT=" + fs::absolute(options_.out_dir).string()};
-        run_children_.push_back(
-            std::make_unique<ChildProcess>(name, argv, (fs::path(options_.out_dir) / (name + ".log")).string(), env));
+        const std::vector<std::string> env = {
+            "TELEOP_LAUNCH_DOMAIN_ID=" + std::to_string(transport_config_.domain_id),
+            "TELEOP_LAUNCH_CONFIG=" + fs::absolute(options_.deployment_file).string(),
+            "TELEOP_LAUNCH_OUT=" + fs::absolute(options_.out_dir).string()};
+        run_children_.push_back(std::make_unique<ChildProcess>(
+            name, argv, (fs::path(options_.out_dir) / (name + ".log")).string(), env));
         recordStart(*run_children_.back());
         events_done_.back()["log"] = name + ".log";
         break;
       }
+    }
+  }
+
+  /// Prints each scripted operator command's confirmation once it is complete (or, `final`, as
+  /// far as it got) and records it in its run.json event: per station "confirmed" / "refused" /
+  /// "not_confirmed" and the time from the first write [ms].
+  void reportConfirmations(const teleop::station::OperatorConsole& console, bool final) {
+    for (Tracked& tracked : tracked_) {
+      const teleop::station::CommandTracker& tracker = console.tracker(tracked.id);
+      if (tracked.reported || (!tracker.done() && !final)) continue;
+      tracked.reported = true;
+      std::printf("[launch] %s: %s\n", events_done_[tracked.event]["event"].get<std::string>().c_str(),
+                  tracker.summary(Clock::now()).c_str());
+      nlohmann::json stations = nlohmann::json::object();
+      for (const auto& station : tracker.stations()) {
+        using State = teleop::station::CommandTracker::StationState;
+        nlohmann::json entry = {{"state", station.state == State::kConfirmed ? "confirmed"
+                                          : station.state == State::kRefused ? "refused"
+                                                                             : "not_confirmed"}};
+        if (station.state != State::kWaiting) {
+          entry["ms"] = std::chrono::duration<double, std::milli>(station.elapsed).count();
+        }
+        if (!station.note.empty()) entry["note"] = station.note;
+        stations[station.name] = entry;
+      }
+      events_done_[tracked.event]["confirmation"] = {
+          {"confirmed", tracker.allConfirmed()}, {"writes", tracker.writes()}, {"stations", stations}};
     }
   }
 
@@ -440,12 +500,14 @@ class Launcher {
       }
       const double t = std::chrono::duration<double>(Clock::now() - start).count();
       if (next_event < events_.size() && events_[next_event].at_s <= t) {
-        while (next_event < events_.size() && events_[next_event].at_s <= t) apply(events_[next_event++], console);
+        while (next_event < events_.size() && events_[next_event].at_s <= t)
+          apply(events_[next_event++], console);
         writeRunJson(recorder, "running");  // the events so far, should the launcher be killed
       }
       recorder.poll();
       flushIfDue(recorder);
       console.pollStatus();
+      reportConfirmations(console, false);
       if (!children_.at("master")->running() && !intentionally_stopped_.count("master")) {
         if (children_.at("master")->exitCode() != 0) return 1;
         if (next_event >= events_.size()) {
@@ -498,36 +560,38 @@ class Launcher {
     for (const auto& child : run_children_) codes[child->name()] = child->exitCode();
     for (const auto& [name, child] : children_) recordExit(*child);
     for (const auto& child : run_children_) recordExit(*child);
-    run_json_ = {
-        {"scenario", scenario_.name},
-        {"scenario_file", fs::absolute(options_.scenario_file).string()},
-        {"seed_reference", scenario_.seed_reference},
-        {"description", scenario_.description},
-        {"constraint", teleop::ik::toString(scenario_.constraint)},
-        {"time_step_s", scenario_.time_step_s},
-        {"duration_s", scenario_.totalDuration()},
-        {"deployment_file", fs::absolute(options_.deployment_file).string()},
-        {"master_robot", deployment_.master_robot_file},
-        {"slave_robot", deployment_.slave_robot_file},
-        {"scale_translation", deployment_.mapper.mapping.scale_translation},
-        {"scale_rotation", deployment_.mapper.mapping.scale_rotation},
-        {"master_timeout_s", teleop::config::toSeconds(deployment_.mapper.master_timeout)},
-        {"command_timeout_s", teleop::config::toSeconds(deployment_.slave.command_timeout)},
-        {"slave_base_R_master_base",
-         {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
-        {"domain_id", transport_config_.domain_id},
-        {"topic_prefix", transport_config_.topic_prefix},
-        {"engage_ns", engage_ns_},
-        {"end_ns", teleop::transport::wallClockNs()},
-        {"events", events_done_},
-        {"station_env", env_},
-        {"exit_codes", codes},
-        {"start_attempts", start_attempts_},
-        {"launcher_pid", ::getpid()},
-        {"processes", processes_},
-        {"shm_files", shm_files_},
-        {"samples", {{"master", recorder.masterSamples()}, {"slave", recorder.slaveSamples()}, {"commands", recorder.commandSamples()}}},
-        {"result", result}};
+    run_json_ = {{"scenario", scenario_.name},
+                 {"scenario_file", fs::absolute(options_.scenario_file).string()},
+                 {"seed_reference", scenario_.seed_reference},
+                 {"description", scenario_.description},
+                 {"constraint", teleop::ik::toString(scenario_.constraint)},
+                 {"time_step_s", scenario_.time_step_s},
+                 {"duration_s", scenario_.totalDuration()},
+                 {"deployment_file", fs::absolute(options_.deployment_file).string()},
+                 {"master_robot", deployment_.master_robot_file},
+                 {"slave_robot", deployment_.slave_robot_file},
+                 {"scale_translation", deployment_.mapper.mapping.scale_translation},
+                 {"scale_rotation", deployment_.mapper.mapping.scale_rotation},
+                 {"master_timeout_s", teleop::config::toSeconds(deployment_.mapper.master_timeout)},
+                 {"command_timeout_s", teleop::config::toSeconds(deployment_.slave.command_timeout)},
+                 {"slave_base_R_master_base",
+                  {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
+                 {"domain_id", transport_config_.domain_id},
+                 {"topic_prefix", transport_config_.topic_prefix},
+                 {"engage_ns", engage_ns_},
+                 {"end_ns", teleop::transport::wallClockNs()},
+                 {"events", events_done_},
+                 {"station_env", env_},
+                 {"exit_codes", codes},
+                 {"start_attempts", start_attempts_},
+                 {"launcher_pid", ::getpid()},
+                 {"processes", processes_},
+                 {"shm_files", shm_files_},
+                 {"samples",
+                  {{"master", recorder.masterSamples()},
+                   {"slave", recorder.slaveSamples()},
+                   {"commands", recorder.commandSamples()}}},
+                 {"result", result}};
     saveRunJson();
   }
 
@@ -565,7 +629,7 @@ class Launcher {
   teleop::transport::TransportConfig console_config_;
   std::vector<RunEvent> events_;
   std::map<std::string, std::vector<std::string>> argv_;
-  std::map<std::string, std::vector<std::string>> env_;  ///< extra environment by station (--station-env)
+  std::map<std::string, std::vector<std::string>> env_;      ///< extra environment by station (--station-env)
   std::vector<std::unique_ptr<ChildProcess>> run_children_;  ///< run: commands, in event order
   Clock::time_point next_flush_ = Clock::now() + kFlushPeriod;
   std::map<std::string, std::unique_ptr<ChildProcess>> children_;
@@ -575,6 +639,13 @@ class Launcher {
   std::map<std::string, std::set<std::string>> shm_files_;
   nlohmann::json run_json_;
   nlohmann::json events_done_ = nlohmann::json::array();
+  /// A scripted operator command: its run.json event, its console id, whether it was reported.
+  struct Tracked {
+    std::size_t event;
+    std::size_t id;
+    bool reported;
+  };
+  std::vector<Tracked> tracked_;
   std::int64_t engage_ns_ = 0;
   int start_attempts_ = 1;
 };
@@ -582,24 +653,32 @@ class Launcher {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"teleop-launch: run a scenario with master station, mapper and slave station as separate processes"};
+  CLI::App app{
+      "teleop-launch: run a scenario with master station, mapper and slave station as separate processes"};
   Options options;
-  app.add_option("--scenario", options.scenario_file, "scenario file")->capture_default_str()->check(CLI::ExistingFile);
-  app.add_option("--config", options.deployment_file, "deployment file")->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option("--scenario", options.scenario_file, "scenario file")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  app.add_option("--config", options.deployment_file, "deployment file")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
   app.add_option("--out", options.out_dir, "folder for the recordings and logs")->required();
   app.add_option("--bin-dir", options.bin_dir, "folder of the station executables (default: this program's)");
-  app.add_option("--at", options.event_texts,
-                 "scripted event T=ACTION, T seconds after the engage: engage, disengage, estop, reset, "
-                 "scale:C[:CR], stop:STATION, kill:STATION, start:STATION, run:SHELL_COMMAND (repeatable; run: "
-                 "starts the command as the launcher's child, log run_K.log, environment TELEOP_LAUNCH_DOMAIN_ID, "
-                 "TELEOP_LAUNCH_CONFIG, TELEOP_LAUNCH_OUT)");
-  app.add_option("--wrap", options.wrap_texts,
-                 "STATION=COMMAND: start that station through COMMAND, e.g. 'slave=/usr/sbin/ip netns exec ns_slave' "
-                 "(repeatable)");
+  app.add_option(
+      "--at", options.event_texts,
+      "scripted event T=ACTION, T seconds after the engage: engage, disengage, estop, reset, "
+      "scale:C[:CR], stop:STATION, kill:STATION, start:STATION, run:SHELL_COMMAND (repeatable; run: "
+      "starts the command as the launcher's child, log run_K.log, environment TELEOP_LAUNCH_DOMAIN_ID, "
+      "TELEOP_LAUNCH_CONFIG, TELEOP_LAUNCH_OUT)");
+  app.add_option(
+      "--wrap", options.wrap_texts,
+      "STATION=COMMAND: start that station through COMMAND, e.g. 'slave=/usr/sbin/ip netns exec ns_slave' "
+      "(repeatable)");
   app.add_option("--station-env", options.env_texts,
                  "STATION=NAME=VALUE: start that station with the environment variable set, e.g. "
                  "'slave=LD_PRELOAD=/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1' (repeatable)");
-  app.add_option("--startup-timeout", options.startup_timeout_s, "seconds to wait for every station's first status")
+  app.add_option("--startup-timeout", options.startup_timeout_s,
+                 "seconds to wait for every station's first status")
       ->capture_default_str();
   app.add_option("--start-attempts", options.start_attempts,
                  "starts of the run when the stations are not ready within --startup-timeout (a stalled DDS "
@@ -608,7 +687,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 5));
   app.add_flag("!--no-engage", options.engage, "do not engage at the start (use --at T=engage)");
   teleop::station::addTransportOptions(app, options.overrides);
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
+    return *exit_code;
   teleop::station::ShutdownSignal::install();
   try {
     Launcher launcher(options);

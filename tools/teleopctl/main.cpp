@@ -1,26 +1,48 @@
-// teleopctl: the operator's console. engage / disengage (clutch) / estop / reset / scale / status.
+// teleopctl: the operator's console. engage / disengage (clutch) / estop / reset / scale / status,
+// and watch (a console that stays up). A command succeeds only when every station it is for has
+// confirmed it in its Status.
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <thread>
 
-#include "teleop/config/parameter_table.hpp"
 #include "teleop/config/deployment_config.hpp"
-#include "teleop/mapping/mapping_params.hpp"
+#include "teleop/config/parameter_table.hpp"
 #include "teleop/station/command_line.hpp"
-#include "teleop/station/station_name.hpp"
+#include "teleop/station/command_tracker.hpp"
+#include "teleop/station/deployment_stations.hpp"
 #include "teleop/station/operator_console.hpp"
+#include "teleop/station/station_name.hpp"
 #include "teleop/station/transport_config_reader.hpp"
+#include "teleop/transport/sample_origin.hpp"
 #include "teleop/transport/transport_error.hpp"
 
 namespace {
 
+using teleop::station::CommandTracker;
 using teleop::station::OperatorConsole;
+using Clock = std::chrono::steady_clock;
+
+const char* resultName(teleop::msg::CommandResult result) {
+  switch (result) {
+    case teleop::msg::COMMAND_NONE:
+      return "none";
+    case teleop::msg::COMMAND_APPLIED:
+      return "applied";
+    case teleop::msg::COMMAND_NO_EFFECT:
+      return "no_effect";
+    case teleop::msg::COMMAND_REFUSED:
+      return "refused";
+  }
+  return "unknown";
+}
 
 nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
   return {{"station", s.station_name().to_string()},
@@ -39,6 +61,14 @@ nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
           {"hold_reason", s.hold_reason().to_string()},
           {"hop_latency_last_us", static_cast<double>(s.hop_latency_last_ns()) * 1e-3},
           {"source_latency_last_us", static_cast<double>(s.source_latency_last_ns()) * 1e-3},
+          {"estop_latched_ns", s.estop_latched_ns()},
+          {"last_command",
+           {{"writer", teleop::transport::toString(s.command_writer())},
+            {"sequence", s.command_sequence()},
+            {"publish_time_ns", s.command_publish_time_ns()},
+            {"result", resultName(s.command_result())},
+            {"note", s.command_note().to_string()}}},
+          {"commands_refused", s.command_refused_count()},
           {"message", s.message().to_string()}};
 }
 
@@ -47,44 +77,281 @@ void printTable(const std::map<std::string, teleop::msg::StationStatus>& statuse
               "track_err_mm", "received", "rejected", "stale", "hop_us", "source_us");
   for (const auto& [name, s] : statuses) {
     std::printf("%-10s %-9s %-14s %10.2e %12.3f %9llu %9llu %9llu %7.0f %12.0f  %s\n", name.c_str(),
-                teleop::station::toString(s.state()), teleop::station::toString(s.solver_status()), s.residual(),
-                s.tracking_error_m() * 1e3, static_cast<unsigned long long>(s.received_count()),
-                static_cast<unsigned long long>(s.rejected_count()), static_cast<unsigned long long>(s.stale_count()),
+                teleop::station::toString(s.state()), teleop::station::toString(s.solver_status()),
+                s.residual(), s.tracking_error_m() * 1e3, static_cast<unsigned long long>(s.received_count()),
+                static_cast<unsigned long long>(s.rejected_count()),
+                static_cast<unsigned long long>(s.stale_count()),
                 static_cast<double>(s.hop_latency_last_ns()) * 1e-3,
                 static_cast<double>(s.source_latency_last_ns()) * 1e-3, s.message().to_string().c_str());
+  }
+  std::fflush(stdout);
+}
+
+nlohmann::json trackerJson(const CommandTracker& tracker) {
+  nlohmann::json stations = nlohmann::json::array();
+  for (const CommandTracker::Station& s : tracker.stations()) {
+    const char* state = s.state == CommandTracker::StationState::kConfirmed ? "confirmed"
+                        : s.state == CommandTracker::StationState::kRefused ? "refused"
+                                                                            : "not_confirmed";
+    nlohmann::json entry = {{"station", s.name}, {"state", state}};
+    if (s.state != CommandTracker::StationState::kWaiting) {
+      entry["elapsed_ms"] = std::chrono::duration<double, std::milli>(s.elapsed).count();
+    }
+    if (!s.note.empty()) entry["note"] = s.note;
+    stations.push_back(entry);
+  }
+  return {{"command", teleop::station::commandName(tracker.kind())},
+          {"confirmed", tracker.allConfirmed()},
+          {"writes", tracker.writes()},
+          {"stations", stations}};
+}
+
+/// Prints a finished command's outcome: the summary line (stdout when confirmed, stderr when
+/// not), or one JSON line. True when every station confirmed it.
+bool report(const CommandTracker& tracker, bool as_json) {
+  if (as_json) {
+    std::cout << trackerJson(tracker).dump() << std::endl;
+  } else if (tracker.allConfirmed()) {
+    std::cout << tracker.summary(Clock::now()) << std::endl;
+  } else {
+    std::cerr << "teleopctl: " << tracker.summary(Clock::now()) << std::endl;
+  }
+  return tracker.allConfirmed();
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+/// The stations that must confirm: the named target, else every station of the deployment (or
+/// of --stations). An e-stop is for every station, whatever --target says.
+std::vector<std::string> confirmers(teleop::msg::OperatorCommandKind kind, const std::string& target,
+                                    const std::vector<std::string>& stations) {
+  if (!target.empty() && kind != teleop::msg::OPERATOR_ESTOP) return {target};
+  return stations;
+}
+
+/// One console command typed into `teleopctl watch`.
+struct ConsoleLine {
+  teleop::msg::OperatorCommandKind kind = teleop::msg::OPERATOR_ENGAGE;
+  std::string target;
+  double translation_scale = 1.0;
+  double rotation_scale = 1.0;
+};
+
+/// Parses "engage [STATION]", "disengage [STATION]", "estop", "reset [STATION]", "scale C [CR]".
+/// Returns the error text, empty when it parsed.
+std::string parseConsoleLine(const std::string& line, ConsoleLine& out) {
+  std::stringstream stream(line);
+  std::string word;
+  stream >> word;
+  std::vector<std::string> args;
+  for (std::string arg; stream >> arg;) args.push_back(arg);
+  const auto target = [&]() -> std::string {
+    if (args.size() > 1) return "at most one station name";
+    if (args.size() == 1) {
+      out.target = args[0];
+      return teleop::station::stationNameProblem(args[0]);
+    }
+    return {};
+  };
+  if (word == "engage") {
+    out.kind = teleop::msg::OPERATOR_ENGAGE;
+    return target();
+  }
+  if (word == "disengage") {
+    out.kind = teleop::msg::OPERATOR_DISENGAGE;
+    return target();
+  }
+  if (word == "reset") {
+    out.kind = teleop::msg::OPERATOR_RESET;
+    return target();
+  }
+  if (word == "estop") {
+    out.kind = teleop::msg::OPERATOR_ESTOP;
+    return args.empty() ? "" : "estop takes no station: it stops every station";
+  }
+  if (word == "scale") {
+    out.kind = teleop::msg::OPERATOR_SET_SCALE;
+    if (args.empty() || args.size() > 2) return "scale C [CR]";
+    const teleop::config::Parameter& range =
+        teleop::config::parameter("deployment", "mapper", "scale_translation");
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      char* end = nullptr;
+      const double value = std::strtod(args[i].c_str(), &end);
+      if (end == args[i].c_str() || *end != '\0' || !range.inRange(value)) {
+        return "scale '" + args[i] + "' is out of range (expected " + range.expected() + ")";
+      }
+      (i == 0 ? out.translation_scale : out.rotation_scale) = value;
+    }
+    return {};
+  }
+  return "unknown command '" + word + "' (engage, disengage, estop, reset, scale C [CR], status, quit)";
+}
+
+/// Lines of standard input, read on their own thread so that the console keeps serving.
+class LineReader {
+ public:
+  LineReader()
+      : thread_([this] {
+          for (std::string line; std::getline(std::cin, line);) {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            lines_.push_back(line);
+          }
+          const std::lock_guard<std::mutex> lock(mutex_);
+          closed_ = true;
+        }) {
+    thread_.detach();  // blocked in getline until input ends; the process may exit before
+  }
+  /// The next line, if one is waiting; `closed` when input has ended and nothing is left.
+  std::optional<std::string> next(bool& closed) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    closed = closed_ && lines_.empty();
+    if (lines_.empty()) return std::nullopt;
+    std::string line = lines_.front();
+    lines_.pop_front();
+    return line;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::deque<std::string> lines_;
+  bool closed_ = false;
+  std::thread thread_;
+};
+
+/// teleopctl watch: one participant for the whole session (no security handshake per command),
+/// the status table every `period_s`, and commands from standard input, each confirmed.
+int watch(OperatorConsole& console, const std::vector<std::string>& stations, double period_s,
+          std::chrono::milliseconds timeout, bool as_json) {
+  LineReader input;
+  std::optional<std::size_t> pending;  // the command in flight, by its console id
+  Clock::time_point pending_deadline{};
+  std::deque<ConsoleLine> queued;
+  bool all_confirmed = true;
+  auto next_print =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
+  bool input_closed = false;
+  while (true) {
+    bool closed = false;
+    while (const std::optional<std::string> line = input.next(closed)) {
+      if (line->empty() || line->front() == '#') continue;
+      if (*line == "quit" || *line == "exit") {
+        closed = true;
+        break;
+      }
+      if (*line == "status") {
+        if (as_json) {
+          nlohmann::json all = nlohmann::json::array();
+          for (const auto& entry : console.lastStatus()) all.push_back(statusJson(entry.second));
+          std::cout << all.dump() << std::endl;
+        } else {
+          printTable(console.lastStatus());
+        }
+        continue;
+      }
+      ConsoleLine command;
+      if (const std::string problem = parseConsoleLine(*line, command); !problem.empty()) {
+        std::cerr << "teleopctl: " << problem << std::endl;
+        all_confirmed = false;
+        continue;
+      }
+      // An e-stop goes out at once, ahead of anything queued or in flight.
+      if (command.kind == teleop::msg::OPERATOR_ESTOP) {
+        queued.push_front(command);
+        if (pending && console.tracker(*pending).kind() != teleop::msg::OPERATOR_ESTOP) {
+          all_confirmed = report(console.tracker(*pending), as_json) && all_confirmed;
+          pending.reset();
+        }
+      } else {
+        queued.push_back(command);
+      }
+    }
+    input_closed = input_closed || closed;
+    if (!pending && !queued.empty()) {
+      const ConsoleLine& next = queued.front();
+      pending = console.issue(next.kind, confirmers(next.kind, next.target, stations), next.target,
+                              next.translation_scale, next.rotation_scale);
+      pending_deadline = Clock::now() + timeout;
+      queued.pop_front();
+    }
+    console.pollStatus();
+    if (pending && (console.tracker(*pending).done() || Clock::now() >= pending_deadline)) {
+      all_confirmed = report(console.tracker(*pending), as_json) && all_confirmed;
+      pending.reset();
+    }
+    if (input_closed && !pending && queued.empty()) return all_confirmed ? 0 : 1;
+    if (period_s > 0.0 && Clock::now() >= next_print && !as_json) {
+      printTable(console.lastStatus());
+      std::printf("\n");
+      next_print += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"teleopctl: operator console (engage, disengage, estop, reset, scale, status)"};
+  CLI::App app{
+      "teleopctl: operator console (engage, disengage, estop, reset, scale, status, watch). A command "
+      "succeeds (exit 0) only when every station it is for confirmed it in its Status; otherwise it names "
+      "the stations that did not and exits 1."};
   app.require_subcommand(1);
-  std::string deployment_file = "config/deployments/local.yaml";
+  std::string deployment_file;
   std::string target;
-  int wait_readers = 1;
+  std::string stations_text;
+  int wait_readers = 0;
   double wait_s = 1.5;
+  double timeout_s = 5.0;
   bool as_json = false;
   double watch_s = 0.0;
+  double period_s = 1.0;
   double translation_scale = 1.0;
   double rotation_scale = 1.0;
   teleop::station::TransportOverrides overrides;
-  app.add_option("--config", deployment_file, "deployment file")->capture_default_str()->check(CLI::ExistingFile);
+  app.add_option(
+         "--config", deployment_file,
+         "deployment file (default: $TELEOP_DEPLOYMENT, else config/deployments/local.yaml of the tree this "
+         "teleopctl was built in, else of its installation)")
+      ->check(CLI::ExistingFile);
+  app.add_option(
+      "--stations", stations_text,
+      "comma-separated stations that must confirm a command sent to all (default: the deployment's master, "
+      "mapper and mapper.slave_name)");
   teleop::station::addTransportOptions(app, overrides);
 
   auto add_command = [&](const char* name, const char* help) {
     CLI::App* sub = app.add_subcommand(name, help);
     sub->add_option("--target", target, "station name (default: all stations; an e-stop always stops all)")
         ->check([](const std::string& station) { return teleop::station::stationNameProblem(station); });
-    sub->add_option("--wait-readers", wait_readers, "stations that must be listening before the command is sent")
+    sub->add_option("--timeout", timeout_s, "seconds to wait for every station's confirmation")
         ->capture_default_str()
-        ->check(CLI::Range(1, 64));
+        ->check(CLI::Range(0.05, 600.0));
+    sub->add_option(
+           "--wait-readers", wait_readers,
+           "command readers that must be matched before the first write (0: write at once; the command "
+           "waits in the writer's history for stations that match later)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 64));
+    sub->add_flag("--json", as_json, "print the outcome as one JSON line");
     return sub;
   };
-  CLI::App* engage = add_command("engage", "close the clutch: the slave follows the master from where both are");
+  CLI::App* engage =
+      add_command("engage", "close the clutch: the slave follows the master from where both are");
   CLI::App* disengage = add_command("disengage", "open the clutch: the slave holds, the master moves freely");
-  CLI::App* estop = add_command("estop", "emergency stop: every station holds and refuses to engage until reset (an e-stop is never addressed to one station; it survives station restarts)");
-  CLI::App* reset = add_command("reset", "clear an emergency stop");
+  CLI::App* estop = add_command("estop",
+                                "emergency stop: every station holds and refuses to engage until reset (an "
+                                "e-stop is never addressed to one station; it survives station restarts; "
+                                "rewritten every 100 ms until every station reports estopped)");
+  CLI::App* reset = add_command("reset",
+                                "clear an emergency stop (only one written after it counts: check the "
+                                "console's clock if a station refuses)");
   CLI::App* scale = add_command("scale", "set scale C of eq 4.3 (translation, rotation)");
   // The declared range of C (parameter_table.cpp: mapper.scale_translation / scale_rotation, the
   // range SET_SCALE is checked against); inRange refuses NaN too.
@@ -98,28 +365,61 @@ int main(int argc, char** argv) {
       return {};
     };
   };
-  scale->add_option("translation", translation_scale, "translation scale C")->required()->check(
-      scale_range(teleop::config::parameter("deployment", "mapper", "scale_translation")));
+  scale->add_option("translation", translation_scale, "translation scale C")
+      ->required()
+      ->check(scale_range(teleop::config::parameter("deployment", "mapper", "scale_translation")));
   scale->add_option("rotation", rotation_scale, "rotation scale (default 1)")
       ->check(scale_range(teleop::config::parameter("deployment", "mapper", "scale_rotation")));
   CLI::App* status = app.add_subcommand("status", "show each station's last status");
   status->add_option("--wait", wait_s, "seconds to collect status reports")
       ->capture_default_str()
       ->check(CLI::Range(0.05, 3600.0));
-  status->add_option("--watch", watch_s, "keep printing for this many seconds")->check(CLI::Range(0.0, 86400.0));
+  status->add_option("--watch", watch_s, "keep printing for this many seconds")
+      ->check(CLI::Range(0.0, 86400.0));
   status->add_flag("--json", as_json, "print JSON instead of a table");
+  CLI::App* watch = app.add_subcommand(
+      "watch",
+      "a console that stays up: one participant (no security handshake per command), the status table every "
+      "--period, and commands read from standard input, one per line: engage [STATION], disengage [STATION], "
+      "estop, "
+      "reset [STATION], scale C [CR], status, quit. Each command is confirmed (or named as not) before the "
+      "next; an "
+      "estop jumps the queue. Exits at end of input: 0 if every command was confirmed, else 1");
+  watch->add_option("--period", period_s, "seconds between status tables (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
+  watch->add_option("--timeout", timeout_s, "seconds to wait for each command's confirmation")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 600.0));
+  watch->add_flag("--json", as_json, "print each command's outcome (and status) as a JSON line, no tables");
 
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
+    return *exit_code;
 
   try {
+    if (deployment_file.empty()) deployment_file = teleop::station::defaultDeploymentFile();
     const auto deployment = teleop::config::loadDeployment(deployment_file);
+    std::vector<std::string> stations =
+        stations_text.empty() ? teleop::station::deploymentStations(deployment) : splitList(stations_text);
+    for (const std::string& station : stations) {
+      if (const std::string problem = teleop::station::stationNameProblem(station); !problem.empty()) {
+        std::cerr << "teleopctl: --stations: " << problem << "\n";
+        return 2;
+      }
+    }
     // The operator console's identity: may send operator commands and read Status, nothing else.
-    teleop::transport::Participant participant(teleop::station::readTransportConfig(deployment, overrides, "console"));
+    teleop::transport::Participant participant(
+        teleop::station::readTransportConfig(deployment, overrides, "console"));
     OperatorConsole console(participant);
+    const auto timeout = std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
+
+    if (watch->parsed()) return ::watch(console, stations, period_s, timeout, as_json);
 
     if (status->parsed()) {
-      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::max(wait_s, watch_s));
-      auto next_print = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::min(wait_s, 1.0));
+      const auto until =
+          std::chrono::steady_clock::now() + std::chrono::duration<double>(std::max(wait_s, watch_s));
+      auto next_print =
+          std::chrono::steady_clock::now() + std::chrono::duration<double>(std::min(wait_s, 1.0));
       while (std::chrono::steady_clock::now() < until) {
         console.pollStatus();
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -151,21 +451,19 @@ int main(int argc, char** argv) {
     if (reset->parsed()) kind = teleop::msg::OPERATOR_RESET;
     if (scale->parsed()) kind = teleop::msg::OPERATOR_SET_SCALE;
     (void)engage;
-    if (!console.waitForReaders(wait_readers, std::chrono::seconds(3))) {
+    if (wait_readers > 0 && !console.waitForReaders(wait_readers, timeout)) {
       std::cerr << "teleopctl: fewer than " << wait_readers << " station(s) listening on domain "
                 << participant.config().domain_id << ", prefix '" << participant.config().topic_prefix
-                << "'; command not sent (stations ignore commands older than their start)\n";
+                << "'; command not sent\n";
       return 1;
     }
-    if (!console.send(kind, target, translation_scale, rotation_scale)) {
+    const CommandTracker tracker = console.command(kind, confirmers(kind, target, stations), timeout, target,
+                                                   translation_scale, rotation_scale);
+    if (tracker.writes() == 0) {
       std::cerr << "teleopctl: the command could not be written\n";
       return 1;
     }
-    // Reliable delivery needs the participant alive for a moment after write().
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    std::cout << "sent " << app.get_subcommands().front()->get_name() << (target.empty() ? " to all" : " to " + target)
-              << "\n";
-    return 0;
+    return report(tracker, as_json) ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "teleopctl: " << e.what() << "\n";
     return 1;
