@@ -2,12 +2,17 @@
 
 namespace teleop::slave {
 
-KinematicSlaveDriver::KinematicSlaveDriver(const kin::JointVector& q0)
-    : q_(q0), qdot_(kin::JointVector::Zero(q0.size())) {}
+KinematicSlaveDriver::KinematicSlaveDriver(const SimArmSettings& arm)
+    : q_(arm.q_start), qdot_(kin::JointVector::Zero(arm.q_start.size())), jam_(arm) {}
 
 void KinematicSlaveDriver::command(const kin::JointVector& q_setpoint, double dt) {
-  if (dt > 0.0) qdot_ = (q_setpoint - q_) / dt;
-  q_ = q_setpoint;
+  jam_.advance(q_setpoint, dt);
+  const int frozen = jam_.frozenJoint();
+  for (Eigen::Index j = 0; j < q_.size(); ++j) {
+    const double q = j == frozen ? q_[j] : q_setpoint[j];
+    if (dt > 0.0) qdot_[j] = (q - q_[j]) / dt;
+    q_[j] = q;
+  }
 }
 
 void KinematicSlaveDriver::read(kin::JointVector& q, kin::JointVector& qdot) const {

@@ -1,4 +1,6 @@
 #pragma once
+#include "joint_jam.hpp"
+#include "sim_arm_settings.hpp"
 #include "slave_driver.hpp"
 #include "teleop/kinematics/types.hpp"
 
@@ -7,19 +9,22 @@ namespace teleop::slave {
 /// A purely kinematic arm, as the seed's RoboWorks simulation was (chapter 5, 6.1.3, 6.2): the
 /// joints are at the set-point as soon as it is commanded (no servo lag, no rate limit beyond
 /// the set-point limits the station already applied), so the Titan's EE error is the IK's own.
-/// Deployment key `driver: kinematic` in the slave_station section.
+/// Deployment key `driver: kinematic` in the slave_station section. For tests it may start away
+/// from the robot file's pose and jam a joint (SimArmSettings).
 class KinematicSlaveDriver final : public SlaveDriver {
  public:
-  /// @param q0 initial joints [rad].
-  explicit KinematicSlaveDriver(const kin::JointVector& q0);
+  explicit KinematicSlaveDriver(const SimArmSettings& arm);
+  /// Starts at q0 [rad], no jam.
+  explicit KinematicSlaveDriver(const kin::JointVector& q0) : KinematicSlaveDriver(SimArmSettings{q0}) {}
 
-  /// q = q_setpoint; q_dot = (q_setpoint - q_previous) / dt [rad/s].
+  /// q = q_setpoint (but a jammed joint); q_dot = (q - q_previous) / dt [rad/s].
   void command(const kin::JointVector& q_setpoint, double dt) override;
   void read(kin::JointVector& q, kin::JointVector& qdot) const override;
 
  private:
   kin::JointVector q_;
   kin::JointVector qdot_;
+  JointJam jam_;
 };
 
 }  // namespace teleop::slave

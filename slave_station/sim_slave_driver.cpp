@@ -1,11 +1,17 @@
 #include "sim_slave_driver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace teleop::slave {
 
-SimSlaveDriver::SimSlaveDriver(const kin::ChainModel& model, const kin::JointVector& q0, double time_constant_s)
-    : velocity_max_(model.velocityMax()), q_(q0), qdot_(kin::JointVector::Zero(q0.size())), time_constant_s_(time_constant_s) {}
+SimSlaveDriver::SimSlaveDriver(const kin::ChainModel& model, const SimArmSettings& arm,
+                               double time_constant_s)
+    : velocity_max_(model.velocityMax()),
+      q_(arm.q_start),
+      qdot_(kin::JointVector::Zero(arm.q_start.size())),
+      time_constant_s_(time_constant_s),
+      jam_(arm) {}
 
 void SimSlaveDriver::command(const kin::JointVector& q_setpoint, double dt) {
   // Exact discretisation of q_dot = (q_set - q) / tau over dt, then the rate limit.
@@ -13,8 +19,14 @@ void SimSlaveDriver::command(const kin::JointVector& q_setpoint, double dt) {
     qdot_.setZero();  // no time passed (the first cycle): the arm has not moved
     return;
   }
+  jam_.advance(q_setpoint, dt);
+  const int frozen = jam_.frozenJoint();
   const double blend = time_constant_s_ > 0.0 ? 1.0 - std::exp(-dt / time_constant_s_) : 1.0;
   for (Eigen::Index j = 0; j < q_.size(); ++j) {
+    if (j == frozen) {
+      qdot_[j] = 0.0;  // the stuck valve: the joint stays where it froze
+      continue;
+    }
     double step = blend * (q_setpoint[j] - q_[j]);
     const double max_step = velocity_max_[j] * dt;
     step = std::clamp(step, -max_step, max_step);

@@ -3,10 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "teleop/config/duration.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
-#include "teleop/kinematics/joint_step.hpp"
 
 namespace teleop::slave {
 namespace {
@@ -18,86 +18,148 @@ double angleBetween(const kin::Transform& a, const kin::Transform& b) {
   return std::acos(cosine);
 }
 
+bool usable(const kin::JointVector& q, int joint_count) { return q.size() == joint_count && q.allFinite(); }
+
 }  // namespace
 
 const char* toString(SlaveState state) {
   switch (state) {
-    case SlaveState::kIdle: return "idle";
-    case SlaveState::kArmed: return "armed";
-    case SlaveState::kEngaged: return "engaged";
-    case SlaveState::kHolding: return "holding";
-    case SlaveState::kEstopped: return "estopped";
+    case SlaveState::kIdle:
+      return "idle";
+    case SlaveState::kArmed:
+      return "armed";
+    case SlaveState::kEngaged:
+      return "engaged";
+    case SlaveState::kHolding:
+      return "holding";
+    case SlaveState::kEstopped:
+      return "estopped";
+    case SlaveState::kFaulted:
+      return "fault";
   }
   return "unknown";
 }
 
 const char* toString(HoldReason reason) {
   switch (reason) {
-    case HoldReason::kNone: return "none";
-    case HoldReason::kTimeout: return "command_timeout";
-    case HoldReason::kTooFast: return "target_too_fast";
-    case HoldReason::kOutsideWorkspace: return "outside_workspace";
-    case HoldReason::kTrackingError: return "tracking_error";
-    case HoldReason::kNewWriter: return "new_command_writer";
+    case HoldReason::kNone:
+      return "none";
+    case HoldReason::kTimeout:
+      return "command_timeout";
+    case HoldReason::kTooFast:
+      return "target_too_fast";
+    case HoldReason::kOutsideWorkspace:
+      return "outside_workspace";
+    case HoldReason::kTrackingError:
+      return "tracking_error";
+    case HoldReason::kNewWriter:
+      return "new_command_writer";
+  }
+  return "unknown";
+}
+
+const char* toString(FaultReason reason) {
+  switch (reason) {
+    case FaultReason::kNone:
+      return "none";
+    case FaultReason::kJointDivergence:
+      return "joint_divergence";
+    case FaultReason::kMeasurementInvalid:
+      return "measurement_invalid";
+    case FaultReason::kRepeatedBreaches:
+      return "repeated_breaches";
   }
   return "unknown";
 }
 
 SlaveController::SlaveController(const kin::ChainModel& model, const config::SlaveStationConfig& config,
-                                 const kin::JointVector& q0)
+                                 const kin::JointVector& q_measured)
     : model_(model),
       config_(config),
       ik_(model, config.ik),
       data_(model),
-      q_setpoint_(q0),
-      q_ik_(q0),
-      velocity_max_(model.velocityMax()),
+      limiter_(model),
+      divergence_(config.max_joint_divergence_rad, config.divergence_fault_time),
+      budget_(config.max_ee_speed_m_s, config.max_ee_angular_speed_rad_s, config::toSeconds(config.ee_burst)),
+      breaches_(config.breach_fault_count, config.breach_fault_window),
+      q_ik_(q_measured),
       max_dt_s_(2.0 / config.rate_hz) {
-  holdHere();
+  if (!usable(q_measured, model.jointCount())) {
+    throw std::invalid_argument("slave controller: the measured start joints are not " +
+                                std::to_string(model.jointCount()) + " finite values");
+  }
+  seed(q_measured);
 }
 
-void SlaveController::holdHere() {
-  kin::forwardKinematics(model_, q_setpoint_, data_);
-  q_ik_ = q_setpoint_;
+void SlaveController::seed(const kin::JointVector& q_measured) {
+  limiter_.restAt(q_measured);
+  q_ik_ = limiter_.position();
+  kin::forwardKinematics(model_, q_ik_, data_);
+  base_T_target_ = data_.base_T_ee();
+  base_T_travel_from_ = data_.base_T_ee();
+  has_target_ = false;
+  seed_when_at_rest_ = false;
+  divergence_.clear();
+}
+
+void SlaveController::stopFollowing() {
   base_T_target_ = data_.base_T_ee();
   has_target_ = false;
 }
 
 void SlaveController::hold(HoldReason reason) {
-  holdHere();
+  stopFollowing();
   state_ = SlaveState::kHolding;
   hold_reason_ = reason;
 }
 
-void SlaveController::engage() {
-  if (state_ == SlaveState::kIdle) {
-    holdHere();
-    state_ = SlaveState::kArmed;
-    hold_reason_ = HoldReason::kNone;
+void SlaveController::fault(FaultReason reason) {
+  stopFollowing();
+  state_ = SlaveState::kFaulted;
+  hold_reason_ = HoldReason::kNone;
+  fault_reason_ = reason;
+  ++faults_;
+}
+
+void SlaveController::engage(const kin::JointVector& q_measured) {
+  if (state_ != SlaveState::kIdle) return;
+  stopFollowing();
+  state_ = SlaveState::kArmed;
+  hold_reason_ = HoldReason::kNone;
+  // Start from where the arm is. A set-point still stopping (an engage right after a disengage)
+  // keeps stopping: the arm follows it, and jumping it to the lagging arm would jolt the valves.
+  if (limiter_.atRest() && usable(q_measured, model_.jointCount())) {
+    seed(q_measured);
+  } else {
+    seed_when_at_rest_ = true;
   }
 }
 
 void SlaveController::disengage() {
-  if (state_ != SlaveState::kEstopped) {
-    holdHere();
-    state_ = SlaveState::kIdle;
-    hold_reason_ = HoldReason::kNone;
-  }
+  if (state_ == SlaveState::kEstopped || state_ == SlaveState::kFaulted) return;
+  stopFollowing();
+  state_ = SlaveState::kIdle;
+  hold_reason_ = HoldReason::kNone;
 }
 
-void SlaveController::estop(const kin::JointVector& q_measured) {
-  if (q_measured.size() == q_setpoint_.size() && q_measured.allFinite()) {
-    q_setpoint_ = q_measured.cwiseMax(model_.positionMin()).cwiseMin(model_.positionMax());
-  }
-  holdHere();
+void SlaveController::estop() {
+  stopFollowing();
   state_ = SlaveState::kEstopped;
   hold_reason_ = HoldReason::kNone;
 }
 
-void SlaveController::reset() {
-  if (state_ == SlaveState::kEstopped) {
-    holdHere();
-    state_ = SlaveState::kIdle;
+void SlaveController::reset(const kin::JointVector& q_measured) {
+  if (state_ != SlaveState::kEstopped && state_ != SlaveState::kFaulted) return;
+  state_ = SlaveState::kIdle;
+  hold_reason_ = HoldReason::kNone;
+  fault_reason_ = FaultReason::kNone;
+  breaches_.clear();
+  // The arm may have moved (sagged, been pushed, a joint stuck) while stopped: the set-point
+  // starts again from where it is, never driving it back.
+  if (limiter_.atRest() && usable(q_measured, model_.jointCount())) {
+    seed(q_measured);
+  } else {
+    seed_when_at_rest_ = true;
   }
 }
 
@@ -114,82 +176,108 @@ bool SlaveController::inWorkspace(const kin::Transform& base_T_target) const {
   return true;
 }
 
-void SlaveController::refillBudget(std::int64_t now_mono_ns) {
-  const double elapsed_s = std::max(0.0, static_cast<double>(now_mono_ns - budget_mono_ns_) * 1e-9);
-  budget_mono_ns_ = now_mono_ns;
-  linear_budget_m_ = std::min(config_.max_ee_speed_m_s * config::toSeconds(config_.ee_burst),
-                              linear_budget_m_ + config_.max_ee_speed_m_s * elapsed_s);
-  angular_budget_rad_ = std::min(config_.max_ee_angular_speed_rad_s * config::toSeconds(config_.ee_burst),
-                                 angular_budget_rad_ + config_.max_ee_angular_speed_rad_s * elapsed_s);
-}
-
 CommandOutcome SlaveController::onCommand(const kin::Transform& base_T_target, bool mapper_engaged,
                                           std::int64_t now_mono_ns) {
-  if (!mapper_engaged || state_ == SlaveState::kIdle || state_ == SlaveState::kEstopped) return CommandOutcome::kIgnored;
+  if (!mapper_engaged || state_ == SlaveState::kIdle || state_ == SlaveState::kEstopped ||
+      state_ == SlaveState::kFaulted) {
+    return CommandOutcome::kIgnored;
+  }
+  // Every followed target is charged its travel from the previous one (from the set-point EE
+  // after a seed), resumes included; only time refills the budget.
+  budget_.refill(now_mono_ns);
+  const double travel_m = (base_T_target.translation() - base_T_travel_from_.translation()).norm();
+  const double travel_rad = angleBetween(base_T_travel_from_, base_T_target);
   if (state_ == SlaveState::kArmed || state_ == SlaveState::kHolding) {
     // Resume only from where the arm is, in position and orientation: a target elsewhere would
     // make the arm jump or swing.
     const double jump = (base_T_target.translation() - setpointPose().translation()).norm();
-    if (jump > config_.max_resume_jump_m || angleBetween(base_T_target, setpointPose()) > config_.max_resume_angle_rad ||
-        !inWorkspace(base_T_target)) {
+    if (jump > config_.max_resume_jump_m ||
+        angleBetween(base_T_target, setpointPose()) > config_.max_resume_angle_rad ||
+        !inWorkspace(base_T_target) || !budget_.allows(travel_m, travel_rad)) {
       ++refused_jumps_;
       return CommandOutcome::kRefusedJump;
     }
     state_ = SlaveState::kEngaged;
     hold_reason_ = HoldReason::kNone;
-    // A resumed stream starts with a full burst allowance.
-    budget_mono_ns_ = now_mono_ns;
-    linear_budget_m_ = config_.max_ee_speed_m_s * config::toSeconds(config_.ee_burst);
-    angular_budget_rad_ = config_.max_ee_angular_speed_rad_s * config::toSeconds(config_.ee_burst);
+    q_ik_ = limiter_.position();
   } else {
     // Engaged: the target may move only as fast as the EE speed bounds over real time.
-    refillBudget(now_mono_ns);
-    const double step_m = (base_T_target.translation() - base_T_target_.translation()).norm();
-    const double step_rad = angleBetween(base_T_target_, base_T_target);
     HoldReason breach = HoldReason::kNone;
     if (!inWorkspace(base_T_target)) {
       breach = HoldReason::kOutsideWorkspace;
-    } else if (step_m > linear_budget_m_ || step_rad > angular_budget_rad_) {
+    } else if (!budget_.allows(travel_m, travel_rad)) {
       breach = HoldReason::kTooFast;
-    } else if ((base_T_target.translation() - setpointPose().translation()).norm() > config_.max_tracking_error_m) {
+    } else if ((base_T_target.translation() - setpointPose().translation()).norm() >
+               config_.max_tracking_error_m) {
       breach = HoldReason::kTrackingError;
     }
     if (breach != HoldReason::kNone) {
       ++unsafe_commands_;
-      hold(breach);
+      // One breach is a glitch the mapper recovers from by re-anchoring; a sender that keeps
+      // breaching is wrong, and the operator must look before anything moves again.
+      if (breaches_.noteBreach(now_mono_ns)) {
+        fault(FaultReason::kRepeatedBreaches);
+      } else {
+        hold(breach);
+      }
       return CommandOutcome::kRefusedUnsafe;
     }
-    linear_budget_m_ -= step_m;
-    angular_budget_rad_ -= step_rad;
   }
+  budget_.charge(travel_m, travel_rad);
   base_T_target_ = base_T_target;
+  base_T_travel_from_ = base_T_target;
   has_target_ = true;
   last_command_mono_ns_ = now_mono_ns;
   return CommandOutcome::kFollowed;
 }
 
-void SlaveController::update(std::int64_t now_mono_ns, kin::JointVector& q_setpoint) {
+void SlaveController::update(std::int64_t now_mono_ns, const kin::JointVector& q_measured,
+                             kin::JointVector& q_setpoint) {
   // Real elapsed time since the previous set-point: no lower bound (a flood of cycles gets
   // proportionally small steps); the upper bound only shortens the step after a stall.
-  last_dt_s_ = updated_once_ ? std::clamp(config::secondsBetween(last_update_mono_ns_, now_mono_ns), 0.0, max_dt_s_)
-                             : 0.0;
+  last_dt_s_ = updated_once_
+                   ? std::clamp(config::secondsBetween(last_update_mono_ns_, now_mono_ns), 0.0, max_dt_s_)
+                   : 0.0;
   last_update_mono_ns_ = now_mono_ns;
   updated_once_ = true;
+  // The arm against the set-point it was last commanded (an e-stopped arm is the cell's to hold;
+  // reset takes the set-point from wherever it went).
+  if (state_ != SlaveState::kEstopped && state_ != SlaveState::kFaulted) {
+    if (!usable(q_measured, model_.jointCount())) {
+      fault(FaultReason::kMeasurementInvalid);
+    } else if (divergence_.beyondForTooLong(q_measured, limiter_.position(), now_mono_ns)) {
+      fault_joint_ = divergence_.worstJoint();
+      fault_divergence_rad_ = divergence_.worstDivergence();
+      fault(FaultReason::kJointDivergence);
+    }
+  }
   if (state_ == SlaveState::kEngaged &&
       now_mono_ns - last_command_mono_ns_ > config_.command_timeout.count()) {
     ++timeouts_;
     hold(HoldReason::kTimeout);
   }
-  if (state_ == SlaveState::kEngaged && has_target_) {
+  if (following()) {
     // eq 4.4-4.5 at position level: iterate the configured IK from the last solution.
     last_solve_ = ik_.solve(base_T_target_, q_ik_);
-    // Never faster than the velocity limits: scale the whole step, keeping its direction.
-    kin::JointVector step = q_ik_ - q_setpoint_;
-    if (kin::scaleStepWithinBounds(step, velocity_max_ * last_dt_s_)) ++velocity_limited_cycles_;
-    q_setpoint_ += step;
-    kin::forwardKinematics(model_, q_setpoint_, data_);
+    const LimitedBy limited = limiter_.track(q_ik_, last_dt_s_);
+    if (limited.velocity) ++velocity_limited_cycles_;
+    if (limited.acceleration) ++acceleration_limited_cycles_;
+    kin::forwardKinematics(model_, limiter_.position(), data_);
+  } else {
+    // Holding, idle, e-stopped or faulted: stop at the acceleration limits, not at once. (At rest
+    // too: the limiter counts every step's length.)
+    const bool moving = !limiter_.atRest();
+    limiter_.brake(last_dt_s_);
+    if (moving) {
+      kin::forwardKinematics(model_, limiter_.position(), data_);
+      stopFollowing();
+    }
   }
-  q_setpoint = q_setpoint_;
+  if (seed_when_at_rest_ && limiter_.atRest() && state_ != SlaveState::kEngaged &&
+      usable(q_measured, model_.jointCount())) {
+    seed(q_measured);
+  }
+  q_setpoint = limiter_.position();
 }
 
 }  // namespace teleop::slave

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 #include <mutex>
 #include <thread>
 
+#include "bound_warnings.hpp"
 #include "kinematic_slave_driver.hpp"
 #include "sim_slave_driver.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
@@ -26,6 +29,7 @@ msg::StationState stationState(SlaveState state) {
     case SlaveState::kHolding: return msg::STATION_HOLDING;
     case SlaveState::kEngaged: return msg::STATION_ENGAGED;
     case SlaveState::kEstopped: return msg::STATION_ESTOPPED;
+    case SlaveState::kFaulted: return msg::STATION_FAULT;
   }
   return msg::STATION_FAULT;
 }
@@ -40,6 +44,52 @@ msg::SolverStatus solverStatus(ik::SolveStatus status) {
   return msg::SOLVER_NONE;
 }
 
+// How the simulated arm starts and fails (test keys of the slave_station section), checked
+// against the robot: a start pose of the wrong size or outside the limits is a set-up error.
+SimArmSettings simulatedArm(const config::SlaveStationConfig& config, const config::RobotConfig& robot) {
+  const kin::ChainModel& model = robot.model;
+  SimArmSettings arm{robot.initial_q};
+  if (!config.sim_start_q.empty()) {
+    if (static_cast<int>(config.sim_start_q.size()) != model.jointCount()) {
+      throw std::runtime_error("slave_station.sim_start_deg has " + std::to_string(config.sim_start_q.size()) +
+                               " values for the " + std::to_string(model.jointCount()) + " joints of robot '" +
+                               model.name() + "'");
+    }
+    for (int j = 0; j < model.jointCount(); ++j) {
+      arm.q_start[j] = config.sim_start_q[static_cast<std::size_t>(j)];
+      if (!model.limits(j).contains(arm.q_start[j])) {
+        throw std::runtime_error("slave_station.sim_start_deg: joint " + robot.joint_names[static_cast<std::size_t>(j)] +
+                                 " starts outside its limits (" + robot.source_path + ")");
+      }
+    }
+  }
+  if (config.sim_jam_joint > model.jointCount()) {
+    throw std::runtime_error("slave_station.sim_jam_joint " + std::to_string(config.sim_jam_joint) + ": robot '" +
+                             model.name() + "' has " + std::to_string(model.jointCount()) + " joints");
+  }
+  arm.jam_joint = config.sim_jam_joint - 1;
+  arm.jam_after_s = config.sim_jam_after_s;
+  return arm;
+}
+
+std::unique_ptr<SlaveDriver> makeDriver(const config::SlaveStationConfig& config, const config::RobotConfig& robot) {
+  const SimArmSettings arm = simulatedArm(config, robot);
+  if (config.driver == "kinematic") return std::make_unique<KinematicSlaveDriver>(arm);
+  return std::make_unique<SimSlaveDriver>(robot.model, arm, config.time_constant_s);
+}
+
+kin::JointVector measuredJoints(const SlaveDriver& driver, int joint_count) {
+  kin::JointVector q(joint_count), qdot(joint_count);
+  driver.read(q, qdot);
+  return q;
+}
+
+std::string degreesText(const kin::JointVector& q) {
+  std::string text;
+  for (Eigen::Index j = 0; j < q.size(); ++j) text += (j ? ", " : "") + fmt::format("{:.3g}", q[j] * 180.0 / M_PI);
+  return "[" + text + "]";
+}
+
 }  // namespace
 
 SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
@@ -48,10 +98,10 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
     : name_(station_name),
       config_(slave_config),
       robot_(config::loadRobotConfig(deployment.slave_robot_file)),
-      driver_(slave_config.driver == "kinematic"
-                  ? std::unique_ptr<SlaveDriver>(std::make_unique<KinematicSlaveDriver>(robot_.initial_q))
-                  : std::make_unique<SimSlaveDriver>(robot_.model, robot_.initial_q, slave_config.time_constant_s)),
-      controller_(robot_.model, slave_config, robot_.initial_q),
+      driver_(makeDriver(slave_config, robot_)),
+      // The set-point starts where the arm is, never at a pose of the robot file.
+      q_measured_(measuredJoints(*driver_, robot_.model.jointCount())),
+      controller_(robot_.model, slave_config, q_measured_),
       measured_data_(robot_.model),
       participant_(transport_config),
       started_wall_ns_(transport::wallClockNs()),
@@ -61,9 +111,8 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
       status_pub_(participant_, station_name, slave_config.status_rate_hz),
       command_guard_(station::StreamGuardParams{slave_config.max_command_age.count(), slave_config.max_clock_skew.count(),
                                                 slave_config.command_timeout.count()}),
-      q_setpoint_(robot_.initial_q),
-      q_measured_(robot_.initial_q),
-      qdot_measured_(kin::JointVector::Zero(robot_.initial_q.size())),
+      q_setpoint_(q_measured_),
+      qdot_measured_(kin::JointVector::Zero(q_measured_.size())),
       period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / slave_config.rate_hz))),
       ceiling_(slave_config.max_cycle_rate_hz, slave_config.max_cycle_burst) {
   joint_msg_.station_id(name_);
@@ -75,13 +124,24 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
                name_, robot_.model.name(), robot_.model.jointCount(), ik::toString(config_.ik.method),
                config_.ik.damping, config_.rate_hz, config::toSeconds(config_.command_timeout), participant_.config().domain_id,
                participant_.config().topic_prefix);
+  spdlog::info("slave '{}': set-point starts at the measured joints {} deg (driver {})", name_, degreesText(q_measured_),
+               config_.driver);
+  if (!config_.sim_start_q.empty()) {
+    spdlog::warn("slave '{}': the simulated arm starts at slave_station.sim_start_deg, not the robot file's initial_deg "
+                 "(test use)", name_);
+  }
+  if (config_.sim_jam_joint > 0) {
+    spdlog::warn("slave '{}': the simulated arm's joint {} jams {} s after it first moves (slave_station.sim_jam_joint: "
+                 "test use)", name_, config_.sim_jam_joint, config_.sim_jam_after_s);
+  }
+  for (const std::string& warning : looseBoundWarnings(config_)) spdlog::warn("slave '{}': {}", name_, warning);
 }
 
 SlaveStation::~SlaveStation() { reception_.stop(); }
 
 void SlaveStation::onCommand(const msg::OperatorCommand& command) {
   switch (command.kind()) {
-    case msg::OPERATOR_ENGAGE: controller_.engage(); break;
+    case msg::OPERATOR_ENGAGE: controller_.engage(q_measured_); break;
     case msg::OPERATOR_DISENGAGE: controller_.disengage(); break;
     case msg::OPERATOR_RESET:
     case msg::OPERATOR_ESTOP: break;  // OperatorChannel calls onReset / onEstop
@@ -139,16 +199,34 @@ void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
   status_pub_.setStream(command_guard_);
   status.unsafe_count(controller_.unsafeCommands());
   status.dropped_count(operator_.overwrittenCount());
-  status.hold_reason(controller_.state() == SlaveState::kHolding ? toString(controller_.holdReason()) : "");
+  status.hold_reason(reasonText());
   if (force) {
     std::string message = std::string("state ") + toString(controller_.state());
-    if (controller_.state() == SlaveState::kHolding) message += " (" + std::string(toString(controller_.holdReason())) + ")";
+    if (reasonText()[0] != '\0') message += " (" + reasonDetail() + ")";
     message += ", refused jumps " + std::to_string(controller_.refusedJumps()) + ", unsafe commands " +
                std::to_string(controller_.unsafeCommands()) + ", timeouts " + std::to_string(controller_.timeouts());
     if (operator_.persistFailures() > 0) message += ", E-STOP STATE FILE NOT WRITTEN";
     status_pub_.setMessage(message);
   }
   if (status_pub_.publishIfDue(now_wall_ns, force)) command_guard_.resetMaxima();
+}
+
+const char* SlaveStation::reasonText() const {
+  switch (controller_.state()) {
+    case SlaveState::kHolding: return toString(controller_.holdReason());
+    case SlaveState::kFaulted: return toString(controller_.faultReason());
+    default: return "";
+  }
+}
+
+std::string SlaveStation::reasonDetail() const {
+  std::string detail = reasonText();
+  if (controller_.state() == SlaveState::kFaulted && controller_.faultReason() == FaultReason::kJointDivergence) {
+    const int joint = controller_.faultJoint();
+    detail += fmt::format(": {} {:.3f} rad from its set-point for {} s", robot_.joint_names[static_cast<std::size_t>(joint)],
+                          controller_.faultDivergence(), config::toSeconds(config_.divergence_fault_time));
+  }
+  return detail;
 }
 
 bool SlaveStation::onCommandArrival(void* self) {
@@ -170,7 +248,7 @@ void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
   last_cycle_had_command_ = had_command;
   ++cycles_;
   const std::int64_t now_mono_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
-  controller_.update(now_mono_ns, q_setpoint_);
+  controller_.update(now_mono_ns, q_measured_, q_setpoint_);
   driver_->command(q_setpoint_, controller_.lastDt());
   driver_->read(q_measured_, qdot_measured_);
   // Stamped once the driver has the cycle's command: e2e latency (master sample -> command
@@ -179,10 +257,13 @@ void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
   publishJointState(now_wall_ns);
   const bool changed = controller_.state() != reported_state_;
   if (changed) {
-    spdlog::info("slave '{}': {} -> {}{}", name_, toString(reported_state_), toString(controller_.state()),
-                 controller_.state() == SlaveState::kHolding
-                     ? std::string(" (") + toString(controller_.holdReason()) + ")"
-                     : std::string());
+    if (controller_.state() == SlaveState::kFaulted) {
+      spdlog::error("slave '{}': {} -> FAULT ({}): stopped; an operator RESET clears it", name_,
+                    toString(reported_state_), reasonDetail());
+    } else {
+      spdlog::info("slave '{}': {} -> {}{}", name_, toString(reported_state_), toString(controller_.state()),
+                   reasonText()[0] == '\0' ? std::string() : " (" + reasonDetail() + ")");
+    }
     reported_state_ = controller_.state();
   }
   publishStatus(now_wall_ns, changed);
@@ -231,11 +312,13 @@ int SlaveStation::run() {
   const station::StreamCounters& counters = command_guard_.counters();
   spdlog::info("slave '{}': stopped after {} cycles; commands received {}, accepted {}, rejected {}, stale {}, "
                "future {}, second writer {}, writer changes {}; refused jumps {}, unsafe commands {}, timeouts {}, "
-               "velocity-limited cycles {}, joint-state write failures {}, operator commands dropped {}",
+               "faults {}, velocity-limited cycles {}, acceleration-limited cycles {}, joint-state write failures {}, "
+               "operator commands dropped {}",
                name_, cycles_, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
                counters.second_writer, counters.writer_changes, controller_.refusedJumps(),
-               controller_.unsafeCommands(), controller_.timeouts(), controller_.velocityLimitedCycles(),
-               joint_write_failures_, operator_.overwrittenCount());
+               controller_.unsafeCommands(), controller_.timeouts(), controller_.faults(),
+               controller_.velocityLimitedCycles(), controller_.accelerationLimitedCycles(), joint_write_failures_,
+               operator_.overwrittenCount());
   return 0;
 }
 

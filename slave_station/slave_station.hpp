@@ -38,15 +38,19 @@ class SlaveStation {
 
  private:
   friend class station::OperatorChannel;  // calls the four reactions below
-  void onEstop() { controller_.estop(q_measured_); }
+  void onEstop() { controller_.estop(); }
   bool estopped() const { return controller_.state() == SlaveState::kEstopped; }
-  void onReset() { controller_.reset(); }
+  void onReset() { controller_.reset(q_measured_); }
   void onCommand(const msg::OperatorCommand& command);
   /// Takes every command waiting; each is judged and counted, the newest accepted one wins.
   /// True if one was accepted by the stream guard.
   bool handleCartesianCommands(std::int64_t now_wall_ns);
   void publishJointState(std::int64_t now_wall_ns);
   void publishStatus(std::int64_t now_wall_ns, bool force);
+  /// Why the slave holds or faulted ("" otherwise): Status hold_reason.
+  const char* reasonText() const;
+  /// The same with the fault's detail (which joint, how far): logs and the Status message.
+  std::string reasonDetail() const;
 
   using Clock = std::chrono::steady_clock;
   /// When the watchdog cycle is due: a period after the last cycle, half a period more while
@@ -65,6 +69,7 @@ class SlaveStation {
   config::SlaveStationConfig config_;
   config::RobotConfig robot_;
   std::unique_ptr<SlaveDriver> driver_;
+  kin::JointVector q_measured_;  ///< the driver's joints, read after each set-point
   SlaveController controller_;
   kin::ChainData measured_data_;
 
@@ -81,7 +86,7 @@ class SlaveStation {
   msg::CartesianCommand command_msg_;
   transport::SampleOrigin command_origin_;
   msg::JointState joint_msg_;
-  kin::JointVector q_setpoint_, q_measured_, qdot_measured_;
+  kin::JointVector q_setpoint_, qdot_measured_;
   std::int64_t last_source_time_ns_ = 0;
   std::uint64_t joint_sequence_ = 0;
   std::uint64_t joint_write_failures_ = 0;

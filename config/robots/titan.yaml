@@ -18,13 +18,19 @@ dh:
 # plausible for a Titan II class arm (azimuth +-120 deg, pitch joints about 120-135 deg of travel,
 # wrist yaw +-105 deg, continuous-looking wrist roll limited to +-180 deg) expressed around this
 # table's zero; velocities are typical of a hydraulic arm under load.
+# Accelerations: ASSUMPTION, the seed gives none. A Titan-class arm lifts about 100 kg at its 2 m
+# reach; with payload the azimuth and shoulder see some 400-600 kg m^2, and the torque left above
+# the rated gravity load (~1000 N m) gives about 2 rad/s^2: 120 deg/s^2, full speed in 1/3 s. The
+# elbow carries less (150); the wrist joints move far less mass (240, roll 360: full speed in
+# 0.25 s). The slave station bounds every set-point by these (docs/safety.md, "Acceleration");
+# a real cell measures them with its payload and lowers them where the arm shakes.
 joints:
-  - {name: azimuth_yaw,    position_min_deg: -120, position_max_deg: 120, velocity_max_deg_s: 40}
-  - {name: shoulder_pitch, position_min_deg: -30,  position_max_deg: 95,  velocity_max_deg_s: 40}
-  - {name: elbow_pitch,    position_min_deg: -150, position_max_deg: 10,  velocity_max_deg_s: 45}
-  - {name: wrist_pitch,    position_min_deg: -110, position_max_deg: 110, velocity_max_deg_s: 60}
-  - {name: wrist_yaw,      position_min_deg: -105, position_max_deg: 105, velocity_max_deg_s: 60}
-  - {name: wrist_roll,     position_min_deg: -180, position_max_deg: 180, velocity_max_deg_s: 90}
+  - {name: azimuth_yaw,    position_min_deg: -120, position_max_deg: 120, velocity_max_deg_s: 40, acceleration_max_deg_s2: 120}
+  - {name: shoulder_pitch, position_min_deg: -30,  position_max_deg: 95,  velocity_max_deg_s: 40, acceleration_max_deg_s2: 120}
+  - {name: elbow_pitch,    position_min_deg: -150, position_max_deg: 10,  velocity_max_deg_s: 45, acceleration_max_deg_s2: 150}
+  - {name: wrist_pitch,    position_min_deg: -110, position_max_deg: 110, velocity_max_deg_s: 60, acceleration_max_deg_s2: 240}
+  - {name: wrist_yaw,      position_min_deg: -105, position_max_deg: 105, velocity_max_deg_s: 60, acceleration_max_deg_s2: 240}
+  - {name: wrist_roll,     position_min_deg: -180, position_max_deg: 180, velocity_max_deg_s: 90, acceleration_max_deg_s2: 360}
 
 # ASSUMPTION: a working pose away from every singularity (elbow bent 90 deg, wrist level, wrist
 # yaw far from +-90 deg), EE at about 1.69 m reach and 0.37 m height, leaving some 30 cm of reach

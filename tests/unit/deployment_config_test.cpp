@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bound_warnings.hpp"
 #include "teleop/config/config_error.hpp"
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/deployment_config.hpp"
@@ -105,6 +106,80 @@ TEST(DeploymentConfig, LocalDeploymentValues) {
   // Keys the file leaves out keep the struct's defaults.
   EXPECT_DOUBLE_EQ(d.slave.ik.orientation_weight, ik::SlaveIkParams().orientation_weight);
   EXPECT_EQ(d.mapper.slave_name, MapperConfig().slave_name);
+}
+
+/// A deployment file in the test's temporary folder: local_open.yaml with `slave_lines` (each
+/// indented two spaces) as its slave_station section's changes.
+DeploymentConfig loadWithSlave(const std::string& name, const std::string& slave_lines) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "teleop_deployment_config_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / (name + ".yaml");
+  std::ofstream(file) << "base: " << kSourceDir << "/config/deployments/local_open.yaml\nslave_station:\n" << slave_lines;
+  return loadDeployment(file.string());
+}
+
+TEST(DeploymentConfig, SlaveSafetyAndSimulatedArmKeysAreRead) {
+  const DeploymentConfig d = loadWithSlave("slave_keys",
+                                           "  max_joint_divergence_rad: 0.02\n"
+                                           "  divergence_fault_s: 0.1\n"
+                                           "  breach_fault_count: 5\n"
+                                           "  breach_fault_window_s: 30\n"
+                                           "  sim_start_deg: [10, 40, -80, 45, 5, -20]\n"
+                                           "  sim_jam_joint: 2\n"
+                                           "  sim_jam_after_s: 1.5\n");
+  EXPECT_DOUBLE_EQ(d.slave.max_joint_divergence_rad, 0.02);
+  EXPECT_DOUBLE_EQ(toSeconds(d.slave.divergence_fault_time), 0.1);
+  EXPECT_EQ(d.slave.breach_fault_count, 5);
+  EXPECT_DOUBLE_EQ(toSeconds(d.slave.breach_fault_window), 30.0);
+  ASSERT_EQ(d.slave.sim_start_q.size(), 6u);
+  EXPECT_DOUBLE_EQ(d.slave.sim_start_q[0], 10.0 * M_PI / 180.0);
+  EXPECT_DOUBLE_EQ(d.slave.sim_start_q[5], -20.0 * M_PI / 180.0);
+  EXPECT_EQ(d.slave.sim_jam_joint, 2);
+  EXPECT_DOUBLE_EQ(d.slave.sim_jam_after_s, 1.5);
+  // Absent: the defaults, no simulated start pose, no jam.
+  const DeploymentConfig plain = loadDeployment(kSourceDir + "/config/deployments/local_open.yaml");
+  EXPECT_TRUE(plain.slave.sim_start_q.empty());
+  EXPECT_EQ(plain.slave.sim_jam_joint, 0);
+  EXPECT_DOUBLE_EQ(plain.slave.max_joint_divergence_rad, SlaveStationConfig().max_joint_divergence_rad);
+  EXPECT_EQ(plain.slave.breach_fault_count, SlaveStationConfig().breach_fault_count);
+}
+
+TEST(DeploymentConfig, NoDeploymentCanSwitchTheSlaveBoundsOff) {
+  // The values of issue 20 that switched every bound off without a word, and others like them:
+  // each is refused at load, naming the key.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"workspace_min_m", "[-1e308, -1e308, -1e308]"},
+      {"workspace_max_m", "[1e308, 1e308, 1e308]"},
+      {"max_resume_angle_rad", "3.2"},
+      {"max_resume_jump_m", "1"},
+      {"max_ee_speed_m_s", "10"},
+      {"max_ee_angular_speed_rad_s", "100"},
+      {"ee_burst_s", "10"},
+      {"max_tracking_error_m", "10"},
+      {"command_timeout_s", "10"},
+      {"max_joint_divergence_rad", "3"},
+      {"breach_fault_count", "1000"},
+      {"sim_start_deg", "[1e6, 0, 0, 0, 0, 0]"},
+  };
+  for (const auto& [key, value] : cases) {
+    SCOPED_TRACE(key + ": " + value);
+    try {
+      (void)loadWithSlave("loose_" + key, "  " + key + ": " + value + "\n");
+      ADD_FAILURE() << "accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("key 'slave_station." + key), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(DeploymentConfig, ShippedDeploymentsKeepTheSlaveBoundsNearTheirDefaults) {
+  // The slave warns at start-up for a bound set much looser than its default
+  // (slave::looseBoundWarnings); none of the shipped deployments does.
+  for (const auto& file : yamlFilesIn(kSourceDir + "/config/deployments")) {
+    SCOPED_TRACE(file.string());
+    const std::vector<std::string> warnings = slave::looseBoundWarnings(loadDeployment(file.string()).slave);
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+  }
 }
 
 TEST(DeploymentConfig, EveryShippedScenarioLoads) {

@@ -125,6 +125,29 @@ TEST(ParameterTable, AbsentKeysTakeTheDeclaredDefaults) {
   EXPECT_TRUE(d.transport.security.open);
 }
 
+TEST(ParameterTable, SlaveSafetyBoundsHaveTheRangesOfARealCell) {
+  // Each bound's declared range stops well short of switching it off (issue 20, item 7): no
+  // workspace beyond 5 m, no resume angle near pi, no EE speed beyond what a hydraulic arm does.
+  auto range = [](const std::string& key) { return parameter("deployment", "slave_station", key); };
+  EXPECT_LE(range("workspace_min_m").min->value, -1.0);
+  EXPECT_GE(range("workspace_min_m").min->value, -5.0);
+  EXPECT_LE(range("workspace_max_m").max->value, 5.0);
+  EXPECT_LE(range("max_resume_angle_rad").max->value, 0.5);
+  EXPECT_LE(range("max_resume_jump_m").max->value, 0.05);
+  EXPECT_LE(range("max_ee_speed_m_s").max->value, 1.0);
+  EXPECT_LE(range("max_ee_angular_speed_rad_s").max->value, 3.2);
+  EXPECT_LE(range("ee_burst_s").max->value, 0.5);
+  EXPECT_LE(range("max_tracking_error_m").max->value, 0.25);
+  EXPECT_LE(range("command_timeout_s").max->value, 2.0);
+  EXPECT_LE(range("max_joint_divergence_rad").max->value, 0.5);
+  EXPECT_LE(range("breach_fault_count").max->value, static_cast<double>(kMaxBreachFaultCount));
+  EXPECT_GE(range("breach_fault_window_s").min->value, 0.1);
+  // The robot file's acceleration limit is bounded like its velocity limit.
+  const Parameter& acceleration = parameter("robot", "joints[]", "acceleration_max_deg_s2");
+  EXPECT_FALSE(acceleration.required);
+  EXPECT_GT(acceleration.min->value, 0.0);
+}
+
 TEST(ParameterTable, UnknownKeyIsRefusedWithTheDeclaredKeys) {
   const ConfigNode node = ConfigNode::loadString("damping: 0.1\ndampng: 0.2\n", "ik.yaml");
   const ParameterSection& section = parameterSection("deployment", "slave_station.ik");

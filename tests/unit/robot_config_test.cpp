@@ -47,6 +47,59 @@ TEST(RobotConfig, WamMatchesTable31) {
   for (int j = 0; j < 7; ++j) EXPECT_TRUE(wam.model.limits(j).contains(wam.initial_q[j]));
 }
 
+TEST(RobotConfig, ShippedRobotsDeclareAccelerationLimits) {
+  for (const char* name : {"titan", "wam"}) {
+    SCOPED_TRACE(name);
+    const std::string path = kSourceDir + "/config/robots/" + name + ".yaml";
+    const config::RobotConfig robot = config::loadRobotConfig(path);
+    EXPECT_TRUE(robot.model.hasAccelerationLimits());
+    // Each joint's value is the file's, in rad/s^2.
+    const config::ConfigNode joints = config::ConfigNode::loadFile(path)["joints"];
+    const std::vector<config::ConfigNode> entries = joints.elements();
+    ASSERT_EQ(static_cast<int>(entries.size()), robot.model.jointCount());
+    for (int j = 0; j < robot.model.jointCount(); ++j) {
+      const double deg = entries[static_cast<std::size_t>(j)]["acceleration_max_deg_s2"].asDouble();
+      EXPECT_DOUBLE_EQ(robot.model.accelerationMax()[j], deg * M_PI / 180.0) << j;
+      // Reaching the velocity limit takes between 0.05 s and 1 s: plausible for either arm.
+      const double to_full_speed_s = robot.model.limits(j).velocity_max / robot.model.limits(j).acceleration_max;
+      EXPECT_GE(to_full_speed_s, 0.05) << j;
+      EXPECT_LE(to_full_speed_s, 1.0) << j;
+    }
+  }
+}
+
+std::string planarRobot(const std::string& second_joint_extra) {
+  return "name: planar\n"
+         "dh:\n"
+         "  - {frame: \"1\", a: 0.5, alpha: 0, d: 0, joint: 1}\n"
+         "  - {frame: \"2\", a: 0.5, alpha: 0, d: 0, joint: 2}\n"
+         "joints:\n"
+         "  - {name: j1, position_min_deg: -90, position_max_deg: 90, velocity_max_deg_s: 30, acceleration_max_deg_s2: 90}\n"
+         "  - {name: j2, position_min_deg: -90, position_max_deg: 90, velocity_max_deg_s: 30" +
+         second_joint_extra + "}\n"
+         "initial_deg: [0, 0]\n";
+}
+
+TEST(RobotConfig, AnAccelerationLimitIsOptionalButNeverZeroOrNegative) {
+  // A robot file may leave it out (a master arm nobody bounds): then the chain says it has none,
+  // and the slave station refuses it (SetpointLimiter).
+  const config::RobotConfig without =
+      config::readRobotConfig(config::ConfigNode::loadString(planarRobot(""), "planar.yaml"));
+  EXPECT_FALSE(without.model.hasAccelerationLimits());
+  EXPECT_DOUBLE_EQ(without.model.accelerationMax()[0], M_PI / 2);
+  EXPECT_EQ(without.model.accelerationMax()[1], 0.0);
+  const config::RobotConfig with = config::readRobotConfig(
+      config::ConfigNode::loadString(planarRobot(", acceleration_max_deg_s2: 180"), "planar.yaml"));
+  EXPECT_TRUE(with.model.hasAccelerationLimits());
+  EXPECT_DOUBLE_EQ(with.model.accelerationMax()[1], M_PI);
+  for (const char* bad : {"0", "-90", ".nan", "1e9"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(config::readRobotConfig(config::ConfigNode::loadString(
+                     planarRobot(std::string(", acceleration_max_deg_s2: ") + bad), "planar.yaml")),
+                 config::ConfigError);
+  }
+}
+
 TEST(RobotConfig, MissingFileNamesThePath) {
   try {
     config::loadRobotConfig("/nonexistent/robot.yaml");

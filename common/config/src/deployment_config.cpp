@@ -1,10 +1,12 @@
 #include "teleop/config/deployment_config.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "teleop/config/mapping_config.hpp"
 #include "teleop/config/parameter_reader.hpp"
 #include "teleop/config/slave_ik_config.hpp"
+#include "teleop/kinematics/types.hpp"
 
 namespace teleop::config {
 namespace {
@@ -148,6 +150,19 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
                 "a box with min < max on every axis");
     }
   }
+  r.read("max_joint_divergence_rad", slave.max_joint_divergence_rad);
+  r.read("divergence_fault_s", slave.divergence_fault_time);
+  r.read("breach_fault_count", slave.breach_fault_count);
+  r.read("breach_fault_window_s", slave.breach_fault_window);
+  if (r.has("sim_start_deg")) {
+    // One per joint of the slave robot: the station checks the count and the limits against it.
+    const Parameter& declared = r.section().at("sim_start_deg");
+    for (const ConfigNode& value : r["sim_start_deg"].elements(1, kin::kMaxJoints)) {
+      slave.sim_start_q.push_back(value.asDouble(declared.min->value, declared.max->value) * M_PI / 180.0);
+    }
+  }
+  r.read("sim_jam_joint", slave.sim_jam_joint);
+  r.read("sim_jam_after_s", slave.sim_jam_after_s);
   r.read("driver", slave.driver);
   r.read("time_constant_s", slave.time_constant_s);
   r.read("status_rate_hz", slave.status_rate_hz);

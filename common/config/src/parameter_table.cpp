@@ -23,6 +23,8 @@ namespace {
 
 using T = ParameterType;
 constexpr double kRadToDeg = 180.0 / M_PI;
+// A workspace corner beyond this [m] from the slave base is no cell's (the Titan reaches 2 m).
+constexpr double kMaxWorkspaceM = 5.0;
 
 Bound atLeast(double v) { return {v, true}; }
 Bound atMost(double v) { return {v, true}; }
@@ -260,14 +262,17 @@ std::vector<ParameterSection> deploymentSections() {
         number("master_jump_factor", mapper.master_jump_factor, "", atLeast(1), atMost(100),
                "a master sample may move a joint by at most velocity_max * dt * this (+1 mrad)"),
         section("realtime", false, "real-time settings of the process")}},
+      // Safety bounds (docs/safety.md): each range is what a real cell could need, so that no
+      // deployment file can switch a bound off (issue 20); the station warns at start for a bound
+      // set more than kLooseBoundFactor times looser than its default (slave_station/bound_warnings.cpp).
       {f, "slave_station", "teleop-slave: IK, safety limits, driver (docs/safety.md)",
        {number("rate_hz", slave.rate_hz, "Hz", atLeast(1), atMost(10000), "control and JointState publish rate"),
         section("ik", false, "the slave IK"),
-        number("command_timeout_s", seconds(slave.command_timeout), "s", atLeast(1e-3), atMost(10),
+        number("command_timeout_s", seconds(slave.command_timeout), "s", atLeast(1e-3), atMost(2),
                "no valid command for this long (monotonic): hold still"),
-        number("max_command_age_s", seconds(slave.max_command_age), "s", atLeast(1e-3), atMost(10),
+        number("max_command_age_s", seconds(slave.max_command_age), "s", atLeast(1e-3), atMost(2),
                "commands whose master sample is older are stale"),
-        number("max_resume_jump_m", slave.max_resume_jump_m, "m", atLeast(0), atMost(1),
+        number("max_resume_jump_m", slave.max_resume_jump_m, "m", atLeast(0), atMost(0.05),
                "after a hold, a target farther than this from the EE is refused"),
         choice("driver", slave.driver, {"sim", "kinematic"}, "sim: hydraulic-like lag; kinematic: no lag (the seed's simulation)"),
         number("time_constant_s", slave.time_constant_s, "s", atLeast(0), atMost(10), "sim: first-order lag of each joint"),
@@ -278,23 +283,43 @@ std::vector<ParameterSection> deploymentSections() {
                "ceiling of the control rate, >= rate_hz, on average: faster commands are coalesced"),
         integer("max_cycle_burst", slave.max_cycle_burst, atLeast(1), atMost(100),
                 "cycles the ceiling lets run back to back (bunched commands each get one)"),
-        number("max_clock_skew_s", seconds(slave.max_clock_skew), "s", atLeast(0), atMost(10),
+        number("max_clock_skew_s", seconds(slave.max_clock_skew), "s", atLeast(0), atMost(1),
                "commands stamped later than now + this are future-dated"),
-        number("max_resume_angle_rad", slave.max_resume_angle_rad, "rad", atLeast(0), atMost(3.2),
+        number("max_resume_angle_rad", slave.max_resume_angle_rad, "rad", atLeast(0), atMost(0.5),
                "after a hold, a target rotated more than this from the EE is refused"),
-        number("max_ee_speed_m_s", slave.max_ee_speed_m_s, "m/s", atLeast(1e-3), atMost(10), "commanded EE linear speed bound"),
-        number("max_ee_angular_speed_rad_s", slave.max_ee_angular_speed_rad_s, "rad/s", atLeast(1e-3), atMost(100),
+        number("max_ee_speed_m_s", slave.max_ee_speed_m_s, "m/s", atLeast(1e-3), atMost(1),
+               "commanded EE linear speed bound (token bucket over monotonic time, never refilled by a resume)"),
+        number("max_ee_angular_speed_rad_s", slave.max_ee_angular_speed_rad_s, "rad/s", atLeast(1e-3), atMost(3),
                "commanded EE angular speed bound"),
-        number("ee_burst_s", seconds(slave.ee_burst), "s", atLeast(0), atMost(10),
+        number("ee_burst_s", seconds(slave.ee_burst), "s", atLeast(0), atMost(0.5),
                "the target may run ahead of the speed bounds by this much time"),
-        number("max_tracking_error_m", slave.max_tracking_error_m, "m", atLeast(1e-4), atMost(10),
+        number("max_tracking_error_m", slave.max_tracking_error_m, "m", atLeast(1e-4), atMost(0.25),
                "target farther than this from the set-point EE: hold"),
         numbers("workspace_min_m", 3,
                 vector3Text(slave.workspace_min_m[0], slave.workspace_min_m[1], slave.workspace_min_m[2]), "m",
-                std::nullopt, std::nullopt, "target box, slave base frame: lower corner (below workspace_max_m)"),
+                atLeast(-kMaxWorkspaceM), atMost(kMaxWorkspaceM),
+                "target box, slave base frame: lower corner (below workspace_max_m)"),
         numbers("workspace_max_m", 3,
                 vector3Text(slave.workspace_max_m[0], slave.workspace_max_m[1], slave.workspace_max_m[2]), "m",
-                std::nullopt, std::nullopt, "target box, slave base frame: upper corner"),
+                atLeast(-kMaxWorkspaceM), atMost(kMaxWorkspaceM), "target box, slave base frame: upper corner"),
+        number("max_joint_divergence_rad", slave.max_joint_divergence_rad, "rad", atLeast(1e-3), atMost(0.5),
+               "a measured joint this far from its set-point for divergence_fault_s latches a fault "
+               "(STATION_FAULT, joint_divergence; cleared by RESET)"),
+        number("divergence_fault_s", seconds(slave.divergence_fault_time), "s", atLeast(0.01), atMost(2),
+               "how long the divergence must last"),
+        integer("breach_fault_count", slave.breach_fault_count, atLeast(1), atMost(kMaxBreachFaultCount),
+                "this many refused-unsafe commands (too fast, outside workspace, tracking error) within "
+                "breach_fault_window_s latch a fault (repeated_breaches; cleared by RESET)"),
+        number("breach_fault_window_s", seconds(slave.breach_fault_window), "s", atLeast(0.1), atMost(600),
+               "the window of breach_fault_count"),
+        numbers("sim_start_deg", 0, "-", "deg", atLeast(-720), atMost(720),
+                "test use, sim and kinematic drivers: the simulated arm's start joints, one per slave joint, within "
+                "its limits (default: the robot file's initial_deg); the set-point starts there too"),
+        integer("sim_jam_joint", slave.sim_jam_joint, atLeast(0), atMost(kin::kMaxJoints),
+                "test use, sim and kinematic drivers: joint q1..qN that freezes (a stuck valve) sim_jam_after_s after "
+                "the arm first moves; 0: none"),
+        number("sim_jam_after_s", slave.sim_jam_after_s, "s", atLeast(0), atMost(3600),
+               "test use: when the sim_jam_joint freezes, in driver time after the arm's first motion"),
         section("realtime", false, "real-time settings of the process")}},
       {f, "slave_station.ik", "the slave IK (docs/ik_slave.md); a scenario's slave_ik overrides these keys", slaveIkKeys()},
       {f, "master_station.realtime", kRealtimeDescription, realtimeKeys()},
@@ -358,7 +383,14 @@ std::vector<ParameterSection> robotSections() {
        {text("name", "", "joint name"),
         requiredNumber("position_min_deg", "deg", atLeast(-720), atMost(720), "lower position limit"),
         requiredNumber("position_max_deg", "deg", atLeast(-720), atMost(720), "upper position limit, above the lower"),
-        requiredNumber("velocity_max_deg_s", "deg/s", atLeast(1e-3), atMost(3600), "velocity limit")}},
+        requiredNumber("velocity_max_deg_s", "deg/s", atLeast(1e-3), atMost(3600), "velocity limit"),
+        [] {
+          Parameter p = number("acceleration_max_deg_s2", 0.0, "deg/s^2", atLeast(1e-3), atMost(36000),
+                               "acceleration limit; the slave station needs it for every joint of its robot (it "
+                               "bounds every set-point's acceleration) and refuses to start without it");
+          p.default_text = "-";
+          return p;
+        }()}},
   };
 }
 

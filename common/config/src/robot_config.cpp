@@ -38,6 +38,7 @@ kin::JointLimits readJointLimits(const ConfigNode& node, std::string& name) {
   r.readDegrees("position_max_deg", limits.position_max);
   if (!(limits.position_min < limits.position_max)) node["position_max_deg"].fail("is not above position_min_deg", "max > min");
   r.readDegrees("velocity_max_deg_s", limits.velocity_max);
+  r.readDegrees("acceleration_max_deg_s2", limits.acceleration_max);  // absent: 0, none declared
   return limits;
 }
 

@@ -55,6 +55,9 @@ ChainModel::ChainModel(std::string name, std::vector<DhRow> rows, std::vector<Jo
       throw std::invalid_argument(where + joint + ": position limits must be finite with min < max");
     if (!std::isfinite(l.velocity_max) || !(l.velocity_max > 0.0))
       throw std::invalid_argument(where + joint + ": velocity limit must be finite and > 0");
+    // 0 means "not declared"; anything else must be a usable limit.
+    if (!std::isfinite(l.acceleration_max) || l.acceleration_max < 0.0)
+      throw std::invalid_argument(where + joint + ": acceleration limit must be finite and > 0 (0: none declared)");
   }
 }
 
@@ -81,6 +84,19 @@ JointVector ChainModel::velocityMax() const {
   JointVector v(joint_count_);
   for (int j = 0; j < joint_count_; ++j) v[j] = limits(j).velocity_max;
   return v;
+}
+
+JointVector ChainModel::accelerationMax() const {
+  JointVector v(joint_count_);
+  for (int j = 0; j < joint_count_; ++j) v[j] = limits(j).acceleration_max;
+  return v;
+}
+
+bool ChainModel::hasAccelerationLimits() const {
+  for (const JointLimits& l : limits_) {
+    if (!(l.acceleration_max > 0.0)) return false;
+  }
+  return true;
 }
 
 }  // namespace teleop::kin

@@ -100,6 +100,9 @@ struct MapperConfig {
   RealtimeSettings realtime;
 };
 
+/// Largest slave_station.breach_fault_count (the controller keeps that many breach times).
+inline constexpr int kMaxBreachFaultCount = 100;
+
 /// slave_station section.
 struct SlaveStationConfig {
   double rate_hz = 100.0;            ///< control and JointState publish rate
@@ -117,6 +120,19 @@ struct SlaveStationConfig {
   double max_tracking_error_m = 0.05;  ///< target farther than this from the set-point EE: hold
   std::array<double, 3> workspace_min_m{0.2, -1.6, -0.8};  ///< target box, slave base frame
   std::array<double, 3> workspace_max_m{2.3, 1.6, 1.6};
+  /// A measured joint farther than this [rad] from its set-point for divergence_fault_time
+  /// latches a fault (a stuck valve, a displaced or sagging arm).
+  double max_joint_divergence_rad = 0.05;
+  std::chrono::nanoseconds divergence_fault_time{250'000'000};
+  /// This many refused-unsafe commands (too fast, outside the workspace, tracking error) within
+  /// breach_fault_window latch a fault.
+  int breach_fault_count = 3;
+  std::chrono::nanoseconds breach_fault_window{10'000'000'000};
+  /// Test use, simulated drivers only: the arm's start joints [rad] (empty: the robot file's
+  /// initial_deg), and a joint (1..N; 0: none) that freezes sim_jam_after_s after the arm first moves.
+  std::vector<double> sim_start_q;
+  int sim_jam_joint = 0;
+  double sim_jam_after_s = 0.0;
   std::string driver = "sim";        ///< sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | hardware later
   double time_constant_s = 0.03;     ///< sim: first-order lag of each joint [s]
   double status_rate_hz = 10.0;

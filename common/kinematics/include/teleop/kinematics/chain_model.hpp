@@ -42,6 +42,10 @@ class ChainModel {
   JointVector positionMin() const;
   JointVector positionMax() const;
   JointVector velocityMax() const;
+  /// Acceleration limits [rad/s^2] (0 for a joint that declares none).
+  JointVector accelerationMax() const;
+  /// True when every joint declares an acceleration limit.
+  bool hasAccelerationLimits() const;
 
  private:
   std::string name_;
