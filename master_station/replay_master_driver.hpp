@@ -3,16 +3,24 @@
 #include <vector>
 
 #include "master_driver.hpp"
+#include "teleop/kinematics/chain_model.hpp"
 
 namespace teleop::master {
 
 /// Plays a recorded joint trajectory: a CSV with header t_ns,seq,q1,...,qN (the format
 /// teleop-launch records), rows in increasing time. Before start() it holds the first row;
 /// after, it plays rows by their time offset from the first one and holds the last at the end.
+/// A replay file is input from outside: it must be a regular file (no symbolic link, FIFO or
+/// device), at most kMaxBytes and kMaxRows; numbers are plain decimals (no hex floats, inf or
+/// nan); t_ns > 0 and increasing; seq >= 0; every joint finite and within the robot's limits.
 class ReplayMasterDriver final : public MasterDriver {
  public:
+  static constexpr std::size_t kMaxBytes = 256u << 20;  ///< 256 MiB
+  static constexpr std::size_t kMaxRows = 4'000'000;    ///< 66 min at 1 kHz
+  static constexpr std::size_t kMaxLineBytes = 64u << 10;
+
   /// Reads and validates the whole file. Throws config::ConfigError naming file and line.
-  ReplayMasterDriver(const std::string& path, int joint_count);
+  ReplayMasterDriver(const std::string& path, const kin::ChainModel& model);
 
   void start(std::int64_t now_ns) override;
   bool read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) override;

@@ -2,6 +2,7 @@
 // bad files naming file and line); SimMasterDriver moves the WAM's EE along a scenario's
 // displacement through the constrained master IK and finishes at the scenario's end.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -9,7 +10,6 @@
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -58,6 +58,22 @@ struct Recording {
   std::vector<kin::JointVector> q;
 };
 
+/// A chain of `joints` revolute joints limited to [-2, 2] rad: the replay driver checks each
+/// row against its model's limits.
+kin::ChainModel chainOf(int joints) {
+  std::vector<kin::DhRow> rows;
+  std::vector<kin::JointLimits> limits;
+  for (int j = 0; j < joints; ++j) {
+    rows.push_back({"j" + std::to_string(j + 1), 0.1, 0.0, 0.0, 0.0, j});
+    kin::JointLimits limit;
+    limit.position_min = -2.0;
+    limit.position_max = 2.0;
+    limit.velocity_max = 1.0;
+    limits.push_back(limit);
+  }
+  return kin::ChainModel("replay_test", rows, limits);
+}
+
 /// A recording as teleop-launch writes one: absolute wall-clock times, irregular spacing.
 Recording makeRecording(int rows, int joints, unsigned seed) {
   std::mt19937 rng(seed);
@@ -100,7 +116,7 @@ TEST(ReplayMasterDriver, HoldsTheFirstRowUntilStarted) {
   const Recording r = makeRecording(50, 7, 1);
   TempFile file("replay.csv");
   file.write(toCsv(r, 7));
-  ReplayMasterDriver driver(file.path(), 7);
+  ReplayMasterDriver driver(file.path(), chainOf(7));
   EXPECT_EQ(driver.rowCount(), 50u);
   kin::JointVector q, qdot;
   for (std::int64_t now : {std::int64_t{0}, r.t_ns.front(), r.t_ns.back() + 1000 * kMs}) {
@@ -115,7 +131,7 @@ TEST(ReplayMasterDriver, PlaysRowsByTheirTimeOffsetAndFinishes) {
   const Recording r = makeRecording(80, 7, 2);
   TempFile file("replay.csv");
   file.write(toCsv(r, 7));
-  ReplayMasterDriver driver(file.path(), 7);
+  ReplayMasterDriver driver(file.path(), chainOf(7));
   // Started at an arbitrary wall-clock time, unrelated to the recording's.
   const std::int64_t start = 42'000 * kMs;
   driver.start(start);
@@ -137,7 +153,7 @@ TEST(ReplayMasterDriver, PlaysRowsByTheirTimeOffsetAndFinishes) {
   }
   EXPECT_TRUE(driver.finished());
   // Exactly at a row's offset that row is played.
-  ReplayMasterDriver again(file.path(), 7);
+  ReplayMasterDriver again(file.path(), chainOf(7));
   again.start(0);
   ASSERT_TRUE(again.read(r.t_ns[10] - r.t_ns[0], q, qdot));
   EXPECT_LT((q - r.q[10]).cwiseAbs().maxCoeff(), 1e-15);
@@ -151,7 +167,7 @@ TEST(ReplayMasterDriver, HoldingTheLastRowReportsZeroVelocity) {
   const Recording r = makeRecording(20, 7, 4);
   TempFile file("replay.csv");
   file.write(toCsv(r, 7));
-  ReplayMasterDriver driver(file.path(), 7);
+  ReplayMasterDriver driver(file.path(), chainOf(7));
   driver.start(0);
   kin::JointVector q, qdot;
   const std::int64_t end = r.t_ns.back() - r.t_ns.front();
@@ -167,7 +183,7 @@ TEST(ReplayMasterDriver, HoldingTheLastRowReportsZeroVelocity) {
 TEST(ReplayMasterDriver, SingleRowIsFinishedOnceStarted) {
   TempFile file("one.csv");
   file.write(header(2) + "1000,1,0.5,-0.25\n");
-  ReplayMasterDriver driver(file.path(), 2);
+  ReplayMasterDriver driver(file.path(), chainOf(2));
   kin::JointVector q, qdot;
   driver.read(0, q, qdot);
   EXPECT_FALSE(driver.finished());
@@ -181,7 +197,7 @@ TEST(ReplayMasterDriver, SingleRowIsFinishedOnceStarted) {
 TEST(ReplayMasterDriver, BlankLinesAreSkipped) {
   TempFile file("blank.csv");
   file.write(header(2) + "1000,1,0.1,0.2\n\n2000,2,0.3,0.4\n\n");
-  EXPECT_EQ(ReplayMasterDriver(file.path(), 2).rowCount(), 2u);
+  EXPECT_EQ(ReplayMasterDriver(file.path(), chainOf(2)).rowCount(), 2u);
 }
 
 struct BadReplay {
@@ -193,21 +209,31 @@ struct BadReplay {
 TEST(ReplayMasterDriver, ReadsColumnsByNameSoARecordingReplaysAsItIs) {
   // master_joint_state.csv of a recording: more columns, in the recorder's order.
   TempFile file("recorded.csv");
-  file.write("t_ns,seq,source_t_ns,q1,q2,qd1,qd2,writer,arrival_mono_ns\n"
-             "1000,1,1000,0.5,-0.25,0,0,01.0f|00.01,5\n"
-             "2000,2,2000,0.6,-0.35,0,0,01.0f|00.01,6\n");
-  ReplayMasterDriver driver(file.path(), 2);
+  file.write(
+      "t_ns,seq,source_t_ns,q1,q2,qd1,qd2,writer,arrival_mono_ns\n"
+      "1000,1,1000,0.5,-0.25,0,0,01.0f|00.01,5\n"
+      "2000,2,2000,0.6,-0.35,0,0,01.0f|00.01,6\n");
+  ReplayMasterDriver driver(file.path(), chainOf(2));
   EXPECT_EQ(driver.rowCount(), 2u);
 }
 
 TEST(ReplayMasterDriver, RejectsBadFilesNamingFileAndLine) {
   const std::string h = header(3);
   const std::vector<BadReplay> cases = {
-      {"joint_count_header", header(2) + "1000,1,0.1,0.2\n", ":1: header 't_ns,seq,q1,q2' has no column 'q3'"},
-      {"other_header", "time,seq,q1,q2,q3\n1000,1,0,0,0\n", ":1: header 'time,seq,q1,q2,q3' has no column 't_ns'"},
+      {"joint_count_header", header(2) + "1000,1,0.1,0.2\n",
+       ":1: header 't_ns,seq,q1,q2' has no column 'q3'"},
+      {"other_header", "time,seq,q1,q2,q3\n1000,1,0,0,0\n",
+       ":1: header 'time,seq,q1,q2,q3' has no column 't_ns'"},
       {"empty", "", ":1: empty file"},
       {"header_only", h, ": no samples"},
-      {"text_in_joint", h + "1000,1,0.1,0.2,0.3\n2000,2,0.1,abc,0.3\n", ":3: '2000,2,0.1,abc,0.3' is not t_ns,seq and 3"},
+      {"text_in_joint", h + "1000,1,0.1,0.2,0.3\n2000,2,0.1,abc,0.3\n",
+       ":3: q2 'abc' is not a finite decimal number"},
+      {"hex_float_joint", h + "1000,1,0x1p-2,0.2,0.3\n", ":2: q1 '0x1p-2' is not a finite decimal number"},
+      {"huge_joint", h + "1000,1,0.1,1e308,0.3\n", ":2: q2 = 1e308 rad is outside the joint's limits"},
+      {"joint_past_limit", h + "1000,1,0.1,0.2,-2.5\n", ":2: q3 = -2.5 rad is outside the joint's limits"},
+      {"negative_seq", h + "1000,-1,0.1,0.2,0.3\n", ":2: seq '-1' is not an integer >= 0"},
+      {"negative_time", h + "-1000,1,0.1,0.2,0.3\n", ":2: t_ns '-1000' is not a positive integer"},
+      {"plus_sign", h + "1000,1,+0.1,0.2,0.3\n", ":2: q1 '+0.1'"},
       {"nan_joint", h + "1000,1,0.1,nan,0.3\n", ":2: "},
       {"inf_joint", h + "1000,1,0.1,0.2,inf\n", ":2: "},
       {"trailing_garbage", h + "1000,1,0.1,0.2,0.3x\n", ":2: "},
@@ -222,17 +248,40 @@ TEST(ReplayMasterDriver, RejectsBadFilesNamingFileAndLine) {
     TempFile file(std::string(c.name) + ".csv");
     file.write(c.text);
     try {
-      ReplayMasterDriver driver(file.path(), 3);
+      ReplayMasterDriver driver(file.path(), chainOf(3));
       ADD_FAILURE() << c.name << ": loaded without error";
     } catch (const config::ConfigError& e) {
       const std::string message = e.what();
-      EXPECT_EQ(message.rfind(file.path(), 0), 0u) << c.name << ": message must start with the path: " << message;
+      EXPECT_EQ(message.rfind(file.path(), 0), 0u)
+          << c.name << ": message must start with the path: " << message;
       EXPECT_NE(message.find(file.path() + c.expected), std::string::npos)
           << c.name << "\n  got: " << message << "\n  expected to contain: " << file.path() + c.expected;
     }
   }
+  // Not a regular file, or a link to one: refused before anything is read (a FIFO or /dev/zero
+  // would block or never end).
+  for (const std::string& special : {std::string("/dev/zero"), std::string("/dev/null")}) {
+    try {
+      ReplayMasterDriver driver(special, chainOf(3));
+      ADD_FAILURE() << special << " loaded";
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  {
+    TempFile target("target.csv");
+    target.write(h + "1000,1,0.1,0.2,0.3\n");
+    const std::string link = target.path() + ".link";
+    std::filesystem::create_symlink(target.path(), link);
+    try {
+      ReplayMasterDriver driver(link, chainOf(3));
+      ADD_FAILURE() << "a symbolic link loaded";
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("symbolic link"), std::string::npos) << e.what();
+    }
+  }
   try {
-    ReplayMasterDriver driver("/nonexistent/replay.csv", 3);
+    ReplayMasterDriver driver("/nonexistent/replay.csv", chainOf(3));
     ADD_FAILURE() << "missing file loaded";
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/replay.csv"), std::string::npos) << e.what();
@@ -249,8 +298,8 @@ kin::Transform wamEe(const kin::JointVector& q) {
 }
 
 ik::MasterIkParams paramsFor(const config::ScenarioConfig& scenario) {
-  return config::applyScenario(scenario,
-                               config::loadMasterIkParams(kSourceDir + "/config/master/wam_constraints.yaml"));
+  return config::applyScenario(
+      scenario, config::loadMasterIkParams(kSourceDir + "/config/master/wam_constraints.yaml"));
 }
 
 /// What a run of the driver did: the largest EE position and orientation errors against
@@ -260,7 +309,7 @@ struct SimRun {
   double max_position_error = 0.0;
   double max_orientation_error = 0.0;
   double final_position_error = 0.0;
-  double max_reference_difference = 0.0;  ///< |q_driver - q_reference|, max over the run [rad]
+  double max_reference_difference = 0.0;     ///< |q_driver - q_reference|, max over the run [rad]
   double max_reported_error_mismatch = 0.0;  ///< | |FK(q) - desired| - IK's position_error | [m]
   long reads_to_finish = -1;
   bool held_after_finish = true;
@@ -298,7 +347,8 @@ SimRun runSim(const config::ScenarioConfig& scenario) {
     kin::Transform desired = start;  // orientation held
     desired.translation() += scenario.displacementAt(t);
     const ik::MasterIkResult result = reference.step(desired, dt, q_reference);
-    run.max_reference_difference = std::max(run.max_reference_difference, (q - q_reference).cwiseAbs().maxCoeff());
+    run.max_reference_difference =
+        std::max(run.max_reference_difference, (q - q_reference).cwiseAbs().maxCoeff());
     const double position_error = (ee.translation() - desired.translation()).norm();
     run.max_reported_error_mismatch =
         std::max(run.max_reported_error_mismatch, std::abs(position_error - result.position_error));
