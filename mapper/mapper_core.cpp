@@ -1,12 +1,14 @@
 #include "mapper_core.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "teleop/kinematics/forward_kinematics.hpp"
 
 namespace teleop::mapper {
 
-MapperCore::MapperCore(const kin::ChainModel& master, const kin::ChainModel& slave, const MapperCoreParams& params)
+MapperCore::MapperCore(const kin::ChainModel& master, const kin::ChainModel& slave,
+                       const MapperCoreParams& params)
     : master_model_(master),
       slave_model_(slave),
       params_(params),
@@ -14,7 +16,11 @@ MapperCore::MapperCore(const kin::ChainModel& master, const kin::ChainModel& sla
       master_data_(master),
       slave_data_(slave),
       velocity_max_(master.velocityMax()),
-      q_master_last_(kin::JointVector::Zero(master.jointCount())) {}
+      q_master_last_(kin::JointVector::Zero(master.jointCount())),
+      jump_capacity_rad_(velocity_max_ * params.master_jump_factor *
+                             std::chrono::duration<double>(params.master_jump_burst).count() +
+                         kin::JointVector::Constant(master.jointCount(), kJumpSlackRad)),
+      jump_budget_rad_(jump_capacity_rad_) {}
 
 void MapperCore::engage() {
   if (estopped_) return;  // an e-stop is cleared only by RESET
@@ -81,28 +87,36 @@ void MapperCore::tryAnchor(double time_s, std::int64_t now_mono_ns) {
   if (!continue_targets && !slaveFresh(now_mono_ns)) return;  // wait for a live slave's pose
   const kin::Transform slave_anchor = continue_targets ? mapper_.lastTarget() : slave_data_.base_T_ee();
   mapping::MappingOutput output;
-  if (mapper_.engage(master_data_.base_T_ee(), slave_anchor, time_s, output) == mapping::MappingStatus::kEngaged) {
+  if (mapper_.engage(master_data_.base_T_ee(), slave_anchor, time_s, output) ==
+      mapping::MappingStatus::kEngaged) {
     anchor_pending_ = false;
     ++anchors_;
   }
 }
 
-MasterOutcome MapperCore::onMasterSample(const kin::JointVector& q_master, std::int64_t publish_wall_ns,
-                                         double time_s, std::int64_t now_mono_ns, bool new_writer,
+MasterOutcome MapperCore::onMasterSample(const kin::JointVector& q_master, double time_s,
+                                         std::int64_t now_mono_ns, bool new_writer,
                                          mapping::MappingOutput& output) {
   const bool fresh_start = !have_master_ || master_timed_out_ || new_writer;
-  if (!fresh_start) {
-    // The master's own velocity limits bound what a real arm can do between two samples.
-    const double dt_s = std::max(0.0, static_cast<double>(publish_wall_ns - master_publish_last_ns_) * 1e-9);
+  if (fresh_start) {
+    jump_budget_rad_ = jump_capacity_rad_;
+  } else {
+    // The master's own velocity limits bound what a real arm can do, over the time the samples
+    // took to arrive (monotonic): a travel budget per joint, refilled with that time.
+    const double elapsed_s = std::max(0.0, static_cast<double>(now_mono_ns - jump_budget_mono_ns_) * 1e-9);
+    jump_budget_rad_ = (jump_budget_rad_ + velocity_max_ * (params_.master_jump_factor * elapsed_s))
+                           .cwiseMin(jump_capacity_rad_);
+    jump_budget_mono_ns_ = now_mono_ns;
     for (Eigen::Index j = 0; j < q_master.size(); ++j) {
-      const double allowed = velocity_max_[j] * dt_s * params_.master_jump_factor + kJumpSlackRad;
-      if (!(std::abs(q_master[j] - q_master_last_[j]) <= allowed)) {
+      if (!(std::abs(q_master[j] - q_master_last_[j]) <= jump_budget_rad_[j])) {
         ++rejected_jumps_;
         jump_pending_ = true;
         return MasterOutcome::kRejectedJump;
       }
     }
+    jump_budget_rad_ -= (q_master - q_master_last_).cwiseAbs();
   }
+  jump_budget_mono_ns_ = now_mono_ns;
   if ((fresh_start || jump_pending_) && have_master_ && engage_in_force_ && !anchor_pending_) {
     // The master may have moved meanwhile: re-anchor it, and continue from the last target (if
     // the slave timed out too, its holding status re-anchors at its pose instead).
@@ -112,7 +126,6 @@ MasterOutcome MapperCore::onMasterSample(const kin::JointVector& q_master, std::
   jump_pending_ = false;
   have_master_ = true;
   q_master_last_ = q_master;
-  master_publish_last_ns_ = publish_wall_ns;
   master_arrival_last_mono_ns_ = now_mono_ns;
   kin::forwardKinematics(master_model_, q_master, master_data_);  // eq 4.1: master FK
 
@@ -120,11 +133,13 @@ MasterOutcome MapperCore::onMasterSample(const kin::JointVector& q_master, std::
     tryAnchor(time_s, now_mono_ns);
     output.slave_base_T_target = mapper_.lastTarget();
     output.twist_slave_base.setZero();
-    output.status = mapper_.engaged() ? mapping::MappingStatus::kEngaged : mapping::MappingStatus::kDisengaged;
+    output.status =
+        mapper_.engaged() ? mapping::MappingStatus::kEngaged : mapping::MappingStatus::kDisengaged;
   } else {
     mapper_.update(master_data_.base_T_ee(), time_s, output);  // eqs 4.2-4.3
   }
-  if (output.status == mapping::MappingStatus::kEngaged || output.status == mapping::MappingStatus::kDisengaged) {
+  if (output.status == mapping::MappingStatus::kEngaged ||
+      output.status == mapping::MappingStatus::kDisengaged) {
     return MasterOutcome::kCommand;
   }
   return MasterOutcome::kNoCommand;

@@ -10,18 +10,21 @@ namespace teleop::mapper {
 
 /// The mapper's rules, in its own units.
 struct MapperCoreParams {
-  mapping::MappingParams mapping;                      ///< scale C and indexing (eq 4.3)
-  std::chrono::nanoseconds master_timeout{250'000'000};  ///< no master sample: stop commanding
+  mapping::MappingParams mapping;                             ///< scale C and indexing (eq 4.3)
+  std::chrono::nanoseconds master_timeout{250'000'000};       ///< no master sample: stop commanding
   std::chrono::nanoseconds slave_state_max_age{100'000'000};  ///< anchor only on a slave state this fresh
-  /// A master sample may move joint j by at most velocity_max_j * dt * factor + kJumpSlackRad.
+  /// Master joint j may travel at most velocity_max_j * factor per second of arrival time
+  /// (monotonic), plus one burst: samples that arrive bunched after a network stall.
   double master_jump_factor = 1.5;
+  /// ASSUMPTION: five 10 ms master periods arrive together after a stall.
+  std::chrono::nanoseconds master_jump_burst{50'000'000};
 };
 
 /// What the core did with a master sample.
 enum class MasterOutcome {
-  kCommand,      ///< publish `output` (engaged, or a disengaged hold)
-  kNoCommand,    ///< accepted; nothing to publish (waiting to anchor)
-  kRejectedJump, ///< a joint moved faster than the master's velocity limits allow: ignored
+  kCommand,       ///< publish `output` (engaged, or a disengaged hold)
+  kNoCommand,     ///< accepted; nothing to publish (waiting to anchor)
+  kRejectedJump,  ///< a joint moved faster than the master's velocity limits allow: ignored
 };
 
 /// The mapper station's decisions, free of DDS and configuration types (CSPM, eqs 4.1-4.3 with
@@ -32,8 +35,12 @@ enum class MasterOutcome {
 ///   within slave_state_max_age), so a dead slave's last pose is never an anchor.
 /// - It re-anchors (never jumps the target) when the slave reports holding, after a master
 ///   timeout, when the master writer changes, and on a scale change.
-/// - It rejects master samples whose joints moved faster than the master's velocity limits; the
-///   next accepted sample after a rejected jump, a master timeout or a writer change re-anchors.
+/// - It rejects master samples whose joints moved faster than the master's velocity limits, judged
+///   over the samples' arrival (monotonic) times, never over the master's own stamps (a master
+///   with a skewed clock cannot widen it): each joint has a travel budget refilled at
+///   velocity_max * master_jump_factor and holding at most one burst (master_jump_burst) plus
+///   kJumpSlackRad. The next accepted sample after a rejected jump, a master timeout or a
+///   writer change re-anchors.
 /// Times are the caller's monotonic clock [ns] except sample times (wall clock of the master).
 /// All per-sample calls are real-time safe.
 class MapperCore {
@@ -53,11 +60,11 @@ class MapperCore {
   bool setScale(double translation, double rotation);
 
   // --- the streams (already judged by their StreamGuard)
-  /// A master joint sample published at publish_wall_ns [ns], arrived at now_mono_ns;
-  /// `new_writer` when the master stream changed writer. `time_s` is the sample's time for the
-  /// twist (its source time on the mapper's time origin). Fills `output` for kCommand.
-  MasterOutcome onMasterSample(const kin::JointVector& q_master, std::int64_t publish_wall_ns, double time_s,
-                               std::int64_t now_mono_ns, bool new_writer, mapping::MappingOutput& output);
+  /// A master joint sample that arrived at now_mono_ns; `new_writer` when the master stream
+  /// changed writer. `time_s` is the sample's time for the twist (its source time on the
+  /// mapper's time origin). Fills `output` for kCommand.
+  MasterOutcome onMasterSample(const kin::JointVector& q_master, double time_s, std::int64_t now_mono_ns,
+                               bool new_writer, mapping::MappingOutput& output);
   /// A slave joint sample that arrived at now_mono_ns.
   void onSlaveSample(const kin::JointVector& q_slave, std::int64_t now_mono_ns);
   /// The slave's own Status says it holds (waits for commands that start at its EE).
@@ -94,8 +101,10 @@ class MapperCore {
   kin::ChainData slave_data_;
   kin::JointVector velocity_max_;
   kin::JointVector q_master_last_;
+  kin::JointVector jump_capacity_rad_;  ///< velocity_max * factor * burst + slack
+  kin::JointVector jump_budget_rad_;    ///< travel each joint may still make now
+  std::int64_t jump_budget_mono_ns_ = 0;
   bool have_master_ = false;
-  std::int64_t master_publish_last_ns_ = 0;
   std::int64_t master_arrival_last_mono_ns_ = 0;
   bool master_timed_out_ = false;
   bool jump_pending_ = false;  ///< samples were rejected since the last accepted one

@@ -147,9 +147,8 @@ void MapperNode::handleMasterJointState(std::int64_t now_wall_ns) {
     if (!station::isAccepted(verdict)) continue;
     const double time_s = config::secondsBetween(time_origin_ns_, master_msg_.source_time_ns());
     mapping::MappingOutput output;
-    const MasterOutcome outcome =
-        core_.onMasterSample(q_master_, master_msg_.publish_time_ns(), time_s, master_origin_.arrival_mono_ns,
-                             verdict == station::SampleVerdict::kNewWriter, output);
+    const MasterOutcome outcome = core_.onMasterSample(q_master_, time_s, master_origin_.arrival_mono_ns,
+                                                       verdict == station::SampleVerdict::kNewWriter, output);
     if (outcome == MasterOutcome::kCommand) publishCommand(output, master_msg_.source_time_ns(), now_wall_ns);
   }
 }

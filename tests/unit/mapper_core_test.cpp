@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "allocation_counter.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
@@ -39,7 +41,7 @@ struct Fixture {
     time_s += 0.01;
     if (slave_alive) core.onSlaveSample(test::titan().initial_q, mono_ns);
     core.tick(mono_ns);
-    return core.onMasterSample(q_master, wall_ns, time_s, mono_ns, new_writer, output);
+    return core.onMasterSample(q_master, time_s, mono_ns, new_writer, output);
   }
   /// Moves master joint 0 by `delta` rad (a slow, allowed motion when small).
   void moveMaster(double delta) { q_master[0] += delta; }
@@ -152,6 +154,63 @@ TEST(MapperCore, MasterJumpBeyondItsVelocityLimitsIsRejected) {
   EXPECT_LT((f.output.slave_base_T_target.translation() - target.translation()).norm(), 1e-9);
 }
 
+// The review's case: the jump check divided by the master's own wall-clock stamps, so a master
+// with a skewed clock widened it about 30x. Now only arrival (monotonic) time counts: a master
+// that tries 3x its velocity limit gets no more than the limit times the factor over any window,
+// plus one burst, whatever it stamps.
+TEST(MapperCore, MasterTravelIsBoundedOverArrivalTimeWhateverItsStamps) {
+  Fixture f;
+  f.core.engage();
+  f.cycle();
+  const double v0 = test::wam().model.velocityMax()[0];
+  const double bound_per_s = v0 * f.params.master_jump_factor;
+  const double burst = bound_per_s * std::chrono::duration<double>(f.params.master_jump_burst).count() +
+                       MapperCore::kJumpSlackRad;
+  std::vector<double> accepted_at_s{0.0};
+  std::vector<double> position{f.q_master[0]};
+  double last_accepted = f.q_master[0];
+  for (int i = 1; i <= 100; ++i) {  // 1 s of samples, 10 ms apart
+    f.q_master[0] = last_accepted + 3.0 * v0 * 0.01;
+    f.wall_ns += 290 * kMs;  // its clock runs 30x fast: its stamps would allow 30x the travel
+    if (f.cycle() == MasterOutcome::kRejectedJump) {
+      f.q_master[0] = last_accepted;
+      continue;
+    }
+    last_accepted = f.q_master[0];
+    accepted_at_s.push_back(i * 0.01);
+    position.push_back(last_accepted);
+  }
+  ASSERT_GT(position.size(), 10u);
+  for (std::size_t a = 0; a < position.size(); ++a) {
+    for (std::size_t b = a + 1; b < position.size(); ++b) {
+      const double window = accepted_at_s[b] - accepted_at_s[a];
+      EXPECT_LE(std::abs(position[b] - position[a]), bound_per_s * window + burst + 1e-12)
+          << "over " << window << " s";
+    }
+  }
+}
+
+TEST(MapperCore, SamplesArrivingBunchedAfterAStallAreAccepted) {
+  Fixture f;
+  f.core.engage();
+  f.cycle();
+  const double v0 = test::wam().model.velocityMax()[0];
+  for (int i = 0; i < 10; ++i) {
+    f.moveMaster(0.3 * v0 * 0.01);
+    ASSERT_EQ(f.cycle(), MasterOutcome::kCommand);
+  }
+  // Five samples of 10 ms each, at 30 % of the limit, arrive within 0.4 ms after a stall.
+  f.mono_ns += 40 * kMs;
+  for (int i = 0; i < 5; ++i) {
+    f.moveMaster(0.3 * v0 * 0.01);
+    f.time_s += 0.01;
+    EXPECT_EQ(f.core.onMasterSample(f.q_master, f.time_s, f.mono_ns + i * kMs / 10, false, f.output),
+              MasterOutcome::kCommand)
+        << "bunched sample " << i;
+  }
+  EXPECT_EQ(f.core.rejectedJumps(), 0u);
+}
+
 TEST(MapperCore, ANewMasterWriterIsAReanchorNotAJump) {
   Fixture f;
   f.core.engage();
@@ -186,8 +245,9 @@ TEST(MapperCore, ScaleHasOneRangeAndChangesWithoutAJump) {
   Fixture f;
   f.core.engage();
   f.cycle();
-  for (const double bad : {1e9, 1e300, 0.0, -1.0, mapping::kScaleMax * 1.01, mapping::kScaleMin * 0.99,
-                           std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+  for (const double bad :
+       {1e9, 1e300, 0.0, -1.0, mapping::kScaleMax * 1.01, mapping::kScaleMin * 0.99,
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     EXPECT_FALSE(f.core.setScale(bad, 1.0)) << bad;
     EXPECT_FALSE(f.core.setScale(1.0, bad)) << bad;
   }
