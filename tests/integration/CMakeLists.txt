@@ -59,3 +59,15 @@ teleop_chapter6_test(obstacle_plus_z ObstaclePlusZ 153)
 teleop_chapter6_test(jvlc_plus_z JvlcPlusZ 154)
 teleop_chapter6_test(jvlc_plus_x_ch6 JvlcPlusX 155)
 teleop_chapter6_test(titan_kinematic TitanKinematic 156)
+
+# Operator commands against the running system (tests/integration/test_operator_safety.py): an
+# e-stop confirmed by every station, latches no history or clock can clear.
+function(teleop_operator_test name test_class domain_id)
+  add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_operator_safety.py -v ${test_class})
+  set_tests_properties(integration_${name} PROPERTIES
+    LABELS integration RUN_SERIAL TRUE TIMEOUT 150 SKIP_RETURN_CODE 77
+    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
+endfunction()
+teleop_operator_test(estop_confirmed EstopConfirmed 160)
+teleop_operator_test(estop_history_mapper_restart EstopHistoryMapperRestart 161)
+teleop_operator_test(estop_clock_ahead_slave_restart EstopClockAheadSlaveRestart 162)

@@ -1,0 +1,186 @@
+"""Operator commands against the running system (teleop-launch, the secured local deployment):
+an e-stop is confirmed by every station or named as not, and no older command clears it, whatever
+the console's history replays into a restarted station and whatever a console's clock says.
+
+Each class is one run; the test methods judge its recording (status.csv, slave_joint_state.csv),
+the station logs, and the run: commands' logs and exit codes (run.json).
+"""
+import json
+import os
+import sys
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import launch_harness as lh  # noqa: E402
+
+# The console as an operator runs it, on the run's domain and deployment (teleop-launch's run:
+# environment). Fresh process each time: a new participant, so a security handshake each time.
+TELEOPCTL = '"$TELEOP_BIN_DIR/teleopctl" --config "$TELEOP_LAUNCH_CONFIG" --domain-id "$TELEOP_LAUNCH_DOMAIN_ID"'
+# A stopped slave holds still: its joints move by less than this after the e-stop took effect
+# (the sim arm settles within its 30 ms lag and its last set-point's step).
+STILL_RAD = 1e-3
+
+
+class OperatorCase(unittest.TestCase):
+    NAME = None
+    EVENTS = ()
+    SCENARIO = "config/scenarios/demo.yaml"
+    STOPPED = ()
+
+    @classmethod
+    def setUpClass(cls):
+        if cls.NAME is None:
+            raise unittest.SkipTest("base class")
+        os.environ.setdefault("TELEOP_BIN_DIR", lh.env_path("TELEOP_BIN_DIR"))
+        cls.run_ = lh.LaunchRun(cls.NAME, cls.SCENARIO, lh.test_domain_id(), events=cls.EVENTS).run()
+
+    def info(self):
+        return self.run_.describe()
+
+    def event(self, text):
+        for event in self.run_.run_json()["events"]:
+            if event["event"] == text:
+                return event
+        self.fail(f"event {text!r} not in run.json\n{self.info()}")
+
+    def run_log(self, text):
+        with open(self.run_.path(self.event(text)["log"]), errors="replace") as f:
+            return f.read()
+
+    def run_exit_code(self, text):
+        return self.run_.run_json()["exit_codes"].get(self.event(text)["log"][:-len(".log")])
+
+    def states(self, station, after_ns=None, before_ns=None):
+        status = self.run_.status()
+        rows = sorted((t, st) for t, n, st in zip(status["t_ns"], status["station"], status["state"])
+                      if n == station and (after_ns is None or t >= after_ns) and (before_ns is None or t < before_ns))
+        return [st for _, st in rows]
+
+    def test_run_completed(self):
+        self.assertFalse(self.run_.timed_out, self.info())
+        self.assertEqual(self.run_.run_json()["result"], "ok", self.info())
+
+    def test_no_processes_left(self):
+        self.assertEqual(self.run_.leftover, [], "processes of this run still alive after the launcher ended")
+
+    def tearDown(self):
+        if self.STOPPED:
+            self.run_.remove_files_of(self.STOPPED)
+
+    def slave_motion_after(self, t_ns):
+        """Largest change of any slave joint between samples recorded after t_ns [rad]."""
+        joints = self.run_.table("slave_joint_state.csv", {"t_ns": lh.INT, "seq": lh.INT}, extra="q", min_extra=6)
+        order = np.argsort(joints["t_ns"], kind="stable")
+        t = joints["t_ns"][order]
+        q = joints.stack([f"q{i}" for i in range(1, 7)])[order]
+        after = q[t >= t_ns]
+        if len(after) < 2:
+            return 0.0, len(after)
+        return float(np.max(np.abs(after - after[0]))), len(after)
+
+
+class EstopConfirmed(OperatorCase):
+    """teleopctl estop (a fresh console on the secured system) returns 0 only when every station
+    reports ESTOPPED; with the slave killed it names the slave and exits 1 (the review's "sent
+    estop to all" while a station stayed idle)."""
+
+    NAME = "estop_confirmed"
+    EVENTS = ("2=run:" + TELEOPCTL + " estop --json",
+              "4=run:" + TELEOPCTL + " reset --json",
+              "6=kill:slave",
+              "6.5=run:" + TELEOPCTL + " estop --timeout 2 --json")
+    STOPPED = ("slave",)
+
+    def outcome(self, text):
+        lines = [line for line in self.run_log(text).splitlines() if line.startswith("{")]
+        self.assertTrue(lines, f"{text}: no JSON outcome in its log:\n{self.run_log(text)}")
+        return json.loads(lines[-1])
+
+    def test_estop_confirmed_by_every_station(self):
+        text = self.EVENTS[0]
+        outcome = self.outcome(text)
+        self.assertEqual(self.run_exit_code(text), 0, self.run_log(text))
+        self.assertTrue(outcome["confirmed"], outcome)
+        self.assertEqual(sorted(s["station"] for s in outcome["stations"] if s["state"] == "confirmed"),
+                         ["mapper", "master", "slave"], outcome)
+        # What it confirmed is what the recorder saw: each station reported estopped before the
+        # console exited.
+        end_ns = self.event(self.EVENTS[1])["wall_ns"]
+        for station in ("master", "mapper", "slave"):
+            self.assertIn("estopped", self.states(station, self.event(text)["wall_ns"], end_ns), station)
+
+    def test_reset_confirmed(self):
+        outcome = self.outcome(self.EVENTS[1])
+        self.assertEqual(self.run_exit_code(self.EVENTS[1]), 0, self.run_log(self.EVENTS[1]))
+        self.assertTrue(outcome["confirmed"], outcome)
+
+    def test_estop_with_a_dead_slave_names_it_and_fails(self):
+        text = self.EVENTS[3]
+        outcome = self.outcome(text)
+        self.assertEqual(self.run_exit_code(text), 1, self.run_log(text))
+        self.assertFalse(outcome["confirmed"], outcome)
+        by_station = {s["station"]: s["state"] for s in outcome["stations"]}
+        self.assertEqual(by_station, {"master": "confirmed", "mapper": "confirmed", "slave": "not_confirmed"}, outcome)
+
+
+class EstopHistoryMapperRestart(OperatorCase):
+    """The review's run: the launcher's console writes RESET and ENGAGE, teleopctl an ESTOP, then
+    the mapper is killed and started again. Its state file says e-stopped; the launcher's RESET in
+    the console's history is older than the e-stop: the mapper must stay e-stopped and never
+    engage, and the slave never move again."""
+
+    NAME = "estop_history_mapper_restart"
+    EVENTS = ("1=reset", "1.5=engage", "3=run:" + TELEOPCTL + " estop", "4=kill:mapper", "5=start:mapper")
+    STOPPED = ("mapper",)
+
+    def test_restarted_mapper_stays_estopped(self):
+        start_ns = self.event("5=start:mapper")["wall_ns"]
+        states = self.states("mapper", after_ns=start_ns)
+        self.assertTrue(states, f"no mapper status after its restart\n{self.info()}")
+        self.assertNotIn("engaged", states, f"the restarted mapper engaged: {sorted(set(states))}")
+        self.assertNotIn("idle", states, f"the restarted mapper's e-stop was cleared: {sorted(set(states))}")
+        second_life = self.run_.log("mapper").split("e-stop latched before this start")
+        self.assertGreaterEqual(len(second_life), 2, "the restarted mapper did not start latched")
+        self.assertNotIn("engaged, anchored", second_life[-1])
+
+    def test_slave_never_moves_after_the_estop(self):
+        self.assertEqual(self.run_exit_code(self.EVENTS[2]), 0, self.run_log(self.EVENTS[2]))
+        # The e-stop is confirmed when the console exits; from then on the slave holds.
+        motion, samples = self.slave_motion_after(self.event("4=kill:mapper")["wall_ns"])
+        self.assertGreater(samples, 50, self.info())
+        self.assertLess(motion, STILL_RAD, f"the slave moved {motion:.4f} rad after the e-stop")
+
+
+class EstopClockAheadSlaveRestart(OperatorCase):
+    """A console whose clock runs 10 s ahead (libfaketime) writes a RESET and stays up, so the
+    RESET stays in its history; an e-stop follows; the slave is killed and started again. The
+    restarted slave must not take the future-dated RESET (newer than its start, by the console's
+    clock) as clearing the e-stop its state file holds."""
+
+    NAME = "estop_clock_ahead_slave_restart"
+    EVENTS = ("1=run:(echo reset; sleep 12) | faketime -f +10s " + TELEOPCTL + " watch --period 0 --timeout 1",
+              "2.5=estop", "4=kill:slave", "5=start:slave")
+    STOPPED = ("slave",)
+
+    def setUp(self):
+        if not os.path.exists("/usr/bin/faketime"):
+            self.skipTest("faketime (Debian package faketime) is not installed")
+
+    def test_restarted_slave_stays_estopped(self):
+        start_ns = self.event("5=start:slave")["wall_ns"]
+        states = self.states("slave", after_ns=start_ns)
+        if not states:
+            self.skipTest("the restarted slave was never heard by the recorder")
+        self.assertNotIn("idle", states, f"the future-dated RESET cleared the restarted slave's e-stop: {sorted(set(states))}")
+        self.assertNotIn("engaged", states)
+
+    def test_the_future_dated_reset_was_refused(self):
+        log = self.run_log(self.EVENTS[0])
+        self.assertIn("REFUSED", log, log)
+        self.assertIn("stamped in the future", log, log)
+
+
+if __name__ == "__main__":
+    lh.unittest_main()
