@@ -12,8 +12,11 @@ import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+HERE = os.path.dirname(os.path.realpath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "hostile"))
 import launch_harness as lh  # noqa: E402
+import hostile_judge  # noqa: E402
 
 # The console as an operator runs it, on the run's domain and deployment (teleop-launch's run:
 # environment). Fresh process each time: a new participant, so a security handshake each time.
@@ -71,10 +74,9 @@ class OperatorCase(unittest.TestCase):
 
     def slave_motion_after(self, t_ns):
         """Largest change of any slave joint between samples recorded after t_ns [rad]."""
-        joints = self.run_.table("slave_joint_state.csv", {"t_ns": lh.INT, "seq": lh.INT}, extra="q", min_extra=6)
-        order = np.argsort(joints["t_ns"], kind="stable")
-        t = joints["t_ns"][order]
-        q = joints.stack([f"q{i}" for i in range(1, 7)])[order]
+        t_ns, _, q_all = hostile_judge.slave_joints(self.run_)
+        order = np.argsort(t_ns, kind="stable")
+        t, q = t_ns[order], q_all[order]
         after = q[t >= t_ns]
         if len(after) < 2:
             return 0.0, len(after)
