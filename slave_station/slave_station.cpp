@@ -139,14 +139,19 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
 
 SlaveStation::~SlaveStation() { reception_.stop(); }
 
-void SlaveStation::onCommand(const msg::OperatorCommand& command) {
+station::CommandReply SlaveStation::onCommand(const msg::OperatorCommand& command) {
   switch (command.kind()) {
-    case msg::OPERATOR_ENGAGE: controller_.engage(q_measured_); break;
+    case msg::OPERATOR_ENGAGE:
+      // A fault is latched: the operator must look and RESET before anything moves again.
+      if (controller_.state() == SlaveState::kFaulted) return {msg::COMMAND_REFUSED, "faulted: RESET first"};
+      controller_.engage(q_measured_);
+      break;
     case msg::OPERATOR_DISENGAGE: controller_.disengage(); break;
     case msg::OPERATOR_RESET:
     case msg::OPERATOR_ESTOP: break;  // OperatorChannel calls onReset / onEstop
     case msg::OPERATOR_SET_SCALE: break;  // scaling is the mapper's
   }
+  return {};
 }
 
 bool SlaveStation::handleCartesianCommands(std::int64_t now_wall_ns) {
@@ -223,7 +228,7 @@ std::string SlaveStation::reasonDetail() const {
   std::string detail = reasonText();
   if (controller_.state() == SlaveState::kFaulted && controller_.faultReason() == FaultReason::kJointDivergence) {
     const int joint = controller_.faultJoint();
-    detail += fmt::format(": {} {:.3f} rad from its set-point for {} s", robot_.joint_names[static_cast<std::size_t>(joint)],
+    detail += fmt::format(": {} {:.3f} rad from set-point for {} s", robot_.joint_names[static_cast<std::size_t>(joint)],
                           controller_.faultDivergence(), config::toSeconds(config_.divergence_fault_time));
   }
   return detail;

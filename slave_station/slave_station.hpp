@@ -41,7 +41,7 @@ class SlaveStation {
   void onEstop() { controller_.estop(); }
   bool estopped() const { return controller_.state() == SlaveState::kEstopped; }
   void onReset() { controller_.reset(q_measured_); }
-  void onCommand(const msg::OperatorCommand& command);
+  station::CommandReply onCommand(const msg::OperatorCommand& command);
   /// Takes every command waiting; each is judged and counted, the newest accepted one wins.
   /// True if one was accepted by the stream guard.
   bool handleCartesianCommands(std::int64_t now_wall_ns);

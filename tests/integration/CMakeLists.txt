@@ -71,3 +71,14 @@ endfunction()
 teleop_operator_test(estop_confirmed EstopConfirmed 160)
 teleop_operator_test(estop_history_mapper_restart EstopHistoryMapperRestart 161)
 teleop_operator_test(estop_clock_ahead_slave_restart EstopClockAheadSlaveRestart 162)
+
+# The slave follows the arm that is there (tests/integration/test_slave_safety.py): a sim arm
+# started displaced is never moved without command; a jammed joint faults the station until RESET.
+function(teleop_slave_safety_test name test_class domain_id)
+  add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_slave_safety.py -v ${test_class})
+  set_tests_properties(integration_${name} PROPERTIES
+    LABELS integration RUN_SERIAL TRUE TIMEOUT 150 SKIP_RETURN_CODE 77
+    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
+endfunction()
+teleop_slave_safety_test(slave_safety_displaced DisplacedStart 180)
+teleop_slave_safety_test(slave_safety_jammed JammedJoint 181)

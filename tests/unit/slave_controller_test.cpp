@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -890,6 +891,8 @@ TEST(SlaveController, ChapterSixSpeedsBarelyNoticeTheAccelerationLimits) {
     f.cycle();
     worst_m = std::max(worst_m, positionError(f.controller.setpointPose(), f.controller.target()));
   }
+  std::printf("note: set-point EE at most %.2f mm from the target; %llu acceleration-limited cycles of 400\n",
+              worst_m * 1e3, static_cast<unsigned long long>(f.controller.accelerationLimitedCycles()));
   EXPECT_LT(worst_m, 0.002);
   EXPECT_LT(f.controller.accelerationLimitedCycles(), 40u);
 }
@@ -1022,6 +1025,8 @@ TEST(SlaveController, HoldAndResumeDoNotRefillTheEeTravelBudget) {
     ASSERT_NE(f.controller.state(), SlaveState::kFaulted);
     EXPECT_LE(worstTravelExcess(followed, c), 1e-9);
     const double travelled_m = (followed.back().second - followed.front().second).norm();
+    std::printf("note: resume-and-run moved the target %.3f m in 1 s (bound %.3f m)\n", travelled_m,
+                0.25 + burst_m);
     EXPECT_GT(travelled_m, 0.15) << "it did move: the budget is what held it";
     EXPECT_LE(travelled_m, 0.25 * 1.0 + burst_m + 1e-9);
     EXPECT_GT(f.controller.unsafeCommands(), 3u);
