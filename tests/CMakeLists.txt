@@ -59,3 +59,8 @@ set_tests_properties(report_percentile PROPERTIES LABELS report)
 
 # Network-namespace tests (root only; skipped otherwise): tests/netns/CMakeLists.txt.
 add_subdirectory(netns)
+# teleopctl as an operator runs it, no station running: help, usage errors, unconfirmed commands
+# name the stations, the deployment found without --config.
+add_test(NAME teleopctl_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleopctl_cli_test.sh $<TARGET_FILE:teleopctl>
+                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/teleopctl_cli)
+set_tests_properties(teleopctl_cli PROPERTIES TIMEOUT 120 ENVIRONMENT "TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")

@@ -108,6 +108,9 @@ def parse_args(argv):
     parser.add_argument("--restart-mapper-at", type=non_negative, metavar="S",
                         help="start it again S seconds after the engage (needs --kill-mapper-at)")
     parser.add_argument("--domain-id", type=non_negative_int, metavar="N", help="DDS domain id (default: the deployment's)")
+    parser.add_argument("--at", action="append", default=[], metavar="T=ACTION",
+                        help="passed to teleop-launch (repeatable), e.g. '2=estop' or '1=run:COMMAND'; a run: "
+                             "command runs on the console host")
     parser.add_argument("--discovery", choices=tuple(PROFILES), default="multicast",
                         help="Fast DDS profile file config/dds/udp_multicast.xml, unicast_peers.xml or "
                              "discovery_server_client.xml (server: runs 'fastdds discovery' on the console host)")
@@ -403,6 +406,8 @@ def run(args, bed):
         launch += ["--at", f"{args.kill_mapper_at}=kill:mapper"]
     if args.restart_mapper_at is not None:
         launch += ["--at", f"{args.restart_mapper_at}=start:mapper"]
+    for event in args.at:
+        launch += ["--at", event]
 
     info = {
         "placement": args.placement, "discovery": args.discovery, "profiles_file": profiles, "deployment": base,
