@@ -30,20 +30,6 @@ using teleop::station::CommandTracker;
 using teleop::station::OperatorConsole;
 using Clock = std::chrono::steady_clock;
 
-const char* resultName(teleop::msg::CommandResult result) {
-  switch (result) {
-    case teleop::msg::COMMAND_NONE:
-      return "none";
-    case teleop::msg::COMMAND_APPLIED:
-      return "applied";
-    case teleop::msg::COMMAND_NO_EFFECT:
-      return "no_effect";
-    case teleop::msg::COMMAND_REFUSED:
-      return "refused";
-  }
-  return "unknown";
-}
-
 nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
   return {{"station", s.station_name().to_string()},
           {"state", teleop::station::toString(s.state())},
@@ -66,7 +52,7 @@ nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
            {{"writer", teleop::transport::toString(s.command_writer())},
             {"sequence", s.command_sequence()},
             {"publish_time_ns", s.command_publish_time_ns()},
-            {"result", resultName(s.command_result())},
+            {"result", teleop::station::toString(s.command_result())},
             {"note", s.command_note().to_string()}}},
           {"commands_refused", s.command_refused_count()},
           {"message", s.message().to_string()}};

@@ -104,6 +104,16 @@ const char* toString(msg::StationState state) {
   return "unknown";
 }
 
+const char* toString(msg::CommandResult result) {
+  switch (result) {
+    case msg::COMMAND_NONE: return "none";
+    case msg::COMMAND_APPLIED: return "applied";
+    case msg::COMMAND_NO_EFFECT: return "no_effect";
+    case msg::COMMAND_REFUSED: return "refused";
+  }
+  return "unknown";
+}
+
 const char* toString(msg::SolverStatus status) {
   switch (status) {
     case msg::SOLVER_NONE:

@@ -92,8 +92,10 @@ class OperatorConsole {
   std::deque<Issued> issued_;  ///< every command issue() wrote, by id
 };
 
-/// "idle", "engaged", ... for a station state; "converged", ... for a solver status.
+/// "idle", "engaged", ... for a station state; "converged", ... for a solver status; "applied",
+/// ... for a command result.
 const char* toString(msg::StationState state);
 const char* toString(msg::SolverStatus status);
+const char* toString(msg::CommandResult result);
 
 }  // namespace teleop::station
