@@ -1,12 +1,16 @@
 #include "attacks.hpp"
 
+#include <signal.h>
+
+#include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
 #include <thread>
-
-#include <Eigen/Geometry>
 
 #include "teleop/config/duration.hpp"
 #include "teleop/transport/topics.hpp"
@@ -46,8 +50,8 @@ dds::DataWriter* readyWriter(HostileParticipant& p, const char* suffix, const ch
                              const AttackOptions& o) {
   dds::DataWriter* writer = p.createWriter(suffix, profile);
   if (!p.waitForReaders(writer, readers, o.wait_readers_s)) {
-    report("warning", "\"message\": \"fewer than " + std::to_string(readers) + " readers matched on " + suffix +
-                          " after " + std::to_string(o.wait_readers_s) + " s; attacking anyway\"");
+    report("warning", "\"message\": \"fewer than " + std::to_string(readers) + " readers matched on " +
+                          suffix + " after " + std::to_string(o.wait_readers_s) + " s; attacking anyway\"");
   }
   std::this_thread::sleep_for(kSettle);
   return writer;
@@ -58,7 +62,8 @@ bool slavePose(HostileParticipant& p, kin::Transform& base_T_ee) {
     report("slave_ee", "\"position\": " + vec(base_T_ee.translation()));
     return true;
   }
-  std::fprintf(stderr, "teleop-hostile: no slave joint state within 10 s: is the system running on this domain?\n");
+  std::fprintf(stderr,
+               "teleop-hostile: no slave joint state within 10 s: is the system running on this domain?\n");
   return false;
 }
 
@@ -82,9 +87,11 @@ void fillCommand(msg::CartesianCommand& c, std::uint64_t seq, std::int64_t sourc
 template <class Write>
 void stream(double duration_s, double rate_hz, Write&& write) {
   using Clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));
   const auto start = Clock::now();
-  const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
+  const auto end =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
   auto next = start;
   for (std::uint64_t k = 0; Clock::now() < end; ++k) {
     write(k);
@@ -94,8 +101,9 @@ void stream(double duration_s, double rate_hz, Write&& write) {
 }
 
 /// A stream of commands to fixed targets from one new writer.
-int commandStream(HostileParticipant& p, const AttackOptions& o, const std::string& name, const Eigen::Vector3d& position,
-                  const Eigen::Quaterniond& orientation, std::int64_t time_offset_ns) {
+int commandStream(HostileParticipant& p, const AttackOptions& o, const std::string& name,
+                  const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                  std::int64_t time_offset_ns) {
   dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
                                         topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
   report(name + "_start", "\"target\": " + vec(position));
@@ -110,7 +118,9 @@ int commandStream(HostileParticipant& p, const AttackOptions& o, const std::stri
   return 0;
 }
 
-Eigen::Vector3d unit(const Eigen::Vector3d& v) { return v.norm() > 0.0 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitZ(); }
+Eigen::Vector3d unit(const Eigen::Vector3d& v) {
+  return v.norm() > 0.0 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitZ();
+}
 
 }  // namespace
 
@@ -196,7 +206,8 @@ int nanTarget(HostileParticipant& p, const AttackOptions& o) {
   kin::Transform ee;
   if (!slavePose(p, ee)) return 1;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  return commandStream(p, o, "nan_target", Eigen::Vector3d(nan, nan, nan), Eigen::Quaterniond(ee.linear()), 0);
+  return commandStream(p, o, "nan_target", Eigen::Vector3d(nan, nan, nan), Eigen::Quaterniond(ee.linear()),
+                       0);
 }
 
 int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& master_robot) {
@@ -204,11 +215,12 @@ int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotCo
   constexpr std::int64_t kTimeMax = std::numeric_limits<std::int64_t>::max();
   Counts counts;
   if (o.lockout_topic == "master") {
-    dds::DataWriter* writer = readyWriter(p, topics::kMasterJointState.suffix, topics::kMasterJointState.writer_profile,
-                                          kMasterReaders, o);
+    dds::DataWriter* writer = readyWriter(p, topics::kMasterJointState.suffix,
+                                          topics::kMasterJointState.writer_profile, kMasterReaders, o);
     msg::JointState sample;
     sample.station_id("master");
-    sample.position().assign(master_robot.initial_q.data(), master_robot.initial_q.data() + master_robot.initial_q.size());
+    sample.position().assign(master_robot.initial_q.data(),
+                             master_robot.initial_q.data() + master_robot.initial_q.size());
     sample.velocity().assign(sample.position().size(), 0.0);
     report("lockout_start", "\"topic\": \"master\"");
     for (int i = 0; i < 3; ++i) {  // best effort: three copies, in case one is lost
@@ -227,7 +239,8 @@ int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotCo
     report("lockout_start", "\"topic\": \"command\"");
     for (int i = 0; i < 3; ++i) {
       p.slaveEe(ee, 0.0);  // where the slave is: the sample itself moves nothing
-      fillCommand(command, kSeqMax, wallNs(), kTimeMax, ee.translation(), Eigen::Quaterniond(ee.linear()), true);
+      fillCommand(command, kSeqMax, wallNs(), kTimeMax, ee.translation(), Eigen::Quaterniond(ee.linear()),
+                  true);
       counts.add(writer->write(&command));
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -237,8 +250,8 @@ int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotCo
 }
 
 int secondMaster(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& master_robot) {
-  dds::DataWriter* writer =
-      readyWriter(p, topics::kMasterJointState.suffix, topics::kMasterJointState.writer_profile, kMasterReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kMasterJointState.suffix,
+                                        topics::kMasterJointState.writer_profile, kMasterReaders, o);
   kin::JointVector q = master_robot.initial_q;
   q[0] += o.offset_deg * M_PI / 180.0;  // another pose of the same arm
   msg::JointState sample;
@@ -273,8 +286,8 @@ void fillOperator(msg::OperatorCommand& c, std::uint64_t seq, msg::OperatorComma
 }  // namespace
 
 int scaleExtremes(HostileParticipant& p, const AttackOptions& o) {
-  dds::DataWriter* writer =
-      readyWriter(p, topics::kOperatorCommand.suffix, topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand.suffix,
+                                        topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
   msg::OperatorCommand command;
   Counts counts;
   std::uint64_t seq = o.seq_start;
@@ -292,8 +305,8 @@ int scaleExtremes(HostileParticipant& p, const AttackOptions& o) {
 }
 
 int estopStorm(HostileParticipant& p, const AttackOptions& o) {
-  dds::DataWriter* writer =
-      readyWriter(p, topics::kOperatorCommand.suffix, topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand.suffix,
+                                        topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
   msg::OperatorCommand command;
   Counts counts;
   std::uint64_t seq = o.seq_start;
@@ -322,8 +335,8 @@ int estopStorm(HostileParticipant& p, const AttackOptions& o) {
     fillOperator(command, seq++, kind, 1.0, target);
     counts.add(writer->write(&command));
   }
-  report("storm_end", counts.json() + ", \"storm_commands\": " + std::to_string(storm) +
-                          ", \"storm_ms\": " + std::to_string(static_cast<double>(monoNs() - estop_mono) * 1e-6));
+  report("storm_end", counts.json() + ", \"storm_commands\": " + std::to_string(storm) + ", \"storm_ms\": " +
+                          std::to_string(static_cast<double>(monoNs() - estop_mono) * 1e-6));
   // Stay until the reliable writer delivered (or gave up): the storm is written, not yet sent.
   writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
   return 0;
@@ -331,7 +344,8 @@ int estopStorm(HostileParticipant& p, const AttackOptions& o) {
 
 int forgedStatus(HostileParticipant& p, const AttackOptions& o) {
   p.setStatusPartition(o.station);
-  dds::DataWriter* writer = readyWriter(p, topics::kStatus.suffix, topics::kStatus.writer_profile, kStatusReaders, o);
+  dds::DataWriter* writer =
+      readyWriter(p, topics::kStatus.suffix, topics::kStatus.writer_profile, kStatusReaders, o);
   msg::StationStatus status;
   status.station_name(o.station);
   status.state(msg::STATION_HOLDING);
@@ -347,6 +361,167 @@ int forgedStatus(HostileParticipant& p, const AttackOptions& o) {
   });
   report("forged_status_end", counts.json());
   writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  return 0;
+}
+
+// ---- peers with valid credentials (issue 20, item 8) --------------------------------------------
+
+int alternate(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  const Eigen::Vector3d axis = unit(o.direction);
+  const Eigen::Quaterniond orientation(ee.linear());
+  report("alternate_start", "\"amplitude_m\": " + std::to_string(o.amplitude_m) + ", \"rate_hz\": " +
+                                std::to_string(o.rate_hz) + ", \"centre\": " + vec(ee.translation()));
+  msg::CartesianCommand command;
+  Counts counts;
+  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const std::int64_t t = wallNs();
+    const double side = k % 2 == 0 ? 1.0 : -1.0;
+    fillCommand(command, o.seq_start + k, t, t, ee.translation() + side * o.amplitude_m * axis, orientation,
+                true);
+    counts.add(writer->write(&command));
+  });
+  report("alternate_end", counts.json());
+  return 0;
+}
+
+int holdResume(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  const Eigen::Vector3d axis = unit(o.direction);
+  const Eigen::Quaterniond orientation(ee.linear());
+  report("hold_resume_start", "\"resume_m\": " + std::to_string(o.resume_m) +
+                                  ", \"burst_m\": " + std::to_string(o.burst_m) +
+                                  ", \"breach_m\": " + std::to_string(o.breach_m));
+  msg::CartesianCommand command;
+  Counts counts;
+  Eigen::Vector3d target = ee.translation();
+  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    switch (k % 3) {
+      case 0:  // resume: from where the slave holds (its latest joint state)
+        p.slaveEe(ee, 0.0);
+        target = ee.translation() + o.resume_m * axis;
+        break;
+      case 1:
+        target += o.burst_m * axis;
+        break;  // the whole burst allowance at once
+      default:
+        target += o.breach_m * axis;
+        break;  // breaks the speed bound: the slave holds
+    }
+    const std::int64_t t = wallNs();
+    fillCommand(command, o.seq_start + k, t, t, target, orientation, true);
+    counts.add(writer->write(&command));
+  });
+  report("hold_resume_end", counts.json());
+  return 0;
+}
+
+int drift(HostileParticipant& p, const AttackOptions& o) {
+  kin::Transform ee;
+  if (!slavePose(p, ee)) return 1;
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  const Eigen::Vector3d axis = unit(o.direction);
+  const Eigen::Quaterniond orientation(ee.linear());
+  report("drift_start",
+         "\"speed_m_s\": " + std::to_string(o.speed_m_s) + ", \"from\": " + vec(ee.translation()));
+  msg::CartesianCommand command;
+  Counts counts;
+  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const std::int64_t t = wallNs();
+    const double travelled = o.speed_m_s * static_cast<double>(k) / o.rate_hz;
+    fillCommand(command, o.seq_start + k, t, t, ee.translation() + travelled * axis, orientation, true);
+    counts.add(writer->write(&command));
+  });
+  report("drift_end", counts.json());
+  return 0;
+}
+
+namespace {
+
+struct RecordedCommand {
+  std::int64_t t_ns, source_t_ns;
+  Eigen::Vector3d position;
+  Eigen::Quaterniond orientation;
+  bool engaged;
+};
+
+/// The rows of a recording's cartesian_command.csv (columns by name), in file order.
+std::vector<RecordedCommand> readRecordedCommands(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
+    return fields;
+  };
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty");
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return i;
+    }
+    throw std::runtime_error(path + ": no column '" + name + "'");
+  };
+  const std::size_t t = column("t_ns"), source = column("source_t_ns"), x = column("x"), y = column("y"),
+                    z = column("z"), qw = column("qw"), qx = column("qx"), qy = column("qy"),
+                    qz = column("qz"), engaged = column("engaged");
+  std::vector<RecordedCommand> rows;
+  while (std::getline(in, line) && rows.size() < 1'000'000) {
+    const std::vector<std::string> f = split(line);
+    if (f.size() < header.size()) continue;  // a row cut short by a recorder still writing
+    rows.push_back(
+        {std::stoll(f[t]), std::stoll(f[source]),
+         Eigen::Vector3d(std::stod(f[x]), std::stod(f[y]), std::stod(f[z])),
+         Eigen::Quaterniond(std::stod(f[qw]), std::stod(f[qx]), std::stod(f[qy]), std::stod(f[qz])),
+         f[engaged] == "1"});
+  }
+  if (rows.empty()) throw std::runtime_error(path + ": no commands");
+  return rows;
+}
+
+}  // namespace
+
+int replay(HostileParticipant& p, const AttackOptions& o) {
+  const std::vector<RecordedCommand> rows = readRecordedCommands(o.replay_file);
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
+                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  report("replay_start", "\"rows\": " + std::to_string(rows.size()) + ", \"restamp\": " +
+                             (o.restamp ? "true" : "false") + ", \"first\": " + vec(rows.front().position));
+  msg::CartesianCommand command;
+  Counts counts;
+  const auto start = std::chrono::steady_clock::now();
+  const std::int64_t shift = wallNs() - rows.front().t_ns;  // restamped: as if recorded now
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const RecordedCommand& row = rows[k];
+    std::this_thread::sleep_until(start + std::chrono::nanoseconds(row.t_ns - rows.front().t_ns));
+    const std::int64_t publish = o.restamp ? row.t_ns + shift : row.t_ns;
+    const std::int64_t source = o.restamp ? row.source_t_ns + shift : row.source_t_ns;
+    fillCommand(command, o.seq_start + k, source, publish, row.position, row.orientation.normalized(),
+                row.engaged);
+    counts.add(writer->write(&command));
+  }
+  report("replay_end", counts.json());
+  return 0;
+}
+
+int engageAndVanish(HostileParticipant& p, const AttackOptions& o) {
+  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand.suffix,
+                                        topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
+  msg::OperatorCommand command;
+  fillOperator(command, o.seq_start, msg::OPERATOR_ENGAGE, 1.0, "");
+  const bool ok = writer->write(&command);
+  report("engage_written", std::string("\"ok\": ") + (ok ? "true" : "false"));
+  // Gone before the reliable writer could retransmit or say goodbye: no participant clean-up.
+  ::raise(SIGKILL);
   return 0;
 }
 

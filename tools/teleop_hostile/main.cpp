@@ -4,7 +4,6 @@
 // Fast DDS directly with the project's IDL types, QoS profiles and topic names, so none of the
 // project's own sending-side checks apply. For tests (tests/hostile/) and reviews only.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -52,31 +51,38 @@ int main(int argc, char** argv) {
   std::map<std::string, double> default_duration_s;  // per attack, applied after parsing
   auto stream_options = [&](CLI::App* sub, double duration_s) {
     default_duration_s[sub->get_name()] = duration_s;
-    sub->add_option("--duration", o.duration_s, "seconds of the attack stream (default " + std::to_string(duration_s) + ")");
+    sub->add_option("--duration", o.duration_s,
+                    "seconds of the attack stream (default " + std::to_string(duration_s) + ")");
     sub->add_option("--rate", o.rate_hz, "samples per second")->check(CLI::Range(0.1, 1e5));
     sub->add_option("--seq-start", o.seq_start, "first sequence number");
   };
   auto offset_options = [&](CLI::App* sub, double distance_m) {
-    sub->add_option("--distance", o.distance_m, "target offset from the slave EE [m] (default " +
-                                                    std::to_string(distance_m) + ")");
-    sub->add_option("--direction", direction_text, "offset direction x,y,z in the slave base frame (default 0,0,1)");
+    sub->add_option("--distance", o.distance_m,
+                    "target offset from the slave EE [m] (default " + std::to_string(distance_m) + ")");
+    sub->add_option("--direction", direction_text,
+                    "offset direction x,y,z in the slave base frame (default 0,0,1)");
   };
 
-  std::map<std::string, std::function<int(teleop::hostile::HostileParticipant&, const teleop::config::RobotConfig&)>> runs;
+  std::map<std::string,
+           std::function<int(teleop::hostile::HostileParticipant&, const teleop::config::RobotConfig&)>>
+      runs;
   auto add = [&](const std::string& name, const std::string& help) { return app.add_subcommand(name, help); };
 
-  CLI::App* far = add("far-target", "engaged CartesianCommands to a target 0.3 m from the slave EE (issue 9.1)");
+  CLI::App* far =
+      add("far-target", "engaged CartesianCommands to a target 0.3 m from the slave EE (issue 9.1)");
   offset_options(far, 0.3);
   stream_options(far, 1.5);
   runs["far-target"] = [&](auto& p, auto&) { return farTarget(p, o); };
 
-  CLI::App* rotated = add("rotated-target", "targets at the slave's own position, rotated 150 deg about an axis (9.1)");
+  CLI::App* rotated =
+      add("rotated-target", "targets at the slave's own position, rotated 150 deg about an axis (9.1)");
   rotated->add_option("--angle", o.angle_deg, "rotation [deg]")->capture_default_str();
   rotated->add_option("--direction", direction_text, "rotation axis x,y,z, slave base frame (default 0,0,1)");
   stream_options(rotated, 1.5);
   runs["rotated-target"] = [&](auto& p, auto&) { return rotatedTarget(p, o); };
 
-  CLI::App* flood = add("flood", "1e5 commands as fast as possible, each a little ahead of the slave's live EE (9.2)");
+  CLI::App* flood =
+      add("flood", "1e5 commands as fast as possible, each a little ahead of the slave's live EE (9.2)");
   flood->add_option("--count", o.count, "commands")->capture_default_str();
   flood->add_option("--lead", o.lead_m, "target ahead of the slave EE [m]")->capture_default_str();
   flood->add_option("--direction", direction_text, "lead direction x,y,z (default 0,0,1)");
@@ -88,21 +94,24 @@ int main(int argc, char** argv) {
   scale->add_option("--interval", o.interval_s, "seconds between two values")->capture_default_str();
   runs["scale-extremes"] = [&](auto& p, auto&) { return scaleExtremes(p, o); };
 
-  CLI::App* estop = add("estop-storm",
-                        "ESTOP, then at once: 30 commands to another station (other-station), 500 SET_SCALE (scale) "
-                        "or 1000 ENGAGE (engage) (9.4)");
+  CLI::App* estop =
+      add("estop-storm",
+          "ESTOP, then at once: 30 commands to another station (other-station), 500 SET_SCALE (scale) "
+          "or 1000 ENGAGE (engage) (9.4)");
   estop->add_option("--storm", o.storm, "other-station | scale | engage")
       ->check(CLI::IsMember({"other-station", "scale", "engage"}))
       ->capture_default_str();
   runs["estop-storm"] = [&](auto& p, auto&) { return estopStorm(p, o); };
 
-  CLI::App* forged = add("forged-status", "StationStatus 'holding' in the name of a station, from a second writer (9.6)");
+  CLI::App* forged =
+      add("forged-status", "StationStatus 'holding' in the name of a station, from a second writer (9.6)");
   forged->add_option("--station", o.station, "station impersonated")->capture_default_str();
   forged->add_option("--count", o.count, "reports (default 20)");
   forged->add_option("--rate", o.rate_hz, "reports per second (default 10)");
   runs["forged-status"] = [&](auto& p, auto&) { return forgedStatus(p, o); };
 
-  CLI::App* second = add("second-master", "a master JointState stream at another pose, interleaving with the real one (9.8)");
+  CLI::App* second = add("second-master",
+                         "a master JointState stream at another pose, interleaving with the real one (9.8)");
   second->add_option("--offset", o.offset_deg, "added to the master's joint 1 [deg]")->capture_default_str();
   stream_options(second, 2.0);
   runs["second-master"] = [&](auto& p, auto& master) { return secondMaster(p, o, master); };
@@ -119,8 +128,9 @@ int main(int argc, char** argv) {
   stream_options(future, 1.0);
   runs["future"] = [&](auto& p, auto&) { return futureTimestamps(p, o); };
 
-  CLI::App* restart = add("writer-restart",
-                          "0.5 s of commands at the slave EE, then a new writer (new GUID, seq from the start) 0.1 m away (9.8)");
+  CLI::App* restart = add(
+      "writer-restart",
+      "0.5 s of commands at the slave EE, then a new writer (new GUID, seq from the start) 0.1 m away (9.8)");
   offset_options(restart, 0.1);
   stream_options(restart, 1.0);
   runs["writer-restart"] = [&](auto& p, auto&) { return writerRestart(p, o); };
@@ -129,11 +139,52 @@ int main(int argc, char** argv) {
   stream_options(nan, 0.2);
   runs["nan-target"] = [&](auto& p, auto&) { return nanTarget(p, o); };
 
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
+  // A wrong peer with valid credentials (issue 20, item 8): run with --identity mapper (or
+  // console) on a secured deployment.
+  CLI::App* alt = add(
+      "alternate", "targets alternating +-1.25 mm about the slave EE, every sample (unbounded acceleration)");
+  alt->add_option("--amplitude", o.amplitude_m, "[m]")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  alt->add_option("--direction", direction_text, "axis x,y,z, slave base frame (default 0,0,1)");
+  stream_options(alt, 1.0);
+  runs["alternate"] = [&](auto& p, auto&) { return alternate(p, o); };
+
+  CLI::App* hold =
+      add("hold-resume",
+          "repeats resume (+4.5 mm from the EE), burst (+24.75 mm), breach (+1 m: the slave holds): "
+          "each resume once refilled the speed allowance");
+  hold->add_option("--resume", o.resume_m, "[m]")->capture_default_str();
+  hold->add_option("--burst", o.burst_m, "[m]")->capture_default_str();
+  hold->add_option("--breach", o.breach_m, "[m]")->capture_default_str();
+  hold->add_option("--direction", direction_text, "direction x,y,z, slave base frame (default 0,0,1)");
+  stream_options(hold, 1.0);
+  runs["hold-resume"] = [&](auto& p, auto&) { return holdResume(p, o); };
+
+  CLI::App* dr = add("drift", "a target drifting away from the EE at 0.2 m/s, each step inside every bound");
+  dr->add_option("--speed", o.speed_m_s, "[m/s]")->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  dr->add_option("--direction", direction_text, "direction x,y,z, slave base frame (default 0,0,1)");
+  stream_options(dr, 5.0);
+  runs["drift"] = [&](auto& p, auto&) { return drift(p, o); };
+
+  CLI::App* rep =
+      add("replay", "the commands of a recording (cartesian_command.csv), as recorded or stamped now");
+  rep->add_option("--file", o.replay_file, "a recording's cartesian_command.csv")
+      ->required()
+      ->check(CLI::ExistingFile);
+  rep->add_flag("--restamp", o.restamp, "stamp each sample now (default: its recorded stamps)");
+  rep->add_option("--seq-start", o.seq_start, "first sequence number");
+  runs["replay"] = [&](auto& p, auto&) { return replay(p, o); };
+
+  CLI::App* vanish = add("engage-and-vanish",
+                         "an ENGAGE to every station, then SIGKILL to itself (a console gone mid-engage)");
+  runs["engage-and-vanish"] = [&](auto& p, auto&) { return engageAndVanish(p, o); };
+
+  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
+    return *exit_code;
   // Per-attack defaults that differ from the shared options' defaults.
   CLI::App* chosen = app.get_subcommands().front();
   const std::string attack = chosen->get_name();
-  if (default_duration_s.count(attack) && chosen->count("--duration") == 0) o.duration_s = default_duration_s[attack];
+  if (default_duration_s.count(attack) && chosen->count("--duration") == 0)
+    o.duration_s = default_duration_s[attack];
   if (attack == "forged-status") {
     if (forged->count("--count") == 0) o.count = 20;
     if (forged->count("--rate") == 0) o.rate_hz = 10.0;
@@ -145,10 +196,11 @@ int main(int argc, char** argv) {
     const teleop::config::DeploymentConfig deployment = teleop::config::loadDeployment(deployment_file);
     const teleop::config::RobotConfig master = teleop::config::loadRobotConfig(deployment.master_robot_file);
     const teleop::config::RobotConfig slave = teleop::config::loadRobotConfig(deployment.slave_robot_file);
-    const teleop::transport::TransportConfig transport = teleop::station::readTransportConfig(deployment, overrides);
+    const teleop::transport::TransportConfig transport =
+        teleop::station::readTransportConfig(deployment, overrides);
     teleop::hostile::HostileParticipant participant(transport, slave);
-    teleop::hostile::report("attack", "\"name\": \"" + attack + "\", \"domain_id\": " +
-                                          std::to_string(transport.domain_id));
+    teleop::hostile::report(
+        "attack", "\"name\": \"" + attack + "\", \"domain_id\": " + std::to_string(transport.domain_id));
     return runs.at(attack)(participant, master);
   } catch (const CLI::ValidationError& e) {
     std::fprintf(stderr, "teleop-hostile: %s\n", e.what());
