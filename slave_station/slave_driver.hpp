@@ -5,9 +5,10 @@ namespace teleop::slave {
 
 /// What the slave station needs from an arm: send joint position set-points and read back the
 /// joints. A hardware driver implements this over the arm's controller; the station has already
-/// checked every set-point (finite, within position limits, within velocity limits) before
-/// command() sees it. Both calls run once per control cycle: no allocation, no blocking I/O
-/// longer than a fraction of the cycle.
+/// checked every set-point (finite, within position, velocity and acceleration limits) before
+/// command() sees it, and starts its set-point from what read() returns at start (the arm's real
+/// pose, never the robot file's). Both calls run once per control cycle: no allocation, no
+/// blocking I/O longer than a fraction of the cycle.
 class SlaveDriver {
  public:
   virtual ~SlaveDriver() = default;

@@ -7,6 +7,7 @@ slave_station.sim_jam_joint); the tests judge the recording (docs/recordings.md)
     TELEOP_BIN_DIR=build/bin TELEOP_ITEST_DOMAIN=180 /usr/bin/python3 tests/integration/test_slave_safety.py DisplacedStart
 
 Properties, each from the recording's times and joints:
+- The slave warns at start-up of the one bound the displaced deployment sets loose on purpose.
 - The slave's first joint state is the displaced start (not titan.yaml's initial_deg), and no
   joint moves (within the recording's 10 digits, START_STILL_RAD) until the first engaged command
   was published: the station never drives the arm to a pose of its own.
@@ -192,6 +193,13 @@ class DisplacedStart(SlaveSafetyRun):
 
     def test_velocity_and_acceleration_within_the_limits(self):
         self.check_velocity_and_acceleration(list(range(6)))
+
+    def test_warns_of_a_loose_bound(self):
+        # local_slave_displaced.yaml sets max_tracking_error_m 0.11 (2.2x its default 0.05).
+        warnings = [line for line in self.run_.log("slave").splitlines() if "looser than its default" in line]
+        self.assertEqual(len(warnings), 1, warnings)
+        self.assertIn("[warning]", warnings[0])
+        self.assertIn("slave_station.max_tracking_error_m = 0.11 m is 2.2x looser than its default 0.05 m", warnings[0])
 
 
 class JammedJoint(SlaveSafetyRun):

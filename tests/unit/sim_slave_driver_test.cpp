@@ -46,8 +46,8 @@ TEST(SimSlaveDriver, LargeStepIsRateLimitedWithoutOvershoot) {
   const kin::JointVector v_max = titanModel().velocityMax();
   for (double tau : {0.0, 0.03, 0.2}) {
     const kin::JointVector q0 = titanQ0();
-    kin::JointVector q_set = q0;
-    q_set << 1.0, 1.2, -1.5, -1.0, 1.0, -2.5;  // inside the limits, far from q0
+    const kin::JointVector q_set =
+        (kin::JointVector(6) << 1.0, 1.2, -1.5, -1.0, 1.0, -2.5).finished();  // far from q0
     SimSlaveDriver driver(titanModel(), q0, tau);
     kin::JointVector q(6), qdot(6), q_previous = q0;
     bool saturated = false;
@@ -71,8 +71,8 @@ TEST(SimSlaveDriver, LargeStepIsRateLimitedWithoutOvershoot) {
 
 TEST(SimSlaveDriver, WithoutLagASmallStepIsReachedInOneCycle) {
   const kin::JointVector q0 = titanQ0();
-  kin::JointVector q_set = q0;
-  q_set[0] += 0.001;  // below 40 deg/s * 10 ms = 7 mrad
+  const kin::JointVector q_set =
+      q0 + 0.001 * kin::JointVector::Unit(6, 0);  // below 40 deg/s * 10 ms = 7 mrad
   SimSlaveDriver driver(titanModel(), q0, 0.0);
   kin::JointVector q(6), qdot(6);
   driver.command(q_set, kDt);
@@ -112,13 +112,17 @@ TEST(SimSlaveDriver, AJammedJointFreezesAfterTheArmHasMovedForTheSetTime) {
     driver.command(q_set, kDt);
     driver.read(q, qdot);
     if (k < 50) {
-      if (k > 5) EXPECT_GT(qdot[1], 0.05) << k;  // past the lag's rise
+      if (k > 5) {
+        EXPECT_GT(qdot[1], 0.05) << k;  // past the lag's rise
+      }
       frozen_at = q[1];
     } else {
       EXPECT_EQ(qdot[1], 0.0) << k;
       EXPECT_EQ(q[1], frozen_at) << k;
     }
-    if (k > 5) EXPECT_GT(qdot[0], 0.05) << k;
+    if (k > 5) {
+      EXPECT_GT(qdot[0], 0.05) << k;
+    }
   }
   EXPECT_GT(q_set[1] - q[1], 0.09);  // its set-point ran away from it
 }

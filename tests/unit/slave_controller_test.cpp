@@ -1188,7 +1188,9 @@ TEST(SetpointLimiter, StopsAtAFixedGoalWithoutOvershootAtRandomStepLengths) {
     }
     ASSERT_TRUE(limiter.atRest()) << "seed " << seed;
     EXPECT_EQ(limiter.position(), goal) << "seed " << seed;
-    if (reach > 0.5) EXPECT_TRUE(velocity_limited) << "seed " << seed;
+    if (reach > 0.5) {
+      EXPECT_TRUE(velocity_limited) << "seed " << seed;
+    }
     EXPECT_LE(worstAccelerationRatio(samples, a, 0.05), 1.0 + 1e-9) << "seed " << seed;
     EXPECT_LE(worstVelocityRatio(samples, v_max, 0.05), 1.0 + 1e-9) << "seed " << seed;
   }

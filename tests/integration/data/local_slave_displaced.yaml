@@ -7,3 +7,6 @@ slave_station:
   # ASSUMPTION (test use): a few degrees away from titan.yaml's initial_deg [0, 45, -90, 45, 0, 0]
   # on every joint, as an arm left elsewhere by a previous session or sagged under its load.
   sim_start_deg: [6, 41, -86, 49, 4, -5]
+  # Looser than its default (0.05 m) by more than twice, on purpose: the slave must say so at
+  # start-up (test_warns_of_a_loose_bound). The demo's tracking stays far below either value.
+  max_tracking_error_m: 0.11
