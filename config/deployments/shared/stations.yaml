@@ -37,3 +37,8 @@ slave_station:
   driver: sim
   time_constant_s: 0.03              # ASSUMPTION: hydraulic joint servo lag
   status_rate_hz: 10
+  # The slave's own faults (docs/safety.md, rules 16-17), latched until an operator RESET:
+  max_joint_divergence_rad: 0.05     # ASSUMPTION: a measured joint this far from its set-point (8 cm at 1.7 m reach; the sim arm lags <= 0.03 rad)
+  divergence_fault_s: 0.25           # ASSUMPTION: ... for this long (a knock or a late cycle passes)
+  breach_fault_count: 3              # ASSUMPTION: this many unsafe commands (too fast, outside, tracking) ...
+  breach_fault_window_s: 10          # ASSUMPTION: ... within this window: the sender is wrong, not glitching
