@@ -228,6 +228,9 @@ void MapperNode::cycle() {
 
 int MapperNode::run() {
   std::unique_lock<std::mutex> turn = reception_.loopTurn();
+  // An e-stop latched before this start is in force before the first report says anything.
+  operator_.poll(*this, transport::wallClockNs());
+  was_estopped_ = core_.estopped();
   publishStatus(transport::wallClockNs(), true);
   if (config_.cycle_on_reception) master_sub_.setArrivalCycle(&MapperNode::onMasterArrival, this);
   while (!station::ShutdownSignal::requested()) {

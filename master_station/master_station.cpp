@@ -60,7 +60,10 @@ station::CommandReply MasterStation::onCommand(const msg::OperatorCommand& comma
 
 int MasterStation::run() {
   station::RateLoop loop(config_.rate_hz);
-  status_pub_.status().state(msg::STATION_IDLE);
+  // An e-stop latched before this start is in force before the first report says anything.
+  operator_.poll(*this, transport::wallClockNs());
+  status_pub_.status().state(estopped_ ? msg::STATION_ESTOPPED : msg::STATION_IDLE);
+  operator_.fillStatus(status_pub_.status());
   status_pub_.publishIfDue(transport::wallClockNs(), true);
   while (loop.waitNext()) {
     const std::int64_t now_ns = transport::wallClockNs();

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "bound_warnings.hpp"
@@ -24,22 +24,31 @@ namespace {
 
 msg::StationState stationState(SlaveState state) {
   switch (state) {
-    case SlaveState::kIdle: return msg::STATION_IDLE;
+    case SlaveState::kIdle:
+      return msg::STATION_IDLE;
     case SlaveState::kArmed:
-    case SlaveState::kHolding: return msg::STATION_HOLDING;
-    case SlaveState::kEngaged: return msg::STATION_ENGAGED;
-    case SlaveState::kEstopped: return msg::STATION_ESTOPPED;
-    case SlaveState::kFaulted: return msg::STATION_FAULT;
+    case SlaveState::kHolding:
+      return msg::STATION_HOLDING;
+    case SlaveState::kEngaged:
+      return msg::STATION_ENGAGED;
+    case SlaveState::kEstopped:
+      return msg::STATION_ESTOPPED;
+    case SlaveState::kFaulted:
+      return msg::STATION_FAULT;
   }
   return msg::STATION_FAULT;
 }
 
 msg::SolverStatus solverStatus(ik::SolveStatus status) {
   switch (status) {
-    case ik::SolveStatus::kConverged: return msg::SOLVER_CONVERGED;
-    case ik::SolveStatus::kDegraded: return msg::SOLVER_DEGRADED;
-    case ik::SolveStatus::kNotConverged: return msg::SOLVER_NOT_CONVERGED;
-    case ik::SolveStatus::kAtJointLimit: return msg::SOLVER_AT_JOINT_LIMIT;
+    case ik::SolveStatus::kConverged:
+      return msg::SOLVER_CONVERGED;
+    case ik::SolveStatus::kDegraded:
+      return msg::SOLVER_DEGRADED;
+    case ik::SolveStatus::kNotConverged:
+      return msg::SOLVER_NOT_CONVERGED;
+    case ik::SolveStatus::kAtJointLimit:
+      return msg::SOLVER_AT_JOINT_LIMIT;
   }
   return msg::SOLVER_NONE;
 }
@@ -51,28 +60,32 @@ SimArmSettings simulatedArm(const config::SlaveStationConfig& config, const conf
   SimArmSettings arm{robot.initial_q};
   if (!config.sim_start_q.empty()) {
     if (static_cast<int>(config.sim_start_q.size()) != model.jointCount()) {
-      throw std::runtime_error("slave_station.sim_start_deg has " + std::to_string(config.sim_start_q.size()) +
-                               " values for the " + std::to_string(model.jointCount()) + " joints of robot '" +
-                               model.name() + "'");
+      throw std::runtime_error("slave_station.sim_start_deg has " +
+                               std::to_string(config.sim_start_q.size()) + " values for the " +
+                               std::to_string(model.jointCount()) + " joints of robot '" + model.name() +
+                               "'");
     }
     for (int j = 0; j < model.jointCount(); ++j) {
       arm.q_start[j] = config.sim_start_q[static_cast<std::size_t>(j)];
       if (!model.limits(j).contains(arm.q_start[j])) {
-        throw std::runtime_error("slave_station.sim_start_deg: joint " + robot.joint_names[static_cast<std::size_t>(j)] +
+        throw std::runtime_error("slave_station.sim_start_deg: joint " +
+                                 robot.joint_names[static_cast<std::size_t>(j)] +
                                  " starts outside its limits (" + robot.source_path + ")");
       }
     }
   }
   if (config.sim_jam_joint > model.jointCount()) {
-    throw std::runtime_error("slave_station.sim_jam_joint " + std::to_string(config.sim_jam_joint) + ": robot '" +
-                             model.name() + "' has " + std::to_string(model.jointCount()) + " joints");
+    throw std::runtime_error("slave_station.sim_jam_joint " + std::to_string(config.sim_jam_joint) +
+                             ": robot '" + model.name() + "' has " + std::to_string(model.jointCount()) +
+                             " joints");
   }
   arm.jam_joint = config.sim_jam_joint - 1;
   arm.jam_after_s = config.sim_jam_after_s;
   return arm;
 }
 
-std::unique_ptr<SlaveDriver> makeDriver(const config::SlaveStationConfig& config, const config::RobotConfig& robot) {
+std::unique_ptr<SlaveDriver> makeDriver(const config::SlaveStationConfig& config,
+                                        const config::RobotConfig& robot) {
   const SimArmSettings arm = simulatedArm(config, robot);
   if (config.driver == "kinematic") return std::make_unique<KinematicSlaveDriver>(arm);
   return std::make_unique<SimSlaveDriver>(robot.model, arm, config.time_constant_s);
@@ -86,15 +99,17 @@ kin::JointVector measuredJoints(const SlaveDriver& driver, int joint_count) {
 
 std::string degreesText(const kin::JointVector& q) {
   std::string text;
-  for (Eigen::Index j = 0; j < q.size(); ++j) text += (j ? ", " : "") + fmt::format("{:.3g}", q[j] * 180.0 / M_PI);
+  for (Eigen::Index j = 0; j < q.size(); ++j)
+    text += (j ? ", " : "") + fmt::format("{:.3g}", q[j] * 180.0 / M_PI);
   return "[" + text + "]";
 }
 
 }  // namespace
 
-SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
-                           const transport::TransportConfig& transport_config, const std::string& station_name,
-                           const std::string& state_dir)
+SlaveStation::SlaveStation(const config::DeploymentConfig& deployment,
+                           const config::SlaveStationConfig& slave_config,
+                           const transport::TransportConfig& transport_config,
+                           const std::string& station_name, const std::string& state_dir)
     : name_(station_name),
       config_(slave_config),
       robot_(config::loadRobotConfig(deployment.slave_robot_file)),
@@ -106,35 +121,50 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment, const con
       participant_(transport_config),
       started_wall_ns_(transport::wallClockNs()),
       command_sub_(participant_, transport::topics::kSlaveCartesianCommand),
-      operator_(participant_, state_dir, station_name, {started_wall_ns_}),
+      operator_(participant_, state_dir, station_name,
+                {started_wall_ns_, false, slave_config.max_clock_skew.count()}),
       joint_pub_(participant_, transport::topics::kSlaveJointState),
       status_pub_(participant_, station_name, slave_config.status_rate_hz),
-      command_guard_(station::StreamGuardParams{slave_config.max_command_age.count(), slave_config.max_clock_skew.count(),
+      command_guard_(station::StreamGuardParams{slave_config.max_command_age.count(),
+                                                slave_config.max_clock_skew.count(),
                                                 slave_config.command_timeout.count()}),
       q_setpoint_(q_measured_),
       qdot_measured_(kin::JointVector::Zero(q_measured_.size())),
-      period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / slave_config.rate_hz))),
+      period_(std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(1.0 / slave_config.rate_hz))),
       ceiling_(slave_config.max_cycle_rate_hz, slave_config.max_cycle_burst) {
   joint_msg_.station_id(name_);
   if (operator_.latchedAtStart()) {
-    spdlog::warn("slave '{}': e-stop latched before this start ({}): estopped until an operator RESET", name_,
-                 operator_.statePath());
+    spdlog::warn(
+        "slave '{}': e-stop latched before this start ({}{}): estopped until an operator RESET written after "
+        "it",
+        name_, operator_.statePath(),
+        operator_.startProblem().empty() ? "" : ", which " + operator_.startProblem());
   }
-  spdlog::info("slave '{}': robot '{}' ({} joints), IK {} (damping {}), {} Hz, command timeout {} s, domain {}, prefix '{}'",
-               name_, robot_.model.name(), robot_.model.jointCount(), ik::toString(config_.ik.method),
-               config_.ik.damping, config_.rate_hz, config::toSeconds(config_.command_timeout), participant_.config().domain_id,
-               participant_.config().topic_prefix);
-  spdlog::info("slave '{}': set-point starts at the measured joints {} deg (driver {})", name_, degreesText(q_measured_),
-               config_.driver);
+  spdlog::info(
+      "slave '{}': robot '{}' ({} joints), IK {} (damping {}), {} Hz, command timeout {} s, domain {}, "
+      "prefix '{}'",
+      name_, robot_.model.name(), robot_.model.jointCount(), ik::toString(config_.ik.method),
+      config_.ik.damping, config_.rate_hz, config::toSeconds(config_.command_timeout),
+      participant_.config().domain_id, participant_.config().topic_prefix);
+  spdlog::info("slave '{}': set-point starts at the measured joints {} deg (driver {})", name_,
+               degreesText(q_measured_), config_.driver);
   if (!config_.sim_start_q.empty()) {
-    spdlog::warn("slave '{}': the simulated arm starts at slave_station.sim_start_deg, not the robot file's initial_deg "
-                 "(test use)", name_);
+    spdlog::warn(
+        "slave '{}': the simulated arm starts at slave_station.sim_start_deg, not the robot file's "
+        "initial_deg "
+        "(test use)",
+        name_);
   }
   if (config_.sim_jam_joint > 0) {
-    spdlog::warn("slave '{}': the simulated arm's joint {} jams {} s after it first moves (slave_station.sim_jam_joint: "
-                 "test use)", name_, config_.sim_jam_joint, config_.sim_jam_after_s);
+    spdlog::warn(
+        "slave '{}': the simulated arm's joint {} jams {} s after it first moves "
+        "(slave_station.sim_jam_joint: "
+        "test use)",
+        name_, config_.sim_jam_joint, config_.sim_jam_after_s);
   }
-  for (const std::string& warning : looseBoundWarnings(config_)) spdlog::warn("slave '{}': {}", name_, warning);
+  for (const std::string& warning : looseBoundWarnings(config_))
+    spdlog::warn("slave '{}': {}", name_, warning);
 }
 
 SlaveStation::~SlaveStation() { reception_.stop(); }
@@ -146,10 +176,14 @@ station::CommandReply SlaveStation::onCommand(const msg::OperatorCommand& comman
       if (controller_.state() == SlaveState::kFaulted) return {msg::COMMAND_REFUSED, "faulted: RESET first"};
       controller_.engage(q_measured_);
       break;
-    case msg::OPERATOR_DISENGAGE: controller_.disengage(); break;
+    case msg::OPERATOR_DISENGAGE:
+      controller_.disengage();
+      break;
     case msg::OPERATOR_RESET:
-    case msg::OPERATOR_ESTOP: break;  // OperatorChannel calls onReset / onEstop
-    case msg::OPERATOR_SET_SCALE: break;  // scaling is the mapper's
+    case msg::OPERATOR_ESTOP:
+      break;  // OperatorChannel calls onReset / onEstop
+    case msg::OPERATOR_SET_SCALE:
+      break;  // scaling is the mapper's
   }
   return {};
 }
@@ -177,7 +211,8 @@ bool SlaveStation::handleCartesianCommands(std::int64_t now_wall_ns) {
     source_time_ns = command_msg_.source_time_ns();
     arrival_mono_ns = command_origin_.arrival_mono_ns;
   }
-  if (have_command && controller_.onCommand(base_T_target, mapper_engaged, arrival_mono_ns) == CommandOutcome::kFollowed) {
+  if (have_command &&
+      controller_.onCommand(base_T_target, mapper_engaged, arrival_mono_ns) == CommandOutcome::kFollowed) {
     last_source_time_ns_ = source_time_ns;
   }
   return have_command;
@@ -196,12 +231,15 @@ void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
   msg::StationStatus& status = status_pub_.status();
   status.state(stationState(controller_.state()));
   const ik::SolveResult& solve = controller_.lastSolve();
-  status.solver_status(controller_.state() == SlaveState::kEngaged ? solverStatus(solve.status) : msg::SOLVER_NONE);
+  status.solver_status(controller_.state() == SlaveState::kEngaged ? solverStatus(solve.status)
+                                                                   : msg::SOLVER_NONE);
   status.residual(solve.residual);
   status.min_singular_value(controller_.minSingularValue());
   kin::forwardKinematics(robot_.model, q_measured_, measured_data_);
-  status.tracking_error_m((controller_.target().translation() - measured_data_.base_T_ee().translation()).norm());
+  status.tracking_error_m(
+      (controller_.target().translation() - measured_data_.base_T_ee().translation()).norm());
   status_pub_.setStream(command_guard_);
+  operator_.fillStatus(status);
   status.unsafe_count(controller_.unsafeCommands());
   status.dropped_count(operator_.overwrittenCount());
   status.hold_reason(reasonText());
@@ -209,7 +247,8 @@ void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
     std::string message = std::string("state ") + toString(controller_.state());
     if (reasonText()[0] != '\0') message += " (" + reasonDetail() + ")";
     message += ", refused jumps " + std::to_string(controller_.refusedJumps()) + ", unsafe commands " +
-               std::to_string(controller_.unsafeCommands()) + ", timeouts " + std::to_string(controller_.timeouts());
+               std::to_string(controller_.unsafeCommands()) + ", timeouts " +
+               std::to_string(controller_.timeouts());
     if (operator_.persistFailures() > 0) message += ", E-STOP STATE FILE NOT WRITTEN";
     status_pub_.setMessage(message);
   }
@@ -218,18 +257,23 @@ void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
 
 const char* SlaveStation::reasonText() const {
   switch (controller_.state()) {
-    case SlaveState::kHolding: return toString(controller_.holdReason());
-    case SlaveState::kFaulted: return toString(controller_.faultReason());
-    default: return "";
+    case SlaveState::kHolding:
+      return toString(controller_.holdReason());
+    case SlaveState::kFaulted:
+      return toString(controller_.faultReason());
+    default:
+      return "";
   }
 }
 
 std::string SlaveStation::reasonDetail() const {
   std::string detail = reasonText();
-  if (controller_.state() == SlaveState::kFaulted && controller_.faultReason() == FaultReason::kJointDivergence) {
+  if (controller_.state() == SlaveState::kFaulted &&
+      controller_.faultReason() == FaultReason::kJointDivergence) {
     const int joint = controller_.faultJoint();
-    detail += fmt::format(": {} {:.3f} rad from set-point for {} s", robot_.joint_names[static_cast<std::size_t>(joint)],
-                          controller_.faultDivergence(), config::toSeconds(config_.divergence_fault_time));
+    detail += fmt::format(": {} {:.3f} rad from set-point for {} s",
+                          robot_.joint_names[static_cast<std::size_t>(joint)], controller_.faultDivergence(),
+                          config::toSeconds(config_.divergence_fault_time));
   }
   return detail;
 }
@@ -252,7 +296,8 @@ void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
   ceiling_.consume(now);
   last_cycle_had_command_ = had_command;
   ++cycles_;
-  const std::int64_t now_mono_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
+  const std::int64_t now_mono_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
   controller_.update(now_mono_ns, q_measured_, q_setpoint_);
   driver_->command(q_setpoint_, controller_.lastDt());
   driver_->read(q_measured_, qdot_measured_);
@@ -271,7 +316,8 @@ void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
     }
     reported_state_ = controller_.state();
   }
-  publishStatus(now_wall_ns, changed);
+  // An acknowledged operator command is reported at once (teleopctl waits for it).
+  publishStatus(now_wall_ns, changed || operator_.takeReplied());
 }
 
 int SlaveStation::run() {
@@ -286,6 +332,8 @@ int SlaveStation::run() {
   std::unique_lock<std::mutex> turn = reception_.loopTurn();
   last_cycle_ = Clock::now();
   driver_->read(q_measured_, qdot_measured_);
+  // An e-stop latched before this start is in force before the first report says anything.
+  operator_.poll(*this);
   publishStatus(transport::wallClockNs(), true);
   if (config_.cycle_on_reception) command_sub_.setArrivalCycle(&SlaveStation::onCommandArrival, this);
   while (!station::ShutdownSignal::requested()) {
@@ -315,15 +363,16 @@ int SlaveStation::run() {
   turn.unlock();
   reception_.stop();
   const station::StreamCounters& counters = command_guard_.counters();
-  spdlog::info("slave '{}': stopped after {} cycles; commands received {}, accepted {}, rejected {}, stale {}, "
-               "future {}, second writer {}, writer changes {}; refused jumps {}, unsafe commands {}, timeouts {}, "
-               "faults {}, velocity-limited cycles {}, acceleration-limited cycles {}, joint-state write failures {}, "
-               "operator commands dropped {}",
-               name_, cycles_, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
-               counters.second_writer, counters.writer_changes, controller_.refusedJumps(),
-               controller_.unsafeCommands(), controller_.timeouts(), controller_.faults(),
-               controller_.velocityLimitedCycles(), controller_.accelerationLimitedCycles(), joint_write_failures_,
-               operator_.overwrittenCount());
+  spdlog::info(
+      "slave '{}': stopped after {} cycles; commands received {}, accepted {}, rejected {}, stale {}, "
+      "future {}, second writer {}, writer changes {}; refused jumps {}, unsafe commands {}, timeouts {}, "
+      "faults {}, velocity-limited cycles {}, acceleration-limited cycles {}, joint-state write failures {}, "
+      "operator commands dropped {}",
+      name_, cycles_, counters.received, counters.accepted, counters.rejected, counters.stale,
+      counters.future, counters.second_writer, counters.writer_changes, controller_.refusedJumps(),
+      controller_.unsafeCommands(), controller_.timeouts(), controller_.faults(),
+      controller_.velocityLimitedCycles(), controller_.accelerationLimitedCycles(), joint_write_failures_,
+      operator_.overwrittenCount());
   return 0;
 }
 

@@ -21,9 +21,11 @@ import hostile_judge  # noqa: E402
 # The console as an operator runs it, on the run's domain and deployment (teleop-launch's run:
 # environment). Fresh process each time: a new participant, so a security handshake each time.
 TELEOPCTL = '"$TELEOP_BIN_DIR/teleopctl" --config "$TELEOP_LAUNCH_CONFIG" --domain-id "$TELEOP_LAUNCH_DOMAIN_ID"'
-# A stopped slave holds still: its joints move by less than this after the e-stop took effect
-# (the sim arm settles within its 30 ms lag and its last set-point's step).
-STILL_RAD = 1e-3
+# A stopped slave holds still: from 0.1 s after it reports estopped on, its joints move by less
+# than this (the bound of tests/hostile: ten cycles for the stop at the acceleration limits, then
+# only the sim arm's lag behind the fixed set-point).
+STILL_RAD = 2e-3
+STOP_S = 0.1
 
 
 class OperatorCase(unittest.TestCase):
@@ -74,9 +76,9 @@ class OperatorCase(unittest.TestCase):
 
     def slave_motion_after(self, t_ns):
         """Largest change of any slave joint between samples recorded after t_ns [rad]."""
-        t_ns, _, q_all = hostile_judge.slave_joints(self.run_)
-        order = np.argsort(t_ns, kind="stable")
-        t, q = t_ns[order], q_all[order]
+        sample_t_ns, _, q_all = hostile_judge.slave_joints(self.run_)
+        order = np.argsort(sample_t_ns, kind="stable")
+        t, q = sample_t_ns[order], q_all[order]
         after = q[t >= t_ns]
         if len(after) < 2:
             return 0.0, len(after)
@@ -149,8 +151,11 @@ class EstopHistoryMapperRestart(OperatorCase):
 
     def test_slave_never_moves_after_the_estop(self):
         self.assertEqual(self.run_exit_code(self.EVENTS[2]), 0, self.run_log(self.EVENTS[2]))
-        # The e-stop is confirmed when the console exits; from then on the slave holds.
-        motion, samples = self.slave_motion_after(self.event("4=kill:mapper")["wall_ns"])
+        status = self.run_.status()
+        estopped = [t for t, n, st in zip(status["t_ns"], status["station"], status["state"])
+                    if n == "slave" and st == "estopped"]
+        self.assertTrue(estopped, f"the slave never reported estopped\n{self.info()}")
+        motion, samples = self.slave_motion_after(min(estopped) + int(STOP_S * 1e9))
         self.assertGreater(samples, 50, self.info())
         self.assertLess(motion, STILL_RAD, f"the slave moved {motion:.4f} rad after the e-stop")
 
@@ -162,7 +167,9 @@ class EstopClockAheadSlaveRestart(OperatorCase):
     clock) as clearing the e-stop its state file holds."""
 
     NAME = "estop_clock_ahead_slave_restart"
-    EVENTS = ("1=run:(echo reset; sleep 12) | faketime -f +10s " + TELEOPCTL + " watch --period 0 --timeout 1",
+    # The console's RESET waits in its writer's history until the stations match it (discovery and
+    # the security handshake), then each refuses it; the console stays up (its history with it).
+    EVENTS = ("1=run:(echo reset; sleep 12) | faketime -f +10s " + TELEOPCTL + " watch --period 0 --timeout 5",
               "2.5=estop", "4=kill:slave", "5=start:slave")
     STOPPED = ("slave",)
 
