@@ -1,11 +1,17 @@
 #include "teleop/transport/participant.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cstdlib>
 #include <filesystem>
+#include <cstdio>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -14,6 +20,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "teleop/transport/credentials_check.hpp"
+#include "teleop/transport/shm_ports.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/transport_error.hpp"
 
@@ -138,6 +145,66 @@ void installSecurity(dds::DomainParticipantQos& qos, const SecurityConfig& secur
   properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
+// Restart-safe shared-memory ports (shm_ports.hpp, docs/restart_recovery.md). The participant ids
+// this process's participants hold: an explicit id Fast DDS already gave a participant of this
+// process makes create_participant fail.
+std::mutex& participantIdMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+std::set<int>& participantIdsInProcess() {
+  static std::set<int> ids;
+  return ids;
+}
+
+/// The participant id in a GUID prefix (Fast DDS 2.9 without DDS Security: octets 8..11, little
+/// endian).
+int participantIdOf(const dds::DomainParticipant& participant) {
+  const auto& prefix = participant.guid().guidPrefix.value;
+  return static_cast<int>(static_cast<std::uint32_t>(prefix[8]) | (static_cast<std::uint32_t>(prefix[9]) << 8) |
+                          (static_cast<std::uint32_t>(prefix[10]) << 16) |
+                          (static_cast<std::uint32_t>(prefix[11]) << 24));
+}
+
+/// The value of the profile's property `name` (one of `choices`, the first being the default),
+/// removed from the QoS: these properties are this layer's, not Fast DDS's.
+std::string takeProfileChoice(dds::DomainParticipantQos& qos, const std::string& name,
+                              const std::vector<std::string>& choices, const std::string& profile) {
+  auto& properties = qos.properties().properties();
+  std::string value = choices.front();
+  for (auto it = properties.begin(); it != properties.end();) {
+    if (it->name() != name) {
+      ++it;
+      continue;
+    }
+    if (std::find(choices.begin(), choices.end(), it->value()) == choices.end()) {
+      std::string expected;
+      for (const std::string& choice : choices) expected += (expected.empty() ? "" : " or ") + choice;
+      throw TransportError("participant profile '" + profile + "': property " + name + " = '" + it->value() +
+                           "': expected " + expected);
+    }
+    value = it->value();
+    it = properties.erase(it);
+  }
+  return value;
+}
+
+/// With shared memory and no participant id in the profile: a participant id whose ports no
+/// crashed process left (removing first those abandoned ports no process maps any more), so that
+/// every writer opens this participant's ports anew. nullopt: Fast DDS chooses, as it would alone.
+std::optional<int> chooseRestartSafeId(std::uint32_t domain_id, const std::string& where) {
+  auto ports = shm::scanDomainPorts(domain_id);
+  shm::removeAbandonedPorts(ports);
+  const std::optional<int> id = shm::restartSafeParticipantId(domain_id, ports, participantIdsInProcess());
+  if (!id) {
+    std::fprintf(stderr,
+                 "[transport] warning: no participant id 0..%d of domain %u has shared-memory ports that no crashed "
+                 "process left (%s); Fast DDS chooses, and a writer may not reach this participant for seconds\n",
+                 shm::kMaxParticipantId, domain_id, where.c_str());
+  }
+  return id;
+}
+
 }  // namespace
 
 std::string qosFile(const TransportConfig& config) {
@@ -164,14 +231,42 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
   if (config_.impairment.enabled) {
     impairment_counters_ = installImpairment(qos, config_.impairment);
   }
-  data_sharing_allowed_ = hasSharedMemory(qos);
+  // Profile properties of this layer (docs/transport.md): teleop.participant_id_choice
+  // restart_safe | fastdds (shm_ports.hpp; fastdds only to measure the difference, bench/restart),
+  // teleop.data_sharing auto (on with a shared-memory transport) | off.
+  const bool restart_safe_ids = takeProfileChoice(qos, "teleop.participant_id_choice", {"restart_safe", "fastdds"},
+                                                  config_.participant_profile) == "restart_safe";
+  const bool data_sharing_off =
+      takeProfileChoice(qos, "teleop.data_sharing", {"auto", "off"}, config_.participant_profile) == "off";
+  const bool shared_memory = hasSharedMemory(qos);
+  data_sharing_allowed_ = shared_memory && !data_sharing_off;
   if (config_.security.enabled) {
     checkCredentials(config_.security, config_.domain_id);
     installSecurity(qos, config_.security);
   }
 
-  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos,
-                                             nullptr, dds::StatusMask::none());
+  {
+    // One participant id choice at a time in this process, and (ParticipantIdLock) on this host,
+    // from the scan of /dev/shm until the participant holds its ports.
+    std::lock_guard<std::mutex> ids(participantIdMutex());
+    std::optional<shm::ParticipantIdLock> host_lock;
+    if (shared_memory && qos.wire_protocol().participant_id < 0 && restart_safe_ids) {
+      host_lock.emplace(config_.domain_id);
+      if (const std::optional<int> id = chooseRestartSafeId(config_.domain_id, config_.participant_profile)) {
+        qos.wire_protocol().participant_id = *id;
+      }
+    }
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos, nullptr,
+                                               dds::StatusMask::none());
+    if (participant_ != nullptr) {
+      // The id given, or Fast DDS's own as the GUID prefix carries it (not with DDS Security,
+      // whose GUID prefix is derived from the certificate: then unknown, -1).
+      participant_id_ = qos.wire_protocol().participant_id >= 0 ? qos.wire_protocol().participant_id
+                        : config_.security.enabled             ? -1
+                                                               : participantIdOf(*participant_);
+      if (participant_id_ >= 0) participantIdsInProcess().insert(participant_id_);
+    }
+  }
   if (participant_ == nullptr) {
     throw TransportError(
         "cannot create a DDS participant in domain " + std::to_string(config_.domain_id) + " from profile '" +
@@ -227,6 +322,10 @@ void Participant::destroy() {
   // subscriber, topics; then the participant itself.
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  {
+    std::lock_guard<std::mutex> ids(participantIdMutex());
+    if (participant_id_ >= 0) participantIdsInProcess().erase(participant_id_);
+  }
   participant_ = nullptr;
   publisher_ = nullptr;
   subscriber_ = nullptr;

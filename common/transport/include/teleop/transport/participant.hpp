@@ -82,6 +82,11 @@ class Participant {
   /// topic has its own (partition station_name / '*'), every other topic the shared ones.
   eprosima::fastdds::dds::Publisher& publisherFor(const char* suffix);
   eprosima::fastdds::dds::Subscriber& subscriberFor(const char* suffix);
+  /// The RTPS participant id, which names its unicast ports (7410 + 250 d + 2 id and the next).
+  /// With a shared-memory transport and no id in the profile it is one whose shared-memory ports
+  /// no crashed process left (shm_ports.hpp), so that a restarted station is heard at once.
+  /// -1 when Fast DDS chose it and DDS Security hides it (the secured GUID carries no id).
+  int participantId() const { return participant_id_; }
   /// True when the participant was created with DDS Security.
   bool secured() const { return config_.security.enabled; }
 
@@ -103,6 +108,7 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* status_subscriber_ = nullptr;  ///< partition '*'
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;  ///< by full topic name
   bool data_sharing_allowed_ = true;
+  int participant_id_ = -1;  ///< RTPS participant id (ports: shm_ports.hpp)
   std::shared_ptr<ImpairmentCounters> impairment_counters_;  ///< null when not impaired
   std::atomic<int> endpoints_{0};
 };
