@@ -6,7 +6,11 @@ description: master station, mapper and slave station as separate processes on o
 transport:
   domain_id: 42                      # ASSUMPTION: any id 0..232 not used by another deployment
   profiles_file: ../dds/profiles.xml
-  participant_profile: teleop_participant
+  # UDPv4 only, no shared memory and no data-sharing: a station restarted after a crash is heard
+  # again, and hears again, within 2 s; Fast DDS 2.9's shared memory took 2-4 s and sometimes never
+  # (docs/restart_recovery.md, bench/restart). The e2e latency cost on one host is within the
+  # run-to-run noise (bench/results/restart.md).
+  participant_profile: teleop_participant_udp
   topic_prefix: teleop
   # DDS Security (docs/security.md): authenticated discovery, per-topic permissions (deny by
   # default), streams encrypted. The development PKI is made on first use by deploy/demo.sh and
@@ -30,10 +34,5 @@ transport:
       slave: slave
       console: console               # teleopctl, and teleop-launch's operator commands
       observer: observer             # teleop-launch's recorder: reads everything, writes nothing
-      slave2: slave                  # bench/latency growth runs: several slaves on one master
-      slave3: slave
-      slave4: slave
-      slave5: slave
-      slave6: slave
-      slave7: slave
-      slave8: slave
+    # The latency benchmark's extra slaves (slave2..slave8) are not here: they are identities of the
+    # benchmark's own deployment and PKI (bench_growth.yaml).
