@@ -15,7 +15,11 @@
 #   GROWTH_RATES rates of the slave-count growth runs (default "100 1000")
 #   GROWTH_COUNTS slave counts of the growth runs (default "1 2 4 8")
 #   GROWTH_DEPLOYMENT the deployment of the growth runs (default config/deployments/local_open.yaml,
-#                unsecured like the raw baseline: secured, every slave decrypts every command)
+#                unsecured like the raw baseline: secured, every slave decrypts every command). A
+#                secured one must name the extra slaves slave2..slave8 as identities: use
+#                config/deployments/bench_growth.yaml, whose PKI (GROWTH_PKI_DIR) is the benchmark's own
+#   GROWTH_PKI_DIR the PKI of a secured GROWTH_DEPLOYMENT (default BUILD_DIR/pki/bench_growth, made
+#                here from GROWTH_DEPLOYMENT by deploy/security/make_pki.sh when missing)
 #   SECURITY_RATES rates of the secured-vs-open comparison (default "100 1000"): every system run
 #                uses the secured local.yaml (protection: encrypt); each of these rates also runs
 #                with local_open.yaml and with local.yaml at protection: sign (docs/security.md);
@@ -66,6 +70,7 @@ NETNS_RATES="${NETNS_RATES-100 1000}"
 REALTIME_RATES="${REALTIME_RATES-1000}"
 NETNS_DEPLOYMENT="$ROOT/config/deployments/netns_mapper_on_master.yaml"
 GROWTH_DEPLOYMENT="${GROWTH_DEPLOYMENT:-$OPEN_DEPLOYMENT}"
+GROWTH_PKI_DIR="${GROWTH_PKI_DIR:-$BUILD_DIR/pki/bench_growth}"
 # The run folders' deployment copies name the PKI by this, not by a path relative to them.
 export TELEOP_PKI_DIR="${TELEOP_PKI_DIR:-$BUILD_DIR/pki/local}"
 PROFILES="$ROOT/config/dds/profiles.xml"
@@ -122,13 +127,14 @@ baseline() {
   stop_pid "$sampler"
 }
 
-# system_run RATE RUN_NAME EXTRA_SLAVES MOTION_S [REPLAY_OF_RUN] [BASE_DEPLOYMENT] [PROTECTION]
+# system_run RATE RUN_NAME EXTRA_SLAVES MOTION_S [REPLAY_OF_RUN] [BASE_DEPLOYMENT] [PROTECTION] [PKI_DIR]
 #   EXTRA_SLAVES -1: a plain run; >= 0: a growth run with that many extra slaves and the probe.
 #   REPLAY_OF_RUN: replay that run's master samples (no master IK in the loop).
 #   PROTECTION: sign or encrypt instead of the base deployment's, with a PKI made for it.
+#   PKI_DIR: the PKI of a secured base deployment other than local.yaml's (TELEOP_PKI_DIR).
 system_run() {
   local rate=$1 name=$2 extra=$3 motion_s=$4 replay=${5:-} base=${6:-$BASE_DEPLOYMENT} protection=${7:-}
-  local pki="$TELEOP_PKI_DIR"
+  local pki="${8:-$TELEOP_PKI_DIR}"
   local dir="$OUT_ROOT/$name" sampler probe=0 launch k pids=()
   next_domain
   mkdir -p "$dir"
@@ -237,9 +243,19 @@ main() {
   for rate in $NETNS_RATES; do
     netns_runs "$rate"
   done
+  # A secured growth deployment brings its own identities (slave2..slave8) and so its own PKI.
+  local growth_pki="$TELEOP_PKI_DIR"
+  if [[ -n "$GROWTH_RATES" ]] && [[ "$("$PYTHON" -c 'import sys; sys.path.insert(0, sys.argv[1]); import deployment_file as d
+v, _ = d.lookup(sys.argv[2], ("transport", "security")); print("open" if v == "open" else "secured")' \
+      "$ROOT/deploy" "$GROWTH_DEPLOYMENT")" == secured ]]; then
+    growth_pki="$GROWTH_PKI_DIR"
+    if [[ ! -f "$growth_pki/governance.p7s" ]]; then
+      "$ROOT/deploy/security/make_pki.sh" "$growth_pki" --deployment "$GROWTH_DEPLOYMENT" >/dev/null
+    fi
+  fi
   for rate in $GROWTH_RATES; do
     for n in $GROWTH_COUNTS; do
-      system_run "$rate" "growth_${rate}hz_${n}slaves" "$((n - 1))" "$GROWTH_S" "" "$GROWTH_DEPLOYMENT"
+      system_run "$rate" "growth_${rate}hz_${n}slaves" "$((n - 1))" "$GROWTH_S" "" "$GROWTH_DEPLOYMENT" "" "$growth_pki"
     done
   done
   local args=(--out-root "$OUT_ROOT" --rates "$RATES" --growth-rates "$GROWTH_RATES" --growth-counts "$GROWTH_COUNTS"
