@@ -28,6 +28,7 @@ MapperCoreParams coreParams(const config::MapperConfig& config) {
   params.master_timeout = config.master_timeout;
   params.slave_state_max_age = config.slave_state_max_age;
   params.master_jump_factor = config.master_jump_factor;
+  params.master_jump_burst = config.master_jump_burst;
   return params;
 }
 

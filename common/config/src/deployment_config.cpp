@@ -44,7 +44,8 @@ SecuritySettings readSecurity(const ConfigNode& node) {
       // a map without the required keys: reported below
     }
     if (word == "open") return security;
-    if (!word.empty()) node.fail("'" + word + "'", "'open' or a map with protection, pki_dir, ... (docs/security.md)");
+    if (!word.empty())
+      node.fail("'" + word + "'", "'open' or a map with protection, pki_dir, ... (docs/security.md)");
   }
   const ParameterReader r(node, kFile, "transport.security");
   security.open = false;
@@ -103,6 +104,7 @@ MasterStationConfig readMaster(const ConfigNode& node) {
   r.read("driver", master.driver);
   if (master.driver == "replay") master.replay_file = r.text("replay_file");
   r.read("constraints", master.constraints_file);
+  r.read("max_clock_skew_s", master.max_clock_skew);
   if (r.has("realtime")) master.realtime = readRealtime(r["realtime"], "master_station.realtime");
   return master;
 }
@@ -119,6 +121,7 @@ MapperConfig readMapper(const ConfigNode& node) {
   r.read("max_clock_skew_s", mapper.max_clock_skew);
   r.read("slave_state_max_age_s", mapper.slave_state_max_age);
   r.read("master_jump_factor", mapper.master_jump_factor);
+  r.read("master_jump_burst_s", mapper.master_jump_burst);
   if (r.has("realtime")) mapper.realtime = readRealtime(r["realtime"], "mapper.realtime");
   return mapper;
 }
@@ -134,7 +137,8 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   r.read("max_cycle_rate_hz", slave.max_cycle_rate_hz);
   r.read("max_cycle_burst", slave.max_cycle_burst);
   if (slave.max_cycle_rate_hz < slave.rate_hz) {
-    node["max_cycle_rate_hz"].fail("is below rate_hz (" + std::to_string(slave.rate_hz) + ")", "a ceiling >= rate_hz");
+    node["max_cycle_rate_hz"].fail("is below rate_hz (" + std::to_string(slave.rate_hz) + ")",
+                                   "a ceiling >= rate_hz");
   }
   r.read("max_clock_skew_s", slave.max_clock_skew);
   r.read("max_resume_angle_rad", slave.max_resume_angle_rad);
@@ -173,7 +177,9 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
 
 }  // namespace
 
-DeploymentConfig loadDeployment(const std::string& path) { return readDeployment(ConfigNode::loadFile(path)); }
+DeploymentConfig loadDeployment(const std::string& path) {
+  return readDeployment(ConfigNode::loadFile(path));
+}
 
 DeploymentConfig readDeployment(const ConfigNode& root) {
   const ParameterReader r(root, kFile, "");

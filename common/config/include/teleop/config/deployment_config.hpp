@@ -18,12 +18,12 @@ namespace teleop::config {
 /// transport.impairment: plain settings; the transport layer turns them into its ImpairmentParams.
 struct ImpairmentSettings {
   bool enabled = false;
-  double delay_ms = 0.0;                         ///< [ms]
-  double jitter_ms = 0.0;                        ///< [ms]
+  double delay_ms = 0.0;                        ///< [ms]
+  double jitter_ms = 0.0;                       ///< [ms]
   std::string jitter_distribution = "uniform";  ///< uniform | normal
-  double loss_pct = 0.0;                         ///< [%]
-  double duplicate_pct = 0.0;                    ///< [%]
-  double reorder_pct = 0.0;                      ///< [%]
+  double loss_pct = 0.0;                        ///< [%]
+  double duplicate_pct = 0.0;                   ///< [%]
+  double reorder_pct = 0.0;                     ///< [%]
   bool preserve_order = false;
   std::uint32_t seed = 1;
   std::uint32_t queue_capacity = 256;
@@ -53,9 +53,9 @@ struct SecuritySettings {
 
 /// transport section: how a process of this deployment joins DDS.
 struct TransportSettings {
-  int domain_id = 0;                        ///< 0..232
-  std::string profiles_file;                ///< resolved against the deployment file; exists
-  std::string qos_file;                     ///< resolved, exists; empty: the transport layer's default
+  int domain_id = 0;          ///< 0..232
+  std::string profiles_file;  ///< resolved against the deployment file; exists
+  std::string qos_file;       ///< resolved, exists; empty: the transport layer's default
   std::string participant_profile = "teleop_participant";
   std::string topic_prefix = "teleop";
   ImpairmentSettings impairment;
@@ -72,26 +72,34 @@ struct RealtimeSettings {
 
 /// master_station section.
 struct MasterStationConfig {
-  double rate_hz = 100.0;           ///< JointState publish rate (the seed's 10 ms step)
-  std::string driver = "sim";       ///< sim | replay
-  std::string replay_file;          ///< CSV t_ns,seq,q1..qN for the replay driver
-  std::string constraints_file;     ///< MasterIkParams file for the sim driver
+  double rate_hz = 100.0;        ///< JointState publish rate (the seed's 10 ms step)
+  std::string driver = "sim";    ///< sim | replay
+  std::string replay_file;       ///< CSV t_ns,seq,q1..qN for the replay driver
+  std::string constraints_file;  ///< MasterIkParams file for the sim driver
   double status_rate_hz = 10.0;
+  /// Operator commands stamped later than now + this are refused (all but ESTOP).
+  std::chrono::nanoseconds max_clock_skew{50'000'000};
   RealtimeSettings realtime;
 };
 
 /// mapper section.
 struct MapperConfig {
-  mapping::MappingParams mapping;   ///< scale C and indexing (eq 4.3)
+  mapping::MappingParams mapping;                        ///< scale C and indexing (eq 4.3)
   std::chrono::nanoseconds master_timeout{250'000'000};  ///< no master sample for this long: stop commanding
-  std::string slave_name = "slave"; ///< the slave station whose Status triggers re-anchoring
+  std::string slave_name = "slave";  ///< the slave station whose Status triggers re-anchoring
   double status_rate_hz = 10.0;
-  std::chrono::nanoseconds max_sample_age{250'000'000};  ///< master/slave samples whose source is older are stale
-  std::chrono::nanoseconds max_clock_skew{50'000'000};   ///< samples stamped later than now + this are future-dated
-  std::chrono::nanoseconds slave_state_max_age{100'000'000};  ///< anchor only on a slave JointState this recent
-  /// A master sample may move each joint by at most velocity_max * dt * this (plus 1 mrad) since
-  /// the last accepted one; a larger jump is rejected.
+  std::chrono::nanoseconds max_sample_age{
+      250'000'000};  ///< master/slave samples whose source is older are stale
+  std::chrono::nanoseconds max_clock_skew{
+      50'000'000};  ///< samples stamped later than now + this are future-dated
+  std::chrono::nanoseconds slave_state_max_age{
+      100'000'000};  ///< anchor only on a slave JointState this recent
+  /// Master joint j may travel at most velocity_max_j * this per second of arrival time (plus
+  /// one burst); a sample beyond is rejected as a jump.
   double master_jump_factor = 1.5;
+  /// ASSUMPTION: five 10 ms master periods may arrive together after a stall (the jump budget's
+  /// burst, with 1 mrad).
+  std::chrono::nanoseconds master_jump_burst{50'000'000};
   /// Map a master sample on the DDS reception thread that delivered it (no hand-off to the loop
   /// thread: a thread wake-up less per sample); false: always on the loop thread. Off by
   /// default until two rare test failures around a killed mapper are explained
@@ -105,18 +113,22 @@ inline constexpr int kMaxBreachFaultCount = 100;
 
 /// slave_station section.
 struct SlaveStationConfig {
-  double rate_hz = 100.0;            ///< control and JointState publish rate
-  ik::SlaveIkParams ik;              ///< DLS by default
+  double rate_hz = 100.0;             ///< control and JointState publish rate
+  ik::SlaveIkParams ik;               ///< DLS by default
   double max_cycle_rate_hz = 1000.0;  ///< ceiling of the control rate: faster commands are coalesced
   int max_cycle_burst = 3;            ///< cycles the ceiling lets run back to back (bunched commands)
-  std::chrono::nanoseconds command_timeout{250'000'000};  ///< no valid command for this long (monotonic): hold
+  std::chrono::nanoseconds command_timeout{
+      250'000'000};  ///< no valid command for this long (monotonic): hold
   std::chrono::nanoseconds max_command_age{250'000'000};  ///< commands whose master sample is older are stale
-  std::chrono::nanoseconds max_clock_skew{50'000'000};    ///< commands stamped later than now + this are future-dated
+  std::chrono::nanoseconds max_clock_skew{
+      50'000'000};                   ///< commands stamped later than now + this are future-dated
   double max_resume_jump_m = 0.005;  ///< a target farther than this from the EE after a hold is refused
-  double max_resume_angle_rad = 0.05;  ///< a target rotated more than this from the EE after a hold is refused
-  double max_ee_speed_m_s = 0.25;      ///< commanded EE linear speed bound
+  double max_resume_angle_rad =
+      0.05;                        ///< a target rotated more than this from the EE after a hold is refused
+  double max_ee_speed_m_s = 0.25;  ///< commanded EE linear speed bound
   double max_ee_angular_speed_rad_s = 1.0;  ///< commanded EE angular speed bound
-  std::chrono::nanoseconds ee_burst{100'000'000};  ///< the target may run ahead of the speed bounds by this much
+  std::chrono::nanoseconds ee_burst{
+      100'000'000};                    ///< the target may run ahead of the speed bounds by this much
   double max_tracking_error_m = 0.05;  ///< target farther than this from the set-point EE: hold
   std::array<double, 3> workspace_min_m{0.2, -1.6, -0.8};  ///< target box, slave base frame
   std::array<double, 3> workspace_max_m{2.3, 1.6, 1.6};
@@ -133,8 +145,9 @@ struct SlaveStationConfig {
   std::vector<double> sim_start_q;
   int sim_jam_joint = 0;
   double sim_jam_after_s = 0.0;
-  std::string driver = "sim";        ///< sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | hardware later
-  double time_constant_s = 0.03;     ///< sim: first-order lag of each joint [s]
+  std::string driver =
+      "sim";  ///< sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | hardware later
+  double time_constant_s = 0.03;  ///< sim: first-order lag of each joint [s]
   double status_rate_hz = 10.0;
   /// Run a command's cycle (IK, driver) on the DDS reception thread that delivered it; false:
   /// always on the loop thread (also for a driver that must not run on a DDS thread). Off by
