@@ -48,7 +48,11 @@ std::string Parameter::expected() const {
     case ParameterType::kText: return "a non-empty string";
     case ParameterType::kChoice: return orList(choices);
     case ParameterType::kAngle: return "radians as a number or an expression like -pi/2";
-    case ParameterType::kNumbers: return std::to_string(count) + " numbers" + (range().empty() ? "" : ", each" + range());
+    case ParameterType::kNumbers: {
+      // count 0: one per joint of the robot, whatever its joint count.
+      const std::string how_many = count == 0 ? "one number per joint" : std::to_string(count) + " numbers";
+      return how_many + (range().empty() ? "" : ", each" + range());
+    }
     case ParameterType::kFile: return "a file, relative to this one";
     case ParameterType::kSection: return "a map";
     case ParameterType::kList: return "a list of maps";
