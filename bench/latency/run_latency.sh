@@ -149,11 +149,11 @@ system_run() {
   "$PYTHON" "$HERE/proc_sampler.py" --domain-id "$DOMAIN" --out "$dir/procs.json" &
   sampler=$!; started "$sampler"
   if (( extra >= 0 )); then  # growth run: the probe records every slave's latency by station_id
-    "$BIN/teleop_slave_latency_probe" --domain-id "$DOMAIN" --config "$dir/bench_deployment.yaml" --out "$dir/probe.json" \
+    TELEOP_PKI_DIR="$pki" "$BIN/teleop_slave_latency_probe" --domain-id "$DOMAIN" --config "$dir/bench_deployment.yaml" --out "$dir/probe.json" \
       --rate-hz "$rate" --expected-s "$((motion_s + 30))" >"$dir/probe.log" 2>&1 &
     probe=$!; started "$probe"
     for (( k = 2; k <= extra + 1; k++ )); do
-      "$BIN/teleop-slave" --config "$dir/bench_deployment.yaml" --scenario "$dir/bench_scenario.yaml" \
+      TELEOP_PKI_DIR="$pki" "$BIN/teleop-slave" --config "$dir/bench_deployment.yaml" --scenario "$dir/bench_scenario.yaml" \
         --name "slave$k" --domain-id "$DOMAIN" >"$dir/slave$k.log" 2>&1 &
       pids+=("$!"); started "$!"
     done
