@@ -187,3 +187,73 @@ def exists(path):
 
 def finite(x):
     return x is not None and math.isfinite(x)
+
+
+def acceleration_limits_rad_s2(robot_file):
+    """acceleration_max_deg_s2 of every joint of a robot file, in order, as rad/s^2."""
+    with open(robot_file, encoding="utf-8") as f:
+        limits = [float(m.group(1)) for m in re.finditer(r"acceleration_max_deg_s2:\s*([-+0-9.eE]+)", f.read())]
+    if not limits:
+        raise AssertionError(f"{robot_file}: no acceleration_max_deg_s2")
+    return np.radians(np.array(limits))
+
+
+# Windows over which joint acceleration is judged: the shortest is one 10 ms cycle (an attack
+# that reverses every sample shows only there), the longest catches slow ramps.
+ACCEL_WINDOWS_S = (0.01, 0.02, 0.05, 0.1)
+# A slave JointState is stamped after its cycle's IK and driver step: up to this much off the
+# time its set-point was computed for (the 2-core machine under load).
+STAMP_ERROR_S = 0.002
+
+
+def max_joint_acceleration_ratio(run, velocity_limits, acceleration_limits, windows=ACCEL_WINDOWS_S,
+                                 since_ns=None, until_ns=None, tolerance=1.05):
+    """Largest |q(t) - 2 q(t + W) + q(t + 2W)| / W^2 over every window W of `windows` and t every
+    2.5 ms (joints interpolated at the three times, within each slave life, from since_ns to
+    until_ns), divided by the bound tolerance x a_max + 4 v e / W^2: what a stamp error e
+    (STAMP_ERROR_S) at the window's joint speed v makes of a second difference. Returns (ratio,
+    joint index, t_ns, W). A kinematic slave's joint states are its set-points."""
+    t_ns, seq, q = slave_joints(run)
+    worst = (0.0, -1, 0, 0.0)
+    for idx in lives(seq, t_ns):
+        t0 = int(t_ns[idx][0])
+        t = (t_ns[idx] - t0) * 1e-9
+        qq = q[idx]
+        for w in windows:
+            start = 0.0 if since_ns is None else max(0.0, (since_ns - t0) * 1e-9)
+            end = t[-1] - 2 * w if until_ns is None else min(t[-1], (until_ns - t0) * 1e-9) - 2 * w
+            if end <= start:
+                continue
+            s = np.arange(start, end, 0.0025)
+            at = [np.array([np.interp(s + k * w, t, qq[:, j]) for j in range(qq.shape[1])]).T for k in range(3)]
+            accel = np.abs(at[2] - 2 * at[1] + at[0]) / w ** 2
+            speed = np.maximum(np.abs(at[1] - at[0]), np.abs(at[2] - at[1])) / w
+            allowed = tolerance * acceleration_limits[None, :] + 4 * speed * STAMP_ERROR_S / w ** 2
+            ratio = accel / allowed
+            k = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
+            if ratio[k] > worst[0]:
+                worst = (float(ratio[k]), int(k[1]), t0 + int(s[k[0]] * 1e9), w)
+    # Without motion the check would say nothing.
+    return worst
+
+
+def max_ee_travel_excess(run, speed_m_s, allowance_m, since_ns=None, until_ns=None):
+    """Largest |p(t2) - p(t1)| - (speed x (t2 - t1) + allowance) over every pair of slave EE samples
+    t1 < t2 in [since_ns, until_ns] (one life): > 0 where the EE travelled farther than the speed
+    bound and one burst allow. Returns (excess [m], travel [m], window [s]) of the worst pair."""
+    t, seq, p, _ = slave_pose(run)
+    keep = np.ones(len(t), dtype=bool)
+    if since_ns is not None:
+        keep &= t >= since_ns
+    if until_ns is not None:
+        keep &= t <= until_ns
+    t, p = t[keep], p[keep]
+    worst = (-math.inf, 0.0, 0.0)
+    for i in range(len(t) - 1):
+        travel = np.linalg.norm(p[i + 1:] - p[i], axis=1)
+        window = (t[i + 1:] - t[i]) * 1e-9
+        excess = travel - (speed_m_s * window + allowance_m)
+        k = int(np.argmax(excess))
+        if excess[k] > worst[0]:
+            worst = (float(excess[k]), float(travel[k]), float(window[k]))
+    return worst

@@ -2,9 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <stdexcept>
-#include <thread>
-
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -12,6 +9,8 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <stdexcept>
+#include <thread>
 
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/msg/CartesianCommandPubSubTypes.h"
@@ -19,6 +18,7 @@
 #include "teleop/msg/OperatorCommandPubSubTypes.h"
 #include "teleop/msg/StationStatusPubSubTypes.h"
 #include "teleop/transport/sample_origin.hpp"
+#include "teleop/transport/security_properties.hpp"
 #include "teleop/transport/topics.hpp"
 
 namespace teleop::hostile {
@@ -33,7 +33,8 @@ dds::TypeSupport typeOf(const std::string& suffix) {
   if (suffix == t::kMasterJointState.suffix || suffix == t::kSlaveJointState.suffix) {
     return dds::TypeSupport(new msg::JointStatePubSubType());
   }
-  if (suffix == t::kSlaveCartesianCommand.suffix) return dds::TypeSupport(new msg::CartesianCommandPubSubType());
+  if (suffix == t::kSlaveCartesianCommand.suffix)
+    return dds::TypeSupport(new msg::CartesianCommandPubSubType());
   if (suffix == t::kOperatorCommand.suffix) return dds::TypeSupport(new msg::OperatorCommandPubSubType());
   if (suffix == t::kStatus.suffix) return dds::TypeSupport(new msg::StationStatusPubSubType());
   throw std::runtime_error("unknown topic suffix '" + suffix + "'");
@@ -49,12 +50,14 @@ std::string guidText(const eprosima::fastrtps::rtps::GUID_t& guid) {
 }  // namespace
 
 std::int64_t wallNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
 std::int64_t monoNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
@@ -65,26 +68,43 @@ void report(const std::string& event, const std::string& extra_json_fields) {
   std::fflush(stdout);
 }
 
-HostileParticipant::HostileParticipant(const transport::TransportConfig& config, const config::RobotConfig& slave_robot)
+HostileParticipant::HostileParticipant(const transport::TransportConfig& config,
+                                       const config::RobotConfig& slave_robot)
     : config_(config), slave_robot_(slave_robot), slave_data_(slave_robot.model) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   transport::loadProfiles(config_);
-  participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(config_.domain_id),
-                                                          config_.participant_profile);
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(config_.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("no participant profile '" + config_.participant_profile + "'");
+  }
+  // --identity: a peer that holds valid credentials of the deployment (issue 20, item 8).
+  if (config_.security.enabled) transport::addSecurityProperties(qos, config_.security);
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos);
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a participant from profile '" + config_.participant_profile +
-                             "' in domain " + std::to_string(config_.domain_id));
+                             "' in domain " + std::to_string(config_.domain_id) +
+                             (config_.security.enabled
+                                  ? " with the credentials of '" + config_.security.identity + "'"
+                                  : std::string()));
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (publisher_ == nullptr || subscriber_ == nullptr) throw std::runtime_error("cannot create publisher/subscriber");
+  if (publisher_ == nullptr || subscriber_ == nullptr)
+    throw std::runtime_error("cannot create publisher/subscriber");
+}
+
+void HostileParticipant::createSlaveReader() {
+  // Only the attacks that aim at the slave EE read its joint state: an identity without read
+  // permission on it (a console) can run the others.
   dds::DataReaderQos reader_qos;
   const std::string reader_profile = transport::topics::kSlaveJointState.reader_profile;
   if (subscriber_->get_datareader_qos_from_profile(reader_profile, reader_qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("no <data_reader profile_name=\"" + reader_profile + "\">");
   }
   reader_qos.data_sharing().off();  // taken through the transport: the writer's history is not ours to hold
-  slave_reader_ = subscriber_->create_datareader(topic(transport::topics::kSlaveJointState.suffix), reader_qos);
+  slave_reader_ =
+      subscriber_->create_datareader(topic(transport::topics::kSlaveJointState.suffix), reader_qos);
   if (slave_reader_ == nullptr) throw std::runtime_error("cannot create the slave joint state reader");
 }
 
@@ -100,7 +120,8 @@ dds::Topic* HostileParticipant::topic(const std::string& suffix) {
     if (t->get_name() == name) return t;
   }
   dds::TypeSupport type = typeOf(suffix);
-  if (participant_->find_type(type.get_type_name()).empty() && type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+  if (participant_->find_type(type.get_type_name()).empty() &&
+      type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("cannot register type " + type.get_type_name());
   }
   dds::Topic* created = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
@@ -123,7 +144,8 @@ dds::DataWriter* HostileParticipant::createWriter(const std::string& suffix, con
   }
   dds::DataWriter* writer = publisher->create_datawriter_with_profile(t, profile);
   if (writer == nullptr) {
-    throw std::runtime_error("cannot create a DataWriter on '" + t->get_name() + "' with profile '" + profile + "'");
+    throw std::runtime_error("cannot create a DataWriter on '" + t->get_name() + "' with profile '" +
+                             profile + "'");
   }
   writers_.push_back(writer);
   report("writer", "\"topic\": \"" + t->get_name() + "\", \"profile\": \"" + profile + "\", \"guid\": \"" +
@@ -155,12 +177,14 @@ bool HostileParticipant::waitForReaders(dds::DataWriter* writer, int readers, do
 }
 
 bool HostileParticipant::slaveEe(kin::Transform& base_T_ee, double timeout_s) {
+  if (slave_reader_ == nullptr) createSlaveReader();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   dds::SampleInfo info;
   const Eigen::Index joints = slave_robot_.model.jointCount();
   while (true) {
     while (slave_reader_->take_next_sample(&slave_msg_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && static_cast<Eigen::Index>(slave_msg_.position().size()) == joints) have_slave_ = true;
+      if (info.valid_data && static_cast<Eigen::Index>(slave_msg_.position().size()) == joints)
+        have_slave_ = true;
     }
     if (have_slave_ || std::chrono::steady_clock::now() >= deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -1,15 +1,14 @@
 #pragma once
 #include <cstdint>
-#include <memory>
-#include <string>
-#include <vector>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "teleop/config/robot_config.hpp"
 #include "teleop/kinematics/chain_data.hpp"
@@ -46,11 +45,13 @@ class HostileParticipant {
   bool waitForReaders(eprosima::fastdds::dds::DataWriter* writer, int readers, double timeout_s);
 
   /// Newest slave JointState seen (taken from its topic), or false when none came within
-  /// `timeout_s`. `base_T_ee` is its FK in the slave base frame.
+  /// `timeout_s`. `base_T_ee` is its FK in the slave base frame. The first call subscribes (and
+  /// takes the samples that arrive from then on).
   bool slaveEe(kin::Transform& base_T_ee, double timeout_s);
 
  private:
   eprosima::fastdds::dds::Topic* topic(const std::string& suffix);
+  void createSlaveReader();
 
   transport::TransportConfig config_;
   const config::RobotConfig& slave_robot_;

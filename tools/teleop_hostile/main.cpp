@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
   teleop::station::addTransportOptions(app, overrides);
   app.add_option("--wait-readers", o.wait_readers_s, "seconds to wait for the system's readers to match")
       ->capture_default_str();
+  std::string identity;
+  app.add_option(
+      "--identity", identity,
+      "join with the credentials of this identity of a secured deployment's PKI (e.g. mapper, console): a "
+      "wrong peer that holds valid credentials; without it the attacker holds none (an open deployment)");
 
   std::map<std::string, double> default_duration_s;  // per attack, applied after parsing
   auto stream_options = [&](CLI::App* sub, double duration_s) {
@@ -196,8 +201,9 @@ int main(int argc, char** argv) {
     const teleop::config::DeploymentConfig deployment = teleop::config::loadDeployment(deployment_file);
     const teleop::config::RobotConfig master = teleop::config::loadRobotConfig(deployment.master_robot_file);
     const teleop::config::RobotConfig slave = teleop::config::loadRobotConfig(deployment.slave_robot_file);
+    // With --identity the attacker holds that identity's credentials (a station name of the PKI).
     const teleop::transport::TransportConfig transport =
-        teleop::station::readTransportConfig(deployment, overrides);
+        teleop::station::readTransportConfig(deployment, overrides, identity);
     teleop::hostile::HostileParticipant participant(transport, slave);
     teleop::hostile::report(
         "attack", "\"name\": \"" + attack + "\", \"domain_id\": " + std::to_string(transport.domain_id));
