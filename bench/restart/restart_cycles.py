@@ -182,6 +182,37 @@ def mapped_ports(pid):
     return ports
 
 
+def udp_drops_by_inode():
+    """{socket inode: datagrams the kernel dropped for it (a full receive buffer)} from /proc/net/udp*."""
+    drops = {}
+    for table in ("/proc/net/udp", "/proc/net/udp6"):
+        try:
+            with open(table) as f:
+                next(f)
+                for line in f:
+                    words = line.split()
+                    if len(words) >= 13:
+                        drops[int(words[9])] = int(words[12])
+        except (OSError, StopIteration, ValueError):
+            pass
+    return drops
+
+
+def socket_inodes(pid):
+    inodes = []
+    try:
+        for fd in os.listdir(f"/proc/{pid}/fd"):
+            try:
+                target = os.readlink(f"/proc/{pid}/fd/{fd}")
+            except OSError:
+                continue
+            if target.startswith("socket:["):
+                inodes.append(int(target[8:-1]))
+    except OSError:
+        pass
+    return inodes
+
+
 class ShmSampler(threading.Thread):
     def __init__(self, domain_id, launcher_pid, period_s=0.1):
         super().__init__(daemon=True)
@@ -203,7 +234,9 @@ class ShmSampler(threading.Thread):
                 maps = mapped_ports(pid)
                 if maps or pid in locks:
                     procs[str(pid)] = {"maps": maps, "locks": sorted(n for n in locks.get(pid, []) if PORT_LOCK.match(n))}
-            self.samples.append({"mono_ns": t, "procs": procs})
+            drops = udp_drops_by_inode()
+            udp = {str(pid): sum(drops.get(i, 0) for i in socket_inodes(pid)) for pid in pids}
+            self.samples.append({"mono_ns": t, "procs": procs, "udp_drops": udp})
             self.stop_event.wait(self.period_s)
 
 
@@ -334,6 +367,14 @@ def analyze(out_dir, samples=None):
             inside = [t for t in arrivals if kill["mono_ns"] <= t < window_end]
             edges = [kill["mono_ns"]] + inside + [window_end]
             gaps[name.replace(".csv", "")] = round(max(b - a for a, b in zip(edges, edges[1:])) / 1e9, 4)
+        # Datagrams the kernel dropped for the run's processes (full receive buffers) from the
+        # kill to the next kill: the increase of each process's count between the samples.
+        in_cycle = [x for x in samples if kill["mono_ns"] <= x["mono_ns"] < window_end and "udp_drops" in x]
+        udp_drops = 0
+        if len(in_cycle) >= 2:
+            for pid, last in in_cycle[-1]["udp_drops"].items():
+                first_seen = next((x["udp_drops"][pid] for x in in_cycle if pid in x["udp_drops"]), last)
+                udp_drops += max(0, last - first_seen)
         heard_s, hears_s = since(heard, s_mono), since(hears, s_mono)
         cycles.append({
             "cycle": i + 1, "kill_mono_ns": kill["mono_ns"], "start_mono_ns": s_mono, "old_pid": old_pid, "new_pid": new_pid,
@@ -344,7 +385,7 @@ def analyze(out_dir, samples=None):
             "loop_s": since(loop_wall, s_wall),
             "old_ports": old_ports, "new_ports": new_ports,
             "port_reused": bool(set(old_ports) & set(new_ports)), "stale_writers": stale,
-            "others_max_gap_s": gaps,
+            "others_max_gap_s": gaps, "udp_drops": udp_drops,
         })
     result = {"station": station, "bench": bench, "start_attempts": attempt, "result": run.get("result"),
               "exit_codes": run.get("exit_codes"), "station_totals": station_totals(out_dir), "cycles": cycles}
@@ -357,7 +398,10 @@ def analyze(out_dir, samples=None):
 def run(args):
     os.makedirs(args.out, exist_ok=True)
     bin_dir = os.path.abspath(args.bin_dir)
-    duration = args.first_kill_s + args.cycles * args.period_s + 5.0
+    # The scenario outlasts the kills; a restarted master plays it again from its start, so the
+    # master's runs need one that lasts a cycle (the launcher waits for the master's last life).
+    events_s = args.first_kill_s + args.cycles * args.period_s
+    duration = (max(args.first_kill_s, args.period_s) + 10.0) if args.station == "master" else events_s + 5.0
     scenario = os.path.join(args.out, "bench_scenario.yaml")
     deployment = os.path.join(args.out, "bench_deployment.yaml")
     write_scenario(scenario, duration, args.rate_hz)
@@ -373,7 +417,7 @@ def run(args):
            "--domain-id", str(args.domain_id)]
     for e in events:
         cmd += ["--at", e]
-    timeout_s = duration + 120.0
+    timeout_s = events_s + duration + 120.0
     with open(os.path.join(args.out, "launch.stdout"), "w") as out, open(os.path.join(args.out, "launch.stderr"), "w") as err:
         proc = subprocess.Popen(cmd, stdout=out, stderr=err)
         sampler = ShmSampler(args.domain_id, proc.pid)

@@ -120,7 +120,7 @@ done
 machine="$(uname -srm); $(nproc) CPUs ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')); Fast DDS $(dpkg-query -W -f='${Version}' libfastrtps2.9 2>/dev/null || echo '?')"
 args=()
 (( quick )) && args+=(--quick)
-command="CYCLES=$CYCLES GAP_S=$GAP_S PERIOD_S=$PERIOD_S STATIONS=\"$STATIONS\" TRANSPORTS=\"$TRANSPORTS\" LATENCY_RATES=\"$LATENCY_RATES\" LATENCY_S=$LATENCY_S bench/restart/run.sh ${args[*]:-}"
+command="DEPLOYMENT=${DEPLOYMENT#"$ROOT"/} CYCLES=$CYCLES GAP_S=$GAP_S PERIOD_S=$PERIOD_S STATIONS=\"$STATIONS\" TRANSPORTS=\"$TRANSPORTS\" LATENCY_RATES=\"$LATENCY_RATES\" LATENCY_S=$LATENCY_S bench/restart/run.sh ${args[*]:-}"
 "$PYTHON" "$HERE/summarize.py" --out-root "$OUT_ROOT" --json "$RESULTS/restart.json" --md "$RESULTS/restart.md" \
   --command "$command" --machine "$machine" --load-before "$load_before" --load-after "$(uptime)" --started "$started"
 echo "run.sh: $RESULTS/restart.md"

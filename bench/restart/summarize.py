@@ -58,6 +58,7 @@ def restart_rows(out_root, target_s):
         row["others_max_gap_s"] = max(gaps) if gaps else None
         row["others_disturbed"] = sum(1 for g in gaps if g > DISTURBED_GAP_S)
         row["mapper_master_timeouts"] = run.get("station_totals", {}).get("mapper", {}).get("master_timeouts")
+        row["udp_drops"] = sum(c.get("udp_drops", 0) for c in cycles)
         ports = [p for c in cycles for p in c["new_ports"]]
         row["highest_new_port"] = max(ports) if ports else None
         row["per_cycle_recovered_s"] = [c["recovered_s"] for c in cycles]

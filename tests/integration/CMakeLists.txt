@@ -82,3 +82,13 @@ function(teleop_slave_safety_test name test_class domain_id)
 endfunction()
 teleop_slave_safety_test(slave_safety_displaced DisplacedStart 180)
 teleop_slave_safety_test(slave_safety_jammed JammedJoint 181)
+
+# Restarts are heard again (tests/integration/test_restart_recovery.py, docs/restart_recovery.md):
+# each station killed and started again 5 times, every restart heard and hearing within 2 s, the
+# others undisturbed; the shared-memory profile's restarted mapper on ports new to every writer.
+# The 50-cycle version is the benchmark bench/restart/run.sh. Serial runs, one domain.
+add_test(NAME integration_restart_recovery
+         COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart_recovery.py -v)
+set_tests_properties(integration_restart_recovery PROPERTIES
+  LABELS integration RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77
+  ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=200;TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
