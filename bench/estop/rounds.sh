@@ -10,7 +10,7 @@ set -uo pipefail
 rounds="${1:-5}"
 pause="${2:-0.4}"
 bin="${TELEOP_BIN_DIR:?TELEOP_BIN_DIR: the folder of teleopctl}"
-out="${TELEOP_LAUNCH_OUT:?run me as teleop-launch's run: command}/estop_rounds.jsonl"
+out="${TELEOP_LAUNCH_OUT:?run me as a run: command of teleop-launch}/estop_rounds.jsonl"
 ctl=("$bin/teleopctl" --config "$TELEOP_LAUNCH_CONFIG" --domain-id "$TELEOP_LAUNCH_DOMAIN_ID")
 tag() { sed -u "s/^{/{\"mode\": \"$1\", /" >>"$out"; }
 
@@ -28,4 +28,4 @@ done
     echo reset
     sleep "$pause"
   done
-} | "${ctl[@]}" watch --json --period 0 --timeout 5 | grep -v '^\[' | tag watch
+} | "${ctl[@]}" watch --json --period 0 --timeout 5 | grep --line-buffered -v '^\[' | tag watch

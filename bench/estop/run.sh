@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The time from an operator command to the last station's confirmation (issue 20, item 1), on the
-# running system: teleop-launch with the demo scenario, bench/estop/rounds.sh as its run: command
+# running system: teleop-launch with bench/estop/hold_still.yaml (every station up for 60 s),
+# bench/estop/rounds.sh as its run: command
 # (ROUNDS e-stop/reset rounds with a fresh teleopctl per command, then ROUNDS with one teleopctl
 # watch), for the secured and the open local deployment on this host (loopback) and, as root, on
 # the network-namespace test bed (deploy/netns/run.sh: three hosts, UDPv4). Writes
@@ -22,7 +23,7 @@ QUICK=0
 [[ "${1:-}" == "--quick" ]] && { QUICK=1; ROUNDS=2; }
 export TELEOP_BIN_DIR="$BUILD_DIR/bin"
 export TELEOP_PKI_DIR="${TELEOP_PKI_DIR:-$BUILD_DIR/pki/local}"
-scenario="$ROOT/config/scenarios/demo.yaml"
+scenario="$ROOT/bench/estop/hold_still.yaml"
 rounds="$ROOT/bench/estop/rounds.sh $ROUNDS 0.4"
 runs=()
 
