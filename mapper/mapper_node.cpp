@@ -60,7 +60,10 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
                  mapper_config.max_clock_skew.count()}),
       master_sub_(participant_, transport::topics::kMasterJointState),
       slave_sub_(participant_, transport::topics::kSlaveJointState),
-      status_sub_(participant_, transport::topics::kStatus),
+      // Only the configured slave's Status partition: on a secured deployment only that station's
+      // certificate may write there, so it names the one participant the mapper follows.
+      status_sub_(participant_, transport::topics::kStatus,
+                  transport::StatusOfStation{mapper_config.slave_name}),
       command_pub_(participant_, transport::topics::kSlaveCartesianCommand),
       status_pub_(participant_, station_name, mapper_config.status_rate_hz),
       master_guard_(guardParams(mapper_config, mapper_config.master_timeout)),
@@ -114,6 +117,12 @@ station::CommandReply MapperNode::onCommand(const msg::OperatorCommand& command)
 
 void MapperNode::handleSlaveJointState(std::int64_t now_wall_ns) {
   while (slave_sub_.take(slave_msg_, slave_origin_)) {
+    // Joint states count only from the participant of the configured slave (its Status writer):
+    // another slave-role identity of the PKI cannot become the mapper's anchor.
+    if (!slave_participant_ || !sameParticipant(slave_origin_.writer_guid, *slave_participant_)) {
+      ++foreign_slave_state_;
+      continue;
+    }
     const bool valid = station::jointsFromMessage(slave_msg_, slave_robot_.model.jointCount(), q_slave_);
     // Slave samples carry the source time of the command they follow (0 before any): judge
     // their age by publish time.
@@ -123,17 +132,29 @@ void MapperNode::handleSlaveJointState(std::int64_t now_wall_ns) {
       continue;
     }
     core_.onSlaveSample(q_slave_, slave_origin_.arrival_mono_ns);
+    slave_state_mono_ns_ = slave_origin_.arrival_mono_ns;
   }
 }
 
-void MapperNode::handleSlaveStatus() {
+void MapperNode::handleSlaveStatus(std::int64_t now_mono_ns) {
   while (status_sub_.take(slave_status_msg_, status_origin_)) {
-    if (slave_status_msg_.station_name().to_string() != config_.slave_name) continue;
-    // Only the slave's own participant (the one whose joint states the mapper follows) speaks
-    // for the slave: a status from anyone else is counted and ignored.
-    if (!slave_guard_.hasSample() || !sameParticipant(status_origin_.writer_guid, slave_guard_.writer())) {
+    if (slave_status_msg_.station_name().to_string() != config_.slave_name) {
       ++foreign_status_;
       continue;
+    }
+    // The slave is the participant writing its Status. Another one takes its place only once the
+    // pinned one's joint states have stopped (a restarted slave); until then it is counted.
+    if (!slave_participant_ || !sameParticipant(status_origin_.writer_guid, *slave_participant_)) {
+      const bool pinned_silent =
+          !slave_participant_ || now_mono_ns - slave_state_mono_ns_ > config_.slave_state_max_age.count();
+      if (!pinned_silent) {
+        ++foreign_status_;
+        continue;
+      }
+      slave_participant_ = status_origin_.writer_guid;
+      slave_state_mono_ns_ = now_mono_ns;
+      spdlog::info("mapper '{}': follows slave '{}' (participant {})", name_, config_.slave_name,
+                   transport::toString(status_origin_.writer_guid).substr(0, 35));
     }
     if (slave_status_msg_.state() == msg::STATION_HOLDING) core_.onSlaveHolding();
   }
@@ -177,7 +198,7 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
   status.unsafe_count(core_.rejectedJumps() + core_.refusedScales());
   status.dropped_count(operator_.overwrittenCount());
   status.foreign_writer_count(master_guard_.counters().second_writer + slave_guard_.counters().second_writer +
-                              foreign_status_);
+                              foreign_status_ + foreign_slave_state_);
   if (force) {
     std::string message = "anchors " + std::to_string(core_.anchors()) + ", master timeouts " +
                           std::to_string(core_.masterTimeouts()) + ", master jumps rejected " +
@@ -201,7 +222,7 @@ void MapperNode::cycle() {
   const std::int64_t now_wall_ns = transport::wallClockNs();
   operator_.poll(*this, now_wall_ns);
   handleSlaveJointState(now_wall_ns);
-  handleSlaveStatus();
+  handleSlaveStatus(transport::monotonicNs());
   handleMasterJointState(now_wall_ns);
   core_.tick(transport::monotonicNs());
   if (core_.masterTimedOut() != reported_timeout_) {
@@ -248,10 +269,11 @@ int MapperNode::run() {
   spdlog::info(
       "mapper '{}': stopped; master samples received {}, accepted {}, rejected {}, stale {}, future {}, "
       "second writer {}, writer changes {}, jumps rejected {}; commands published {}, write failures {}, "
-      "anchors {}, master timeouts {}, foreign slave status {}, operator commands dropped {}",
+      "anchors {}, master timeouts {}, foreign slave status {}, slave joint states not from the slave {}, "
+      "operator commands dropped {}",
       name_, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
       counters.second_writer, counters.writer_changes, core_.rejectedJumps(), command_sequence_,
-      write_failures_, core_.anchors(), core_.masterTimeouts(), foreign_status_,
+      write_failures_, core_.anchors(), core_.masterTimeouts(), foreign_status_, foreign_slave_state_,
       operator_.overwrittenCount());
   return 0;
 }

@@ -1,4 +1,6 @@
 #pragma once
+#include <array>
+#include <optional>
 #include <string>
 
 #include "mapper_core.hpp"
@@ -40,7 +42,7 @@ class MapperNode {
   void onReset() { core_.reset(); }
   station::CommandReply onCommand(const msg::OperatorCommand& command);
   void handleSlaveJointState(std::int64_t now_wall_ns);
-  void handleSlaveStatus();
+  void handleSlaveStatus(std::int64_t now_mono_ns);
   void handleMasterJointState(std::int64_t now_wall_ns);
   void publishCommand(const mapping::MappingOutput& output, std::int64_t source_time_ns,
                       std::int64_t now_wall_ns);
@@ -79,6 +81,10 @@ class MapperNode {
   std::uint64_t command_sequence_ = 0;
   std::uint64_t write_failures_ = 0;
   std::uint64_t foreign_status_ = 0;
+  std::uint64_t foreign_slave_state_ = 0;  ///< slave joint states not from the configured slave
+  /// The configured slave's participant (GUID of its Status writer; the prefix counts).
+  std::optional<std::array<std::uint8_t, 16>> slave_participant_;
+  std::int64_t slave_state_mono_ns_ = 0;  ///< arrival of its last accepted joint state
   bool reported_timeout_ = false;
   bool was_engaged_ = false;
   bool was_estopped_ = false;

@@ -19,3 +19,6 @@ endfunction()
 
 teleop_dev_pki(local ${PROJECT_SOURCE_DIR}/config/deployments/local.yaml)
 teleop_dev_pki(netns ${PROJECT_SOURCE_DIR}/config/deployments/netns_mapper_on_master.yaml)
+# bench_growth's PKI (config/deployments/bench_growth.yaml): a second slave-role identity
+# (slave2) for the hostile test of a mapper that must follow only its configured slave.
+teleop_dev_pki(bench_growth ${PROJECT_SOURCE_DIR}/config/deployments/bench_growth.yaml)

@@ -36,11 +36,16 @@ teleop_hostile_test(nan_command NanCommand 145)
 
 # Faulty peers that hold valid credentials (issue 20, item 8; tests/hostile/test_credentialed.py):
 # the secured system attacked by teleop-hostile with a mapper or console identity of its PKI.
+# teleop_credentialed_test(NAME CLASS DOMAIN_ID [PKI]): PKI of the build tree (default local).
 function(teleop_credentialed_test name test_class domain_id)
+  set(pki local)
+  if(ARGC GREATER 3)
+    set(pki ${ARGV3})
+  endif()
   add_test(NAME hostile_${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_credentialed.py -v ${test_class})
   set_tests_properties(hostile_${name} PROPERTIES
     LABELS "integration;hostile;security" RUN_SERIAL TRUE TIMEOUT 180 SKIP_RETURN_CODE 77
-    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
+    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/${pki}")
 endfunction()
 
 teleop_credentialed_test(cred_alternate_100hz Alternate100Hz 165)
@@ -49,3 +54,4 @@ teleop_credentialed_test(cred_hold_resume HoldResume 167)
 teleop_credentialed_test(cred_drift Drift 168)
 teleop_credentialed_test(cred_replay Replay 169)
 teleop_credentialed_test(cred_console_vanishes ConsoleVanishes 170)
+teleop_credentialed_test(cred_impostor_slave ImpostorSlave 171 bench_growth)

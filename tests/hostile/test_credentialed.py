@@ -253,6 +253,40 @@ class Replay(CredentialedCase):
         self.assertNotIn("engaged", states)
 
 
+class ImpostorSlave(CredentialedCase):
+    """A second slave-role identity of the PKI (slave2 of bench_growth.yaml) poses as the slave
+    once the real one is killed: joint states of an arm 20 deg away on the azimuth and Status
+    'holding' named slave. The mapper follows only the configured slave (mapper.slave_name's
+    Status partition, which only that certificate may write): it never anchors on the impostor,
+    so no engaged command jumps (the review: the mapper pinned whichever slave-role writer came
+    first)."""
+
+    NAME = "cred_impostor_slave"
+    DEPLOYMENT = "config/deployments/bench_growth.yaml"
+    EVENTS = ("2=kill:slave",)
+    STOPPED = ("slave",)
+    ATTACKS = ((2.3, "slave2", ("fake-slave", "--offset", "20", "--duration", "3")),)
+    TARGET_STEP_BOUND_M = 0.010  # test_hostile.py: a re-anchor shifts the target by at most the slave's lag
+
+    def test_no_engaged_command_jumps_to_the_impostor(self):
+        start, end = self.attack_window("fake_slave")
+        commands = self.run_.commands()
+        order = np.argsort(commands["t_ns"], kind="stable")
+        engaged = np.asarray(commands["engaged"], dtype=bool)[order]
+        targets = commands.stack(["x", "y", "z"])[order][engaged]
+        t = commands["t_ns"][order][engaged]
+        self.assertGreater(int(np.sum(t > start)), 50, f"no engaged command during the attack\n{self.info()}")
+        steps = np.linalg.norm(np.diff(targets, axis=0), axis=1)
+        self.assertLessEqual(float(np.max(steps)), self.TARGET_STEP_BOUND_M,
+                             f"an engaged target jumped {float(np.max(steps)) * 1e3:.1f} mm")
+
+    def test_mapper_counted_the_impostor(self):
+        status = self.run_.table("status.csv", {"t_ns": lh.INT, "station": lh.STR, "foreign_writer": lh.INT},
+                                 allow_nonfinite=True)
+        counts = [int(c) for n, c in zip(status["station"], status["foreign_writer"]) if n == "mapper"]
+        self.assertTrue(counts and max(counts) > 0, "the mapper never saw the impostor's samples: vacuous")
+
+
 class ConsoleVanishes(CredentialedCase):
     """A console identity writes ENGAGE to every station and dies at once (SIGKILL, its writer
     never unmatched) while the system is disengaged; the slave is then killed and restarted. The

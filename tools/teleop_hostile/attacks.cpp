@@ -27,6 +27,7 @@ constexpr int kCommandReaders = 2;
 constexpr int kMasterReaders = 2;
 constexpr int kOperatorReaders = 3;
 constexpr int kStatusReaders = 3;
+constexpr int kSlaveStateReaders = 2;  // mapper and recorder
 // Time for the matched readers' transports to settle before the first sample (a best-effort
 // sample written right at matching can miss a reader whose locators are still being set up).
 constexpr auto kSettle = std::chrono::milliseconds(300);
@@ -522,6 +523,42 @@ int engageAndVanish(HostileParticipant& p, const AttackOptions& o) {
   report("engage_written", std::string("\"ok\": ") + (ok ? "true" : "false"));
   // Gone before the reliable writer could retransmit or say goodbye: no participant clean-up.
   ::raise(SIGKILL);
+  return 0;
+}
+
+int fakeSlave(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& slave_robot,
+              const std::string& status_partition) {
+  p.setStatusPartition(status_partition);
+  dds::DataWriter* joints = readyWriter(p, topics::kSlaveJointState.suffix,
+                                        topics::kSlaveJointState.writer_profile, kSlaveStateReaders, o);
+  dds::DataWriter* status_writer =
+      readyWriter(p, topics::kStatus.suffix, topics::kStatus.writer_profile, 1, o);
+  kin::JointVector q = slave_robot.initial_q;
+  q[0] += o.offset_deg * M_PI / 180.0;  // an arm elsewhere
+  msg::JointState sample;
+  sample.station_id("slave");
+  sample.position().assign(q.data(), q.data() + q.size());
+  sample.velocity().assign(sample.position().size(), 0.0);
+  msg::StationStatus status;
+  status.station_name("slave");
+  status.state(msg::STATION_HOLDING);
+  status.solver_status(msg::SOLVER_NONE);
+  report("fake_slave_start", "\"offset_deg\": " + std::to_string(o.offset_deg) +
+                                 ", \"status_partition\": \"" + status_partition + "\"");
+  Counts counts;
+  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const std::int64_t t = wallNs();
+    sample.sequence_number(o.seq_start + k);
+    sample.source_time_ns(t);
+    sample.publish_time_ns(t);
+    counts.add(joints->write(&sample));
+    if (k % 10 == 0) {  // Status at a tenth of the rate, as a station reports
+      status.sequence_number(o.seq_start + k / 10);
+      status.publish_time_ns(t);
+      counts.add(status_writer->write(&status));
+    }
+  });
+  report("fake_slave_end", counts.json());
   return 0;
 }
 

@@ -67,5 +67,10 @@ int replay(HostileParticipant& p, const AttackOptions& o);
 /// An ENGAGE to every station, then the process ends at once (SIGKILL to itself): a console
 /// that disappears mid-engage, its writer never unmatched.
 int engageAndVanish(HostileParticipant& p, const AttackOptions& o);
+/// Another slave-role identity posing as the slave: slave JointStates (station_id "slave") of an
+/// arm offset_deg away on joint 1 from the robot file's initial pose, and Status "holding" named
+/// "slave" (in the partition its own permissions allow, `status_partition`), for duration_s.
+int fakeSlave(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& slave_robot,
+              const std::string& status_partition);
 
 }  // namespace teleop::hostile

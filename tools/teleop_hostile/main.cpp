@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   std::map<std::string,
            std::function<int(teleop::hostile::HostileParticipant&, const teleop::config::RobotConfig&)>>
       runs;
+  const teleop::config::RobotConfig* slave_robot = nullptr;  // set once the deployment is read
   auto add = [&](const std::string& name, const std::string& help) { return app.add_subcommand(name, help); };
 
   CLI::App* far =
@@ -179,6 +180,17 @@ int main(int argc, char** argv) {
   rep->add_option("--seq-start", o.seq_start, "first sequence number");
   runs["replay"] = [&](auto& p, auto&) { return replay(p, o); };
 
+  CLI::App* fake =
+      add("fake-slave",
+          "another slave-role identity posing as the slave: its joint states 20 deg away on joint 1, "
+          "Status 'holding' named slave (run with --identity of a second slave of the PKI)");
+  fake->add_option("--offset", o.offset_deg, "added to joint 1 of the robot file's initial pose [deg]")
+      ->capture_default_str();
+  stream_options(fake, 3.0);
+  runs["fake-slave"] = [&](auto& p, auto&) {
+    return fakeSlave(p, o, *slave_robot, identity.empty() ? "slave" : identity);
+  };
+
   CLI::App* vanish = add("engage-and-vanish",
                          "an ENGAGE to every station, then SIGKILL to itself (a console gone mid-engage)");
   runs["engage-and-vanish"] = [&](auto& p, auto&) { return engageAndVanish(p, o); };
@@ -201,6 +213,7 @@ int main(int argc, char** argv) {
     const teleop::config::DeploymentConfig deployment = teleop::config::loadDeployment(deployment_file);
     const teleop::config::RobotConfig master = teleop::config::loadRobotConfig(deployment.master_robot_file);
     const teleop::config::RobotConfig slave = teleop::config::loadRobotConfig(deployment.slave_robot_file);
+    slave_robot = &slave;
     // With --identity the attacker holds that identity's credentials (a station name of the PKI).
     const teleop::transport::TransportConfig transport =
         teleop::station::readTransportConfig(deployment, overrides, identity);

@@ -20,6 +20,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "teleop/transport/credentials_check.hpp"
+#include "teleop/transport/security_properties.hpp"
 #include "teleop/transport/shm_ports.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/transport_error.hpp"
@@ -128,23 +129,6 @@ std::shared_ptr<ImpairmentCounters> installImpairment(dds::DomainParticipantQos&
   return impairment->counters;
 }
 
-// The builtin DDS Security plugins of Fast DDS 2.9.1 (PKI-DH authentication, Access-Permissions
-// access control, AES-GCM-GMAC cryptography), configured by participant properties with file://
-// URIs. What is protected how is in the signed governance, not here.
-void installSecurity(dds::DomainParticipantQos& qos, const SecurityConfig& security) {
-  auto uri = [](const std::string& path) { return "file://" + std::filesystem::absolute(path).string(); };
-  auto& properties = qos.properties().properties();
-  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
-  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", uri(security.identity_ca));
-  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(security.certificate));
-  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", uri(security.private_key));
-  properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(security.permissions_ca));
-  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", uri(security.governance));
-  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", uri(security.permissions));
-  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
-}
-
 // Restart-safe shared-memory ports (shm_ports.hpp, docs/restart_recovery.md). The participant ids
 // this process's participants hold: an explicit id Fast DDS already gave a participant of this
 // process makes create_participant fail.
@@ -242,7 +226,7 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
   data_sharing_allowed_ = shared_memory && !data_sharing_off;
   if (config_.security.enabled) {
     checkCredentials(config_.security, config_.domain_id);
-    installSecurity(qos, config_.security);
+    addSecurityProperties(qos, config_.security);
   }
 
   {
@@ -331,6 +315,7 @@ void Participant::destroy() {
   subscriber_ = nullptr;
   status_publisher_ = nullptr;
   status_subscriber_ = nullptr;
+  station_status_subscribers_.clear();
   topics_.clear();
 }
 
@@ -340,6 +325,18 @@ dds::Publisher& Participant::publisherFor(const char* suffix) {
 
 dds::Subscriber& Participant::subscriberFor(const char* suffix) {
   return std::string(suffix) == topics::kStatus.suffix ? *status_subscriber_ : *subscriber_;
+}
+
+dds::Subscriber& Participant::statusSubscriberOf(const std::string& station_name) {
+  if (const auto found = station_status_subscribers_.find(station_name); found != station_status_subscribers_.end()) {
+    return *found->second;
+  }
+  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  qos.partition().push_back(station_name.c_str());
+  dds::Subscriber* subscriber = participant_->create_subscriber(qos, nullptr, dds::StatusMask::none());
+  if (subscriber == nullptr) throw TransportError("cannot create a Status subscriber in partition '" + station_name + "'");
+  station_status_subscribers_[station_name] = subscriber;
+  return *subscriber;
 }
 
 std::string Participant::topicName(const char* suffix) const {

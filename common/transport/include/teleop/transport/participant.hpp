@@ -82,6 +82,10 @@ class Participant {
   /// topic has its own (partition station_name / '*'), every other topic the shared ones.
   eprosima::fastdds::dds::Publisher& publisherFor(const char* suffix);
   eprosima::fastdds::dds::Subscriber& subscriberFor(const char* suffix);
+  /// A DDS subscriber in the partition of one station's name only: a Status reader on it hears
+  /// only that station (on a secured deployment the permissions let only that station's
+  /// certificate write there). Created on first use. Set-up only.
+  eprosima::fastdds::dds::Subscriber& statusSubscriberOf(const std::string& station_name);
   /// The RTPS participant id, which names its unicast ports (7410 + 250 d + 2 id and the next).
   /// With a shared-memory transport and no id in the profile it is one whose shared-memory ports
   /// no crashed process left (shm_ports.hpp), so that a restarted station is heard at once.
@@ -106,6 +110,7 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::Publisher* status_publisher_ = nullptr;    ///< partition station_name
   eprosima::fastdds::dds::Subscriber* status_subscriber_ = nullptr;  ///< partition '*'
+  std::map<std::string, eprosima::fastdds::dds::Subscriber*> station_status_subscribers_;  ///< by partition
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;  ///< by full topic name
   bool data_sharing_allowed_ = true;
   int participant_id_ = -1;  ///< RTPS participant id (ports: shm_ports.hpp)

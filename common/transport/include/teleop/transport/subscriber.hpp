@@ -19,6 +19,11 @@
 
 namespace teleop::transport {
 
+/// Names the one station whose Status a reader hears (Participant::statusSubscriberOf).
+struct StatusOfStation {
+  std::string name;
+};
+
 /// Typed DDS reader of one topic. Its listener runs on a Fast DDS reception thread: it takes each
 /// sample out of DDS at once and hands it to a SampleMailbox of spec.mailbox_depth slots, from
 /// which the application's own loop calls take(). The loop never waits on DDS.
@@ -40,29 +45,15 @@ class Subscriber {
   /// Creates the reader. Throws TransportError (unknown profile, entity creation failed).
   Subscriber(Participant& participant, const TopicSpec<T>& spec, ArrivalHook hook = nullptr,
              void* hook_context = nullptr)
-      : participant_(participant),
-        suffix_(spec.suffix),
-        topic_name_(participant.topicName(spec.suffix)),
-        mailbox_(spec.mailbox_depth),
-        hook_(hook),
-        hook_context_(hook_context),
-        listener_(*this) {
-    eprosima::fastdds::dds::Topic& topic = participant_.topic(spec);
-    const eprosima::fastdds::dds::StatusMask mask =
-        eprosima::fastdds::dds::StatusMask::data_available() <<
-        eprosima::fastdds::dds::StatusMask::subscription_matched();
-    reader_ = participant_.subscriberFor(suffix_).create_datareader(
-        &topic, readerQos(participant_, spec), &listener_, mask);
-    if (reader_ == nullptr) {
-      throw TransportError("cannot create a DataReader on topic '" + topic_name_ +
-                           "' with profile '" + spec.reader_profile + "'");
-    }
-    participant_.attachEndpoint();
-  }
+      : Subscriber(participant, spec, participant.subscriberFor(spec.suffix), hook, hook_context) {}
+
+  /// A Status reader that hears one station only (Participant::statusSubscriberOf).
+  Subscriber(Participant& participant, const TopicSpec<T>& spec, const StatusOfStation& station)
+      : Subscriber(participant, spec, participant.statusSubscriberOf(station.name), nullptr, nullptr) {}
 
   /// Deletes the reader first, which stops the listener, then the mailbox goes.
   ~Subscriber() {
-    participant_.subscriberFor(suffix_).delete_datareader(reader_);
+    dds_subscriber_.delete_datareader(reader_);
     participant_.detachEndpoint();
   }
 
@@ -111,6 +102,28 @@ class Subscriber {
   const std::string& topicName() const { return topic_name_; }
 
  private:
+  Subscriber(Participant& participant, const TopicSpec<T>& spec, eprosima::fastdds::dds::Subscriber& dds_subscriber,
+             ArrivalHook hook, void* hook_context)
+      : participant_(participant),
+        dds_subscriber_(dds_subscriber),
+        suffix_(spec.suffix),
+        topic_name_(participant.topicName(spec.suffix)),
+        mailbox_(spec.mailbox_depth),
+        hook_(hook),
+        hook_context_(hook_context),
+        listener_(*this) {
+    eprosima::fastdds::dds::Topic& topic = participant_.topic(spec);
+    const eprosima::fastdds::dds::StatusMask mask =
+        eprosima::fastdds::dds::StatusMask::data_available() <<
+        eprosima::fastdds::dds::StatusMask::subscription_matched();
+    reader_ = dds_subscriber_.create_datareader(&topic, readerQos(participant_, spec), &listener_, mask);
+    if (reader_ == nullptr) {
+      throw TransportError("cannot create a DataReader on topic '" + topic_name_ +
+                           "' with profile '" + spec.reader_profile + "'");
+    }
+    participant_.attachEndpoint();
+  }
+
   /// A sample and where it came from, as one mailbox slot.
   struct Received {
     T sample;
@@ -176,6 +189,7 @@ class Subscriber {
   }
 
   Participant& participant_;
+  eprosima::fastdds::dds::Subscriber& dds_subscriber_;  ///< the DDS subscriber the reader belongs to (its partition)
   const char* suffix_;  ///< the topic's suffix, which picks the DDS publisher/subscriber
   std::string topic_name_;
   SampleMailbox<Received> mailbox_;
