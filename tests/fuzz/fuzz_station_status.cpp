@@ -1,6 +1,6 @@
 // libFuzzer harness: a StationStatus payload as the mapper, teleopctl and the recorder take it:
 // CDR deserialization, transport::fitsBounds, then the fields they read (state, solver status,
-// station name, message). Invariants: nothing crashes; the enums are IDL values (known issue K2);
+// command result, station name, message, command note). Invariants: nothing crashes; the enums are IDL values (known issue K2);
 // the strings respect their bounds.
 #include "network_fuzz_support.hpp"
 #include "teleop/msg/StationStatusPubSubTypes.h"
@@ -17,8 +17,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                  "solver_status")) {
     return 0;
   }
+  if (!teleop::fuzz::enumInRange(teleop::fuzz::rawEnum(sample.command_result()), teleop::msg::COMMAND_REFUSED,
+                                 "command_result")) {
+    return 0;
+  }
   if (sample.station_name().size() > teleop::msg::MAX_STATION_NAME) findingAbort("station_name over its bound");
   if (sample.message().size() > 128) findingAbort("message over its bound");
+  if (sample.command_note().size() > 64) findingAbort("command_note over its bound");
   // The mapper's test of a slave status (mapper_node.cpp, handleSlaveStatus).
   const bool holding = sample.state() == teleop::msg::STATION_HOLDING && sample.station_name().to_string() == "slave";
   (void)holding;

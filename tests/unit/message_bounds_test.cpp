@@ -61,6 +61,11 @@ TEST(FitsBounds, EnumValuesOutsideTheIdlAreRefused) {
   EXPECT_TRUE(fitsBounds(status));
   status.state(static_cast<msg::StationState>(6));
   EXPECT_FALSE(fitsBounds(status));
+  status.state(msg::STATION_IDLE);
+  status.command_result(msg::COMMAND_REFUSED);
+  EXPECT_TRUE(fitsBounds(status));
+  status.command_result(static_cast<msg::CommandResult>(4));  // no such result: a forged or broken acknowledgement
+  EXPECT_FALSE(fitsBounds(status));
 }
 
 }  // namespace

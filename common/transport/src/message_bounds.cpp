@@ -15,7 +15,8 @@ bool fitsBounds(const msg::OperatorCommand& sample) {
 
 bool fitsBounds(const msg::StationStatus& sample) {
   return rawEnumValue(sample.state()) <= static_cast<std::uint32_t>(msg::STATION_FAULT) &&
-         rawEnumValue(sample.solver_status()) <= static_cast<std::uint32_t>(msg::SOLVER_AT_JOINT_LIMIT);
+         rawEnumValue(sample.solver_status()) <= static_cast<std::uint32_t>(msg::SOLVER_AT_JOINT_LIMIT) &&
+         rawEnumValue(sample.command_result()) <= static_cast<std::uint32_t>(msg::COMMAND_REFUSED);
 }
 
 }  // namespace teleop::transport
