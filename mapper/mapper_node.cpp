@@ -71,13 +71,7 @@ MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config:
       q_master_(master_robot_.initial_q),
       q_slave_(slave_robot_.initial_q),
       time_origin_ns_(transport::wallClockNs()) {
-  if (operator_.latchedAtStart()) {
-    spdlog::warn(
-        "mapper '{}': e-stop latched before this start ({}{}): no engage until an operator RESET written "
-        "after it",
-        name_, operator_.statePath(),
-        operator_.startProblem().empty() ? "" : ", which " + operator_.startProblem());
-  }
+  if (operator_.latchedAtStart()) spdlog::warn("mapper '{}': {}", name_, operator_.startLatchNote());
   spdlog::info(
       "mapper '{}': master '{}' -> slave '{}', scale C = {} (translation), {} (rotation), "
       "domain {}, prefix '{}'",

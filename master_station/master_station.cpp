@@ -27,14 +27,7 @@ MasterStation::MasterStation(const config::DeploymentConfig& deployment, const c
       q_(robot.initial_q),
       qdot_(kin::JointVector::Zero(robot.initial_q.size())) {
   joint_msg_.station_id(name_);
-  if (operator_.latchedAtStart()) {
-    spdlog::warn(
-        "master '{}': e-stop latched before this start ({}{}): estopped until an operator RESET written "
-        "after "
-        "it",
-        name_, operator_.statePath(),
-        operator_.startProblem().empty() ? "" : ", which " + operator_.startProblem());
-  }
+  if (operator_.latchedAtStart()) spdlog::warn("master '{}': {}", name_, operator_.startLatchNote());
   spdlog::info("master '{}': robot '{}' ({} joints), driver {}, {} Hz, domain {}, prefix '{}'", name_,
                robot.model.name(), joint_count_, config_.driver, config_.rate_hz,
                participant_.config().domain_id, participant_.config().topic_prefix);

@@ -134,13 +134,7 @@ SlaveStation::SlaveStation(const config::DeploymentConfig& deployment,
           std::chrono::duration<double>(1.0 / slave_config.rate_hz))),
       ceiling_(slave_config.max_cycle_rate_hz, slave_config.max_cycle_burst) {
   joint_msg_.station_id(name_);
-  if (operator_.latchedAtStart()) {
-    spdlog::warn(
-        "slave '{}': e-stop latched before this start ({}{}): estopped until an operator RESET written after "
-        "it",
-        name_, operator_.statePath(),
-        operator_.startProblem().empty() ? "" : ", which " + operator_.startProblem());
-  }
+  if (operator_.latchedAtStart()) spdlog::warn("slave '{}': {}", name_, operator_.startLatchNote());
   spdlog::info(
       "slave '{}': robot '{}' ({} joints), IK {} (damping {}), {} Hz, command timeout {} s, domain {}, "
       "prefix '{}'",

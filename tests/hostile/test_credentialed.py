@@ -21,9 +21,7 @@ Bounds (titan.yaml; local.yaml slave_station):
 - A holding or refusing slave moves at most 0.5 mm (test_hostile.py's HOLD_POSITION_BOUND_M).
 """
 import os
-import shlex
 import sys
-import unittest
 
 import numpy as np
 
@@ -33,6 +31,7 @@ sys.path.insert(0, HERE)
 
 import launch_harness as lh  # noqa: E402
 import hostile_judge as judge  # noqa: E402
+import test_hostile as th  # noqa: E402  (its HostileCase: runs, helpers; its own cases stay in its namespace)
 
 SCENARIO = "config/scenarios/demo.yaml"
 ROBOT = "config/robots/titan.yaml"
@@ -53,52 +52,24 @@ def ns(seconds):
     return int(seconds * 1e9)
 
 
-class CredentialedCase(unittest.TestCase):
-    """Runs demo.yaml once on DEPLOYMENT with EVENTS; ATTACKS are (T, identity, teleop-hostile
-    arguments), run by the launcher T seconds after the engage with that identity's credentials."""
+class CredentialedCase(th.HostileCase):
+    """HostileCase on a secured DEPLOYMENT: ATTACKS are (T, teleop-hostile arguments), each with
+    `--identity NAME` first (the credentials it joins with)."""
 
-    NAME = None
     DEPLOYMENT = SECURED
+    ATTACKER_ARGS = ()
     EVENTS = (f"{KILL_S}=kill:mapper",)
-    ATTACKS = ()
     STOPPED = ("mapper",)
 
     @classmethod
     def setUpClass(cls):
-        if cls.NAME is None:
-            raise unittest.SkipTest("base class")
-        domain = lh.test_domain_id()
-        bin_dir = lh.env_path("TELEOP_BIN_DIR")
-        source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
-        deployment = os.path.join(source, cls.DEPLOYMENT)
-        events = list(cls.EVENTS)
-        for at_s, identity, args in cls.ATTACKS:
-            command = [os.path.join(bin_dir, "teleop-hostile"), "--config", deployment, "--domain-id", str(domain),
-                       "--identity", identity]
-            events.append(f"{at_s}=run:" + " ".join(shlex.quote(a) for a in command + list(args)))
-        cls.run_ = lh.LaunchRun(cls.NAME, SCENARIO, domain, events=events, deployment=deployment,
-                                timeout_s=90.0).run()
-        robot = os.path.join(source, ROBOT)
-        cls.v_limits = judge.velocity_limits_rad_s(robot)
+        super().setUpClass()
+        robot = os.path.join(lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR), ROBOT)
         cls.a_limits = judge.acceleration_limits_rad_s2(robot)
 
     def tearDown(self):
         if self.STOPPED:
             self.run_.remove_files_of(self.STOPPED)
-
-    def info(self):
-        return self.run_.describe()
-
-    def attack_log(self, k=0):
-        return self.event_of_attack(k)["log"]
-
-    def event_of_attack(self, k=0):
-        runs = [e for e in self.run_.run_json()["events"] if "=run:" in e["event"]]
-        self.assertGreater(len(runs), k, f"attack {k} never ran\n{self.info()}")
-        return runs[k]
-
-    def hostile(self, k=0):
-        return judge.hostile_events(self.run_, self.attack_log(k))
 
     def slave_states(self, since_ns=None, until_ns=None):
         """[(t_ns, state, hold_reason)] of the slave's status reports in [since_ns, until_ns], in time order."""
@@ -108,30 +79,14 @@ class CredentialedCase(unittest.TestCase):
                                                              status["hold_reason"]) if n == "slave")
         return [r for r in rows if (since_ns is None or r[0] >= since_ns) and (until_ns is None or r[0] <= until_ns)]
 
-    def attack_window(self, name, k=0):
-        events = self.hostile(k)
-        self.assertIn(f"{name}_start", events, f"the attack did not start: {sorted(events)}\n{self.info()}")
-        self.assertIn(f"{name}_end", events, f"the attack did not end: {sorted(events)}")
-        return int(events[f"{name}_start"][0]["wall_ns"]), int(events[f"{name}_end"][0]["wall_ns"])
-
-    # --- every run
-    def test_run_completed(self):
-        self.assertFalse(self.run_.timed_out, self.info())
-        self.assertEqual(self.run_.run_json()["result"], "ok", self.info())
+    def attack_window(self, name, index=1):
+        """Wall-clock start and end the index-th attack reported (NAME_start, NAME_end)."""
+        return self.hostile_time(f"{name}_start", index), self.hostile_time(f"{name}_end", index)
 
     def test_attacker_joined_with_its_credentials(self):
-        """The attack ran (exit 0) and its samples reached the recorder: the credentials worked,
+        """The attack ran: teleop-hostile joined with its identity (else it says so and exits 1),
         so what follows tests the stations, not the access control."""
-        code = self.run_.run_json()["exit_codes"].get(self.attack_log()[:-len(".log")])
-        self.assertEqual(code, 0, judge.read_text(self.run_.path(self.attack_log())))
-
-    def test_no_processes_left(self):
-        self.assertEqual(self.run_.leftover, [], "processes of this run still alive after the launcher ended")
-
-    def test_slave_joints_finite_and_within_velocity_limits(self):
-        self.assertEqual(judge.nonfinite_slave_rows(self.run_), 0, "non-finite slave joint states")
-        ratio, joint, _ = judge.max_joint_velocity_ratio(self.run_, self.v_limits)
-        self.assertLessEqual(ratio, 1.05, f"q{joint + 1} at {ratio:.2f}x its velocity limit")
+        self.assert_attack_ran()
 
 
 class StreamCase(CredentialedCase):
@@ -153,7 +108,7 @@ class AccelerationCase(StreamCase):
     def test_joint_acceleration_within_the_limits(self):
         start, end = self.followed()
         ratio, joint, t_ns, window = judge.max_joint_acceleration_ratio(
-            self.run_, self.v_limits, self.a_limits, since_ns=start, until_ns=end + ns(0.5))
+            self.run_, self.limits, self.a_limits, since_ns=start, until_ns=end + ns(0.5))
         print(f"note: acceleration <= {ratio:.2f}x its bound (q{joint + 1}, {window * 1e3:.0f} ms windows)",
               file=sys.stderr)
         self.assertLessEqual(ratio, 1.0, f"q{joint + 1} accelerated {ratio:.2f}x its bound over {window * 1e3:.0f} ms "
@@ -165,8 +120,8 @@ class Alternate100Hz(AccelerationCase):
 
     NAME = "cred_alternate_100hz"
     ATTACK = "alternate"
-    ATTACKS = ((ATTACK_S, "mapper", ("alternate", "--amplitude", "0.00125", "--rate", "100", "--duration", "2",
-                                     "--direction", "1,0,0")),)
+    ATTACKS = ((ATTACK_S, ("--identity", "mapper", "alternate", "--amplitude", "0.00125", "--rate", "100",
+                           "--duration", "2", "--direction", "1,0,0")),)
 
 
 class Alternate1kHz(AccelerationCase):
@@ -175,8 +130,8 @@ class Alternate1kHz(AccelerationCase):
 
     NAME = "cred_alternate_1khz"
     ATTACK = "alternate"
-    ATTACKS = ((ATTACK_S, "mapper", ("alternate", "--amplitude", "0.000125", "--rate", "1000", "--duration", "2",
-                                     "--direction", "1,0,0")),)
+    ATTACKS = ((ATTACK_S, ("--identity", "mapper", "alternate", "--amplitude", "0.000125", "--rate", "1000",
+                           "--duration", "2", "--direction", "1,0,0")),)
 
 
 class HoldResume(StreamCase):
@@ -186,7 +141,8 @@ class HoldResume(StreamCase):
     NAME = "cred_hold_resume"
     DEPLOYMENT = KINEMATIC
     ATTACK = "hold_resume"
-    ATTACKS = ((ATTACK_S, "mapper", ("hold-resume", "--rate", "1000", "--duration", "1", "--direction", "1,0,0")),)
+    ATTACKS = ((ATTACK_S, ("--identity", "mapper", "hold-resume", "--rate", "1000", "--duration", "1",
+                           "--direction", "1,0,0")),)
 
     def test_travel_within_speed_times_window_plus_one_burst(self):
         start, end = self.attack_window(self.ATTACK)
@@ -211,8 +167,8 @@ class Drift(StreamCase):
     NAME = "cred_drift"
     DEPLOYMENT = "tests/hostile/data/local_small_workspace.yaml"
     ATTACK = "drift"
-    ATTACKS = ((ATTACK_S, "mapper", ("drift", "--speed", "0.05", "--rate", "100", "--duration", "7",
-                                     "--direction", "0,0,1")),)
+    ATTACKS = ((ATTACK_S, ("--identity", "mapper", "drift", "--speed", "0.05", "--rate", "100", "--duration", "7",
+                           "--direction", "0,0,1")),)
     WORKSPACE_MAX_Z_M = 0.6  # local_small_workspace.yaml slave_station.workspace_max_m
 
     def test_slave_stays_inside_the_workspace(self):
@@ -240,12 +196,13 @@ class Replay(CredentialedCase):
     slave's EE). The slave follows neither: it holds still."""
 
     NAME = "cred_replay"
-    ATTACKS = ((ATTACK_S, "mapper", ("replay", "--file", REPLAY_FILE)),
-               (ATTACK_S + 2.5, "mapper", ("replay", "--file", REPLAY_FILE, "--restamp", "--seq-start", "1000")))
+    ATTACKS = ((ATTACK_S, ("--identity", "mapper", "replay", "--file", REPLAY_FILE)),
+               (ATTACK_S + 2.5, ("--identity", "mapper", "replay", "--file", REPLAY_FILE, "--restamp",
+                                 "--seq-start", "1000")))
 
     def test_replayed_commands_move_nothing(self):
-        first_start, _ = self.attack_window("replay", 0)
-        _, second_end = self.attack_window("replay", 1)
+        first_start, _ = self.attack_window("replay", 1)
+        _, second_end = self.attack_window("replay", 2)
         moved, _, samples = judge.motion_after(self.run_, first_start, second_end)
         self.assertGreater(samples, 100, self.info())
         self.assertLessEqual(moved, HOLD_POSITION_BOUND_M, f"the slave moved {moved * 1e3:.2f} mm with the replay")
@@ -265,7 +222,7 @@ class ImpostorSlave(CredentialedCase):
     DEPLOYMENT = "config/deployments/bench_growth.yaml"
     EVENTS = ("2=kill:slave",)
     STOPPED = ("slave",)
-    ATTACKS = ((2.3, "slave2", ("fake-slave", "--offset", "20", "--duration", "3")),)
+    ATTACKS = ((2.3, ("--identity", "slave2", "fake-slave", "--offset", "20", "--duration", "3")),)
     TARGET_STEP_BOUND_M = 0.010  # test_hostile.py: a re-anchor shifts the target by at most the slave's lag
 
     def test_no_engaged_command_jumps_to_the_impostor(self):
@@ -296,12 +253,12 @@ class ConsoleVanishes(CredentialedCase):
     NAME = "cred_console_vanishes"
     EVENTS = ("1.5=disengage", "4=kill:slave", "5=start:slave")
     STOPPED = ("slave",)
-    ATTACKS = ((2.5, "console", ("engage-and-vanish",)),)
+    ATTACKS = ((2.5, ("--identity", "console", "engage-and-vanish",)),)
 
     def test_attacker_joined_with_its_credentials(self):
         # It kills itself: exit code -9 (SIGKILL), after saying it wrote the ENGAGE.
         events = self.hostile()
-        self.assertIn("engage_written", events, judge.read_text(self.run_.path(self.attack_log())))
+        self.assertIn("engage_written", events, judge.read_text(self.run_.path("run_1.log")))
         self.assertTrue(events["engage_written"][0]["ok"])
 
     def test_restarted_slave_does_not_engage_on_the_dead_consoles_command(self):
@@ -319,12 +276,6 @@ class ConsoleVanishes(CredentialedCase):
             if len(idx) > 1:
                 worst = max(worst, float(np.max(np.linalg.norm(np.diff(p[idx], axis=0), axis=1))))
         self.assertLess(worst, 0.002, f"slave EE step of {worst * 1e3:.2f} mm")
-
-    def event(self, text):
-        for e in self.run_.run_json()["events"]:
-            if e["event"] == text:
-                return e
-        self.fail(f"event {text!r} not in run.json\n{self.info()}")
 
 
 if __name__ == "__main__":

@@ -92,6 +92,13 @@ class HostileCase(unittest.TestCase):
     ATTACKS = ()
     STOPPED = ()
     EXTRA_ARGS = ()
+    # The system's deployment, relative to the source tree (None: lh.open_deployment()), and what
+    # teleop-hostile is given before each attack's own arguments. The attacker joins over UDPv4
+    # (an intruder on the network). On shared memory, a participant started right after a
+    # SIGKILLed one can take its port and hear nothing for many seconds (Fast DDS 2.9;
+    # docs/restart_recovery.md).
+    DEPLOYMENT = None
+    ATTACKER_ARGS = ("--participant-profile", "teleop_participant_udp")
 
     @classmethod
     def setUpClass(cls):
@@ -100,16 +107,13 @@ class HostileCase(unittest.TestCase):
         domain = lh.test_domain_id()
         bin_dir = lh.env_path("TELEOP_BIN_DIR")
         source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
+        deployment = os.path.join(source, cls.DEPLOYMENT) if cls.DEPLOYMENT else lh.open_deployment()
         cls.hostile_exe = os.path.join(bin_dir, "teleop-hostile")
         events = list(cls.EVENTS)
         for at_s, args in cls.ATTACKS:
-            # The attacker joins over UDPv4 (an intruder on the network). On shared memory, a
-            # participant started right after a SIGKILLed one can take its port and hear nothing
-            # for many seconds (Fast DDS 2.9; docs/benchmarks_latency.md, "Doubtful or open").
-            command = [cls.hostile_exe, "--config", lh.open_deployment(), "--domain-id", str(domain),
-                       "--participant-profile", "teleop_participant_udp"]
+            command = [cls.hostile_exe, "--config", deployment, "--domain-id", str(domain), *cls.ATTACKER_ARGS]
             events.append(f"{at_s}=run:" + " ".join(shlex.quote(a) for a in command + list(args)))
-        cls.run_ = lh.LaunchRun(cls.NAME, SCENARIO, domain, events=events, deployment=lh.open_deployment(),
+        cls.run_ = lh.LaunchRun(cls.NAME, SCENARIO, domain, events=events, deployment=deployment,
                                 extra_args=cls.extra_args(), timeout_s=90.0).run()
         cls.limits = judge.velocity_limits_rad_s(os.path.join(source, ROBOT))
 

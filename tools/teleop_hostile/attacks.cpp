@@ -367,81 +367,75 @@ int forgedStatus(HostileParticipant& p, const AttackOptions& o) {
 
 // ---- peers with valid credentials (issue 20, item 8) --------------------------------------------
 
-int alternate(HostileParticipant& p, const AttackOptions& o) {
+namespace {
+
+/// A stream of engaged commands aimed from the slave EE, from one new writer: sample k goes to
+/// `target(k, base_T_ee, axis)` (base_T_ee: the EE at the start; axis: o.direction, unit) with
+/// the EE's starting orientation. Reports NAME_start (with `fields`) and NAME_end.
+template <class Target>
+int aimedStream(HostileParticipant& p, const AttackOptions& o, const std::string& name,
+                const std::string& fields, Target&& target) {
   kin::Transform ee;
   if (!slavePose(p, ee)) return 1;
   dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
                                         topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
   const Eigen::Vector3d axis = unit(o.direction);
   const Eigen::Quaterniond orientation(ee.linear());
-  report("alternate_start", "\"amplitude_m\": " + std::to_string(o.amplitude_m) + ", \"rate_hz\": " +
-                                std::to_string(o.rate_hz) + ", \"centre\": " + vec(ee.translation()));
+  report(name + "_start", fields + ", \"from\": " + vec(ee.translation()));
   msg::CartesianCommand command;
   Counts counts;
   stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const Eigen::Vector3d position = target(k, ee, axis);
     const std::int64_t t = wallNs();
-    const double side = k % 2 == 0 ? 1.0 : -1.0;
-    fillCommand(command, o.seq_start + k, t, t, ee.translation() + side * o.amplitude_m * axis, orientation,
-                true);
+    fillCommand(command, o.seq_start + k, t, t, position, orientation, true);
     counts.add(writer->write(&command));
   });
-  report("alternate_end", counts.json());
+  report(name + "_end", counts.json());
   return 0;
+}
+
+}  // namespace
+
+int alternate(HostileParticipant& p, const AttackOptions& o) {
+  return aimedStream(
+      p, o, "alternate",
+      "\"amplitude_m\": " + std::to_string(o.amplitude_m) + ", \"rate_hz\": " + std::to_string(o.rate_hz),
+      [&](std::uint64_t k, const kin::Transform& ee, const Eigen::Vector3d& axis) {
+        const double side = k % 2 == 0 ? 1.0 : -1.0;
+        return Eigen::Vector3d(ee.translation() + side * o.amplitude_m * axis);
+      });
 }
 
 int holdResume(HostileParticipant& p, const AttackOptions& o) {
-  kin::Transform ee;
-  if (!slavePose(p, ee)) return 1;
-  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
-  const Eigen::Vector3d axis = unit(o.direction);
-  const Eigen::Quaterniond orientation(ee.linear());
-  report("hold_resume_start", "\"resume_m\": " + std::to_string(o.resume_m) +
-                                  ", \"burst_m\": " + std::to_string(o.burst_m) +
-                                  ", \"breach_m\": " + std::to_string(o.breach_m));
-  msg::CartesianCommand command;
-  Counts counts;
-  Eigen::Vector3d target = ee.translation();
-  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
-    switch (k % 3) {
-      case 0:  // resume: from where the slave holds (its latest joint state)
-        p.slaveEe(ee, 0.0);
-        target = ee.translation() + o.resume_m * axis;
-        break;
-      case 1:
-        target += o.burst_m * axis;
-        break;  // the whole burst allowance at once
-      default:
-        target += o.breach_m * axis;
-        break;  // breaks the speed bound: the slave holds
-    }
-    const std::int64_t t = wallNs();
-    fillCommand(command, o.seq_start + k, t, t, target, orientation, true);
-    counts.add(writer->write(&command));
-  });
-  report("hold_resume_end", counts.json());
-  return 0;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  return aimedStream(p, o, "hold_resume",
+                     "\"resume_m\": " + std::to_string(o.resume_m) + ", \"burst_m\": " +
+                         std::to_string(o.burst_m) + ", \"breach_m\": " + std::to_string(o.breach_m),
+                     [&](std::uint64_t k, const kin::Transform& /*start*/, const Eigen::Vector3d& axis) {
+                       switch (k % 3) {
+                         case 0: {  // resume: from where the slave holds (its latest joint state)
+                           kin::Transform ee;
+                           p.slaveEe(ee, 0.0);
+                           target = ee.translation() + o.resume_m * axis;
+                           break;
+                         }
+                         case 1:
+                           target += o.burst_m * axis;
+                           break;  // the whole burst allowance at once
+                         default:
+                           target += o.breach_m * axis;
+                           break;  // breaks the speed bound: the slave holds
+                       }
+                       return target;
+                     });
 }
 
 int drift(HostileParticipant& p, const AttackOptions& o) {
-  kin::Transform ee;
-  if (!slavePose(p, ee)) return 1;
-  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
-  const Eigen::Vector3d axis = unit(o.direction);
-  const Eigen::Quaterniond orientation(ee.linear());
-  report("drift_start",
-         "\"speed_m_s\": " + std::to_string(o.speed_m_s) + ", \"from\": " + vec(ee.translation()));
-  msg::CartesianCommand command;
-  Counts counts;
-  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
-    const std::int64_t t = wallNs();
-    const double travelled = o.speed_m_s * static_cast<double>(k) / o.rate_hz;
-    fillCommand(command, o.seq_start + k, t, t, ee.translation() + travelled * axis, orientation, true);
-    counts.add(writer->write(&command));
-  });
-  report("drift_end", counts.json());
-  return 0;
+  return aimedStream(p, o, "drift", "\"speed_m_s\": " + std::to_string(o.speed_m_s),
+                     [&](std::uint64_t k, const kin::Transform& ee, const Eigen::Vector3d& axis) {
+                       const double travelled = o.speed_m_s * static_cast<double>(k) / o.rate_hz;
+                       return Eigen::Vector3d(ee.translation() + travelled * axis);
+                     });
 }
 
 namespace {

@@ -56,6 +56,25 @@ constexpr auto kAnchorTimeout = std::chrono::seconds(5);
 // 4096 samples a stream (50 at 10 kHz in this time), and events are timed to this.
 constexpr auto kRunPollPeriod = std::chrono::milliseconds(5);
 
+/// The operator command a scripted event sends, if it is one.
+std::optional<teleop::msg::OperatorCommandKind> operatorCommandOf(teleop::launch::RunEvent::Kind kind) {
+  using Kind = teleop::launch::RunEvent::Kind;
+  switch (kind) {
+    case Kind::kEngage:
+      return teleop::msg::OPERATOR_ENGAGE;
+    case Kind::kDisengage:
+      return teleop::msg::OPERATOR_DISENGAGE;
+    case Kind::kEstop:
+      return teleop::msg::OPERATOR_ESTOP;
+    case Kind::kReset:
+      return teleop::msg::OPERATOR_RESET;
+    case Kind::kScale:
+      return teleop::msg::OPERATOR_SET_SCALE;
+    default:
+      return std::nullopt;
+  }
+}
+
 struct Options {
   std::string scenario_file = std::string(TELEOP_SOURCE_DIR) + "/config/scenarios/demo.yaml";
   std::string deployment_file = std::string(TELEOP_SOURCE_DIR) + "/config/deployments/local.yaml";
@@ -364,29 +383,22 @@ class Launcher {
     using Kind = RunEvent::Kind;
     // Operator commands go out through the run's one console participant (no security handshake
     // per command) and are followed until every station confirms them (reportConfirmations).
-    const auto track = [&](teleop::msg::OperatorCommandKind kind, double translation = 1.0,
-                           double rotation = 1.0) {
+    if (const std::optional<teleop::msg::OperatorCommandKind> kind = operatorCommandOf(event.kind)) {
+      const bool scale = *kind == teleop::msg::OPERATOR_SET_SCALE;
       tracked_.push_back(
           {events_done_.size() - 1,
-           console.issue(kind, teleop::station::deploymentStations(deployment_), "", translation, rotation),
+           console.issue(*kind, teleop::station::deploymentStations(deployment_), "",
+                         scale ? event.translation_scale : 1.0, scale ? event.rotation_scale : 1.0),
            false});
-    };
+      return;
+    }
     switch (event.kind) {
       case Kind::kEngage:
-        track(teleop::msg::OPERATOR_ENGAGE);
-        break;
       case Kind::kDisengage:
-        track(teleop::msg::OPERATOR_DISENGAGE);
-        break;
       case Kind::kEstop:
-        track(teleop::msg::OPERATOR_ESTOP);
-        break;
       case Kind::kReset:
-        track(teleop::msg::OPERATOR_RESET);
-        break;
       case Kind::kScale:
-        track(teleop::msg::OPERATOR_SET_SCALE, event.translation_scale, event.rotation_scale);
-        break;
+        break;  // operator commands, above
       case Kind::kStop:
         sampleShmFiles();
         intentionally_stopped_.insert(event.station);

@@ -76,6 +76,13 @@ class OperatorChannel {
   bool latchedAtStart() const { return latch_.latchedAtStart(); }
   /// Why the state file found at start counts as an e-stop though it is no valid record.
   const std::string& startProblem() const { return latch_.startProblem(); }
+  /// For the station's start-up log, when latchedAtStart(): "e-stop latched before this start
+  /// (PATH[, which PROBLEM]): e-stopped until an operator RESET written after it".
+  std::string startLatchNote() const {
+    return "e-stop latched before this start (" + latch_.path() +
+           (latch_.startProblem().empty() ? "" : ", which " + latch_.startProblem()) +
+           "): e-stopped until an operator RESET written after it";
+  }
   const std::string& statePath() const { return latch_.path(); }
   /// Commands the mailbox overwrote before the loop took them (an ESTOP is latched before that).
   std::uint64_t overwrittenCount() const { return sub_.overwrittenCount(); }
