@@ -5,35 +5,38 @@
 set(TELEOP_ITEST_PYTHON /usr/bin/python3)
 set(TELEOP_ITEST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_loopback.py)
 
-# teleop_integration_test(NAME CLASS DOMAIN_ID): one test class of test_loopback.py, one run.
-function(teleop_integration_test name test_class domain_id)
-  add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${TELEOP_ITEST_SCRIPT} -v ${test_class})
-  set_tests_properties(integration_${name} PROPERTIES
+# teleop_run_test(TEST_NAME SCRIPT CLASS DOMAIN_ID [TIMEOUT]): one test class of a Python test
+# script of this folder (empty CLASS: the whole script), one run on its own DDS domain.
+function(teleop_run_test test_name script test_class domain_id)
+  set(timeout 150)  # a run is 7-10 s of scenario plus start-up and shutdown; the harness stops a hung run at 60 s
+  if(ARGC GREATER 4)
+    set(timeout ${ARGV4})
+  endif()
+  add_test(NAME ${test_name} COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} -v ${test_class})
+  set_tests_properties(${test_name} PROPERTIES
     LABELS integration
     # One at a time: each run keeps three stations and a recorder busy on a 2-core machine, and
     # the no-lost-sample and latency checks should not measure a neighbour's load.
     RUN_SERIAL TRUE
-    # A run is 7-10 s of scenario plus start-up and shutdown; the harness stops a hung run at 60 s.
-    TIMEOUT 150
+    TIMEOUT ${timeout}
     # A skipped test exits with this code (launch_harness.unittest_main): ctest shows it skipped.
     SKIP_RETURN_CODE 77
     ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
 endfunction()
 
-function(teleop_launcher_test name test_class domain_id)
-  add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_launcher.py -v ${test_class})
-  set_tests_properties(integration_${name} PROPERTIES
-    LABELS integration RUN_SERIAL TRUE TIMEOUT 150 SKIP_RETURN_CODE 77
-    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
+# One test class of test_loopback.py (multi-process loopback runs).
+function(teleop_integration_test name test_class domain_id)
+  teleop_run_test(integration_${name} test_loopback.py ${test_class} ${domain_id})
 endfunction()
 
-# teleop_chapter6_test(NAME CLASS DOMAIN_ID): one test class of test_chapter6.py, one run.
+# One test class of test_launcher.py (the launcher itself).
+function(teleop_launcher_test name test_class domain_id)
+  teleop_run_test(integration_${name} test_launcher.py ${test_class} ${domain_id})
+endfunction()
+
+# One test class of test_chapter6.py.
 function(teleop_chapter6_test name test_class domain_id)
-  add_test(NAME integration_ch6_${name}
-           COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_chapter6.py -v ${test_class})
-  set_tests_properties(integration_ch6_${name} PROPERTIES
-    LABELS integration RUN_SERIAL TRUE TIMEOUT 150 SKIP_RETURN_CODE 77
-    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
+  teleop_run_test(integration_ch6_${name} test_chapter6.py ${test_class} ${domain_id})
 endfunction()
 
 teleop_integration_test(tracking_jvlc_plus_z TrackingJvlcPlusZ 120)
@@ -62,33 +65,17 @@ teleop_chapter6_test(titan_kinematic TitanKinematic 156)
 
 # Operator commands against the running system (tests/integration/test_operator_safety.py): an
 # e-stop confirmed by every station, latches no history or clock can clear.
-function(teleop_operator_test name test_class domain_id)
-  add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_operator_safety.py -v ${test_class})
-  set_tests_properties(integration_${name} PROPERTIES
-    LABELS integration RUN_SERIAL TRUE TIMEOUT 150 SKIP_RETURN_CODE 77
-    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
-endfunction()
-teleop_operator_test(estop_confirmed EstopConfirmed 160)
-teleop_operator_test(estop_history_mapper_restart EstopHistoryMapperRestart 161)
-teleop_operator_test(estop_clock_ahead_slave_restart EstopClockAheadSlaveRestart 162)
+teleop_run_test(integration_estop_confirmed test_operator_safety.py EstopConfirmed 160)
+teleop_run_test(integration_estop_history_mapper_restart test_operator_safety.py EstopHistoryMapperRestart 161)
+teleop_run_test(integration_estop_clock_ahead_slave_restart test_operator_safety.py EstopClockAheadSlaveRestart 162)
 
 # The slave follows the arm that is there (tests/integration/test_slave_safety.py): a sim arm
 # started displaced is never moved without command; a jammed joint faults the station until RESET.
-function(teleop_slave_safety_test name test_class domain_id)
-  add_test(NAME integration_${name} COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_slave_safety.py -v ${test_class})
-  set_tests_properties(integration_${name} PROPERTIES
-    LABELS integration RUN_SERIAL TRUE TIMEOUT 150 SKIP_RETURN_CODE 77
-    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${domain_id};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
-endfunction()
-teleop_slave_safety_test(slave_safety_displaced DisplacedStart 180)
-teleop_slave_safety_test(slave_safety_jammed JammedJoint 181)
+teleop_run_test(integration_slave_safety_displaced test_slave_safety.py DisplacedStart 180)
+teleop_run_test(integration_slave_safety_jammed test_slave_safety.py JammedJoint 181)
 
 # Restarts are heard again (tests/integration/test_restart_recovery.py, docs/restart_recovery.md):
 # each station killed and started again 5 times, every restart heard and hearing within 2 s, the
 # others undisturbed; the shared-memory profile's restarted mapper on ports new to every writer.
 # The 50-cycle version is the benchmark bench/restart/run.sh. Serial runs, one domain.
-add_test(NAME integration_restart_recovery
-         COMMAND ${TELEOP_ITEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart_recovery.py -v)
-set_tests_properties(integration_restart_recovery PROPERTIES
-  LABELS integration RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77
-  ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=200;TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
+teleop_run_test(integration_restart_recovery test_restart_recovery.py "" 200 600)
