@@ -22,7 +22,8 @@
 #                                   process's ports (the behaviour before the fix: profiles_fastdds_ids.xml)
 #   DEPLOYMENT   default config/deployments/local.yaml (secured)
 #   GAP_S        kill -> restart (default 0.3); PERIOD_S kill -> next kill (default 4)
-#   LATENCY_RATES  default "100 1000"; LATENCY_S seconds per latency run (default 60; --quick 10)
+#   LATENCY_RATES  default "100 1000"; LATENCY_S seconds per latency run (default 60; --quick 10);
+#   LATENCY_REPEATS  latency runs per transport and rate, interleaved (default 3; --quick 1)
 #   DOMAIN_BASE  first DDS domain id (default 202; one per run, up to 219)
 #   OUT_ROOT     run folders (default BUILD_DIR/restart_runs/<date>)
 #   RESULTS      results folder (default bench/results; --quick: OUT_ROOT)
@@ -51,7 +52,11 @@ GAP_S="${GAP_S:-0.3}"
 PERIOD_S="${PERIOD_S:-4}"
 LATENCY_RATES="${LATENCY_RATES-100 1000}"
 DOMAIN_BASE="${DOMAIN_BASE:-202}"
-if (( quick )); then CYCLES="${CYCLES:-5}"; LATENCY_S="${LATENCY_S:-10}"; else CYCLES="${CYCLES:-50}"; LATENCY_S="${LATENCY_S:-60}"; fi
+if (( quick )); then
+  CYCLES="${CYCLES:-5}"; LATENCY_S="${LATENCY_S:-10}"; LATENCY_REPEATS="${LATENCY_REPEATS:-1}"
+else
+  CYCLES="${CYCLES:-50}"; LATENCY_S="${LATENCY_S:-60}"; LATENCY_REPEATS="${LATENCY_REPEATS:-3}"
+fi
 stamp="$(date -u +%Y%m%dT%H%M%SZ)"
 OUT_ROOT="${OUT_ROOT:-$BUILD_DIR/restart_runs/$stamp}"
 if (( quick )); then RESULTS="${RESULTS:-$OUT_ROOT}"; else RESULTS="${RESULTS:-$ROOT/bench/results}"; fi
@@ -75,6 +80,7 @@ transport_args() {  # the restart_cycles.py / transport_latency.py options of a 
 }
 
 domains=()
+latency_domain=()
 next_domain() {
   DOMAIN=$((DOMAIN_BASE + ${#domains[@]}))
   if (( DOMAIN > 219 )); then echo "run.sh: more runs than domains 202..219; set DOMAIN_BASE lower or run fewer" >&2; exit 2; fi
@@ -106,21 +112,27 @@ for transport in $TRANSPORTS; do
       --out "$OUT_ROOT/restart_${transport}_${station}" $(transport_args "$transport") || failed=1
   done
 done
-for transport in $TRANSPORTS; do
-  [[ "$transport" == shm_fastdds_ids ]] && continue  # same data path as shm
-  for rate in $LATENCY_RATES; do
-    next_domain
-    # shellcheck disable=SC2046
-    "$PYTHON" "$HERE/transport_latency.py" --rate-hz "$rate" --duration-s "$LATENCY_S" --deployment "$DEPLOYMENT" \
-      --domain-id "$DOMAIN" --bin-dir "$BIN" --label "$transport" --out "$OUT_ROOT/latency_${transport}_${rate}hz" \
-      $(transport_args "$transport") || failed=1
+# The latency runs interleave the transports (A/B/A/B...), so that a change of the machine's load
+# during the runs shows in every transport alike; each repeat reuses its transport's domain.
+for (( repeat = 1; repeat <= LATENCY_REPEATS; repeat++ )); do
+  k=0
+  for transport in $TRANSPORTS; do
+    [[ "$transport" == shm_fastdds_ids ]] && continue  # same data path as shm
+    for rate in $LATENCY_RATES; do
+      if (( repeat == 1 )); then next_domain; latency_domain[k]=$DOMAIN; fi
+      # shellcheck disable=SC2046
+      "$PYTHON" "$HERE/transport_latency.py" --rate-hz "$rate" --duration-s "$LATENCY_S" --deployment "$DEPLOYMENT" \
+        --domain-id "${latency_domain[k]}" --bin-dir "$BIN" --label "$transport" \
+        --out "$OUT_ROOT/latency_${transport}_${rate}hz_${repeat}" $(transport_args "$transport") || failed=1
+      k=$((k + 1))
+    done
   done
 done
 
 machine="$(uname -srm); $(nproc) CPUs ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')); Fast DDS $(dpkg-query -W -f='${Version}' libfastrtps2.9 2>/dev/null || echo '?')"
 args=()
 (( quick )) && args+=(--quick)
-command="DEPLOYMENT=${DEPLOYMENT#"$ROOT"/} CYCLES=$CYCLES GAP_S=$GAP_S PERIOD_S=$PERIOD_S STATIONS=\"$STATIONS\" TRANSPORTS=\"$TRANSPORTS\" LATENCY_RATES=\"$LATENCY_RATES\" LATENCY_S=$LATENCY_S bench/restart/run.sh ${args[*]:-}"
+command="DEPLOYMENT=${DEPLOYMENT#"$ROOT"/} CYCLES=$CYCLES GAP_S=$GAP_S PERIOD_S=$PERIOD_S STATIONS=\"$STATIONS\" TRANSPORTS=\"$TRANSPORTS\" LATENCY_RATES=\"$LATENCY_RATES\" LATENCY_S=$LATENCY_S LATENCY_REPEATS=$LATENCY_REPEATS bench/restart/run.sh ${args[*]:-}"
 "$PYTHON" "$HERE/summarize.py" --out-root "$OUT_ROOT" --json "$RESULTS/restart.json" --md "$RESULTS/restart.md" \
   --command "$command" --machine "$machine" --load-before "$load_before" --load-after "$(uptime)" --started "$started"
 echo "run.sh: $RESULTS/restart.md"

@@ -77,9 +77,28 @@ def latency_rows(out_root):
             if isinstance(p, dict) and "cpu_pct" in p:
                 cpu[name] = p["cpu_pct"]
         rows.append({"transport": run["label"], "rate_hz": run["rate_hz"], "duration_s": run["duration_s"],
+                     "run": os.path.basename(os.path.dirname(path)),
                      "e2e": run["e2e"], "cpu_pct": cpu, "launcher_exit": run["launcher_exit"]})
-    rows.sort(key=lambda r: (r["rate_hz"], r["transport"]))
+    rows.sort(key=lambda r: (r["rate_hz"], r["transport"], r["run"]))
     return rows
+
+
+def latency_medians(rows):
+    """Per transport and rate, the median over its repeats of e2e p50 and p99 and of each CPU share."""
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["rate_hz"], r["transport"]), []).append(r)
+    medians = []
+    for (rate, transport), runs in sorted(groups.items()):
+        def med(values):
+            values = sorted(v for v in values if v is not None)
+            return percentile(values, 0.5) if values else None
+        medians.append({"rate_hz": rate, "transport": transport, "repeats": len(runs),
+                        "p50_us": med([r["e2e"].get("p50_us") for r in runs]),
+                        "p99_us": med([r["e2e"].get("p99_us") for r in runs]),
+                        "cpu_pct": {s: med([r["cpu_pct"].get(s) for r in runs])
+                                    for s in ("master", "mapper", "slave", "launcher")}})
+    return medians
 
 
 def fmt(v, digits=2):
@@ -122,11 +141,20 @@ def markdown(doc):
               f"commands) had a gap longer than {DISTURBED_GAP_S:g} s at the recorder, from the kill to the next kill.", ""]
     if doc["latency"]:
         lines += ["## Latency and CPU of each transport (no restarts)", "",
-                  "| transport | rate [Hz] | e2e p50 / p90 / p99 / max [µs] | samples | CPU % master / mapper / slave / launcher |",
+                  "Median over the repeats (the runs alternate between the transports):", "",
+                  "| transport | rate [Hz] | repeats | e2e p50 / p99 [µs] | CPU % master / mapper / slave / launcher |",
                   "|---|---|---|---|---|"]
+        for m in doc["latency_medians"]:
+            c = m["cpu_pct"]
+            lines.append(f"| {m['transport']} | {m['rate_hz']:g} | {m['repeats']} | {fmt(m['p50_us'], 0)} / "
+                         f"{fmt(m['p99_us'], 0)} | {fmt(c.get('master'), 1)} / {fmt(c.get('mapper'), 1)} / "
+                         f"{fmt(c.get('slave'), 1)} / {fmt(c.get('launcher'), 1)} |")
+        lines += ["", "Every run:", "",
+                  "| transport | rate [Hz] | run | e2e p50 / p90 / p99 / max [µs] | samples | CPU % master / mapper / slave / launcher |",
+                  "|---|---|---|---|---|---|"]
         for r in doc["latency"]:
             e, c = r["e2e"], r["cpu_pct"]
-            lines.append(f"| {r['transport']} | {r['rate_hz']:g} | {fmt(e.get('p50_us'), 0)} / {fmt(e.get('p90_us'), 0)} / "
+            lines.append(f"| {r['transport']} | {r['rate_hz']:g} | {r['run']} | {fmt(e.get('p50_us'), 0)} / {fmt(e.get('p90_us'), 0)} / "
                          f"{fmt(e.get('p99_us'), 0)} / {fmt(e.get('max_us'), 0)} | {e['count']} | "
                          f"{fmt(c.get('master'), 1)} / {fmt(c.get('mapper'), 1)} / {fmt(c.get('slave'), 1)} / "
                          f"{fmt(c.get('launcher'), 1)} |")
@@ -153,6 +181,7 @@ def main():
     doc = {"target_s": args.target_s, "command": args.command, "machine": args.machine, "started": args.started,
            "load_before": args.load_before, "load_after": args.load_after,
            "restart": restart_rows(args.out_root, args.target_s), "latency": latency_rows(args.out_root)}
+    doc["latency_medians"] = latency_medians(doc["latency"])
     for r in doc["restart"]:
         r["run_dir"] = os.path.relpath(r["run_dir"], args.out_root)
     with open(args.json, "w") as f:

@@ -77,5 +77,13 @@ teleop_run_test(integration_slave_safety_jammed test_slave_safety.py JammedJoint
 # Restarts are heard again (tests/integration/test_restart_recovery.py, docs/restart_recovery.md):
 # each station killed and started again 5 times, every restart heard and hearing within 2 s, the
 # others undisturbed; the shared-memory profile's restarted mapper on ports new to every writer.
-# The 50-cycle version is the benchmark bench/restart/run.sh. Serial runs, one domain.
-teleop_run_test(integration_restart_recovery test_restart_recovery.py "" 200 600)
+# One test per station and deployment (open, secured) and the shared-memory mapper. The 50-cycle
+# version is the benchmark bench/restart/run.sh. Serial runs, one domain.
+foreach(station master mapper slave)
+  string(SUBSTRING ${station} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${station} 1 -1 rest)
+  teleop_run_test(integration_restart_${station}_open test_restart_recovery.py Restart${first}${rest} 200 240)
+  teleop_run_test(integration_restart_${station}_secured test_restart_recovery.py Restart${first}${rest}Secured 200 240)
+endforeach()
+teleop_run_test(integration_restart_mapper_shm test_restart_recovery.py RestartMapperSharedMemory 200 240)

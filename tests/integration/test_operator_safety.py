@@ -130,17 +130,20 @@ class EstopConfirmed(OperatorCase):
 
 
 class EstopHistoryMapperRestart(OperatorCase):
-    """The review's run: the launcher's console writes RESET and ENGAGE, teleopctl an ESTOP, then
-    the mapper is killed and started again. Its state file says e-stopped; the launcher's RESET in
+    """The review's run (`--at 1=reset --at 1.5=engage --at '3=run:teleopctl estop' --at
+    4=kill:mapper --at 5=start:mapper`, the kill later here): the launcher's console writes RESET
+    and ENGAGE, teleopctl an ESTOP, then the mapper is killed and started again. Its state file says e-stopped; the launcher's RESET in
     the console's history is older than the e-stop: the mapper must stay e-stopped and never
     engage, and the slave never move again."""
 
     NAME = "estop_history_mapper_restart"
-    EVENTS = ("1=reset", "1.5=engage", "3=run:" + TELEOPCTL + " estop", "4=kill:mapper", "5=start:mapper")
+    # The review ran the kill 1 s after teleopctl; a fresh secured teleopctl needs about 1.2 s to
+    # authenticate and be confirmed (bench/estop), so the kill comes once it surely has.
+    EVENTS = ("1=reset", "1.5=engage", "3=run:" + TELEOPCTL + " estop", "6=kill:mapper", "7=start:mapper")
     STOPPED = ("mapper",)
 
     def test_restarted_mapper_stays_estopped(self):
-        start_ns = self.event("5=start:mapper")["wall_ns"]
+        start_ns = self.event("7=start:mapper")["wall_ns"]
         states = self.states("mapper", after_ns=start_ns)
         self.assertTrue(states, f"no mapper status after its restart\n{self.info()}")
         self.assertNotIn("engaged", states, f"the restarted mapper engaged: {sorted(set(states))}")
