@@ -1,7 +1,11 @@
 # teleop-view (docs/viewer.md): label viewer. The FK check runs under node; the browser tests
 # drive Debian's /usr/bin/chromium with puppeteer-core (from the page's npm ci) and exit 77
 # (skipped) without it. Without node/npm the viewer is not built and every test here is skipped.
-set(viewer_tests viewer_fk viewer_replay viewer_live)
+# The hostile-client tests (test_web_access.py: issue 21 item 6; test_web_robustness.py: item 7)
+# start the real teleop-view on a replay (no DDS, no browser) and talk to it over raw sockets:
+# one ctest per property, each running unittest classes of one file (viewer_web_test below).
+set(viewer_tests viewer_fk viewer_replay viewer_live viewer_host_origin viewer_message_limits viewer_no_absolute_paths
+                 viewer_token viewer_accept_errors viewer_connection_cap viewer_file_names viewer_slow_clients)
 if(NOT TELEOP_VIEW_ENABLED)
   foreach(name ${viewer_tests})
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "SKIP: teleop-view not built (no node/npm or Boost)")
@@ -29,3 +33,18 @@ add_test(NAME viewer_live COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/t
 set_tests_properties(viewer_live PROPERTIES
   LABELS viewer RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77
   ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=12;TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local;TELEOP_NODE=${TELEOP_NODE}")
+
+function(viewer_web_test name script)
+  add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script} -v ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    LABELS viewer TIMEOUT 120
+    ENVIRONMENT "TELEOP_VIEW_EXE=$<TARGET_FILE:teleop-view>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_VIEW_WEB_DIR=${CMAKE_BINARY_DIR}/share/teleop-view")
+endfunction()
+viewer_web_test(viewer_host_origin test_web_access.py HostAndOrigin RefusalLog AllowOrigin)
+viewer_web_test(viewer_message_limits test_web_access.py MessageLimits)
+viewer_web_test(viewer_no_absolute_paths test_web_access.py NoAbsolutePaths)
+viewer_web_test(viewer_token test_web_access.py Token)
+viewer_web_test(viewer_accept_errors test_web_robustness.py AcceptErrors)
+viewer_web_test(viewer_connection_cap test_web_robustness.py ConnectionCap)
+viewer_web_test(viewer_file_names test_web_robustness.py FileNames)
+viewer_web_test(viewer_slow_clients test_web_robustness.py SlowClients)

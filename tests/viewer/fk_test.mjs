@@ -1,8 +1,10 @@
 // The page's FK module (tools/teleop_view/web/src/fk.js) against teleop-kin fk: the same EE pose
 // to 1e-9 on random configurations (within the joint limits) of both robots of the deployment.
-// The D-H rows are the ones GET /robots serves (teleop-view --print-robots), as the page gets them.
+// The D-H rows are the ones GET /robots serves (teleop-view --print-robots), as the page gets them;
+// a robot's file there is relative to the deployment file's folder (no absolute path to the page).
 // Usage: node fk_test.mjs TELEOP_VIEW TELEOP_KIN DEPLOYMENT [COUNT]
 import { execFileSync } from 'node:child_process';
+import { dirname, resolve } from 'node:path';
 import { eePose } from '../../tools/teleop_view/web/src/fk.js';
 
 const [viewExe, kinExe, deployment, countText] = process.argv.slice(2);
@@ -30,7 +32,7 @@ for (const which of ['master', 'slave']) {
   for (let i = 0; i < count; ++i) {
     const q = robot.limits.map(([lo, hi]) => lo + (hi - lo) * random());
     const page = eePose(robot.dh, q);
-    const kin = JSON.parse(execFileSync(kinExe, ['fk', '--robot', robot.file, '--joints',
+    const kin = JSON.parse(execFileSync(kinExe, ['fk', '--robot', resolve(dirname(deployment), robot.file), '--joints',
       q.map((v) => v.toPrecision(17)).join(',')], { encoding: 'utf8' }));
     let error = 0;
     for (let r = 0; r < 3; ++r) {

@@ -20,10 +20,16 @@ writeFileSync(out, '');
 let stopping = false;
 process.on('SIGTERM', () => { stopping = true; });
 
-/** A WebSocket client of viewer B that counts the frames it receives. */
+/** A WebSocket client of viewer B that counts the frames it receives. It sends the Origin of the
+ *  viewer's own page, as the page's socket does (teleop-view refuses a WebSocket without it), and
+ *  the URL's token, if any. */
 function socketClient(url) {
   const client = { frames: 0, open: false, error: null };
-  client.ws = new WebSocket(url.replace(/^http/, 'ws').replace(/\/?$/, '/ws'));
+  const page = new URL(url);
+  const socketUrl = new URL(page.href);
+  socketUrl.protocol = 'ws:';
+  socketUrl.pathname = '/ws';
+  client.ws = new WebSocket(socketUrl.href, { origin: page.origin });
   client.ws.on('open', () => { client.open = true; });
   client.ws.on('message', () => { ++client.frames; });
   client.ws.on('error', (e) => { client.error = String(e); });

@@ -76,8 +76,11 @@ std::vector<Record> parseRecords(const std::string& text) {
 
 }  // namespace
 
-CsvTable::CsvTable(const std::string& path, const std::vector<std::string>& required) : path_(path) {
-  std::ifstream in(path, std::ios::binary);
+CsvTable::CsvTable(const std::string& file, const std::vector<std::string>& required,
+                   const std::string& shown_name)
+    : path_(shown_name.empty() ? file : shown_name) {
+  const std::string& path = path_;
+  std::ifstream in(file, std::ios::binary);
   if (!in) {
     problems_.push_back(path + ": cannot read the file (expected a CSV of the recording, docs/recordings.md)");
     return;

@@ -13,7 +13,9 @@ class CsvTable {
  public:
   /// Reads `path`; `required` columns must be in the header. A missing file, an unreadable
   /// file or a header without a required column leaves the table empty with one problem.
-  CsvTable(const std::string& path, const std::vector<std::string>& required);
+  /// Problems name the file as `shown_name` (default: `path`; the page gets them).
+  CsvTable(const std::string& path, const std::vector<std::string>& required,
+           const std::string& shown_name = "");
 
   bool ok() const { return header_ok_; }
   std::size_t rowCount() const { return rows_.size(); }
@@ -27,7 +29,7 @@ class CsvTable {
   std::optional<double> number(std::size_t row, const std::string& name);
   std::optional<long long> integer(std::size_t row, const std::string& name);
 
-  /// Every problem found so far, one line each: "<file> line <n>: <what was expected>".
+  /// Every problem found so far, one line each: "<shown name> line <n>: <what was expected>".
   const std::vector<std::string>& problems() const { return problems_; }
   void addProblem(std::size_t row, const std::string& what);
 

@@ -1,10 +1,12 @@
 // teleop-view: the 3D view of both arms in a browser, live from a running system or from a
 // recording folder (docs/viewer.md). A read-only DDS observer plus an HTTP + WebSocket server
 // on 127.0.0.1; the page (tools/teleop_view/web) draws the arms from the robot files' D-H rows.
+// The server serves only this server's own page (Host, Origin, a token beyond 127.0.0.1) and
+// bounds what a client can cost (docs/viewer.md, "What is refused").
 // Exit codes: 0 stopped by a signal, 1 set-up failed, 2 wrong arguments.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +14,8 @@
 #include <optional>
 #include <thread>
 
+#include "access_policy.hpp"
+#include "control_message.hpp"
 #include "live_observer.hpp"
 #include "recording.hpp"
 #include "replay_clock.hpp"
@@ -42,6 +46,10 @@ struct Options {
   std::string web_dir;
   bool paused = false;
   bool print_robots = false;
+  std::vector<std::string> allow_origins;  ///< normalised (AccessPolicy::normaliseOrigin)
+  bool require_token = false;
+  int max_connections = 32;
+  double client_timeout_s = 10.0;
   teleop::station::TransportOverrides overrides;
 };
 
@@ -51,22 +59,35 @@ std::string defaultWebDir() {
   return ((error ? fs::path(".") : exe.parent_path()) / ".." / "share" / "teleop-view").lexically_normal().string();
 }
 
-/// Replay: play / pause / speed / seek messages from the page, as JSON {"cmd": ..., "value": ...}.
-/// A malformed message is ignored (and counted): a page cannot stop the viewer.
-void handleControl(const std::string& text, teleop::view::ReplayClock* clock, std::uint64_t& ignored) {
-  const json message = json::parse(text, nullptr, false);
-  if (!clock || message.is_discarded() || !message.is_object() || !message.contains("cmd") ||
-      !message["cmd"].is_string()) {
-    ++ignored;
-    return;
+/// Replay: play / pause / speed / seek messages from the page (parseControlMessage). Anything
+/// else, and every message live, is ignored (false: the server counts it): a page cannot stop
+/// the viewer.
+bool handleControl(const std::string& text, teleop::view::ReplayClock* clock) {
+  using Command = teleop::view::ControlMessage::Command;
+  const auto message = teleop::view::parseControlMessage(text);
+  if (!clock || !message) return false;
+  switch (message->command) {
+    case Command::kPlay:
+      clock->play();
+      break;
+    case Command::kPause:
+      clock->pause();
+      break;
+    case Command::kSpeed:
+      clock->setSpeed(message->value);
+      break;
+    case Command::kSeek:
+      clock->seek(message->value);
+      break;
   }
-  const std::string cmd = message["cmd"];
-  const double value = message.contains("value") && message["value"].is_number() ? message["value"].get<double>() : 0.0;
-  if (cmd == "play") clock->play();
-  else if (cmd == "pause") clock->pause();
-  else if (cmd == "speed") clock->setSpeed(value);
-  else if (cmd == "seek") clock->seek(value);
-  else ++ignored;
+  return true;
+}
+
+/// A folder's own name ("out/demo/" -> "demo"): what the page may know of a path.
+std::string baseName(const std::string& path) {
+  fs::path normal = fs::absolute(path).lexically_normal();
+  if (normal.filename().empty()) normal = normal.parent_path();  // "out/demo/"
+  return normal.filename().string();
 }
 
 int run(const Options& options) {
@@ -86,7 +107,11 @@ int run(const Options& options) {
       scenario = teleop::config::loadScenario(scenario_file);
     } catch (const teleop::config::ConfigError& e) {
       if (!options.scenario_file.empty()) throw;  // asked for on the command line: a set-up error
-      problems.push_back(std::string(e.what()) + " (the recording's scenario copy; no constraint spheres)");
+      // what() starts with the file's path: name it relative to the recording, as the CSVs.
+      std::string what = e.what();
+      if (what.compare(0, scenario_file.size(), scenario_file) == 0)
+        what = "scenario.yaml" + what.substr(scenario_file.size());
+      problems.push_back(what + " (the recording's scenario copy; no constraint spheres)");
     }
   }
   const std::string scene = teleop::view::describeScene(deployment, master, slave, scenario).dump();
@@ -104,7 +129,7 @@ int run(const Options& options) {
     problems.insert(problems.end(), recording->problems().begin(), recording->problems().end());
     clock = std::make_unique<teleop::view::ReplayClock>(recording->durationS());
     if (options.paused) clock->pause();
-    replay_json = json{{"dir", fs::absolute(options.replay_dir).string()},
+    replay_json = json{{"dir", baseName(options.replay_dir)},
                        {"start_ns", recording->startNs()},
                        {"duration", recording->durationS()},
                        {"paths", recording->pathsJson()},
@@ -125,10 +150,9 @@ int run(const Options& options) {
   const json session = {{"mode", replay ? "replay" : "live"},
                         {"problems", problems},
                         {"rate_hz", options.rate_hz},
-                        {"deployment", fs::absolute(options.deployment_file).string()},
-                        {"replay_dir", replay ? fs::absolute(options.replay_dir).string() : ""}};
+                        {"deployment", fs::path(options.deployment_file).filename().string()},
+                        {"replay_dir", replay ? baseName(options.replay_dir) : ""}};
   const std::string session_text = session.dump();
-  std::uint64_t ignored_messages = 0;  // I/O thread only
   teleop::view::WebServer::Handlers handlers;
   handlers.json_routes["/robots"] = [&scene] { return scene; };
   handlers.json_routes["/session"] = [&session_text] { return session_text; };
@@ -138,15 +162,20 @@ int run(const Options& options) {
     hello["type"] = "hello";
     return hello.dump();
   };
-  handlers.on_message = [&](const std::string& text) { handleControl(text, clock.get(), ignored_messages); };
+  handlers.on_message = [&](const std::string& text) { return handleControl(text, clock.get()); };
   const std::string web_dir = options.web_dir.empty() ? defaultWebDir() : options.web_dir;
-  if (!fs::exists(fs::path(web_dir) / "index.html")) {
-    throw std::runtime_error("no page in " + web_dir + " (index.html): build the target teleop-view-web, or --web-dir");
-  }
-  teleop::view::WebServer server(options.bind, static_cast<unsigned short>(options.port), web_dir, handlers);
+  teleop::view::WebServer::Access access;
+  access.allowed_origins = options.allow_origins;
+  access.require_token =
+      options.require_token || !teleop::view::AccessPolicy::isDefaultLoopback(options.bind);
+  teleop::view::WebServer::Limits limits;
+  limits.max_connections = options.max_connections;
+  limits.client_timeout = std::chrono::milliseconds(static_cast<long>(options.client_timeout_s * 1000.0));
+  teleop::view::WebServer server(options.bind, static_cast<unsigned short>(options.port), web_dir, handlers,
+                                 access, limits);
   server.start();
-  std::printf("teleop-view: %s, page at http://%s:%u/\n",
-              replay ? ("replaying " + options.replay_dir).c_str() : "live", options.bind.c_str(), server.port());
+  std::printf("teleop-view: %s, page at %s\n", replay ? ("replaying " + options.replay_dir).c_str() : "live",
+              server.pageUrl().c_str());
   std::fflush(stdout);
 
   // The display thread (this one): decimate to the display rate, build one JSON text per frame,
@@ -173,16 +202,18 @@ int run(const Options& options) {
     if (server.clientCount() > 0) server.broadcast(std::make_shared<const std::string>(toJson(frame).dump()));
   }
   server.stop();
-  std::printf("teleop-view: stopped (%llu frames dropped for slow clients)\n",
-              static_cast<unsigned long long>(server.droppedFrames()));
+  std::printf("teleop-view: stopped (%llu frames dropped for slow clients; refused or failed: %s)\n",
+              static_cast<unsigned long long>(server.droppedFrames()), server.incidents().summary().c_str());
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"teleop-view: 3D view of both arms in the browser, live (a read-only DDS observer) or from a "
-               "recording folder (--replay DIR); serves the page on 127.0.0.1"};
+  CLI::App app{
+      "teleop-view: 3D view of both arms in the browser, live (a read-only DDS observer) or from a "
+      "recording folder (--replay DIR); serves the page on 127.0.0.1, only to pages of its own address "
+      "(Host and Origin checked)"};
   Options options;
   app.add_option("--config", options.deployment_file, "deployment file (robots, index rotation, DDS)")
       ->capture_default_str()
@@ -195,8 +226,35 @@ int main(int argc, char** argv) {
   app.add_option("--port", options.port, "TCP port of the page (0: any free port)")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));
-  app.add_option("--bind", options.bind, "address to listen on; anything but 127.0.0.1 exposes the page to the network")
+  app.add_option(
+         "--bind", options.bind,
+         "address to listen on; anything but 127.0.0.1 or ::1 (the rest of 127.0.0.0/8 too) may expose the "
+         "page to others, so it then needs a per-run token: the URL printed carries it (?token=...)")
       ->capture_default_str();
+  app.add_option(
+         "--allow-origin", options.allow_origins,
+         "an origin http[s]://HOST[:PORT] whose pages may use the viewer besides its own address (and "
+         "localhost:PORT on 127.0.0.1); its HOST[:PORT] is accepted as Host too: e.g. an SSH tunnel "
+         "'-L 9000:127.0.0.1:8765' needs http://localhost:9000. Repeatable")
+      ->transform([](std::string origin) {
+        try {
+          return teleop::view::AccessPolicy::normaliseOrigin(origin);
+        } catch (const std::invalid_argument& e) {
+          throw CLI::ValidationError("--allow-origin", e.what());
+        }
+      });
+  app.add_flag("--require-token", options.require_token,
+               "require the per-run token on 127.0.0.1 / ::1 too (a host other users log in to)");
+  app.add_option("--max-connections", options.max_connections,
+                 "open connections (HTTP and WebSocket) served at once; more are closed at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
+  app.add_option(
+         "--client-timeout-s", options.client_timeout_s,
+         "a request must arrive whole, a response or frame be written, a WebSocket ping be answered within "
+         "this [s]; else the connection is closed")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
   app.add_option("--rate-hz", options.rate_hz, "display rate: frames pushed to the page per second")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 120.0));

@@ -45,16 +45,16 @@ long lastAtOrBefore(const std::vector<std::int64_t>& t_ns, std::int64_t t) {
 
 Recording::Recording(const std::string& dir, int master_joints, int slave_joints) : dir_(dir) {
   if (!std::filesystem::is_directory(dir)) {
-    problems_.push_back(dir + ": not a folder (expected a recording folder of teleop-launch, docs/recordings.md)");
+    problems_.push_back(
+        "the recording is not a folder (expected a recording folder of teleop-launch, docs/recordings.md)");
     return;
   }
-  auto path = [&](const char* name) { return (std::filesystem::path(dir) / name).string(); };
-  loadJoints(path("master_joint_state.csv"), master_joints, false, master_);
-  loadJoints(path("slave_joint_state.csv"), slave_joints, true, slave_);
-  loadCommands(path("cartesian_command.csv"));
-  loadStatus(path("status.csv"));
-  if (std::filesystem::exists(path("master_desired.csv"))) loadDesired(path("master_desired.csv"));
-  loadLatency(path("latency.csv"));
+  loadJoints("master_joint_state.csv", master_joints, false, master_);
+  loadJoints("slave_joint_state.csv", slave_joints, true, slave_);
+  loadCommands("cartesian_command.csv");
+  loadStatus("status.csv");
+  if (std::filesystem::exists(pathOf("master_desired.csv"))) loadDesired("master_desired.csv");
+  loadLatency("latency.csv");
   std::int64_t first = std::numeric_limits<std::int64_t>::max(), last = std::numeric_limits<std::int64_t>::min();
   for (const auto* t : {&master_.t_ns, &slave_.t_ns}) {
     if (t->empty()) continue;
@@ -62,17 +62,23 @@ Recording::Recording(const std::string& dir, int master_joints, int slave_joints
     last = std::max(last, t->back());
   }
   if (first > last) {
-    problems_.push_back(dir + ": no usable joint-state rows (master_joint_state.csv, slave_joint_state.csv): nothing to replay");
+    problems_.push_back(
+        "the recording has no usable joint-state rows (master_joint_state.csv, slave_joint_state.csv): "
+        "nothing to replay");
     first = last = 0;
   }
   start_ns_ = first;
   duration_s_ = config::secondsBetween(first, last);
 }
 
+std::string Recording::pathOf(const std::string& name) const {
+  return (std::filesystem::path(dir_) / name).string();
+}
+
 void Recording::loadJoints(const std::string& file, int joints, bool slave, Stream<JointSample>& out) {
   std::vector<std::string> required = {"t_ns", "seq"};
   for (int j = 1; j <= joints; ++j) required.push_back("q" + std::to_string(j));
-  CsvTable table(file, required);
+  CsvTable table(pathOf(file), required, file);
   if (table.ok() && table.column("q" + std::to_string(joints + 1)) >= 0) {
     problems_.push_back(file + " line 1: header has more than q" + std::to_string(joints) + " (expected " +
                         std::to_string(joints) + " joints, the deployment's robot file)");
@@ -100,7 +106,7 @@ void Recording::loadJoints(const std::string& file, int joints, bool slave, Stre
 }
 
 void Recording::loadCommands(const std::string& file) {
-  CsvTable table(file, {"t_ns", "seq", "x", "y", "z", "engaged"});
+  CsvTable table(pathOf(file), {"t_ns", "seq", "x", "y", "z", "engaged"}, file);
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
     const auto t = table.integer(r, "t_ns");
     const auto seq = table.integer(r, "seq");
@@ -116,7 +122,9 @@ void Recording::loadCommands(const std::string& file) {
 }
 
 void Recording::loadStatus(const std::string& file) {
-  CsvTable table(file, {"t_ns", "station", "state", "solver_status", "min_singular_value", "tracking_error_m"});
+  CsvTable table(pathOf(file),
+                 {"t_ns", "station", "state", "solver_status", "min_singular_value", "tracking_error_m"},
+                 file);
   auto text = [&](std::size_t r, const char* name) {
     const int c = table.column(name);
     return c < 0 ? std::string() : table.text(r, c);
@@ -156,7 +164,10 @@ void Recording::loadStatus(const std::string& file) {
 }
 
 void Recording::loadDesired(const std::string& file) {
-  CsvTable table(file, {"t_ns", "desired_x", "desired_y", "desired_z", "actual_x", "actual_y", "actual_z", "active_constraint"});
+  CsvTable table(pathOf(file),
+                 {"t_ns", "desired_x", "desired_y", "desired_z", "actual_x", "actual_y", "actual_z",
+                  "active_constraint"},
+                 file);
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
     const auto t = table.integer(r, "t_ns");
     std::array<std::optional<double>, 6> v{table.number(r, "desired_x"), table.number(r, "desired_y"),
@@ -172,7 +183,7 @@ void Recording::loadDesired(const std::string& file) {
 }
 
 void Recording::loadLatency(const std::string& file) {
-  CsvTable table(file, {"t_ns", "e2e_ns"});
+  CsvTable table(pathOf(file), {"t_ns", "e2e_ns"}, file);
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
     const auto t = table.integer(r, "t_ns");
     const auto e2e = table.integer(r, "e2e_ns");

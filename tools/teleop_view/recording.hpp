@@ -10,7 +10,8 @@ namespace teleop::view {
 
 /// A recording folder of teleop-launch (docs/recordings.md) in memory, for replay. Loading never
 /// throws on bad content: every unusable file or row is one line of problems() (file, line, what
-/// was expected), and the rest replays.
+/// was expected; the file named relative to the recording folder, so the page gets no absolute
+/// path), and the rest replays.
 class Recording {
  public:
   /// @param master_joints, slave_joints joint counts of the deployment's robots: a joint-state
@@ -37,6 +38,8 @@ class Recording {
     std::vector<T> rows;
     std::vector<std::uint64_t> lost;  ///< seq gaps up to and including the row
   };
+  /// `file`: a name in the recording folder.
+  std::string pathOf(const std::string& file) const;
   void loadJoints(const std::string& file, int joints, bool slave, Stream<JointSample>& out);
   void loadCommands(const std::string& file);
   void loadStatus(const std::string& file);

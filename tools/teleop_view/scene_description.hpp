@@ -12,7 +12,9 @@ namespace teleop::view {
 
 /// GET /robots: everything the page needs to draw, read from the same files the stations use, so
 /// a new robot file needs no new page code:
-///   master, slave: {name, dh: [{a, alpha, d, theta_offset, joint, frame}], joint_names,
+/// No absolute path: `deployment` and the scenario's `file` are base names, a robot's `file` is
+/// relative to the deployment file's folder (teleop-kin --robot takes it from there).
+///   master, slave: {name, file, dh: [{a, alpha, d, theta_offset, joint, frame}], joint_names,
 ///                   limits: [[min, max]] [rad], initial_q}
 ///   slave_base_R_master_base (3x3, the index rotation), scale_translation
 ///   spheres: JVLC (centre = joint four's centre at the scenario's start pose, eq 4.29-4.30

@@ -12,6 +12,12 @@ import { StripChart } from './strip_chart.js';
 const $ = (id) => document.getElementById(id);
 const problems = [];
 
+// The per-run token: teleop-view bound beyond 127.0.0.1 prints the page's URL with ?token=...
+// and refuses every request without it; the page passes it on to each request it makes (its own
+// files come with the cookie the server set on the first one).
+const token = new URLSearchParams(window.location.search).get('token');
+const withToken = (path) => (token ? `${path}?token=${encodeURIComponent(token)}` : path);
+
 function showProblem(text) {
   problems.push(text);
   const box = $('problems');
@@ -159,7 +165,7 @@ class Viewer {
   }
 
   connect() {
-    const ws = new WebSocket(`ws://${location.host}/ws`);
+    const ws = new WebSocket(`ws://${window.location.host}${withToken('/ws')}`);
     this.ws = ws;
     ws.onopen = () => { this.connected = true; $('connection').textContent = 'connected'; };
     ws.onclose = () => {
@@ -291,7 +297,7 @@ function escapeHtml(text) {
 }
 
 async function getJson(path) {
-  const response = await fetch(path);
+  const response = await fetch(withToken(path));
   if (!response.ok) throw new Error(`GET ${path}: HTTP ${response.status}`);
   return response.json();
 }
