@@ -24,7 +24,7 @@ add_test(NAME viewer_replay
                  ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_short
                  ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_malformed
                  ${CMAKE_CURRENT_BINARY_DIR}/viewer_replay.png)
-set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 180 SKIP_RETURN_CODE 77)
+set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 420 SKIP_RETURN_CODE 77)
 
 # Live: a loopback run (teleop-launch, tests/integration/launch_harness.py) with two viewers
 # attached (one page, two WebSocket clients, one dropped mid-run). Domain 12 (+

@@ -1,7 +1,9 @@
 // teleop-view --replay of a committed recording in headless Chromium: the page loads with no
 // console errors, both arms are drawn (the canvas is not blank, its pixels change when the
 // slider moves), the joint angles and station states the page reports at a time are the
-// recording's, and a malformed recording gives its message on the page and on stderr.
+// recording's, and a malformed recording gives its message on the page and on stderr. Bound
+// beyond 127.0.0.1 (127.0.0.2), the page opened with the printed URL (its token) works, one
+// opened without the token gets nothing.
 // Usage: node replay_test.mjs TELEOP_VIEW RECORDING MALFORMED_RECORDING SCREENSHOT_PNG
 import { join } from 'node:path';
 import {
@@ -27,6 +29,12 @@ const lastAt = (rows, t) => {
   for (const r of rows) if (BigInt(r.t_ns) <= limit && (!found || BigInt(r.t_ns) >= BigInt(found.t_ns))) found = r;
   return found;
 };
+// A page's first start: Chromium's first page, three.js set up and every shader compiled on the
+// CPU (SwiftShader). On two cores with a heavy test next to it that took over 30 s; live_pages.mjs
+// gives it 120 s too. A timeout prints the page's state and timing and the viewer's stderr.
+const PAGE_UP_MS = 120000;
+const pageUp = () => window.teleopView.ready && window.teleopView.state().framesReceived > 0;
+
 const joints = (row) => Object.keys(row).filter((k) => /^q\d+$/.test(k)).sort((a, b) => a.slice(1) - b.slice(1))
   .map((k) => Number(row[k]));
 
@@ -51,8 +59,9 @@ try {
   // --- a good recording
   const viewer = await startViewer(exe, ['--replay', recording, '--paused']);
   const { page, errors } = await openPage(browser, viewer.url);
-  await waitFor(page, () => window.teleopView.ready && window.teleopView.state().framesReceived > 0);
+  await waitFor(page, pageUp, undefined, PAGE_UP_MS);
   const first = await state(page);
+  console.log(`page up [ms since navigation]: ${JSON.stringify(first.timing)}`);
   check(first.mode === 'replay' && first.playing === false, 'replay mode, started paused', failures);
 
   const duration = await page.evaluate(() => Number(document.getElementById('slider').max));
@@ -115,7 +124,7 @@ try {
   // --- a malformed recording: the message on the page and on stderr, the page still works
   const bad = await startViewer(exe, ['--replay', malformed, '--paused']);
   const { page: badPage } = await openPage(browser, bad.url);
-  await waitFor(badPage, () => window.teleopView.ready && window.teleopView.state().framesReceived > 0);
+  await waitFor(badPage, pageUp, undefined, PAGE_UP_MS);
   const shown = await badPage.evaluate(() => {
     const box = document.getElementById('problems');
     return box.hidden ? '' : box.textContent;
@@ -132,6 +141,24 @@ try {
   check(badState.master !== null && badState.slave !== null, 'the rest of the malformed recording still replays', failures);
   await badPage.close();
   check((await stopViewer(bad)) === 0, 'teleop-view did not crash on the malformed recording', failures);
+
+  // --- bound to 127.0.0.2: the token of the printed URL goes with every request of the page
+  const bound = await startViewer(exe, ['--replay', recording, '--paused', '--bind', '127.0.0.2']);
+  check(/^http:\/\/127\.0\.0\.2:\d+\/\?token=[0-9a-f]{32}$/.test(bound.url), `the URL carries a token (${bound.url})`,
+    failures);
+  const { page: tokenPage, errors: tokenErrors } = await openPage(browser, bound.url);
+  await waitFor(tokenPage, pageUp, undefined, PAGE_UP_MS);
+  const withToken = await seekTo(tokenPage, 1.0);
+  check(withToken.master !== null && withToken.connected, 'the page with the token replays', failures);
+  check(tokenErrors.length === 0, `no console errors with the token (${JSON.stringify(tokenErrors)})`, failures);
+  await tokenPage.close();
+  // A browser context of its own: without the cookie the first page got.
+  const stranger = await browser.createBrowserContext();
+  const bare = await stranger.newPage();
+  const bareResponse = await bare.goto(bound.url.replace(/\?token=.*$/, ''), { waitUntil: 'load' });
+  check(bareResponse.status() === 403, `without the token: HTTP ${bareResponse.status()}`, failures);
+  await stranger.close();
+  check((await stopViewer(bound)) === 0, 'teleop-view on 127.0.0.2 stops with exit code 0', failures);
 } finally {
   await browser.close();
 }

@@ -24,6 +24,8 @@ export function skipUnlessChromium() {
 // Every viewer this process started, stopped when it exits however it exits (a failed check too).
 const started = new Set();
 process.on('exit', () => { for (const proc of started) if (proc.exitCode === null) proc.kill('SIGKILL'); });
+// The viewers' output, for the report of a waitFor that timed out.
+const viewers = [];
 
 /** Starts teleop-view with args (plus --port 0); resolves with {proc, url, stderr()} once it serves. */
 export function startViewer(exe, args) {
@@ -37,7 +39,9 @@ export function startViewer(exe, args) {
       const m = out.match(/page at (http:\/\/[^\s]+)/);
       if (m) {
         clearTimeout(timer);
-        resolve({ proc, url: m[1], stdout: () => out, stderr: () => err });
+        const viewer = { proc, url: m[1], stdout: () => out, stderr: () => err };
+        viewers.push(viewer);
+        resolve(viewer);
       }
     });
     proc.stderr.on('data', (d) => { err += d; });
@@ -88,8 +92,41 @@ export async function openPage(browser, url) {
 
 export const state = (page) => page.evaluate(() => window.teleopView.state());
 
+/** What the page shows of itself, for a failure report: its state, its banner and connection
+ *  text, and how long each of its requests took (a page slow to start says where the time went). */
+export async function pageReport(page) {
+  const read = page.evaluate(() => {
+    const text = (id) => (document.getElementById(id) ? document.getElementById(id).textContent : null);
+    return {
+      ms_since_navigation: Math.round(performance.now()),
+      ready: window.teleopView ? window.teleopView.ready : 'no window.teleopView',
+      state: window.teleopView ? window.teleopView.state() : null,
+      connection: text('connection'),
+      banner: text('problems'),
+      requests: performance.getEntriesByType('resource').map((r) => `${r.name} start ${Math.round(r.startTime)} ms, ` +
+        `took ${Math.round(r.duration)} ms`),
+    };
+  });
+  const timeout = new Promise((_, reject) => setTimeout(() => reject(new Error('the page did not answer in 5 s')), 5000));
+  return Promise.race([read, timeout]).catch((e) => ({ unreadable: String(e) }));
+}
+
+/** Waits until predicate(arg) is true in the page. On a timeout, prints what the page and every
+ *  viewer this process started say (pageReport, the viewers' stderr and stdout tails), then throws. */
 export async function waitFor(page, predicate, arg, timeoutMs = 30000) {
-  await page.waitForFunction(predicate, { timeout: timeoutMs, polling: 50 }, arg);
+  const started = Date.now();
+  try {
+    await page.waitForFunction(predicate, { timeout: timeoutMs, polling: 50 }, arg);
+  } catch (e) {
+    const report = await pageReport(page);
+    console.error(`waitFor timed out after ${Date.now() - started} ms waiting for ${predicate}` +
+      (arg === undefined ? '' : ` (${JSON.stringify(arg)})`) + `\npage: ${JSON.stringify(report, null, 1)}`);
+    for (const v of viewers) {
+      console.error(`teleop-view ${v.url} (exit code ${v.proc.exitCode}) stderr tail:\n${v.stderr().slice(-3000)}` +
+        `\nstdout tail:\n${v.stdout().slice(-1000)}`);
+    }
+    throw e;
+  }
 }
 
 /** Canvas pixels, downsampled to w x h RGB, after two rendered frames. */

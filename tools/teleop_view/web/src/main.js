@@ -40,6 +40,9 @@ class Viewer {
     this.frame = null;
     this.framesReceived = 0;
     this.connected = false;
+    // When the start-up steps happened [ms since navigation]: a test whose page is slow to come up
+    // reads where the time went (the first render compiles every shader, on the CPU under SwiftShader).
+    this.timing = { viewer_created: Math.round(performance.now()) };
 
     const view = $('view');
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -167,7 +170,11 @@ class Viewer {
   connect() {
     const ws = new WebSocket(`ws://${window.location.host}${withToken('/ws')}`);
     this.ws = ws;
-    ws.onopen = () => { this.connected = true; $('connection').textContent = 'connected'; };
+    ws.onopen = () => {
+      this.connected = true;
+      this.timing.socket_open = this.timing.socket_open || Math.round(performance.now());
+      $('connection').textContent = 'connected';
+    };
     ws.onclose = () => {
       this.connected = false;
       $('connection').textContent = 'disconnected (teleop-view stopped?)';
@@ -183,6 +190,7 @@ class Viewer {
   }
 
   onFrame(f) {
+    if (!this.frame) this.timing.first_frame = Math.round(performance.now());
     this.frame = f;
     this.needsRender = true;
     ++this.framesReceived;
@@ -260,7 +268,11 @@ class Viewer {
       }
     }
     this.controls.update();  // may raise 'change' (damping): renders once more, then rests
+    const started = performance.now();
     this.renderer.render(this.scene, this.camera);
+    if (!this.timing.first_render) {
+      this.timing.first_render = { at: Math.round(started), took: Math.round(performance.now() - started) };
+    }
   }
 
   /** What tests read: the frame's time, joints, EE positions (each arm's base frame), states. */
@@ -284,6 +296,7 @@ class Viewer {
       spheres: this.spheres.map((s) => ({ kind: s.info.kind, active: s.active })),
       lost: f ? f.lost : null,
       problems: problems.slice(),
+      timing: { ...this.timing },
     };
   }
 }
