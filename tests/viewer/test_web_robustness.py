@@ -112,50 +112,44 @@ class ConnectionCap(unittest.TestCase):
 
 
 class FileNames(unittest.TestCase):
+    """A viewer per test on a copy of the page's folder with hostile neighbours: a FIFO next to
+    the folder and in it, a symbolic link to a file outside, a hidden file, a listed file
+    replaced by a FIFO after start and a file added after start."""
     SECRET = "not for the page\n"
 
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.mkdtemp(prefix="teleop_view_files_")
-        web = os.path.join(cls.tmp, "web")
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="teleop_view_files_")
+        web = os.path.join(self.tmp, "web")
         shutil.copytree(vp.WEB_DIR, web)
-        cls.fifos = [os.path.join(cls.tmp, "fifo"), os.path.join(web, "inside_fifo")]
-        for fifo in cls.fifos:
+        self.fifos = [os.path.join(self.tmp, "fifo"), os.path.join(web, "inside_fifo")]
+        for fifo in self.fifos:
             os.mkfifo(fifo)
-        with open(os.path.join(cls.tmp, "secret.txt"), "w") as f:
-            f.write(cls.SECRET)
-        os.symlink(os.path.join(cls.tmp, "secret.txt"), os.path.join(web, "secret_link"))
+        with open(os.path.join(self.tmp, "secret.txt"), "w") as f:
+            f.write(self.SECRET)
+        os.symlink(os.path.join(self.tmp, "secret.txt"), os.path.join(web, "secret_link"))
         with open(os.path.join(web, ".hidden"), "w") as f:
-            f.write(cls.SECRET)
+            f.write(self.SECRET)
         with open(os.path.join(web, "extra.txt"), "w") as f:
             f.write("a regular file at start-up\n")
-        cls.viewer = vp.Viewer(["--web-dir", web])
-        # After start: a listed file becomes a FIFO, a new file appears.
+        self.viewer = vp.Viewer(["--web-dir", web])
         os.unlink(os.path.join(web, "extra.txt"))
         os.mkfifo(os.path.join(web, "extra.txt"))
-        cls.fifos.append(os.path.join(web, "extra.txt"))
+        self.fifos.append(os.path.join(web, "extra.txt"))
         with open(os.path.join(web, "late.txt"), "w") as f:
-            f.write(cls.SECRET)
+            f.write(self.SECRET)
 
-    @classmethod
-    def tearDownClass(cls):
+    def tearDown(self):
         # A viewer that opened a FIFO blocks in open() until a writer comes: release it.
-        for fifo in cls.fifos:
+        for fifo in self.fifos:
             try:
                 os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))
             except OSError:
                 pass
-        cls.viewer.stop(timeout=5)
-        shutil.rmtree(cls.tmp, ignore_errors=True)
+        self.viewer.stop(timeout=5)
+        shutil.rmtree(self.tmp, ignore_errors=True)
 
-    def test_page_still_served(self):
-        for path in ("/", "/index.html", "/bundle.js", "/style.css"):
-            self.assertEqual(self.viewer.get(path)[0], 200, path)
-
-    def test_names_outside_the_listing(self):
-        names = ["/../fifo", "/../secret.txt", "/%2e%2e/fifo", "/%2E%2E/fifo", "/..%2ffifo", "/%2e%2e%2ffifo",
-                 "/./../fifo", "/index.html/../../fifo", "/web/../../fifo", "/inside_fifo", "/extra.txt",
-                 "/secret_link", "/.hidden", "/late.txt", "/" + "a" * 300, "/bundle.js%00", "/%00"]
+    def check_refused(self, names):
+        """Each name: 404 within 2 s, no secret in the answer, another client served within 1 s meanwhile."""
         for name in names:
             hostile = self.viewer.connect(timeout=3.0)
             with hostile:
@@ -166,8 +160,20 @@ class FileNames(unittest.TestCase):
                     status, _, body = vp.read_http_response(hostile, 2.0)
                 except OSError as e:
                     self.fail(f"GET {name}: no answer within 2 s ({e})")
+                self.assertNotIn(self.SECRET.encode(), body, f"GET {name}: {status}, the secret file's content")
                 self.assertEqual(status, 404, f"GET {name}: {status} {body[:80]!r}")
-                self.assertNotIn(self.SECRET.encode(), body, name)
+
+    def test_page_still_served(self):
+        for path in ("/", "/index.html", "/bundle.js", "/style.css"):
+            self.assertEqual(self.viewer.get(path)[0], 200, path)
+
+    def test_links_hidden_late_and_encoded_names(self):
+        self.check_refused(["/secret_link", "/.hidden", "/late.txt", "/../secret.txt", "/%2e%2e/secret.txt",
+                            "/..%2fsecret.txt", "/" + "a" * 300, "/bundle.js%00", "/%00", "/index.html/"])
+
+    def test_fifos(self):
+        self.check_refused(["/../fifo", "/%2e%2e/fifo", "/%2E%2E/fifo", "/..%2ffifo", "/%2e%2e%2ffifo", "/./../fifo",
+                            "/index.html/../../fifo", "/web/../../fifo", "/inside_fifo", "/extra.txt"])
 
 
 class SlowClients(unittest.TestCase):

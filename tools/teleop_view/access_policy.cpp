@@ -126,6 +126,9 @@ AccessPolicy::AccessPolicy(const std::string& bind_address, unsigned short port,
 
 std::vector<std::string> AccessPolicy::authoritiesFor(const std::string& local_address) const {
   std::vector<std::string> out = {authority(local_address, port_)};
+  // The bound address as well: bound to 0.0.0.0, a browser told to open the printed
+  // http://0.0.0.0:PORT/ names it in Host (the connection itself arrives at 127.0.0.1).
+  if (local_address != bind_address_) out.push_back(authority(bind_address_, port_));
   if (isDefaultLoopback(local_address)) out.push_back("localhost:" + std::to_string(port_));
   if (port_ == 80) {  // a browser leaves the scheme's default port out of Host and Origin
     for (std::size_t i = 0, n = out.size(); i < n; ++i) out.push_back(out[i].substr(0, out[i].rfind(':')));

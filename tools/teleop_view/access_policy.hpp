@@ -11,11 +11,11 @@ namespace teleop::view {
 /// attacker's rebound to this address shows in Host. Neither is a credential (any program can
 /// send any header): they stop other web pages, the per-run token stops other programs.
 ///
-/// Accepted Host values ("authorities"): the address and port the connection arrived at (the
-/// bound address and port, or, bound to 0.0.0.0 / ::, the local address of that connection),
-/// `localhost:PORT` when that address is 127.0.0.1 or ::1, and the host[:port] of every
-/// --allow-origin. Accepted Origin values: `http://` + an accepted authority of the first two
-/// kinds, and every --allow-origin. Comparisons ignore ASCII case.
+/// Accepted Host values ("authorities"): the bound address and port, the address and port the
+/// connection arrived at (the same, unless bound to 0.0.0.0 / ::), `localhost:PORT` when that
+/// address is 127.0.0.1 or ::1, and the host[:port] of every --allow-origin. Accepted Origin values:
+/// `http://` + an accepted authority of the first two kinds, and every --allow-origin. Comparisons ignore
+/// ASCII case.
 class AccessPolicy {
  public:
   /// An --allow-origin value "scheme://host[:port]" (http or https, no path; a trailing '/' is
@@ -34,8 +34,8 @@ class AccessPolicy {
   /// @param allowed_origins normalised origins (normaliseOrigin), accepted as Origin, their
   ///        host[:port] as Host
   /// @param require_token a per-run token is made (128 random bits from getrandom) and every
-  ///        request must carry it; main.cpp asks for it when the address is not a default
-  ///        loopback one, or on --require-token
+  ///        request must carry it; WebServer asks for it when the address is not a default
+  ///        loopback one (isDefaultLoopback), and on --require-token
   AccessPolicy(const std::string& bind_address, unsigned short port, std::vector<std::string> allowed_origins,
                bool require_token);
 

@@ -166,8 +166,7 @@ int run(const Options& options) {
   const std::string web_dir = options.web_dir.empty() ? defaultWebDir() : options.web_dir;
   teleop::view::WebServer::Access access;
   access.allowed_origins = options.allow_origins;
-  access.require_token =
-      options.require_token || !teleop::view::AccessPolicy::isDefaultLoopback(options.bind);
+  access.require_token = options.require_token;  // and beyond 127.0.0.1 / ::1 anyway
   teleop::view::WebServer::Limits limits;
   limits.max_connections = options.max_connections;
   limits.client_timeout = std::chrono::milliseconds(static_cast<long>(options.client_timeout_s * 1000.0));
@@ -240,7 +239,7 @@ int main(int argc, char** argv) {
         try {
           return teleop::view::AccessPolicy::normaliseOrigin(origin);
         } catch (const std::invalid_argument& e) {
-          throw CLI::ValidationError("--allow-origin", e.what());
+          throw CLI::ValidationError(e.what());
         }
       });
   app.add_flag("--require-token", options.require_token,
@@ -258,7 +257,9 @@ int main(int argc, char** argv) {
   app.add_option("--rate-hz", options.rate_hz, "display rate: frames pushed to the page per second")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 120.0));
-  app.add_option("--web-dir", options.web_dir, "folder of the page (default: BUILD/share/teleop-view)");
+  app.add_option("--web-dir", options.web_dir,
+                 "folder of the page (default: BUILD/share/teleop-view); only the regular files it holds at "
+                 "start-up are served");
   app.add_flag("--paused", options.paused, "replay: start paused at t = 0");
   app.add_flag("--print-robots", options.print_robots, "print what GET /robots serves and exit");
   teleop::station::addTransportOptions(app, options.overrides);

@@ -346,7 +346,8 @@ WebServer::WebServer(const std::string& bind_address, unsigned short port, const
                              error.message());
   }
   port_ = acceptor_.local_endpoint().port();
-  policy_.emplace(address.to_string(), port_, std::move(access.allowed_origins), access.require_token);
+  policy_.emplace(address.to_string(), port_, std::move(access.allowed_origins),
+                  access.require_token || !AccessPolicy::isDefaultLoopback(address.to_string()));
 }
 
 WebServer::~WebServer() { stop(); }

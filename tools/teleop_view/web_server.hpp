@@ -56,7 +56,8 @@ class WebServer {
   struct Access {
     /// Normalised origins (AccessPolicy::normaliseOrigin) also accepted, their host as Host.
     std::vector<std::string> allowed_origins;
-    /// Require the per-run token (main.cpp: beyond 127.0.0.1 / ::1, or --require-token).
+    /// Require the per-run token on 127.0.0.1 / ::1 too (--require-token); it is required on
+    /// every other address anyway (AccessPolicy::isDefaultLoopback).
     bool require_token = false;
   };
   struct Limits {
