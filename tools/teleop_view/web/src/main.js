@@ -12,6 +12,12 @@ import { StripChart } from './strip_chart.js';
 const $ = (id) => document.getElementById(id);
 const problems = [];
 
+// The per-run token: teleop-view bound beyond 127.0.0.1 prints the page's URL with ?token=...
+// and refuses every request without it; the page passes it on to each request it makes (its own
+// files come with the cookie the server set on the first one).
+const token = new URLSearchParams(window.location.search).get('token');
+const withToken = (path) => (token ? `${path}?token=${encodeURIComponent(token)}` : path);
+
 function showProblem(text) {
   problems.push(text);
   const box = $('problems');
@@ -34,6 +40,9 @@ class Viewer {
     this.frame = null;
     this.framesReceived = 0;
     this.connected = false;
+    // When the start-up steps happened [ms since navigation]: a test whose page is slow to come up
+    // reads where the time went (the first render compiles every shader, on the CPU under SwiftShader).
+    this.timing = { viewer_created: Math.round(performance.now()) };
 
     const view = $('view');
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -159,9 +168,13 @@ class Viewer {
   }
 
   connect() {
-    const ws = new WebSocket(`ws://${location.host}/ws`);
+    const ws = new WebSocket(`ws://${window.location.host}${withToken('/ws')}`);
     this.ws = ws;
-    ws.onopen = () => { this.connected = true; $('connection').textContent = 'connected'; };
+    ws.onopen = () => {
+      this.connected = true;
+      this.timing.socket_open = this.timing.socket_open || Math.round(performance.now());
+      $('connection').textContent = 'connected';
+    };
     ws.onclose = () => {
       this.connected = false;
       $('connection').textContent = 'disconnected (teleop-view stopped?)';
@@ -177,6 +190,7 @@ class Viewer {
   }
 
   onFrame(f) {
+    if (!this.frame) this.timing.first_frame = Math.round(performance.now());
     this.frame = f;
     this.needsRender = true;
     ++this.framesReceived;
@@ -254,7 +268,11 @@ class Viewer {
       }
     }
     this.controls.update();  // may raise 'change' (damping): renders once more, then rests
+    const started = performance.now();
     this.renderer.render(this.scene, this.camera);
+    if (!this.timing.first_render) {
+      this.timing.first_render = { at: Math.round(started), took: Math.round(performance.now() - started) };
+    }
   }
 
   /** What tests read: the frame's time, joints, EE positions (each arm's base frame), states. */
@@ -278,6 +296,7 @@ class Viewer {
       spheres: this.spheres.map((s) => ({ kind: s.info.kind, active: s.active })),
       lost: f ? f.lost : null,
       problems: problems.slice(),
+      timing: { ...this.timing },
     };
   }
 }
@@ -291,7 +310,7 @@ function escapeHtml(text) {
 }
 
 async function getJson(path) {
-  const response = await fetch(path);
+  const response = await fetch(withToken(path));
   if (!response.ok) throw new Error(`GET ${path}: HTTP ${response.status}`);
   return response.json();
 }
