@@ -14,3 +14,4 @@ transport:
   # runs without authentication or encryption: trusted, isolated networks only (docs/security.md).
   # Use two_host_*.yaml or deploy/hosts/ (unicast peers, secured) anywhere else.
   security: open
+  open_scope: network               # open AND reachable from the other hosts: said explicitly

@@ -31,6 +31,7 @@ def write_deployment(base, out, profiles_file=None, open_security=False, impairm
     transport = {}
     if open_security:
         transport["security"] = "open"
+        transport["open_scope"] = "network"  # the namespaces stand in for separate hosts
     if profiles_file:
         transport["profiles_file"] = os.path.abspath(profiles_file)
     if impairment is not None:

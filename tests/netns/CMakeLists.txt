@@ -50,3 +50,11 @@ set_tests_properties(netns_latency_baseline PROPERTIES SKIP_RETURN_CODE 77 RUN_S
 # The profile files of config/dds keep the endpoint QoS of profiles.xml.
 add_test(NAME netns_dds_profiles COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dds_profiles_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns_dds_profiles PROPERTIES LABELS netns)
+
+# An open deployment stays on its host (docs/security.md, "Open deployments"): the shipped
+# local_open.yaml on one namespace, an uncredentialed participant on another (a LAN host) that
+# writes every topic and reads every topic: it matches nothing, reads nothing, nothing engages.
+add_test(NAME netns_open_scope
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/open_scope_test.py ${netns_bin}
+                 $<TARGET_FILE:security_probe> ${netns_out}/open_scope --domain-id 176)
+set_tests_properties(netns_open_scope PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 200 LABELS netns)

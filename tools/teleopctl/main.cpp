@@ -55,6 +55,7 @@ nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
             {"result", teleop::station::toString(s.command_result())},
             {"note", s.command_note().to_string()}}},
           {"commands_refused", s.command_refused_count()},
+          {"secured", s.secured()},
           {"message", s.message().to_string()}};
 }
 
@@ -68,7 +69,8 @@ void printTable(const std::map<std::string, teleop::msg::StationStatus>& statuse
                 static_cast<unsigned long long>(s.rejected_count()),
                 static_cast<unsigned long long>(s.stale_count()),
                 static_cast<double>(s.hop_latency_last_ns()) * 1e-3,
-                static_cast<double>(s.source_latency_last_ns()) * 1e-3, s.message().to_string().c_str());
+                static_cast<double>(s.source_latency_last_ns()) * 1e-3,
+                (std::string(s.secured() ? "" : "UNSECURED ") + s.message().to_string()).c_str());
   }
   std::fflush(stdout);
 }

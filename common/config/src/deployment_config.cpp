@@ -93,6 +93,13 @@ TransportSettings readTransport(const ConfigNode& node) {
   r.read("topic_prefix", transport.topic_prefix);
   if (r.has("impairment")) transport.impairment = readImpairment(r["impairment"]);
   transport.security = readSecurity(r["security"]);
+  if (r.has("open_scope")) {
+    r.read("open_scope", transport.open_scope);
+    if (!transport.security.open) {
+      r["open_scope"].fail("'" + transport.open_scope + "' on a secured deployment",
+                           "no open_scope: it applies only with 'security: open' (docs/security.md)");
+    }
+  }
   return transport;
 }
 

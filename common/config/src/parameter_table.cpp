@@ -222,7 +222,9 @@ std::vector<ParameterSection> deploymentSections() {
                 "delay, jitter, loss of every datagram this process sends (docs/impairment.md)"),
         structured(
             "security", T::kAny, true,
-            "'open' (no DDS Security: trusted networks only) or a map of the PKI files (docs/security.md)")}},
+            "'open' (no DDS Security: trusted networks only) or a map of the PKI files (docs/security.md)"),
+        choice("open_scope", transport.open_scope, {"loopback", "network"},
+               "with security 'open': loopback (this host only) or network (every interface, said explicitly)")}},
       {f,
        "transport.impairment",
        "network impairment of what each process sends (docs/impairment.md); off by default",

@@ -10,6 +10,7 @@ StatusPublisher::StatusPublisher(transport::Participant& participant, const std:
   status_.station_name(station_name.substr(0, 32));
   status_.state(msg::STATION_STARTING);
   status_.solver_status(msg::SOLVER_NONE);
+  status_.secured(participant.secured());
 }
 
 void StatusPublisher::setStream(const StreamGuard& guard) {

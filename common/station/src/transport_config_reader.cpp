@@ -98,6 +98,7 @@ transport::TransportConfig readTransportConfig(const config::DeploymentConfig& d
   if (overrides.participant_profile) transport.participant_profile = *overrides.participant_profile;
   transport.station_name = station_name;
   transport.security = toSecurity(settings.security, overrides, station_name);
+  transport.open_network = settings.open_scope == "network";
   return transport;
 }
 

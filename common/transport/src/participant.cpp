@@ -20,6 +20,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "teleop/transport/credentials_check.hpp"
+#include "teleop/transport/loopback_scope.hpp"
 #include "teleop/transport/security_properties.hpp"
 #include "teleop/transport/shm_ports.hpp"
 #include "teleop/transport/topics.hpp"
@@ -211,6 +212,15 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
       ReturnCode_t::RETCODE_OK) {
     throw TransportError("no <participant profile_name=\"" + config_.participant_profile +
                          "\"> in DDS profiles file '" + config_.profiles_file + "'");
+  }
+  if (!config_.security.enabled) {
+    // Security off: nobody is authenticated, so by default nothing beyond this host may reach the
+    // participant (docs/security.md, "Open deployments"); the deployment widens it explicitly.
+    if (!config_.open_network) confineToLoopback(qos, config_.participant_profile);
+    std::fprintf(stderr,
+                 "[transport] warning: DDS Security is OFF (security: open): any process %s can read every "
+                 "stream and command the arms; use a secured deployment outside a developer's own machine\n",
+                 config_.open_network ? "on the network (open_scope: network)" : "on this host");
   }
   if (config_.impairment.enabled) {
     impairment_counters_ = installImpairment(qos, config_.impairment);

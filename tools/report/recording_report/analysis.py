@@ -387,6 +387,15 @@ class Analysis:
                 "max_ms": float(np.max(e2e_ms)), "min_ms": float(np.min(e2e_ms)),
                 "mean_ms": float(np.mean(e2e_ms))}
 
+    def _security(self):
+        """Which stations reported running without DDS Security (status.csv's `secured` column,
+        0 or 1; a recording made before the column says nothing: known False)."""
+        status = self.recording.table("status.csv")
+        if status is None or "secured" not in status.header:
+            return {"known": False, "unsecured_stations": []}
+        unsecured = sorted({str(n) for n, s in zip(status["station"], status["secured"]) if str(s).strip() == "0"})
+        return {"known": True, "unsecured_stations": unsecured}
+
     def _counts(self, segments):
         rec = self.recording
         commands = rec.table("cartesian_command.csv")
@@ -425,6 +434,10 @@ class Analysis:
         constraints = self._constraints()
         latency = self._latency()
         counts = self._counts(segments)
+        security = self._security()
+        if security["unsecured_stations"]:
+            self.warnings.append("UNSECURED: " + ", ".join(security["unsecured_stations"])
+                                 + " ran without DDS Security (an open deployment)")
         if run.defaults_used:
             self.warnings.append("run.json does not give: " + ", ".join(run.defaults_used)
                                  + "; defaults used")
@@ -444,6 +457,7 @@ class Analysis:
             "constraints": constraints,
             "latency": latency,
             "counts": counts,
+            "security": security,
             "engaged_segments": counts["engaged_segments"],
             "figures": [],
             "warnings": self.warnings,

@@ -36,8 +36,15 @@ def markdown(summary):
     if sc["seed_reference"]:
         lines += [f"Seed reference: {sc['seed_reference']}. ", ""]
     lines += [f"Recording: `{s['recording']}`; duration {_num(s['duration_s'], 's')}; "
-              f"constraint: {sc['constraint']}.", "",
-              "## Tracking errors", "",
+              f"constraint: {sc['constraint']}.", ""]
+    security = s.get("security") or {}
+    if security.get("unsecured_stations"):
+        lines += ["**UNSECURED**: " + ", ".join(security["unsecured_stations"])
+                  + " ran without DDS Security (an open deployment: anyone who could reach its "
+                  "transport could read and command it).", ""]
+    elif security.get("known"):
+        lines += ["Every station ran with DDS Security.", ""]
+    lines += ["## Tracking errors", "",
               "| arm | compared | samples | max | RMS | max abs X / Y / Z |",
               "|---|---|---|---|---|---|"]
 

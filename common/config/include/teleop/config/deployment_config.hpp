@@ -60,6 +60,10 @@ struct TransportSettings {
   std::string topic_prefix = "teleop";
   ImpairmentSettings impairment;
   SecuritySettings security;
+  /// Who can reach an open deployment (security: open): "loopback" (default: this host only, the
+  /// UDP transports bound to the loopback interface) or "network" (every interface: said so
+  /// explicitly, for trusted isolated networks). Only with security: open.
+  std::string open_scope = "loopback";
 };
 
 /// <station>.realtime: optional real-time settings of a station's process (docs/deployment.md,

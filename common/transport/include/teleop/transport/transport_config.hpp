@@ -37,6 +37,10 @@ struct TransportConfig {
   /// topics.hpp), the same in every deployment. Empty: qos.xml in the folder of profiles_file.
   /// (Last, so that positional initialisers of the fields above keep their meaning.)
   std::string qos_file;
+  /// Without DDS Security (security disabled): false confines the participant to this host (its
+  /// UDP transports bound to the loopback interface, shared memory as it is, nothing else); true
+  /// keeps the profile's transports as they are (the deployment said `open_scope: network`).
+  bool open_network = false;
 };
 
 /// The QoS file a participant of `config` loads: config.qos_file, or qos.xml next to
