@@ -5,7 +5,8 @@ station processes (docs/security.md, "Tests").
 CredentialErrors: broken credentials stop teleop-slave at start-up, exit code 1, with a message
 naming the file and the reason (the checks run before the participant is created).
 AccessControl: with a secured slave station and mapper running, an uncredentialed participant
-(local_open.yaml on the same domain) and permitted identities writing topics their role may not
+(local_open.yaml widened to every interface, tests/security/intruder_open_network.yaml, on the
+same domain) and permitted identities writing topics their role may not
 write get nothing in and nothing out: their writers match no reader or are refused by Fast DDS,
 and the stations report the same state and 0 received samples afterwards. A positive control
 (the observer identity reading) shows the streams were there to be read.
@@ -29,7 +30,7 @@ SOURCE = os.environ["TELEOP_SOURCE_DIR"]
 PKI = os.environ["TELEOP_PKI_DIR"]
 DOMAIN = (int(os.environ["TELEOP_SECURITY_DOMAIN"]) + int(os.environ.get("TELEOP_TEST_DOMAIN_OFFSET", "0"))) % 233
 SECURED = os.path.join(SOURCE, "config", "deployments", "local.yaml")
-OPEN = os.path.join(SOURCE, "config", "deployments", "local_open.yaml")
+OPEN = os.path.join(SOURCE, "tests", "security", "intruder_open_network.yaml")
 
 
 def run(args, timeout=60, **kw):
