@@ -17,6 +17,7 @@
 #include "teleop/msg/JointStatePubSubTypes.h"
 #include "teleop/msg/OperatorCommandPubSubTypes.h"
 #include "teleop/msg/StationStatusPubSubTypes.h"
+#include "teleop/transport/loopback_scope.hpp"
 #include "teleop/transport/sample_origin.hpp"
 #include "teleop/transport/security_properties.hpp"
 #include "teleop/transport/topics.hpp"
@@ -80,6 +81,9 @@ HostileParticipant::HostileParticipant(const transport::TransportConfig& config,
   }
   // --identity: a peer that holds valid credentials of the deployment (issue 20, item 8).
   if (config_.security.enabled) transport::addSecurityProperties(qos, config_.security);
+  // On an open deployment a process of this host joins the way its stations do: over the loopback
+  // interface they are confined to (from beyond the host nothing reaches them: netns_open_scope).
+  if (!config_.security.enabled && !config_.open_network) transport::confineToLoopback(qos, config_.participant_profile);
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos);
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a participant from profile '" + config_.participant_profile +
