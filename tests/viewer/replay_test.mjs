@@ -5,6 +5,8 @@
 // beyond 127.0.0.1 (127.0.0.2), the page opened with the printed URL (its token) works, one
 // opened without the token gets nothing.
 // Usage: node replay_test.mjs TELEOP_VIEW RECORDING MALFORMED_RECORDING SCREENSHOT_PNG
+import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import {
   canvasPixels, check, launchBrowser, openPage, readCsv, skipUnlessChromium, startViewer, state, stopViewer, waitFor,
@@ -141,6 +143,29 @@ try {
   check(badState.master !== null && badState.slave !== null, 'the rest of the malformed recording still replays', failures);
   await badPage.close();
   check((await stopViewer(bad)) === 0, 'teleop-view did not crash on the malformed recording', failures);
+
+  // --- a recording of an open deployment (status.csv says secured = 0): the page says UNSECURED;
+  // the committed recording predates the column (unknown): no banner.
+  check(first.unsecured.length === 0, `no UNSECURED banner without the column (${JSON.stringify(first.unsecured)})`,
+    failures);
+  const openCopy = mkdtempSync(join(tmpdir(), 'teleop_view_open_'));
+  cpSync(recording, openCopy, { recursive: true });
+  const statusLines = readFileSync(join(openCopy, 'status.csv'), 'utf8').split('\n');
+  writeFileSync(join(openCopy, 'status.csv'),
+    statusLines.map((l, i) => (l === '' ? l : i === 0 ? `${l},secured` : `${l},0`)).join('\n'));
+  const open = await startViewer(exe, ['--replay', openCopy, '--paused']);
+  const { page: openPage_ } = await openPage(browser, open.url);
+  await waitFor(openPage_, pageUp, undefined, PAGE_UP_MS);
+  const openState = await seekTo(openPage_, 0.5 * duration);
+  const banner = await openPage_.evaluate(() => document.getElementById('security').textContent);
+  const stationNames = Object.keys(openState.stations).sort();
+  check(stationNames.length > 0 && JSON.stringify(openState.unsecured) === JSON.stringify(stationNames) &&
+        banner.startsWith('UNSECURED: '),
+    `an open deployment's recording: the page says ${JSON.stringify(banner)} (stations ${JSON.stringify(stationNames)})`,
+    failures);
+  await openPage_.close();
+  check((await stopViewer(open)) === 0, 'teleop-view stops after the open recording', failures);
+  rmSync(openCopy, { recursive: true, force: true });
 
   // --- bound to 127.0.0.2: the token of the printed URL goes with every request of the page
   const bound = await startViewer(exe, ['--replay', recording, '--paused', '--bind', '127.0.0.2']);

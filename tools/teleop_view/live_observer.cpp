@@ -80,6 +80,7 @@ void LiveObserver::snapshot(ViewFrame& frame) {
     s.unsafe = m.unsafe_count();
     s.hold_reason = m.hold_reason().to_string();
     s.message = m.message().to_string();
+    s.secured = m.secured();
     const std::string name = m.station_name().to_string();
     // A foreign writer inventing names must not grow the panel without bound.
     if (stations_.count(name) || stations_.size() < kMaxStations) stations_[name] = s;

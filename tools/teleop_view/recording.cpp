@@ -156,6 +156,7 @@ void Recording::loadStatus(const std::string& file) {
     s.unsafe = static_cast<std::uint64_t>(optional_int("unsafe"));
     s.hold_reason = text(r, "hold_reason");
     s.message = text(r, "message");
+    if (table.column("secured") >= 0) s.secured = text(r, "secured") != "0";
     status_.t_ns.push_back(s.t_ns);
     status_.rows.emplace_back(text(r, "station"), s);
   }

@@ -45,7 +45,8 @@ nlohmann::json toJson(const ViewFrame& f) {
                       {"dropped", s.dropped},
                       {"unsafe", s.unsafe},
                       {"hold_reason", s.hold_reason},
-                      {"message", s.message}};
+                      {"message", s.message},
+                      {"secured", s.secured ? nlohmann::json(*s.secured) : nlohmann::json()}};
   }
   j["stations"] = stations;
   return j;

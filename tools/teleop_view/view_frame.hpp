@@ -33,6 +33,9 @@ struct StationSample {
   double residual = 0, min_singular_value = 0, tracking_error_m = 0;
   std::int64_t hop_latency_last_ns = 0, source_latency_last_ns = 0;
   std::uint64_t received = 0, rejected = 0, stale = 0, dropped = 0, unsafe = 0;
+  /// Whether the station runs with DDS Security (StationStatus.secured); unknown in a recording
+  /// made before status.csv had the column.
+  std::optional<bool> secured;
 };
 
 /// The master's desired and IK-actual EE [m], WAM base frame, and its active constraint: only the

@@ -249,6 +249,12 @@ class Viewer {
         `<td>${s.received} / ${s.rejected} / ${s.stale} / ${s.dropped}</td></tr>`;
     });
     $('stations').querySelector('tbody').innerHTML = rows.join('');
+    // A station of an open deployment (no DDS Security) says so in its Status: anyone who can
+    // reach its transport can read and command it.
+    const unsecured = unsecuredStations(f);
+    $('security').textContent = unsecured.length
+      ? `UNSECURED: ${unsecured.join(', ')} ${unsecured.length > 1 ? 'run' : 'runs'} without DDS Security` : '';
+    $('security').className = unsecured.length ? 'unsecured' : '';
     const e2e = f.e2e_ns == null ? '-' : `${(f.e2e_ns * 1e-6).toFixed(2)} ms`;
     $('streams').textContent = `e2e latency ${e2e} · samples lost: master ${f.lost.master}, ` +
       `slave ${f.lost.slave}, commands ${f.lost.command}`;
@@ -293,12 +299,18 @@ class Viewer {
       slave: f ? arm(f.slave, this.slaveFk) : null,
       command: f ? f.command : null,
       stations: f ? Object.fromEntries(Object.entries(f.stations).map(([n, s]) => [n, s.state])) : {},
+      unsecured: f ? unsecuredStations(f) : [],
       spheres: this.spheres.map((s) => ({ kind: s.info.kind, active: s.active })),
       lost: f ? f.lost : null,
       problems: problems.slice(),
       timing: { ...this.timing },
     };
   }
+}
+
+/** Names of the stations whose last Status says they run without DDS Security, sorted. */
+function unsecuredStations(f) {
+  return Object.entries(f.stations).filter(([, s]) => s.secured === false).map(([n]) => n).sort();
 }
 
 function fmt(x, digits) {
