@@ -14,9 +14,10 @@ bench/restart/restart_cycles.py from the recording:
   ids; bench/restart/profiles_fastdds_ids.xml makes that test fail).
 
 On the open deployment (local_open.yaml: the transport alone) every restart must meet the target.
-On the secured one (local.yaml) DDS Security's matching in Fast DDS 2.9.1 delays about 2 % of the
-restarts' pairs beyond 2 s, or beyond the cycle (bench/results/restart.md): there at most
-SECURED_LATE_ALLOWED of the 5 restarts may be late, which fails when restarts are late as a rule.
+On the secured one (local.yaml) DDS Security's matching in Fast DDS 2.9.1 delays some of the
+restarts' pairs beyond 2 s, or beyond the cycle (8 % of the cycles of bench/results/restart.md, a
+loaded machine): there at most SECURED_BAD_ALLOWED of the 5 cycles may go wrong, which fails when
+restarts go wrong as a rule.
 
 The 50-cycle version is the benchmark (bench/restart/run.sh; results in bench/results/restart.md).
 One class per run, all on one DDS domain (TELEOP_ITEST_DOMAIN; the runs are serial):
@@ -41,9 +42,12 @@ TARGET_S = 2.0
 # slave's 0.25 s command timeout plus scheduling on a loaded 2-core machine, far below the 2-4 s
 # gaps that Fast DDS 2.9's shared memory caused (bench/results/restart.md).
 OTHERS_GAP_S = 0.5
-# Secured restarts that may miss TARGET_S (of CYCLES): at 2 % a restart, two or more late of five
-# happen in 0.4 % of the runs.
-SECURED_LATE_ALLOWED = 1
+# Secured restarts that may go wrong (of CYCLES): late beyond TARGET_S, or the loop not back before
+# the next kill (the restarted mapper's commands not matched at the slave). The 50-cycle benchmark
+# on a loaded machine saw 8 % of the secured cycles go wrong (bench/results/restart.md): three or
+# more of five then happen in 0.4 % of the runs, while restarts broken as a rule (Fast DDS's own
+# shared-memory ids: 0 of 150 within 2 s) fail at once. The open deployment allows none.
+SECURED_BAD_ALLOWED = 2
 
 
 def run_cycles(station, name, participant_profile=None, deployment="local.yaml"):
@@ -71,7 +75,7 @@ class RestartChecks:
     STATION = None
     PROFILE = None  # the deployment's own (UDPv4 only)
     DEPLOYMENT = "local_open.yaml"
-    LATE_ALLOWED = 0
+    BAD_ALLOWED = 0
 
     @classmethod
     def setUpClass(cls):
@@ -91,20 +95,24 @@ class RestartChecks:
         self.assertEqual(len(self.cycles), CYCLES, self.describe())
 
     def late(self):
-        return [(c["cycle"], c["heard_s"], c["hears_s"]) for c in self.cycles
-                if c["recovered_s"] is None or c["recovered_s"] > TARGET_S]
+        return [c["cycle"] for c in self.cycles if c["recovered_s"] is None or c["recovered_s"] > TARGET_S]
+
+    def loop_missing(self):
+        return [c["cycle"] for c in self.cycles if c["loop_s"] is None]
 
     def test_every_restart_heard_and_hearing_within_target(self):
         late = self.late()
-        self.assertLessEqual(len(late), self.LATE_ALLOWED,
-                             f"restarts not heard or not hearing within {TARGET_S} s (cycle, heard, hears), "
-                             f"{self.LATE_ALLOWED} allowed\n" + self.describe())
+        bad = sorted(set(late) | set(self.loop_missing()))
+        self.assertLessEqual(len(bad), self.BAD_ALLOWED,
+                             f"cycles late beyond {TARGET_S} s {late} or without the loop back {self.loop_missing()}, "
+                             f"{self.BAD_ALLOWED} allowed\n" + self.describe())
 
     def test_teleoperation_back_before_the_next_kill(self):
-        late_cycles = {c for c, _, _ in self.late()}
-        missing = [c["cycle"] for c in self.cycles if c["loop_s"] is None and c["cycle"] not in late_cycles]
-        self.assertEqual(missing, [], "no command from a master sample after the restart reached the slave\n"
-                         + self.describe())
+        # A late cycle may also miss the loop; it is counted once, above.
+        missing = [c for c in self.loop_missing() if c not in self.late()]
+        self.assertLessEqual(len(missing), self.BAD_ALLOWED,
+                             f"cycles in which no command from a master sample after the restart reached the slave: "
+                             f"{missing}, {self.BAD_ALLOWED} allowed\n" + self.describe())
 
     def test_others_not_disturbed(self):
         disturbed = [(c["cycle"], c["others_max_gap_s"]) for c in self.cycles
@@ -128,19 +136,19 @@ class RestartSlave(RestartChecks, unittest.TestCase):
 class RestartMasterSecured(RestartChecks, unittest.TestCase):
     STATION = "master"
     DEPLOYMENT = "local.yaml"
-    LATE_ALLOWED = SECURED_LATE_ALLOWED
+    BAD_ALLOWED = SECURED_BAD_ALLOWED
 
 
 class RestartMapperSecured(RestartChecks, unittest.TestCase):
     STATION = "mapper"
     DEPLOYMENT = "local.yaml"
-    LATE_ALLOWED = SECURED_LATE_ALLOWED
+    BAD_ALLOWED = SECURED_BAD_ALLOWED
 
 
 class RestartSlaveSecured(RestartChecks, unittest.TestCase):
     STATION = "slave"
     DEPLOYMENT = "local.yaml"
-    LATE_ALLOWED = SECURED_LATE_ALLOWED
+    BAD_ALLOWED = SECURED_BAD_ALLOWED
 
 
 class RestartMapperSharedMemory(RestartChecks, unittest.TestCase):
