@@ -44,6 +44,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -51,6 +52,9 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "latency_stats.hpp"
+#include "teleop/msg/CartesianCommandPubSubTypes.h"
+#include "teleop/config/deployment_config.hpp"
+#include "teleop/station/transport_config_reader.hpp"
 #include "teleop/station/command_line.hpp"
 #include "teleop/station/rate_loop.hpp"
 #include "teleop/station/shutdown_signal.hpp"
@@ -87,18 +91,47 @@ struct Options {
   std::string out;
   double match_timeout_s = 20.0;
   std::map<std::string, std::string> netns;  ///< role (source | relay | sink) -> network namespace
+  /// A deployment file: every role joins as that deployment's process would (its profiles, its
+  /// DDS Security with the identity of the station the role stands for, the system's topic names),
+  /// so that the chain pays the same cryptography as the system. Empty: the bare chain.
+  std::string deployment_file;
+  std::optional<std::string> pki_dir;  ///< with deployment_file: the PKI, overriding the deployment's
+  /// Without a deployment: reach beyond this host (the roles run in network namespaces); the
+  /// bare chain is otherwise confined to loopback as an open deployment is.
+  bool open_network = false;
 };
 
 std::string hopSuffix(int hop) { return "bench/hop" + std::to_string(hop); }
-const std::string kFeedbackSuffix = "bench/feedback";
 
 teleop::transport::TopicSpec<JointState> hopSpec(const std::string& suffix) {
   // The stations' stream FIFO depth, so that the station-style chain takes samples as they do.
   return {suffix.c_str(), kWriterProfile, kReaderProfile, teleop::transport::topics::kMasterJointState.mailbox_depth};
 }
 
+/// With a deployment (--config) the chain runs on the system's topics and types, so that its
+/// permissions and cryptography apply: master JointState -> the relay's CartesianCommand -> the
+/// sink, whose feedback is the slave's JointState.
+namespace system_topics = teleop::transport::topics;
+const std::string kFeedbackSuffix = "bench/feedback";
+
+/// The station whose identity a role holds with a deployment: the one whose place it takes.
+std::string stationOf(const std::string& role) {
+  if (role == "source") return "master";
+  if (role == "relay") return "mapper";
+  if (role == "sink") return "slave";
+  return "observer";
+}
+
 teleop::transport::TransportConfig transportConfig(const Options& o) {
+  if (!o.deployment_file.empty()) {
+    teleop::station::TransportOverrides overrides;
+    overrides.domain_id = static_cast<int>(o.domain_id);
+    overrides.pki_dir = o.pki_dir;
+    return teleop::station::readTransportConfig(teleop::config::loadDeployment(o.deployment_file), overrides,
+                                                stationOf(o.role));
+  }
   teleop::transport::TransportConfig config;
+  config.open_network = o.open_network;
   config.domain_id = o.domain_id;
   config.profiles_file = o.profiles_file;
   config.participant_profile = o.participant_profile;
@@ -108,15 +141,16 @@ teleop::transport::TransportConfig transportConfig(const Options& o) {
 
 /// A DataReader whose listener hands every sample to `on_sample` on the Fast DDS reception
 /// thread, with the system's stream reader QoS. Deletes the reader on destruction.
+template <typename T>
 class RawReader : public dds::DataReaderListener {
  public:
-  RawReader(teleop::transport::Participant& participant, const std::string& suffix,
-            std::function<void(JointState&)> on_sample)
+  RawReader(teleop::transport::Participant& participant, const teleop::transport::TopicSpec<T>& spec,
+            std::function<void(T&)> on_sample)
       : participant_(participant), on_sample_(std::move(on_sample)) {
-    dds::Topic& topic = participant_.topic(hopSpec(suffix));
+    dds::Topic& topic = participant_.topic(spec);
     reader_ = participant_.subscriber().create_datareader(&topic, participant_.readerQos(kReaderProfile), this,
                                                          dds::StatusMask::data_available());
-    if (reader_ == nullptr) throw std::runtime_error("cannot create a DataReader on " + suffix);
+    if (reader_ == nullptr) throw std::runtime_error(std::string("cannot create a DataReader on ") + spec.suffix);
   }
   ~RawReader() override { participant_.subscriber().delete_datareader(reader_); }
   RawReader(const RawReader&) = delete;
@@ -131,9 +165,9 @@ class RawReader : public dds::DataReaderListener {
 
  private:
   teleop::transport::Participant& participant_;
-  std::function<void(JointState&)> on_sample_;
+  std::function<void(T&)> on_sample_;
   dds::DataReader* reader_ = nullptr;
-  JointState sample_;
+  T sample_;
 };
 
 /// Waits until `ready()` or the timeout; false on timeout or shutdown.
@@ -149,7 +183,8 @@ bool waitFor(const std::function<bool()>& ready, double timeout_s) {
 int runSource(const Options& o) {
   teleop::transport::Participant participant(transportConfig(o));
   const std::string suffix = hopSuffix(0);
-  teleop::transport::Publisher<JointState> out(participant, hopSpec(suffix));
+  teleop::transport::Publisher<JointState> out(
+      participant, o.deployment_file.empty() ? hopSpec(suffix) : system_topics::kMasterJointState);
   // The system shape's observer reads this topic too: wait for it and the first relay.
   const int readers = o.shape == "system" ? 2 : 1;
   if (!waitFor([&] { return out.matchedReaders() >= readers; }, o.match_timeout_s)) {
@@ -178,20 +213,39 @@ int runSource(const Options& o) {
   return 0;
 }
 
+/// The relay's forwarding in raw mode: takes `in_spec`'s JointState on the reception thread and
+/// writes it on `out_spec` (a JointState, or the system's CartesianCommand with its stamps).
+template <typename Out>
+int relayRaw(const Options& o, teleop::transport::Participant& participant,
+             const teleop::transport::TopicSpec<JointState>& in_spec, const teleop::transport::TopicSpec<Out>& out_spec,
+             const teleop::transport::TopicSpec<JointState>& feedback_spec) {
+  teleop::transport::Publisher<Out> out(participant, out_spec);
+  Out forwarded;
+  RawReader<JointState> in(participant, in_spec, [&](JointState& sample) {
+    if constexpr (std::is_same_v<Out, JointState>) {
+      forwarded = sample;
+    } else {
+      forwarded.sequence_number(sample.sequence_number());
+      forwarded.source_time_ns(sample.source_time_ns());
+    }
+    forwarded.publish_time_ns(wallClockNs());
+    out.write(forwarded);
+  });
+  std::optional<RawReader<JointState>> feedback;  // system shape: takes the sink's feedback, as the mapper the slave's state
+  if (o.shape == "system") feedback.emplace(participant, feedback_spec, [](JointState&) {});
+  while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  return 0;
+}
+
 int runRelay(const Options& o) {
   teleop::transport::Participant participant(transportConfig(o));
-  const std::string in_suffix = hopSuffix(o.index - 1), out_suffix = hopSuffix(o.index);
-  teleop::transport::Publisher<JointState> out(participant, hopSpec(out_suffix));
-  if (o.mode == "raw") {
-    RawReader in(participant, in_suffix, [&](JointState& sample) {
-      sample.publish_time_ns(wallClockNs());
-      out.write(sample);
-    });
-    std::optional<RawReader> feedback;  // system shape: takes the sink's feedback, as the mapper the slave's state
-    if (o.shape == "system") feedback.emplace(participant, kFeedbackSuffix, [](JointState&) {});
-    while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    return 0;
+  if (!o.deployment_file.empty()) {
+    return relayRaw(o, participant, system_topics::kMasterJointState, system_topics::kSlaveCartesianCommand,
+                    system_topics::kSlaveJointState);
   }
+  const std::string in_suffix = hopSuffix(o.index - 1), out_suffix = hopSuffix(o.index);
+  if (o.mode == "raw") return relayRaw(o, participant, hopSpec(in_suffix), hopSpec(out_suffix), hopSpec(kFeedbackSuffix));
+  teleop::transport::Publisher<JointState> out(participant, hopSpec(out_suffix));
   teleop::transport::Subscriber<JointState> in(participant, hopSpec(in_suffix));
   JointState sample;
   while (!ShutdownSignal::requested()) {
@@ -203,56 +257,80 @@ int runRelay(const Options& o) {
   return 0;
 }
 
+/// The sink's latency record: samples after the warm-up, their one-way latency and gaps.
+class SinkRecord {
+ public:
+  explicit SinkRecord(const Options& o)
+      : warmup_(static_cast<std::uint64_t>(std::llround(o.warmup_s * o.rate_hz))),
+        gaps_(static_cast<std::size_t>((o.warmup_s + o.duration_s) * o.rate_hz) + 64) {
+    latencies_ns_.reserve(static_cast<std::size_t>((o.warmup_s + o.duration_s) * o.rate_hz) + 64);
+  }
+  void add(std::uint64_t sequence, std::int64_t source_time_ns, std::int64_t now_ns) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (sequence <= warmup_) return;
+    if (latencies_ns_.size() < latencies_ns_.capacity()) latencies_ns_.push_back(now_ns - source_time_ns);
+    gaps_.add(sequence);
+    last_sequence_ = std::max(last_sequence_, sequence);
+  }
+  /// Once no reader calls add() any more (sorts the latencies).
+  nlohmann::json result(std::uint64_t overwritten) {
+    return {{"received", latencies_ns_.size()},
+            {"first_counted_sequence", warmup_ + 1},
+            {"last_sequence", last_sequence_},
+            {"gaps", gaps_.missing()},
+            {"mailbox_overwritten", overwritten},
+            {"latency", teleop::bench::toJson(teleop::bench::summarize(latencies_ns_))}};
+  }
+
+ private:
+  std::uint64_t warmup_;
+  std::vector<std::int64_t> latencies_ns_;
+  teleop::bench::SequenceGapCounter gaps_;
+  std::uint64_t last_sequence_ = 0;
+  std::mutex mutex_;
+};
+
+/// The sink in raw mode: records every sample of `in_spec` on the reception thread and, in the
+/// system shape, answers each with a feedback JointState.
+template <typename In>
+void sinkRaw(const Options& o, teleop::transport::Participant& participant,
+             const teleop::transport::TopicSpec<In>& in_spec,
+             const teleop::transport::TopicSpec<JointState>& feedback_spec, SinkRecord& record) {
+  std::optional<teleop::transport::Publisher<JointState>> feedback;
+  if (o.shape == "system") feedback.emplace(participant, feedback_spec);
+  JointState answer;
+  RawReader<In> in(participant, in_spec, [&](In& sample) {
+    record.add(sample.sequence_number(), sample.source_time_ns(), wallClockNs());
+    if (feedback) {
+      answer.sequence_number(sample.sequence_number());
+      answer.source_time_ns(sample.source_time_ns());
+      answer.publish_time_ns(wallClockNs());
+      feedback->write(answer);
+    }
+  });
+  while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+}
+
 int runSink(const Options& o) {
   teleop::transport::Participant participant(transportConfig(o));
-  const std::string suffix = hopSuffix(o.hops - 1);
-  const auto warmup = static_cast<std::uint64_t>(std::llround(o.warmup_s * o.rate_hz));
-  const auto expected = static_cast<std::size_t>((o.warmup_s + o.duration_s) * o.rate_hz) + 64;
-  std::vector<std::int64_t> latencies_ns;
-  latencies_ns.reserve(expected);
-  teleop::bench::SequenceGapCounter gaps(expected);
-  std::uint64_t last_sequence = 0;
-  std::mutex mutex;
-  auto record = [&](const JointState& sample, std::int64_t now_ns) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (sample.sequence_number() <= warmup) return;
-    if (latencies_ns.size() < latencies_ns.capacity()) latencies_ns.push_back(now_ns - sample.source_time_ns());
-    gaps.add(sample.sequence_number());
-    last_sequence = std::max(last_sequence, sample.sequence_number());
-  };
+  SinkRecord record(o);
   std::uint64_t overwritten = 0;
-  if (o.mode == "raw") {
-    // System shape: a feedback sample per sample taken, as the slave's JointState per cycle.
-    std::optional<teleop::transport::Publisher<JointState>> feedback;
-    if (o.shape == "system") feedback.emplace(participant, hopSpec(kFeedbackSuffix));
-    RawReader in(participant, suffix, [&](JointState& sample) {
-      record(sample, wallClockNs());
-      if (feedback) {
-        sample.publish_time_ns(wallClockNs());
-        feedback->write(sample);
-      }
-    });
-    while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const std::string suffix = hopSuffix(o.hops - 1);
+  if (!o.deployment_file.empty()) {
+    sinkRaw(o, participant, system_topics::kSlaveCartesianCommand, system_topics::kSlaveJointState, record);
+  } else if (o.mode == "raw") {
+    sinkRaw(o, participant, hopSpec(suffix), hopSpec(kFeedbackSuffix), record);
   } else {
     teleop::transport::Subscriber<JointState> in(participant, hopSpec(suffix));
     JointState sample;
     while (!ShutdownSignal::requested()) {
       if (!in.waitUntil(std::chrono::steady_clock::now() + std::chrono::milliseconds(50))) continue;
-      if (in.take(sample)) record(sample, wallClockNs());
+      if (in.take(sample)) record.add(sample.sequence_number(), sample.source_time_ns(), wallClockNs());
     }
     overwritten = in.overwrittenCount();
   }
-  // The readers are gone: no callback touches the vectors any more.
-  const std::uint64_t received = latencies_ns.size();
-  const std::uint64_t gap_count = gaps.missing();
-  const teleop::bench::LatencySummary summary = teleop::bench::summarize(latencies_ns);
-  const nlohmann::json result = {{"received", received},
-                                 {"first_counted_sequence", warmup + 1},
-                                 {"last_sequence", last_sequence},
-                                 {"gaps", gap_count},
-                                 {"mailbox_overwritten", overwritten},
-                                 {"latency", teleop::bench::toJson(summary)}};
-  std::ofstream(o.out) << result.dump() << "\n";
+  // The readers are gone: nothing adds to the record any more.
+  std::ofstream(o.out) << record.result(overwritten).dump() << "\n";
   return 0;
 }
 
@@ -260,11 +338,21 @@ int runSink(const Options& o) {
 int runObserver(const Options& o) {
   teleop::transport::Participant participant(transportConfig(o));
   std::atomic<std::uint64_t> received{0};
-  std::vector<std::unique_ptr<RawReader>> readers;
-  for (int hop = 0; hop < o.hops; ++hop) {
-    readers.push_back(std::make_unique<RawReader>(participant, hopSuffix(hop), [&](JointState&) { ++received; }));
+  std::vector<std::unique_ptr<dds::DataReaderListener>> readers;
+  auto count_joint = [&](JointState&) { ++received; };
+  if (!o.deployment_file.empty()) {
+    readers.push_back(std::make_unique<RawReader<JointState>>(participant, system_topics::kMasterJointState, count_joint));
+    readers.push_back(std::make_unique<RawReader<teleop::msg::CartesianCommand>>(
+        participant, system_topics::kSlaveCartesianCommand, [&](teleop::msg::CartesianCommand&) { ++received; }));
+    readers.push_back(std::make_unique<RawReader<JointState>>(participant, system_topics::kSlaveJointState, count_joint));
+  } else {
+    std::vector<std::string> suffixes;
+    for (int hop = 0; hop < o.hops; ++hop) suffixes.push_back(hopSuffix(hop));
+    suffixes.push_back(kFeedbackSuffix);
+    for (const std::string& suffix : suffixes) {
+      readers.push_back(std::make_unique<RawReader<JointState>>(participant, hopSpec(suffix), count_joint));
+    }
   }
-  readers.push_back(std::make_unique<RawReader>(participant, kFeedbackSuffix, [&](JointState&) { ++received; }));
   while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   readers.clear();
   std::ofstream(o.out) << nlohmann::json{{"received", received.load()}}.dump() << "\n";
@@ -323,6 +411,9 @@ int orchestrate(const Options& o, const std::string& self) {
                                      std::to_string(o.domain_id), "--profiles", o.profiles_file,
                                      "--participant-profile", o.participant_profile, "--shape", o.shape};
     if (!out.empty()) args.insert(args.end(), {"--out", out});
+    if (!o.deployment_file.empty()) args.insert(args.end(), {"--config", o.deployment_file});
+    if (o.pki_dir) args.insert(args.end(), {"--pki-dir", *o.pki_dir});
+    if (!o.netns.empty()) args.emplace_back("--open-network");
     const auto netns = o.netns.find(role);
     return spawn(args, netns == o.netns.end() ? std::string() : netns->second);
   };
@@ -367,6 +458,7 @@ int orchestrate(const Options& o, const std::string& self) {
       {"duration_s", o.duration_s},
       {"participant_profile", o.participant_profile},
       {"netns", o.netns},
+      {"deployment", o.deployment_file},
       {"sent", counted_sent},
       {"received", received},
       {"lost", counted_sent > received ? counted_sent - received : 0},
@@ -412,6 +504,13 @@ int main(int argc, char** argv) {
   app.add_option("--participant-profile", o.participant_profile, "participant profile in that file")
       ->capture_default_str();
   app.add_option("--out", o.out, "JSON result file (orchestrator); role result file (internal)");
+  app.add_option("--config", o.deployment_file,
+                 "deployment file: every role joins as its process would, with its DDS Security (source = "
+                 "master, relay = mapper, sink = slave, observer = observer identity) on the system's topics "
+                 "(needs --hops 2); --profiles and --participant-profile are then the deployment's")
+      ->check(CLI::ExistingFile);
+  app.add_option("--pki-dir", o.pki_dir, "with --config: DDS Security PKI, overriding $TELEOP_PKI_DIR and the deployment's");
+  app.add_flag("--open-network", o.open_network, "without --config: reach beyond this host (internal: --netns roles)");
   std::vector<std::string> netns_args;
   app.add_option("--netns", netns_args,
                  "ROLE=NAME: start that role (source, relay, sink; relay: every relay) in network namespace NAME "
@@ -429,6 +528,10 @@ int main(int argc, char** argv) {
   for (const std::string& text : netns_args) {
     const auto eq = text.find('=');  // the option's check made sure there is one
     o.netns[text.substr(0, eq)] = text.substr(eq + 1);
+  }
+  if (!o.deployment_file.empty() && (o.hops != 2 || o.mode != "raw")) {
+    std::fprintf(stderr, "teleop_dds_pingpong: --config needs --hops 2 and --mode raw (the system's two topics)\n");
+    return 2;
   }
   if (o.shape == "system" && (o.mode != "raw" || o.hops != 2)) {
     std::fprintf(stderr, "teleop_dds_pingpong: --shape system needs --mode raw and --hops 2\n");

@@ -24,6 +24,9 @@
 #                uses the secured local.yaml (protection: encrypt); each of these rates also runs
 #                with local_open.yaml and with local.yaml at protection: sign (docs/security.md);
 #                bench/results/security.{json,md}
+#                The raw 2-hop chain runs with the same three deployments (raw_open/sign/encrypt).
+#   ONLY         "security": only the SECURITY_RATES comparison (system and raw chain, open / sign /
+#                encrypt) into bench/results/security.{json,md}
 #   NETNS_RATES  rates of the runs across the netns test bed's hosts (default "100 1000"): the
 #                stations (deploy/netns/run.sh --open, mapper on the master host, UDPv4) and the
 #                raw 2-hop chain across the same namespaces (netns_baseline.py); needs root, else
@@ -66,6 +69,7 @@ BIN="$BUILD_DIR/bin"
 BASE_DEPLOYMENT="${BASE_DEPLOYMENT:-$ROOT/config/deployments/local.yaml}"
 OPEN_DEPLOYMENT="$ROOT/config/deployments/local_open.yaml"
 SECURITY_RATES="${SECURITY_RATES-100 1000}"
+ONLY="${ONLY:-}"
 NETNS_RATES="${NETNS_RATES-100 1000}"
 REALTIME_RATES="${REALTIME_RATES-1000}"
 NETNS_DEPLOYMENT="$ROOT/config/deployments/netns_mapper_on_master.yaml"
@@ -124,6 +128,21 @@ baseline() {
     --domain-id "$DOMAIN" --profiles "$PROFILES" --out "$OUT_ROOT/$name.json" &
   pid=$!; started "$pid"
   wait "$pid" || echo "run_latency: baseline $rate Hz, $hops hop(s), $mode failed" >&2
+  stop_pid "$sampler"
+}
+
+# raw_secured_run RATE NAME DEPLOYMENT PKI_DIR: the raw 2-hop chain of the system's shape with
+# every role joining as a process of DEPLOYMENT does (its DDS Security, the system's topics and
+# permissions): the cryptography of the system without the stations' work.
+raw_secured_run() {
+  local rate=$1 name=$2 deployment=$3 pki=$4 pid sampler
+  next_domain
+  "$PYTHON" "$HERE/proc_sampler.py" --domain-id "$DOMAIN" --out "$OUT_ROOT/$name.procs.json" &
+  sampler=$!; started "$sampler"
+  "$BIN/teleop_dds_pingpong" --hops 2 --rate-hz "$rate" --duration-s "$BASELINE_S" --mode raw --shape system \
+    --domain-id "$DOMAIN" --config "$deployment" --pki-dir "$pki" --out "$OUT_ROOT/$name.json" &
+  pid=$!; started "$pid"
+  wait "$pid" || echo "run_latency: $name failed" >&2
   stop_pid "$sampler"
 }
 
@@ -221,6 +240,7 @@ main() {
   local start_load rate n
   start_load="$(cut -d' ' -f1-3 /proc/loadavg)"
   for rate in $RATES; do
+    [[ "$ONLY" == security ]] && break
     baseline "$rate" 1 raw
     baseline "$rate" 2 raw
     baseline "$rate" 2 station
@@ -231,10 +251,23 @@ main() {
     fi
   done
   # DDS Security's cost: the same run with the open deployment, next to the secured one above.
+  # And the raw chain with the same deployments, governance and protection (the runs' own
+  # deployment copies), so that the system's overhead is set against the same cryptography.
   for rate in $SECURITY_RATES; do
+    if [[ "$ONLY" == security ]]; then system_run "$rate" "system_${rate}hz" -1 "$SYSTEM_S"; fi
     system_run "$rate" "open_${rate}hz" -1 "$SYSTEM_S" "" "$OPEN_DEPLOYMENT"
     system_run "$rate" "sign_${rate}hz" -1 "$SYSTEM_S" "" "$BASE_DEPLOYMENT" sign
+    raw_secured_run "$rate" "raw_open_${rate}hz" "$OUT_ROOT/open_${rate}hz/bench_deployment.yaml" "$TELEOP_PKI_DIR"
+    raw_secured_run "$rate" "raw_sign_${rate}hz" "$OUT_ROOT/sign_${rate}hz/bench_deployment.yaml" "$OUT_ROOT/pki_sign"
+    raw_secured_run "$rate" "raw_encrypt_${rate}hz" "$OUT_ROOT/system_${rate}hz/bench_deployment.yaml" "$TELEOP_PKI_DIR"
   done
+  if [[ "$ONLY" == security ]]; then
+    "$PYTHON" "$HERE/security_compare.py" --out-root "$OUT_ROOT" --rates "$SECURITY_RATES" \
+      --command "ONLY=security bench/latency/run_latency.sh${1:+ $1}" --out-json "$RESULTS/security.json" \
+      --out-md "$RESULTS/security.md"
+    echo "run_latency: wrote $RESULTS/security.json and $RESULTS/security.md" >&2
+    return 0
+  fi
   # Real-time settings: the open run above with SCHED_FIFO and mlockall on every station.
   realtime_deployment "$OUT_ROOT/realtime_open.yaml"
   for rate in $REALTIME_RATES; do

@@ -2,7 +2,10 @@
 """DDS Security's cost: end-to-end latency and CPU per master sample of the secured runs
 (system_<rate>hz, config/deployments/local.yaml, streams encrypted; sign_<rate>hz, the same at
 protection: sign) next to the open runs (open_<rate>hz, local_open.yaml) of one
-bench/latency/run_latency.sh invocation.
+bench/latency/run_latency.sh invocation, and the raw 2-hop chain of the system's shape
+(teleop_dds_pingpong --config: raw_open/raw_sign/raw_encrypt_<rate>hz.json) joined with the same
+three deployments (governance, protection, permissions): the system's overhead against the same
+cryptography.
 
     security_compare.py --out-root DIR --rates "100 1000" --command CMD --out-json F --out-md F
 """
@@ -33,7 +36,8 @@ def main():
         secured = load(os.path.join(a.out_root, f"system_{rate}hz", "analysis.json"))
         opened = load(os.path.join(a.out_root, f"open_{rate}hz", "analysis.json"))
         signed = load(os.path.join(a.out_root, f"sign_{rate}hz", "analysis.json"))
-        rows.append({"rate_hz": int(rate), "secured": secured, "sign": signed, "open": opened})
+        raw = {kind: load(os.path.join(a.out_root, f"raw_{kind}_{rate}hz.json")) for kind in ("open", "sign", "encrypt")}
+        rows.append({"rate_hz": int(rate), "secured": secured, "sign": signed, "open": opened, "raw": raw})
     result = {"command": a.command, "machine": f"{platform.node()} {platform.machine()}, {os.cpu_count()} CPUs",
               "runs": rows}
     with open(a.out_json, "w", encoding="utf-8") as f:
@@ -54,6 +58,25 @@ def main():
             label = {"secured": "encrypt", "sign": "sign"}.get(kind, kind)
             lost = run.get("lost", "")
             lines.append(f"| {r['rate_hz']} | {label} | {e['p50_us']} | {e['p99_us']} | {total} | {lost} |")
+    lines += ["", "The raw 2-hop chain (source -> relay -> sink with the sink's feedback and an observer, Fast DDS "
+              "listeners, no station work) joined with the same deployments, against the system:", "",
+              "| rate [Hz] | protection | raw p50 / p99 [us] | system p50 / p99 [us] | system - raw p50 [us] | raw lost |",
+              "|---|---|---|---|---|---|"]
+    for r in rows:
+        for kind, system_kind in (("open", "open"), ("sign", "sign"), ("encrypt", "secured")):
+            raw, system = r["raw"].get(kind), r[system_kind]
+            if not raw:
+                lines.append(f"| {r['rate_hz']} | {kind} | (no run) | | | |")
+                continue
+            lat = raw["latency"]
+            sys_text, diff = "(no run)", ""
+            if system:
+                e = system["e2e"]
+                sys_text = f"{e['p50_us']} / {e['p99_us']}"
+                if e.get("p50_us") is not None:
+                    diff = f"{e['p50_us'] - lat['p50_us']:.0f}"
+            lines.append(f"| {r['rate_hz']} | {kind} | {lat['p50_us']:.0f} / {lat['p99_us']:.0f} | {sys_text} | {diff} | "
+                         f"{raw.get('lost', '')} |")
     with open(a.out_md, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     return 0
