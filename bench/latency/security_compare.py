@@ -23,6 +23,10 @@ def load(path):
         return None
 
 
+def _us(value):
+    return "-" if value is None else f"{value:.0f}"
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--out-root", required=True)
@@ -30,6 +34,7 @@ def main():
     p.add_argument("--command", default="")
     p.add_argument("--out-json", required=True)
     p.add_argument("--out-md", required=True)
+    p.add_argument("--load", default="", help="the machine's load during the runs, for the header")
     a = p.parse_args()
     rows = []
     for rate in a.rates.split():
@@ -43,7 +48,8 @@ def main():
     with open(a.out_json, "w", encoding="utf-8") as f:
         json.dump(result, f, indent=2)
     lines = ["# DDS Security: secured vs open (same run_latency.sh invocation)", "",
-             f"Command: `{a.command}`; machine: {result['machine']}.", "",
+             f"Command: `{a.command}`; machine: {result['machine']}."
+             + (f" Load: {a.load}." if a.load else ""), "",
              "| rate [Hz] | protection | e2e p50 [us] | e2e p99 [us] | CPU per master sample [us] | lost |",
              "|---|---|---|---|---|---|"]
     for r in rows:
@@ -57,7 +63,7 @@ def main():
             e = run["e2e"]
             label = {"secured": "encrypt", "sign": "sign"}.get(kind, kind)
             lost = run.get("lost", "")
-            lines.append(f"| {r['rate_hz']} | {label} | {e['p50_us']} | {e['p99_us']} | {total} | {lost} |")
+            lines.append(f"| {r['rate_hz']} | {label} | {_us(e['p50_us'])} | {_us(e['p99_us'])} | {total} | {lost} |")
     lines += ["", "The raw 2-hop chain (source -> relay -> sink with the sink's feedback and an observer, Fast DDS "
               "listeners, no station work) joined with the same deployments, against the system:", "",
               "| rate [Hz] | protection | raw p50 / p99 [us] | system p50 / p99 [us] | system - raw p50 [us] | raw lost |",
@@ -72,7 +78,7 @@ def main():
             sys_text, diff = "(no run)", ""
             if system:
                 e = system["e2e"]
-                sys_text = f"{e['p50_us']} / {e['p99_us']}"
+                sys_text = f"{_us(e['p50_us'])} / {_us(e['p99_us'])}"
                 if e.get("p50_us") is not None:
                     diff = f"{e['p50_us'] - lat['p50_us']:.0f}"
             lines.append(f"| {r['rate_hz']} | {kind} | {lat['p50_us']:.0f} / {lat['p99_us']:.0f} | {sys_text} | {diff} | "

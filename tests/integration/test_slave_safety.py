@@ -73,13 +73,14 @@ class SlaveSafetyRun(unittest.TestCase):
     NAME = None
     DEPLOYMENT = None
     EVENTS = ()
+    EXTRA_ARGS = ()
 
     @classmethod
     def setUpClass(cls):
         if cls.NAME is None:
             raise unittest.SkipTest("base class")
         cls.run_ = lh.LaunchRun(cls.NAME, "config/scenarios/demo.yaml", lh.test_domain_id(), events=cls.EVENTS,
-                                deployment=os.path.join(DATA, cls.DEPLOYMENT)).run()
+                                deployment=os.path.join(DATA, cls.DEPLOYMENT), extra_args=cls.EXTRA_ARGS).run()
         joints = cls.run_.table("slave_joint_state.csv", {"t_ns": lh.INT, **{f"q{j}": lh.FLOAT for j in range(1, 7)}})
         order = np.argsort(joints["t_ns"], kind="stable")
         cls.t_ns = joints["t_ns"][order]
@@ -183,6 +184,10 @@ class DisplacedStart(SlaveSafetyRun):
 
     NAME = "slave_safety_displaced"
     DEPLOYMENT = "local_slave_displaced.yaml"
+    # The operator engages 1 s after the stations are ready, so that the recorder surely has the
+    # slave's samples from before the engage (engaged at once, a loaded machine once left it 1).
+    EXTRA_ARGS = ("--no-engage",)
+    EVENTS = ("1=engage",)
 
     def test_follows_without_a_fault(self):
         states = {state for _, state, _, _ in self.slave_status()}

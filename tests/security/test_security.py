@@ -204,6 +204,10 @@ class AccessControl(unittest.TestCase):
 
     def assertStationsUnchanged(self):
         after = self.status()
+        if not {"slave", "mapper"} <= set(after):
+            # A fresh secured console that has not finished its handshake with a station within
+            # 2 s (a loaded machine) is not a finding: ask again, longer.
+            after = self.status(wait_s=6.0)
         for station in ("slave", "mapper"):
             self.assertIn(station, after)
             self.assertEqual(after[station]["state"], self.before[station]["state"], station)
