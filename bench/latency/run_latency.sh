@@ -107,7 +107,7 @@ build() {
   cmake --build "$BUILD_DIR" -j "$JOBS" --target teleop-launch teleop-master teleop-mapper teleop-slave teleop-shm-clean \
     teleop_dds_pingpong teleop_slave_latency_probe
   # The secured runs need a development PKI (this build tree has no pki_local target).
-  if [[ ! -f "$TELEOP_PKI_DIR/governance.p7s" ]]; then
+  if [[ ! -f "$TELEOP_PKI_DIR/identity_crl.pem" ]]; then
     "$ROOT/deploy/security/make_pki.sh" "$TELEOP_PKI_DIR" --deployment "$BASE_DEPLOYMENT" >/dev/null
   fi
 }
@@ -143,7 +143,7 @@ system_run() {
     ${protection:+--protection "$protection"}
   if [[ -n "$protection" ]]; then  # the governance says the protection: a PKI of its own
     pki="$OUT_ROOT/pki_$protection"
-    [[ -f "$pki/governance.p7s" ]] || \
+    [[ -f "$pki/identity_crl.pem" ]] || \
       "$ROOT/deploy/security/make_pki.sh" "$pki" --deployment "$dir/bench_deployment.yaml" >/dev/null
   fi
   "$PYTHON" "$HERE/proc_sampler.py" --domain-id "$DOMAIN" --out "$dir/procs.json" &
@@ -249,7 +249,7 @@ main() {
 v, _ = d.lookup(sys.argv[2], ("transport", "security")); print("open" if v == "open" else "secured")' \
       "$ROOT/deploy" "$GROWTH_DEPLOYMENT")" == secured ]]; then
     growth_pki="$GROWTH_PKI_DIR"
-    if [[ ! -f "$growth_pki/governance.p7s" ]]; then
+    if [[ ! -f "$growth_pki/identity_crl.pem" ]]; then
       "$ROOT/deploy/security/make_pki.sh" "$growth_pki" --deployment "$GROWTH_DEPLOYMENT" >/dev/null
     fi
   fi

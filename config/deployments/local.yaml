@@ -25,8 +25,11 @@ transport:
     certificate: identities/{name}/cert.pem
     private_key: identities/{name}/key.pem
     permissions: identities/{name}/permissions.p7s
-    # ASSUMPTION: the development PKI grants every domain, so tests and benchmarks can move a run
-    # to a private domain with --domain-id; a production deployment grants only its own.
+    identity_crl: identity_crl.pem   # the identity CA's revocation list (make_pki.sh --revoke NAME)
+    # DEVELOPMENT PKI: it grants every domain 0..232, so tests and benchmarks can move a run to a
+    # private domain with --domain-id. A production deployment (two_host_*.yaml, deploy/hosts)
+    # grants only its own domain: make_pki.sh refuses a wider grant without this purpose.
+    purpose: development
     domains: [0, 232]
     identities:                      # station name (--name): role; one certificate each
       master: master
@@ -34,5 +37,6 @@ transport:
       slave: slave
       console: console               # teleopctl, and teleop-launch's operator commands
       observer: observer             # teleop-launch's recorder: reads everything, writes nothing
+      viewer: viewer                 # teleop-view live: reads what it draws, writes nothing
     # The latency benchmark's extra slaves (slave2..slave8) are not here: they are identities of the
     # benchmark's own deployment and PKI (bench_growth.yaml).

@@ -10,4 +10,6 @@ transport:
   # --pki-dir points elsewhere.
   security:
     pki_dir: ../../build/pki/netns
-    domains: [0, 232]   # ASSUMPTION: the netns tests move runs to private domains
+    # Test bed, not a production deployment: the netns tests move runs to private domains.
+    purpose: development
+    domains: [0, 232]

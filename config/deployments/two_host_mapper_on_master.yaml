@@ -10,8 +10,10 @@ transport:
   participant_profile: teleop_participant_udp
   topic_prefix: teleop
   # DDS Security (docs/security.md): authenticated discovery, per-topic permissions (deny by
-  # default), streams encrypted. Make the PKI once (make_pki.sh
-  # /etc/teleop/pki --deployment THIS_FILE) and copy to each host only its own identities' keys.
+  # default), streams encrypted. Make the PKI once on an offline machine (make_pki.sh OUT_DIR
+  # --deployment THIS_FILE --ca-dir OFFLINE_CA_DIR), keep the CA folder there, and copy to each
+  # host's /etc/teleop/pki the CA certificates, the CRL, the governance and only its own
+  # identities' files. Production: the permissions grant domain 42 only, and these stations only.
   security:
     protection: encrypt              # encrypt | sign
     pki_dir: /etc/teleop/pki
@@ -21,9 +23,12 @@ transport:
     certificate: identities/{name}/cert.pem
     private_key: identities/{name}/key.pem
     permissions: identities/{name}/permissions.p7s
+    identity_crl: identity_crl.pem   # the identity CA's revocation list: copy the new one to every host
+    purpose: production              # grants transport.domain_id only (no `domains` range)
     identities:                      # station name (--name): role; one certificate each
       master: master
       mapper: mapper
       slave: slave
       console: console               # teleopctl
       observer: observer             # recorder, report: reads everything, writes nothing
+      viewer: viewer                 # teleop-view live: reads what it draws, writes nothing

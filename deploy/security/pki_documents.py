@@ -15,7 +15,13 @@ Roles and what each may write and read (deny by default):
   slave    writes slave/joint_state, status (its name); reads slave/cartesian_command,
            operator/command
   console  writes operator/command; reads status (every partition)
-  observer writes nothing; reads every topic (status: every partition)
+  observer writes nothing; reads every topic (status: every partition): the recorder, the probes
+  viewer   writes nothing; reads master/joint_state, slave/joint_state, slave/cartesian_command
+           (the commanded target it draws), status (every partition): teleop-view, live
+
+Purpose (transport.security.purpose): production (the default) grants only the deployment's own
+domain (transport.domain_id); development grants the `domains` range, for test and benchmark
+PKIs whose runs move to private domains. make_pki.sh refuses a wider grant in production.
 """
 import os
 import sys
@@ -37,7 +43,9 @@ ROLES = {
     "slave": ([SLAVE_JS, STATUS], [CART_CMD, OPERATOR]),
     "console": ([OPERATOR], [STATUS]),
     "observer": ([], [MASTER_JS, CART_CMD, SLAVE_JS, OPERATOR, STATUS]),
+    "viewer": ([], [MASTER_JS, SLAVE_JS, CART_CMD, STATUS]),
 }
+PURPOSES = ("production", "development")
 PROTECTION = {"encrypt": "ENCRYPT", "sign": "SIGN"}
 NAME_CHARS = set("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-")
 
@@ -63,11 +71,21 @@ def load(path):
     protection = security.get("protection")
     if protection not in PROTECTION:
         fail(path, f"transport.security.protection: '{protection}', expected encrypt or sign")
-    domains = security.get("domains", [transport.get("domain_id"), transport.get("domain_id")])
+    domain_id = transport.get("domain_id")
+    domains = security.get("domains", [domain_id, domain_id])
     if (not isinstance(domains, list) or len(domains) != 2
             or not all(isinstance(d, int) and 0 <= d <= 232 for d in domains)
             or domains[0] > domains[1]):
         fail(path, f"transport.security.domains: {domains}, expected [first, last] in 0..232")
+    purpose = security.get("purpose", "production")
+    if purpose not in PURPOSES:
+        fail(path, f"transport.security.purpose: '{purpose}', expected production or development")
+    # A production PKI grants its own domain and nothing else: a key stolen from one system must
+    # not open another system's domain on the same network.
+    if purpose == "production" and domains != [domain_id, domain_id]:
+        fail(path, f"transport.security.domains: {domains} grants more than this deployment's domain "
+                   f"{domain_id}; a production deployment grants only its own domain (say "
+                   f"transport.security.purpose: development for a test or benchmark PKI)")
     identities = security.get("identities")
     if not isinstance(identities, dict) or not identities:
         fail(path, "transport.security.identities: expected a map of station name: role")
@@ -77,14 +95,20 @@ def load(path):
         if role not in ROLES:
             fail(path, f"transport.security.identities.{name}: role '{role}', expected one of "
                        + ", ".join(ROLES))
+    try:
+        pki_dir = deployment_file.resolve(path, ("transport", "security", "pki_dir"))
+    except deployment_file.DeploymentError:
+        pki_dir = None
     return {
+        "pki_dir": pki_dir or "",
+        "purpose": purpose,
         "prefix": transport.get("topic_prefix", "teleop"),
         "protection": protection,
         "domains": domains,
         "identities": identities,
         "files": {k: security.get(k, d) for k, d in (
             ("identity_ca", "identity_ca.pem"), ("permissions_ca", "permissions_ca.pem"),
-            ("governance", "governance.p7s"), ("certificate", "identities/{name}/cert.pem"),
+            ("identity_crl", "identity_crl.pem"), ("governance", "governance.p7s"), ("certificate", "identities/{name}/cert.pem"),
             ("private_key", "identities/{name}/key.pem"),
             ("permissions", "identities/{name}/permissions.p7s"))},
     }
@@ -181,6 +205,9 @@ def main(argv):
         print("protection", d["protection"])
         print("domains", d["domains"][0], d["domains"][1])
         print("prefix", d["prefix"])
+        print("purpose", d["purpose"])
+        if d["pki_dir"]:
+            print("pki_dir", d["pki_dir"])
         for key, value in d["files"].items():
             print("file", key, value)
         for name, role in d["identities"].items():

@@ -16,3 +16,9 @@ set_tests_properties(security_access PROPERTIES
 add_test(NAME security_make_pki
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_pki_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/make_pki_test)
 set_tests_properties(security_make_pki PROPERTIES LABELS security TIMEOUT 240)
+
+# The shipped deployments' grants: production examples grant their own domain and stations only,
+# the wide grant is in deployments that say purpose: development (tests/security/test_deployment_grants.py).
+add_test(NAME security_deployment_grants COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_deployment_grants.py -v)
+set_tests_properties(security_deployment_grants PROPERTIES LABELS security TIMEOUT 120
+  ENVIRONMENT "TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

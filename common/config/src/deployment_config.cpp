@@ -65,6 +65,9 @@ SecuritySettings readSecurity(const ConfigNode& node) {
   r.read("certificate", security.certificate);
   r.read("private_key", security.private_key);
   r.read("permissions", security.permissions);
+  r.read("identity_crl", security.identity_crl);
+  r.read("allow_shared_ca", security.allow_shared_ca);
+  r.read("purpose", security.purpose);
   const ConfigNode identities = r["identities"];
   security.identities_where = identities.where();
   security.identities = identities.keys();

@@ -254,8 +254,16 @@ std::vector<ParameterSection> deploymentSections() {
         text("certificate", security.certificate, "relative to pki_dir; {name} = the station's --name"),
         text("private_key", security.private_key, "relative to pki_dir; {name} = the station's --name"),
         text("permissions", security.permissions, "relative to pki_dir; {name} = the station's --name"),
+        text("identity_crl", security.identity_crl,
+             "relative to pki_dir; the identity CA's revocation list, required (make_pki.sh makes it)"),
+        boolean("allow_shared_ca", security.allow_shared_ca,
+                "accept one CA as identity CA and permissions CA (refused unless true)"),
+        choice("purpose", security.purpose, {"production", "development"},
+               "production: the PKI grants only transport.domain_id; development: the domains range "
+               "(tests, benchmarks; read by deploy/security/make_pki.sh)"),
         structured("domains", T::kAny, false,
-                   "[first, last] domain ids the permissions grant (read by deploy/security/make_pki.sh)"),
+                   "[first, last] domain ids the permissions grant, purpose development only "
+                   "(read by deploy/security/make_pki.sh)"),
         structured("identities", T::kAny, true, "station name: role, one certificate each")}},
       {f,
        "robots",

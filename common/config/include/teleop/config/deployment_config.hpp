@@ -47,6 +47,11 @@ struct SecuritySettings {
   std::string certificate = "identities/{name}/cert.pem";
   std::string private_key = "identities/{name}/key.pem";
   std::string permissions = "identities/{name}/permissions.p7s";
+  std::string identity_crl = "identity_crl.pem";  ///< the identity CA's revocation list (required)
+  /// The identity CA may also be the permissions CA only when this says so (Fast DDS 2.9.1 lets
+  /// a participant sign its own permissions when one CA does both).
+  bool allow_shared_ca = false;
+  std::string purpose = "production";  ///< production | development (read by make_pki.sh)
   std::vector<std::string> identities;  ///< station names that have credentials
   std::string identities_where;         ///< "file:line:col: key 'transport.security.identities': " for errors
 };
