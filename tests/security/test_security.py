@@ -3,16 +3,22 @@
 station processes (docs/security.md, "Tests").
 
 CredentialErrors: broken credentials stop teleop-slave at start-up, exit code 1, with a message
-naming the file and the reason (the checks run before the participant is created).
+naming the file and the reason (the checks run before the participant is created). Among them:
+a governance validly re-signed with the permissions CA's key but weaker than the deployment's
+protection (unauthenticated participants allowed, join access control off, a protection kind
+NONE); one CA as identity and permissions CA; a CA private key in the station's PKI folder; a
+revoked certificate; a CRL that is missing, expired or not issued by the identity CA.
 AccessControl: with a secured slave station and mapper running, an uncredentialed participant
 (local_open.yaml on the same domain) and permitted identities writing topics their role may not
 write get nothing in and nothing out: their writers match no reader or are refused by Fast DDS,
 and the stations report the same state and 0 received samples afterwards. A positive control
-(the observer identity reading) shows the streams were there to be read.
+(the observer identity reading) shows the streams were there to be read. The viewer identity
+(teleop-view) reads the joint states, the Cartesian command and Status, and nothing else.
 
 Environment (tests/security/CMakeLists.txt): TELEOP_BIN_DIR (teleop-slave, ...), TELEOP_PROBE
 (security_probe), TELEOP_SOURCE_DIR, TELEOP_PKI_DIR (the build tree's development PKI),
-TELEOP_SECURITY_DOMAIN (moved by TELEOP_TEST_DOMAIN_OFFSET).
+TELEOP_SECURITY_DOMAIN (moved by TELEOP_TEST_DOMAIN_OFFSET); TELEOP_PKI_CA_DIR, the development
+PKI's CA folder (default: TELEOP_PKI_DIR + "_ca", as make_pki.sh makes it).
 """
 import json
 import os
@@ -27,6 +33,7 @@ BIN = os.environ["TELEOP_BIN_DIR"]
 PROBE = os.environ["TELEOP_PROBE"]
 SOURCE = os.environ["TELEOP_SOURCE_DIR"]
 PKI = os.environ["TELEOP_PKI_DIR"]
+CA_DIR = os.environ.get("TELEOP_PKI_CA_DIR") or os.path.normpath(PKI) + "_ca"
 DOMAIN = (int(os.environ["TELEOP_SECURITY_DOMAIN"]) + int(os.environ.get("TELEOP_TEST_DOMAIN_OFFSET", "0"))) % 233
 SECURED = os.path.join(SOURCE, "config", "deployments", "local.yaml")
 OPEN = os.path.join(SOURCE, "config", "deployments", "local_open.yaml")
@@ -47,21 +54,69 @@ class CredentialErrors(unittest.TestCase):
         self.tmp = tempfile.mkdtemp(prefix="teleop_pki_")
         self.pki = os.path.join(self.tmp, "pki")
         shutil.copytree(PKI, self.pki)
+        self.ca = os.path.join(self.tmp, "pki_ca")  # the CA folder beside it, as make_pki.sh makes it
+        shutil.copytree(CA_DIR, self.ca)
         self.slave = os.path.join(self.pki, "identities", "slave")
 
     def tearDown(self):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
-    def start_slave(self):
+    def start_slave(self, config=SECURED):
         """teleop-slave with the broken PKI; it must stop by itself at start-up."""
-        r = run([os.path.join(BIN, "teleop-slave"), "--config", SECURED, "--pki-dir", self.pki,
-                 "--domain-id", str(DOMAIN)], timeout=30)
+        try:
+            r = run([os.path.join(BIN, "teleop-slave"), "--config", config, "--pki-dir", self.pki,
+                     "--domain-id", str(DOMAIN)], timeout=8)
+        except subprocess.TimeoutExpired:
+            self.fail("teleop-slave started (it ran for 8 s) instead of refusing the PKI")
         self.assertEqual(r.returncode, 1, f"teleop-slave should refuse to start:\n{r.stdout}\n{r.stderr}")
         return r.stdout + r.stderr
 
-    def sign(self, xml, out, signer):
-        openssl("smime", "-sign", "-text", "-in", xml, "-out", out, "-signer", signer + ".pem",
-                "-inkey", signer + ".key")
+    def assertStarts(self, config=SECURED):
+        p = subprocess.Popen([os.path.join(BIN, "teleop-slave"), "--config", config, "--pki-dir", self.pki,
+                              "--domain-id", str(DOMAIN)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        time.sleep(2.0)
+        running = p.poll() is None
+        if running:
+            p.send_signal(signal.SIGINT)
+        out, _ = p.communicate(timeout=20)
+        self.assertTrue(running, "teleop-slave exited at start-up:\n" + out)
+        self.assertNotIn("start-up failed", out)
+
+    def ca_key(self, name):
+        """identity_ca or permissions_ca, in the CA folder: (certificate, key) paths."""
+        return os.path.join(self.ca, name + ".pem"), os.path.join(self.ca, name + ".key")
+
+    def resign_governance(self, change):
+        """The governance XML changed by `change`, signed validly with the permissions CA's key (what
+        someone holding that key can do)."""
+        xml = os.path.join(self.pki, "governance.xml")
+        with open(xml, encoding="utf-8") as f:
+            text = change(f.read())
+        with open(xml, "w", encoding="utf-8") as f:
+            f.write(text)
+        cert, key = self.ca_key("permissions_ca")
+        openssl("smime", "-sign", "-text", "-in", xml, "-out", os.path.join(self.pki, "governance.p7s"),
+                "-signer", cert, "-inkey", key)
+        return os.path.join(self.pki, "governance.p7s")
+
+    def make_crl(self, ca_name, *extra):
+        """A CRL of the CA folder's `ca_name` CA (revoking nothing new), written over the PKI's."""
+        cert, key = self.ca_key(ca_name)
+        work = os.path.join(self.tmp, "crl_" + ca_name)
+        os.makedirs(work, exist_ok=True)
+        open(os.path.join(work, "index.txt"), "w").close()
+        with open(os.path.join(work, "crlnumber"), "w", encoding="utf-8") as f:
+            f.write("2000\n")
+        with open(os.path.join(work, "ca.cnf"), "w", encoding="utf-8") as f:
+            f.write(f"[ca]\ndefault_ca=d\n[d]\ndatabase={work}/index.txt\ncrlnumber={work}/crlnumber\n"
+                    f"certificate={cert}\nprivate_key={key}\ndefault_md=sha256\ndefault_crl_days=30\n")
+        crl = os.path.join(self.pki, "identity_crl.pem")
+        openssl("ca", "-config", os.path.join(work, "ca.cnf"), "-gencrl", "-out", crl, *extra)
+        return crl
+
+    def sign(self, xml, out, ca_name):
+        cert, key = self.ca_key(ca_name)
+        openssl("smime", "-sign", "-text", "-in", xml, "-out", out, "-signer", cert, "-inkey", key)
 
     def test_valid_pki_is_accepted_by_the_checks(self):
         # Control: the unbroken copy passes (the station is stopped after it started).
@@ -91,7 +146,7 @@ class CredentialErrors(unittest.TestCase):
     def test_permissions_signed_by_another_ca(self):
         path = os.path.join(self.slave, "permissions.p7s")
         # Signed by the identity CA instead of the permissions CA.
-        self.sign(os.path.join(self.slave, "permissions.xml"), path, os.path.join(self.pki, "identity_ca"))
+        self.sign(os.path.join(self.slave, "permissions.xml"), path, "identity_ca")
         out = self.start_slave()
         self.assertIn(path, out)
         self.assertIn("another CA signed it", out)
@@ -108,7 +163,7 @@ class CredentialErrors(unittest.TestCase):
 
     def test_expired_certificate(self):
         cert = os.path.join(self.slave, "cert.pem")
-        ca = os.path.join(self.pki, "identity_ca")
+        ca = os.path.join(self.ca, "identity_ca")
         work = os.path.join(self.tmp, "ca")
         os.makedirs(os.path.join(work, "new"))
         open(os.path.join(work, "index.txt"), "w").close()
@@ -156,6 +211,141 @@ class CredentialErrors(unittest.TestCase):
         self.assertIn(cert, out)
         self.assertIn("does not exist", out)
 
+    # --- a governance weaker than the deployment's protection (issue 21, item 1) ---------------
+    # Each is signed validly by the permissions CA: the signature check alone accepted them.
+
+    def test_governance_allowing_unauthenticated_participants(self):
+        path = self.resign_governance(lambda t: t.replace(
+            "<allow_unauthenticated_participants>false", "<allow_unauthenticated_participants>true"))
+        out = self.start_slave()
+        self.assertIn(path, out)
+        self.assertIn("allow_unauthenticated_participants is true, expected false", out)
+
+    def test_governance_without_join_access_control(self):
+        path = self.resign_governance(lambda t: t.replace(
+            "<enable_join_access_control>true", "<enable_join_access_control>false"))
+        out = self.start_slave()
+        self.assertIn(path, out)
+        self.assertIn("enable_join_access_control is false, expected true", out)
+
+    def test_governance_protecting_data_less_than_encrypt(self):
+        path = self.resign_governance(lambda t: t.replace(
+            "<data_protection_kind>ENCRYPT", "<data_protection_kind>NONE"))
+        out = self.start_slave()
+        self.assertIn(path, out)
+        self.assertIn("data_protection_kind is NONE, expected ENCRYPT or stronger", out)
+        self.assertIn("transport.security.protection: encrypt", out)
+
+    def test_governance_open_in_every_way(self):
+        # The issue's case: unauthenticated participants, no join control, every protection NONE.
+        def open_up(t):
+            for tag in ("discovery_protection_kind", "liveliness_protection_kind", "metadata_protection_kind",
+                        "data_protection_kind"):
+                t = t.replace(f"<{tag}>ENCRYPT", f"<{tag}>NONE")
+            for tag in ("enable_read_access_control", "enable_write_access_control"):
+                t = t.replace(f"<{tag}>true", f"<{tag}>false")
+            return t.replace("<allow_unauthenticated_participants>false", "<allow_unauthenticated_participants>true")\
+                .replace("<enable_join_access_control>true", "<enable_join_access_control>false")
+        path = self.resign_governance(open_up)
+        out = self.start_slave()
+        self.assertIn(path, out)
+        self.assertIn("expected false", out)
+
+    def test_governance_without_read_access_control(self):
+        path = self.resign_governance(lambda t: t.replace(
+            "<enable_read_access_control>true", "<enable_read_access_control>false"))
+        out = self.start_slave()
+        self.assertIn(path, out)
+        self.assertIn("enable_read_access_control is false, expected true", out)
+
+    # --- one CA for both roles, CA keys on the station ----------------------------------------
+
+    def shared_ca(self):
+        """The identity CA as permissions CA too: governance and permissions signed by it."""
+        shutil.copyfile(os.path.join(self.pki, "identity_ca.pem"), os.path.join(self.pki, "permissions_ca.pem"))
+        self.sign(os.path.join(self.pki, "governance.xml"), os.path.join(self.pki, "governance.p7s"), "identity_ca")
+        self.sign(os.path.join(self.slave, "permissions.xml"), os.path.join(self.slave, "permissions.p7s"),
+                  "identity_ca")
+
+    def test_one_ca_for_identities_and_permissions(self):
+        self.shared_ca()
+        out = self.start_slave()
+        self.assertIn(os.path.join(self.pki, "permissions_ca.pem"), out)
+        self.assertIn("is the identity CA", out)
+        self.assertIn("allow_shared_ca", out)
+
+    def test_one_ca_is_accepted_when_the_deployment_says_so(self):
+        self.shared_ca()
+        config = os.path.join(self.tmp, "shared_ca.yaml")
+        with open(config, "w", encoding="utf-8") as f:
+            f.write(f"base: {SECURED}\ntransport:\n  security:\n    allow_shared_ca: true\n")
+        self.assertStarts(config)
+
+    def test_ca_private_key_in_the_pki_folder(self):
+        for name in ("identity_ca", "permissions_ca"):
+            with self.subTest(name):
+                leaked = os.path.join(self.pki, name + ".key")
+                shutil.copyfile(self.ca_key(name)[1], leaked)
+                out = self.start_slave()
+                self.assertIn(leaked, out)
+                self.assertIn("holds the private key of the " + name.replace("_ca", " CA"), out)
+                os.remove(leaked)
+
+    def test_ca_private_key_under_another_name_in_an_identity_folder(self):
+        leaked = os.path.join(self.pki, "identities", "master", "backup.pem")
+        shutil.copyfile(self.ca_key("identity_ca")[1], leaked)
+        out = self.start_slave()
+        self.assertIn(leaked, out)
+        self.assertIn("private key of the identity CA", out)
+
+    # --- revocation (issue 21, item 2) ---------------------------------------------------------
+
+    def test_revoked_certificate(self):
+        old = os.path.join(self.tmp, "old_slave")
+        shutil.copytree(self.slave, old)
+        r = run([os.path.join(SOURCE, "deploy", "security", "make_pki.sh"), self.pki, "--deployment", SECURED,
+                 "--ca-dir", self.ca, "--revoke", "slave"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for f in ("cert.pem", "key.pem", "permissions.p7s"):
+            shutil.copy2(os.path.join(old, f), os.path.join(self.slave, f))
+        out = self.start_slave()
+        self.assertIn(os.path.join(self.slave, "cert.pem"), out)
+        self.assertIn("is revoked by the identity CRL", out)
+        self.assertIn(os.path.join(self.pki, "identity_crl.pem"), out)
+
+    def test_missing_crl(self):
+        crl = os.path.join(self.pki, "identity_crl.pem")
+        os.remove(crl)
+        out = self.start_slave()
+        self.assertIn(crl, out)
+        self.assertIn("does not exist", out)
+
+    def test_crl_of_another_ca(self):
+        crl = self.make_crl("permissions_ca")
+        out = self.start_slave()
+        self.assertIn(crl, out)
+        self.assertIn("was not issued by the identity CA", out)
+
+    def test_expired_crl(self):
+        crl = self.make_crl("identity_ca", "-crl_lastupdate", "20250101000000Z", "-crl_nextupdate", "20250201000000Z")
+        out = self.start_slave()
+        self.assertIn(crl, out)
+        self.assertIn("expired on", out)
+
+    def test_crl_not_signed_by_the_identity_ca(self):
+        # The identity CA's name, another key: a forged CRL (e.g. one that revokes nothing).
+        forger = os.path.join(self.tmp, "forger")
+        os.makedirs(forger)
+        key = os.path.join(forger, "identity_ca.key")
+        openssl("ecparam", "-name", "prime256v1", "-genkey", "-noout", "-out", key)
+        openssl("req", "-new", "-x509", "-key", key, "-out", os.path.join(forger, "identity_ca.pem"), "-days", "30",
+                "-subj", "/O=teleop/CN=teleop identity CA")
+        self.ca = forger
+        crl = self.make_crl("identity_ca")
+        out = self.start_slave()
+        self.assertIn(crl, out)
+        self.assertIn("signature does not verify with the identity CA", out)
+
 
 class AccessControl(unittest.TestCase):
     """A secured slave and mapper on a private domain; intruders and unpermitted identities."""
@@ -202,7 +392,13 @@ class AccessControl(unittest.TestCase):
         return json.loads(r.stdout.strip().splitlines()[-1])
 
     def assertStationsUnchanged(self):
+        # A fresh teleopctl runs a handshake with each station; Fast DDS 2.9.1 now and then never
+        # completes one (docs/security.md, "Known problems"): ask again, each time a new participant.
         after = self.status()
+        for _ in range(2):
+            if all(station in after for station in ("slave", "mapper")):
+                break
+            after = {**self.status(), **after}
         for station in ("slave", "mapper"):
             self.assertIn(station, after)
             self.assertEqual(after[station]["state"], self.before[station]["state"], station)
@@ -242,6 +438,24 @@ class AccessControl(unittest.TestCase):
         self.assertFalse(w["created"], f"{name} was allowed to write {topic}")
         self.assertEqual(w["written"], 0)
         self.assertIn("cannot create a DataWriter", w["refused"])
+
+    def test_viewer_reads_only_what_it_draws(self):
+        # teleop-view's identity: the joint states, the commanded target, Status; not the operator's
+        # commands (issue 21, item 8).
+        out = self.probe(SECURED, "viewer", [], read=True)
+        self.assertTrue(out["secured"])
+        for topic in ("master_joint_state", "slave_joint_state", "cartesian_command", "status"):
+            self.assertTrue(out["read"][topic]["created"], f"viewer may read {topic}: {out}")
+        self.assertGreater(out["read"]["slave_joint_state"]["received"], 0, out)
+        self.assertGreater(out["read"]["status"]["received"], 0, out)
+        self.assertFalse(out["read"]["operator_command"]["created"], f"viewer read operator commands: {out}")
+        self.assertIn("cannot create a DataReader", out["read"]["operator_command"]["refused"])
+
+    def test_viewer_writes_nothing(self):
+        out = self.probe(SECURED, "viewer", ["operator_command", "cartesian_command", "status"], seconds=1.0)
+        for topic in ("operator_command", "cartesian_command", "status"):
+            self.assertFalse(out["write"][topic]["created"], f"viewer was allowed to write {topic}")
+        self.assertStationsUnchanged()
 
     def test_observer_may_not_write_operator_commands(self):
         self.assertRefused("observer", "operator_command")

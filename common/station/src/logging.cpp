@@ -5,9 +5,15 @@
 
 #include <cstdlib>
 
+#include "teleop/transport/utc_time_zone.hpp"
+
 namespace teleop::station {
 
 void initLogging(const std::string& process_name) {
+  // The process runs in UTC from its first log line on: a secured participant needs it anyway
+  // (Fast DDS reads permission dates as local time, utc_time_zone.hpp), and the clock times of
+  // every station's log then agree with each other and with the permissions and certificates.
+  transport::useUtcTimeZone();
   auto logger = spdlog::stderr_color_mt(process_name);
   logger->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
   const char* level = std::getenv("TELEOP_LOG_LEVEL");

@@ -78,6 +78,10 @@ transport::SecurityConfig toSecurity(const config::SecuritySettings& s, const Tr
   security.certificate = file(s.certificate);
   security.private_key = file(s.private_key);
   security.permissions = file(s.permissions);
+  security.identity_crl = file(s.identity_crl);
+  security.pki_dir = std::filesystem::path(pki_dir).lexically_normal().string();
+  security.protection = s.protection;
+  security.allow_shared_ca = s.allow_shared_ca;
   return security;
 }
 

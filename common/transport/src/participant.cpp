@@ -225,7 +225,10 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
   const bool shared_memory = hasSharedMemory(qos);
   data_sharing_allowed_ = shared_memory && !data_sharing_off;
   if (config_.security.enabled) {
-    checkCredentials(config_.security, config_.domain_id);
+    checkCredentials(config_.security, config_.domain_id,
+                     {topicName(topics::kMasterJointState.suffix), topicName(topics::kSlaveCartesianCommand.suffix),
+                      topicName(topics::kSlaveJointState.suffix), topicName(topics::kOperatorCommand.suffix),
+                      topicName(topics::kStatus.suffix)});
     addSecurityProperties(qos, config_.security);
   }
 

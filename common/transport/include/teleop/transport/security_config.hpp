@@ -20,6 +20,14 @@ struct SecurityConfig {
   std::string certificate;     ///< this identity's X.509 certificate
   std::string private_key;     ///< its private key: mode 0600, never committed
   std::string permissions;     ///< signed permissions document granting this identity's topics
+  std::string identity_crl;    ///< the identity CA's certificate revocation list (PEM), required
+  /// The PKI folder (the deployment's pki_dir, --pki-dir or $TELEOP_PKI_DIR): searched for CA
+  /// private keys, which must not be there. Empty: only the folders of the files above.
+  std::string pki_dir;
+  /// What the governance must protect at least: "encrypt" or "sign" (transport.security.protection).
+  std::string protection = "encrypt";
+  /// Accept one CA as both identity CA and permissions CA (transport.security.allow_shared_ca).
+  bool allow_shared_ca = false;
 };
 
 }  // namespace teleop::transport
