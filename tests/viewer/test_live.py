@@ -7,8 +7,8 @@ On the open deployment (local_open.yaml, launch_harness.open_deployment()): a vi
 participant of its own, started before the run, and Fast DDS 2.9.1 sometimes never finishes the
 DDS Security handshake of one pair of participants (docs/security.md "Known problems");
 teleop-launch starts its own stations again when that happens, but a viewer that never hears the
-master would fail this test for a reason that is not the viewer's. The observer identity the
-viewer uses under security is the one security_access reads the streams with.
+master would fail this test for a reason that is not the viewer's. Under security the viewer
+joins with the viewer identity, which security_access reads the streams with.
 """
 import json
 import os

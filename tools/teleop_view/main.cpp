@@ -113,12 +113,12 @@ int run(const Options& options) {
   }
   for (const std::string& problem : problems) std::fprintf(stderr, "teleop-view: %s\n", problem.c_str());
 
-  // Live: the observer identity (docs/security.md), as teleop-launch's recorder: reads, writes nothing.
+  // Live: the viewer identity (docs/security.md): reads what the page draws, writes nothing.
   std::unique_ptr<teleop::transport::Participant> participant;
   std::unique_ptr<teleop::view::LiveObserver> observer;
   if (!replay) {
     participant = std::make_unique<teleop::transport::Participant>(
-        teleop::station::readTransportConfig(deployment, options.overrides, "observer"));
+        teleop::station::readTransportConfig(deployment, options.overrides, "viewer"));
     observer = std::make_unique<teleop::view::LiveObserver>(*participant);
   }
 
