@@ -10,4 +10,5 @@ transport:
   profiles_file: /etc/teleop/unicast_peers.xml  # this host's copy of deploy/hosts/slave_host/unicast_peers.xml
   qos_file: /opt/teleop/config/dds/qos.xml     # the topics' QoS, the same on every host
   # DDS Security as in the base; the PKI is made once for all hosts (docs/security.md).
-  # This host holds the CA certificates, the governance and only the slave's key.
+  # This host holds the CA certificates, the CRL, the governance and only the slave's key
+  # (never the CA keys).
