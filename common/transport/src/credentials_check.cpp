@@ -180,7 +180,6 @@ const tinyxml2::XMLElement* parseDds(tinyxml2::XMLDocument& doc, const std::stri
   return doc.FirstChildElement("dds");
 }
 
-
 void checkPermissions(const std::string& path, const std::string& content, const std::string& subject,
                       const std::string& cert_path, std::uint32_t domain_id) {
   tinyxml2::XMLDocument doc;
@@ -199,13 +198,14 @@ void checkPermissions(const std::string& path, const std::string& content, const
     const std::time_t not_before = permissionsTime(childText(validity, "not_before"));
     const std::time_t not_after = permissionsTime(childText(validity, "not_after"));
     if (not_before < 0 || not_after < 0) fail("permissions", path, "grant for '" + subject + "' has no valid <validity>");
-    if (now < not_before) fail("permissions", path, "grant for '" + subject + "' is not valid before " + childText(validity, "not_before"));
-    if (now > not_after) fail("permissions", path, "grant for '" + subject + "' expired on " + childText(validity, "not_after"));
+    if (now < not_before) fail("permissions", path, "grant for '" + subject + "' is not valid before " + childText(validity, "not_before") + " UTC");
+    if (now > not_after) fail("permissions", path, "grant for '" + subject + "' expired on " + childText(validity, "not_after") + " UTC");
     for (const auto* rule = grant->FirstChildElement("allow_rule"); rule; rule = rule->NextSiblingElement("allow_rule")) {
       if (domainsCover(rule->FirstChildElement("domains"), domain_id)) return;
     }
     fail("permissions", path, "grant for '" + subject + "' allows nothing in domain " + std::to_string(domain_id) +
-                                  " (remake the PKI with this domain in transport.security.domains)");
+                                  " (remake the PKI for it: transport.domain_id, or a transport.security.domains range with "
+                                  "purpose: development)");
   }
   fail("permissions", path, "is for another subject: it grants " + (subjects.empty() ? std::string("no subject") : subjects) +
                                 ", not '" + subject + "' of certificate '" + cert_path + "'");
