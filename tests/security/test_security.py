@@ -215,27 +215,29 @@ class CredentialErrors(unittest.TestCase):
     # --- a governance weaker than the deployment's protection (issue 21, item 1) ---------------
     # Each is signed validly by the permissions CA: the signature check alone accepted them.
 
-    def test_governance_allowing_unauthenticated_participants(self):
-        path = self.resign_governance(lambda t: t.replace(
-            "<allow_unauthenticated_participants>false", "<allow_unauthenticated_participants>true"))
+    def assertGovernanceRefused(self, edit, *expected):
+        """The governance changed by `edit` (text -> text) and re-signed validly: the slave stops,
+        naming the file and each of `expected`."""
+        path = self.resign_governance(edit)
         out = self.start_slave()
         self.assertIn(path, out)
-        self.assertIn("allow_unauthenticated_participants is true, expected false", out)
+        for text in expected:
+            self.assertIn(text, out)
+
+    def test_governance_allowing_unauthenticated_participants(self):
+        self.assertGovernanceRefused(lambda t: t.replace(
+            "<allow_unauthenticated_participants>false", "<allow_unauthenticated_participants>true"),
+            "allow_unauthenticated_participants is true, expected false")
 
     def test_governance_without_join_access_control(self):
-        path = self.resign_governance(lambda t: t.replace(
-            "<enable_join_access_control>true", "<enable_join_access_control>false"))
-        out = self.start_slave()
-        self.assertIn(path, out)
-        self.assertIn("enable_join_access_control is false, expected true", out)
+        self.assertGovernanceRefused(lambda t: t.replace(
+            "<enable_join_access_control>true", "<enable_join_access_control>false"),
+            "enable_join_access_control is false, expected true")
 
     def test_governance_protecting_data_less_than_encrypt(self):
-        path = self.resign_governance(lambda t: t.replace(
-            "<data_protection_kind>ENCRYPT", "<data_protection_kind>NONE"))
-        out = self.start_slave()
-        self.assertIn(path, out)
-        self.assertIn("data_protection_kind is NONE, expected ENCRYPT or stronger", out)
-        self.assertIn("transport.security.protection: encrypt", out)
+        self.assertGovernanceRefused(lambda t: t.replace(
+            "<data_protection_kind>ENCRYPT", "<data_protection_kind>NONE"),
+            "data_protection_kind is NONE, expected ENCRYPT or stronger", "transport.security.protection: encrypt")
 
     def test_governance_open_in_every_way(self):
         # The issue's case: unauthenticated participants, no join control, every protection NONE.
@@ -247,17 +249,12 @@ class CredentialErrors(unittest.TestCase):
                 t = t.replace(f"<{tag}>true", f"<{tag}>false")
             return t.replace("<allow_unauthenticated_participants>false", "<allow_unauthenticated_participants>true")\
                 .replace("<enable_join_access_control>true", "<enable_join_access_control>false")
-        path = self.resign_governance(open_up)
-        out = self.start_slave()
-        self.assertIn(path, out)
-        self.assertIn("expected false", out)
+        self.assertGovernanceRefused(open_up, "expected false")
 
     def test_governance_without_read_access_control(self):
-        path = self.resign_governance(lambda t: t.replace(
-            "<enable_read_access_control>true", "<enable_read_access_control>false"))
-        out = self.start_slave()
-        self.assertIn(path, out)
-        self.assertIn("enable_read_access_control is false, expected true", out)
+        self.assertGovernanceRefused(lambda t: t.replace(
+            "<enable_read_access_control>true", "<enable_read_access_control>false"),
+            "enable_read_access_control is false, expected true")
 
     # --- one CA for both roles, CA keys on the station ----------------------------------------
 
