@@ -35,9 +35,21 @@ if [[ "$(id -u)" -ne 0 ]]; then
   exit 77
 fi
 if command -v setpriv >/dev/null && id nobody >/dev/null 2>&1; then
-  expect 77 "not root skips" setpriv --reuid=nobody --regid=nogroup --clear-groups "$run" --scenario "$scenario" \
-    --out "/tmp/run_sh_cli_nobody_$$" --bin-dir "$bin_dir"
-  rm -rf "/tmp/run_sh_cli_nobody_$$"
+  # nobody may not be able to enter this clone (a clone under a 0700 folder, e.g. a home folder):
+  # it runs a copy of what run.sh needs to reach its root check, in a folder it can read, with
+  # stand-ins for the station executables (the run skips before starting any).
+  copy="$(mktemp -d /tmp/run_sh_cli_nobody_src_XXXXXX)"
+  mkdir -p "$copy/deploy" "$copy/tools/teleop_launch" "$copy/config/scenarios" "$copy/bin"
+  cp -r "$source_dir/deploy/netns" "$copy/deploy/"
+  cp "$source_dir"/deploy/*.py "$copy/deploy/"
+  cp "$source_dir"/tools/teleop_launch/*.py "$copy/tools/teleop_launch/"
+  cp "$scenario" "$copy/config/scenarios/"
+  for exe in teleop-launch teleop-master teleop-mapper teleop-slave; do printf '#!/bin/sh\nexit 1\n' >"$copy/bin/$exe"; done
+  chmod -R a+rX "$copy"
+  chmod a+x "$copy"/bin/*
+  expect 77 "not root skips" setpriv --reuid=nobody --regid=nogroup --clear-groups "$copy/deploy/netns/run.sh" \
+    --scenario "$copy/config/scenarios/$(basename "$scenario")" --out "/tmp/run_sh_cli_nobody_$$" --bin-dir "$copy/bin"
+  rm -rf "$copy" "/tmp/run_sh_cli_nobody_$$"
 fi
 
 # Interrupt mid-run.
