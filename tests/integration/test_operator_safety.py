@@ -94,7 +94,8 @@ class EstopConfirmed(OperatorCase):
     EVENTS = ("2=run:" + TELEOPCTL + " estop --json",
               "4=run:" + TELEOPCTL + " reset --json",
               "6=kill:slave",
-              "6.5=run:" + TELEOPCTL + " estop --timeout 2 --json")
+              # 4 s: a fresh secured console is confirmed after about 1.2 s, now and then after 2 s.
+              "6.5=run:" + TELEOPCTL + " estop --timeout 4 --json")
     STOPPED = ("slave",)
 
     def outcome(self, text):
