@@ -26,10 +26,11 @@ foreach(placement master slave)
                  --delay-ms 50 --jitter-ms 10 --loss-pct 5
                  -- --delay-ms 50 --jitter-ms 10 --max-slave-error-m 0.005)
 endforeach()
-# Mapper killed 1.5 s after the engage and started again at 2.5 s (a restarted mapper needs up to
-# ~3 s over UDP discovery to be back in teleoperation; the scenario runs 6.5 s).
+# Mapper killed 1.0 s after the engage and started again at 1.5 s: the restarted mapper has 5 s of
+# the 6.5 s scenario to be back in teleoperation (usually under 1 s; DDS Security's matching now
+# and then takes 2-4 s, docs/restart_recovery.md, which left 4 s too short in one of five runs here).
 add_netns_test(netns_mapper_restart --scenario ${netns_scenario} --placement master
-               --kill-mapper-at 1.5 --restart-mapper-at 2.5 -- --restart)
+               --kill-mapper-at 1.0 --restart-mapper-at 1.5 -- --restart)
 
 # DDS Security across hosts: an uncredentialed participant on the console host writes every topic
 # and reads every topic during a secured run; it matches nothing, reads nothing, and the run
