@@ -95,10 +95,9 @@ class CredentialErrors(unittest.TestCase):
             text = change(f.read())
         with open(xml, "w", encoding="utf-8") as f:
             f.write(text)
-        cert, key = self.ca_key("permissions_ca")
-        openssl("smime", "-sign", "-text", "-in", xml, "-out", os.path.join(self.pki, "governance.p7s"),
-                "-signer", cert, "-inkey", key)
-        return os.path.join(self.pki, "governance.p7s")
+        out = os.path.join(self.pki, "governance.p7s")
+        self.sign(xml, out, "permissions_ca")
+        return out
 
     def make_crl(self, ca_name, *extra):
         """A CRL of the CA folder's `ca_name` CA (revoking nothing new), written over the PKI's."""
@@ -121,15 +120,7 @@ class CredentialErrors(unittest.TestCase):
 
     def test_valid_pki_is_accepted_by_the_checks(self):
         # Control: the unbroken copy passes (the station is stopped after it started).
-        p = subprocess.Popen([os.path.join(BIN, "teleop-slave"), "--config", SECURED, "--pki-dir", self.pki,
-                              "--domain-id", str(DOMAIN)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        time.sleep(2.0)
-        running = p.poll() is None
-        if running:
-            p.send_signal(signal.SIGINT)
-        out, _ = p.communicate(timeout=20)
-        self.assertTrue(running, "teleop-slave with a valid PKI exited at start-up:\n" + out)
-        self.assertNotIn("start-up failed", out)
+        self.assertStarts()
 
     def test_tampered_permissions(self):
         path = os.path.join(self.slave, "permissions.p7s")

@@ -83,7 +83,7 @@ HostileParticipant::HostileParticipant(const transport::TransportConfig& config,
   if (config_.security.enabled) transport::addSecurityProperties(qos, config_.security);
   // On an open deployment a process of this host joins the way its stations do: over the loopback
   // interface they are confined to (from beyond the host nothing reaches them: netns_open_scope).
-  if (!config_.security.enabled && !config_.open_network) transport::confineToLoopback(qos, config_.participant_profile);
+  transport::applyOpenScope(qos, config_);
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos);
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a participant from profile '" + config_.participant_profile +

@@ -44,4 +44,8 @@ void confineToLoopback(eprosima::fastdds::dds::DomainParticipantQos& qos, const 
   transport.user_transports = std::move(confined);
 }
 
+void applyOpenScope(eprosima::fastdds::dds::DomainParticipantQos& qos, const TransportConfig& config) {
+  if (!config.security.enabled && !config.open_network) confineToLoopback(qos, config.participant_profile);
+}
+
 }  // namespace teleop::transport

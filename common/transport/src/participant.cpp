@@ -216,7 +216,7 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
   if (!config_.security.enabled) {
     // Security off: nobody is authenticated, so by default nothing beyond this host may reach the
     // participant (docs/security.md, "Open deployments"); the deployment widens it explicitly.
-    if (!config_.open_network) confineToLoopback(qos, config_.participant_profile);
+    applyOpenScope(qos, config_);
     std::fprintf(stderr,
                  "[transport] warning: DDS Security is OFF (security: open): any process %s can read every "
                  "stream and command the arms; use a secured deployment outside a developer's own machine\n",

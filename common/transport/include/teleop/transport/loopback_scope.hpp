@@ -3,6 +3,8 @@
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include "teleop/transport/transport_config.hpp"
+
 namespace teleop::transport {
 
 /// Confines a participant to this host, the scope of an open deployment unless it says
@@ -14,5 +16,10 @@ namespace teleop::transport {
 /// Throws TransportError naming `profile` for a transport that cannot be confined (TCP, or one
 /// this layer does not know).
 void confineToLoopback(eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string& profile);
+
+/// The scope rule of an open deployment, for every participant built from `config` (stations,
+/// tools, test attackers): without DDS Security and without `open_scope: network`, confined to
+/// this host (confineToLoopback); otherwise the profile's transports as they are.
+void applyOpenScope(eprosima::fastdds::dds::DomainParticipantQos& qos, const TransportConfig& config);
 
 }  // namespace teleop::transport
