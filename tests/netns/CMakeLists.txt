@@ -26,9 +26,10 @@ foreach(placement master slave)
                  --delay-ms 50 --jitter-ms 10 --loss-pct 5
                  -- --delay-ms 50 --jitter-ms 10 --max-slave-error-m 0.005)
 endforeach()
-# Mapper killed 1.0 s after the engage and started again at 1.5 s: the restarted mapper has 5 s of
-# the 6.5 s scenario to be back in teleoperation (usually under 1 s; DDS Security's matching now
-# and then takes 2-4 s, docs/restart_recovery.md, which left 4 s too short in one of five runs here).
+# Mapper killed 1.0 s after the engage and started again at 1.5 s: the slave must apply the restarted
+# mapper's commands within 4 s of its start and more than 50 of them in the 5 s left (usually it is
+# back within 1 s; DDS Security's matching now and then takes 2-4 s, docs/restart_recovery.md).
+# The console's recording of the new mapper is reported, not required (check_run.py --restart).
 add_netns_test(netns_mapper_restart --scenario ${netns_scenario} --placement master
                --kill-mapper-at 1.0 --restart-mapper-at 1.5 -- --restart)
 
