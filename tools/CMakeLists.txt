@@ -31,4 +31,4 @@ add_subdirectory(teleop_view)
 
 # teleop-params: docs/parameters.md from the one declaration of every config key.
 add_executable(teleop-params teleop_params/main.cpp)
-target_link_libraries(teleop-params PRIVATE teleop::config CLI11::CLI11)
+target_link_libraries(teleop-params PRIVATE teleop::config CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -42,6 +42,11 @@ check "watch: bad line, then end of input" 1 "unknown command 'jump'" \
   bash -c "printf 'jump\n' | '$exe' --config '$open' --domain-id $domain watch --period 0 --timeout 0.3"
 check "watch: estop nobody confirms" 1 "NOT confirmed by master, mapper, slave" \
   bash -c "printf 'estop\n' | '$exe' --config '$open' --domain-id $domain watch --period 0 --timeout 0.3"
+check "watch: silent stations are named" 0 "teleopctl: no status from slave for" \
+  bash -c "(sleep 1.5; echo quit) | '$exe' --config '$open' --domain-id $domain watch --period 0 --silence-s 0.5"
+out=$(bash -c "(sleep 1.5; echo quit) | '$exe' --config '$open' --domain-id $domain watch --json --silence-s 0.5" 2>/dev/null)
+[[ "$out" == *'"event":"silent"'*'"station":"mapper"'* ]] && echo "ok: watch --json silence" ||
+  { echo "FAIL: watch --json silence: $out"; fail=1; }
 
 # Outside the repository: a copy of teleopctl in bin/ of an empty tree has no deployment beside it.
 rm -rf "$work" && mkdir -p "$work/tree/bin"

@@ -288,8 +288,16 @@ class CutRecording(Folder):
 class StreamGap(Folder):
     """A master stall inside an engaged segment: the mapper re-anchors from its last target."""
 
+    def test_without_the_timeout_in_run_json_the_declared_default_applies(self):
+        # 150 ms of stall: shorter than the declared default master_timeout_s (0.25 s,
+        # config/parameters.json), so the mapper did not re-anchor and nothing is split.
+        syn.write(self.dir, model=syn.Model(stall=(150, 165)))
+        s = analyse(load_recording(self.dir)).summary
+        self.assertEqual(s["mapping_path"]["stream_gap_splits"], 0)
+
     def test_mapping_check_restarts_at_the_reanchor(self):
-        m = syn.write(self.dir, model=syn.Model(stall=(150, 165)))
+        # The run's mapper timed out after 0.1 s (run.json says so): the 150 ms stall re-anchored.
+        m = syn.write(self.dir, model=syn.Model(stall=(150, 165)), run_overrides={"master_timeout_s": 0.1})
         s = analyse(load_recording(self.dir)).summary
         mp = s["mapping_path"]
         self.assertEqual(mp["stream_gap_splits"], 1)

@@ -74,6 +74,27 @@ TEST(CommandTracker, ARefusalIsFinalAndNamesTheReason) {
   EXPECT_NE(text.find("REFUSED by mapper (written before the e-stop)"), std::string::npos) << text;
 }
 
+TEST(CommandTracker, MergeTakesWhatAnotherConsoleHeardForTheStationsStillWaiting) {
+  const auto t0 = Clock::now();
+  using std::chrono::milliseconds;
+  CommandTracker first(msg::OPERATOR_ESTOP, {"master", "mapper", "slave"}, t0);
+  first.addWrite(1, 100, t0);
+  first.onStatus(status("mapper", msg::STATION_ESTOPPED, 1, 100, msg::COMMAND_APPLIED), t0 + milliseconds(40));
+  // A second console joined 2 s later; the master is heard only through it.
+  CommandTracker second(msg::OPERATOR_ESTOP, {"master", "mapper", "slave"}, t0 + milliseconds(2000));
+  second.addWrite(1, 200, t0 + milliseconds(2000));
+  second.onStatus(status("master", msg::STATION_ESTOPPED, 1, 200, msg::COMMAND_APPLIED), t0 + milliseconds(2100));
+  second.onStatus(status("mapper", msg::STATION_ESTOPPED, 1, 200, msg::COMMAND_APPLIED), t0 + milliseconds(2050));
+  first.merge(second);
+  EXPECT_FALSE(first.done());  // the slave, through neither
+  EXPECT_EQ(first.stations()[0].state, CommandTracker::StationState::kConfirmed);
+  EXPECT_EQ(first.stations()[0].elapsed, milliseconds(2100));  // from the first console's start
+  EXPECT_EQ(first.stations()[1].elapsed, milliseconds(40));    // its own, earlier confirmation kept
+  EXPECT_EQ(first.stations()[2].state, CommandTracker::StationState::kWaiting);
+  CommandTracker other_kind(msg::OPERATOR_RESET, {"master"}, t0);
+  EXPECT_THROW(first.merge(other_kind), std::invalid_argument);
+}
+
 TEST(CommandTracker, NeedsAStation) {
   EXPECT_THROW(CommandTracker(msg::OPERATOR_ESTOP, {}), std::invalid_argument);
 }

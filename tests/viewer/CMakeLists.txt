@@ -4,7 +4,7 @@
 # The hostile-client tests (test_web_access.py: issue 21 item 6; test_web_robustness.py: item 7)
 # start the real teleop-view on a replay (no DDS, no browser) and talk to it over raw sockets:
 # one ctest per property, each running unittest classes of one file (viewer_web_test below).
-set(viewer_tests viewer_fk viewer_replay viewer_live viewer_host_origin viewer_message_limits viewer_no_absolute_paths
+set(viewer_tests viewer_fk viewer_replay viewer_live viewer_silence viewer_host_origin viewer_message_limits viewer_no_absolute_paths
                  viewer_token viewer_accept_errors viewer_connection_cap viewer_file_names viewer_slow_clients)
 if(NOT TELEOP_VIEW_ENABLED)
   foreach(name ${viewer_tests})
@@ -33,6 +33,14 @@ add_test(NAME viewer_live COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/t
 set_tests_properties(viewer_live PROPERTIES
   LABELS viewer RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77
   ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=12;TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local;TELEOP_NODE=${TELEOP_NODE}")
+
+# Silence and rejoin: a viewer started before the stations on the secured local deployment says
+# which stations it has not heard (page and log), re-creates its participant, then draws the run,
+# and says so again once the stations stop. Domain 13 (+ TELEOP_TEST_DOMAIN_OFFSET).
+add_test(NAME viewer_silence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_silence.py -v)
+set_tests_properties(viewer_silence PROPERTIES
+  LABELS viewer RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77
+  ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=13;TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local;TELEOP_NODE=${TELEOP_NODE}")
 
 function(viewer_web_test name script)
   add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script} -v ${ARGN})

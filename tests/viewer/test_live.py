@@ -29,10 +29,15 @@ SCENARIO = os.path.join(os.path.dirname(os.path.dirname(HERE)), "config", "scena
 
 
 def start_viewer(deployment, domain_id, log_path):
+    return start_viewer_args(deployment, domain_id, log_path, ["--scenario", SCENARIO, "--rate-hz", "10"])
+
+
+def start_viewer_args(deployment, domain_id, log_path, args):
+    """teleop-view on --port 0 with args; returns (process, page URL) once it serves."""
     exe = os.path.join(lh.env_path("TELEOP_BIN_DIR"), "teleop-view")
     log = open(log_path, "w")
-    proc = subprocess.Popen([exe, "--config", deployment, "--domain-id", str(domain_id), "--scenario", SCENARIO,
-                             "--port", "0", "--rate-hz", "10"], stdout=subprocess.PIPE, stderr=log, text=True)
+    proc = subprocess.Popen([exe, "--config", deployment, "--domain-id", str(domain_id), "--port", "0", *args],
+                            stdout=subprocess.PIPE, stderr=log, text=True)
     deadline = time.monotonic() + 30
     line = ""
     while time.monotonic() < deadline:

@@ -51,16 +51,22 @@ LiveObserver::LiveObserver(transport::Participant& participant)
                    &command_gaps_),
       status_sub_(participant, latestOnly(transport::topics::kStatus, 32)) {}
 
-void LiveObserver::snapshot(ViewFrame& frame) {
-  if (master_sub_.take(joint_msg_)) master_ = jointSample(joint_msg_, false);
+LiveObserver::Arrivals LiveObserver::snapshot(ViewFrame& frame) {
+  Arrivals arrivals;
+  if (master_sub_.take(joint_msg_)) {
+    frame.master = jointSample(joint_msg_, false);
+    arrivals.master = true;
+  }
   if (slave_sub_.take(joint_msg_)) {
-    slave_ = jointSample(joint_msg_, true);
-    if (joint_msg_.source_time_ns() != 0) e2e_ns_ = joint_msg_.publish_time_ns() - joint_msg_.source_time_ns();
+    frame.slave = jointSample(joint_msg_, true);
+    if (joint_msg_.source_time_ns() != 0) frame.e2e_ns = joint_msg_.publish_time_ns() - joint_msg_.source_time_ns();
+    arrivals.slave = true;
   }
   if (command_sub_.take(command_msg_)) {
     const auto& p = command_msg_.base_T_target().position();
-    command_ = CommandSample{command_msg_.publish_time_ns(), command_msg_.sequence_number(), {p.x(), p.y(), p.z()},
-                             command_msg_.engaged()};
+    frame.command = CommandSample{command_msg_.publish_time_ns(), command_msg_.sequence_number(),
+                                  {p.x(), p.y(), p.z()}, command_msg_.engaged()};
+    arrivals.command = true;
   }
   while (status_sub_.take(status_msg_)) {
     StationSample s;
@@ -81,17 +87,20 @@ void LiveObserver::snapshot(ViewFrame& frame) {
     s.hold_reason = m.hold_reason().to_string();
     s.message = m.message().to_string();
     s.secured = m.secured();
-    const std::string name = m.station_name().to_string();
+    std::string name = m.station_name().to_string();
     // A foreign writer inventing names must not grow the panel without bound.
-    if (stations_.count(name) || stations_.size() < kMaxStations) stations_[name] = s;
+    if (frame.stations.count(name) || frame.stations.size() < kMaxStations) {
+      frame.stations[name] = s;
+      arrivals.statuses.push_back(std::move(name));
+    }
   }
   frame.mode = "live";
-  frame.master = master_;
-  frame.slave = slave_;
-  frame.command = command_;
-  frame.e2e_ns = e2e_ns_;
-  frame.stations = stations_;
-  frame.lost = {master_gaps_.lost.load(), slave_gaps_.lost.load(), command_gaps_.lost.load()};
+  const LostCounts now{master_gaps_.lost.load(), slave_gaps_.lost.load(), command_gaps_.lost.load()};
+  frame.lost.master += now.master - reported_.master;
+  frame.lost.slave += now.slave - reported_.slave;
+  frame.lost.command += now.command - reported_.command;
+  reported_ = now;
+  return arrivals;
 }
 
 }  // namespace teleop::view

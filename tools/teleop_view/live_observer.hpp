@@ -1,7 +1,8 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
-#include <map>
+#include <string>
+#include <vector>
 
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
@@ -32,8 +33,15 @@ class LiveObserver {
   /// Creates the readers on `participant` (the observer identity). Throws TransportError.
   explicit LiveObserver(transport::Participant& participant);
 
-  /// Takes what arrived since the last call and fills the frame's samples, stations, lost counts.
-  void snapshot(ViewFrame& frame);
+  /// What a snapshot() took: which streams had a new sample (the viewer's SilenceWatch).
+  struct Arrivals {
+    bool master = false, slave = false, command = false;
+    std::vector<std::string> statuses;  ///< station names whose Status arrived
+  };
+
+  /// Takes what arrived since the last call into `frame`: a stream with nothing new keeps the
+  /// frame's value (so a frame outlives a rejoin, a new observer), lost counts are added to.
+  Arrivals snapshot(ViewFrame& frame);
 
  private:
   static void onJoint(void* counter, const msg::JointState& sample, const transport::SampleOrigin& origin);
@@ -47,10 +55,7 @@ class LiveObserver {
   msg::JointState joint_msg_;
   msg::CartesianCommand command_msg_;
   msg::StationStatus status_msg_;
-  std::optional<JointSample> master_, slave_;
-  std::optional<CommandSample> command_;
-  std::optional<std::int64_t> e2e_ns_;
-  std::map<std::string, StationSample> stations_;
+  LostCounts reported_;  ///< lost counts already added to a frame
 };
 
 }  // namespace teleop::view

@@ -3,10 +3,14 @@
 // on 127.0.0.1; the page (tools/teleop_view/web) draws the arms from the robot files' D-H rows.
 // The server serves only this server's own page (Host, Origin, a token beyond 127.0.0.1) and
 // bounds what a client can cost (docs/viewer.md, "What is refused").
-// Exit codes: 0 stopped by a signal, 1 set-up failed, 2 wrong arguments.
+// Live, it says when an expected stream is silent (page and log) and re-creates its participant
+// when one stays silent (docs/viewer.md, "Silence and rejoin").
+// Exit codes: 0 stopped by a signal, 1 set-up failed, 2 wrong arguments, 3 (live) stopped without
+// ever hearing one of the deployment's stations.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +29,8 @@
 #include "teleop/config/robot_config.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/station/command_line.hpp"
+#include "teleop/station/deployment_stations.hpp"
+#include "teleop/station/silence_watch.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
@@ -50,8 +56,62 @@ struct Options {
   bool require_token = false;
   int max_connections = 32;
   double client_timeout_s = 10.0;
+  double silence_s = 2.0;
+  double rejoin_after_s = 5.0;
   teleop::station::TransportOverrides overrides;
 };
+
+using teleop::station::SilenceWatch;
+
+/// The streams the live viewer expects: every station's Status, the master's and the slave's
+/// JointState. A stream is silent after `silence_s` or three of its periods, whichever is longer.
+std::vector<SilenceWatch::Stream> expectedStreams(const teleop::config::DeploymentConfig& d, double silence_s) {
+  const auto bound = [silence_s](double rate_hz) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double>(std::max(silence_s, 3.0 / rate_hz)));
+  };
+  const std::vector<std::string> names = teleop::station::deploymentStations(d);  // master, mapper, slave
+  return {{names[0], "joint state", bound(d.master.rate_hz)},
+          {names[0], "status", bound(d.master.status_rate_hz)},
+          {names[1], "status", bound(d.mapper.status_rate_hz)},
+          {names[2], "joint state", bound(d.slave.rate_hz)},
+          {names[2], "status", bound(d.slave.status_rate_hz)}};
+}
+
+/// The live viewer's DDS side: a participant with the viewer identity and its observer, made
+/// again (a new participant, so new DDS Security handshakes) when a stream stays silent.
+struct LiveSide {
+  std::unique_ptr<teleop::transport::Participant> participant;
+  std::unique_ptr<teleop::view::LiveObserver> observer;
+
+  void join(const teleop::transport::TransportConfig& config) {
+    observer.reset();
+    participant.reset();
+    participant = std::make_unique<teleop::transport::Participant>(config);
+    observer = std::make_unique<teleop::view::LiveObserver>(*participant);
+  }
+};
+
+void noteArrivals(const teleop::view::LiveObserver::Arrivals& arrivals, SilenceWatch& watch,
+                  const std::vector<SilenceWatch::Stream>& expected, std::int64_t now_ns) {
+  if (arrivals.master) watch.heard(watch.find(expected[0].station, "joint state"), now_ns);
+  if (arrivals.slave) watch.heard(watch.find(expected[3].station, "joint state"), now_ns);
+  for (const std::string& name : arrivals.statuses) watch.heard(watch.find(name, "status"), now_ns);
+}
+
+void logSilenceEvents(const std::vector<SilenceWatch::Event>& events) {
+  for (const SilenceWatch::Event& e : events) {
+    if (e.kind == SilenceWatch::Event::Kind::kWentSilent) {
+      std::fprintf(stderr, "teleop-view: no %s from %s for %.1f s\n", e.what.c_str(), e.station.c_str(), e.silent_s);
+    } else if (e.first) {
+      std::fprintf(stderr, "teleop-view: %s %s heard, %.1f s after the viewer started\n", e.station.c_str(),
+                   e.what.c_str(), e.silent_s);
+    } else {
+      std::fprintf(stderr, "teleop-view: %s %s heard again after %.1f s of silence\n", e.station.c_str(),
+                   e.what.c_str(), e.silent_s);
+    }
+  }
+}
 
 std::string defaultWebDir() {
   std::error_code error;
@@ -139,12 +199,17 @@ int run(const Options& options) {
   for (const std::string& problem : problems) std::fprintf(stderr, "teleop-view: %s\n", problem.c_str());
 
   // Live: the viewer identity (docs/security.md): reads what the page draws, writes nothing.
-  std::unique_ptr<teleop::transport::Participant> participant;
-  std::unique_ptr<teleop::view::LiveObserver> observer;
+  LiveSide live;
+  std::optional<teleop::transport::TransportConfig> live_config;
+  const std::vector<SilenceWatch::Stream> expected = expectedStreams(deployment, options.silence_s);
+  std::optional<SilenceWatch> watch;
   if (!replay) {
-    participant = std::make_unique<teleop::transport::Participant>(
-        teleop::station::readTransportConfig(deployment, options.overrides, "viewer"));
-    observer = std::make_unique<teleop::view::LiveObserver>(*participant);
+    live_config = teleop::station::readTransportConfig(deployment, options.overrides, "viewer");
+    live.join(*live_config);
+    const auto rejoin_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double>(options.rejoin_after_s > 0 ? options.rejoin_after_s : 1e9));
+    watch.emplace(expected, teleop::transport::monotonicNs(),
+                  SilenceWatch::RejoinPolicy{rejoin_wait, std::max(rejoin_wait, rejoin_wait * 8)});
   }
 
   const json session = {{"mode", replay ? "replay" : "live"},
@@ -194,7 +259,23 @@ int run(const Options& options) {
       frame.playing = reading.playing;
       frame.speed = reading.speed;
     } else {
-      observer->snapshot(frame);
+      const std::int64_t now_ns = teleop::transport::monotonicNs();
+      noteArrivals(live.observer->snapshot(frame), *watch, expected, now_ns);
+      logSilenceEvents(watch->update(now_ns));
+      frame.silent = teleop::view::silentStations(watch->silent(now_ns), expected);
+      if (options.rejoin_after_s > 0 && watch->rejoinDue(now_ns)) {
+        std::string silent;
+        for (const auto& s : frame.silent) silent += (silent.empty() ? "" : "; ") + s.text;
+        std::fprintf(stderr, "teleop-view: rejoining the DDS domain with a new participant (rejoin %d): %s\n",
+                     watch->rejoins() + 1, silent.c_str());
+        try {
+          live.join(*live_config);
+        } catch (const std::exception& e) {  // the next rejoin tries again
+          std::fprintf(stderr, "teleop-view: rejoin failed: %s\n", e.what());
+        }
+        watch->rejoined(teleop::transport::monotonicNs());
+      }
+      frame.rejoins = watch->rejoins();
       frame.t_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     }
     frame.frame_mono_ns = teleop::transport::monotonicNs();
@@ -203,6 +284,15 @@ int run(const Options& options) {
   server.stop();
   std::printf("teleop-view: stopped (%llu frames dropped for slow clients; refused or failed: %s)\n",
               static_cast<unsigned long long>(server.droppedFrames()), server.incidents().summary().c_str());
+  if (watch) {
+    // Exit 3: a station the deployment names was never heard from (a script sees it).
+    std::string never;
+    for (const auto& s : teleop::view::silentStations(watch->silent(teleop::transport::monotonicNs()), expected))
+      if (!s.ever_heard) never += (never.empty() ? "" : ", ") + s.station;
+    std::printf("teleop-view: %d rejoin(s)%s\n", watch->rejoins(),
+                never.empty() ? "" : ("; never heard: " + never).c_str());
+    if (!never.empty()) return 3;
+  }
   return 0;
 }
 
@@ -260,6 +350,16 @@ int main(int argc, char** argv) {
   app.add_option("--web-dir", options.web_dir,
                  "folder of the page (default: BUILD/share/teleop-view); only the regular files it holds at "
                  "start-up are served");
+  app.add_option("--silence-s", options.silence_s,
+                 "live: a station's stream is reported silent (page, log) after this long without a sample, or "
+                 "three of its periods if longer [s]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--rejoin-after-s", options.rejoin_after_s,
+                 "live: re-create the DDS participant after a stream has been silent this long, waiting twice as "
+                 "long before each further rejoin (up to 8x) until all are heard; 0: never [s]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
   app.add_flag("--paused", options.paused, "replay: start paused at t = 0");
   app.add_flag("--print-robots", options.print_robots, "print what GET /robots serves and exit");
   teleop::station::addTransportOptions(app, options.overrides);

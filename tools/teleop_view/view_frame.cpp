@@ -1,5 +1,8 @@
 #include "view_frame.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace teleop::view {
 namespace {
 
@@ -8,6 +11,37 @@ nlohmann::json jointJson(const JointSample& s) {
 }
 
 }  // namespace
+
+std::vector<SilentStation> silentStations(const std::vector<station::SilenceWatch::Silent>& silent,
+                                          const std::vector<station::SilenceWatch::Stream>& expected) {
+  std::vector<SilentStation> out;
+  for (const station::SilenceWatch::Stream& stream : expected) {
+    if (std::any_of(out.begin(), out.end(), [&](const SilentStation& s) { return s.station == stream.station; }))
+      continue;
+    SilentStation entry{stream.station, {}, false, 0.0, false, {}};
+    std::size_t expected_count = 0;
+    for (const auto& e : expected) expected_count += e.station == stream.station ? 1 : 0;
+    for (const auto& s : silent) {
+      if (s.station != stream.station) continue;
+      entry.for_s = entry.streams.empty() ? s.for_s : std::min(entry.for_s, s.for_s);
+      entry.ever_heard = entry.ever_heard || s.ever_heard;
+      entry.streams.push_back(s.what);
+    }
+    if (entry.streams.empty()) continue;
+    entry.all = entry.streams.size() == expected_count;
+    std::string what = "data";
+    if (!entry.all) {
+      what.clear();
+      for (const auto& w : entry.streams) what += (what.empty() ? "" : " or ") + w;
+    }
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.1f", entry.for_s);
+    entry.text = "no " + what + " from " + entry.station + " for " + seconds + " s" +
+                 (entry.ever_heard ? "" : " (not heard since the viewer started)");
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
 
 nlohmann::json toJson(const ViewFrame& f) {
   nlohmann::json j = {{"type", "frame"},        {"mode", f.mode},       {"t", f.t_s},
@@ -49,6 +83,17 @@ nlohmann::json toJson(const ViewFrame& f) {
                       {"secured", s.secured ? nlohmann::json(*s.secured) : nlohmann::json()}};
   }
   j["stations"] = stations;
+  nlohmann::json silent = nlohmann::json::array();
+  for (const SilentStation& s : f.silent) {
+    silent.push_back({{"station", s.station},
+                      {"streams", s.streams},
+                      {"all", s.all},
+                      {"for_s", s.for_s},
+                      {"ever_heard", s.ever_heard},
+                      {"text", s.text}});
+  }
+  j["silent"] = silent;
+  j["rejoins"] = f.rejoins;
   return j;
 }
 

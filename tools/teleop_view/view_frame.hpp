@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "teleop/station/silence_watch.hpp"
+
 namespace teleop::view {
 
 /// A joint state as the page draws it: q [rad] of one arm and the sample's identity.
@@ -50,6 +52,20 @@ struct LostCounts {
   std::uint64_t master = 0, slave = 0, command = 0;
 };
 
+/// A station the live viewer expects but has not heard for longer than a stream's bound.
+struct SilentStation {
+  std::string station;
+  std::vector<std::string> streams;  ///< its silent streams ("joint state", "status")
+  bool all = false;                  ///< every stream the viewer expects of it is silent
+  double for_s = 0;                  ///< the shortest silence among those streams [s]
+  bool ever_heard = false;           ///< one of them was heard since the viewer started
+  std::string text;                  ///< what the page and the log say: "no data from slave for 3.2 s"
+};
+
+/// Groups a SilenceWatch's silent streams by station, in the order of `expected`.
+std::vector<SilentStation> silentStations(const std::vector<station::SilenceWatch::Silent>& silent,
+                                          const std::vector<station::SilenceWatch::Stream>& expected);
+
 /// What the page shows at one display frame, live or replayed.
 struct ViewFrame {
   std::string mode;     ///< "live" | "replay"
@@ -63,6 +79,8 @@ struct ViewFrame {
   std::optional<std::int64_t> e2e_ns;  ///< last end-to-end latency (master sample -> slave applied)
   LostCounts lost;
   std::map<std::string, StationSample> stations;
+  std::vector<SilentStation> silent;  ///< live only
+  int rejoins = 0;                    ///< live only: participants re-created after a silence
   std::int64_t frame_mono_ns = 0;  ///< when this frame was built (CLOCK_MONOTONIC of the viewer)
 };
 

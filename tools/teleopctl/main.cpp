@@ -2,11 +2,13 @@
 // and watch (a console that stays up). A command succeeds only when every station it is for has
 // confirmed it in its Status.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -19,8 +21,10 @@
 #include "teleop/station/command_tracker.hpp"
 #include "teleop/station/deployment_stations.hpp"
 #include "teleop/station/operator_console.hpp"
+#include "teleop/station/silence_watch.hpp"
 #include "teleop/station/station_name.hpp"
 #include "teleop/station/transport_config_reader.hpp"
+#include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/sample_origin.hpp"
 #include "teleop/transport/transport_error.hpp"
 
@@ -28,6 +32,7 @@ namespace {
 
 using teleop::station::CommandTracker;
 using teleop::station::OperatorConsole;
+using teleop::station::SilenceWatch;
 using Clock = std::chrono::steady_clock;
 
 nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
@@ -124,6 +129,57 @@ std::vector<std::string> confirmers(teleop::msg::OperatorCommandKind kind, const
   return stations;
 }
 
+/// A one-shot command from a fresh console, confirmed by `confirmers`. A fresh participant's DDS
+/// Security handshake or matching with one station now and then stalls for seconds
+/// (docs/restart_recovery.md): while a station that must confirm has sent no Status at all
+/// `rejoin_after_s` after the last console joined, one more console (a new participant) joins
+/// beside the others, up to three, and writes the command too. A station's confirmation through
+/// any of them counts; the times count from the first write.
+CommandTracker confirmedCommand(OperatorConsole& first, const teleop::transport::TransportConfig& config,
+                                teleop::msg::OperatorCommandKind kind, const std::vector<std::string>& confirmers,
+                                std::chrono::milliseconds timeout, const std::string& target,
+                                double translation_scale, double rotation_scale, double rejoin_after_s) {
+  constexpr std::size_t kMaxConsoles = 3;
+  const auto deadline = Clock::now() + timeout;
+  const auto rejoin_after =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(rejoin_after_s));
+  std::vector<std::unique_ptr<teleop::transport::Participant>> participants;
+  std::vector<std::unique_ptr<OperatorConsole>> extra;
+  std::vector<std::pair<OperatorConsole*, std::size_t>> issued;
+  issued.emplace_back(&first, first.issue(kind, confirmers, target, translation_scale, rotation_scale));
+  auto last_join = Clock::now();
+  while (true) {
+    for (auto& [console, id] : issued) console->pollStatus();
+    CommandTracker merged = issued.front().first->tracker(issued.front().second);
+    for (std::size_t i = 1; i < issued.size(); ++i) merged.merge(issued[i].first->tracker(issued[i].second));
+    const auto now = Clock::now();
+    if (merged.done() || now >= deadline) return merged;
+    if (rejoin_after_s > 0 && issued.size() < kMaxConsoles && now - last_join >= rejoin_after) {
+      std::string unheard;
+      for (const CommandTracker::Station& s : merged.stations()) {
+        if (s.state != CommandTracker::StationState::kWaiting) continue;
+        const bool heard = std::any_of(issued.begin(), issued.end(),
+                                       [&](const auto& c) { return c.first->lastStatus().count(s.name) > 0; });
+        if (!heard) unheard += (unheard.empty() ? "" : ", ") + s.name;
+      }
+      if (!unheard.empty()) {
+        std::fprintf(stderr, "teleopctl: no status from %s after %.1f s: one more participant writes the command\n",
+                     unheard.c_str(), std::chrono::duration<double>(now - last_join).count());
+        try {
+          participants.push_back(std::make_unique<teleop::transport::Participant>(config));
+          extra.push_back(std::make_unique<OperatorConsole>(*participants.back()));
+          issued.emplace_back(extra.back().get(),
+                              extra.back()->issue(kind, confirmers, target, translation_scale, rotation_scale));
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "teleopctl: the extra participant failed: %s\n", e.what());
+        }
+        last_join = Clock::now();
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
 /// One console command typed into `teleopctl watch`.
 struct ConsoleLine {
   teleop::msg::OperatorCommandKind kind = teleop::msg::OPERATOR_ENGAGE;
@@ -216,8 +272,18 @@ class LineReader {
 /// teleopctl watch: one participant for the whole session (no security handshake per command),
 /// the status table every `period_s`, and commands from standard input, each confirmed.
 int watch(OperatorConsole& console, const std::vector<std::string>& stations, double period_s,
-          std::chrono::milliseconds timeout, bool as_json) {
+          std::chrono::milliseconds timeout, bool as_json, double silence_s) {
   LineReader input;
+  // Each station's Status is expected: a silent one is said once on stderr (a JSON line with
+  // --json) and once when heard again (docs/operator_console.md, "Silence").
+  std::vector<SilenceWatch::Stream> expected;
+  for (const std::string& name : stations)
+    expected.push_back({name, "status", std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                            std::chrono::duration<double>(silence_s))});
+  SilenceWatch silence(expected, teleop::transport::monotonicNs());
+  const auto on_status = [&](const teleop::msg::StationStatus& m) {
+    silence.heard(silence.find(m.station_name().to_string(), "status"), teleop::transport::monotonicNs());
+  };
   std::optional<std::size_t> pending;  // the command in flight, by its console id
   Clock::time_point pending_deadline{};
   std::deque<ConsoleLine> queued;
@@ -268,7 +334,21 @@ int watch(OperatorConsole& console, const std::vector<std::string>& stations, do
       pending_deadline = Clock::now() + timeout;
       queued.pop_front();
     }
-    console.pollStatus();
+    console.pollStatus(on_status);
+    for (const SilenceWatch::Event& e : silence.update(teleop::transport::monotonicNs())) {
+      const bool went = e.kind == SilenceWatch::Event::Kind::kWentSilent;
+      if (as_json) {
+        std::cout << nlohmann::json{{"event", went ? "silent" : "heard_again"}, {"station", e.station},
+                                    {"silent_s", e.silent_s}}.dump()
+                  << std::endl;
+      } else if (went) {
+        std::fprintf(stderr, "teleopctl: no status from %s for %.1f s\n", e.station.c_str(), e.silent_s);
+      } else if (e.first) {
+        std::fprintf(stderr, "teleopctl: %s heard, %.1f s after the start\n", e.station.c_str(), e.silent_s);
+      } else {
+        std::fprintf(stderr, "teleopctl: %s heard again after %.1f s of silence\n", e.station.c_str(), e.silent_s);
+      }
+    }
     if (pending && (console.tracker(*pending).done() || Clock::now() >= pending_deadline)) {
       all_confirmed = report(console.tracker(*pending), as_json) && all_confirmed;
       pending.reset();
@@ -299,6 +379,8 @@ int main(int argc, char** argv) {
   double timeout_s = 5.0;
   bool as_json = false;
   double watch_s = 0.0;
+  double silence_s = 2.0;
+  double rejoin_after_s = 1.5;
   double period_s = 1.0;
   double translation_scale = 1.0;
   double rotation_scale = 1.0;
@@ -328,6 +410,12 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(0, 64));
     sub->add_flag("--json", as_json, "print the outcome as one JSON line");
+    sub->add_option("--rejoin-after-s", rejoin_after_s,
+                    "while a station that must confirm has sent no Status this long after the last participant "
+                    "joined, one more participant (up to three) writes the command too: a stalled DDS Security "
+                    "handshake of one pair does not hold the command up to the timeout (0: never) [s]")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 600.0));
     return sub;
   };
   CLI::App* engage =
@@ -380,6 +468,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.05, 600.0));
   watch->add_flag("--json", as_json, "print each command's outcome (and status) as a JSON line, no tables");
+  watch->add_option("--silence-s", silence_s,
+                    "a station whose Status has not arrived for this long is said to be silent, once, and once "
+                    "when heard again (stderr; a JSON line with --json) [s]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
 
   if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
     return *exit_code;
@@ -396,12 +489,13 @@ int main(int argc, char** argv) {
       }
     }
     // The operator console's identity: may send operator commands and read Status, nothing else.
-    teleop::transport::Participant participant(
-        teleop::station::readTransportConfig(deployment, overrides, "console"));
+    const teleop::transport::TransportConfig console_config =
+        teleop::station::readTransportConfig(deployment, overrides, "console");
+    teleop::transport::Participant participant(console_config);
     OperatorConsole console(participant);
     const auto timeout = std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
 
-    if (watch->parsed()) return ::watch(console, stations, period_s, timeout, as_json);
+    if (watch->parsed()) return ::watch(console, stations, period_s, timeout, as_json, silence_s);
 
     if (status->parsed()) {
       const auto until =
@@ -445,8 +539,9 @@ int main(int argc, char** argv) {
                 << "'; command not sent\n";
       return 1;
     }
-    const CommandTracker tracker = console.command(kind, confirmers(kind, target, stations), timeout, target,
-                                                   translation_scale, rotation_scale);
+    const CommandTracker tracker =
+        confirmedCommand(console, console_config, kind, confirmers(kind, target, stations), timeout, target,
+                         translation_scale, rotation_scale, rejoin_after_s);
     if (tracker.writes() == 0) {
       std::cerr << "teleopctl: the command could not be written\n";
       return 1;

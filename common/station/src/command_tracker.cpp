@@ -77,6 +77,19 @@ void CommandTracker::onStatus(const msg::StationStatus& status, Clock::time_poin
   station->elapsed = now - started_;
 }
 
+void CommandTracker::merge(const CommandTracker& other) {
+  if (other.kind_ != kind_) throw std::invalid_argument("CommandTracker::merge: another kind of command");
+  for (Station& station : stations_) {
+    if (station.state != StationState::kWaiting) continue;
+    for (const Station& theirs : other.stations_) {
+      if (theirs.name != station.name || theirs.state == StationState::kWaiting) continue;
+      station.state = theirs.state;
+      station.note = theirs.note;
+      station.elapsed = theirs.elapsed + (other.started_ - started_);
+    }
+  }
+}
+
 bool CommandTracker::done() const {
   return std::none_of(stations_.begin(), stations_.end(),
                       [](const Station& s) { return s.state == StationState::kWaiting; });

@@ -5,6 +5,7 @@ import os
 
 import numpy as np
 
+from .parameters import default_number
 from .csv_table import (BOOL, FLOAT, INT, NONFINITE_ALLOW, NONFINITE_EXCLUDE, STR, RecordingError,
                         read_table)
 
@@ -15,9 +16,9 @@ DEFAULT_OBSTACLE_RADIUS_M = 0.2032            # 8 in (6.1.2)
 DEFAULT_JOINT_LIMIT_RAD = math.radians(-30.0)  # shoulder pitch held at -30 deg (6.1.1)
 DEFAULT_JOINT_LIMIT_INDEX = 1                 # 0-based: q2, the shoulder pitch
 DEFAULT_JOINT_LIMIT_SIDE = "lower"
-# ASSUMPTION: the mapper's master_timeout_s of config/deployments/local.yaml when run.json does not
-# give it. After a master stream gap longer than this the mapper re-anchors (mapper_node.cpp).
-DEFAULT_MASTER_TIMEOUT_S = 0.1
+# The mapper's declared default master_timeout_s (config/parameters.json) when run.json does not
+# give it (older recordings). After a master stream gap longer than this the mapper re-anchors.
+DEFAULT_MASTER_TIMEOUT_S = default_number("deployment", "mapper", "master_timeout_s")
 
 CONSTRAINT_NAMES = {  # run.json / scenario spellings -> the report's names
     "none": "none", "": "none",

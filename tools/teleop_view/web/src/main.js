@@ -255,6 +255,10 @@ class Viewer {
     $('security').textContent = unsecured.length
       ? `UNSECURED: ${unsecured.join(', ')} ${unsecured.length > 1 ? 'run' : 'runs'} without DDS Security` : '';
     $('security').className = unsecured.length ? 'unsecured' : '';
+    // Live: a station the viewer expects and has not heard for a while (teleop-view words it).
+    const silent = f.silent || [];
+    $('silence').innerHTML = silent.map((s) => `<div data-station="${escapeHtml(s.station)}">${escapeHtml(s.text)}` +
+      `${f.rejoins ? ` · rejoined ${f.rejoins}x` : ''}</div>`).join('');
     const e2e = f.e2e_ns == null ? '-' : `${(f.e2e_ns * 1e-6).toFixed(2)} ms`;
     $('streams').textContent = `e2e latency ${e2e} · samples lost: master ${f.lost.master}, ` +
       `slave ${f.lost.slave}, commands ${f.lost.command}`;
@@ -300,6 +304,9 @@ class Viewer {
       command: f ? f.command : null,
       stations: f ? Object.fromEntries(Object.entries(f.stations).map(([n, s]) => [n, s.state])) : {},
       unsecured: f ? unsecuredStations(f) : [],
+      silence: [...document.querySelectorAll('#silence div')].map((d) => d.textContent),
+      silent: f && f.silent ? f.silent.map((s) => ({ station: s.station, all: s.all, for_s: s.for_s })) : [],
+      rejoins: f ? f.rejoins || 0 : 0,
       spheres: this.spheres.map((s) => ({ kind: s.info.kind, active: s.active })),
       lost: f ? f.lost : null,
       problems: problems.slice(),

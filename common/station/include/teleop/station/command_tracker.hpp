@@ -36,6 +36,11 @@ class CommandTracker {
   /// A Status sample as received.
   void onStatus(const msg::StationStatus& status, Clock::time_point now);
 
+  /// The same command issued through another console (another participant): a station still
+  /// waiting here takes the other's confirmation or refusal, its elapsed time counted from this
+  /// tracker's start. Throws std::invalid_argument for another kind of command.
+  void merge(const CommandTracker& other);
+
   msg::OperatorCommandKind kind() const { return kind_; }
   /// Every station has confirmed or refused.
   bool done() const;
