@@ -29,6 +29,7 @@
 #include "teleop/station/operator_console.hpp"
 #include "teleop/station/percentile.hpp"
 #include "teleop/station/shutdown_signal.hpp"
+#include "teleop/station/silence_watch.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/wall_clock.hpp"
@@ -505,6 +506,23 @@ class Launcher {
     std::optional<double> scenario_end_s;
     size_t next_event = 0;
     auto next_progress = start + std::chrono::seconds(1);
+    // The recorder's view of the stations: a stream silent for 2 s is said once, and once when
+    // heard again (a station stopped by an event too). No rejoin: a new participant would lose
+    // samples of the streams still heard.
+    const std::vector<std::string> names = teleop::station::deploymentStations(deployment_);
+    const auto bound = std::chrono::seconds(2);
+    teleop::station::SilenceWatch silence({{names[0], "joint state", bound},
+                                           {names[0], "status", bound},
+                                           {names[1], "status", bound},
+                                           {names[2], "joint state", bound},
+                                           {names[2], "status", bound}},
+                                          teleop::transport::monotonicNs());
+    // Every station was heard before the engage (the start waits for them): counted from now.
+    for (int i = 0; i < 5; ++i) silence.heard(i, teleop::transport::monotonicNs());
+    std::uint64_t master_rows = recorder.masterSamples(), slave_rows = recorder.slaveSamples();
+    const auto on_status = [&](const teleop::msg::StationStatus& m) {
+      silence.heard(silence.find(m.station_name().to_string(), "status"), teleop::transport::monotonicNs());
+    };
     while (true) {
       if (teleop::station::ShutdownSignal::requested()) {
         std::fprintf(stderr, "[launch] interrupted\n");
@@ -518,8 +536,25 @@ class Launcher {
       }
       recorder.poll();
       flushIfDue(recorder);
-      console.pollStatus();
+      console.pollStatus(on_status);
       reportConfirmations(console, false);
+      const std::int64_t now_mono_ns = teleop::transport::monotonicNs();
+      if (recorder.masterSamples() != master_rows) silence.heard(silence.find(names[0], "joint state"), now_mono_ns);
+      if (recorder.slaveSamples() != slave_rows) silence.heard(silence.find(names[2], "joint state"), now_mono_ns);
+      master_rows = recorder.masterSamples();
+      slave_rows = recorder.slaveSamples();
+      for (const teleop::station::SilenceWatch::Event& e : silence.update(now_mono_ns)) {
+        if (e.kind == teleop::station::SilenceWatch::Event::Kind::kWentSilent) {
+          std::printf("[launch] no %s from %s for %.1f s\n", e.what.c_str(), e.station.c_str(), e.silent_s);
+        } else if (e.first) {
+          std::printf("[launch] %s %s heard, %.1f s after the engage\n", e.station.c_str(), e.what.c_str(),
+                      e.silent_s);
+        } else {
+          std::printf("[launch] %s %s heard again after %.1f s of silence\n", e.station.c_str(), e.what.c_str(),
+                      e.silent_s);
+        }
+        std::fflush(stdout);
+      }
       if (!children_.at("master")->running() && !intentionally_stopped_.count("master")) {
         if (children_.at("master")->exitCode() != 0) return 1;
         if (next_event >= events_.size()) {
