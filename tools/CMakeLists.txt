@@ -2,7 +2,7 @@
 add_executable(teleop-kin teleop_kin/main.cpp teleop_kin/number_list.cpp)
 target_link_libraries(teleop-kin PRIVATE teleop::config teleop::ik CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-add_executable(teleopctl teleopctl/main.cpp)
+add_executable(teleopctl teleopctl/main.cpp teleopctl/console_group.cpp)
 target_link_libraries(teleopctl PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(teleop-launch teleop_launch/main.cpp teleop_launch/child_process.cpp teleop_launch/recorder.cpp

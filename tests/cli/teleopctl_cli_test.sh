@@ -47,6 +47,16 @@ check "watch: silent stations are named" 0 "teleopctl: no status from slave for"
 out=$(bash -c "(sleep 1.5; echo quit) | '$exe' --config '$open' --domain-id $domain watch --json --silence-s 0.5" 2>/dev/null)
 [[ "$out" == *'"event":"silent"'*'"station":"mapper"'* ]] && echo "ok: watch --json silence" ||
   { echo "FAIL: watch --json silence: $out"; fail=1; }
+# No station answers: the watch adds a participant after each wait (0.5 s, then 1 s), three at most.
+out=$(bash -c "(sleep 3.5; echo quit) | '$exe' --config '$open' --domain-id $domain watch --period 0 --silence-s 0.3 --rejoin-after-s 0.5" 2>&1)
+[[ "$out" == *"one more participant joins (2 in all)"* && "$out" == *"one more participant joins (3 in all)"* &&
+   "$out" != *"(4 in all)"* ]] && echo "ok: watch joins participants, three at most" ||
+  { echo "FAIL: watch joins participants, three at most: $out"; fail=1; }
+# A one-shot command that nobody confirms: participants join after 0.2 s each, three at most.
+out=$("$exe" --config "$open" --domain-id $domain estop --timeout 1.5 --rejoin-after-s 0.2 2>&1)
+n=$(grep -c "one more participant writes the command" <<<"$out")
+[[ $n -eq 2 && "$out" == *"NOT confirmed by master, mapper, slave"* ]] && echo "ok: one-shot joins participants, three at most" ||
+  { echo "FAIL: one-shot joins participants, three at most ($n): $out"; fail=1; }
 
 # Outside the repository: a copy of teleopctl in bin/ of an empty tree has no deployment beside it.
 rm -rf "$work" && mkdir -p "$work/tree/bin"

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "console_group.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/parameter_table.hpp"
 #include "teleop/station/command_line.hpp"
@@ -32,6 +33,7 @@ namespace {
 
 using teleop::station::CommandTracker;
 using teleop::station::OperatorConsole;
+using teleop::ctl::ConsoleGroup;
 using teleop::station::SilenceWatch;
 using Clock = std::chrono::steady_clock;
 
@@ -135,44 +137,30 @@ std::vector<std::string> confirmers(teleop::msg::OperatorCommandKind kind, const
 /// `rejoin_after_s` after the last console joined, one more console (a new participant) joins
 /// beside the others, up to three, and writes the command too. A station's confirmation through
 /// any of them counts; the times count from the first write.
-CommandTracker confirmedCommand(OperatorConsole& first, const teleop::transport::TransportConfig& config,
-                                teleop::msg::OperatorCommandKind kind, const std::vector<std::string>& confirmers,
-                                std::chrono::milliseconds timeout, const std::string& target,
-                                double translation_scale, double rotation_scale, double rejoin_after_s) {
-  constexpr std::size_t kMaxConsoles = 3;
+CommandTracker confirmedCommand(ConsoleGroup& group, teleop::msg::OperatorCommandKind kind,
+                                const std::vector<std::string>& confirmers, std::chrono::milliseconds timeout,
+                                const std::string& target, double translation_scale, double rotation_scale,
+                                double rejoin_after_s) {
   const auto deadline = Clock::now() + timeout;
   const auto rejoin_after =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(rejoin_after_s));
-  std::vector<std::unique_ptr<teleop::transport::Participant>> participants;
-  std::vector<std::unique_ptr<OperatorConsole>> extra;
-  std::vector<std::pair<OperatorConsole*, std::size_t>> issued;
-  issued.emplace_back(&first, first.issue(kind, confirmers, target, translation_scale, rotation_scale));
+  group.issue(kind, confirmers, target, translation_scale, rotation_scale);
   auto last_join = Clock::now();
   while (true) {
-    for (auto& [console, id] : issued) console->pollStatus();
-    CommandTracker merged = issued.front().first->tracker(issued.front().second);
-    for (std::size_t i = 1; i < issued.size(); ++i) merged.merge(issued[i].first->tracker(issued[i].second));
+    group.pollStatus();
+    CommandTracker merged = group.tracker();
     const auto now = Clock::now();
     if (merged.done() || now >= deadline) return merged;
-    if (rejoin_after_s > 0 && issued.size() < kMaxConsoles && now - last_join >= rejoin_after) {
+    if (rejoin_after_s > 0 && group.canJoin() && now - last_join >= rejoin_after) {
       std::string unheard;
-      for (const CommandTracker::Station& s : merged.stations()) {
-        if (s.state != CommandTracker::StationState::kWaiting) continue;
-        const bool heard = std::any_of(issued.begin(), issued.end(),
-                                       [&](const auto& c) { return c.first->lastStatus().count(s.name) > 0; });
-        if (!heard) unheard += (unheard.empty() ? "" : ", ") + s.name;
-      }
+      for (const CommandTracker::Station& s : merged.stations())
+        if (s.state == CommandTracker::StationState::kWaiting && !group.heard(s.name))
+          unheard += (unheard.empty() ? "" : ", ") + s.name;
       if (!unheard.empty()) {
         std::fprintf(stderr, "teleopctl: no status from %s after %.1f s: one more participant writes the command\n",
                      unheard.c_str(), std::chrono::duration<double>(now - last_join).count());
-        try {
-          participants.push_back(std::make_unique<teleop::transport::Participant>(config));
-          extra.push_back(std::make_unique<OperatorConsole>(*participants.back()));
-          issued.emplace_back(extra.back().get(),
-                              extra.back()->issue(kind, confirmers, target, translation_scale, rotation_scale));
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "teleopctl: the extra participant failed: %s\n", e.what());
-        }
+        if (const std::string problem = group.join(); !problem.empty())
+          std::fprintf(stderr, "teleopctl: the extra participant failed: %s\n", problem.c_str());
         last_join = Clock::now();
       }
     }
@@ -271,8 +259,8 @@ class LineReader {
 
 /// teleopctl watch: one participant for the whole session (no security handshake per command),
 /// the status table every `period_s`, and commands from standard input, each confirmed.
-int watch(OperatorConsole& console, const std::vector<std::string>& stations, double period_s,
-          std::chrono::milliseconds timeout, bool as_json, double silence_s) {
+int watch(ConsoleGroup& consoles, const std::vector<std::string>& stations, double period_s,
+          std::chrono::milliseconds timeout, bool as_json, double silence_s, double rejoin_after_s) {
   LineReader input;
   // Each station's Status is expected: a silent one is said once on stderr (a JSON line with
   // --json) and once when heard again (docs/operator_console.md, "Silence").
@@ -280,11 +268,14 @@ int watch(OperatorConsole& console, const std::vector<std::string>& stations, do
   for (const std::string& name : stations)
     expected.push_back({name, "status", std::chrono::duration_cast<std::chrono::nanoseconds>(
                                             std::chrono::duration<double>(silence_s))});
-  SilenceWatch silence(expected, teleop::transport::monotonicNs());
+  // A station silent for rejoin_after_s: one more participant joins beside the first (no more
+  // than ConsoleGroup::kMaxConsoles; the wait doubles each time).
+  const auto rejoin_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(rejoin_after_s > 0 ? rejoin_after_s : 1e9));
+  SilenceWatch silence(expected, teleop::transport::monotonicNs(), SilenceWatch::RejoinPolicy{rejoin_wait, rejoin_wait * 4});
   const auto on_status = [&](const teleop::msg::StationStatus& m) {
     silence.heard(silence.find(m.station_name().to_string(), "status"), teleop::transport::monotonicNs());
   };
-  std::optional<std::size_t> pending;  // the command in flight, by its console id
   Clock::time_point pending_deadline{};
   std::deque<ConsoleLine> queued;
   bool all_confirmed = true;
@@ -302,10 +293,10 @@ int watch(OperatorConsole& console, const std::vector<std::string>& stations, do
       if (*line == "status") {
         if (as_json) {
           nlohmann::json all = nlohmann::json::array();
-          for (const auto& entry : console.lastStatus()) all.push_back(statusJson(entry.second));
+          for (const auto& entry : consoles.lastStatus()) all.push_back(statusJson(entry.second));
           std::cout << all.dump() << std::endl;
         } else {
-          printTable(console.lastStatus());
+          printTable(consoles.lastStatus());
         }
         continue;
       }
@@ -318,24 +309,34 @@ int watch(OperatorConsole& console, const std::vector<std::string>& stations, do
       // An e-stop goes out at once, ahead of anything queued or in flight.
       if (command.kind == teleop::msg::OPERATOR_ESTOP) {
         queued.push_front(command);
-        if (pending && console.tracker(*pending).kind() != teleop::msg::OPERATOR_ESTOP) {
-          all_confirmed = report(console.tracker(*pending), as_json) && all_confirmed;
-          pending.reset();
+        if (consoles.hasCommand() && consoles.tracker().kind() != teleop::msg::OPERATOR_ESTOP) {
+          all_confirmed = report(consoles.tracker(), as_json) && all_confirmed;
+          consoles.finish();
         }
       } else {
         queued.push_back(command);
       }
     }
     input_closed = input_closed || closed;
-    if (!pending && !queued.empty()) {
+    if (!consoles.hasCommand() && !queued.empty()) {
       const ConsoleLine& next = queued.front();
-      pending = console.issue(next.kind, confirmers(next.kind, next.target, stations), next.target,
-                              next.translation_scale, next.rotation_scale);
+      consoles.issue(next.kind, confirmers(next.kind, next.target, stations), next.target, next.translation_scale,
+                     next.rotation_scale);
       pending_deadline = Clock::now() + timeout;
       queued.pop_front();
     }
-    console.pollStatus(on_status);
-    for (const SilenceWatch::Event& e : silence.update(teleop::transport::monotonicNs())) {
+    consoles.pollStatus(on_status);
+    const std::int64_t now_ns = teleop::transport::monotonicNs();
+    if (rejoin_after_s > 0 && consoles.canJoin() && silence.rejoinDue(now_ns)) {
+      std::string silent;
+      for (const SilenceWatch::Silent& q : silence.silent(now_ns)) silent += (silent.empty() ? "" : ", ") + q.station;
+      std::fprintf(stderr, "teleopctl: no status from %s: one more participant joins (%zu in all)\n", silent.c_str(),
+                   consoles.size() + 1);
+      if (const std::string problem = consoles.join(); !problem.empty())
+        std::fprintf(stderr, "teleopctl: the extra participant failed: %s\n", problem.c_str());
+      silence.rejoined(teleop::transport::monotonicNs());
+    }
+    for (const SilenceWatch::Event& e : silence.update(now_ns)) {
       const bool went = e.kind == SilenceWatch::Event::Kind::kWentSilent;
       if (as_json) {
         std::cout << nlohmann::json{{"event", went ? "silent" : "heard_again"}, {"station", e.station},
@@ -349,13 +350,16 @@ int watch(OperatorConsole& console, const std::vector<std::string>& stations, do
         std::fprintf(stderr, "teleopctl: %s heard again after %.1f s of silence\n", e.station.c_str(), e.silent_s);
       }
     }
-    if (pending && (console.tracker(*pending).done() || Clock::now() >= pending_deadline)) {
-      all_confirmed = report(console.tracker(*pending), as_json) && all_confirmed;
-      pending.reset();
+    if (consoles.hasCommand()) {
+      const CommandTracker tracker = consoles.tracker();
+      if (tracker.done() || Clock::now() >= pending_deadline) {
+        all_confirmed = report(tracker, as_json) && all_confirmed;
+        consoles.finish();
+      }
     }
-    if (input_closed && !pending && queued.empty()) return all_confirmed ? 0 : 1;
+    if (input_closed && !consoles.hasCommand() && queued.empty()) return all_confirmed ? 0 : 1;
     if (period_s > 0.0 && Clock::now() >= next_print && !as_json) {
-      printTable(console.lastStatus());
+      printTable(consoles.lastStatus());
       std::printf("\n");
       next_print += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
     }
@@ -381,6 +385,7 @@ int main(int argc, char** argv) {
   double watch_s = 0.0;
   double silence_s = 2.0;
   double rejoin_after_s = 1.5;
+  double watch_rejoin_after_s = 5.0;
   double period_s = 1.0;
   double translation_scale = 1.0;
   double rotation_scale = 1.0;
@@ -473,6 +478,12 @@ int main(int argc, char** argv) {
                     "when heard again (stderr; a JSON line with --json) [s]")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 3600.0));
+  watch->add_option("--rejoin-after-s", watch_rejoin_after_s,
+                    "a station silent this long: one more participant joins beside the first (up to three; the "
+                    "wait doubles each time, up to 4x); commands go out through each, a confirmation through any "
+                    "counts (0: never) [s]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
 
   if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
     return *exit_code;
@@ -495,7 +506,9 @@ int main(int argc, char** argv) {
     OperatorConsole console(participant);
     const auto timeout = std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
 
-    if (watch->parsed()) return ::watch(console, stations, period_s, timeout, as_json, silence_s);
+    ConsoleGroup consoles(console, console_config);
+    if (watch->parsed())
+      return ::watch(consoles, stations, period_s, timeout, as_json, silence_s, watch_rejoin_after_s);
 
     if (status->parsed()) {
       const auto until =
@@ -539,9 +552,8 @@ int main(int argc, char** argv) {
                 << "'; command not sent\n";
       return 1;
     }
-    const CommandTracker tracker =
-        confirmedCommand(console, console_config, kind, confirmers(kind, target, stations), timeout, target,
-                         translation_scale, rotation_scale, rejoin_after_s);
+    const CommandTracker tracker = confirmedCommand(consoles, kind, confirmers(kind, target, stations), timeout,
+                                                    target, translation_scale, rotation_scale, rejoin_after_s);
     if (tracker.writes() == 0) {
       std::cerr << "teleopctl: the command could not be written\n";
       return 1;
