@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/time/duration.hpp"
 
 namespace teleop::mapper {
 
@@ -103,7 +104,7 @@ MasterOutcome MapperCore::onMasterSample(const kin::JointVector& q_master, doubl
   } else {
     // The master's own velocity limits bound what a real arm can do, over the time the samples
     // took to arrive (monotonic): a travel budget per joint, refilled with that time.
-    const double elapsed_s = std::max(0.0, static_cast<double>(now_mono_ns - jump_budget_mono_ns_) * 1e-9);
+    const double elapsed_s = std::max(0.0, time::secondsBetween(jump_budget_mono_ns_, now_mono_ns));
     jump_budget_rad_ = (jump_budget_rad_ + velocity_max_ * (params_.master_jump_factor * elapsed_s))
                            .cwiseMin(jump_capacity_rad_);
     jump_budget_mono_ns_ = now_mono_ns;

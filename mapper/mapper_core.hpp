@@ -73,7 +73,6 @@ class MapperCore {
   void tick(std::int64_t now_mono_ns);
 
   bool engaged() const { return mapper_.engaged(); }
-  bool engageInForce() const { return engage_in_force_; }
   bool estopped() const { return estopped_; }
   bool masterTimedOut() const { return master_timed_out_; }
   const mapping::MappingParams& mappingParams() const { return mapper_.params(); }

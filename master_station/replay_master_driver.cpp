@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "teleop/config/config_error.hpp"
-#include "teleop/config/duration.hpp"
+#include "teleop/time/duration.hpp"
 
 namespace teleop::master {
 namespace {
@@ -151,7 +151,7 @@ bool ReplayMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::Joi
   }
   q = positions_[index_];
   if (index_ > 0 && started_ && !finished_) {
-    const double dt = config::secondsBetween(times_ns_[index_ - 1], times_ns_[index_]);
+    const double dt = time::secondsBetween(times_ns_[index_ - 1], times_ns_[index_]);
     qdot = (positions_[index_] - positions_[index_ - 1]) / dt;
   } else {
     qdot = kin::JointVector::Zero(q.size());

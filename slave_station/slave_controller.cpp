@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "teleop/config/duration.hpp"
+#include "teleop/time/duration.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 
 namespace teleop::slave {
@@ -80,7 +80,7 @@ SlaveController::SlaveController(const kin::ChainModel& model, const config::Sla
       data_(model),
       limiter_(model),
       divergence_(config.max_joint_divergence_rad, config.divergence_fault_time),
-      budget_(config.max_ee_speed_m_s, config.max_ee_angular_speed_rad_s, config::toSeconds(config.ee_burst)),
+      budget_(config.max_ee_speed_m_s, config.max_ee_angular_speed_rad_s, time::toSeconds(config.ee_burst)),
       breaches_(config.breach_fault_count, config.breach_fault_window),
       q_ik_(q_measured),
       max_dt_s_(2.0 / config.rate_hz) {
@@ -236,7 +236,7 @@ void SlaveController::update(std::int64_t now_mono_ns, const kin::JointVector& q
   // Real elapsed time since the previous set-point: no lower bound (a flood of cycles gets
   // proportionally small steps); the upper bound only shortens the step after a stall.
   last_dt_s_ = updated_once_
-                   ? std::clamp(config::secondsBetween(last_update_mono_ns_, now_mono_ns), 0.0, max_dt_s_)
+                   ? std::clamp(time::secondsBetween(last_update_mono_ns_, now_mono_ns), 0.0, max_dt_s_)
                    : 0.0;
   last_update_mono_ns_ = now_mono_ns;
   updated_once_ = true;

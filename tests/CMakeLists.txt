@@ -13,6 +13,10 @@ foreach(test_source ${unit_tests})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 
+# docs/architecture.md: the station cores include no DDS, transport, station or message headers,
+# and config only where listed as issue 22's remaining debt.
+add_test(NAME core_layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/core_layering_test.py ${PROJECT_SOURCE_DIR})
+
 # Command-line tools, run as a user runs them.
 add_test(NAME teleop_kin_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleop_kin_cli_test.sh $<TARGET_FILE:teleop-kin> ${PROJECT_SOURCE_DIR})
 # docs/parameters.md is generated from the parameter table; this fails (and says how to

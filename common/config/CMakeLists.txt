@@ -3,4 +3,4 @@ file(GLOB config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
 add_library(teleop_config ${config_sources})
 add_library(teleop::config ALIAS teleop_config)
 target_include_directories(teleop_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(teleop_config PUBLIC teleop::kinematics teleop::ik teleop::mapping PRIVATE yaml-cpp)
+target_link_libraries(teleop_config PUBLIC teleop::time teleop::kinematics teleop::ik teleop::mapping PRIVATE yaml-cpp)

@@ -148,13 +148,5 @@ TEST(ConfigNode, AnglesAcceptPiExpressions) {
   EXPECT_DOUBLE_EQ(root["f"].asAngle(), -0.5 * M_PI);
 }
 
-TEST(ConfigNode, OptionalValuesFallBackAndStillValidate) {
-  const config::ConfigNode root = config::ConfigNode::loadString("rate_hz: 5000\nname: x\n", "inline.yaml");
-  EXPECT_DOUBLE_EQ(root.getDouble("missing", 3.5, 0.0, 10.0), 3.5);
-  EXPECT_THROW(root.getDouble("rate_hz", 100.0, 1.0, 1000.0), config::ConfigError);
-  EXPECT_EQ(root.getString("name", "y"), "x");
-  EXPECT_TRUE(root.getBool("flag", true));
-}
-
 }  // namespace
 }  // namespace teleop

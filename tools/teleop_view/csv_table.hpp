@@ -19,8 +19,6 @@ class CsvTable {
 
   bool ok() const { return header_ok_; }
   std::size_t rowCount() const { return rows_.size(); }
-  /// Line number (1-based) in the file where row `row` starts.
-  int lineOf(std::size_t row) const { return lines_[row]; }
   /// Index of a column in the header, or -1.
   int column(const std::string& name) const;
   const std::string& text(std::size_t row, int column) const { return rows_[row][static_cast<std::size_t>(column)]; }

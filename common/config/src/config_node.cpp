@@ -325,22 +325,6 @@ std::vector<double> ConfigNode::asDoubles(size_t size) const {
   return values;
 }
 
-double ConfigNode::getDouble(const std::string& key, double fallback, double min, double max) const {
-  return has(key) ? (*this)[key].asDouble(min, max) : fallback;
-}
-
-int ConfigNode::getInt(const std::string& key, int fallback, int min, int max) const {
-  return has(key) ? (*this)[key].asInt(min, max) : fallback;
-}
-
-bool ConfigNode::getBool(const std::string& key, bool fallback) const {
-  return has(key) ? (*this)[key].asBool() : fallback;
-}
-
-std::string ConfigNode::getString(const std::string& key, const std::string& fallback) const {
-  return has(key) ? (*this)[key].asString() : fallback;
-}
-
 std::string resolvePath(const std::string& file, const std::string& relative) {
   const std::filesystem::path p(relative);
   if (p.is_absolute()) return relative;

@@ -55,12 +55,6 @@ class ConfigNode {
   std::string asString() const;
   std::vector<double> asDoubles(size_t size) const;
 
-  /// Optional members with defaults.
-  double getDouble(const std::string& key, double fallback, double min, double max) const;
-  int getInt(const std::string& key, int fallback, int min, int max) const;
-  bool getBool(const std::string& key, bool fallback) const;
-  std::string getString(const std::string& key, const std::string& fallback) const;
-
   /// "<file>:<line>:<col>: key '<path>': ", the start of every message about this node.
   std::string where() const;
 

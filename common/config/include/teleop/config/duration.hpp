@@ -1,24 +1,10 @@
 #pragma once
-#include <chrono>
-#include <cmath>
-#include <cstdint>
+// The config layer's name for the time vocabulary of common/time (teleop/time/duration.hpp):
+// config readers turn the files' seconds into durations with it.
+#include "teleop/time/duration.hpp"
 
 namespace teleop::config {
-
-// Config files give durations in seconds (keys ending in _s); params structs hold
-// std::chrono::nanoseconds. These are the one conversion between the two.
-
-/// Seconds as a duration, rounded to the nanosecond. Real-time safe.
-inline std::chrono::nanoseconds secondsToDuration(double seconds) {
-  return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(seconds * 1e9)));
-}
-
-/// A duration in seconds (for logs and arithmetic in seconds). Real-time safe.
-inline double toSeconds(std::chrono::nanoseconds d) { return std::chrono::duration<double>(d).count(); }
-
-/// The time from one nanosecond time stamp to another, in seconds. Real-time safe.
-inline double secondsBetween(std::int64_t from_ns, std::int64_t to_ns) {
-  return toSeconds(std::chrono::nanoseconds(to_ns - from_ns));
-}
-
+using time::secondsBetween;
+using time::secondsToDuration;
+using time::toSeconds;
 }  // namespace teleop::config
