@@ -34,29 +34,44 @@ MasterStation::MasterStation(const config::DeploymentConfig& deployment, const c
 }
 
 void MasterStation::onEstop() {
-  if (!estopped_) spdlog::warn("master '{}': e-stop latched ({})", name_, operator_.statePath());
-  estopped_ = true;
+  if (core_.onEstop()) spdlog::warn("master '{}': e-stop latched ({})", name_, operator_.statePath());
 }
 
-void MasterStation::onReset() { estopped_ = false; }
+void MasterStation::onReset() { core_.onReset(); }
 
 station::CommandReply MasterStation::onCommand(const msg::OperatorCommand& command) {
   if (command.kind() != msg::OPERATOR_ENGAGE) return {msg::COMMAND_NO_EFFECT, ""};
-  // The autonomous (sim) master does not start its motion while e-stopped.
-  if (estopped_) return {msg::COMMAND_REFUSED, "e-stopped: RESET first"};
-  if (!engaged_) {
-    engaged_ = true;
-    driver_->start(transport::wallClockNs());
-    spdlog::info("master '{}': engaged, driver started", name_);
+  switch (core_.onEngage()) {
+    case MasterCore::EngageOutcome::kRefusedEstopped:
+      return {msg::COMMAND_REFUSED, "e-stopped: RESET first"};
+    case MasterCore::EngageOutcome::kStartDriver:
+      driver_->start(transport::wallClockNs());
+      spdlog::info("master '{}': engaged, driver started", name_);
+      break;
+    case MasterCore::EngageOutcome::kAlreadyEngaged:
+      break;
   }
   return {};
 }
+
+namespace {
+
+msg::StationState toMessage(MasterCore::State state) {
+  switch (state) {
+    case MasterCore::State::kEstopped: return msg::STATION_ESTOPPED;
+    case MasterCore::State::kEngaged: return msg::STATION_ENGAGED;
+    case MasterCore::State::kIdle: break;
+  }
+  return msg::STATION_IDLE;
+}
+
+}  // namespace
 
 int MasterStation::run() {
   station::RateLoop loop(config_.rate_hz);
   // An e-stop latched before this start is in force before the first report says anything.
   operator_.poll(*this, transport::wallClockNs());
-  status_pub_.status().state(estopped_ ? msg::STATION_ESTOPPED : msg::STATION_IDLE);
+  status_pub_.status().state(toMessage(core_.state()));
   operator_.fillStatus(status_pub_.status());
   status_pub_.publishIfDue(transport::wallClockNs(), true);
   while (loop.waitNext()) {
@@ -74,9 +89,7 @@ int MasterStation::run() {
     // An acknowledged operator command is reported at once (teleopctl waits for it).
     const bool force = operator_.takeReplied() || done;
     if (force || status_pub_.due(now_ns)) {
-      status_pub_.status().state(estopped_  ? msg::STATION_ESTOPPED
-                                 : engaged_ ? msg::STATION_ENGAGED
-                                            : msg::STATION_IDLE);
+      status_pub_.status().state(toMessage(core_.state()));
       operator_.fillStatus(status_pub_.status());
       if (done) status_pub_.setMessage("scenario complete");
       status_pub_.publishIfDue(now_ns, force);

@@ -2,6 +2,7 @@
 #include <memory>
 #include <string>
 
+#include "master_core.hpp"
 #include "master_driver.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
@@ -37,8 +38,7 @@ class MasterStation {
   int joint_count_;
   std::unique_ptr<MasterDriver> driver_;
   bool exit_at_end_;
-  bool engaged_ = false;
-  bool estopped_ = false;
+  MasterCore core_;  ///< engage and e-stop rules
 
   transport::Participant participant_;
   std::int64_t started_ns_;

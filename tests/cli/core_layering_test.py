@@ -8,7 +8,8 @@ import os
 import re
 import sys
 
-CORE_FILES = (["mapper/mapper_core.hpp", "mapper/mapper_core.cpp", "master_station/master_driver.hpp"]
+CORE_FILES = (["mapper/mapper_core.hpp", "mapper/mapper_core.cpp", "master_station/master_core.hpp",
+               "master_station/master_driver.hpp"]
               + glob.glob("master_station/*_master_driver.*", root_dir=sys.argv[1])
               + [f for f in glob.glob("slave_station/*.*", root_dir=sys.argv[1])
                  if os.path.basename(f) not in ("main.cpp", "slave_station.cpp", "slave_station.hpp",
