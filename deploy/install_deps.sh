@@ -11,6 +11,7 @@ packages=(
   faketime clang-14 libclang-rt-14-dev
   libboost-dev nodejs chromium
   openssl tzdata  # make_pki.sh; the time-zone tests (security_timezones)
+  python3-yaml liburdfdom-tools  # tests reading config files; check_urdf (teleop_kin_urdf)
 )
 # teleop-view's page is bundled with npm (tools/teleop_view/web, npm ci from its lock file).
 # Debian's npm package; a nodejs from elsewhere (NodeSource) brings its own npm and conflicts with it.

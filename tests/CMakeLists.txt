@@ -17,6 +17,11 @@ endforeach()
 # and config only where listed as issue 22's remaining debt.
 add_test(NAME core_layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/core_layering_test.py ${PROJECT_SOURCE_DIR})
 
+# teleop-kin urdf: check_urdf accepts both arms' URDF, whose own chain matches teleop-kin fk to 1e-9.
+add_test(NAME teleop_kin_urdf COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/urdf_test.py
+                                      $<TARGET_FILE:teleop-kin> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/urdf)
+set_tests_properties(teleop_kin_urdf PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # Command-line tools, run as a user runs them.
 add_test(NAME teleop_kin_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleop_kin_cli_test.sh $<TARGET_FILE:teleop-kin> ${PROJECT_SOURCE_DIR})
 # docs/parameters.md is generated from the parameter table; this fails (and says how to

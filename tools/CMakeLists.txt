@@ -1,5 +1,5 @@
 # Command-line tools over the libraries.
-add_executable(teleop-kin teleop_kin/main.cpp teleop_kin/number_list.cpp)
+add_executable(teleop-kin teleop_kin/main.cpp teleop_kin/number_list.cpp teleop_kin/urdf_writer.cpp)
 target_link_libraries(teleop-kin PRIVATE teleop::config teleop::ik CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(teleopctl teleopctl/main.cpp teleopctl/console_group.cpp)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "number_list.hpp"
+#include "urdf_writer.hpp"
 #include "teleop/config/config_error.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/ik/slave_ik.hpp"
@@ -208,6 +209,15 @@ int main(int argc, char** argv) {
   ik->add_option("--tolerance", options.tolerance, "convergence tolerance on the weighted error [m] (default 1e-4)");
   ik->add_option("--orientation-weight", options.orientation_weight, "metres per radian of orientation error (default 0.5)");
 
+  CLI::App* urdf = app.add_subcommand("urdf", "the robot file's chain as URDF on standard output (joint names, limits "
+                                               "and velocities from the file; check_urdf accepts it)");
+  addRobotOption(urdf, options);
+  teleop::kin_tool::UrdfOptions urdf_options;
+  urdf->add_option("--effort", urdf_options.effort_nm,
+                   "every joint's <limit effort> [N m]: the robot files give none (0: not known)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e7));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -218,6 +228,10 @@ int main(int argc, char** argv) {
   try {
     if (fk->parsed()) return runFk(options);
     if (jac->parsed()) return runJacobian(options);
+    if (urdf->parsed()) {
+      std::cout << teleop::kin_tool::toUrdf(teleop::config::loadRobotConfig(options.robot_file), urdf_options);
+      return 0;
+    }
     return runIk(options);
   } catch (const UsageError& e) {
     std::cerr << "teleop-kin: " << e.what() << "\nRun with --help for usage.\n";
