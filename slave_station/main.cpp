@@ -1,6 +1,7 @@
 // teleop-slave: the slave station. Follows CartesianCommands with the configured IK, drives the
 // slave arm (sim driver: hydraulic-like lag and rate limits), publishes slave JointState and Status.
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "slave_station.hpp"
 #include "teleop/config/scenario_config.hpp"
@@ -12,7 +13,7 @@ int main(int argc, char** argv) {
   teleop::station::StationOptions options;
   teleop::station::addStationOptions(app, options, "slave");
   std::string scenario_file;
-  app.add_option("--scenario", scenario_file, "scenario file whose slave_ik section overrides the deployment's")
+  app.add_option("--scenario", scenario_file, "scenario file whose slave_ik and slave_driver override the deployment's")
       ->check(CLI::ExistingFile);
   return teleop::station::runStation(app, argc, argv, "slave", options, [&](const auto& deployment, const auto& transport) {
     teleop::station::useRealtime(deployment.slave.realtime, "slave");
@@ -20,6 +21,13 @@ int main(int argc, char** argv) {
     if (!scenario_file.empty()) {
       const auto scenario = teleop::config::loadScenario(scenario_file);
       if (scenario.slave_ik) slave_config.ik = teleop::config::applySlaveIkOverrides(*scenario.slave_ik, slave_config.ik);
+      // The experiment's own slave driver (e.g. the seed's kinematic simulation), so that running
+      // the scenario alone runs it as intended.
+      if (scenario.slave_driver && *scenario.slave_driver != slave_config.driver) {
+        spdlog::info("slave: scenario '{}' runs the {} driver (the deployment says {})", scenario.name,
+                     *scenario.slave_driver, slave_config.driver);
+        slave_config.driver = *scenario.slave_driver;
+      }
     }
     teleop::slave::SlaveStation station(deployment, slave_config, transport, options.name, options.state_dir);
     return station.run();

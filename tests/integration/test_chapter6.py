@@ -147,11 +147,16 @@ class JvlcPlusX(JvlcCase):
 class TitanKinematic(JvlcCase):
     """jvlc_plus_z with the kinematic slave driver and the seed's DLS damping 3.5: the Titan's EE
     error at matched times (slave EE vs the target of the command it followed) stays within
-    TITAN_KINEMATIC_BOUND_M."""
+    TITAN_KINEMATIC_BOUND_M. Run on the default deployment (the sim driver): the scenario's own
+    slave_driver makes the slave run the kinematic one, which the bound tells apart."""
 
     NAME = "ch6_titan_kinematic"
     SCENARIO = "config/scenarios/titan_kinematic_lambda35.yaml"
-    DEPLOYMENT = "config/deployments/local_kinematic.yaml"
+
+    def test_the_scenario_chose_the_kinematic_driver(self):
+        log = self.run_.log("slave")
+        self.assertIn("runs the kinematic driver (the deployment says sim)", log)
+        self.assertIn("(driver kinematic)", log)
 
     def test_titan_error_within_bound(self):
         tracking = self.run_.report()["slave_tracking"]

@@ -298,6 +298,17 @@ TEST(DeploymentConfig, EveryBadFileGivesItsExpectedError) {
   EXPECT_GE(files, 40);
 }
 
+TEST(DeploymentConfig, TheKinematicScenariosNameTheirSlaveDriver) {
+  // The seed's Titan runs were a kinematic simulation: these scenarios say so themselves, so that
+  // teleop-launch --scenario on any deployment runs them as intended.
+  for (const char* name : {"titan_kinematic_lambda35", "titan_kinematic_lambdasq35"}) {
+    const ScenarioConfig s = loadScenario(kSourceDir + "/config/scenarios/" + name + ".yaml");
+    ASSERT_TRUE(s.slave_driver.has_value()) << name;
+    EXPECT_EQ(*s.slave_driver, "kinematic") << name;
+  }
+  EXPECT_FALSE(loadScenario(kSourceDir + "/config/scenarios/demo.yaml").slave_driver.has_value());
+}
+
 TEST(DeploymentConfig, MissingFileNamesThePath) {
   EXPECT_THROW(loadDeployment("/nonexistent/deployment.yaml"), ConfigError);
   EXPECT_THROW(loadScenario("/nonexistent/scenario.yaml"), ConfigError);

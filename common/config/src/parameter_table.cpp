@@ -417,6 +417,9 @@ std::vector<ParameterSection> scenarioSections() {
                "the constraint that resolves the master's redundancy"),
         choice("master_law", "-", {"transpose", "dls"}, "master IK law (default: the constraints file's)"),
         section("slave_ik", false, "overrides of the deployment's slave_station.ik keys"),
+        choice("slave_driver", "-", {"sim", "kinematic"},
+               "the slave driver the experiment needs, applied over the deployment's slave_station.driver "
+               "(kinematic: the seed's simulation without servo lag); default: the deployment's"),
         numbers("master_initial_deg", 7, "-", "deg", std::nullopt, std::nullopt,
                 "the master's start configuration (default: the robot file's initial_deg)")}},
       {f,

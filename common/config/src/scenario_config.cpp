@@ -64,6 +64,11 @@ ScenarioConfig readScenario(const ConfigNode& root) {
   else scenario.constraint = ik::MasterConstraint::kJointVolume;
   if (r.has("master_law")) scenario.master_law = ik::masterIkLawFromString(r.text("master_law"));
   if (r.has("slave_ik")) scenario.slave_ik = readSlaveIkOverrides(r["slave_ik"]);
+  if (r.has("slave_driver")) {
+    std::string driver;
+    r.read("slave_driver", driver);
+    scenario.slave_driver = driver;
+  }
   if (r.has("master_initial_deg")) {
     const ConfigNode node = r["master_initial_deg"];
     std::vector<double> q = node.asDoubles(7);  // the WAM's 7 joints

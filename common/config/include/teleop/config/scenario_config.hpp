@@ -37,6 +37,9 @@ struct ScenarioConfig {
   /// Slave IK overrides (keys of SlaveIkParams), applied over the deployment's slave settings
   /// with applySlaveIkOverrides().
   std::optional<SlaveIkOverrides> slave_ik;
+  /// The slave driver the experiment needs ("sim" | "kinematic"), applied over the deployment's
+  /// slave_station.driver by the slave station given this scenario; unset: the deployment's.
+  std::optional<std::string> slave_driver;
   std::string source_path;
 
   double motionDuration() const;
