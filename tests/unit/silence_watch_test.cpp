@@ -18,6 +18,14 @@ SilenceWatch twoStreams(std::int64_t start_ns) {
                       SilenceWatch::RejoinPolicy{seconds(5), seconds(20)});
 }
 
+/// Two streams from t = 0 (twoStreams) and their indices.
+class TwoStreams : public ::testing::Test {
+ protected:
+  SilenceWatch watch = twoStreams(0);
+  const int master = watch.find("master", "joint state");
+  const int slave = watch.find("slave", "status");
+};
+
 TEST(SilenceWatch, ANeverHeardStreamIsSilentOnceItsBoundHasPassedSinceTheStart) {
   SilenceWatch watch = twoStreams(100 * kS);
   EXPECT_TRUE(watch.silent(101 * kS).empty());
@@ -29,10 +37,7 @@ TEST(SilenceWatch, ANeverHeardStreamIsSilentOnceItsBoundHasPassedSinceTheStart) 
   EXPECT_EQ(watch.silent(104 * kS).size(), 2u);
 }
 
-TEST(SilenceWatch, AStreamHeardWithinItsBoundIsNotSilent) {
-  SilenceWatch watch = twoStreams(0);
-  const int master = watch.find("master", "joint state");
-  const int slave = watch.find("slave", "status");
+TEST_F(TwoStreams, AStreamHeardWithinItsBoundIsNotSilent) {
   ASSERT_GE(master, 0);
   ASSERT_GE(slave, 0);
   EXPECT_EQ(watch.find("mapper", "status"), -1);
@@ -47,10 +52,7 @@ TEST(SilenceWatch, AStreamHeardWithinItsBoundIsNotSilent) {
   EXPECT_NEAR(silent[0].for_s, 2.0, 1e-6);
 }
 
-TEST(SilenceWatch, SaysOnceWhenAStreamGoesSilentAndOnceWhenItIsHeardAgain) {
-  SilenceWatch watch = twoStreams(0);
-  const int master = watch.find("master", "joint state");
-  const int slave = watch.find("slave", "status");
+TEST_F(TwoStreams, SaysOnceWhenAStreamGoesSilentAndOnceWhenItIsHeardAgain) {
   watch.heard(master, 0);
   watch.heard(slave, 0);
   EXPECT_TRUE(watch.update(kS).empty());
@@ -82,10 +84,7 @@ TEST(SilenceWatch, AStreamHeardForTheFirstTimeIsSaidSo) {
   EXPECT_NEAR(events[0].silent_s, 6.0, 1e-6);
 }
 
-TEST(SilenceWatch, RejoinsAfterTheWaitAndWaitsTwiceAsLongEachTimeUpToTheLongest) {
-  SilenceWatch watch = twoStreams(0);
-  const int master = watch.find("master", "joint state");
-  const int slave = watch.find("slave", "status");
+TEST_F(TwoStreams, RejoinsAfterTheWaitAndWaitsTwiceAsLongEachTimeUpToTheLongest) {
   // The master is heard throughout; the slave never.
   auto tick = [&](std::int64_t t) { watch.heard(master, t); };
   std::vector<std::int64_t> rejoin_at;
@@ -107,10 +106,7 @@ TEST(SilenceWatch, RejoinsAfterTheWaitAndWaitsTwiceAsLongEachTimeUpToTheLongest)
   (void)slave;
 }
 
-TEST(SilenceWatch, TheWaitStartsOverOnceEveryStreamIsHeard) {
-  SilenceWatch watch = twoStreams(0);
-  const int master = watch.find("master", "joint state");
-  const int slave = watch.find("slave", "status");
+TEST_F(TwoStreams, TheWaitStartsOverOnceEveryStreamIsHeard) {
   EXPECT_FALSE(watch.rejoinDue(5 * kS - 1));
   EXPECT_TRUE(watch.rejoinDue(5 * kS));
   watch.rejoined(5 * kS);  // next wait 10 s
@@ -123,10 +119,7 @@ TEST(SilenceWatch, TheWaitStartsOverOnceEveryStreamIsHeard) {
   EXPECT_TRUE(watch.rejoinDue(19 * kS));   // 5 s since last heard, 14 s since the join
 }
 
-TEST(SilenceWatch, AStreamHeardRecentlyDoesNotTriggerARejoinEvenIfOthersWereSilentBefore) {
-  SilenceWatch watch = twoStreams(0);
-  const int master = watch.find("master", "joint state");
-  const int slave = watch.find("slave", "status");
+TEST_F(TwoStreams, AStreamHeardRecentlyDoesNotTriggerARejoinEvenIfOthersWereSilentBefore) {
   for (std::int64_t t = 0; t <= 30 * kS; t += kS / 10) {
     watch.heard(master, t);
     watch.heard(slave, t);
