@@ -45,7 +45,12 @@ import time
 HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools", "teleop_launch"))
+sys.path.insert(0, os.path.join(ROOT, "tools", "report"))
 import process_stop  # noqa: E402
+from recording_report.parameters import default_number  # noqa: E402
+
+# The stations' declared default rate (config/parameters.json, teleop-params --json).
+DEFAULT_RATE_HZ = default_number("deployment", "master_station", "rate_hz")
 
 SHM_DIR = "/dev/shm"
 PORT_SEGMENT = re.compile(r"^fastrtps_port(\d+)$")
@@ -89,7 +94,7 @@ def write_deployment(path, base, args):
         transport.append(f"  participant_profile: {args.participant_profile}")
     if transport:
         lines += ["transport:"] + transport
-    if args.rate_hz != 100.0:
+    if args.rate_hz != DEFAULT_RATE_HZ:
         lines += [f"master_station: {{rate_hz: {args.rate_hz:g}}}",
                   f"slave_station: {{rate_hz: {args.rate_hz:g}, max_cycle_rate_hz: {min(10000.0, 2 * args.rate_hz):g}}}"]
     with open(path, "w") as f:
@@ -458,7 +463,7 @@ def main():
     r.add_argument("--gap-s", type=float, default=0.3, help="from the kill to the restart")
     r.add_argument("--engage-after-s", type=float, default=0.5, help="restart -> ENGAGE (master and slave)")
     r.add_argument("--first-kill-s", type=float, default=2.0, help="after the launcher's engage")
-    r.add_argument("--rate-hz", type=float, default=100.0)
+    r.add_argument("--rate-hz", type=float, default=DEFAULT_RATE_HZ)
     r.add_argument("--deployment", default=os.path.join(ROOT, "config", "deployments", "local.yaml"))
     r.add_argument("--participant-profile", help="participant profile of every station and the launcher")
     r.add_argument("--profiles-file", help="another Fast DDS profiles file (qos.xml stays config/dds's)")

@@ -38,7 +38,7 @@ def main():
     parser.add_argument("--domain-id", type=int, required=True)
     parser.add_argument("--bin-dir", required=True)
     parser.add_argument("--out", required=True)
-    parser.add_argument("--rate-hz", type=float, default=100.0)
+    parser.add_argument("--rate-hz", type=float, default=restart_cycles.DEFAULT_RATE_HZ)
     parser.add_argument("--duration-s", type=float, default=60.0)
     parser.add_argument("--deployment", default=os.path.join(ROOT, "config", "deployments", "local.yaml"))
     parser.add_argument("--participant-profile")
