@@ -21,6 +21,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -28,6 +29,8 @@ import unittest
 BIN = os.environ["TELEOP_BIN_DIR"]
 PROBE = os.environ["TELEOP_PROBE"]
 SOURCE = os.environ["TELEOP_SOURCE_DIR"]
+sys.path.insert(0, os.path.join(SOURCE, "tools", "teleop_launch"))
+import process_stop  # noqa: E402  (the one stop: signal, grace, SIGKILL)
 DOMAIN = (int(os.environ["TELEOP_REVOCATION_DOMAIN"]) + int(os.environ.get("TELEOP_TEST_DOMAIN_OFFSET", "0"))) % 233
 SECURED = os.path.join(SOURCE, "config", "deployments", "local.yaml")
 MAKE_PKI = os.path.join(SOURCE, "deploy", "security", "make_pki.sh")
@@ -57,14 +60,7 @@ class RevokedStation(unittest.TestCase):
 
     def tearDown(self):
         for p in self.procs:
-            if p.poll() is None:
-                p.send_signal(signal.SIGINT)
-        for p in self.procs:
-            try:
-                p.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
+            process_stop.stop_process(p.pid, 20, signal.SIGINT, p)
         self.procs = []
 
     def start(self, exe, pki):

@@ -26,6 +26,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -33,6 +34,8 @@ import unittest
 BIN = os.environ["TELEOP_BIN_DIR"]
 PROBE = os.environ["TELEOP_PROBE"]
 SOURCE = os.environ["TELEOP_SOURCE_DIR"]
+sys.path.insert(0, os.path.join(SOURCE, "tools", "teleop_launch"))
+import process_stop  # noqa: E402  (the one stop: signal, grace, SIGKILL)
 PKI = os.environ["TELEOP_PKI_DIR"]
 CA_DIR = os.environ.get("TELEOP_PKI_CA_DIR") or os.path.normpath(PKI) + "_ca"
 DOMAIN = (int(os.environ["TELEOP_SECURITY_DOMAIN"]) + int(os.environ.get("TELEOP_TEST_DOMAIN_OFFSET", "0"))) % 233
@@ -351,13 +354,7 @@ class AccessControl(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         for p in cls.procs:
-            p.send_signal(signal.SIGINT)
-        for p in cls.procs:
-            try:
-                p.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
+            process_stop.stop_process(p.pid, 20, signal.SIGINT, p)
 
     @classmethod
     def status(cls, wait_s=2.0):

@@ -506,19 +506,17 @@ class Launcher {
     std::optional<double> scenario_end_s;
     size_t next_event = 0;
     auto next_progress = start + std::chrono::seconds(1);
-    // The recorder's view of the stations: a stream silent for 2 s is said once, and once when
-    // heard again (a station stopped by an event too). No rejoin: a new participant would lose
-    // samples of the streams still heard.
+    // The recorder's view of the stations: a stream silent for 2 s (or three of its periods) is
+    // said once, and once when heard again (a station stopped by an event too). No rejoin: a new
+    // participant would lose samples of the streams still heard.
     const std::vector<std::string> names = teleop::station::deploymentStations(deployment_);
-    const auto bound = std::chrono::seconds(2);
-    teleop::station::SilenceWatch silence({{names[0], "joint state", bound},
-                                           {names[0], "status", bound},
-                                           {names[1], "status", bound},
-                                           {names[2], "joint state", bound},
-                                           {names[2], "status", bound}},
-                                          teleop::transport::monotonicNs());
+    const std::vector<teleop::station::SilenceWatch::Stream> streams =
+        teleop::station::deploymentStreams(deployment_, 2.0);
+    teleop::station::SilenceWatch silence(streams, teleop::transport::monotonicNs());
     // Every station was heard before the engage (the start waits for them): counted from now.
-    for (int i = 0; i < 5; ++i) silence.heard(i, teleop::transport::monotonicNs());
+    for (std::size_t i = 0; i < streams.size(); ++i) silence.heard(static_cast<int>(i), teleop::transport::monotonicNs());
+    const int master_joints = silence.find(names.front(), "joint state");
+    const int slave_joints = silence.find(names.back(), "joint state");
     std::uint64_t master_rows = recorder.masterSamples(), slave_rows = recorder.slaveSamples();
     const auto on_status = [&](const teleop::msg::StationStatus& m) {
       silence.heard(silence.find(m.station_name().to_string(), "status"), teleop::transport::monotonicNs());
@@ -539,20 +537,12 @@ class Launcher {
       console.pollStatus(on_status);
       reportConfirmations(console, false);
       const std::int64_t now_mono_ns = teleop::transport::monotonicNs();
-      if (recorder.masterSamples() != master_rows) silence.heard(silence.find(names[0], "joint state"), now_mono_ns);
-      if (recorder.slaveSamples() != slave_rows) silence.heard(silence.find(names[2], "joint state"), now_mono_ns);
+      if (recorder.masterSamples() != master_rows) silence.heard(master_joints, now_mono_ns);
+      if (recorder.slaveSamples() != slave_rows) silence.heard(slave_joints, now_mono_ns);
       master_rows = recorder.masterSamples();
       slave_rows = recorder.slaveSamples();
       for (const teleop::station::SilenceWatch::Event& e : silence.update(now_mono_ns)) {
-        if (e.kind == teleop::station::SilenceWatch::Event::Kind::kWentSilent) {
-          std::printf("[launch] no %s from %s for %.1f s\n", e.what.c_str(), e.station.c_str(), e.silent_s);
-        } else if (e.first) {
-          std::printf("[launch] %s %s heard, %.1f s after the engage\n", e.station.c_str(), e.what.c_str(),
-                      e.silent_s);
-        } else {
-          std::printf("[launch] %s %s heard again after %.1f s of silence\n", e.station.c_str(), e.what.c_str(),
-                      e.silent_s);
-        }
+        std::printf("[launch] %s\n", teleop::station::SilenceWatch::describe(e, "the engage").c_str());
         std::fflush(stdout);
       }
       if (!children_.at("master")->running() && !intentionally_stopped_.count("master")) {

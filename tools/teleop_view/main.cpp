@@ -63,21 +63,6 @@ struct Options {
 
 using teleop::station::SilenceWatch;
 
-/// The streams the live viewer expects: every station's Status, the master's and the slave's
-/// JointState. A stream is silent after `silence_s` or three of its periods, whichever is longer.
-std::vector<SilenceWatch::Stream> expectedStreams(const teleop::config::DeploymentConfig& d, double silence_s) {
-  const auto bound = [silence_s](double rate_hz) {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(
-        std::chrono::duration<double>(std::max(silence_s, 3.0 / rate_hz)));
-  };
-  const std::vector<std::string> names = teleop::station::deploymentStations(d);  // master, mapper, slave
-  return {{names[0], "joint state", bound(d.master.rate_hz)},
-          {names[0], "status", bound(d.master.status_rate_hz)},
-          {names[1], "status", bound(d.mapper.status_rate_hz)},
-          {names[2], "joint state", bound(d.slave.rate_hz)},
-          {names[2], "status", bound(d.slave.status_rate_hz)}};
-}
-
 /// The live viewer's DDS side: a participant with the viewer identity and its observer, made
 /// again (a new participant, so new DDS Security handshakes) when a stream stays silent.
 struct LiveSide {
@@ -92,25 +77,17 @@ struct LiveSide {
   }
 };
 
+/// `names`: the deployment's stations (deploymentStations: master first, slave last).
 void noteArrivals(const teleop::view::LiveObserver::Arrivals& arrivals, SilenceWatch& watch,
-                  const std::vector<SilenceWatch::Stream>& expected, std::int64_t now_ns) {
-  if (arrivals.master) watch.heard(watch.find(expected[0].station, "joint state"), now_ns);
-  if (arrivals.slave) watch.heard(watch.find(expected[3].station, "joint state"), now_ns);
+                  const std::vector<std::string>& names, std::int64_t now_ns) {
+  if (arrivals.master) watch.heard(watch.find(names.front(), "joint state"), now_ns);
+  if (arrivals.slave) watch.heard(watch.find(names.back(), "joint state"), now_ns);
   for (const std::string& name : arrivals.statuses) watch.heard(watch.find(name, "status"), now_ns);
 }
 
 void logSilenceEvents(const std::vector<SilenceWatch::Event>& events) {
-  for (const SilenceWatch::Event& e : events) {
-    if (e.kind == SilenceWatch::Event::Kind::kWentSilent) {
-      std::fprintf(stderr, "teleop-view: no %s from %s for %.1f s\n", e.what.c_str(), e.station.c_str(), e.silent_s);
-    } else if (e.first) {
-      std::fprintf(stderr, "teleop-view: %s %s heard, %.1f s after the viewer started\n", e.station.c_str(),
-                   e.what.c_str(), e.silent_s);
-    } else {
-      std::fprintf(stderr, "teleop-view: %s %s heard again after %.1f s of silence\n", e.station.c_str(),
-                   e.what.c_str(), e.silent_s);
-    }
-  }
+  for (const SilenceWatch::Event& e : events)
+    std::fprintf(stderr, "teleop-view: %s\n", SilenceWatch::describe(e, "the viewer started").c_str());
 }
 
 std::string defaultWebDir() {
@@ -201,7 +178,9 @@ int run(const Options& options) {
   // Live: the viewer identity (docs/security.md): reads what the page draws, writes nothing.
   LiveSide live;
   std::optional<teleop::transport::TransportConfig> live_config;
-  const std::vector<SilenceWatch::Stream> expected = expectedStreams(deployment, options.silence_s);
+  const std::vector<SilenceWatch::Stream> expected =
+      teleop::station::deploymentStreams(deployment, options.silence_s);
+  const std::vector<std::string> station_names = teleop::station::deploymentStations(deployment);
   std::optional<SilenceWatch> watch;
   if (!replay) {
     live_config = teleop::station::readTransportConfig(deployment, options.overrides, "viewer");
@@ -260,7 +239,7 @@ int run(const Options& options) {
       frame.speed = reading.speed;
     } else {
       const std::int64_t now_ns = teleop::transport::monotonicNs();
-      noteArrivals(live.observer->snapshot(frame), *watch, expected, now_ns);
+      noteArrivals(live.observer->snapshot(frame), *watch, station_names, now_ns);
       logSilenceEvents(watch->update(now_ns));
       frame.silent = teleop::view::silentStations(watch->silent(now_ns), expected);
       if (options.rejoin_after_s > 0 && watch->rejoinDue(now_ns)) {

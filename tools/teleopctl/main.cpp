@@ -342,12 +342,8 @@ int watch(ConsoleGroup& consoles, const std::vector<std::string>& stations, doub
         std::cout << nlohmann::json{{"event", went ? "silent" : "heard_again"}, {"station", e.station},
                                     {"silent_s", e.silent_s}}.dump()
                   << std::endl;
-      } else if (went) {
-        std::fprintf(stderr, "teleopctl: no status from %s for %.1f s\n", e.station.c_str(), e.silent_s);
-      } else if (e.first) {
-        std::fprintf(stderr, "teleopctl: %s heard, %.1f s after the start\n", e.station.c_str(), e.silent_s);
       } else {
-        std::fprintf(stderr, "teleopctl: %s heard again after %.1f s of silence\n", e.station.c_str(), e.silent_s);
+        std::fprintf(stderr, "teleopctl: %s\n", SilenceWatch::describe(e, "the start").c_str());
       }
     }
     if (consoles.hasCommand()) {

@@ -1,5 +1,7 @@
 #include "teleop/station/deployment_stations.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -9,6 +11,19 @@ namespace teleop::station {
 
 std::vector<std::string> deploymentStations(const config::DeploymentConfig& deployment) {
   return {"master", "mapper", deployment.mapper.slave_name};
+}
+
+std::vector<SilenceWatch::Stream> deploymentStreams(const config::DeploymentConfig& d, double silence_s) {
+  const auto bound = [silence_s](double rate_hz) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double>(std::max(silence_s, 3.0 / rate_hz)));
+  };
+  const std::vector<std::string> names = deploymentStations(d);  // master, mapper, slave
+  return {{names[0], "joint state", bound(d.master.rate_hz)},
+          {names[0], "status", bound(d.master.status_rate_hz)},
+          {names[1], "status", bound(d.mapper.status_rate_hz)},
+          {names[2], "joint state", bound(d.slave.rate_hz)},
+          {names[2], "status", bound(d.slave.status_rate_hz)}};
 }
 
 std::string defaultDeploymentFile() {

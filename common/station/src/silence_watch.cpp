@@ -1,6 +1,7 @@
 #include "teleop/station/silence_watch.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 namespace teleop::station {
@@ -15,6 +16,14 @@ SilenceWatch::SilenceWatch(std::vector<Stream> streams, std::int64_t start_ns, R
       throw std::invalid_argument("SilenceWatch: the silence bound of " + s.station + " " + s.what + " must be > 0");
     streams_.push_back(State{std::move(s), start_ns, false, false, 0, false});
   }
+}
+
+std::string SilenceWatch::describe(const Event& e, const std::string& since) {
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f", e.silent_s);
+  if (e.kind == Event::Kind::kWentSilent) return "no " + e.what + " from " + e.station + " for " + seconds + " s";
+  if (e.first) return e.station + " " + e.what + " heard, " + seconds + " s after " + since;
+  return e.station + " " + e.what + " heard again after " + seconds + " s of silence";
 }
 
 int SilenceWatch::find(const std::string& station, const std::string& what) const {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "teleop/config/deployment_config.hpp"
+#include "teleop/station/silence_watch.hpp"
 
 namespace teleop::station {
 
@@ -10,6 +11,11 @@ namespace teleop::station {
 /// mapper and the slave the mapper commands (`mapper.slave_name`), as teleop-launch and the
 /// systemd units start them. teleopctl waits for each of them to confirm an e-stop.
 std::vector<std::string> deploymentStations(const config::DeploymentConfig& deployment);
+
+/// The streams a tool that joins the deployment expects (viewer, recorder): every station's
+/// Status and the master's and the slave's JointState, each silent after `silence_s` or three of
+/// its periods (the deployment's rate_hz / status_rate_hz), whichever is longer.
+std::vector<SilenceWatch::Stream> deploymentStreams(const config::DeploymentConfig& deployment, double silence_s);
 
 /// The deployment file a tool uses without --config: $TELEOP_DEPLOYMENT, else
 /// config/deployments/local.yaml of the source tree the executable was built in (bin/../..), else

@@ -36,6 +36,10 @@ class SilenceWatch {
     bool first = false;   ///< kHeardAgain: heard for the first time (silent since the start)
   };
 
+  /// What the tools log for an event: "no status from slave for 2.0 s", "slave status heard again
+  /// after 7.3 s of silence", "slave status heard, 3.3 s after <since>" (its first sample).
+  static std::string describe(const Event& event, const std::string& since);
+
   /// Throws std::invalid_argument for an empty stream list or a bound <= 0.
   SilenceWatch(std::vector<Stream> streams, std::int64_t start_ns, RejoinPolicy policy);
   SilenceWatch(std::vector<Stream> streams, std::int64_t start_ns)
