@@ -50,11 +50,13 @@ teleop_integration_test(startup_failure StartupFailure 127)
 teleop_integration_test(mapper_restart MapperRestart 128)
 teleop_integration_test(master_restart MasterRestart 129)
 teleop_integration_test(slave_restart SlaveRestart 130)
-# The launcher itself (tests/integration/test_launcher.py): killed mid-run, --station-env.
+# The launcher itself (tests/integration/test_launcher.py): killed mid-run, --station-env, the
+# recorder's rejoin.
 teleop_launcher_test(launcher_killed LauncherKilled 146)
 teleop_launcher_test(station_env_faketime StationEnvFaketime 147)
 teleop_launcher_test(start_again_when_not_ready StartAgainWhenNotReady 148)
 teleop_launcher_test(sign_protection SignProtection 149)
+teleop_launcher_test(recorder_rejoins RecorderRejoins 157)
 # Chapter 6 reproduced (tests/integration/test_chapter6.py): constraints engage and hold, no jolt.
 teleop_chapter6_test(jla_minus_x JlaMinusX 151)
 teleop_chapter6_test(jla_plus_y JlaPlusY 152)

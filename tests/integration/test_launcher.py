@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """teleop-launch's robustness (issue 9, "the launcher, recorder"): children die with the launcher
 and inherit none of its descriptors; the recording is usable up to the moment the launcher was
-killed; --station-env reaches one station (libfaketime on the slave's wall clock). Runs on the
-deployment without DDS Security (launch_harness.open_deployment()): nothing here is about it.
+killed; --station-env reaches one station (libfaketime on the slave's wall clock); the recorder
+listens through one more participant when a running station stays unheard, and writes each sample
+once (issue 27). Runs on the deployment without DDS Security (launch_harness.open_deployment())
+unless a class says otherwise.
 
     TELEOP_BIN_DIR=build/bin TELEOP_ITEST_DOMAIN=146 /usr/bin/python3 tests/integration/test_launcher.py -v LauncherKilled
 
@@ -11,9 +13,13 @@ Bounds:
   demo scenario, so every file has rows and the flush period (0.5 s) has passed several times.
 - CHILDREN_GONE_S = 10 s: the stations get SIGTERM when the launcher dies and stop as on Ctrl-C
   (their stop grace in the launcher is 5 s); a station still alive after 10 s was orphaned.
+- PAUSE_AT_S = 1 s, RESUME_AT_S = 8 s (RecorderRejoins): the slave is frozen (SIGSTOP) for 7 s,
+  longer than the recorder's first rejoin wait (5 s of silence) plus the 2 s silence bound, and
+  resumed 1.5 s before the demo scenario (9.5 s) ends.
 - FLUSH_LAG_S = 1.5 s: the recording on disk may lag the kill by one flush period (0.5 s) plus
   the recorder's polling and the machine's scheduling; rows must reach to within that of the kill.
 """
+import csv
 import os
 import signal
 import subprocess
@@ -28,6 +34,8 @@ import launch_harness as lh  # noqa: E402
 KILL_AT_S = 5.0
 CHILDREN_GONE_S = 10.0
 FLUSH_LAG_S = 1.5
+PAUSE_AT_S = 1.0
+RESUME_AT_S = 8.0
 FAKETIME_LIB = "/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1"
 
 
@@ -262,6 +270,48 @@ class SignProtection(unittest.TestCase):
         self.assertGreater(int(sum(commands["engaged"])), 100, self.run_.describe())
         for station in ("master", "mapper", "slave"):
             self.assertNotIn("Error decoding", self.run_.log(station), f"{station} could not decode samples")
+
+
+class RecorderRejoins(unittest.TestCase):
+    """A station that runs but is not heard (the slave frozen by `pause:slave`, as a hung station
+    or a participant deaf to it would look) makes the recorder listen through a second
+    participant, on the default (secured) deployment; the launch log says so; once the slave runs
+    again its rows come in, and every sample is in its file once although two participants
+    deliver it."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.run_ = lh.LaunchRun("recorder_rejoins", "config/scenarios/demo.yaml", lh.test_domain_id(),
+                                events=(f"{PAUSE_AT_S}=pause:slave", f"{RESUME_AT_S}=resume:slave")).run()
+
+    def test_log_says_silent_rejoined_heard_again(self):
+        self.assertEqual(self.run_.returncode, 0, self.run_.describe())
+        out = self.run_.stdout
+        for line in ("no joint state from slave for", "no status from slave for",
+                     "the recorder listens through one more participant (2 of 3)",
+                     "slave joint state heard again after"):
+            self.assertIn(line, out, self.run_.describe())
+        self.assertLess(out.index("the recorder listens through one more participant"),
+                        out.index("slave joint state heard again"), "joined after the slave was heard again")
+
+    def test_second_participant_delivers_and_rows_are_unique(self):
+        recorder = self.run_.record.data["recorder"]
+        self.assertEqual(recorder["participants"], 2, recorder)
+        # Both participants heard the same writers after the resume: the later copy was dropped.
+        self.assertGreater(recorder["duplicates"], 0, recorder)
+        for name in ("slave_joint_state.csv", "master_joint_state.csv", "cartesian_command.csv"):
+            with open(self.run_.path(name)) as f:
+                rows = list(csv.DictReader(f))
+            keys = [(r["writer"], r["seq"]) for r in rows]
+            self.assertEqual(len(keys), len(set(keys)), f"{name}: a sample written twice")
+            self.assertGreater(len(rows), 0, name)
+
+    def test_slave_rows_again_after_resume(self):
+        resume = [e for e in self.run_.record.data["events"] if e["event"].endswith("resume:slave")]
+        self.assertEqual(len(resume), 1, self.run_.record.data["events"])
+        with open(self.run_.path("slave_joint_state.csv")) as f:
+            after = [r for r in csv.DictReader(f) if int(r["arrival_mono_ns"]) > resume[0]["mono_ns"]]
+        self.assertGreater(len(after), 5, "the slave's joint states were not recorded after it resumed")
 
 
 if __name__ == "__main__":

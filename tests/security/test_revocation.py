@@ -99,12 +99,26 @@ class RevokedStation(unittest.TestCase):
             self.fail(f"{what} exited ({p.returncode}):\n{out}")
 
     def test_current_slave_is_read_by_every_peer(self):
-        # Control: the same set-up with the slave's current certificate.
+        # Control: the same set-up with the slave's current certificate. Five participants
+        # handshaking at once on a loaded 2-core machine: now and then one pair stalls past the
+        # listening time (docs/restart_recovery.md, "Open"), so a reader that heard nothing listens
+        # once more with a new participant. The control's claim is that a current peer is read,
+        # which a stalled first handshake does not refute; the revoked cases get no second try
+        # (more listening only makes their "nothing" stronger).
         slave = self.start("teleop-slave", self.pki)
         time.sleep(1.0)
-        reports, stations = self.readers(self.pki, ["mapper", "observer", "viewer"])
+        names = ["mapper", "observer", "viewer"]
+        reports, stations = self.readers(self.pki, names)
+        unheard = [n for n in names if not isinstance(reports[n], dict)
+                   or reports[n]["read"]["slave_joint_state"]["received"] == 0]
+        if unheard or "slave" not in stations:
+            print(f"control: {unheard or 'the console'} heard no slave in {READ_S} s; listening once more",
+                  file=sys.stderr)
+            again, stations_again = self.readers(self.pki, unheard or ["observer"])
+            reports.update({n: again[n] for n in unheard})
+            stations = stations | stations_again
         self.assertRunning(slave, "teleop-slave (current certificate)")
-        for name in ("mapper", "observer", "viewer"):
+        for name in names:
             out = self.report(reports, name)
             self.assertGreater(out["read"]["slave_joint_state"]["received"], 0, f"{name}: {out}")
         self.assertIn("slave", stations)

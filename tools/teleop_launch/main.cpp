@@ -297,6 +297,7 @@ class Launcher {
         name, argv_.at(name), (fs::path(options_.out_dir) / (name + ".log")).string(), env_[name]);
     recordStart(*children_[name]);
     intentionally_stopped_.erase(name);
+    paused_.erase(name);
   }
 
   /// run.json's "processes": every station and run: command started, in start order.
@@ -404,11 +405,20 @@ class Launcher {
         sampleShmFiles();
         intentionally_stopped_.insert(event.station);
         children_.at(event.station)->signal(SIGTERM);
+        if (paused_.erase(event.station) > 0) children_.at(event.station)->signal(SIGCONT);  // to take the SIGTERM
         break;
       case Kind::kKill:
         sampleShmFiles();
         intentionally_stopped_.insert(event.station);
         children_.at(event.station)->signal(SIGKILL);
+        break;
+      case Kind::kPause:
+        paused_.insert(event.station);
+        children_.at(event.station)->signal(SIGSTOP);
+        break;
+      case Kind::kResume:
+        paused_.erase(event.station);
+        children_.at(event.station)->signal(SIGCONT);
         break;
       case Kind::kStart:
         if (children_.at(event.station)->running()) {
@@ -507,19 +517,24 @@ class Launcher {
     size_t next_event = 0;
     auto next_progress = start + std::chrono::seconds(1);
     // The recorder's view of the stations: a stream silent for 2 s (or three of its periods) is
-    // said once, and once when heard again (a station stopped by an event too). No rejoin: a new
-    // participant would lose samples of the streams still heard.
+    // said once, and once when heard again (a station stopped by an event too). A stream of a
+    // running station silent for 5 s (then 10, 20, 40) makes the recorder listen through one
+    // more participant (up to three; rows stay one per sample): `rejoin` counts a station
+    // stopped by an event as heard, so only a station that runs and is not heard counts.
     const std::vector<std::string> names = teleop::station::deploymentStations(deployment_);
     const std::vector<teleop::station::SilenceWatch::Stream> streams =
         teleop::station::deploymentStreams(deployment_, 2.0);
     teleop::station::SilenceWatch silence(streams, teleop::transport::monotonicNs());
+    teleop::station::SilenceWatch rejoin(streams, teleop::transport::monotonicNs());
     // Every station was heard before the engage (the start waits for them): counted from now.
     for (std::size_t i = 0; i < streams.size(); ++i) silence.heard(static_cast<int>(i), teleop::transport::monotonicNs());
-    const int master_joints = silence.find(names.front(), "joint state");
-    const int slave_joints = silence.find(names.back(), "joint state");
-    std::uint64_t master_rows = recorder.masterSamples(), slave_rows = recorder.slaveSamples();
-    const auto on_status = [&](const teleop::msg::StationStatus& m) {
-      silence.heard(silence.find(m.station_name().to_string(), "status"), teleop::transport::monotonicNs());
+    for (std::size_t i = 0; i < streams.size(); ++i) rejoin.heard(static_cast<int>(i), teleop::transport::monotonicNs());
+    std::vector<std::uint64_t> rows_seen(streams.size(), 0);
+    // The rows the recorder wrote for stream i so far (its joint states, or its station's Status).
+    const auto rows_of = [&](std::size_t i) -> std::uint64_t {
+      const teleop::station::SilenceWatch::Stream& s = streams[i];
+      if (s.what == "status") return recorder.statusSamples(s.station);
+      return s.station == names.front() ? recorder.masterSamples() : recorder.slaveSamples();
     };
     while (true) {
       if (teleop::station::ShutdownSignal::requested()) {
@@ -534,15 +549,30 @@ class Launcher {
       }
       recorder.poll();
       flushIfDue(recorder);
-      console.pollStatus(on_status);
+      console.pollStatus();
       reportConfirmations(console, false);
       const std::int64_t now_mono_ns = teleop::transport::monotonicNs();
-      if (recorder.masterSamples() != master_rows) silence.heard(master_joints, now_mono_ns);
-      if (recorder.slaveSamples() != slave_rows) silence.heard(slave_joints, now_mono_ns);
-      master_rows = recorder.masterSamples();
-      slave_rows = recorder.slaveSamples();
+      for (std::size_t i = 0; i < streams.size(); ++i) {
+        const std::uint64_t rows = rows_of(i);
+        const bool stopped = intentionally_stopped_.count(streams[i].station) > 0;
+        if (rows != rows_seen[i]) silence.heard(static_cast<int>(i), now_mono_ns);
+        if (rows != rows_seen[i] || stopped) rejoin.heard(static_cast<int>(i), now_mono_ns);
+        rows_seen[i] = rows;
+      }
       for (const teleop::station::SilenceWatch::Event& e : silence.update(now_mono_ns)) {
         std::printf("[launch] %s\n", teleop::station::SilenceWatch::describe(e, "the engage").c_str());
+        std::fflush(stdout);
+      }
+      rejoin.update(now_mono_ns);
+      if (recorder.canJoin() && rejoin.rejoinDue(now_mono_ns)) {
+        rejoin.rejoined(now_mono_ns);
+        const std::string error = recorder.join(transport_config_);
+        if (error.empty()) {
+          std::printf("[launch] the recorder listens through one more participant (%zu of %zu)\n",
+                      recorder.participants(), teleop::launch::Recorder::kMaxParticipants);
+        } else {
+          std::printf("[launch] the recorder could not add a participant: %s\n", error.c_str());
+        }
         std::fflush(stdout);
       }
       if (!children_.at("master")->running() && !intentionally_stopped_.count("master")) {
@@ -584,7 +614,9 @@ class Launcher {
     // Slave last: it holds still when the mapper goes away.
     for (const char* name : {"master", "mapper", "slave"}) {
       auto it = children_.find(name);
-      if (it != children_.end() && it->second->running()) it->second->stop(kStopGrace);
+      if (it == children_.end() || !it->second->running()) continue;
+      if (paused_.erase(name) > 0) it->second->signal(SIGCONT);  // a stopped process takes no SIGINT
+      it->second->stop(kStopGrace);
     }
   }
 
@@ -628,6 +660,10 @@ class Launcher {
                   {{"master", recorder.masterSamples()},
                    {"slave", recorder.slaveSamples()},
                    {"commands", recorder.commandSamples()}}},
+                 {"recorder",
+                  {{"participants", recorder.participants()},
+                   {"samples_by_participant", recorder.samplesByParticipant()},
+                   {"duplicates", recorder.duplicates()}}},
                  {"result", result}};
     saveRunJson();
   }
@@ -671,6 +707,7 @@ class Launcher {
   Clock::time_point next_flush_ = Clock::now() + kFlushPeriod;
   std::map<std::string, std::unique_ptr<ChildProcess>> children_;
   std::set<std::string> intentionally_stopped_;
+  std::set<std::string> paused_;  ///< by a pause: event and not resumed (resumed before a stop)
   std::vector<int> pids_;
   nlohmann::json processes_ = nlohmann::json::array();
   std::map<std::string, std::set<std::string>> shm_files_;
@@ -704,7 +741,8 @@ int main(int argc, char** argv) {
   app.add_option(
       "--at", options.event_texts,
       "scripted event T=ACTION, T seconds after the engage: engage, disengage, estop, reset, "
-      "scale:C[:CR], stop:STATION, kill:STATION, start:STATION, run:SHELL_COMMAND (repeatable; run: "
+      "scale:C[:CR], stop:STATION, kill:STATION, start:STATION, pause:STATION (SIGSTOP: a hung station), "
+      "resume:STATION, run:SHELL_COMMAND (repeatable; run: "
       "starts the command as the launcher's child, log run_K.log, environment TELEOP_LAUNCH_DOMAIN_ID, "
       "TELEOP_LAUNCH_CONFIG, TELEOP_LAUNCH_OUT)");
   app.add_option(

@@ -1,5 +1,6 @@
 #include "recorder.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -57,10 +58,6 @@ Recorder::Recorder(transport::Participant& participant, const config::RobotConfi
       slave_(slave),
       master_data_(master.model),
       slave_data_(slave.model),
-      master_sub_(participant, deep(transport::topics::kMasterJointState)),
-      slave_sub_(participant, deep(transport::topics::kSlaveJointState)),
-      command_sub_(participant, deep(transport::topics::kSlaveCartesianCommand)),
-      status_sub_(participant, deep(transport::topics::kStatus)),
       master_csv_(openCsv(out_dir, "master_joint_state.csv", jointHeader(master.model.jointCount()))),
       slave_csv_(openCsv(out_dir, "slave_joint_state.csv", jointHeader(slave.model.jointCount()))),
       master_ee_csv_(openCsv(out_dir, "master_ee.csv", withOrigin("t_ns,seq,x,y,z,joint4_x,joint4_y,joint4_z"))),
@@ -74,25 +71,69 @@ Recorder::Recorder(transport::Participant& participant, const config::RobotConfi
                                      "command_note,commands_refused,secured"))),
       latency_csv_(openCsv(out_dir, "latency.csv", withOrigin("t_ns,seq,source_t_ns,e2e_ns"))) {
   latencies_ns_.reserve(1 << 16);
+  sources_.push_back(std::make_unique<Source>(participant, nullptr));
+}
+
+Recorder::~Recorder() = default;
+
+Recorder::Source::Source(transport::Participant& participant, std::unique_ptr<transport::Participant> owned_participant)
+    : owned(std::move(owned_participant)),
+      master_sub(participant, deep(transport::topics::kMasterJointState)),
+      slave_sub(participant, deep(transport::topics::kSlaveJointState)),
+      command_sub(participant, deep(transport::topics::kSlaveCartesianCommand)),
+      status_sub(participant, deep(transport::topics::kStatus)) {}
+
+std::string Recorder::join(const transport::TransportConfig& config) {
+  if (!canJoin()) return "already listening through " + std::to_string(sources_.size()) + " participants";
+  try {
+    auto participant = std::make_unique<transport::Participant>(config);
+    transport::Participant& ref = *participant;
+    sources_.push_back(std::make_unique<Source>(ref, std::move(participant)));
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+std::vector<std::uint64_t> Recorder::samplesByParticipant() const {
+  std::vector<std::uint64_t> out;
+  for (const auto& source : sources_) out.push_back(source->first_deliveries);
+  return out;
+}
+
+bool Recorder::firstDelivery() {
+  std::uint64_t& newest = newest_written_[origin_.writer_guid];
+  if (origin_.writer_sequence != 0 && origin_.writer_sequence <= newest) {
+    ++duplicates_;
+    return false;
+  }
+  newest = std::max(newest, origin_.writer_sequence);
+  writer_text_ = transport::toString(origin_.writer_guid);
+  return true;
 }
 
 void Recorder::poll() {
-  auto note_origin = [this] { writer_text_ = transport::toString(origin_.writer_guid); };
-  while (master_sub_.take(joint_msg_, origin_)) {
-    note_origin();
-    writeMaster(joint_msg_);
-  }
-  while (slave_sub_.take(joint_msg_, origin_)) {
-    note_origin();
-    writeSlave(joint_msg_);
-  }
-  while (command_sub_.take(command_msg_, origin_)) {
-    note_origin();
-    writeCommand(command_msg_);
-  }
-  while (status_sub_.take(status_msg_, origin_)) {
-    note_origin();
-    writeStatus(status_msg_);
+  for (const auto& source : sources_) {
+    while (source->master_sub.take(joint_msg_, origin_)) {
+      if (!firstDelivery()) continue;
+      ++source->first_deliveries;
+      writeMaster(joint_msg_);
+    }
+    while (source->slave_sub.take(joint_msg_, origin_)) {
+      if (!firstDelivery()) continue;
+      ++source->first_deliveries;
+      writeSlave(joint_msg_);
+    }
+    while (source->command_sub.take(command_msg_, origin_)) {
+      if (!firstDelivery()) continue;
+      ++source->first_deliveries;
+      writeCommand(command_msg_);
+    }
+    while (source->status_sub.take(status_msg_, origin_)) {
+      if (!firstDelivery()) continue;
+      ++source->first_deliveries;
+      writeStatus(status_msg_);
+    }
   }
 }
 
@@ -159,7 +200,7 @@ void Recorder::writeCommand(const msg::CartesianCommand& sample) {
 }
 
 void Recorder::writeStatus(const msg::StationStatus& s) {
-  stations_heard_.insert(s.station_name().to_string());
+  ++status_rows_[s.station_name().to_string()];
   status_csv_ << s.publish_time_ns() << ',' << quoted(s.station_name().to_string()) << ',' << station::toString(s.state())
               << ',' << station::toString(s.solver_status()) << ',' << s.residual() << ',' << s.min_singular_value()
               << ',' << s.tracking_error_m() << ',' << s.received_count() << ',' << s.rejected_count() << ','

@@ -49,8 +49,12 @@ std::optional<RunEvent> parseRunEvent(const std::string& text, std::string& erro
     }
     return event;
   }
-  if (verb == "stop" || verb == "kill" || verb == "start") {
-    event.kind = verb == "stop" ? Kind::kStop : verb == "kill" ? Kind::kKill : Kind::kStart;
+  if (verb == "stop" || verb == "kill" || verb == "start" || verb == "pause" || verb == "resume") {
+    event.kind = verb == "stop"    ? Kind::kStop
+                 : verb == "kill"  ? Kind::kKill
+                 : verb == "start" ? Kind::kStart
+                 : verb == "pause" ? Kind::kPause
+                                   : Kind::kResume;
     event.station = argument;
     if (argument != "master" && argument != "mapper" && argument != "slave") {
       error = "'" + text + "': expected " + verb + ":master, " + verb + ":mapper or " + verb + ":slave";
@@ -67,7 +71,7 @@ std::optional<RunEvent> parseRunEvent(const std::string& text, std::string& erro
     }
     return event;
   }
-  error = "'" + text + "': unknown action '" + verb + "' (engage, disengage, estop, reset, scale, stop, kill, start, run)";
+  error = "'" + text + "': unknown action '" + verb + "' (engage, disengage, estop, reset, scale, stop, kill, start, pause, resume, run)";
   return std::nullopt;
 }
 

@@ -10,6 +10,7 @@ namespace teleop::transport {
 /// a single-writer stream to one writer with it; the recorder writes it next to each sample.
 struct SampleOrigin {
   std::array<std::uint8_t, 16> writer_guid{};  ///< 12-byte GUID prefix + 4-byte entity id
+  std::uint64_t writer_sequence = 0;           ///< the writer's RTPS sequence number of the sample
   std::int64_t arrival_mono_ns = 0;            ///< steady clock when the listener took the sample
 };
 

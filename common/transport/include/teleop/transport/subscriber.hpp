@@ -153,6 +153,7 @@ class Subscriber {
           const eprosima::fastrtps::rtps::GUID_t& guid = info.sample_identity.writer_guid();
           for (std::size_t i = 0; i < 12; ++i) scratch_.origin.writer_guid[i] = guid.guidPrefix.value[i];
           for (std::size_t i = 0; i < 4; ++i) scratch_.origin.writer_guid[12 + i] = guid.entityId.value[i];
+          scratch_.origin.writer_sequence = info.sample_identity.sequence_number().to64long();
           scratch_.origin.arrival_mono_ns = monotonicNs();
           if (owner_.hook_ != nullptr) owner_.hook_(owner_.hook_context_, scratch_.sample, scratch_.origin);
           owner_.mailbox_.push(scratch_, /*wake=*/cycle == nullptr);
