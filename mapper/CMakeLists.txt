@@ -5,5 +5,10 @@ add_library(teleop::mapper_core ALIAS teleop_mapper_core)
 target_include_directories(teleop_mapper_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop_mapper_core PUBLIC teleop::time teleop::mapping teleop::kinematics)
 
-add_executable(teleop-mapper main.cpp mapper_node.cpp)
-target_link_libraries(teleop-mapper PRIVATE teleop_mapper_core teleop::station teleop::mapping CLI11::CLI11)
+# The station shell (a library, so that a test can build and drive it in one process).
+add_library(teleop_mapper_node mapper_node.cpp)
+add_library(teleop::mapper_node ALIAS teleop_mapper_node)
+target_link_libraries(teleop_mapper_node PUBLIC teleop_mapper_core teleop::station teleop::mapping)
+
+add_executable(teleop-mapper main.cpp)
+target_link_libraries(teleop-mapper PRIVATE teleop::mapper_node CLI11::CLI11)

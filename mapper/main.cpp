@@ -10,7 +10,10 @@ int main(int argc, char** argv) {
   teleop::station::addStationOptions(app, options, "mapper");
   return teleop::station::runStation(app, argc, argv, "mapper", options, [&](const auto& deployment, const auto& transport) {
     teleop::station::useRealtime(deployment.mapper.realtime, "mapper");
-    teleop::mapper::MapperNode node(deployment, deployment.mapper, transport, options.name, options.state_dir);
+    const auto master_robot = teleop::config::loadRobotConfig(deployment.master_robot_file);
+    const auto slave_robot = teleop::config::loadRobotConfig(deployment.slave_robot_file);
+    teleop::mapper::MapperNode node(deployment.mapper, master_robot, slave_robot, transport, options.name,
+                                    options.state_dir);
     return node.run();
   });
 }

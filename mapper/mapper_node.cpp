@@ -44,13 +44,13 @@ bool sameParticipant(const std::array<std::uint8_t, 16>& a, const std::array<std
 
 }  // namespace
 
-MapperNode::MapperNode(const config::DeploymentConfig& deployment, const config::MapperConfig& mapper_config,
-                       const transport::TransportConfig& transport_config, const std::string& station_name,
-                       const std::string& state_dir)
+MapperNode::MapperNode(const config::MapperConfig& mapper_config, const config::RobotConfig& master_robot,
+                       const config::RobotConfig& slave_robot, const transport::TransportConfig& transport_config,
+                       const std::string& station_name, const std::string& state_dir)
     : name_(station_name),
       config_(mapper_config),
-      master_robot_(config::loadRobotConfig(deployment.master_robot_file)),
-      slave_robot_(config::loadRobotConfig(deployment.slave_robot_file)),
+      master_robot_(master_robot),
+      slave_robot_(slave_robot),
       core_(master_robot_.model, slave_robot_.model, coreParams(mapper_config)),
       participant_(transport_config),
       // Commands from before this start are the console's history (transient local): the
@@ -249,7 +249,7 @@ int MapperNode::run() {
   was_estopped_ = core_.estopped();
   publishStatus(transport::wallClockNs(), true);
   if (config_.cycle_on_reception) master_sub_.setArrivalCycle(&MapperNode::onMasterArrival, this);
-  while (!station::ShutdownSignal::requested()) {
+  while (!stop_.requested()) {
     turn.unlock();
     // Master samples are mostly handled where they arrive; this wakes for the ones the
     // reception thread left, and every kIdleWake for the rest of the cycle.

@@ -13,6 +13,7 @@
 #include "teleop/station/operator_channel.hpp"
 #include "teleop/station/reception_cycle.hpp"
 #include "teleop/station/status_publisher.hpp"
+#include "teleop/station/stop_request.hpp"
 #include "teleop/station/stream_guard.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
@@ -24,17 +25,20 @@ namespace teleop::mapper {
 /// master JointState -> MapperCore -> CartesianCommand in the slave base frame. It reads the
 /// slave's JointState to anchor the indexing at the slave's pose, and the slave's Status (only
 /// from the slave's own participant) to re-anchor when the slave holds. It can run on the master
-/// host or the slave host.
+/// host or the slave host. A station shell like the others (docs/architecture.md): its params,
+/// both robots, the transport; the mapper has no driver.
 class MapperNode {
  public:
-  MapperNode(const config::DeploymentConfig& deployment, const config::MapperConfig& mapper_config,
-             const transport::TransportConfig& transport_config, const std::string& station_name,
-             const std::string& state_dir);
+  MapperNode(const config::MapperConfig& mapper_config, const config::RobotConfig& master_robot,
+             const config::RobotConfig& slave_robot, const transport::TransportConfig& transport_config,
+             const std::string& station_name, const std::string& state_dir);
   /// Stops the reception cycles first: none may run while the members go.
   ~MapperNode();
 
-  /// Loops until SIGINT/SIGTERM. Returns the exit code.
+  /// Loops until stop() or SIGINT/SIGTERM. Returns the exit code.
   int run();
+  /// Ends run() within one loop wake-up; from any thread.
+  void stop() { stop_.request(); }
 
  private:
   friend class station::OperatorChannel;  // calls the three reactions below
@@ -54,6 +58,7 @@ class MapperNode {
   /// master_sub_'s arrival cycle: runs cycle() on the reception thread unless the loop holds it.
   static bool onMasterArrival(void* self);
 
+  station::StopRequest stop_;
   std::string name_;
   config::MapperConfig config_;
   config::RobotConfig master_robot_;

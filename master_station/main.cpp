@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
                        deployment.master.replay_file);
           driver = std::move(replay);
         }
-        teleop::master::MasterStation station(deployment, robot, std::move(driver), transport, options.name,
-                                              exit_at_end, options.state_dir);
+        teleop::master::MasterStation station(deployment.master, robot, std::move(driver), transport, options.name,
+                                              options.state_dir, exit_at_end);
         const int code = station.run();
         if (sim != nullptr && !log_dir.empty()) {
           std::filesystem::create_directories(log_dir);

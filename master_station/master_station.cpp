@@ -9,21 +9,21 @@
 
 namespace teleop::master {
 
-MasterStation::MasterStation(const config::DeploymentConfig& deployment, const config::RobotConfig& robot,
+MasterStation::MasterStation(const config::MasterStationConfig& master_config, const config::RobotConfig& robot,
                              std::unique_ptr<MasterDriver> driver,
                              const transport::TransportConfig& transport_config,
-                             const std::string& station_name, bool exit_at_end, const std::string& state_dir)
+                             const std::string& station_name, const std::string& state_dir, bool exit_at_end)
     : name_(station_name),
-      config_(deployment.master),
+      config_(master_config),
       joint_count_(robot.model.jointCount()),
       driver_(std::move(driver)),
       exit_at_end_(exit_at_end),
       participant_(transport_config),
       started_ns_(transport::wallClockNs()),
       operator_(participant_, state_dir, station_name,
-                {started_ns_, false, deployment.master.max_clock_skew.count()}),
+                {started_ns_, false, master_config.max_clock_skew.count()}),
       joint_pub_(participant_, transport::topics::kMasterJointState),
-      status_pub_(participant_, station_name, deployment.master.status_rate_hz),
+      status_pub_(participant_, station_name, master_config.status_rate_hz),
       q_(robot.initial_q),
       qdot_(kin::JointVector::Zero(robot.initial_q.size())) {
   joint_msg_.station_id(name_);
@@ -68,7 +68,7 @@ msg::StationState toMessage(MasterCore::State state) {
 }  // namespace
 
 int MasterStation::run() {
-  station::RateLoop loop(config_.rate_hz);
+  station::RateLoop loop(config_.rate_hz, &stop_);
   // An e-stop latched before this start is in force before the first report says anything.
   operator_.poll(*this, transport::wallClockNs());
   status_pub_.status().state(toMessage(core_.state()));

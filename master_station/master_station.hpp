@@ -10,22 +10,29 @@
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/station/operator_channel.hpp"
 #include "teleop/station/status_publisher.hpp"
+#include "teleop/station/stop_request.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
 
 namespace teleop::master {
 
-/// The master station process: reads the master arm through a MasterDriver and publishes its
-/// JointState at the configured rate; an ENGAGE starts an autonomous driver's motion.
+/// The master station: reads the master arm through a MasterDriver and publishes its
+/// JointState at the configured rate; an ENGAGE starts an autonomous driver's motion. A station
+/// shell like the others (docs/architecture.md): its params, its robot, an injected driver, the
+/// transport.
 class MasterStation {
  public:
-  /// Takes ownership of the driver. Throws with context on any set-up failure.
-  MasterStation(const config::DeploymentConfig& deployment, const config::RobotConfig& robot,
+  /// Takes ownership of the driver. Throws with context on any set-up failure. `exit_at_end`:
+  /// run() returns once the driver has played everything.
+  MasterStation(const config::MasterStationConfig& master_config, const config::RobotConfig& robot,
                 std::unique_ptr<MasterDriver> driver, const transport::TransportConfig& transport_config,
-                const std::string& station_name, bool exit_at_end, const std::string& state_dir);
+                const std::string& station_name, const std::string& state_dir, bool exit_at_end);
 
-  /// Loops until SIGINT/SIGTERM (or the driver finished, with exit_at_end). Returns the exit code.
+  /// Loops until stop() or SIGINT/SIGTERM (or the driver finished, with exit_at_end). Returns the
+  /// exit code.
   int run();
+  /// Ends run() within 50 ms; from any thread.
+  void stop() { stop_.request(); }
 
  private:
   friend class station::OperatorChannel;  // calls the three reactions below
@@ -33,6 +40,7 @@ class MasterStation {
   void onReset();
   station::CommandReply onCommand(const msg::OperatorCommand& command);
 
+  station::StopRequest stop_;
   std::string name_;
   config::MasterStationConfig config_;
   int joint_count_;

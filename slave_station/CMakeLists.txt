@@ -5,5 +5,10 @@ add_library(teleop::slave_core ALIAS teleop_slave_core)
 target_include_directories(teleop_slave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop_slave_core PUBLIC teleop::ik teleop::config)
 
-add_executable(teleop-slave main.cpp slave_station.cpp)
-target_link_libraries(teleop-slave PRIVATE teleop::slave_core teleop::station CLI11::CLI11)
+# The station shell (a library, so that a test can build and drive it in one process).
+add_library(teleop_slave_station slave_station.cpp slave_drivers.cpp)
+add_library(teleop::slave_station ALIAS teleop_slave_station)
+target_link_libraries(teleop_slave_station PUBLIC teleop::slave_core teleop::station)
+
+add_executable(teleop-slave main.cpp)
+target_link_libraries(teleop-slave PRIVATE teleop::slave_station CLI11::CLI11)

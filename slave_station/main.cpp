@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "slave_drivers.hpp"
 #include "slave_station.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/config/slave_ik_config.hpp"
@@ -29,7 +30,9 @@ int main(int argc, char** argv) {
         slave_config.driver = *scenario.slave_driver;
       }
     }
-    teleop::slave::SlaveStation station(deployment, slave_config, transport, options.name, options.state_dir);
+    const auto robot = teleop::config::loadRobotConfig(deployment.slave_robot_file);
+    teleop::slave::SlaveStation station(slave_config, robot, teleop::slave::makeSlaveDriver(slave_config, robot),
+                                        transport, options.name, options.state_dir);
     return station.run();
   });
 }

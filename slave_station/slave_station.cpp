@@ -10,11 +10,8 @@
 #include <thread>
 
 #include "bound_warnings.hpp"
-#include "kinematic_slave_driver.hpp"
-#include "sim_slave_driver.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/station/message_conversions.hpp"
-#include "teleop/station/shutdown_signal.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
@@ -53,44 +50,6 @@ msg::SolverStatus solverStatus(ik::SolveStatus status) {
   return msg::SOLVER_NONE;
 }
 
-// How the simulated arm starts and fails (test keys of the slave_station section), checked
-// against the robot: a start pose of the wrong size or outside the limits is a set-up error.
-SimArmSettings simulatedArm(const config::SlaveStationConfig& config, const config::RobotConfig& robot) {
-  const kin::ChainModel& model = robot.model;
-  SimArmSettings arm{robot.initial_q};
-  if (!config.sim_start_q.empty()) {
-    if (static_cast<int>(config.sim_start_q.size()) != model.jointCount()) {
-      throw std::runtime_error("slave_station.sim_start_deg has " +
-                               std::to_string(config.sim_start_q.size()) + " values for the " +
-                               std::to_string(model.jointCount()) + " joints of robot '" + model.name() +
-                               "'");
-    }
-    for (int j = 0; j < model.jointCount(); ++j) {
-      arm.q_start[j] = config.sim_start_q[static_cast<std::size_t>(j)];
-      if (!model.limits(j).contains(arm.q_start[j])) {
-        throw std::runtime_error("slave_station.sim_start_deg: joint " +
-                                 robot.joint_names[static_cast<std::size_t>(j)] +
-                                 " starts outside its limits (" + robot.source_path + ")");
-      }
-    }
-  }
-  if (config.sim_jam_joint > model.jointCount()) {
-    throw std::runtime_error("slave_station.sim_jam_joint " + std::to_string(config.sim_jam_joint) +
-                             ": robot '" + model.name() + "' has " + std::to_string(model.jointCount()) +
-                             " joints");
-  }
-  arm.jam_joint = config.sim_jam_joint - 1;
-  arm.jam_after_s = config.sim_jam_after_s;
-  return arm;
-}
-
-std::unique_ptr<SlaveDriver> makeDriver(const config::SlaveStationConfig& config,
-                                        const config::RobotConfig& robot) {
-  const SimArmSettings arm = simulatedArm(config, robot);
-  if (config.driver == "kinematic") return std::make_unique<KinematicSlaveDriver>(arm);
-  return std::make_unique<SimSlaveDriver>(robot.model, arm, config.time_constant_s);
-}
-
 kin::JointVector measuredJoints(const SlaveDriver& driver, int joint_count) {
   kin::JointVector q(joint_count), qdot(joint_count);
   driver.read(q, qdot);
@@ -106,14 +65,13 @@ std::string degreesText(const kin::JointVector& q) {
 
 }  // namespace
 
-SlaveStation::SlaveStation(const config::DeploymentConfig& deployment,
-                           const config::SlaveStationConfig& slave_config,
-                           const transport::TransportConfig& transport_config,
+SlaveStation::SlaveStation(const config::SlaveStationConfig& slave_config, const config::RobotConfig& robot,
+                           std::unique_ptr<SlaveDriver> driver, const transport::TransportConfig& transport_config,
                            const std::string& station_name, const std::string& state_dir)
     : name_(station_name),
       config_(slave_config),
-      robot_(config::loadRobotConfig(deployment.slave_robot_file)),
-      driver_(makeDriver(slave_config, robot_)),
+      robot_(robot),
+      driver_(std::move(driver)),
       // The set-point starts where the arm is, never at a pose of the robot file.
       q_measured_(measuredJoints(*driver_, robot_.model.jointCount())),
       controller_(robot_.model, slave_config, q_measured_),
@@ -330,7 +288,7 @@ int SlaveStation::run() {
   operator_.poll(*this);
   publishStatus(transport::wallClockNs(), true);
   if (config_.cycle_on_reception) command_sub_.setArrivalCycle(&SlaveStation::onCommandArrival, this);
-  while (!station::ShutdownSignal::requested()) {
+  while (!stop_.requested()) {
     const auto deadline = std::min(nextTick(), Clock::now() + kShutdownPoll);
     turn.unlock();
     const bool arrived = command_sub_.waitUntil(deadline);

@@ -15,6 +15,7 @@
 #include "teleop/station/operator_channel.hpp"
 #include "teleop/station/reception_cycle.hpp"
 #include "teleop/station/status_publisher.hpp"
+#include "teleop/station/stop_request.hpp"
 #include "teleop/station/stream_guard.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
@@ -22,19 +23,24 @@
 
 namespace teleop::slave {
 
-/// The slave station process: CartesianCommand -> SlaveController (IK, limits) -> driver ->
-/// slave JointState and Status. The constructor sets everything up and throws with context on
-/// any failure; run() loops at the configured rate until SIGINT/SIGTERM.
+/// The slave station: CartesianCommand -> SlaveController (IK, limits) -> driver -> slave
+/// JointState and Status. A station shell like the others (docs/architecture.md): its params,
+/// its robot, an injected driver, the transport; the constructor sets everything up and throws
+/// with context on any failure; run() loops at the configured rate until stop() or
+/// SIGINT/SIGTERM.
 class SlaveStation {
  public:
-  SlaveStation(const config::DeploymentConfig& deployment, const config::SlaveStationConfig& slave_config,
-               const transport::TransportConfig& transport_config, const std::string& station_name,
-               const std::string& state_dir);
+  /// Takes ownership of the driver; its first read() is where the set-point starts.
+  SlaveStation(const config::SlaveStationConfig& slave_config, const config::RobotConfig& robot,
+               std::unique_ptr<SlaveDriver> driver, const transport::TransportConfig& transport_config,
+               const std::string& station_name, const std::string& state_dir);
   /// Stops the reception cycles first: none may run while the members go.
   ~SlaveStation();
 
   /// Returns the process exit code.
   int run();
+  /// Ends run() within one loop wake-up (50 ms); from any thread.
+  void stop() { stop_.request(); }
 
  private:
   friend class station::OperatorChannel;  // calls the four reactions below
@@ -65,6 +71,7 @@ class SlaveStation {
   /// says wait (then the loop does it, as it does every tick).
   static bool onCommandArrival(void* self);
 
+  station::StopRequest stop_;
   std::string name_;
   config::SlaveStationConfig config_;
   config::RobotConfig robot_;

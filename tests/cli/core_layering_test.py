@@ -12,8 +12,9 @@ CORE_FILES = (["mapper/mapper_core.hpp", "mapper/mapper_core.cpp", "master_stati
                "master_station/master_driver.hpp"]
               + glob.glob("master_station/*_master_driver.*", root_dir=sys.argv[1])
               + [f for f in glob.glob("slave_station/*.*", root_dir=sys.argv[1])
+                 # the shell: the station, and the driver picked from the deployment's words
                  if os.path.basename(f) not in ("main.cpp", "slave_station.cpp", "slave_station.hpp",
-                                                 "CMakeLists.txt")])
+                                                 "slave_drivers.cpp", "slave_drivers.hpp", "CMakeLists.txt")])
 FORBIDDEN = re.compile(r'#include\s*[<"](teleop/(transport|station|msg)/|fastdds/|fastrtps/)')
 CONFIG = re.compile(r'#include\s*[<"]teleop/config/')
 # Known debt (issue 22): these still take config types (the slave station's whole config, the

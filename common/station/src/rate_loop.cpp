@@ -7,8 +7,9 @@
 
 namespace teleop::station {
 
-RateLoop::RateLoop(double rate_hz)
-    : period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz))),
+RateLoop::RateLoop(double rate_hz, const StopRequest* stop)
+    : stop_(stop),
+      period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz))),
       next_(std::chrono::steady_clock::now()) {}
 
 bool RateLoop::waitNext() {
@@ -19,13 +20,15 @@ bool RateLoop::waitNext() {
     next_ = now;
   }
   constexpr auto kPoll = std::chrono::milliseconds(50);
-  while (!ShutdownSignal::requested()) {
+  while (!stopRequested()) {
     const auto remaining = next_ - std::chrono::steady_clock::now();
     if (remaining <= std::chrono::steady_clock::duration::zero()) break;
     std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(remaining, kPoll));
   }
   ++cycles_;
-  return !ShutdownSignal::requested();
+  return !stopRequested();
 }
+
+bool RateLoop::stopRequested() const { return stop_ != nullptr ? stop_->requested() : ShutdownSignal::requested(); }
 
 }  // namespace teleop::station
