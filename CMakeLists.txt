@@ -19,6 +19,8 @@ option(TELEOP_BUILD_BENCHMARKS "Build the benchmarks (bench/: kinematics against
 # tests/fuzz/run_short.sh does this from the test suite.
 option(TELEOP_FUZZ "Build the libFuzzer harnesses (clang only); every library gets ASan, UBSan and coverage" OFF)
 
+# Position-independent everywhere: driver plugins (shared objects) link the static libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -4,9 +4,10 @@
 #   ik, mapping       <- kinematics  the solvers; the CSPM step
 #   config            <- ik, mapping the files into those layers' params structs (yaml-cpp, no DDS)
 #   transport                      Fast DDS participants, topics, QoS, security (no config types)
+#   driver                         the driver plugin C ABI and its loader (std and libdl only)
 #   station           <- config, transport  what the station applications share
 add_subdirectory(time)
 add_subdirectory(kinematics)
-foreach(layer ik mapping config transport station)
+foreach(layer ik mapping config transport driver station)
   add_subdirectory(${layer})
 endforeach()

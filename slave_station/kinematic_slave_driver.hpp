@@ -18,8 +18,8 @@ class KinematicSlaveDriver final : public SlaveDriver {
   explicit KinematicSlaveDriver(const kin::JointVector& q0) : KinematicSlaveDriver(SimArmSettings{q0}) {}
 
   /// q = q_setpoint (but a jammed joint); q_dot = (q - q_previous) / dt [rad/s].
-  void command(const kin::JointVector& q_setpoint, double dt) override;
-  void read(kin::JointVector& q, kin::JointVector& qdot) const override;
+  bool command(const kin::JointVector& q_setpoint, double dt) override;
+  bool read(kin::JointVector& q, kin::JointVector& qdot) override;
 
  private:
   kin::JointVector q_;

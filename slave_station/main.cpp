@@ -31,8 +31,10 @@ int main(int argc, char** argv) {
       }
     }
     const auto robot = teleop::config::loadRobotConfig(deployment.slave_robot_file);
-    teleop::slave::SlaveStation station(slave_config, robot, teleop::slave::makeSlaveDriver(slave_config, robot),
-                                        transport, options.name, options.state_dir);
+    auto driver = teleop::slave::makeSlaveDriver(slave_config, robot);
+    spdlog::info("slave: driver plugin {}", driver->instance().plugin().describe());
+    teleop::slave::SlaveStation station(slave_config, robot, std::move(driver), transport, options.name,
+                                        options.state_dir);
     return station.run();
   });
 }

@@ -5,19 +5,19 @@
 
 namespace teleop::slave {
 
-SimSlaveDriver::SimSlaveDriver(const kin::ChainModel& model, const SimArmSettings& arm,
+SimSlaveDriver::SimSlaveDriver(const kin::JointVector& velocity_max, const SimArmSettings& arm,
                                double time_constant_s)
-    : velocity_max_(model.velocityMax()),
+    : velocity_max_(velocity_max),
       q_(arm.q_start),
       qdot_(kin::JointVector::Zero(arm.q_start.size())),
       time_constant_s_(time_constant_s),
       jam_(arm) {}
 
-void SimSlaveDriver::command(const kin::JointVector& q_setpoint, double dt) {
+bool SimSlaveDriver::command(const kin::JointVector& q_setpoint, double dt) {
   // Exact discretisation of q_dot = (q_set - q) / tau over dt, then the rate limit.
   if (!(dt > 0.0)) {
     qdot_.setZero();  // no time passed (the first cycle): the arm has not moved
-    return;
+    return true;
   }
   jam_.advance(q_setpoint, dt);
   const int frozen = jam_.frozenJoint();
@@ -33,11 +33,13 @@ void SimSlaveDriver::command(const kin::JointVector& q_setpoint, double dt) {
     q_[j] += step;
     qdot_[j] = step / dt;
   }
+  return true;
 }
 
-void SimSlaveDriver::read(kin::JointVector& q, kin::JointVector& qdot) const {
+bool SimSlaveDriver::read(kin::JointVector& q, kin::JointVector& qdot) {
   q = q_;
   qdot = qdot_;
+  return true;
 }
 
 }  // namespace teleop::slave

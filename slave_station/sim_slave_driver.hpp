@@ -11,14 +11,17 @@ namespace teleop::slave {
 /// robot file's pose and jam a joint (SimArmSettings).
 class SimSlaveDriver final : public SlaveDriver {
  public:
-  /// @param arm start joints [rad] and the optional jam; @param time_constant_s tau [s] (0: no lag).
-  SimSlaveDriver(const kin::ChainModel& model, const SimArmSettings& arm, double time_constant_s);
+  /// @param velocity_max each joint's [rad/s]; @param arm start joints [rad] and the optional jam;
+  /// @param time_constant_s tau [s] (0: no lag).
+  SimSlaveDriver(const kin::JointVector& velocity_max, const SimArmSettings& arm, double time_constant_s);
+  SimSlaveDriver(const kin::ChainModel& model, const SimArmSettings& arm, double time_constant_s)
+      : SimSlaveDriver(model.velocityMax(), arm, time_constant_s) {}
   /// Starts at q0 [rad], no jam.
   SimSlaveDriver(const kin::ChainModel& model, const kin::JointVector& q0, double time_constant_s)
       : SimSlaveDriver(model, SimArmSettings{q0}, time_constant_s) {}
 
-  void command(const kin::JointVector& q_setpoint, double dt) override;
-  void read(kin::JointVector& q, kin::JointVector& qdot) const override;
+  bool command(const kin::JointVector& q_setpoint, double dt) override;
+  bool read(kin::JointVector& q, kin::JointVector& qdot) override;
 
  private:
   kin::JointVector velocity_max_;

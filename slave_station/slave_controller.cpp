@@ -68,6 +68,8 @@ const char* toString(FaultReason reason) {
       return "measurement_invalid";
     case FaultReason::kRepeatedBreaches:
       return "repeated_breaches";
+    case FaultReason::kDriverFault:
+      return "driver_fault";
   }
   return "unknown";
 }
@@ -148,8 +150,16 @@ void SlaveController::estop() {
   hold_reason_ = HoldReason::kNone;
 }
 
+void SlaveController::driverFault() {
+  if (state_ == SlaveState::kFaulted && fault_reason_ == FaultReason::kDriverFault) return;
+  fault(FaultReason::kDriverFault);
+}
+
 void SlaveController::reset(const kin::JointVector& q_measured) {
   if (state_ != SlaveState::kEstopped && state_ != SlaveState::kFaulted) return;
+  // Nothing was written to the arm since a driver fault: its set-point is wherever it is now.
+  const bool driver_fault = state_ == SlaveState::kFaulted && fault_reason_ == FaultReason::kDriverFault;
+  if (driver_fault && usable(q_measured, model_.jointCount())) limiter_.restAt(q_measured);
   state_ = SlaveState::kIdle;
   hold_reason_ = HoldReason::kNone;
   fault_reason_ = FaultReason::kNone;

@@ -38,6 +38,8 @@ enum class FaultReason {
   kJointDivergence,     ///< a measured joint stayed beyond max_joint_divergence_rad of its set-point
   kMeasurementInvalid,  ///< the driver's joints are not finite or of the wrong count
   kRepeatedBreaches,    ///< breach_fault_count unsafe commands within breach_fault_window
+  kDriverFault,         ///< the driver failed: the arm's fault, a stale or non-finite measurement,
+                        ///< an overrun or a failed call (nothing is written to it until RESET)
 };
 
 const char* toString(SlaveState state);
@@ -82,6 +84,9 @@ class SlaveController {
   /// Clears an e-stop or a fault (-> idle); the set-point is then taken from q_measured (once at
   /// rest, if it is still stopping).
   void reset(const kin::JointVector& q_measured);
+  /// The driver failed (the station writes nothing more to it): latches kDriverFault. The reset
+  /// after it starts the set-point at the measured joints at once (the arm was not driven since).
+  void driverFault();
   /// The command stream's writer changed (a restarted mapper, or a takeover after silence):
   /// while engaged, hold, so the new writer's commands are followed only from the EE.
   void onWriterChange();

@@ -1,10 +1,11 @@
 #include "slave_drivers.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
-#include "kinematic_slave_driver.hpp"
-#include "sim_slave_driver.hpp"
+#include "plugin_slave_driver.hpp"
+#include "sim_arm_settings.hpp"
 
 namespace teleop::slave {
 namespace {
@@ -40,13 +41,58 @@ SimArmSettings simulatedArm(const config::SlaveStationConfig& config, const conf
   return arm;
 }
 
+std::string numberText(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+// The built-in simulations' params (slave_station/plugins/simulated_arm_plugin.hpp), from the
+// deployment's sim_* and time_constant_s keys, checked above against the robot.
+std::vector<std::pair<std::string, std::string>> simulatedArmParams(const config::SlaveStationConfig& config,
+                                                                    const SimArmSettings& arm) {
+  std::string start;
+  for (Eigen::Index j = 0; j < arm.q_start.size(); ++j) start += (j ? "," : "") + numberText(arm.q_start[j]);
+  std::vector<std::pair<std::string, std::string>> params = {{"start_rad", start},
+                                                             {"jam_joint", std::to_string(arm.jam_joint + 1)},
+                                                             {"jam_after_s", numberText(arm.jam_after_s)}};
+  if (config.driver == "sim") params.emplace_back("time_constant_s", numberText(config.time_constant_s));
+  return params;
+}
+
 }  // namespace
 
-std::unique_ptr<SlaveDriver> makeSlaveDriver(const config::SlaveStationConfig& config,
+driver::DriverSetup slaveDriverSetup(const config::SlaveStationConfig& config, const config::RobotConfig& robot) {
+  driver::DriverSetup setup;
+  const kin::ChainModel& model = robot.model;
+  setup.joint_names = robot.joint_names;
+  for (int j = 0; j < model.jointCount(); ++j) {
+    setup.initial_position.push_back(robot.initial_q[j]);
+    setup.position_min.push_back(model.limits(j).position_min);
+    setup.position_max.push_back(model.limits(j).position_max);
+    setup.velocity_max.push_back(model.limits(j).velocity_max);
+  }
+  setup.cycle_s = 1.0 / config.rate_hz;
+  setup.max_measurement_age = config.driver_max_age;
+  setup.max_call_time = config.driver_max_call;
+  return setup;
+}
+
+std::string slaveDriverPlugin(const config::SlaveStationConfig& config) {
+  if (config.driver == "plugin") return config.driver_plugin;
+  return "teleop_slave_" + config.driver;  // the built-in ones: teleop_slave_sim, teleop_slave_kinematic
+}
+
+std::unique_ptr<PluginSlaveDriver> makeSlaveDriver(const config::SlaveStationConfig& config,
                                              const config::RobotConfig& robot) {
-  const SimArmSettings arm = simulatedArm(config, robot);
-  if (config.driver == "kinematic") return std::make_unique<KinematicSlaveDriver>(arm);
-  return std::make_unique<SimSlaveDriver>(robot.model, arm, config.time_constant_s);
+  driver::DriverSetup setup = slaveDriverSetup(config, robot);
+  if (config.driver == "plugin") {
+    setup.params = config.driver_params;
+  } else {
+    setup.params = simulatedArmParams(config, simulatedArm(config, robot));
+  }
+  return std::make_unique<PluginSlaveDriver>(
+      driver::DriverPlugin::load(slaveDriverPlugin(config), driver::driverSearchPath()), setup);
 }
 
 }  // namespace teleop::slave

@@ -50,9 +50,10 @@ msg::SolverStatus solverStatus(ik::SolveStatus status) {
   return msg::SOLVER_NONE;
 }
 
-kin::JointVector measuredJoints(const SlaveDriver& driver, int joint_count) {
+// Where the set-point starts: the arm's joints, never a pose of the robot file.
+kin::JointVector measuredJoints(SlaveDriver& driver, int joint_count) {
   kin::JointVector q(joint_count), qdot(joint_count);
-  driver.read(q, qdot);
+  if (!driver.read(q, qdot)) throw std::runtime_error("the slave driver's first read failed: " + driver.faultText());
   return q;
 }
 
@@ -220,6 +221,7 @@ const char* SlaveStation::reasonText() const {
 
 std::string SlaveStation::reasonDetail() const {
   std::string detail = reasonText();
+  if (driverFaulted()) detail += ": " + driver_fault_text_;
   if (controller_.state() == SlaveState::kFaulted &&
       controller_.faultReason() == FaultReason::kJointDivergence) {
     const int joint = controller_.faultJoint();
@@ -228,6 +230,29 @@ std::string SlaveStation::reasonDetail() const {
                           config::toSeconds(config_.divergence_fault_time));
   }
   return detail;
+}
+
+bool SlaveStation::driverFaulted() const {
+  return controller_.state() == SlaveState::kFaulted && controller_.faultReason() == FaultReason::kDriverFault;
+}
+
+void SlaveStation::onDriverFault() {
+  driver_fault_text_ = driver_->faultText();  // the fault path, once: the text for Status and log
+  controller_.driverFault();
+}
+
+void SlaveStation::onReset() {
+  if (driverFaulted()) {
+    if (!driver_->recover()) {
+      driver_fault_text_ = driver_->faultText();
+      spdlog::warn("slave '{}': RESET: the driver does not work again ({}); still faulted", name_, driver_fault_text_);
+      return;
+    }
+    driver_->read(q_measured_, qdot_measured_);
+    spdlog::info("slave '{}': RESET: the driver is active again; the set-point starts at {} deg", name_,
+                 degreesText(q_measured_));
+  }
+  controller_.reset(q_measured_);
 }
 
 bool SlaveStation::onCommandArrival(void* self) {
@@ -251,8 +276,11 @@ void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
   const std::int64_t now_mono_ns =
       std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
   controller_.update(now_mono_ns, q_measured_, q_setpoint_);
-  driver_->command(q_setpoint_, controller_.lastDt());
-  driver_->read(q_measured_, qdot_measured_);
+  // After a driver fault nothing is written to the arm until a RESET has it working again.
+  if (!driverFaulted() &&
+      (!driver_->command(q_setpoint_, controller_.lastDt()) || !driver_->read(q_measured_, qdot_measured_))) {
+    onDriverFault();
+  }
   // Stamped once the driver has the cycle's command: e2e latency (master sample -> command
   // applied) then includes this cycle's IK and driver step.
   const std::int64_t now_wall_ns = transport::wallClockNs();
@@ -283,7 +311,7 @@ int SlaveStation::run() {
   constexpr auto kShutdownPoll = std::chrono::milliseconds(50);
   std::unique_lock<std::mutex> turn = reception_.loopTurn();
   last_cycle_ = Clock::now();
-  driver_->read(q_measured_, qdot_measured_);
+  if (!driver_->read(q_measured_, qdot_measured_)) onDriverFault();
   // An e-stop latched before this start is in force before the first report says anything.
   operator_.poll(*this);
   publishStatus(transport::wallClockNs(), true);

@@ -46,7 +46,11 @@ class SlaveStation {
   friend class station::OperatorChannel;  // calls the four reactions below
   void onEstop() { controller_.estop(); }
   bool estopped() const { return controller_.state() == SlaveState::kEstopped; }
-  void onReset() { controller_.reset(q_measured_); }
+  /// Clears an e-stop or a fault; after a driver fault only once the driver recovers.
+  void onReset();
+  bool driverFaulted() const;
+  /// A driver call failed: fault (no more writes), keeping the driver's text for Status.
+  void onDriverFault();
   station::CommandReply onCommand(const msg::OperatorCommand& command);
   /// Takes every command waiting; each is judged and counted, the newest accepted one wins.
   /// True if one was accepted by the stream guard.
@@ -104,6 +108,7 @@ class SlaveStation {
   Clock::time_point last_cycle_;
   bool last_cycle_had_command_ = false;
   std::uint64_t cycles_ = 0;
+  std::string driver_fault_text_;  ///< why the driver failed (reasonDetail)
 };
 
 }  // namespace teleop::slave

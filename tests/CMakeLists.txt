@@ -1,3 +1,12 @@
+# Driver plugins that fail on purpose (tests/support/driver_plugins), for the loader's and the
+# station's tests: built into build/test_drivers.
+set(TELEOP_TEST_DRIVER_DIR ${CMAKE_BINARY_DIR}/test_drivers)
+foreach(plugin faulty_arm wrong_abi no_entry incomplete)
+  add_library(teleop_test_${plugin} MODULE support/driver_plugins/${plugin}_plugin.cpp)
+  target_link_libraries(teleop_test_${plugin} PRIVATE teleop::driver_sdk)
+  set_target_properties(teleop_test_${plugin} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TELEOP_TEST_DRIVER_DIR})
+endforeach()
+
 # Unit tests: one executable per file tests/unit/<name>_test.cpp, linked with every library.
 include(GoogleTest)
 file(GLOB unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
@@ -6,9 +15,11 @@ foreach(test_source ${unit_tests})
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE teleop::kinematics teleop::ik teleop::mapping teleop::config
                         teleop::transport teleop::station teleop::slave_core teleop::master_core teleop::mapper_core
-                        teleop::slave_station teleop::master_station teleop::mapper_node GTest::gtest_main)
+                        teleop::slave_station teleop::master_station teleop::mapper_node teleop::driver GTest::gtest_main)
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_definitions(${test_name} PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${test_name} PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  TELEOP_TEST_DRIVER_DIR="${TELEOP_TEST_DRIVER_DIR}")
+  add_dependencies(${test_name} teleop_test_faulty_arm teleop_test_wrong_abi teleop_test_no_entry teleop_test_incomplete)
   # A GTEST_SKIP shows as skipped in ctest, not as passed.
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()

@@ -65,6 +65,13 @@ teleop_chapter6_test(jvlc_plus_z JvlcPlusZ 154)
 teleop_chapter6_test(jvlc_plus_x_ch6 JvlcPlusX 155)
 teleop_chapter6_test(titan_kinematic TitanKinematic 156)
 
+# A slave arm behind a driver plugin that fails (tests/integration/test_driver_faults.py).
+teleop_run_test(integration_driver_fault test_driver_faults.py ArmFaultMidRun 158)
+teleop_run_test(integration_driver_startup_failures test_driver_faults.py StartUpFailures 159)
+foreach(t integration_driver_fault integration_driver_startup_failures)
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "TELEOP_TEST_DRIVER_DIR=${CMAKE_BINARY_DIR}/test_drivers")
+endforeach()
+
 # Operator commands against the running system (tests/integration/test_operator_safety.py): an
 # e-stop confirmed by every station, latches no history or clock can clear.
 teleop_run_test(integration_estop_confirmed test_operator_safety.py EstopConfirmed 160)

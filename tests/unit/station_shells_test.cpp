@@ -67,14 +67,16 @@ class FakeMasterDriver : public master::MasterDriver {
 class FakeSlaveDriver : public slave::SlaveDriver {
  public:
   explicit FakeSlaveDriver(kin::JointVector q_start) : q_(std::move(q_start)) {}
-  void command(const kin::JointVector& q_setpoint, double) override {
+  bool command(const kin::JointVector& q_setpoint, double) override {
     std::lock_guard<std::mutex> lock(mutex_);
     q_ = q_setpoint;
+    return true;
   }
-  void read(kin::JointVector& q, kin::JointVector& qdot) const override {
+  bool read(kin::JointVector& q, kin::JointVector& qdot) override {
     std::lock_guard<std::mutex> lock(mutex_);
     q = q_;
     qdot.setZero(q_.size());
+    return true;
   }
   kin::JointVector position() const {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -178,6 +178,23 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   r.read("sim_jam_joint", slave.sim_jam_joint);
   r.read("sim_jam_after_s", slave.sim_jam_after_s);
   r.read("driver", slave.driver);
+  if (slave.driver == "plugin") {
+    if (!r.has("driver_plugin")) node.fail("driver: plugin names no driver_plugin", "driver_plugin: NAME or PATH");
+    slave.driver_plugin = r.text("driver_plugin");
+    if (slave.driver_plugin.find('/') != std::string::npos && slave.driver_plugin.front() != '/') {
+      slave.driver_plugin =
+          (std::filesystem::path(node.file()).parent_path() / slave.driver_plugin).lexically_normal().string();
+    }
+  } else if (r.has("driver_plugin") || r.has("driver_params")) {
+    node.fail("driver_plugin and driver_params are for driver: plugin (driver is " + slave.driver + ")",
+              "driver: plugin, or neither key");
+  }
+  if (r.has("driver_params")) {
+    const ConfigNode params = r["driver_params"];
+    for (const std::string& key : params.keys()) slave.driver_params.emplace_back(key, params[key].asString());
+  }
+  r.read("driver_max_age_s", slave.driver_max_age);
+  r.read("driver_max_call_s", slave.driver_max_call);
   r.read("time_constant_s", slave.time_constant_s);
   r.read("status_rate_hz", slave.status_rate_hz);
   r.read("cycle_on_reception", slave.cycle_on_reception);

@@ -1,4 +1,4 @@
-# expect: key 'slave_station.driver': value 'titan_can' is unknown (expected sim or kinematic)
+# expect: key 'slave_station.driver': value 'titan_can' is unknown (expected sim, kinematic or plugin)
 description: a deployment with one defect (see the first line)
 
 transport:

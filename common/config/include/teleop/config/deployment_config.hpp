@@ -154,8 +154,17 @@ struct SlaveStationConfig {
   std::vector<double> sim_start_q;
   int sim_jam_joint = 0;
   double sim_jam_after_s = 0.0;
-  std::string driver =
-      "sim";  ///< sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | hardware later
+  /// sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | plugin (driver_plugin):
+  /// every one a driver plugin (docs/drivers.md), sim and kinematic the built-in ones.
+  std::string driver = "sim";
+  /// driver: plugin: a plugin name (lib<name>.so on the driver search path) or a path (relative
+  /// to the deployment file), and its params as text, in file order.
+  std::string driver_plugin;
+  std::vector<std::pair<std::string, std::string>> driver_params;
+  /// A driver measurement older than this at the read, or a driver call that takes longer,
+  /// faults the station (driver_fault; cleared by RESET once the driver activates again).
+  std::chrono::nanoseconds driver_max_age{50'000'000};
+  std::chrono::nanoseconds driver_max_call{50'000'000};
   double time_constant_s = 0.03;  ///< sim: first-order lag of each joint [s]
   double status_rate_hz = 10.0;
   /// Run a command's cycle (IK, driver) on the DDS reception thread that delivered it; false:

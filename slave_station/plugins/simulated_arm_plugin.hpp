@@ -1,0 +1,160 @@
+#pragma once
+// The C table of a built-in simulated slave arm (sim, kinematic): a SlaveDriver simulation
+// behind the plugin ABI (teleop/driver/driver_api.h), as any lab's driver would be. Params, as
+// text: start_rad (comma-separated, one per joint; default the robot file's initial pose),
+// jam_joint (1..N, 0: none), jam_after_s, and for sim time_constant_s.
+#include <time.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../sim_arm_settings.hpp"
+#include "../slave_driver.hpp"
+#include "teleop/driver/driver_api.h"
+
+namespace teleop::slave::plugin {
+
+/// What a simulation is made from: each joint's velocity limit, the start and jam, the params.
+struct ArmParams {
+  kin::JointVector velocity_max;
+  SimArmSettings arm;
+  double time_constant_s = 0.03;
+};
+using MakeArm = std::unique_ptr<SlaveDriver> (*)(const ArmParams&);
+
+struct SimulatedArm {
+  std::vector<std::pair<std::string, std::string>> params;
+  std::vector<double> position_min, position_max;
+  ArmParams arm;
+  std::unique_ptr<SlaveDriver> driver;
+  kin::JointVector q, qdot, setpoint;
+};
+
+inline void setError(char* error, const std::string& text) {
+  std::snprintf(error, TELEOP_DRIVER_ERROR_SIZE, "%s", text.c_str());
+}
+
+inline bool parseNumber(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end != nullptr && *end == '\0';
+}
+
+inline std::int64_t monotonicNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+/// The table for one simulation; `with_lag` says whether time_constant_s is one of its params.
+template <MakeArm make, bool with_lag>
+const teleop_driver_api* simulatedArmApi(const char* name) {
+  static const teleop_driver_api api = {
+      TELEOP_DRIVER_ABI_VERSION,
+      name,
+      TELEOP_DRIVER_MODE_POSITION,
+      // create
+      [](const teleop_driver_config* config, char* error) -> teleop_driver* {
+        try {
+          auto* self = new SimulatedArm;
+          const Eigen::Index n = config->joint_count;
+          self->arm.velocity_max = Eigen::Map<const kin::JointVector>(config->velocity_max, n);
+          self->arm.arm.q_start = Eigen::Map<const kin::JointVector>(config->initial_position, n);
+          self->position_min.assign(config->position_min, config->position_min + n);
+          self->position_max.assign(config->position_max, config->position_max + n);
+          for (std::uint32_t i = 0; i < config->param_count; ++i)
+            self->params.emplace_back(config->param_keys[i], config->param_values[i]);
+          return reinterpret_cast<teleop_driver*>(self);
+        } catch (const std::exception& e) {
+          setError(error, e.what());
+          return nullptr;
+        }
+      },
+      // configure: the params
+      [](teleop_driver* handle, char* error) -> teleop_driver_result {
+        auto* self = reinterpret_cast<SimulatedArm*>(handle);
+        try {
+          const Eigen::Index n = self->arm.velocity_max.size();
+          for (const auto& [key, value] : self->params) {
+            double number = 0.0;
+            if (key == "start_rad") {
+              std::stringstream list(value);
+              std::vector<double> q;
+              for (std::string item; std::getline(list, item, ',');) {
+                if (!parseNumber(item, number)) throw std::runtime_error("start_rad: '" + item + "' is no number");
+                q.push_back(number);
+              }
+              if (static_cast<Eigen::Index>(q.size()) != n)
+                throw std::runtime_error("start_rad has " + std::to_string(q.size()) + " values for " +
+                                         std::to_string(n) + " joints");
+              for (Eigen::Index j = 0; j < n; ++j) {
+                if (q[static_cast<std::size_t>(j)] < self->position_min[static_cast<std::size_t>(j)] ||
+                    q[static_cast<std::size_t>(j)] > self->position_max[static_cast<std::size_t>(j)])
+                  throw std::runtime_error("start_rad: joint " + std::to_string(j + 1) + " outside its limits");
+                self->arm.arm.q_start[j] = q[static_cast<std::size_t>(j)];
+              }
+            } else if (key == "jam_joint" && parseNumber(value, number) && number >= 0 && number <= n) {
+              self->arm.arm.jam_joint = static_cast<int>(number) - 1;
+            } else if (key == "jam_after_s" && parseNumber(value, number) && number >= 0) {
+              self->arm.arm.jam_after_s = number;
+            } else if (with_lag && key == "time_constant_s" && parseNumber(value, number) && number >= 0) {
+              self->arm.time_constant_s = number;
+            } else {
+              throw std::runtime_error("param " + key + " = '" + value + "': expected start_rad (list), jam_joint (0.." +
+                                       std::to_string(n) + "), jam_after_s (>= 0)" +
+                                       (with_lag ? ", time_constant_s (>= 0)" : ""));
+            }
+          }
+          self->driver = make(self->arm);
+          self->q = self->qdot = self->setpoint = kin::JointVector::Zero(n);
+          return TELEOP_DRIVER_OK;
+        } catch (const std::exception& e) {
+          setError(error, e.what());
+          return TELEOP_DRIVER_ERROR;
+        }
+      },
+      // activate: a simulation is always ready
+      [](teleop_driver*, char*) -> teleop_driver_result { return TELEOP_DRIVER_OK; },
+      // read
+      [](teleop_driver* handle, teleop_driver_state* state, char*) -> teleop_driver_result {
+        auto* self = reinterpret_cast<SimulatedArm*>(handle);
+        self->driver->read(self->q, self->qdot);
+        state->stamp_ns = monotonicNs();
+        state->joint_count = static_cast<std::uint32_t>(self->q.size());
+        for (Eigen::Index j = 0; j < self->q.size(); ++j) {
+          state->position[j] = self->q[j];
+          state->velocity[j] = self->qdot[j];
+          state->effort[j] = 0.0;  // a kinematic model has no effort
+        }
+        state->fault = 0;
+        return TELEOP_DRIVER_OK;
+      },
+      // write
+      [](teleop_driver* handle, const teleop_driver_command* command, char* error) -> teleop_driver_result {
+        auto* self = reinterpret_cast<SimulatedArm*>(handle);
+        if (command->joint_count != static_cast<std::uint32_t>(self->setpoint.size())) {
+          setError(error, "set-point of " + std::to_string(command->joint_count) + " joints");
+          return TELEOP_DRIVER_ERROR;
+        }
+        for (Eigen::Index j = 0; j < self->setpoint.size(); ++j) self->setpoint[j] = command->position[j];
+        self->driver->command(self->setpoint, command->dt_s);
+        return TELEOP_DRIVER_OK;
+      },
+      // deactivate
+      [](teleop_driver*, char*) -> teleop_driver_result { return TELEOP_DRIVER_OK; },
+      // on_error: a simulation has nothing to make safe
+      [](teleop_driver*) {},
+      // destroy
+      [](teleop_driver* handle) { delete reinterpret_cast<SimulatedArm*>(handle); },
+  };
+  return &api;
+}
+
+}  // namespace teleop::slave::plugin
