@@ -18,13 +18,18 @@ foreach(arm sim kinematic)
   set_target_properties(teleop_slave_${arm} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/teleop/drivers
                                                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
+# The arm behind a wire (UDP to a robot-side process such as teleop-robot-sim).
+add_library(teleop_slave_udp MODULE plugins/udp_slave_plugin.cpp)
+target_link_libraries(teleop_slave_udp PRIVATE teleop::driver_wire)
+set_target_properties(teleop_slave_udp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/teleop/drivers
+                                                  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # The station shell (a library, so that a test can build and drive it in one process).
 add_library(teleop_slave_station slave_station.cpp slave_drivers.cpp plugin_slave_driver.cpp)
 add_library(teleop::slave_station ALIAS teleop_slave_station)
 target_link_libraries(teleop_slave_station PUBLIC teleop::slave_core teleop::station teleop::driver)
 # The station loads its built-in drivers as plugins: they are built with it.
-add_dependencies(teleop_slave_station teleop_slave_sim teleop_slave_kinematic)
+add_dependencies(teleop_slave_station teleop_slave_sim teleop_slave_kinematic teleop_slave_udp)
 
 add_executable(teleop-slave main.cpp)
 target_link_libraries(teleop-slave PRIVATE teleop::slave_station CLI11::CLI11)

@@ -32,3 +32,8 @@ add_subdirectory(teleop_view)
 # teleop-params: docs/parameters.md from the one declaration of every config key.
 add_executable(teleop-params teleop_params/main.cpp)
 target_link_libraries(teleop-params PRIVATE teleop::config CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# teleop-robot-sim: the robot side of an arm behind a wire (docs/drivers.md "The wire").
+add_executable(teleop-robot-sim teleop_robot_sim/main.cpp teleop_robot_sim/wire_impairment.cpp
+                                teleop_kin/number_list.cpp)
+target_link_libraries(teleop-robot-sim PRIVATE teleop::config teleop_sim_arms teleop::driver_wire CLI11::CLI11)
