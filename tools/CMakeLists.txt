@@ -10,7 +10,7 @@ add_executable(teleop-launch teleop_launch/main.cpp teleop_launch/child_process.
 target_link_libraries(teleop-launch PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(teleop-launch PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The launcher starts the stations from its own folder: build them with it.
-add_dependencies(teleop-launch teleop-master teleop-mapper teleop-slave)
+add_dependencies(teleop-launch teleop-master teleop-mapper teleop-slave teleop-robot-sim)
 
 # teleop-shm-clean: the launcher's shared-memory clean-up for scripts that start DDS processes
 # themselves (bench/latency/run_latency.sh).

@@ -72,6 +72,11 @@ foreach(t integration_driver_fault integration_driver_startup_failures)
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "TELEOP_TEST_DRIVER_DIR=${CMAKE_BINARY_DIR}/test_drivers")
 endforeach()
 
+# The Titan behind a wire (tests/integration/test_wire_robot.py): teleop-robot-sim and the UDP
+# driver plugin; the robot killed and restarted elsewhere; an impaired link.
+teleop_run_test(integration_wire_robot_killed test_wire_robot.py RobotKilledAndRestarted 163)
+teleop_run_test(integration_wire_impaired test_wire_robot.py ImpairedLink 164)
+
 # Operator commands against the running system (tests/integration/test_operator_safety.py): an
 # e-stop confirmed by every station, latches no history or clock can clear.
 teleop_run_test(integration_estop_confirmed test_operator_safety.py EstopConfirmed 160)
