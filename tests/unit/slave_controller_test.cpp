@@ -298,6 +298,34 @@ TEST(SlaveController, UnusableMeasurementFaults) {
   EXPECT_EQ(f.controller.state(), SlaveState::kFaulted);
 }
 
+TEST(SlaveController, DriverFaultLatchesAndResetStartsAtTheMeasuredArm) {
+  Fixture f;
+  f.engageAtEe();
+  // Moving toward a target 2 cm away when the driver fails.
+  const kin::Transform ahead = shifted(f.controller.setpointPose(), {0.02, 0, 0});
+  for (int i = 0; i < 5; ++i) {
+    f.command(ahead);
+    f.cycle();
+  }
+  ASSERT_FALSE(f.controller.setpointVelocity().isZero()) << "not moving: vacuous";
+  f.controller.driverFault();
+  EXPECT_EQ(f.controller.state(), SlaveState::kFaulted);
+  EXPECT_EQ(f.controller.faultReason(), FaultReason::kDriverFault);
+  EXPECT_STREQ(toString(FaultReason::kDriverFault), "driver_fault");
+  EXPECT_EQ(f.command(ahead), CommandOutcome::kIgnored);
+  f.controller.engage(f.q_measured);
+  EXPECT_EQ(f.controller.state(), SlaveState::kFaulted) << "an ENGAGE cleared the driver fault";
+  // While the driver was off the arm was moved; RESET starts at once where it is (nothing was
+  // written since the fault, so there is no moving set-point to brake first).
+  f.arm_follows = false;
+  f.q_measured[0] += 0.03;
+  f.controller.reset(f.q_measured);
+  EXPECT_EQ(f.controller.state(), SlaveState::kIdle);
+  f.cycle();
+  EXPECT_EQ(f.q_setpoint, f.q_measured);
+  EXPECT_TRUE(f.controller.setpointVelocity().isZero());
+}
+
 // ---- the state machine and the resume checks ---------------------------------------------------
 
 TEST(SlaveController, IdleIgnoresCommands) {

@@ -104,3 +104,11 @@ TEST(WireProtocol, SequenceOrderWraps) {
 
 }  // namespace
 }  // namespace teleop::driver::wire
+
+namespace teleop::driver::wire {
+namespace {
+// docs/drivers.md gives these sizes; a change of the layout must change the docs and the version.
+static_assert(kCommandSize == 156);
+static_assert(kStateSize == 424);
+}  // namespace
+}  // namespace teleop::driver::wire
