@@ -51,6 +51,9 @@ add_subdirectory(tools)
 # Build-tree development PKIs for the secured default deployments (docs/security.md).
 add_subdirectory(deploy/security)
 
+# cmake --install, find_package(teleop), pkg-config, CPack .deb (docs/packaging.md).
+include(deploy/package/install.cmake)
+
 if(TELEOP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -85,3 +85,9 @@ add_subdirectory(netns)
 add_test(NAME teleopctl_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/teleopctl_cli_test.sh $<TARGET_FILE:teleopctl>
                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/teleopctl_cli)
 set_tests_properties(teleopctl_cli PROPERTIES TIMEOUT 120 ENVIRONMENT "TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local")
+
+# The installable package: staged install, the example driver built out of tree against it and
+# run behind the installed stations, the .deb and lintian (docs/packaging.md).
+add_test(NAME package_install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/package_test.sh ${CMAKE_BINARY_DIR}
+                                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package 211)
+set_tests_properties(package_install PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS integration RUN_SERIAL TRUE)

@@ -6,7 +6,9 @@ include(GNUInstallDirs)
 # The SDK a plugin is written against: the C header only.
 add_library(teleop_driver_sdk INTERFACE)
 add_library(teleop::driver_sdk ALIAS teleop_driver_sdk)
-target_include_directories(teleop_driver_sdk INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(teleop_driver_sdk INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                      $<INSTALL_INTERFACE:include>)
+set_target_properties(teleop_driver_sdk PROPERTIES EXPORT_NAME driver_sdk)
 
 add_library(teleop_driver src/driver_plugin.cpp)
 add_library(teleop::driver ALIAS teleop_driver)
@@ -18,3 +20,4 @@ target_compile_definitions(teleop_driver
 add_library(teleop_driver_wire src/wire_protocol.cpp src/udp_socket.cpp)
 add_library(teleop::driver_wire ALIAS teleop_driver_wire)
 target_link_libraries(teleop_driver_wire PUBLIC teleop_driver_sdk)
+set_target_properties(teleop_driver_wire PROPERTIES EXPORT_NAME driver_wire)

@@ -7,5 +7,7 @@ add_library(teleop_kinematics
   src/pose_error.cpp
   src/rigid_transform.cpp)
 add_library(teleop::kinematics ALIAS teleop_kinematics)
-target_include_directories(teleop_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(teleop_kinematics PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:include>)
+set_target_properties(teleop_kinematics PROPERTIES EXPORT_NAME kinematics)
 target_link_libraries(teleop_kinematics PUBLIC Eigen3::Eigen)

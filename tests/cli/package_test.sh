@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# The installable package (docs/packaging.md): `cmake --install` into a staging folder; the
+# example driver (examples/example_arm_driver, C) built out of tree against it with
+# find_package(teleop) and with pkg-config; the installed teleop-launch runs the demo with the
+# installed stations, the installed built-in plugins, the installed config and the example driver
+# behind the slave; `cpack -G DEB` makes the .deb, dpkg-deb lists what a user needs, lintian finds
+# nothing but what docs/packaging.md explains.
+#   package_test.sh BUILD_DIR SOURCE_DIR WORK_DIR DOMAIN_ID
+set -euo pipefail
+build=$1 source=$2 work=$3 domain=$4
+rm -rf "$work"
+mkdir -p "$work"
+stage=$work/stage
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+echo "== cmake --install into $stage"
+cmake --install "$build" --prefix "$stage" >"$work/install.log"
+for f in bin/teleop-slave bin/teleop-launch bin/teleop-robot-sim lib/teleop/drivers/libteleop_slave_sim.so \
+         lib/teleop/drivers/libteleop_slave_udp.so include/teleop/driver/driver_api.h lib/cmake/teleop/teleopConfig.cmake \
+         lib/cmake/teleop/teleopConfigVersion.cmake lib/pkgconfig/teleop-driver.pc share/teleop/config/deployments/local_open.yaml; do
+  [ -e "$stage/$f" ] || fail "the install has no $f"
+done
+
+echo "== the example driver, out of tree, with find_package(teleop)"
+cmake -S "$source/examples/example_arm_driver" -B "$work/example" -DCMAKE_PREFIX_PATH="$stage" >"$work/example_configure.log"
+cmake --build "$work/example" >"$work/example_build.log"
+plugin=$work/example/libexample_arm.so
+[ -f "$plugin" ] || fail "no $plugin"
+nm -D --defined-only "$plugin" | grep -q " T teleop_driver_entry$" || fail "the example exports no teleop_driver_entry"
+echo "== the example driver with pkg-config and cc"
+flags=$(PKG_CONFIG_PATH="$stage/lib/pkgconfig" pkg-config --cflags teleop-driver)
+cc -std=c11 -Wall -Wextra -Werror -fPIC -shared -fvisibility=hidden $flags \
+   "$source/examples/example_arm_driver/example_arm_driver.c" -o "$work/libexample_arm_pc.so"
+
+echo "== the installed launcher runs the demo with the example driver behind the slave"
+cat >"$work/example_arm.yaml" <<YAML
+base: $stage/share/teleop/config/deployments/local_open.yaml
+slave_station:
+  driver: plugin
+  driver_plugin: $plugin
+  driver_params:
+    speed_fraction: 0.8
+YAML
+out=$work/run
+if ! "$stage/bin/teleop-launch" --scenario "$stage/share/teleop/config/scenarios/demo.yaml" \
+     --config "$work/example_arm.yaml" --out "$out" --domain-id "$domain" >"$work/launch.log" 2>&1; then
+  tail -20 "$work/launch.log" >&2
+  fail "the installed teleop-launch failed"
+fi
+grep -q "driver plugin example_arm ($plugin)" "$out/slave.log" || fail "the slave did not load the example driver"
+python3 - "$out" <<'PY' || fail "the slave did not follow the demo through the example driver"
+import csv, json, sys
+out = sys.argv[1]
+run = json.load(open(f"{out}/run.json"))
+assert run["result"] == "ok", run["result"]
+rows = list(csv.DictReader(open(f"{out}/slave_joint_state.csv")))
+q = [[float(r[f"q{j}"]) for j in range(1, 7)] for r in rows]
+moved = max(abs(a - b) for row in q for a, b in zip(row, q[0]))
+assert moved > 0.05, f"the slave moved {moved:.4f} rad at most"
+states = {r["state"] for r in csv.DictReader(open(f"{out}/status.csv")) if r["station"] == "slave"}
+assert "engaged" in states and "fault" not in states, states
+print(f"the slave followed through example_arm: {len(rows)} joint states, moved {moved:.3f} rad")
+PY
+# The installed stations found the installed built-in plugins (the master and mapper are unaffected;
+# a slave on the sim driver shows the lookup).
+timeout 5 "$stage/bin/teleop-slave" --config "$stage/share/teleop/config/deployments/local_open.yaml" \
+  --domain-id "$domain" >"$work/slave_sim.log" 2>&1 || true
+grep -q "driver plugin sim ($stage/lib/teleop/drivers/libteleop_slave_sim.so)" "$work/slave_sim.log" ||
+  { cat "$work/slave_sim.log" >&2; fail "the installed slave did not load the installed sim plugin"; }
+
+echo "== cpack -G DEB, dpkg-deb, lintian"
+cpack --config "$build/CPackConfig.cmake" -B "$work/deb" >"$work/cpack.log" 2>&1 || { tail "$work/cpack.log" >&2; fail "cpack"; }
+deb=$(ls "$work"/deb/teleop_*_amd64.deb)
+dpkg-deb -c "$deb" | awk '{print $6}' >"$work/contents.txt"
+for f in ./usr/bin/teleop-slave ./usr/bin/teleop-robot-sim ./usr/lib/teleop/drivers/libteleop_slave_sim.so \
+         ./usr/include/teleop/driver/driver_api.h ./usr/lib/cmake/teleop/teleopConfig.cmake \
+         ./usr/share/teleop/config/robots/titan.yaml ./usr/share/man/man1/teleop-slave.1.gz \
+         ./usr/share/doc/teleop/copyright ./usr/share/doc/teleop/changelog.gz; do
+  grep -qx "$f" "$work/contents.txt" || fail "the .deb has no $f"
+done
+if grep -E '^\./(usr/local|tmp|root|work)' "$work/contents.txt"; then fail "the .deb holds files outside /usr"; fi
+dpkg-deb -f "$deb" Depends | grep -q libfastrtps || fail "the .deb does not depend on Fast DDS"
+if ! command -v lintian >/dev/null; then
+  echo "lintian not installed (deploy/install_deps.sh installs it): not run"
+  exit 77
+fi
+lintian --no-tag-display-limit "$deb" >"$work/lintian.txt" 2>&1 || true
+# Explained in docs/packaging.md: the .pc file is in /usr/lib/pkgconfig, beside the static
+# libraries, which are not multiarch.
+unexplained=$(grep -E '^[EW]: ' "$work/lintian.txt" | grep -v 'pkg-config-unavailable-for-cross-compilation' || true)
+if [ -n "$unexplained" ]; then
+  echo "$unexplained" >&2
+  fail "lintian findings docs/packaging.md does not explain"
+fi
+echo "lintian: $(grep -cE '^[EWIN]: ' "$work/lintian.txt" || true) lines, none unexplained"
+echo "package test passed"
