@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <string>
 
 #include "teleop/kinematics/types.hpp"
 
@@ -22,6 +23,8 @@ class MasterDriver {
   /// sample here, so that its own work is not between a sample's time stamp and its publication
   /// (a hardware driver's read() is an encoder read of a few microseconds). Default: nothing.
   virtual void prepareNext() {}
+  /// Why the last read() returned false because the driver failed ("" if it did not).
+  virtual std::string faultText() const { return {}; }
 };
 
 }  // namespace teleop::master

@@ -84,14 +84,21 @@ int MasterStation::run() {
       station::toMessage(q_, &qdot_, joint_msg_);
       if (!joint_pub_.write(joint_msg_)) ++write_failures_;
       driver_->prepareNext();
+    } else if (driver_fault_.empty()) {
+      // No sample: nothing is published, and the mapper's master timeout holds the slave. Said
+      // once (the fault path), and in every Status from now on.
+      driver_fault_ = "driver fault: " + driver_->faultText();
+      spdlog::error("master '{}': {}: publishing nothing more", name_, driver_fault_);
     }
     const bool done = exit_at_end_ && driver_->finished();
     // An acknowledged operator command is reported at once (teleopctl waits for it).
-    const bool force = operator_.takeReplied() || done;
+    const bool force = operator_.takeReplied() || done || (!driver_fault_.empty() && !fault_reported_);
+    fault_reported_ = fault_reported_ || force;
     if (force || status_pub_.due(now_ns)) {
       status_pub_.status().state(toMessage(core_.state()));
       operator_.fillStatus(status_pub_.status());
       if (done) status_pub_.setMessage("scenario complete");
+      if (!driver_fault_.empty()) status_pub_.setMessage(driver_fault_);
       status_pub_.publishIfDue(now_ns, force);
     }
     if (done) {

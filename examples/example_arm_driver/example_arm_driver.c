@@ -72,8 +72,10 @@ static teleop_driver_result activate(teleop_driver* self, char* error) {
   return TELEOP_DRIVER_OK;
 }
 
-static teleop_driver_result read_state(teleop_driver* self, teleop_driver_state* state, char* error) {
+static teleop_driver_result read_state(teleop_driver* self, int64_t station_now_ns, teleop_driver_state* state,
+                                       char* error) {
   example_arm* arm = (example_arm*)self;
+  (void)station_now_ns; /* the arm is measured now, on CLOCK_MONOTONIC */
   (void)error;
   state->stamp_ns = now_ns();
   state->joint_count = arm->n;
@@ -83,6 +85,7 @@ static teleop_driver_result read_state(teleop_driver* self, teleop_driver_state*
     state->effort[j] = 0.0;
   }
   state->fault = 0;
+  state->flags = 0;
   return TELEOP_DRIVER_OK;
 }
 
@@ -116,6 +119,6 @@ static void destroy(teleop_driver* self) { free(self); }
 TELEOP_DRIVER_EXPORT const teleop_driver_api* teleop_driver_entry(uint32_t host_abi_version) {
   static const teleop_driver_api api = {TELEOP_DRIVER_ABI_VERSION, "example_arm", TELEOP_DRIVER_MODE_POSITION,
                                         create, configure, activate, read_state, write_command, deactivate,
-                                        on_error, destroy};
+                                        on_error, destroy, NULL};
   return host_abi_version == TELEOP_DRIVER_ABI_VERSION ? &api : NULL;
 }

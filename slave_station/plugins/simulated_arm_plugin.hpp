@@ -100,7 +100,7 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
                   throw std::runtime_error("start_rad: joint " + std::to_string(j + 1) + " outside its limits");
                 self->arm.arm.q_start[j] = q[static_cast<std::size_t>(j)];
               }
-            } else if (key == "jam_joint" && parseNumber(value, number) && number >= 0 && number <= n) {
+            } else if (key == "jam_joint" && parseNumber(value, number) && number >= 0 && number <= static_cast<double>(n)) {
               self->arm.arm.jam_joint = static_cast<int>(number) - 1;
             } else if (key == "jam_after_s" && parseNumber(value, number) && number >= 0) {
               self->arm.arm.jam_after_s = number;
@@ -123,7 +123,7 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
       // activate: a simulation is always ready
       [](teleop_driver*, char*) -> teleop_driver_result { return TELEOP_DRIVER_OK; },
       // read
-      [](teleop_driver* handle, teleop_driver_state* state, char*) -> teleop_driver_result {
+      [](teleop_driver* handle, std::int64_t, teleop_driver_state* state, char*) -> teleop_driver_result {
         auto* self = reinterpret_cast<SimulatedArm*>(handle);
         self->driver->read(self->q, self->qdot);
         state->stamp_ns = monotonicNs();
@@ -134,6 +134,7 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
           state->effort[j] = 0.0;  // a kinematic model has no effort
         }
         state->fault = 0;
+        state->flags = 0;
         return TELEOP_DRIVER_OK;
       },
       // write
@@ -153,6 +154,7 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
       [](teleop_driver*) {},
       // destroy
       [](teleop_driver* handle) { delete reinterpret_cast<SimulatedArm*>(handle); },
+      nullptr,  // on_event: a simulated slave arm has no use for the station's events
   };
   return &api;
 }

@@ -172,7 +172,7 @@ teleop_driver_result activate(teleop_driver* self, char* error) {
   return TELEOP_DRIVER_ERROR;
 }
 
-teleop_driver_result read(teleop_driver* self, teleop_driver_state* out, char* error) {
+teleop_driver_result read(teleop_driver* self, std::int64_t, teleop_driver_state* out, char* error) {
   WireArm& arm = *reinterpret_cast<WireArm*>(self);
   drain(arm, false);
   if (arm.other_session != 0) {
@@ -188,6 +188,7 @@ teleop_driver_result read(teleop_driver* self, teleop_driver_state* out, char* e
     out->effort[j] = arm.state.effort[j];
   }
   out->fault = arm.state.fault;
+  out->flags = 0;
   if (arm.state.fault != 0) setError(error, "the robot reports fault " + std::to_string(arm.state.fault));
   return TELEOP_DRIVER_OK;
 }
@@ -225,6 +226,6 @@ void destroy(teleop_driver* self) {
 
 extern "C" const teleop_driver_api* teleop_driver_entry(uint32_t host_abi_version) {
   static const teleop_driver_api api = {TELEOP_DRIVER_ABI_VERSION, "udp", TELEOP_DRIVER_MODE_POSITION,
-                                        create, configure, activate, read, write, deactivate, onError, destroy};
+                                        create, configure, activate, read, write, deactivate, onError, destroy, nullptr};
   return host_abi_version == TELEOP_DRIVER_ABI_VERSION ? &api : nullptr;
 }

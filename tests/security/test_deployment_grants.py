@@ -95,10 +95,11 @@ class DeploymentGrants(unittest.TestCase):
                     self.assertEqual(purpose, "development", f"{relative} must say purpose: development")
                     continue
                 self.assertIn(relative, PRODUCTION + ["config/deployments/netns_mapper_on_slave.yaml",
-                                                      "config/deployments/local_kinematic.yaml"],
+                                                      "config/deployments/local_kinematic.yaml",
+                                                      "config/deployments/local_titan_wire.yaml"],
                               f"{relative}: a new secured deployment: add it to this test's lists")
                 if purpose == "development":
-                    continue  # built on a development deployment (netns_mapper_on_slave, local_kinematic)
+                    continue  # built on a development deployment (netns_mapper_on_slave, local_kinematic, local_titan_wire)
                 self.assertEqual((first, last), (domain_id, domain_id),
                                  f"{relative}: a production PKI grants only its own domain {domain_id}")
                 self.assertLessEqual(identities, STATIONS, f"{relative}: identities beyond the system's stations")

@@ -87,7 +87,7 @@ TEST(DriverInstance, ConfigureAndActivateFailuresCarryThePluginsText) {
   EXPECT_FALSE(instance.activate());
   EXPECT_EQ(instance.errorText(), "activate failed: brakes do not release");
   teleop_driver_state state{};
-  EXPECT_EQ(instance.read(state), DriverStatus::kNotActive);
+  EXPECT_EQ(instance.read(0, state), DriverStatus::kNotActive);
   const double q[2] = {0, 0};
   EXPECT_EQ(instance.write(q, 2, 0.01), DriverStatus::kNotActive);
 }
@@ -96,11 +96,11 @@ TEST(DriverInstance, HealthyArmReadsWhatWasWritten) {
   DriverInstance instance(faultyArm(), twoJoints());
   ASSERT_TRUE(instance.activate());
   teleop_driver_state state{};
-  ASSERT_EQ(instance.read(state), DriverStatus::kOk);
+  ASSERT_EQ(instance.read(0, state), DriverStatus::kOk);
   EXPECT_DOUBLE_EQ(state.position[0], 0.1);
   const double q[2] = {0.3, 0.4};
   ASSERT_EQ(instance.write(q, 2, 0.01), DriverStatus::kOk);
-  ASSERT_EQ(instance.read(state), DriverStatus::kOk);
+  ASSERT_EQ(instance.read(0, state), DriverStatus::kOk);
   EXPECT_DOUBLE_EQ(state.position[1], 0.4);
   EXPECT_EQ(instance.write(q, 3, 0.01), DriverStatus::kWrongCount);
 }
@@ -123,16 +123,16 @@ TEST_P(DriverReadFailure, LeavesTheDriverInactiveUntilActivated) {
   DriverInstance instance(faultyArm(), twoJoints({{GetParam().param, "0.2"}, {"recover", "1"}, {"write_log", log}}));
   ASSERT_TRUE(instance.activate());
   teleop_driver_state state{};
-  ASSERT_EQ(instance.read(state), DriverStatus::kOk);
+  ASSERT_EQ(instance.read(0, state), DriverStatus::kOk);
   const double q[2] = {0.2, 0.1};
   ASSERT_EQ(instance.write(q, 2, 0.01), DriverStatus::kOk);
-  ASSERT_EQ(instance.read(state), DriverStatus::kOk);
+  ASSERT_EQ(instance.read(0, state), DriverStatus::kOk);
   std::this_thread::sleep_for(std::chrono::duration<double>(GetParam().wait_s));
   if (GetParam().then_wait_s > 0) {
-    ASSERT_EQ(instance.read(state), DriverStatus::kOk) << instance.errorText();
+    ASSERT_EQ(instance.read(0, state), DriverStatus::kOk) << instance.errorText();
     std::this_thread::sleep_for(std::chrono::duration<double>(GetParam().then_wait_s));
   }
-  EXPECT_EQ(instance.read(state), GetParam().status) << instance.errorText();
+  EXPECT_EQ(instance.read(0, state), GetParam().status) << instance.errorText();
   EXPECT_FALSE(instance.active());
   EXPECT_DOUBLE_EQ(state.position[0], 0.2) << "not the last good measurement";
   EXPECT_EQ(instance.write(q, 2, 0.01), DriverStatus::kNotActive);
@@ -141,7 +141,7 @@ TEST_P(DriverReadFailure, LeavesTheDriverInactiveUntilActivated) {
   for (std::string line; std::getline(written, line);) ++lines;
   EXPECT_EQ(lines, 1) << "a write reached the arm after the failure";
   ASSERT_TRUE(instance.activate()) << instance.errorText();  // recover: 1
-  EXPECT_EQ(instance.read(state), DriverStatus::kOk) << instance.errorText();
+  EXPECT_EQ(instance.read(0, state), DriverStatus::kOk) << instance.errorText();
   std::filesystem::remove(log);
 }
 
@@ -154,8 +154,8 @@ INSTANTIATE_TEST_SUITE_P(
                       // the first measurement after 0.2 s repeated: older than 30 ms 40 ms later
                       FailingRead{"stale_after_s", DriverStatus::kStale, 0.25, 0.04},
                       FailingRead{"slow_read_after_s", DriverStatus::kOverrun, 0.25}),
-    [](const ::testing::TestParamInfo<FailingRead>& info) {
-      std::string name = info.param.param;
+    [](const ::testing::TestParamInfo<FailingRead>& param) {
+      std::string name = param.param.param;
       return name.substr(0, name.find('_'));
     });
 
@@ -163,14 +163,14 @@ TEST(DriverInstance, ArmFaultTextAndWrongCount) {
   DriverInstance faulted(faultyArm(), twoJoints({{"fault_after_s", "0"}}));
   ASSERT_TRUE(faulted.activate());
   teleop_driver_state state{};
-  EXPECT_EQ(faulted.read(state), DriverStatus::kArmFault);
+  EXPECT_EQ(faulted.read(0, state), DriverStatus::kArmFault);
   EXPECT_EQ(faulted.errorText(), "arm fault: hydraulic pressure lost (fault 7)");
   EXPECT_FALSE(faulted.activate()) << "without recover: 1 the arm stays in fault";
   EXPECT_EQ(faulted.errorText(), "activate failed: the arm is still in fault");
 
   DriverInstance miscounted(faultyArm(), twoJoints({{"wrong_count", "1"}}));
   ASSERT_TRUE(miscounted.activate());
-  EXPECT_EQ(miscounted.read(state), DriverStatus::kWrongCount);
+  EXPECT_EQ(miscounted.read(0, state), DriverStatus::kWrongCount);
 }
 
 TEST(DriverInstance, FailedWriteStopsWriting) {

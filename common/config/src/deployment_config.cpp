@@ -106,6 +106,25 @@ TransportSettings readTransport(const ConfigNode& node) {
   return transport;
 }
 
+// driver: plugin's keys (both stations): the plugin's name or path (a relative path is the
+// deployment file's) and its params as text; neither key with a built-in driver.
+void readDriverPlugin(const ParameterReader& r, const ConfigNode& node, const std::string& driver,
+                      std::string& plugin, std::vector<std::pair<std::string, std::string>>& params) {
+  if (driver == "plugin") {
+    if (!r.has("driver_plugin")) node.fail("driver: plugin names no driver_plugin", "driver_plugin: NAME or PATH");
+    plugin = r.text("driver_plugin");
+    if (plugin.find('/') != std::string::npos && plugin.front() != '/')
+      plugin = (std::filesystem::path(node.file()).parent_path() / plugin).lexically_normal().string();
+  } else if (r.has("driver_plugin") || r.has("driver_params")) {
+    node.fail("driver_plugin and driver_params are for driver: plugin (driver is " + driver + ")",
+              "driver: plugin, or neither key");
+  }
+  if (r.has("driver_params")) {
+    const ConfigNode map = r["driver_params"];
+    for (const std::string& key : map.keys()) params.emplace_back(key, map[key].asString());
+  }
+}
+
 MasterStationConfig readMaster(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "master_station");
   MasterStationConfig master;
@@ -113,6 +132,9 @@ MasterStationConfig readMaster(const ConfigNode& node) {
   r.read("status_rate_hz", master.status_rate_hz);
   r.read("driver", master.driver);
   if (master.driver == "replay") master.replay_file = r.text("replay_file");
+  readDriverPlugin(r, node, master.driver, master.driver_plugin, master.driver_params);
+  r.read("driver_max_age_s", master.driver_max_age);
+  r.read("driver_max_call_s", master.driver_max_call);
   r.read("constraints", master.constraints_file);
   r.read("max_clock_skew_s", master.max_clock_skew);
   if (r.has("realtime")) master.realtime = readRealtime(r["realtime"], "master_station.realtime");
@@ -178,21 +200,7 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   r.read("sim_jam_joint", slave.sim_jam_joint);
   r.read("sim_jam_after_s", slave.sim_jam_after_s);
   r.read("driver", slave.driver);
-  if (slave.driver == "plugin") {
-    if (!r.has("driver_plugin")) node.fail("driver: plugin names no driver_plugin", "driver_plugin: NAME or PATH");
-    slave.driver_plugin = r.text("driver_plugin");
-    if (slave.driver_plugin.find('/') != std::string::npos && slave.driver_plugin.front() != '/') {
-      slave.driver_plugin =
-          (std::filesystem::path(node.file()).parent_path() / slave.driver_plugin).lexically_normal().string();
-    }
-  } else if (r.has("driver_plugin") || r.has("driver_params")) {
-    node.fail("driver_plugin and driver_params are for driver: plugin (driver is " + slave.driver + ")",
-              "driver: plugin, or neither key");
-  }
-  if (r.has("driver_params")) {
-    const ConfigNode params = r["driver_params"];
-    for (const std::string& key : params.keys()) slave.driver_params.emplace_back(key, params[key].asString());
-  }
+  readDriverPlugin(r, node, slave.driver, slave.driver_plugin, slave.driver_params);
   r.read("driver_max_age_s", slave.driver_max_age);
   r.read("driver_max_call_s", slave.driver_max_call);
   r.read("time_constant_s", slave.time_constant_s);

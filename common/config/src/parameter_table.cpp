@@ -6,6 +6,7 @@
 // generated from it (teleop-params --markdown).
 #include "teleop/config/parameter_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -130,6 +131,19 @@ Parameter structured(std::string key, ParameterType type, bool required, std::st
   return p;
 }
 
+// driver: plugin's four keys, the same in both stations' sections (docs/drivers.md).
+std::vector<Parameter> driverPluginKeys(std::chrono::nanoseconds max_age, std::chrono::nanoseconds max_call) {
+  return {text("driver_plugin", "",
+               "driver: plugin: a plugin name (lib<name>.so on the driver search path) or the plugin's path, "
+               "relative to this file (required with driver: plugin)"),
+          structured("driver_params", T::kAny, false,
+                     "driver: plugin: a map of the plugin's own params (scalars), given to it as text"),
+          number("driver_max_age_s", seconds(max_age), "s", atLeast(1e-3), atMost(1),
+                 "a driver measurement older than this when read is a driver fault"),
+          number("driver_max_call_s", seconds(max_call), "s", atLeast(1e-3), atMost(1),
+                 "a driver read or write that takes longer is a driver fault")};
+}
+
 Parameter section(std::string key, bool required, std::string description) {
   return structured(std::move(key), T::kSection, required, std::move(description));
 }
@@ -192,7 +206,7 @@ std::vector<ParameterSection> deploymentSections() {
   const SecuritySettings security;
   const mapping::MappingParams mapping;
   const std::string f = "deployment";
-  return {
+  std::vector<ParameterSection> sections = {
       {f,
        "",
        "a deployment: where every station finds its robots, its DDS settings and its tuning "
@@ -277,8 +291,9 @@ std::vector<ParameterSection> deploymentSections() {
        "teleop-master",
        {number("rate_hz", master.rate_hz, "Hz", atLeast(1), atMost(10000),
                "JointState publish rate (the seed's 10 ms step)"),
-        choice("driver", master.driver, {"sim", "replay"},
-               "sim: the scenario through the constrained IK; replay: a CSV"),
+        choice("driver", master.driver, {"sim", "replay", "plugin"},
+               "the master arm's driver plugin (docs/drivers.md): sim: the scenario through the constrained "
+               "IK; replay: a CSV; plugin: the one driver_plugin names"),
         file("replay_file", false, "replay driver: CSV t_ns,seq,q1..qN (required with driver: replay)"),
         file("constraints", true, "master IK / constraints file (config/master/wam_constraints.yaml)"),
         number("status_rate_hz", master.status_rate_hz, "Hz", atLeast(0.1), atMost(1000),
@@ -336,14 +351,6 @@ std::vector<ParameterSection> deploymentSections() {
         choice("driver", slave.driver, {"sim", "kinematic", "plugin"},
                "the arm's driver plugin (docs/drivers.md): sim: hydraulic-like lag; kinematic: no lag (the "
                "seed's simulation); plugin: the one driver_plugin names"),
-        text("driver_plugin", "", "driver: plugin: a plugin name (lib<name>.so on the driver search path) or the "
-                                  "plugin's path, relative to this file (required with driver: plugin)"),
-        structured("driver_params", T::kAny, false,
-                   "driver: plugin: a map of the plugin's own params (scalars), given to it as text"),
-        number("driver_max_age_s", seconds(slave.driver_max_age), "s", atLeast(1e-3), atMost(1),
-               "a driver measurement older than this when read faults the station (driver_fault)"),
-        number("driver_max_call_s", seconds(slave.driver_max_call), "s", atLeast(1e-3), atMost(1),
-               "a driver read or write that takes longer faults the station (driver_fault)"),
         number("time_constant_s", slave.time_constant_s, "s", atLeast(0), atMost(10),
                "sim: first-order lag of each joint"),
         number("status_rate_hz", slave.status_rate_hz, "Hz", atLeast(0.1), atMost(1000),
@@ -403,6 +410,17 @@ std::vector<ParameterSection> deploymentSections() {
       {f, "mapper.realtime", kRealtimeDescription, realtimeKeys()},
       {f, "slave_station.realtime", kRealtimeDescription, realtimeKeys()},
   };
+  // Both stations drive their arm through a driver plugin: its keys follow the driver key.
+  for (ParameterSection& section : sections) {
+    const bool is_master = section.path == "master_station", is_slave = section.path == "slave_station";
+    if (!is_master && !is_slave) continue;
+    const std::vector<Parameter> keys = is_master ? driverPluginKeys(master.driver_max_age, master.driver_max_call)
+                                                  : driverPluginKeys(slave.driver_max_age, slave.driver_max_call);
+    auto driver = std::find_if(section.parameters.begin(), section.parameters.end(),
+                               [](const Parameter& p) { return p.key == "driver"; });
+    section.parameters.insert(driver + 1, keys.begin(), keys.end());
+  }
+  return sections;
 }
 
 // ---- scenario file ---------------------------------------------------------------------------

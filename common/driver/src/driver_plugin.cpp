@@ -168,14 +168,14 @@ bool DriverInstance::timed(std::chrono::steady_clock::time_point start) {
   return took <= setup_.max_call_time;
 }
 
-DriverStatus DriverInstance::read(teleop_driver_state& state) {
+DriverStatus DriverInstance::read(std::int64_t now_wall_ns, teleop_driver_state& state) {
   if (!active_) {
     state = last_good_;
     return DriverStatus::kNotActive;
   }
   error_[0] = '\0';
   const auto start = std::chrono::steady_clock::now();
-  const teleop_driver_result result = plugin_->api().read(self_, &state, error_);
+  const teleop_driver_result result = plugin_->api().read(self_, now_wall_ns, &state, error_);
   const bool in_time = timed(start);
   DriverStatus status = DriverStatus::kOk;
   const char* what = error_;
@@ -215,6 +215,18 @@ DriverStatus DriverInstance::write(const double* position, std::uint32_t joint_c
   error_[0] = '\0';
   const auto start = std::chrono::steady_clock::now();
   const teleop_driver_result result = plugin_->api().write(self_, &command_, error_);
+  const bool in_time = timed(start);
+  if (result != TELEOP_DRIVER_OK) return fail(DriverStatus::kFailed, error_);
+  if (!in_time) return fail(DriverStatus::kOverrun, "");
+  return DriverStatus::kOk;
+}
+
+DriverStatus DriverInstance::notify(std::uint32_t event, std::int64_t now_ns) {
+  if (!active_) return DriverStatus::kNotActive;
+  if (plugin_->api().on_event == nullptr) return DriverStatus::kOk;
+  error_[0] = '\0';
+  const auto start = std::chrono::steady_clock::now();
+  const teleop_driver_result result = plugin_->api().on_event(self_, event, now_ns, error_);
   const bool in_time = timed(start);
   if (result != TELEOP_DRIVER_OK) return fail(DriverStatus::kFailed, error_);
   if (!in_time) return fail(DriverStatus::kOverrun, "");

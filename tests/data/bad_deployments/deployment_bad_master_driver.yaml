@@ -1,4 +1,4 @@
-# expect: key 'master_station.driver': value 'hardware' is unknown (expected sim or replay)
+# expect: key 'master_station.driver': value 'hardware' is unknown (expected sim, replay or plugin)
 description: a deployment with one defect (see the first line)
 
 transport:

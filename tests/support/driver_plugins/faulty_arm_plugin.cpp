@@ -111,7 +111,7 @@ teleop_driver_result activate(teleop_driver* self, char* error) {
   return TELEOP_DRIVER_OK;
 }
 
-teleop_driver_result read(teleop_driver* self, teleop_driver_state* state, char* error) {
+teleop_driver_result read(teleop_driver* self, std::int64_t, teleop_driver_state* state, char* error) {
   Arm& arm = *reinterpret_cast<Arm*>(self);
   if (due(arm, arm.slow_read_after_s)) usleep(120000);
   if (due(arm, arm.stale_after_s) && arm.have_stale) {
@@ -127,6 +127,7 @@ teleop_driver_result read(teleop_driver* self, teleop_driver_state* state, char*
   }
   if (due(arm, arm.nan_after_s)) state->position[0] = std::nan("");
   state->fault = 0;
+  state->flags = 0;
   if (due(arm, arm.fault_after_s)) {
     state->fault = 7;
     setError(error, "hydraulic pressure lost (fault 7)");
@@ -164,6 +165,6 @@ void destroy(teleop_driver* self) { delete reinterpret_cast<Arm*>(self); }
 
 extern "C" const teleop_driver_api* teleop_driver_entry(uint32_t host_abi_version) {
   static const teleop_driver_api api = {TELEOP_DRIVER_ABI_VERSION, "faulty_arm", TELEOP_DRIVER_MODE_POSITION,
-                                        create, configure, activate, read, write, deactivate, onError, destroy};
+                                        create, configure, activate, read, write, deactivate, onError, destroy, nullptr};
   return host_abi_version == TELEOP_DRIVER_ABI_VERSION ? &api : nullptr;
 }

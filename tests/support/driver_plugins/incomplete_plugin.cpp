@@ -10,6 +10,6 @@ void nothing(teleop_driver*) {}
 
 extern "C" const teleop_driver_api* teleop_driver_entry(uint32_t) {
   static const teleop_driver_api api = {TELEOP_DRIVER_ABI_VERSION, "incomplete", TELEOP_DRIVER_MODE_POSITION,
-                                        create, ok, ok, nullptr, write, ok, nothing, nothing};
+                                        create, ok, ok, nullptr, write, ok, nothing, nothing, nullptr};
   return &api;
 }

@@ -82,8 +82,17 @@ struct RealtimeSettings {
 /// master_station section.
 struct MasterStationConfig {
   double rate_hz = 100.0;        ///< JointState publish rate (the seed's 10 ms step)
-  std::string driver = "sim";    ///< sim | replay
+  /// sim | replay | plugin (driver_plugin): every one a driver plugin (docs/drivers.md), sim and
+  /// replay the built-in ones.
+  std::string driver = "sim";
   std::string replay_file;       ///< CSV t_ns,seq,q1..qN for the replay driver
+  /// driver: plugin: a plugin name or path (relative to the deployment file) and its params.
+  std::string driver_plugin;
+  std::vector<std::pair<std::string, std::string>> driver_params;
+  /// A driver measurement older than this at the read, or a driver call that takes longer, is a
+  /// driver fault: the station publishes nothing more.
+  std::chrono::nanoseconds driver_max_age{50'000'000};
+  std::chrono::nanoseconds driver_max_call{50'000'000};
   std::string constraints_file;  ///< MasterIkParams file for the sim driver
   double status_rate_hz = 10.0;
   /// Operator commands stamped later than now + this are refused (all but ESTOP).

@@ -8,7 +8,9 @@
  *   create -> configure -> activate -> { read, write } per cycle -> deactivate -> destroy
  *
  * and on_error once a read or write failed (the station then stops writing; an operator RESET
- * activates the driver again). All calls for one instance come from one thread at a time.
+ * activates the driver again). A master arm's plugin is read only (no write); a scripted one
+ * (sim, replay) learns of the operator's ENGAGE and of each published sample through on_event.
+ * All calls for one instance come from one thread at a time.
  * read() and write() run once per control cycle: no allocation, no blocking longer than a
  * fraction of the cycle (the station measures them and faults on an overrun).
  *
@@ -67,7 +69,16 @@ typedef struct teleop_driver_state {
   double velocity[TELEOP_DRIVER_MAX_JOINTS]; /* [rad/s] */
   double effort[TELEOP_DRIVER_MAX_JOINTS];   /* [N m]; 0 when the arm does not measure it */
   uint32_t fault;                   /* 0: healthy; otherwise the arm's fault code (its text: error) */
+  uint32_t flags;                   /* TELEOP_DRIVER_STATE_* bits */
 } teleop_driver_state;
+
+/* teleop_driver_state.flags: a scripted arm (the master's sim and replay) has played all it has. */
+#define TELEOP_DRIVER_STATE_FINISHED 1u
+
+/* on_event's events. */
+#define TELEOP_DRIVER_EVENT_ENGAGE 1u    /* the operator engaged: a scripted arm starts its motion */
+#define TELEOP_DRIVER_EVENT_PUBLISHED 2u /* the cycle's measurement went out: a scripted arm may
+                                          * compute its next one now, outside the cycle's latency */
 
 /* One set-point. */
 typedef struct teleop_driver_command {
@@ -91,7 +102,9 @@ typedef struct teleop_driver_api {
   teleop_driver_result (*configure)(teleop_driver* self, char* error);
   /* Brakes off / servo on; after it, read() gives the arm's pose, where the station starts. */
   teleop_driver_result (*activate)(teleop_driver* self, char* error);
-  teleop_driver_result (*read)(teleop_driver* self, teleop_driver_state* state, char* error);
+  /* `now_ns`: the station's wall clock (CLOCK_REALTIME) of this cycle, the time its sample is
+   * stamped with (a scripted arm plays its script by it). */
+  teleop_driver_result (*read)(teleop_driver* self, int64_t now_ns, teleop_driver_state* state, char* error);
   teleop_driver_result (*write)(teleop_driver* self, const teleop_driver_command* command, char* error);
   /* Hold still, brakes on. */
   teleop_driver_result (*deactivate)(teleop_driver* self, char* error);
@@ -99,6 +112,9 @@ typedef struct teleop_driver_api {
    * the driver again). */
   void (*on_error)(teleop_driver* self);
   void (*destroy)(teleop_driver* self);
+  /* Optional (NULL: nothing to do): an event of the station, `now_ns` its wall clock
+   * (CLOCK_REALTIME, as its samples are stamped). */
+  teleop_driver_result (*on_event)(teleop_driver* self, uint32_t event, int64_t now_ns, char* error);
 } teleop_driver_api;
 
 /* Marks the entry point exported from a plugin built with hidden visibility. */

@@ -88,10 +88,13 @@ class DriverInstance {
   bool active() const { return active_; }
 
   /// The newest measurement into `state` (checked as above; the previous good one is kept on a
-  /// failure).
-  DriverStatus read(teleop_driver_state& state);
+  /// failure). `now_ns`: the station's wall clock of the cycle, passed to the plugin.
+  DriverStatus read(std::int64_t now_ns, teleop_driver_state& state);
   /// One position set-point for the arm's joints.
   DriverStatus write(const double* position, std::uint32_t joint_count, double dt_s);
+  /// A station event (TELEOP_DRIVER_EVENT_*) at the station's wall clock `now_ns`; kOk when the
+  /// plugin has no on_event. A failure is a fault like a failed read.
+  DriverStatus notify(std::uint32_t event, std::int64_t now_ns);
 
   /// Why the last call failed: the plugin's text, or the check that failed.
   const std::string& errorText() const { return error_text_; }

@@ -1,0 +1,38 @@
+#include "master_drivers.hpp"
+
+#include <stdexcept>
+
+namespace teleop::master {
+
+std::unique_ptr<PluginMasterDriver> makeMasterDriver(const config::MasterStationConfig& config,
+                                                     const config::RobotConfig& robot, const MasterRun& run) {
+  driver::DriverSetup setup;
+  const kin::ChainModel& model = robot.model;
+  setup.joint_names = robot.joint_names;
+  for (int j = 0; j < model.jointCount(); ++j) {
+    setup.initial_position.push_back(robot.initial_q[j]);
+    setup.position_min.push_back(model.limits(j).position_min);
+    setup.position_max.push_back(model.limits(j).position_max);
+    setup.velocity_max.push_back(model.limits(j).velocity_max);
+  }
+  setup.cycle_s = 1.0 / config.rate_hz;
+  setup.max_measurement_age = config.driver_max_age;
+  setup.max_call_time = config.driver_max_call;
+  std::string plugin;
+  if (config.driver == "sim") {
+    if (run.scenario_file.empty()) throw std::invalid_argument("the sim driver needs --scenario FILE");
+    plugin = "teleop_master_sim";
+    setup.params = {{"robot_file", robot.source_path}, {"constraints_file", config.constraints_file},
+                    {"scenario", run.scenario_file}};
+    if (!run.log_dir.empty()) setup.params.emplace_back("log_dir", run.log_dir);
+  } else if (config.driver == "replay") {
+    plugin = "teleop_master_replay";
+    setup.params = {{"robot_file", robot.source_path}, {"replay_file", config.replay_file}};
+  } else {
+    plugin = config.driver_plugin;
+    setup.params = config.driver_params;
+  }
+  return std::make_unique<PluginMasterDriver>(driver::DriverPlugin::load(plugin, driver::driverSearchPath()), setup);
+}
+
+}  // namespace teleop::master

@@ -1,0 +1,131 @@
+#pragma once
+// The C table of a built-in scripted master arm (sim, replay): a MasterDriver behind the plugin
+// ABI (teleop/driver/driver_api.h), loaded by the master station like any master device's
+// driver. `Make` builds the driver from the params (configure); `Finish` runs at destroy (the
+// sim's log). read() plays the script at the station's wall clock of the cycle (the time the
+// sample is stamped with) and stamps the measurement on CLOCK_MONOTONIC.
+#include <time.h>
+
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "../master_driver.hpp"
+#include "teleop/driver/driver_api.h"
+
+namespace teleop::master::plugin {
+
+using Params = std::map<std::string, std::string>;
+
+struct ScriptedArm {
+  std::uint32_t n = 0;
+  Params params;
+  std::unique_ptr<MasterDriver> driver;
+  kin::JointVector q, qdot;
+  std::string finish_error;
+};
+
+inline std::int64_t clockNs(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+inline void setError(char* error, const std::string& text) {
+  std::snprintf(error, TELEOP_DRIVER_ERROR_SIZE, "%s", text.c_str());
+}
+
+/// The param `key`, or throws naming it.
+inline const std::string& required(const Params& params, const std::string& key) {
+  const auto it = params.find(key);
+  if (it == params.end() || it->second.empty()) throw std::runtime_error("no " + key + " param");
+  return it->second;
+}
+
+using MakeMaster = std::unique_ptr<MasterDriver> (*)(const Params&);
+using FinishMaster = void (*)(const MasterDriver&, const Params&);
+
+template <MakeMaster make, FinishMaster finish>
+const teleop_driver_api* scriptedMasterApi(const char* name) {
+  static const teleop_driver_api api = {
+      TELEOP_DRIVER_ABI_VERSION,
+      name,
+      TELEOP_DRIVER_MODE_POSITION,
+      // create
+      [](const teleop_driver_config* config, char* error) -> teleop_driver* {
+        try {
+          auto* self = new ScriptedArm;
+          self->n = config->joint_count;
+          for (std::uint32_t i = 0; i < config->param_count; ++i) self->params[config->param_keys[i]] = config->param_values[i];
+          self->q = self->qdot = kin::JointVector::Zero(self->n);
+          return reinterpret_cast<teleop_driver*>(self);
+        } catch (const std::exception& e) {
+          setError(error, e.what());
+          return nullptr;
+        }
+      },
+      // configure: the script is read and checked here
+      [](teleop_driver* handle, char* error) -> teleop_driver_result {
+        auto* self = reinterpret_cast<ScriptedArm*>(handle);
+        try {
+          self->driver = make(self->params);
+          return TELEOP_DRIVER_OK;
+        } catch (const std::exception& e) {
+          setError(error, e.what());
+          return TELEOP_DRIVER_ERROR;
+        }
+      },
+      // activate
+      [](teleop_driver*, char*) -> teleop_driver_result { return TELEOP_DRIVER_OK; },
+      // read
+      [](teleop_driver* handle, std::int64_t now_ns, teleop_driver_state* state, char* error) -> teleop_driver_result {
+        auto* self = reinterpret_cast<ScriptedArm*>(handle);
+        if (!self->driver->read(now_ns, self->q, self->qdot)) {
+          setError(error, "the script has no sample");
+          return TELEOP_DRIVER_ERROR;
+        }
+        state->stamp_ns = clockNs(CLOCK_MONOTONIC);
+        state->joint_count = static_cast<std::uint32_t>(self->q.size());
+        for (Eigen::Index j = 0; j < self->q.size(); ++j) {
+          state->position[j] = self->q[j];
+          state->velocity[j] = self->qdot[j];
+          state->effort[j] = 0.0;
+        }
+        state->fault = 0;
+        state->flags = self->driver->finished() ? TELEOP_DRIVER_STATE_FINISHED : 0u;
+        return TELEOP_DRIVER_OK;
+      },
+      // write: a master arm is read only
+      [](teleop_driver*, const teleop_driver_command*, char* error) -> teleop_driver_result {
+        setError(error, "a master arm takes no set-points");
+        return TELEOP_DRIVER_ERROR;
+      },
+      // deactivate
+      [](teleop_driver*, char*) -> teleop_driver_result { return TELEOP_DRIVER_OK; },
+      // on_error
+      [](teleop_driver*) {},
+      // destroy
+      [](teleop_driver* handle) {
+        auto* self = reinterpret_cast<ScriptedArm*>(handle);
+        try {
+          if (self->driver) finish(*self->driver, self->params);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "%s\n", e.what());
+        }
+        delete self;
+      },
+      // on_event
+      [](teleop_driver* handle, std::uint32_t event, std::int64_t now_ns, char*) -> teleop_driver_result {
+        auto* self = reinterpret_cast<ScriptedArm*>(handle);
+        if (event == TELEOP_DRIVER_EVENT_ENGAGE) self->driver->start(now_ns);
+        if (event == TELEOP_DRIVER_EVENT_PUBLISHED) self->driver->prepareNext();
+        return TELEOP_DRIVER_OK;
+      },
+  };
+  return &api;
+}
+
+}  // namespace teleop::master::plugin
