@@ -2,22 +2,14 @@
 
 #include <stdexcept>
 
+#include "teleop/station/driver_setup.hpp"
+
 namespace teleop::master {
 
 std::unique_ptr<PluginMasterDriver> makeMasterDriver(const config::MasterStationConfig& config,
                                                      const config::RobotConfig& robot, const MasterRun& run) {
-  driver::DriverSetup setup;
-  const kin::ChainModel& model = robot.model;
-  setup.joint_names = robot.joint_names;
-  for (int j = 0; j < model.jointCount(); ++j) {
-    setup.initial_position.push_back(robot.initial_q[j]);
-    setup.position_min.push_back(model.limits(j).position_min);
-    setup.position_max.push_back(model.limits(j).position_max);
-    setup.velocity_max.push_back(model.limits(j).velocity_max);
-  }
-  setup.cycle_s = 1.0 / config.rate_hz;
-  setup.max_measurement_age = config.driver_max_age;
-  setup.max_call_time = config.driver_max_call;
+  driver::DriverSetup setup =
+      station::driverSetupOf(robot, config.rate_hz, config.driver_max_age, config.driver_max_call);
   std::string plugin;
   if (config.driver == "sim") {
     if (run.scenario_file.empty()) throw std::invalid_argument("the sim driver needs --scenario FILE");

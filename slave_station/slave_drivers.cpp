@@ -6,6 +6,7 @@
 
 #include "plugin_slave_driver.hpp"
 #include "sim_arm_settings.hpp"
+#include "teleop/station/driver_setup.hpp"
 
 namespace teleop::slave {
 namespace {
@@ -62,22 +63,6 @@ std::vector<std::pair<std::string, std::string>> simulatedArmParams(const config
 
 }  // namespace
 
-driver::DriverSetup slaveDriverSetup(const config::SlaveStationConfig& config, const config::RobotConfig& robot) {
-  driver::DriverSetup setup;
-  const kin::ChainModel& model = robot.model;
-  setup.joint_names = robot.joint_names;
-  for (int j = 0; j < model.jointCount(); ++j) {
-    setup.initial_position.push_back(robot.initial_q[j]);
-    setup.position_min.push_back(model.limits(j).position_min);
-    setup.position_max.push_back(model.limits(j).position_max);
-    setup.velocity_max.push_back(model.limits(j).velocity_max);
-  }
-  setup.cycle_s = 1.0 / config.rate_hz;
-  setup.max_measurement_age = config.driver_max_age;
-  setup.max_call_time = config.driver_max_call;
-  return setup;
-}
-
 std::string slaveDriverPlugin(const config::SlaveStationConfig& config) {
   if (config.driver == "plugin") return config.driver_plugin;
   return "teleop_slave_" + config.driver;  // the built-in ones: teleop_slave_sim, teleop_slave_kinematic
@@ -85,7 +70,8 @@ std::string slaveDriverPlugin(const config::SlaveStationConfig& config) {
 
 std::unique_ptr<PluginSlaveDriver> makeSlaveDriver(const config::SlaveStationConfig& config,
                                              const config::RobotConfig& robot) {
-  driver::DriverSetup setup = slaveDriverSetup(config, robot);
+  driver::DriverSetup setup =
+      station::driverSetupOf(robot, config.rate_hz, config.driver_max_age, config.driver_max_call);
   if (config.driver == "plugin") {
     setup.params = config.driver_params;
   } else {

@@ -17,9 +17,6 @@ namespace teleop::slave {
 std::unique_ptr<PluginSlaveDriver> makeSlaveDriver(const config::SlaveStationConfig& config,
                                                    const config::RobotConfig& robot);
 
-/// The arm as a plugin sees it (robot file: names, initial pose, limits), the control period and
-/// the deployment's driver bounds; no params.
-driver::DriverSetup slaveDriverSetup(const config::SlaveStationConfig& config, const config::RobotConfig& robot);
 /// The plugin name or path the deployment's driver means.
 std::string slaveDriverPlugin(const config::SlaveStationConfig& config);
 

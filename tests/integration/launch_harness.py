@@ -222,6 +222,22 @@ class LaunchRun:
         with open(self.path(f"{station}.log"), errors="replace") as f:
             return f.read()
 
+    def station_status(self, station):
+        """(arrival_mono_ns, state, hold_reason, message) of every Status of `station`, in arrival
+        order (the recorder's monotonic clock, that of run.json's events' mono_ns)."""
+        status = self.table("status.csv", {"t_ns": INT, "station": STR, "state": STR, "hold_reason": STR,
+                                           "message": STR, "arrival_mono_ns": INT}, allow_nonfinite=True)
+        return sorted((int(a), s, r, m) for a, n, s, r, m in zip(status["arrival_mono_ns"], status["station"],
+                                                                  status["state"], status["hold_reason"],
+                                                                  status["message"]) if n == station)
+
+    def event_mono_ns(self, prefix):
+        """mono_ns of the first run.json event whose text starts with `prefix`; None if none does."""
+        for event in self.run_json()["events"]:
+            if event["event"].startswith(prefix):
+                return int(event["mono_ns"])
+        return None
+
     def table(self, name, schema, extra=None, min_extra=0, allow_nonfinite=False, partial=False):
         """A recorded file by column names (csv_table.read_table); partial=True accepts a last row
         cut short (a killed launcher's recording)."""

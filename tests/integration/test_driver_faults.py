@@ -78,18 +78,12 @@ class ArmFaultMidRun(unittest.TestCase):
         cls.writes = read_writes(cls.write_log)
 
     def slave_status(self):
-        status = self.run_.table("status.csv", {"t_ns": lh.INT, "station": lh.STR, "state": lh.STR,
-                                                "hold_reason": lh.STR, "message": lh.STR, "arrival_mono_ns": lh.INT},
-                                 allow_nonfinite=True)
-        return sorted((int(a), s, r, m) for a, n, s, r, m in zip(status["arrival_mono_ns"], status["station"],
-                                                                  status["state"], status["hold_reason"],
-                                                                  status["message"]) if n == "slave")
+        return self.run_.station_status("slave")
 
-    def event_mono_ns(self, text):
-        for event in self.run_.run_json()["events"]:
-            if event["event"] == text:
-                return int(event["mono_ns"])
-        self.fail(f"event {text!r} not in run.json\n{self.run_.describe()}")
+    def event_mono_ns(self, prefix):
+        t = self.run_.event_mono_ns(prefix)
+        self.assertIsNotNone(t, f"event {prefix!r} not in run.json\n{self.run_.describe()}")
+        return t
 
     def first_fault(self):
         faults = [row for row in self.slave_status() if row[1] == "fault"]

@@ -101,18 +101,12 @@ class WireRun(unittest.TestCase):
             cls.robot_out.close()
 
     def slave_status(self):
-        status = self.run_.table("status.csv", {"t_ns": lh.INT, "station": lh.STR, "state": lh.STR,
-                                                "hold_reason": lh.STR, "message": lh.STR, "arrival_mono_ns": lh.INT},
-                                 allow_nonfinite=True)
-        return sorted((int(a), s, r, m) for a, n, s, r, m in zip(status["arrival_mono_ns"], status["station"],
-                                                                  status["state"], status["hold_reason"],
-                                                                  status["message"]) if n == "slave")
+        return self.run_.station_status("slave")
 
-    def event_mono_ns(self, suffix):
-        for event in self.run_.run_json()["events"]:
-            if event["event"].startswith(suffix):
-                return int(event["mono_ns"])
-        self.fail(f"event {suffix!r} not in run.json\n{self.run_.describe()}")
+    def event_mono_ns(self, prefix):
+        t = self.run_.event_mono_ns(prefix)
+        self.assertIsNotNone(t, f"event {prefix!r} not in run.json\n{self.run_.describe()}")
+        return t
 
     def test_run_completed_on_the_wire(self):
         self.assertEqual(self.run_.returncode, 0, self.run_.describe())

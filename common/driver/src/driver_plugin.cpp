@@ -154,6 +154,12 @@ bool DriverInstance::activate() {
   return true;
 }
 
+void DriverInstance::start(teleop_driver_state& state) {
+  const std::string who = "driver " + plugin_->describe();
+  if (!activate()) throw DriverError(who + ": " + error_text_);
+  if (read(wallClockNs(), state) != DriverStatus::kOk) throw DriverError(who + ": first read: " + error_text_);
+}
+
 DriverStatus DriverInstance::fail(DriverStatus status, const char* what) {
   error_text_ = std::string(toString(status)) + (what[0] ? ": " : "") + what;
   if (active_) plugin_->api().on_error(self_);
@@ -231,6 +237,12 @@ DriverStatus DriverInstance::notify(std::uint32_t event, std::int64_t now_ns) {
   if (result != TELEOP_DRIVER_OK) return fail(DriverStatus::kFailed, error_);
   if (!in_time) return fail(DriverStatus::kOverrun, "");
   return DriverStatus::kOk;
+}
+
+std::int64_t wallClockNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
 std::vector<std::string> driverSearchPath() {

@@ -85,6 +85,9 @@ class DriverInstance {
 
   /// Activates (again, after a fault); false with errorText() when the plugin refuses.
   bool activate();
+  /// Set-up: activate() and the first read() (at the wall clock now) into `state`; throws
+  /// DriverError naming the plugin when either fails.
+  void start(teleop_driver_state& state);
   bool active() const { return active_; }
 
   /// The newest measurement into `state` (checked as above; the previous good one is kept on a
@@ -123,6 +126,9 @@ class DriverInstance {
   std::uint64_t slow_calls_ = 0;
   std::chrono::nanoseconds longest_call_{0};
 };
+
+/// CLOCK_REALTIME [ns]: the stations' wall clock, as read() and on_event want it.
+std::int64_t wallClockNs();
 
 /// The folders a plugin name is looked up in: $TELEOP_DRIVER_PATH (colon-separated), then the
 /// driver folder next to the running program (<bin>/../lib/teleop/drivers), then the installed
