@@ -15,9 +15,9 @@ the arm elsewhere (as if moved while it was down). Properties:
   an arm it has not been told to take again);
 - after the RESET its first Command is the arm where the restarted robot has it (never driven
   back), the slave is idle, and the next ENGAGE engages it again and Commands flow.
-ImpairedLink: the robot's States are lost, duplicated, reordered and corrupted (5 % each): the
-driver drops the corrupt and the stale copies (its counters say so), the slave follows the whole
-run without a fault.
+ImpairedLink: the robot's States are lost, duplicated, reordered, corrupted and sent 20 ms late
+(5 % each): the driver drops the corrupt and the stale copies (its counters say so), the slave
+follows the whole run without a fault (20 ms is within driver_max_age_s, 0.05 s).
 """
 import os
 import signal
@@ -150,7 +150,7 @@ class RobotKilledAndRestarted(WireRun):
 
 class ImpairedLink(WireRun):
     NAME = "wire_impaired"
-    ROBOT_ARGS = ("--impair", "loss=0.05,duplicate=0.05,reorder=0.05,corrupt=0.05,seed=3")
+    ROBOT_ARGS = ("--impair", "loss=0.05,duplicate=0.05,reorder=0.05,corrupt=0.05,late=0.05,late_ms=20,seed=3")
 
     def test_follows_without_a_fault_and_drops_the_bad_states(self):
         states = [state for _, state, _, _ in self.slave_status()]
@@ -163,6 +163,8 @@ class ImpairedLink(WireRun):
         old = int(words[words.index("old") - 1])
         self.assertGreater(corrupt, 0, line[0])
         self.assertGreater(old, 0, line[0])
+        robot_log = open(os.path.join(self.folder, "robot.log")).read()
+        self.assertRegex(robot_log, r"late [1-9]", "no State was sent late: vacuous")
         commands = read_commands(self.first_log)
         q = np.array([c[1] for c in commands])
         self.assertGreater(float(np.max(np.abs(q - q[0]))), 0.05, "the arm hardly moved: vacuous")

@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--command-log", o.command_log, "append each applied Command: '<mono_ns> <seq> <q1> ... <qN>'");
-  app.add_option("--impair", o.impair, "impair the States sent: loss=P,duplicate=P,reorder=P,corrupt=P,seed=N");
+  app.add_option("--impair", o.impair,
+                 "impair the States sent: loss=P,duplicate=P,reorder=P,corrupt=P,late=P,late_ms=MS,seed=N");
   app.add_option("--session", o.session, "session number in every State (default: random)");
   CLI11_PARSE(app, argc, argv);
 
@@ -164,7 +165,8 @@ int main(int argc, char** argv) {
         }
         wire::encode(state, out);
         if (impairment_settings.any()) {
-          for (const auto& datagram : impairment.apply(out, sizeof out)) socket.sendTo(datagram.data(), datagram.size(), peer);
+          for (const auto& datagram : impairment.apply(out, sizeof out, now_ns))
+            socket.sendTo(datagram.data(), datagram.size(), peer);
         } else {
           socket.sendTo(out, sizeof out, peer);
         }
@@ -177,12 +179,13 @@ int main(int argc, char** argv) {
     if (command_log != nullptr) std::fclose(command_log);
     std::fprintf(stderr,
                  "teleop-robot-sim: stopped; %llu commands applied, %llu refused, %llu old; %llu states sent (lost %llu, "
-                 "duplicated %llu, reordered %llu, corrupted %llu)\n",
+                 "duplicated %llu, reordered %llu, corrupted %llu, late %llu)\n",
                  static_cast<unsigned long long>(commands), static_cast<unsigned long long>(refused),
                  static_cast<unsigned long long>(old), static_cast<unsigned long long>(states_sent),
                  static_cast<unsigned long long>(impairment.lost()), static_cast<unsigned long long>(impairment.duplicated()),
                  static_cast<unsigned long long>(impairment.reordered()),
-                 static_cast<unsigned long long>(impairment.corrupted()));
+                 static_cast<unsigned long long>(impairment.corrupted()),
+                 static_cast<unsigned long long>(impairment.delayed()));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "teleop-robot-sim: %s\n", e.what());

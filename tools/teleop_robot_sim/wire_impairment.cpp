@@ -26,12 +26,18 @@ ImpairmentSettings ImpairmentSettings::parse(const std::string& text) {
       s.seed = static_cast<std::uint32_t>(number);
       continue;
     }
+    if (key == "late_ms") {
+      if (!(number >= 0 && number <= 10000)) throw std::invalid_argument("--impair: '" + item + "': late_ms in [0, 10000]");
+      s.late_ms = number;
+      continue;
+    }
     if (!(number >= 0 && number <= 1)) throw std::invalid_argument("--impair: '" + item + "': a probability in [0, 1]");
     if (key == "loss") s.loss = number;
     else if (key == "duplicate") s.duplicate = number;
     else if (key == "reorder") s.reorder = number;
     else if (key == "corrupt") s.corrupt = number;
-    else throw std::invalid_argument("--impair: unknown '" + key + "' (loss, duplicate, reorder, corrupt, seed)");
+    else if (key == "late") s.late = number;
+    else throw std::invalid_argument("--impair: unknown '" + key + "' (loss, duplicate, reorder, corrupt, late, late_ms, seed)");
   }
   return s;
 }
@@ -40,8 +46,13 @@ WireImpairment::WireImpairment(const ImpairmentSettings& settings) : settings_(s
   out_.reserve(4);
 }
 
-const std::vector<std::vector<std::uint8_t>>& WireImpairment::apply(const std::uint8_t* datagram, std::size_t size) {
+const std::vector<std::vector<std::uint8_t>>& WireImpairment::apply(const std::uint8_t* datagram, std::size_t size,
+                                                                    std::int64_t now_ns) {
   out_.clear();
+  // The late ones now due go first (they were meant for earlier).
+  std::size_t due = 0;
+  while (due < late_.size() && late_[due].first <= now_ns) out_.push_back(std::move(late_[due++].second));
+  late_.erase(late_.begin(), late_.begin() + static_cast<std::ptrdiff_t>(due));
   if (chance(settings_.loss)) {
     ++lost_;
     return out_;
@@ -50,6 +61,11 @@ const std::vector<std::vector<std::uint8_t>>& WireImpairment::apply(const std::u
   if (chance(settings_.corrupt)) {
     packet[static_cast<std::size_t>(uniform_(engine_) * static_cast<double>(size)) % size] ^= 0x40;
     ++corrupted_;
+  }
+  if (chance(settings_.late)) {
+    late_.emplace_back(now_ns + static_cast<std::int64_t>(settings_.late_ms * 1e6), packet);
+    ++delayed_;
+    return out_;
   }
   if (!holding_ && chance(settings_.reorder)) {
     held_ = packet;  // goes out after the next one
