@@ -77,6 +77,7 @@ int MasterStation::run() {
   while (loop.waitNext()) {
     const std::int64_t now_ns = transport::wallClockNs();
     operator_.poll(*this, now_ns);
+    bool new_fault = false;
     if (driver_->read(now_ns, q_, qdot_)) {
       joint_msg_.sequence_number(++sequence_);
       joint_msg_.source_time_ns(now_ns);  // this sample is the source every later one derives from
@@ -89,11 +90,12 @@ int MasterStation::run() {
       // once (the fault path), and in every Status from now on.
       driver_fault_ = "driver fault: " + driver_->faultText();
       spdlog::error("master '{}': {}: publishing nothing more", name_, driver_fault_);
+      new_fault = true;
     }
     const bool done = exit_at_end_ && driver_->finished();
-    // An acknowledged operator command is reported at once (teleopctl waits for it).
-    const bool force = operator_.takeReplied() || done || (!driver_fault_.empty() && !fault_reported_);
-    fault_reported_ = fault_reported_ || force;
+    // An acknowledged operator command (teleopctl waits for it) and a new driver fault are
+    // reported at once.
+    const bool force = operator_.takeReplied() || done || new_fault;
     if (force || status_pub_.due(now_ns)) {
       status_pub_.status().state(toMessage(core_.state()));
       operator_.fillStatus(status_pub_.status());

@@ -58,8 +58,7 @@ class MasterStation {
   kin::JointVector q_, qdot_;
   std::uint64_t sequence_ = 0;
   std::uint64_t write_failures_ = 0;
-  std::string driver_fault_;     ///< "" until a read failed
-  bool fault_reported_ = false;  ///< a Status with it went out
+  std::string driver_fault_;  ///< "" until a read failed
 };
 
 }  // namespace teleop::master
