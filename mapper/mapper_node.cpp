@@ -45,8 +45,9 @@ bool sameParticipant(const std::array<std::uint8_t, 16>& a, const std::array<std
 }  // namespace
 
 MapperNode::MapperNode(const config::MapperConfig& mapper_config, const config::RobotConfig& master_robot,
-                       const config::RobotConfig& slave_robot, const transport::TransportConfig& transport_config,
-                       const std::string& station_name, const std::string& state_dir)
+                       const config::RobotConfig& slave_robot,
+                       const transport::TransportConfig& transport_config, const std::string& station_name,
+                       const std::string& state_dir)
     : name_(station_name),
       config_(mapper_config),
       master_robot_(master_robot),
@@ -190,6 +191,7 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
   status_pub_.setStream(master_guard_);
   operator_.fillStatus(status);
   status.unsafe_count(core_.rejectedJumps() + core_.refusedScales());
+  status.feedback_count(slave_guard_.counters().accepted);
   status.dropped_count(operator_.overwrittenCount());
   status.foreign_writer_count(master_guard_.counters().second_writer + slave_guard_.counters().second_writer +
                               foreign_status_ + foreign_slave_state_);

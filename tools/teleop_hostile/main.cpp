@@ -191,8 +191,7 @@ int main(int argc, char** argv) {
     return fakeSlave(p, o, *slave_robot, identity.empty() ? "slave" : identity);
   };
 
-  CLI::App* vanish = add("engage-and-vanish",
-                         "an ENGAGE to every station, then SIGKILL to itself (a console gone mid-engage)");
+  add("engage-and-vanish", "an ENGAGE to every station, then SIGKILL to itself (a console gone mid-engage)");
   runs["engage-and-vanish"] = [&](auto& p, auto&) { return engageAndVanish(p, o); };
 
   if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))

@@ -331,6 +331,8 @@ class Launcher {
     const auto deadline = Clock::now() + std::chrono::duration<double>(options_.startup_timeout_s);
     std::set<std::string> seen;
     bool mapper_hears_master = false;
+    bool mapper_hears_slave = false;
+    bool slave_hears_mapper = false;
     while (Clock::now() < deadline) {
       if (teleop::station::ShutdownSignal::requested()) return "interrupted during start-up";
       for (auto& [name, child] : children_) {
@@ -347,13 +349,19 @@ class Launcher {
       flushIfDue(recorder);
       // Every pair of participants that must talk before the engage, each seen working: the
       // console reaches the three stations, the recorder hears both arms and the mapper (whose
-      // commands it records), and the mapper hears the master (its Status counts the samples).
+      // commands it records), the mapper hears the master and the slave, and the slave the mapper
+      // (their Status counts the samples). An engage from a run event (--no-engage) has no anchor
+      // check after it: a stalled slave -> mapper pair must be caught here.
       const auto& statuses = console.lastStatus();
       const auto mapper = statuses.find("mapper");
+      const auto slave = statuses.find("slave");
       mapper_hears_master = mapper != statuses.end() && mapper->second.received_count() > 0;
+      mapper_hears_slave = mapper != statuses.end() && mapper->second.feedback_count() > 0;
+      slave_hears_mapper = slave != statuses.end() && slave->second.received_count() > 0;
       if (seen.count("master") && seen.count("mapper") && seen.count("slave") &&
           console.waitForReaders(3, std::chrono::milliseconds(0)) && recorder.masterSamples() > 0 &&
-          recorder.slaveSamples() > 0 && recorder.heardStation("mapper") && mapper_hears_master) {
+          recorder.slaveSamples() > 0 && recorder.heardStation("mapper") && mapper_hears_master &&
+          mapper_hears_slave && slave_hears_mapper) {
         return "";
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -373,7 +381,9 @@ class Launcher {
            " of 3; recorder: " + std::to_string(recorder.masterSamples()) + " master and " +
            std::to_string(recorder.slaveSamples()) + " slave samples, mapper Status " +
            (recorder.heardStation("mapper") ? "heard" : "not heard") + "; mapper " +
-           (mapper_hears_master ? "hears" : "does not hear") + " the master)";
+           (mapper_hears_master ? "hears" : "does not hear") + " the master and " +
+           (mapper_hears_slave ? "hears" : "does not hear") + " the slave; slave " +
+           (slave_hears_mapper ? "hears" : "does not hear") + " the mapper)";
   }
 
   void apply(const RunEvent& event, teleop::station::OperatorConsole& console) {
@@ -405,7 +415,8 @@ class Launcher {
         sampleShmFiles();
         intentionally_stopped_.insert(event.station);
         children_.at(event.station)->signal(SIGTERM);
-        if (paused_.erase(event.station) > 0) children_.at(event.station)->signal(SIGCONT);  // to take the SIGTERM
+        if (paused_.erase(event.station) > 0)
+          children_.at(event.station)->signal(SIGCONT);  // to take the SIGTERM
         break;
       case Kind::kKill:
         sampleShmFiles();
@@ -527,8 +538,10 @@ class Launcher {
     teleop::station::SilenceWatch silence(streams, teleop::transport::monotonicNs());
     teleop::station::SilenceWatch rejoin(streams, teleop::transport::monotonicNs());
     // Every station was heard before the engage (the start waits for them): counted from now.
-    for (std::size_t i = 0; i < streams.size(); ++i) silence.heard(static_cast<int>(i), teleop::transport::monotonicNs());
-    for (std::size_t i = 0; i < streams.size(); ++i) rejoin.heard(static_cast<int>(i), teleop::transport::monotonicNs());
+    for (std::size_t i = 0; i < streams.size(); ++i)
+      silence.heard(static_cast<int>(i), teleop::transport::monotonicNs());
+    for (std::size_t i = 0; i < streams.size(); ++i)
+      rejoin.heard(static_cast<int>(i), teleop::transport::monotonicNs());
     std::vector<std::uint64_t> rows_seen(streams.size(), 0);
     // The rows the recorder wrote for stream i so far (its joint states, or its station's Status).
     const auto rows_of = [&](std::size_t i) -> std::uint64_t {

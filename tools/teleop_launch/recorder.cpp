@@ -68,7 +68,7 @@ Recorder::Recorder(transport::Participant& participant, const config::RobotConfi
                           withOrigin("t_ns,station,state,solver_status,residual,min_singular_value,tracking_error_m,"
                                      "received,rejected,stale,hop_latency_last_ns,source_latency_last_ns,future,foreign_writer,"
                                      "unsafe,dropped,hold_reason,message,estop_latched_ns,command_sequence,command_result,"
-                                     "command_note,commands_refused,secured"))),
+                                     "command_note,commands_refused,secured,feedback"))),
       latency_csv_(openCsv(out_dir, "latency.csv", withOrigin("t_ns,seq,source_t_ns,e2e_ns"))) {
   latencies_ns_.reserve(1 << 16);
   sources_.push_back(std::make_unique<Source>(participant, nullptr));
@@ -209,7 +209,7 @@ void Recorder::writeStatus(const msg::StationStatus& s) {
               << s.dropped_count() << ',' << quoted(s.hold_reason().to_string()) << ',' << quoted(s.message().to_string())
               << ',' << s.estop_latched_ns() << ',' << s.command_sequence() << ','
               << station::toString(s.command_result()) << ',' << quoted(s.command_note().to_string()) << ','
-              << s.command_refused_count() << ',' << (s.secured() ? 1 : 0);
+              << s.command_refused_count() << ',' << (s.secured() ? 1 : 0) << ',' << s.feedback_count();
   endRow(status_csv_);
 }
 

@@ -45,6 +45,7 @@ nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
           {"min_singular_value", s.min_singular_value()},
           {"tracking_error_m", s.tracking_error_m()},
           {"received", s.received_count()},
+          {"feedback", s.feedback_count()},
           {"rejected", s.rejected_count()},
           {"stale", s.stale_count()},
           {"future", s.future_count()},

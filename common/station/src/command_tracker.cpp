@@ -37,7 +37,9 @@ CommandTracker::CommandTracker(msg::OperatorCommandKind kind, const std::vector<
   if (stations.empty()) throw std::invalid_argument("a command needs at least one station to confirm it");
   for (const std::string& name : stations) {
     if (std::none_of(stations_.begin(), stations_.end(), [&](const Station& s) { return s.name == name; })) {
-      stations_.push_back({name});
+      Station station;
+      station.name = name;
+      stations_.push_back(station);
     }
   }
 }
