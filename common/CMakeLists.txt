@@ -2,12 +2,12 @@
 #   time                           seconds <-> durations (header only, std only)
 #   kinematics                     D-H chains, FK, Jacobians (Eigen only)
 #   ik, mapping       <- kinematics  the solvers; the CSPM step
-#   config            <- ik, mapping the files into those layers' params structs (yaml-cpp, no DDS)
+#   driver                         the driver plugin C ABI, its loader and thread (std, libdl, threads)
+#   config            <- ik, mapping, driver  the files into those layers' params structs (yaml-cpp, no DDS)
 #   transport                      Fast DDS participants, topics, QoS, security (no config types)
-#   driver                         the driver plugin C ABI and its loader (std and libdl only)
 #   station           <- config, transport  what the station applications share
 add_subdirectory(time)
 add_subdirectory(kinematics)
-foreach(layer ik mapping config transport driver station)
+foreach(layer ik mapping driver config transport station)
   add_subdirectory(${layer})
 endforeach()

@@ -35,7 +35,8 @@ add_library(teleop_idl ${idl_sources})
 add_library(teleop::idl ALIAS teleop_idl)
 # Consumers include "teleop/msg/JointStatePubSubTypes.h"; SYSTEM keeps the generated headers
 # out of the project's warning set.
-target_include_directories(teleop_idl SYSTEM PUBLIC ${idl_generated_root})
+target_include_directories(teleop_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${idl_generated_root}> $<INSTALL_INTERFACE:include>)
+set_target_properties(teleop_idl PROPERTIES EXPORT_NAME idl)
 target_include_directories(teleop_idl PRIVATE ${idl_generated_dir})
 target_link_libraries(teleop_idl PUBLIC fastcdr fastrtps)
 # Generated code is not ours to fix.

@@ -191,7 +191,7 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
   status_pub_.setStream(master_guard_);
   operator_.fillStatus(status);
   status.unsafe_count(core_.rejectedJumps() + core_.refusedScales());
-  status.feedback_count(slave_guard_.counters().accepted);
+  status.feedback_count(slave_guard_.counters().received);
   status.dropped_count(operator_.overwrittenCount());
   status.foreign_writer_count(master_guard_.counters().second_writer + slave_guard_.counters().second_writer +
                               foreign_status_ + foreign_slave_state_);

@@ -69,16 +69,19 @@ std::string slaveDriverPlugin(const config::SlaveStationConfig& config) {
 }
 
 std::unique_ptr<PluginSlaveDriver> makeSlaveDriver(const config::SlaveStationConfig& config,
-                                             const config::RobotConfig& robot) {
+                                                   const config::RobotConfig& robot) {
+  // On its own thread the driver's cycle is the thread's (its slow-call count is against it).
   driver::DriverSetup setup =
-      station::driverSetupOf(robot, config.rate_hz, config.driver_max_age, config.driver_max_call);
+      station::driverSetupOf(robot, config.driver_thread ? config.driver_thread->rate_hz : config.rate_hz,
+                             config.driver_max_age, config.driver_max_call);
   if (config.driver == "plugin") {
     setup.params = config.driver_params;
   } else {
     setup.params = simulatedArmParams(config, simulatedArm(config, robot));
   }
   return std::make_unique<PluginSlaveDriver>(
-      driver::DriverPlugin::load(slaveDriverPlugin(config), driver::driverSearchPath()), setup);
+      driver::DriverPlugin::load(slaveDriverPlugin(config), driver::driverSearchPath()), setup,
+      config.driver_thread);
 }
 
 }  // namespace teleop::slave

@@ -91,3 +91,8 @@ set_tests_properties(teleopctl_cli PROPERTIES TIMEOUT 120 ENVIRONMENT "TELEOP_PK
 add_test(NAME package_install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/package_test.sh ${CMAKE_BINARY_DIR}
                                       ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package 211)
 set_tests_properties(package_install PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS integration RUN_SERIAL TRUE)
+
+# teleop-driver-jitter runs a driver thread and reports its cycles (the numbers themselves are a
+# benchmark: bench/driver_jitter/run.sh, docs/benchmarks_driver.md).
+add_test(NAME driver_jitter_cli COMMAND teleop-driver-jitter --robot ${PROJECT_SOURCE_DIR}/config/robots/titan.yaml --seconds 1)
+set_tests_properties(driver_jitter_cli PROPERTIES PASS_REGULAR_EXPRESSION "at 1000 Hz, priority 0, 0 load threads, 1.0 s: [1-9][0-9]* cycles")

@@ -10,9 +10,11 @@ target_include_directories(teleop_driver_sdk INTERFACE $<BUILD_INTERFACE:${CMAKE
                                                       $<INSTALL_INTERFACE:include>)
 set_target_properties(teleop_driver_sdk PROPERTIES EXPORT_NAME driver_sdk)
 
-add_library(teleop_driver src/driver_plugin.cpp)
+add_library(teleop_driver src/driver_plugin.cpp src/driver_thread.cpp)
 add_library(teleop::driver ALIAS teleop_driver)
-target_link_libraries(teleop_driver PUBLIC teleop_driver_sdk ${CMAKE_DL_LIBS})
+set_target_properties(teleop_driver PROPERTIES EXPORT_NAME driver)
+find_package(Threads REQUIRED)
+target_link_libraries(teleop_driver PUBLIC teleop_driver_sdk ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(teleop_driver
                            PRIVATE TELEOP_INSTALLED_DRIVER_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/teleop/drivers")
 

@@ -5,5 +5,7 @@ add_library(teleop_mapping
   src/mapping_params.cpp
   src/mapping_status.cpp)
 add_library(teleop::mapping ALIAS teleop_mapping)
-target_include_directories(teleop_mapping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(teleop_mapping PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:include>)
+set_target_properties(teleop_mapping PROPERTIES EXPORT_NAME mapping)
 target_link_libraries(teleop_mapping PUBLIC teleop::kinematics)

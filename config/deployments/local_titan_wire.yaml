@@ -12,3 +12,8 @@ slave_station:
   driver_params:
     robot: 127.0.0.1:47100      # assumption: the robot process's address (teleop-robot-sim --port)
     connect_timeout_s: 2.0
+  # The wire's exchange at the robot's 1 kHz on the driver's own thread, decoupled from the
+  # station's loop and DDS (docs/drivers.md "The driver's own thread"). Assumption: no
+  # real-time priority by default (it needs CAP_SYS_NICE); a lab sets priority and cpus.
+  driver_thread:
+    rate_hz: 1000

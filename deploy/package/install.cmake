@@ -46,12 +46,21 @@ add_custom_target(teleop_package_docs ALL DEPENDS ${teleop_doc_files} ${teleop_m
 install(FILES ${teleop_doc_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/teleop COMPONENT runtime)
 
 # The SDK: the driver plugin C header, the wire protocol (a robot-side process speaks it), the
-# kinematics (Eigen), as static libraries with their headers and an exported CMake package.
-install(TARGETS teleop_driver_sdk teleop_driver_wire teleop_kinematics EXPORT teleopTargets
+# driver loader and its thread, the kinematics (Eigen), the IK and mapping layers, the config
+# readers (robot, deployment and scenario files; yaml-cpp) and the generated IDL types (Fast
+# DDS), as static libraries with their headers and an exported CMake package.
+install(TARGETS teleop_driver_sdk teleop_driver_wire teleop_driver teleop_time teleop_kinematics teleop_ik teleop_mapping
+                teleop_config teleop_idl EXPORT teleopTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/common/driver/include/ ${PROJECT_SOURCE_DIR}/common/kinematics/include/
+                  ${PROJECT_SOURCE_DIR}/common/time/include/ ${PROJECT_SOURCE_DIR}/common/ik/include/
+                  ${PROJECT_SOURCE_DIR}/common/mapping/include/ ${PROJECT_SOURCE_DIR}/common/config/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
+install(DIRECTORY ${CMAKE_BINARY_DIR}/idl/generated/teleop/msg/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/teleop/msg
+        COMPONENT sdk FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/idl/ DESTINATION ${CMAKE_INSTALL_DATADIR}/teleop/idl COMPONENT sdk
+        FILES_MATCHING PATTERN "*.idl")
 set(TELEOP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/teleop)
 install(EXPORT teleopTargets NAMESPACE teleop:: DESTINATION ${TELEOP_CMAKE_DIR} COMPONENT sdk)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/deploy/package/teleopConfig.cmake.in

@@ -86,6 +86,18 @@ RealtimeSettings readRealtime(const ConfigNode& node, const std::string& path) {
   return realtime;
 }
 
+driver::DriverThreadSettings readDriverThread(const ConfigNode& node, const std::string& path) {
+  const ParameterReader r(node, kFile, path);
+  driver::DriverThreadSettings thread;
+  r.read("rate_hz", thread.rate_hz);
+  r.read("priority", thread.priority);
+  if (r.has("cpus")) {
+    for (const ConfigNode& cpu : r["cpus"].elements(0, 1024)) thread.cpus.push_back(cpu.asInt(0, 1023));
+  }
+  r.read("setpoint_max_age_s", thread.setpoint_max_age);
+  return thread;
+}
+
 TransportSettings readTransport(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "transport");
   TransportSettings transport;
@@ -111,7 +123,8 @@ TransportSettings readTransport(const ConfigNode& node) {
 void readDriverPlugin(const ParameterReader& r, const ConfigNode& node, const std::string& driver,
                       std::string& plugin, std::vector<std::pair<std::string, std::string>>& params) {
   if (driver == "plugin") {
-    if (!r.has("driver_plugin")) node.fail("driver: plugin names no driver_plugin", "driver_plugin: NAME or PATH");
+    if (!r.has("driver_plugin"))
+      node.fail("driver: plugin names no driver_plugin", "driver_plugin: NAME or PATH");
     plugin = r.text("driver_plugin");
     if (plugin.find('/') != std::string::npos && plugin.front() != '/')
       plugin = (std::filesystem::path(node.file()).parent_path() / plugin).lexically_normal().string();
@@ -206,6 +219,8 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   r.read("time_constant_s", slave.time_constant_s);
   r.read("status_rate_hz", slave.status_rate_hz);
   r.read("cycle_on_reception", slave.cycle_on_reception);
+  if (r.has("driver_thread"))
+    slave.driver_thread = readDriverThread(r["driver_thread"], "slave_station.driver_thread");
   if (r.has("realtime")) slave.realtime = readRealtime(r["realtime"], "slave_station.realtime");
   return slave;
 }

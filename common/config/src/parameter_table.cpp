@@ -15,6 +15,7 @@
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/scenario_config.hpp"
+#include "teleop/driver/driver_thread.hpp"
 #include "teleop/ik/master_ik_params.hpp"
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/kinematics/chain_model.hpp"
@@ -195,6 +196,18 @@ std::vector<Parameter> realtimeKeys() {
           "(sched_rt_runtime_us) keeps a share of every core for the rest of the host"),
       structured("cpus", T::kAny, false, "CPU indices (0..1023) the process may run on; absent or []: any"),
       boolean("lock_memory", d.lock_memory, "mlockall: every page of the process stays in memory")};
+}
+
+std::vector<Parameter> driverThreadKeys() {
+  const driver::DriverThreadSettings d;
+  return {number("rate_hz", d.rate_hz, "Hz", atLeast(10), atMost(20000),
+                 "the driver thread's rate: a read and a write of the newest set-point per period"),
+          integer("priority", d.priority, atLeast(0), atMost(98),
+                  "SCHED_FIFO priority of the driver thread; 0: normal scheduling (a warning if not allowed)"),
+          structured("cpus", T::kAny, false, "CPU indices (0..1023) the driver thread may run on; absent or []: any"),
+          number("setpoint_max_age_s", seconds(d.setpoint_max_age), "s", atLeast(1e-3), atMost(1),
+                 "a set-point the station wrote longer ago is not written again (a stopped station loop "
+                 "leaves the arm to its own command timeout)")};
 }
 
 std::vector<ParameterSection> deploymentSections() {
@@ -403,12 +416,19 @@ std::vector<ParameterSection> deploymentSections() {
                 "the arm first moves; 0: none"),
         number("sim_jam_after_s", slave.sim_jam_after_s, "s", atLeast(0), atMost(3600),
                "test use: when the sim_jam_joint freezes, in driver time after the arm's first motion"),
+        section("driver_thread", false,
+                "the driver's calls on a thread of their own, at their own rate and real-time settings "
+                "(docs/drivers.md); absent: in the station's loop"),
         section("realtime", false, "real-time settings of the process")}},
       {f, "slave_station.ik", "the slave IK (docs/ik_slave.md); a scenario's slave_ik overrides these keys",
        slaveIkKeys()},
       {f, "master_station.realtime", kRealtimeDescription, realtimeKeys()},
       {f, "mapper.realtime", kRealtimeDescription, realtimeKeys()},
       {f, "slave_station.realtime", kRealtimeDescription, realtimeKeys()},
+      {f, "slave_station.driver_thread",
+       "the slave driver's own thread: it reads the arm and writes the station's newest set-point every "
+       "period, decoupled from the station's loop and DDS (docs/drivers.md)",
+       driverThreadKeys()},
   };
   // Both stations drive their arm through a driver plugin: its keys follow the driver key.
   for (ParameterSection& section : sections) {

@@ -11,13 +11,13 @@
 #include <sstream>
 
 namespace teleop::driver {
-namespace {
-
 std::int64_t monotonicNs() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
+
+namespace {
 
 std::string resolve(const std::string& name_or_path, const std::vector<std::string>& search_dirs) {
   if (name_or_path.find('/') != std::string::npos) {
@@ -40,14 +40,22 @@ std::string resolve(const std::string& name_or_path, const std::vector<std::stri
 
 const char* toString(DriverStatus status) {
   switch (status) {
-    case DriverStatus::kOk: return "ok";
-    case DriverStatus::kFailed: return "call failed";
-    case DriverStatus::kArmFault: return "arm fault";
-    case DriverStatus::kWrongCount: return "wrong joint count";
-    case DriverStatus::kNonFinite: return "non-finite measurement";
-    case DriverStatus::kStale: return "stale measurement";
-    case DriverStatus::kOverrun: return "call overran";
-    case DriverStatus::kNotActive: return "not active";
+    case DriverStatus::kOk:
+      return "ok";
+    case DriverStatus::kFailed:
+      return "call failed";
+    case DriverStatus::kArmFault:
+      return "arm fault";
+    case DriverStatus::kWrongCount:
+      return "wrong joint count";
+    case DriverStatus::kNonFinite:
+      return "non-finite measurement";
+    case DriverStatus::kStale:
+      return "stale measurement";
+    case DriverStatus::kOverrun:
+      return "call overran";
+    case DriverStatus::kNotActive:
+      return "not active";
   }
   return "unknown";
 }
@@ -72,8 +80,9 @@ std::shared_ptr<const DriverPlugin> DriverPlugin::load(const std::string& name_o
   static_assert(sizeof(entry) == sizeof(symbol));
   std::memcpy(&entry, &symbol, sizeof(entry));
   const teleop_driver_api* api = entry(TELEOP_DRIVER_ABI_VERSION);
-  if (api == nullptr) fail("teleop_driver_entry returned no table for ABI version " +
-                           std::to_string(TELEOP_DRIVER_ABI_VERSION));
+  if (api == nullptr)
+    fail("teleop_driver_entry returned no table for ABI version " +
+         std::to_string(TELEOP_DRIVER_ABI_VERSION));
   if (api->abi_version != TELEOP_DRIVER_ABI_VERSION)
     fail("built for driver ABI version " + std::to_string(api->abi_version) + ", this station speaks " +
          std::to_string(TELEOP_DRIVER_ABI_VERSION) + " (rebuild it against this teleop)");
@@ -99,12 +108,15 @@ std::string DriverPlugin::describe() const {
 }
 
 DriverInstance::DriverInstance(std::shared_ptr<const DriverPlugin> plugin, const DriverSetup& setup)
-    : plugin_(std::move(plugin)), setup_(setup), joint_count_(static_cast<std::uint32_t>(setup.joint_names.size())) {
+    : plugin_(std::move(plugin)),
+      setup_(setup),
+      joint_count_(static_cast<std::uint32_t>(setup.joint_names.size())) {
   const std::string who = "driver " + plugin_->describe();
   if (joint_count_ == 0 || joint_count_ > TELEOP_DRIVER_MAX_JOINTS)
     throw DriverError(who + ": " + std::to_string(joint_count_) + " joints (1 to " +
                       std::to_string(TELEOP_DRIVER_MAX_JOINTS) + " are possible)");
-  for (const auto* v : {&setup_.initial_position, &setup_.position_min, &setup_.position_max, &setup_.velocity_max})
+  for (const auto* v :
+       {&setup_.initial_position, &setup_.position_min, &setup_.position_max, &setup_.velocity_max})
     if (v->size() != joint_count_) throw DriverError(who + ": the arm's limits do not match its joints");
   for (const std::string& name : setup_.joint_names) names_.push_back(name.c_str());
   for (const auto& [key, value] : setup_.params) {
@@ -125,7 +137,8 @@ DriverInstance::DriverInstance(std::shared_ptr<const DriverPlugin> plugin, const
   const teleop_driver_api& api = plugin_->api();
   error_[0] = '\0';
   self_ = api.create(&config, error_);
-  if (self_ == nullptr) throw DriverError(who + ": create failed: " + (error_[0] ? error_ : "no reason given"));
+  if (self_ == nullptr)
+    throw DriverError(who + ": create failed: " + (error_[0] ? error_ : "no reason given"));
   error_[0] = '\0';
   if (api.configure(self_, error_) != TELEOP_DRIVER_OK) {
     const std::string why = error_[0] ? error_ : "no reason given";
@@ -157,7 +170,8 @@ bool DriverInstance::activate() {
 void DriverInstance::start(teleop_driver_state& state) {
   const std::string who = "driver " + plugin_->describe();
   if (!activate()) throw DriverError(who + ": " + error_text_);
-  if (read(wallClockNs(), state) != DriverStatus::kOk) throw DriverError(who + ": first read: " + error_text_);
+  if (read(wallClockNs(), state) != DriverStatus::kOk)
+    throw DriverError(who + ": first read: " + error_text_);
 }
 
 DriverStatus DriverInstance::fail(DriverStatus status, const char* what) {
@@ -168,7 +182,8 @@ DriverStatus DriverInstance::fail(DriverStatus status, const char* what) {
 }
 
 bool DriverInstance::timed(std::chrono::steady_clock::time_point start) {
-  const auto took = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
+  const auto took =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
   if (took > longest_call_) longest_call_ = took;
   if (took > std::chrono::duration<double>(setup_.cycle_s)) ++slow_calls_;
   return took <= setup_.max_call_time;
@@ -195,7 +210,8 @@ DriverStatus DriverInstance::read(std::int64_t now_wall_ns, teleop_driver_state&
     status = DriverStatus::kWrongCount;
   } else {
     for (std::uint32_t j = 0; j < joint_count_; ++j) {
-      if (!std::isfinite(state.position[j]) || !std::isfinite(state.velocity[j]) || !std::isfinite(state.effort[j]))
+      if (!std::isfinite(state.position[j]) || !std::isfinite(state.velocity[j]) ||
+          !std::isfinite(state.effort[j]))
         status = DriverStatus::kNonFinite;
     }
     const std::int64_t now_ns = monotonicNs();

@@ -6,30 +6,27 @@
 #include <cerrno>
 #include <cstring>
 
+#include "teleop/driver/cpu_set.hpp"
+
 namespace teleop::station {
 
 std::vector<std::string> applyRealtime(const config::RealtimeSettings& settings) {
   std::vector<std::string> warnings;
   if (!settings.cpus.empty()) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    std::string list;
-    for (const int cpu : settings.cpus) {
-      CPU_SET(static_cast<std::size_t>(cpu), &set);
-      list += (list.empty() ? "" : ",") + std::to_string(cpu);
-    }
+    const cpu_set_t set = driver::cpuSetOf(settings.cpus);
     if (sched_setaffinity(0, sizeof(set), &set) != 0) {
-      warnings.push_back("realtime.cpus [" + list + "] not applied (" + std::strerror(errno) +
-                         "): the process runs on any CPU");
+      warnings.push_back("realtime.cpus [" + driver::cpuListText(settings.cpus) + "] not applied (" +
+                         std::strerror(errno) + "): the process runs on any CPU");
     }
   }
   if (settings.priority > 0) {
     sched_param param{};
     param.sched_priority = settings.priority;
     if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-      warnings.push_back("realtime.priority " + std::to_string(settings.priority) + " not applied (SCHED_FIFO: " +
-                         std::strerror(errno) +
-                         "; needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at least the priority): normal scheduling");
+      warnings.push_back(
+          "realtime.priority " + std::to_string(settings.priority) +
+          " not applied (SCHED_FIFO: " + std::strerror(errno) +
+          "; needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at least the priority): normal scheduling");
     }
   }
   if (settings.lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {

@@ -2,11 +2,13 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/duration.hpp"
+#include "teleop/driver/driver_thread.hpp"
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/mapping/mapping_params.hpp"
 
@@ -180,6 +182,8 @@ struct SlaveStationConfig {
   /// always on the loop thread (also for a driver that must not run on a DDS thread). Off by
   /// default, as the mapper's.
   bool cycle_on_reception = false;
+  /// The driver's calls on a thread of their own (slave_station.driver_thread); none: in the loop.
+  std::optional<driver::DriverThreadSettings> driver_thread;
   RealtimeSettings realtime;
 };
 

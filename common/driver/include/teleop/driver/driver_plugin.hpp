@@ -129,6 +129,8 @@ class DriverInstance {
 
 /// CLOCK_REALTIME [ns]: the stations' wall clock, as read() and on_event want it.
 std::int64_t wallClockNs();
+/// CLOCK_MONOTONIC [ns]: what measurements are stamped on (teleop_driver_state::stamp_ns).
+std::int64_t monotonicNs();
 
 /// The folders a plugin name is looked up in: $TELEOP_DRIVER_PATH (colon-separated), then the
 /// driver folder next to the running program (<bin>/../lib/teleop/drivers), then the installed
