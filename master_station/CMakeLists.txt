@@ -17,7 +17,7 @@ endforeach()
 add_library(teleop_master_station master_station.cpp master_drivers.cpp plugin_master_driver.cpp)
 add_library(teleop::master_station ALIAS teleop_master_station)
 target_link_libraries(teleop_master_station PUBLIC teleop::master_core teleop::station teleop::driver)
-add_dependencies(teleop_master_station teleop_master_sim teleop_master_replay)
+add_dependencies(teleop_master_station teleop_master_sim teleop_master_replay teleop_master_udp)
 
 add_executable(teleop-master main.cpp)
 target_link_libraries(teleop-master PRIVATE teleop::master_station CLI11::CLI11)

@@ -18,11 +18,7 @@ foreach(arm sim kinematic)
   set_target_properties(teleop_slave_${arm} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/teleop/drivers
                                                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
-# The arm behind a wire (UDP to a robot-side process such as teleop-robot-sim).
-add_library(teleop_slave_udp MODULE plugins/udp_slave_plugin.cpp)
-target_link_libraries(teleop_slave_udp PRIVATE teleop::driver_wire)
-set_target_properties(teleop_slave_udp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/teleop/drivers
-                                                  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# The arm behind a wire (teleop_slave_udp) is built in common/driver, with its master twin.
 
 # The station shell (a library, so that a test can build and drive it in one process).
 add_library(teleop_slave_station slave_station.cpp slave_drivers.cpp plugin_slave_driver.cpp)

@@ -36,7 +36,7 @@ target_link_libraries(teleop-params PRIVATE teleop::config CLI11::CLI11 nlohmann
 # teleop-robot-sim: the robot side of an arm behind a wire (docs/drivers.md "The wire").
 add_executable(teleop-robot-sim teleop_robot_sim/main.cpp teleop_robot_sim/wire_impairment.cpp
                                 teleop_kin/number_list.cpp)
-target_link_libraries(teleop-robot-sim PRIVATE teleop::config teleop_sim_arms teleop::driver_wire CLI11::CLI11)
+target_link_libraries(teleop-robot-sim PRIVATE teleop::config teleop_sim_arms teleop::master_core teleop::driver_wire CLI11::CLI11)
 
 # teleop-driver-jitter: the driver thread's wake-up lateness (bench/driver_jitter/run.sh).
 add_executable(teleop-driver-jitter teleop_driver_jitter/main.cpp)

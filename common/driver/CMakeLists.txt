@@ -23,3 +23,12 @@ add_library(teleop_driver_wire src/wire_protocol.cpp src/udp_socket.cpp)
 add_library(teleop::driver_wire ALIAS teleop_driver_wire)
 target_link_libraries(teleop_driver_wire PUBLIC teleop_driver_sdk)
 set_target_properties(teleop_driver_wire PROPERTIES EXPORT_NAME driver_wire)
+
+# The arm (teleop_slave_udp) or master device (teleop_master_udp) behind a wire: one plugin, built
+# under both names, talking UDP to a robot-side process such as teleop-robot-sim.
+foreach(station slave master)
+  add_library(teleop_${station}_udp MODULE plugins/udp_plugin.cpp)
+  target_link_libraries(teleop_${station}_udp PRIVATE teleop_driver_wire)
+  set_target_properties(teleop_${station}_udp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/teleop/drivers
+                                                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endforeach()

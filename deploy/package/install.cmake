@@ -8,6 +8,7 @@ install(TARGETS teleop-master teleop-mapper teleop-slave teleop-launch teleopctl
                 teleop-params teleop-shm-clean teleop-master-offline
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(TARGETS teleop_slave_sim teleop_slave_kinematic teleop_slave_udp teleop_master_sim teleop_master_replay
+                teleop_master_udp
         LIBRARY DESTINATION lib/teleop/drivers COMPONENT runtime)
 # Robot files, deployments, scenarios, QoS profiles: the deployments name each other and the
 # robots by relative paths, so the tree is installed whole.

@@ -76,6 +76,7 @@ endforeach()
 # driver plugin; the robot killed and restarted elsewhere; an impaired link.
 teleop_run_test(integration_wire_robot_killed test_wire_robot.py RobotKilledAndRestarted 163)
 teleop_run_test(integration_wire_impaired test_wire_robot.py ImpairedLink 164)
+teleop_run_test(integration_wire_master_device test_wire_robot.py MasterDeviceOnTheWire 192)
 
 # Operator commands against the running system (tests/integration/test_operator_safety.py): an
 # e-stop confirmed by every station, latches no history or clock can clear.

@@ -96,10 +96,11 @@ class DeploymentGrants(unittest.TestCase):
                     continue
                 self.assertIn(relative, PRODUCTION + ["config/deployments/netns_mapper_on_slave.yaml",
                                                       "config/deployments/local_kinematic.yaml",
-                                                      "config/deployments/local_titan_wire.yaml"],
+                                                      "config/deployments/local_titan_wire.yaml",
+                                                      "config/deployments/local_wam_wire.yaml"],
                               f"{relative}: a new secured deployment: add it to this test's lists")
                 if purpose == "development":
-                    continue  # built on a development deployment (netns_mapper_on_slave, local_kinematic, local_titan_wire)
+                    continue  # built on a development deployment (netns_mapper_on_slave, local_kinematic, local_*_wire)
                 self.assertEqual((first, last), (domain_id, domain_id),
                                  f"{relative}: a production PKI grants only its own domain {domain_id}")
                 self.assertLessEqual(identities, STATIONS, f"{relative}: identities beyond the system's stations")

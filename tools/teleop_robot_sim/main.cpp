@@ -3,7 +3,9 @@
 // driver's model) and serves it over UDP with the wire protocol at its own rate: Commands in,
 // States out to whoever sent the last Command or Hello. It holds its set-point when Commands
 // stop (its own watchdog, as a real arm controller's), and can impair what it sends (--impair) to
-// test the station's driver against a bad link.
+// test the station's driver against a bad link. With --replay it is a master device instead (the
+// WAM under an operator's hand): its joints play a recorded trajectory from the first greeting
+// on, and Commands move nothing.
 #include <arpa/inet.h>
 #include <signal.h>
 #include <time.h>
@@ -14,10 +16,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <thread>
 
 #include "../teleop_kin/number_list.hpp"
+#include "replay_master_driver.hpp"
 #include "sim_slave_driver.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/driver/udp_socket.hpp"
@@ -47,6 +51,7 @@ struct Options {
   std::string command_log;
   std::string impair;
   std::uint32_t session = 0;
+  std::string replay_file;
 };
 
 }  // namespace
@@ -74,6 +79,11 @@ int main(int argc, char** argv) {
   app.add_option("--impair", o.impair,
                  "impair the States sent: loss=P,duplicate=P,reorder=P,corrupt=P,late=P,late_ms=MS,seed=N");
   app.add_option("--session", o.session, "session number in every State (default: random)");
+  app.add_option("--replay", o.replay_file,
+                 "be a master device: play this recorded trajectory (CSV t_ns,seq,q1..qN, as teleop-launch "
+                 "records master_joint_state.csv) from the first Hello on, holding its last row; Commands move "
+                 "nothing")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -91,6 +101,8 @@ int main(int argc, char** argv) {
         teleop::robot_sim::ImpairmentSettings::parse(o.impair);
     teleop::robot_sim::WireImpairment impairment(impairment_settings);
     teleop::slave::SimSlaveDriver sim(robot.model, arm, o.time_constant_s);
+    std::unique_ptr<teleop::master::ReplayMasterDriver> device;
+    if (!o.replay_file.empty()) device = std::make_unique<teleop::master::ReplayMasterDriver>(o.replay_file, robot.model);
     teleop::driver::UdpSocket socket(o.bind, o.port);
     std::FILE* command_log = o.command_log.empty() ? nullptr : std::fopen(o.command_log.c_str(), "a");
     if (!o.command_log.empty() && command_log == nullptr) throw std::runtime_error("cannot write " + o.command_log);
@@ -109,8 +121,9 @@ int main(int argc, char** argv) {
 
     ::signal(SIGINT, [](int) { g_stop = true; });
     ::signal(SIGTERM, [](int) { g_stop = true; });
-    std::fprintf(stderr, "teleop-robot-sim: %s (%u joints) on udp %s:%u, %.0f Hz, session %u\n", robot.model.name().c_str(),
-                 n, o.bind.c_str(), socket.port(), o.rate_hz, state.session);
+    std::fprintf(stderr, "teleop-robot-sim: %s (%u joints%s) on udp %s:%u, %.0f Hz, session %u\n",
+                 robot.model.name().c_str(), n, device ? ", a master device replaying its file" : "", o.bind.c_str(),
+                 socket.port(), o.rate_hz, state.session);
     const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / o.rate_hz));
     const std::int64_t start_ns = nowNs();
     auto next = std::chrono::steady_clock::now();
@@ -126,6 +139,7 @@ int main(int argc, char** argv) {
         }
         // The States go to whoever greeted or commanded last (a restarted station's new port).
         peer = from;
+        if (device && !have_peer) device->start(nowNs());  // the operator starts moving
         have_peer = true;
         last_peer_ns = nowNs();
         if (c.kind != wire::Kind::kCommand) {
@@ -149,12 +163,16 @@ int main(int argc, char** argv) {
         }
       }
       const std::int64_t now_ns = nowNs();
-      // The arm's own watchdog: no Command for command_timeout_s, hold where it is.
-      sim.read(q, qdot);
-      if (now_ns - last_command_ns > static_cast<std::int64_t>(o.command_timeout_s * 1e9)) setpoint = q;
-      sim.command(setpoint, static_cast<double>(now_ns - previous_ns) * 1e-9);
+      if (device) {
+        device->read(now_ns, q, qdot);  // where the operator's hand has the device
+      } else {
+        // The arm's own watchdog: no Command for command_timeout_s, hold where it is.
+        sim.read(q, qdot);
+        if (now_ns - last_command_ns > static_cast<std::int64_t>(o.command_timeout_s * 1e9)) setpoint = q;
+        sim.command(setpoint, static_cast<double>(now_ns - previous_ns) * 1e-9);
+        sim.read(q, qdot);
+      }
       previous_ns = now_ns;
-      sim.read(q, qdot);
       if (have_peer && now_ns - last_peer_ns < 1'000'000'000) {
         ++state.sequence;
         state.robot_stamp_ns = now_ns;

@@ -1,9 +1,13 @@
-// Driver plugin "teleop_slave_udp": the slave arm behind a wire (docs/drivers.md "The wire"): a
-// robot-side process (teleop-robot-sim, or a lab's arm server) owns the arm and speaks the wire
-// protocol (teleop/driver/wire_protocol.hpp) over UDP. Params (text):
+// Driver plugin "teleop_slave_udp" / "teleop_master_udp" (one source, two names): the slave arm or
+// the master device behind a wire (docs/drivers.md "The wire"): a robot-side process
+// (teleop-robot-sim, or a lab's arm server) owns the arm or device and speaks the wire protocol
+// (teleop/driver/wire_protocol.hpp) over UDP. Params (text):
 //   robot: HOST:PORT             the robot process (required)
 //   bind: HOST:PORT              this end (default 0.0.0.0:0, any free port)
 //   connect_timeout_s: T         activate waits this long for the robot's first State (default 2)
+//   heartbeat_s: T               read() greets with a Hello when nothing was sent for this long
+//                                (default 0.1): a master device's driver writes no Commands, and the
+//                                robot process sends States only to a peer heard within 1 s
 // read() takes every State that arrived and keeps the newest of the robot's session (older and
 // repeated ones, corrupt ones are counted and dropped); its stamp is when it arrived here, so a
 // silent robot shows as a stale measurement. A State of another session (the robot process was
@@ -43,6 +47,8 @@ struct WireArm {
   sockaddr_in robot{};
   std::unique_ptr<teleop::driver::UdpSocket> socket;
   double connect_timeout_s = 2.0;
+  std::int64_t heartbeat_ns = 100'000'000;
+  std::int64_t last_send_ns = 0;
   // The robot's session and the newest State of it.
   bool have_state = false;
   std::uint32_t session = 0;
@@ -101,6 +107,19 @@ void drain(WireArm& arm, bool accept_session) {
   }
 }
 
+double positiveSeconds(const std::string& key, const std::string& value, double max_s) {
+  char* end = nullptr;
+  const double seconds = std::strtod(value.c_str(), &end);
+  if (end == value.c_str() || *end != '\0' || !(seconds > 0) || seconds > max_s)
+    throw std::runtime_error(key + " = '" + value + "': expected a number of seconds in (0, " + std::to_string(max_s) + "]");
+  return seconds;
+}
+
+void send(WireArm& arm, const wire::Command& message) {
+  wire::encode(message, arm.out);
+  if (arm.socket->sendTo(arm.out, sizeof arm.out, arm.robot)) arm.last_send_ns = nowNs();
+}
+
 teleop_driver* create(const teleop_driver_config* config, char* error) {
   try {
     auto* arm = new WireArm;
@@ -123,12 +142,11 @@ teleop_driver_result configure(teleop_driver* self, char* error) {
       } else if (key == "bind") {
         bind_text = value;
       } else if (key == "connect_timeout_s") {
-        char* end = nullptr;
-        arm.connect_timeout_s = std::strtod(value.c_str(), &end);
-        if (end == value.c_str() || *end != '\0' || !(arm.connect_timeout_s > 0))
-          throw std::runtime_error("connect_timeout_s = '" + value + "': expected a number of seconds > 0");
+        arm.connect_timeout_s = positiveSeconds(key, value, 60.0);
+      } else if (key == "heartbeat_s") {
+        arm.heartbeat_ns = static_cast<std::int64_t>(positiveSeconds(key, value, 0.5) * 1e9);
       } else {
-        throw std::runtime_error("unknown param " + key + " (robot, bind, connect_timeout_s)");
+        throw std::runtime_error("unknown param " + key + " (robot, bind, connect_timeout_s, heartbeat_s)");
       }
     }
     if (arm.robot_text.empty()) throw std::runtime_error("no robot param (robot: HOST:PORT of the robot process)");
@@ -155,8 +173,7 @@ teleop_driver_result activate(teleop_driver* self, char* error) {
   const std::int64_t deadline = nowNs() + static_cast<std::int64_t>(arm.connect_timeout_s * 1e9);
   while (nowNs() < deadline) {
     hello.sequence = ++arm.command_sequence;
-    wire::encode(hello, arm.out);
-    arm.socket->sendTo(arm.out, sizeof arm.out, arm.robot);
+    send(arm, hello);
     arm.socket->waitReadable(20);
     drain(arm, true);
     if (arm.have_state) {
@@ -174,6 +191,12 @@ teleop_driver_result activate(teleop_driver* self, char* error) {
 
 teleop_driver_result read(teleop_driver* self, std::int64_t, teleop_driver_state* out, char* error) {
   WireArm& arm = *reinterpret_cast<WireArm*>(self);
+  if (nowNs() - arm.last_send_ns > arm.heartbeat_ns) {
+    wire::Command hello;
+    hello.kind = wire::Kind::kHello;
+    hello.sequence = ++arm.command_sequence;
+    send(arm, hello);
+  }
   drain(arm, false);
   if (arm.other_session != 0) {
     setError(error, "the robot process restarted (session " + std::to_string(arm.session) + ", now " +
@@ -201,8 +224,9 @@ teleop_driver_result write(teleop_driver* self, const teleop_driver_command* com
   c.joint_count = command->joint_count;
   for (std::uint32_t j = 0; j < command->joint_count && j < wire::kMaxJoints; ++j) c.position[j] = command->position[j];
   c.dt_s = command->dt_s;
-  wire::encode(c, arm.out);
-  if (!arm.socket->sendTo(arm.out, sizeof arm.out, arm.robot)) {
+  const std::int64_t sent_before = arm.last_send_ns;
+  send(arm, c);
+  if (arm.last_send_ns == sent_before) {
     setError(error, "cannot send to the robot at " + arm.robot_text);
     return TELEOP_DRIVER_ERROR;
   }
