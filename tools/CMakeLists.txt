@@ -28,6 +28,7 @@ add_executable(teleop-hostile teleop_hostile/main.cpp teleop_hostile/hostile_par
 target_link_libraries(teleop-hostile PRIVATE teleop::station CLI11::CLI11)
 target_compile_definitions(teleop-hostile PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(teleop_view)
+add_subdirectory(teleop_mcap)
 
 # teleop-params: docs/parameters.md from the one declaration of every config key.
 add_executable(teleop-params teleop_params/main.cpp)

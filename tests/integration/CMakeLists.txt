@@ -77,6 +77,8 @@ endforeach()
 teleop_run_test(integration_wire_robot_killed test_wire_robot.py RobotKilledAndRestarted 163)
 teleop_run_test(integration_wire_impaired test_wire_robot.py ImpairedLink 164)
 teleop_run_test(integration_wire_master_device test_wire_robot.py MasterDeviceOnTheWire 192)
+# A recording as MCAP, read back with the test's own MCAP and CDR reader (tests/integration/test_mcap.py).
+teleop_run_test(integration_mcap test_mcap.py McapOfADemo 193)
 
 # Operator commands against the running system (tests/integration/test_operator_safety.py): an
 # e-stop confirmed by every station, latches no history or clock can clear.

@@ -80,9 +80,9 @@ int main(int argc, char** argv) {
                  "impair the States sent: loss=P,duplicate=P,reorder=P,corrupt=P,late=P,late_ms=MS,seed=N");
   app.add_option("--session", o.session, "session number in every State (default: random)");
   app.add_option("--replay", o.replay_file,
-                 "be a master device: play this recorded trajectory (CSV t_ns,seq,q1..qN, as teleop-launch "
-                 "records master_joint_state.csv) from the first Hello on, holding its last row; Commands move "
-                 "nothing")
+                 "be a master device: play this recorded trajectory (CSV t_ns,seq,q1..qN exactly, the replay "
+                 "driver's file: a run's master_joint_state.csv with those columns kept) from the first Hello on, "
+                 "holding its last row; Commands move nothing")
       ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
