@@ -2,8 +2,8 @@
 # master station reads the WAM through the UDP driver plugin (teleop_master_udp) from a robot-side
 # process that owns the device (docs/drivers.md "The wire"). Start the device process first, e.g.
 # one replaying a recorded trajectory as an operator's hand would move the WAM:
-#   build/bin/teleop-robot-sim --robot config/robots/wam.yaml --port 47101 --replay trajectory.csv
-# (trajectory.csv: t_ns,seq,q1..q7, the replay driver's format)
+#   build/bin/teleop-robot-sim --robot config/robots/wam.yaml --port 47101 --replay master_joint_state.csv
+# (a run's recording, or any CSV with columns t_ns,seq,q1..q7: the replay driver's file)
 # then the stations (teleop-launch --config config/deployments/local_wam_wire.yaml ...).
 base: local.yaml
 description: master station, mapper and slave station on one host; the WAM behind UDP (teleop-robot-sim --replay)

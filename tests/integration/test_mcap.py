@@ -215,8 +215,8 @@ class McapOfADemo(unittest.TestCase):
         for name, encoding, text in self.schemas.values():
             self.assertEqual(encoding, "ros2msg", name)
             self.assertIn("/msg/", name)
-            self.assertIn("MSG: std_msgs/Header", text, name)
-            self.assertIn("MSG: builtin_interfaces/Time", text, name)
+            self.assertIn("MSG: std_msgs/msg/Header", text, name)
+            self.assertIn("MSG: builtin_interfaces/msg/Time", text, name)
         self.assertEqual({e for _, _, e in self.channels.values()}, {"cdr"})
         log_times = [m[2] for m in self.messages]
         self.assertEqual(log_times, sorted(log_times), "messages not in time order")

@@ -224,6 +224,9 @@ class MasterDeviceOnTheWire(WireRun):
         return self.event_mono_ns(f"{DEVICE_KILL_S}=run:kill")
 
     def test_run_completed_on_the_wire(self):
+        # The run lasts the scenario's duration (a device plays no script that ends), and ends ok
+        # although the master's driver faulted: the stations stayed up and stopped cleanly.
+        self.assertEqual(self.run_.returncode, 0, self.run_.describe())
         self.assertIn("driver plugin udp (", self.run_.log("master"))
         self.assertIn("libteleop_master_udp.so", self.run_.log("master"))
 

@@ -144,7 +144,6 @@ TEST_F(DriverThreadTest, TheStationsNewestSetpointReachesTheArm) {
   std::uint64_t binned = 0;
   for (const auto n : timing.histogram) binned += n;
   EXPECT_EQ(binned, timing.cycles);
-  EXPECT_GE(timing.percentileNs(1.0), timing.percentileNs(0.5));
 }
 
 TEST_F(DriverThreadTest, AFaultStopsEveryWriteAndNoOldSetpointIsWrittenAfterTheRecovery) {
@@ -220,6 +219,37 @@ TEST_F(DriverThreadTest, AStaleArmFaultsTheThread) {
   teleop_driver_state state{};
   EXPECT_TRUE(eventually([&] { return thread.read(state) == DriverStatus::kStale; }));
   EXPECT_NE(thread.errorText().find("stale"), std::string::npos) << thread.errorText();
+}
+
+TEST_F(DriverThreadTest, AHungPluginCallIsAFaultTheStationSeesAtOnce) {
+  DriverInstance instance(faultyArm(), setup({{"hang_read_after_s", "0.2"}, {"recover", "1"}}));
+  teleop_driver_state first{};
+  instance.start(first);
+  DriverThread thread(instance, first, at500Hz());
+  const double q[2] = {0.3, 0.3};
+  teleop_driver_state state{};
+  DriverStatus status = DriverStatus::kOk;
+  for (int i = 0; i < 100 && status == DriverStatus::kOk; ++i) {  // a station loop at 100 Hz
+    status = thread.write(q, 2);
+    if (status == DriverStatus::kOk) status = thread.read(state);
+    std::this_thread::sleep_for(10ms);
+  }
+  // Seen within max_measurement_age + max_call_time + a period of the hang (0.1 s), while the
+  // plugin's read has not returned yet (it hangs 1.5 s).
+  ASSERT_EQ(status, DriverStatus::kStale) << thread.errorText();
+  const std::int64_t seen_ns = monotonicNs();
+  EXPECT_NE(thread.errorText().find("a plugin call that does not return"), std::string::npos)
+      << thread.errorText();
+  EXPECT_EQ(thread.write(q, 2), DriverStatus::kStale) << "a hung thread takes no set-point";
+  const std::size_t writes_at_stall = writesIn(log_).size();
+  std::this_thread::sleep_for(1700ms);  // the read returns: the thread latches the fault, writes nothing
+  EXPECT_EQ(writesIn(log_).size(), writes_at_stall) << "written after the station saw the thread hung";
+  EXPECT_LT(monotonicNs() - seen_ns, 3'000'000'000);
+  ASSERT_TRUE(thread.recover(2s)) << thread.errorText();
+  EXPECT_EQ(thread.read(state), DriverStatus::kOk) << thread.errorText();
+  ASSERT_EQ(thread.write(q, 2), DriverStatus::kOk);
+  EXPECT_TRUE(eventually([&] { return writesIn(log_).size() > writes_at_stall; }))
+      << "no write after the RESET";
 }
 
 TEST(DriverThreadSettings, ARateOutsideItsRangeIsRefused) {

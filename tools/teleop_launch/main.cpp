@@ -524,6 +524,9 @@ class Launcher {
     // A restarted master plays its scenario again from its start: allow for the last event.
     const double last_event_s = events_.empty() ? 0.0 : events_.back().at_s;
     const double limit_s = scenario_.totalDuration() + last_event_s + 5.0;
+    // A master on a device's driver (driver: plugin, e.g. teleop_master_udp) plays no script that
+    // ends: the run lasts the scenario's duration and its events, then everything stops.
+    const bool live_master = deployment_.master.driver == "plugin";
     std::optional<double> scenario_end_s;
     size_t next_event = 0;
     auto next_progress = start + std::chrono::seconds(1);
@@ -595,6 +598,10 @@ class Launcher {
           if (!scenario_end_s) scenario_end_s = t;
           if (runCommandsDone() || t > *scenario_end_s + kRunCommandGraceS) break;
         }
+      }
+      if (live_master && t >= scenario_.totalDuration() && next_event >= events_.size() &&
+          (runCommandsDone() || t > scenario_.totalDuration() + kRunCommandGraceS)) {
+        break;
       }
       for (const char* name : {"mapper", "slave"}) {
         if (!children_.at(name)->running() && !intentionally_stopped_.count(name)) {

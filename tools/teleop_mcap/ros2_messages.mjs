@@ -1,7 +1,7 @@
 // The ROS 2 message definitions (ros2/common_interfaces, rcl_interfaces: builtin_interfaces)
 // of the types a recording is written as, keyed "pkg/Type". A schema is the type's own text
-// followed by every type it uses, each after a line of 80 "=" and "MSG: pkg/Type" (the ros2msg
-// schema encoding of MCAP, as rosbag2 writes it).
+// followed by every type it uses, each after a line of 80 "=" and "MSG: pkg/msg/Type" (the
+// ros2msg encoding of rosbag2's docs/message_definition_encoding.md).
 export const DEFINITIONS = {
   "builtin_interfaces/Time": "int32 sec\nuint32 nanosec\n",
   "diagnostic_msgs/DiagnosticArray": "std_msgs/Header header\nDiagnosticStatus[] status\n",
@@ -40,6 +40,9 @@ function dependencies(name, seen = new Set()) {
 /** The ros2msg schema text of `name` ("pkg/Type"). */
 export function schemaText(name) {
   let text = DEFINITIONS[name];
-  for (const dep of dependencies(name)) text += `${"=".repeat(80)}\nMSG: ${dep}\n${DEFINITIONS[dep]}`;
+  for (const dep of dependencies(name)) {
+    const [pkg, type] = dep.split("/");
+    text += `${"=".repeat(80)}\nMSG: ${pkg}/msg/${type}\n${DEFINITIONS[dep]}`;
+  }
   return text;
 }

@@ -90,10 +90,7 @@ async function readCsv(path, required = true) {
       field += c;
     }
   }
-  if (field !== "" || row.length) {
-    row.push(field);
-    records.push(row);  // a last row without its newline (a killed launcher's): kept if whole
-  }
+  // A last row without its newline is one a killed launcher cut short: left out.
   if (!records.length) throw new InputError(`${path}: empty (no header)`);
   const header = records[0];
   const rows = [];
@@ -113,8 +110,12 @@ function number(row, key, path) {
   return v;
 }
 
-function stampOf(tNs) {
-  const t = BigInt(tNs);
+function timeNs(text, path) {
+  if (!/^[0-9]+$/.test(text ?? "")) throw new InputError(`${path}: t_ns = '${text}' is not a time in ns`);
+  return BigInt(text);
+}
+
+function stampOf(t) {
   return { sec: Number(t / 1000000000n), nanosec: Number(t % 1000000000n) };
 }
 
@@ -147,41 +148,46 @@ async function main() {
   const slaveNames = await jointNames(robotPath(run.slave_robot));
 
   const messages = [];  // {topic, tNs (BigInt), msg}
-  const add = (topic, tNs, msg) => messages.push({ topic, tNs: BigInt(tNs), msg });
+  const add = (topic, tNs, msg) => messages.push({ topic, tNs, msg });
   const header = (tNs, frame) => ({ stamp: stampOf(tNs), frame_id: frame });
   const csv = (name) => join(runDir, name);
 
   for (const [file, topic, names] of [["master_joint_state.csv", "/master/joint_states", masterNames],
                                       ["slave_joint_state.csv", "/slave/joint_states", slaveNames]]) {
     for (const row of await readCsv(csv(file))) {
+      const t = timeNs(row.t_ns, csv(file));
       const position = names.map((_, j) => number(row, `q${j + 1}`, csv(file)));
-      add(topic, row.t_ns, { header: header(row.t_ns, ""), name: names, position, velocity: [], effort: [] });
+      add(topic, t, { header: header(t, ""), name: names, position, velocity: [], effort: [] });
     }
   }
   for (const row of await readCsv(csv("master_ee.csv"))) {
     const p = (k) => number(row, k, csv("master_ee.csv"));
-    add("/master/ee_point", row.t_ns, { header: header(row.t_ns, "master_base"), point: { x: p("x"), y: p("y"), z: p("z") } });
+    const t = timeNs(row.t_ns, csv("master_ee.csv"));
+    add("/master/ee_point", t, { header: header(t, "master_base"), point: { x: p("x"), y: p("y"), z: p("z") } });
   }
   const pose = (row, path) => {
     const p = (k) => number(row, k, path);
     return { position: { x: p("x"), y: p("y"), z: p("z") }, orientation: { x: p("qx"), y: p("qy"), z: p("qz"), w: p("qw") } };
   };
   for (const row of await readCsv(csv("slave_ee.csv"))) {
-    add("/slave/ee_pose", row.t_ns, { header: header(row.t_ns, "slave_base"), pose: pose(row, csv("slave_ee.csv")) });
+    const t = timeNs(row.t_ns, csv("slave_ee.csv"));
+    add("/slave/ee_pose", t, { header: header(t, "slave_base"), pose: pose(row, csv("slave_ee.csv")) });
   }
   for (const row of await readCsv(csv("cartesian_command.csv"))) {
     const path = csv("cartesian_command.csv");
     const p = (k) => number(row, k, path);
-    add("/slave/target_pose", row.t_ns, { header: header(row.t_ns, "slave_base"), pose: pose(row, path) });
-    add("/slave/target_twist", row.t_ns, {
-      header: header(row.t_ns, "slave_base"),
+    const t = timeNs(row.t_ns, path);
+    add("/slave/target_pose", t, { header: header(t, "slave_base"), pose: pose(row, path) });
+    add("/slave/target_twist", t, {
+      header: header(t, "slave_base"),
       twist: { linear: { x: p("vx"), y: p("vy"), z: p("vz") }, angular: { x: p("wx"), y: p("wy"), z: p("wz") } },
     });
   }
   for (const row of await readCsv(csv("status.csv"), false)) {
     const values = DIAGNOSTIC_KEYS.filter((k) => k in row).map((k) => ({ key: k, value: row[k] }));
-    add("/diagnostics", row.t_ns, {
-      header: header(row.t_ns, ""),
+    const t = timeNs(row.t_ns, csv("status.csv"));
+    add("/diagnostics", t, {
+      header: header(t, ""),
       status: [{ level: DIAGNOSTIC_LEVEL[row.state] ?? 3, name: `teleop/${row.station}`,
                  message: row.message ? `${row.state}: ${row.message}` : row.state, hardware_id: row.station, values }],
     });
@@ -214,7 +220,10 @@ async function main() {
     if (!schemas.has(type)) {
       const text = schemaText(type);
       schemas.set(type, await writer.registerSchema({ name: rosName, encoding: "ros2msg", data: new TextEncoder().encode(text) }));
-      serializers.set(type, new MessageWriter(parseDefinition(text, { ros2: true })));
+      // The parser resolves field types by the MSG lines' names, which the fields write without
+      // "/msg/" (as the .msg files do): parsed in that form, written in the spec's.
+      const parsable = text.replace(/^MSG: ([^/\s]+)\/msg\//gm, "MSG: $1/");
+      serializers.set(type, new MessageWriter(parseDefinition(parsable, { ros2: true })));
     }
     channels.set(topic, await writer.registerChannel({ topic, schemaId: schemas.get(type), messageEncoding: "cdr", metadata: new Map() }));
   }

@@ -57,32 +57,38 @@ struct Options {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"teleop-robot-sim: a simulated hydraulic arm served over UDP with the wire protocol (docs/drivers.md)"};
+  CLI::App app{
+      "teleop-robot-sim: a simulated hydraulic arm served over UDP with the wire protocol (docs/drivers.md)"};
   Options o;
-  app.add_option("--robot", o.robot_file, "robot file (D-H, limits, initial pose), e.g. config/robots/titan.yaml")
+  app.add_option("--robot", o.robot_file,
+                 "robot file (D-H, limits, initial pose), e.g. config/robots/titan.yaml")
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--bind", o.bind, "IPv4 address to listen on")->capture_default_str();
   app.add_option("--port", o.port, "UDP port to listen on")->capture_default_str();
-  app.add_option("--rate-hz", o.rate_hz, "simulation and State rate")->capture_default_str()->check(CLI::Range(1.0, 10000.0));
+  app.add_option("--rate-hz", o.rate_hz, "simulation and State rate")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 10000.0));
   app.add_option("--time-constant-s", o.time_constant_s, "each joint's first-order lag")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
-  app.add_option("--start-deg", o.start_deg, "start joints, comma-separated (default: the robot file's initial_deg)");
+  app.add_option("--start-deg", o.start_deg,
+                 "start joints, comma-separated (default: the robot file's initial_deg)");
   app.add_option("--command-timeout-s", o.command_timeout_s, "no Command for this long: hold the set-point")
       ->capture_default_str()
       ->check(CLI::Range(0.001, 10.0));
   app.add_option("--duration-s", o.duration_s, "exit after this long (0: run until SIGINT/SIGTERM)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--command-log", o.command_log, "append each applied Command: '<mono_ns> <seq> <q1> ... <qN>'");
+  app.add_option("--command-log", o.command_log,
+                 "append each applied Command: '<mono_ns> <seq> <q1> ... <qN>'");
   app.add_option("--impair", o.impair,
                  "impair the States sent: loss=P,duplicate=P,reorder=P,corrupt=P,late=P,late_ms=MS,seed=N");
   app.add_option("--session", o.session, "session number in every State (default: random)");
   app.add_option("--replay", o.replay_file,
-                 "be a master device: play this recorded trajectory (CSV t_ns,seq,q1..qN exactly, the replay "
-                 "driver's file: a run's master_joint_state.csv with those columns kept) from the first Hello on, "
-                 "holding its last row; Commands move nothing")
+                 "be a master device: play this recorded trajectory (the replay driver's file: CSV columns "
+                 "t_ns,seq,q1..qN by name, so a run's master_joint_state.csv plays as it is) from the first "
+                 "Hello on, holding its last row; Commands move nothing")
       ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
@@ -94,7 +100,8 @@ int main(int argc, char** argv) {
       std::string error;
       const auto start = teleop::tools::parseNumberList(o.start_deg, error);
       if (!start || start->size() != n)
-        throw std::invalid_argument("--start-deg: " + (start ? std::to_string(n) + " numbers expected" : error));
+        throw std::invalid_argument("--start-deg: " +
+                                    (start ? std::to_string(n) + " numbers expected" : error));
       for (std::uint32_t j = 0; j < n; ++j) arm.q_start[j] = (*start)[j] * M_PI / 180.0;
     }
     const teleop::robot_sim::ImpairmentSettings impairment_settings =
@@ -102,10 +109,12 @@ int main(int argc, char** argv) {
     teleop::robot_sim::WireImpairment impairment(impairment_settings);
     teleop::slave::SimSlaveDriver sim(robot.model, arm, o.time_constant_s);
     std::unique_ptr<teleop::master::ReplayMasterDriver> device;
-    if (!o.replay_file.empty()) device = std::make_unique<teleop::master::ReplayMasterDriver>(o.replay_file, robot.model);
+    if (!o.replay_file.empty())
+      device = std::make_unique<teleop::master::ReplayMasterDriver>(o.replay_file, robot.model);
     teleop::driver::UdpSocket socket(o.bind, o.port);
     std::FILE* command_log = o.command_log.empty() ? nullptr : std::fopen(o.command_log.c_str(), "a");
-    if (!o.command_log.empty() && command_log == nullptr) throw std::runtime_error("cannot write " + o.command_log);
+    if (!o.command_log.empty() && command_log == nullptr)
+      throw std::runtime_error("cannot write " + o.command_log);
 
     wire::State state;
     state.session = o.session != 0 ? o.session : std::random_device{}() | 1u;
@@ -122,13 +131,15 @@ int main(int argc, char** argv) {
     ::signal(SIGINT, [](int) { g_stop = true; });
     ::signal(SIGTERM, [](int) { g_stop = true; });
     std::fprintf(stderr, "teleop-robot-sim: %s (%u joints%s) on udp %s:%u, %.0f Hz, session %u\n",
-                 robot.model.name().c_str(), n, device ? ", a master device replaying its file" : "", o.bind.c_str(),
-                 socket.port(), o.rate_hz, state.session);
-    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / o.rate_hz));
+                 robot.model.name().c_str(), n, device ? ", a master device replaying its file" : "",
+                 o.bind.c_str(), socket.port(), o.rate_hz, state.session);
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / o.rate_hz));
     const std::int64_t start_ns = nowNs();
     auto next = std::chrono::steady_clock::now();
     std::int64_t previous_ns = nowNs();
-    while (!g_stop && (o.duration_s <= 0 || nowNs() - start_ns < static_cast<std::int64_t>(o.duration_s * 1e9))) {
+    while (!g_stop &&
+           (o.duration_s <= 0 || nowNs() - start_ns < static_cast<std::int64_t>(o.duration_s * 1e9))) {
       sockaddr_in from{};
       for (long size; (size = socket.receive(in, sizeof in, from)) >= 0;) {
         wire::Command c;
@@ -196,11 +207,13 @@ int main(int argc, char** argv) {
     }
     if (command_log != nullptr) std::fclose(command_log);
     std::fprintf(stderr,
-                 "teleop-robot-sim: stopped; %llu commands applied, %llu refused, %llu old; %llu states sent (lost %llu, "
+                 "teleop-robot-sim: stopped; %llu commands applied, %llu refused, %llu old; %llu states sent "
+                 "(lost %llu, "
                  "duplicated %llu, reordered %llu, corrupted %llu, late %llu)\n",
                  static_cast<unsigned long long>(commands), static_cast<unsigned long long>(refused),
                  static_cast<unsigned long long>(old), static_cast<unsigned long long>(states_sent),
-                 static_cast<unsigned long long>(impairment.lost()), static_cast<unsigned long long>(impairment.duplicated()),
+                 static_cast<unsigned long long>(impairment.lost()),
+                 static_cast<unsigned long long>(impairment.duplicated()),
                  static_cast<unsigned long long>(impairment.reordered()),
                  static_cast<unsigned long long>(impairment.corrupted()),
                  static_cast<unsigned long long>(impairment.delayed()));

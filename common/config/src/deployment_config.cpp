@@ -219,8 +219,17 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   r.read("time_constant_s", slave.time_constant_s);
   r.read("status_rate_hz", slave.status_rate_hz);
   r.read("cycle_on_reception", slave.cycle_on_reception);
-  if (r.has("driver_thread"))
-    slave.driver_thread = readDriverThread(r["driver_thread"], "slave_station.driver_thread");
+  if (r.has("driver_thread")) {
+    const ConfigNode thread = r["driver_thread"];
+    slave.driver_thread = readDriverThread(thread, "slave_station.driver_thread");
+    // The station renews its set-point once per cycle: a shorter age would expire every one.
+    if (std::chrono::duration<double>(slave.driver_thread->setpoint_max_age).count() < 2.0 / slave.rate_hz) {
+      (thread.has("setpoint_max_age_s") ? thread["setpoint_max_age_s"] : thread)
+          .fail("setpoint_max_age_s is shorter than two of the station's cycles (rate_hz " +
+                    std::to_string(slave.rate_hz) + ")",
+                "setpoint_max_age_s >= 2 / rate_hz seconds");
+    }
+  }
   if (r.has("realtime")) slave.realtime = readRealtime(r["realtime"], "slave_station.realtime");
   return slave;
 }

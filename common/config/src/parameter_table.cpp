@@ -203,11 +203,12 @@ std::vector<Parameter> driverThreadKeys() {
   return {number("rate_hz", d.rate_hz, "Hz", atLeast(10), atMost(20000),
                  "the driver thread's rate: a read and a write of the newest set-point per period"),
           integer("priority", d.priority, atLeast(0), atMost(98),
-                  "SCHED_FIFO priority of the driver thread; 0: normal scheduling (a warning if not allowed)"),
-          structured("cpus", T::kAny, false, "CPU indices (0..1023) the driver thread may run on; absent or []: any"),
+                  "SCHED_FIFO priority of the driver thread; 0: the process's scheduling (normal unless its realtime "
+                  "section sets a priority); a warning if not allowed"),
+          structured("cpus", T::kAny, false, "CPU indices (0..1023) the driver thread may run on; absent or []: the process's CPUs"),
           number("setpoint_max_age_s", seconds(d.setpoint_max_age), "s", atLeast(1e-3), atMost(1),
                  "a set-point the station wrote longer ago is not written again (a stopped station loop "
-                 "leaves the arm to its own command timeout)")};
+                 "leaves the arm to its own command timeout); at least two station cycles (2 / rate_hz)")};
 }
 
 std::vector<ParameterSection> deploymentSections() {

@@ -38,7 +38,9 @@ std::int64_t nowNs() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-void setError(char* error, const std::string& text) { std::snprintf(error, TELEOP_DRIVER_ERROR_SIZE, "%s", text.c_str()); }
+void setError(char* error, const std::string& text) {
+  std::snprintf(error, TELEOP_DRIVER_ERROR_SIZE, "%s", text.c_str());
+}
 
 struct WireArm {
   std::uint32_t joint_count = 0;
@@ -111,20 +113,24 @@ double positiveSeconds(const std::string& key, const std::string& value, double 
   char* end = nullptr;
   const double seconds = std::strtod(value.c_str(), &end);
   if (end == value.c_str() || *end != '\0' || !(seconds > 0) || seconds > max_s)
-    throw std::runtime_error(key + " = '" + value + "': expected a number of seconds in (0, " + std::to_string(max_s) + "]");
+    throw std::runtime_error(key + " = '" + value + "': expected a number of seconds in (0, " +
+                             std::to_string(max_s) + "]");
   return seconds;
 }
 
-void send(WireArm& arm, const wire::Command& message) {
+bool send(WireArm& arm, const wire::Command& message) {
   wire::encode(message, arm.out);
-  if (arm.socket->sendTo(arm.out, sizeof arm.out, arm.robot)) arm.last_send_ns = nowNs();
+  if (!arm.socket->sendTo(arm.out, sizeof arm.out, arm.robot)) return false;
+  arm.last_send_ns = nowNs();
+  return true;
 }
 
 teleop_driver* create(const teleop_driver_config* config, char* error) {
   try {
     auto* arm = new WireArm;
     arm->joint_count = config->joint_count;
-    for (std::uint32_t i = 0; i < config->param_count; ++i) arm->params.emplace_back(config->param_keys[i], config->param_values[i]);
+    for (std::uint32_t i = 0; i < config->param_count; ++i)
+      arm->params.emplace_back(config->param_keys[i], config->param_values[i]);
     return reinterpret_cast<teleop_driver*>(arm);
   } catch (const std::exception& e) {
     setError(error, e.what());
@@ -149,7 +155,8 @@ teleop_driver_result configure(teleop_driver* self, char* error) {
         throw std::runtime_error("unknown param " + key + " (robot, bind, connect_timeout_s, heartbeat_s)");
       }
     }
-    if (arm.robot_text.empty()) throw std::runtime_error("no robot param (robot: HOST:PORT of the robot process)");
+    if (arm.robot_text.empty())
+      throw std::runtime_error("no robot param (robot: HOST:PORT of the robot process)");
     std::string host;
     std::uint16_t port = 0;
     splitAddress(arm.robot_text, host, port);
@@ -178,14 +185,16 @@ teleop_driver_result activate(teleop_driver* self, char* error) {
     drain(arm, true);
     if (arm.have_state) {
       if (arm.state.fault != 0) {
-        setError(error, "the robot at " + arm.robot_text + " reports fault " + std::to_string(arm.state.fault));
+        setError(error,
+                 "the robot at " + arm.robot_text + " reports fault " + std::to_string(arm.state.fault));
         return TELEOP_DRIVER_ERROR;
       }
       return TELEOP_DRIVER_OK;
     }
   }
-  setError(error, "no State of " + std::to_string(arm.joint_count) + " joints from the robot at " + arm.robot_text +
-                      " within " + std::to_string(arm.connect_timeout_s) + " s (is the robot process running?)");
+  setError(error, "no State of " + std::to_string(arm.joint_count) + " joints from the robot at " +
+                      arm.robot_text + " within " + std::to_string(arm.connect_timeout_s) +
+                      " s (is the robot process running?)");
   return TELEOP_DRIVER_ERROR;
 }
 
@@ -222,34 +231,46 @@ teleop_driver_result write(teleop_driver* self, const teleop_driver_command* com
   c.kind = wire::Kind::kCommand;
   c.sequence = ++arm.command_sequence;
   c.joint_count = command->joint_count;
-  for (std::uint32_t j = 0; j < command->joint_count && j < wire::kMaxJoints; ++j) c.position[j] = command->position[j];
+  for (std::uint32_t j = 0; j < command->joint_count && j < wire::kMaxJoints; ++j)
+    c.position[j] = command->position[j];
   c.dt_s = command->dt_s;
-  const std::int64_t sent_before = arm.last_send_ns;
-  send(arm, c);
-  if (arm.last_send_ns == sent_before) {
+  if (!send(arm, c)) {
     setError(error, "cannot send to the robot at " + arm.robot_text);
     return TELEOP_DRIVER_ERROR;
   }
   return TELEOP_DRIVER_OK;
 }
 
-teleop_driver_result deactivate(teleop_driver*, char*) { return TELEOP_DRIVER_OK; }  // the robot holds on silence
+teleop_driver_result deactivate(teleop_driver*, char*) {
+  return TELEOP_DRIVER_OK;
+}  // the robot holds on silence
 void onError(teleop_driver*) {}
 void destroy(teleop_driver* self) {
   auto* arm = reinterpret_cast<WireArm*>(self);
-  std::fprintf(stderr,
-               "udp driver (robot %s): %llu states taken, %llu corrupt, %llu old or repeated, %llu from other "
-               "addresses, %llu robot sessions\n",
-               arm->robot_text.c_str(), static_cast<unsigned long long>(arm->states),
-               static_cast<unsigned long long>(arm->corrupt), static_cast<unsigned long long>(arm->old),
-               static_cast<unsigned long long>(arm->foreign), static_cast<unsigned long long>(arm->sessions_seen));
+  std::fprintf(
+      stderr,
+      "udp driver (robot %s): %llu states taken, %llu corrupt, %llu old or repeated, %llu from other "
+      "addresses, %llu robot sessions\n",
+      arm->robot_text.c_str(), static_cast<unsigned long long>(arm->states),
+      static_cast<unsigned long long>(arm->corrupt), static_cast<unsigned long long>(arm->old),
+      static_cast<unsigned long long>(arm->foreign), static_cast<unsigned long long>(arm->sessions_seen));
   delete arm;
 }
 
 }  // namespace
 
 extern "C" const teleop_driver_api* teleop_driver_entry(uint32_t host_abi_version) {
-  static const teleop_driver_api api = {TELEOP_DRIVER_ABI_VERSION, "udp", TELEOP_DRIVER_MODE_POSITION,
-                                        create, configure, activate, read, write, deactivate, onError, destroy, nullptr};
+  static const teleop_driver_api api = {TELEOP_DRIVER_ABI_VERSION,
+                                        "udp",
+                                        TELEOP_DRIVER_MODE_POSITION,
+                                        create,
+                                        configure,
+                                        activate,
+                                        read,
+                                        write,
+                                        deactivate,
+                                        onError,
+                                        destroy,
+                                        nullptr};
   return host_abi_version == TELEOP_DRIVER_ABI_VERSION ? &api : nullptr;
 }

@@ -21,6 +21,13 @@ timespec toTimespec(std::int64_t ns) {
   return ts;
 }
 
+// The period of a valid rate; throws for another one (before anything is computed from it).
+std::int64_t periodNs(double rate_hz) {
+  if (!(rate_hz >= 1 && rate_hz <= 20000))
+    throw std::invalid_argument("driver thread rate " + std::to_string(rate_hz) + " Hz: expected [1, 20000]");
+  return static_cast<std::int64_t>(1e9 / rate_hz);
+}
+
 std::size_t binOf(std::int64_t lateness_ns) {
   std::size_t bin = 0;
   for (std::int64_t us = lateness_ns / 1000; us > 0 && bin + 1 < CycleTiming::kBins; us >>= 1) ++bin;
@@ -46,14 +53,13 @@ DriverThread::DriverThread(DriverInstance& instance, const teleop_driver_state& 
                            const DriverThreadSettings& settings)
     : instance_(instance),
       settings_(settings),
-      period_ns_(static_cast<std::int64_t>(1e9 / settings.rate_hz)),
-      period_s_(1.0 / settings.rate_hz),
+      period_ns_(periodNs(settings.rate_hz)),
       states_(first_state),
       state_(first_state),
-      station_state_(first_state) {
-  if (!(settings.rate_hz > 0 && settings.rate_hz <= 20000))
-    throw std::invalid_argument("driver thread rate " + std::to_string(settings.rate_hz) +
-                                " Hz: expected (0, 20000]");
+      station_state_(first_state),
+      stall_after_ns_(instance.setup().max_measurement_age.count() + instance.setup().max_call_time.count() +
+                      period_ns_) {
+  warnings_.reserve(2);  // no allocation can throw once the thread runs
   thread_ = std::thread([this] { run(); });
   // The thread's own real-time settings; what the process may not use is said, not fatal.
   if (!settings.cpus.empty()) {
@@ -112,13 +118,27 @@ void DriverThread::latch(DriverStatus status) {
 
 void DriverThread::cycle(std::int64_t now_mono_ns) {
   const std::uint64_t answered = recovered_.load(std::memory_order_relaxed);
+  const std::uint64_t asked = generation_.load(std::memory_order_acquire);
+  if (stall_seen_.load(std::memory_order_acquire) && status_.load(std::memory_order_relaxed) == 0) {
+    // The station saw this thread hung (a call that did not return): that is a fault here too.
+    std::snprintf(error_text_, sizeof error_text_, "%s",
+                  "the driver thread stopped (a plugin call did not return)");
+    status_.store(static_cast<int>(DriverStatus::kStale), std::memory_order_release);
+  }
+  if (status_.load(std::memory_order_relaxed) == static_cast<int>(DriverStatus::kOk) && asked != answered) {
+    // A RESET asked while this thread was already well again (an earlier one answered late).
+    setpoint_live_ = false;
+    recover_ok_.store(true, std::memory_order_relaxed);
+    recovered_.store(asked, std::memory_order_release);
+    return;
+  }
   if (status_.load(std::memory_order_relaxed) != static_cast<int>(DriverStatus::kOk)) {
-    const std::uint64_t asked = generation_.load(std::memory_order_acquire);
     if (asked == answered) return;  // faulted: nothing read or written until a recover()
     const bool ok = instance_.activate() && instance_.read(wallClockNs(), state_) == DriverStatus::kOk;
     if (ok) {
       states_.write(state_);
       setpoint_live_ = false;
+      stall_seen_.store(false, std::memory_order_relaxed);
       status_.store(static_cast<int>(DriverStatus::kOk), std::memory_order_release);
     } else {
       std::snprintf(error_text_, sizeof error_text_, "%s", instance_.errorText().c_str());
@@ -137,20 +157,37 @@ void DriverThread::cycle(std::int64_t now_mono_ns) {
     setpoint_live_ = false;
     return;
   }
+  // dt: the real time since the previous set-point, 0 for the first after a (re)start or a pause.
+  const double dt_s = setpoint_live_ ? static_cast<double>(now_mono_ns - last_write_mono_ns_) * 1e-9 : 0.0;
   setpoint_live_ = true;
-  const DriverStatus written = instance_.write(setpoint_.position.data(), setpoint_.joint_count, period_s_);
+  last_write_mono_ns_ = now_mono_ns;
+  const DriverStatus written = instance_.write(setpoint_.position.data(), setpoint_.joint_count, dt_s);
   if (written != DriverStatus::kOk) latch(written);
 }
 
+bool DriverThread::stalled() {
+  if (!stalled_ && monotonicNs() - station_state_.stamp_ns > stall_after_ns_) {
+    stalled_ = true;
+    stall_seen_.store(true, std::memory_order_release);
+  }
+  return stalled_;
+}
+
 DriverStatus DriverThread::read(teleop_driver_state& state) {
-  const auto status = static_cast<DriverStatus>(status_.load(std::memory_order_acquire));
-  if (status == DriverStatus::kOk) states_.read(station_state_);
+  auto status = static_cast<DriverStatus>(status_.load(std::memory_order_acquire));
+  if (status == DriverStatus::kOk) {
+    states_.read(station_state_);
+    if (stalled()) status = DriverStatus::kStale;
+  } else if (stalled_) {
+    status = DriverStatus::kStale;
+  }
   state = station_state_;
   return status;
 }
 
 DriverStatus DriverThread::write(const double* position, std::uint32_t joint_count) {
   const auto status = static_cast<DriverStatus>(status_.load(std::memory_order_acquire));
+  if (stalled_) return DriverStatus::kStale;
   if (status != DriverStatus::kOk) return status;
   if (joint_count > TELEOP_DRIVER_MAX_JOINTS) return DriverStatus::kWrongCount;
   for (std::uint32_t j = 0; j < joint_count; ++j) station_setpoint_.position[j] = position[j];
@@ -162,10 +199,12 @@ DriverStatus DriverThread::write(const double* position, std::uint32_t joint_cou
 }
 
 bool DriverThread::recover(std::chrono::nanoseconds timeout) {
-  if (status_.load(std::memory_order_acquire) == static_cast<int>(DriverStatus::kOk)) return true;
+  recover_timed_out_ = false;
+  if (!stalled_ && status_.load(std::memory_order_acquire) == static_cast<int>(DriverStatus::kOk) &&
+      recovered_.load(std::memory_order_acquire) == generation_.load(std::memory_order_relaxed))
+    return true;
   const std::uint64_t asked = generation_.fetch_add(1, std::memory_order_acq_rel) + 1;
   const std::int64_t deadline = monotonicNs() + timeout.count();
-  recover_timed_out_ = false;
   while (recovered_.load(std::memory_order_acquire) != asked) {
     if (monotonicNs() > deadline) {
       recover_timed_out_ = true;  // the thread may still answer; the next RESET sees its result
@@ -173,11 +212,19 @@ bool DriverThread::recover(std::chrono::nanoseconds timeout) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  return recover_ok_.load(std::memory_order_relaxed);
+  const bool ok = recover_ok_.load(std::memory_order_relaxed);
+  if (ok) {
+    states_.read(station_state_);  // the measurement of the recovery: the stall clock starts again
+    stalled_ = false;
+  }
+  return ok;
 }
 
 std::string DriverThread::errorText() const {
   if (recover_timed_out_) return "the driver thread did not answer the RESET in time";
+  if (stalled_ && status_.load(std::memory_order_acquire) == static_cast<int>(DriverStatus::kOk))
+    return "stale measurement: the driver thread gave none for " +
+           std::to_string(stall_after_ns_ / 1'000'000) + " ms (a plugin call that does not return?)";
   return error_text_;
 }
 

@@ -6,6 +6,7 @@
 //   stale_after_s: T             reads repeat the measurement of T s after activate from then on
 //   nan_after_s: T               reads return NaN in joint 1 from T s after activate on
 //   slow_read_after_s: T         reads take 120 ms from T s after activate on
+//   hang_read_after_s: T         one read, T s after activate, does not return for 1.5 s (a hung bus)
 //   fail_write_after_s: T        writes fail from T s after activate on
 //   wrong_count: 1               reads report one joint fewer
 //   recover: 1                   a fault clears at the next activate (the arm is back)
@@ -41,7 +42,7 @@ struct Arm {
   std::vector<std::pair<std::string, std::string>> params;
   bool fail_configure = false, fail_activate = false, wrong_count = false, recover = false;
   double fault_after_s = kNever, stale_after_s = kNever, nan_after_s = kNever, slow_read_after_s = kNever,
-         fail_write_after_s = kNever, move_on_activate_rad = 0.0;
+         hang_read_after_s = kNever, fail_write_after_s = kNever, move_on_activate_rad = 0.0;
   std::string write_log;
   std::int64_t activated_ns = 0;
   int activations = 0;
@@ -59,7 +60,8 @@ teleop_driver* create(const teleop_driver_config* config, char*) {
   auto* arm = new Arm;
   arm->n = config->joint_count;
   for (std::uint32_t j = 0; j < arm->n; ++j) arm->q[j] = config->initial_position[j];
-  for (std::uint32_t i = 0; i < config->param_count; ++i) arm->params.emplace_back(config->param_keys[i], config->param_values[i]);
+  for (std::uint32_t i = 0; i < config->param_count; ++i)
+    arm->params.emplace_back(config->param_keys[i], config->param_values[i]);
   return reinterpret_cast<teleop_driver*>(arm);
 }
 
@@ -67,17 +69,30 @@ teleop_driver_result configure(teleop_driver* self, char* error) {
   Arm& arm = *reinterpret_cast<Arm*>(self);
   for (const auto& [key, value] : arm.params) {
     const double number = std::atof(value.c_str());
-    if (key == "fail_configure") arm.fail_configure = number != 0;
-    else if (key == "fail_activate") arm.fail_activate = number != 0;
-    else if (key == "wrong_count") arm.wrong_count = number != 0;
-    else if (key == "recover") arm.recover = number != 0;
-    else if (key == "fault_after_s") arm.fault_after_s = number;
-    else if (key == "stale_after_s") arm.stale_after_s = number;
-    else if (key == "nan_after_s") arm.nan_after_s = number;
-    else if (key == "slow_read_after_s") arm.slow_read_after_s = number;
-    else if (key == "fail_write_after_s") arm.fail_write_after_s = number;
-    else if (key == "move_on_activate_rad") arm.move_on_activate_rad = number;
-    else if (key == "write_log") arm.write_log = value;
+    if (key == "fail_configure")
+      arm.fail_configure = number != 0;
+    else if (key == "fail_activate")
+      arm.fail_activate = number != 0;
+    else if (key == "wrong_count")
+      arm.wrong_count = number != 0;
+    else if (key == "recover")
+      arm.recover = number != 0;
+    else if (key == "fault_after_s")
+      arm.fault_after_s = number;
+    else if (key == "stale_after_s")
+      arm.stale_after_s = number;
+    else if (key == "nan_after_s")
+      arm.nan_after_s = number;
+    else if (key == "slow_read_after_s")
+      arm.slow_read_after_s = number;
+    else if (key == "hang_read_after_s")
+      arm.hang_read_after_s = number;
+    else if (key == "fail_write_after_s")
+      arm.fail_write_after_s = number;
+    else if (key == "move_on_activate_rad")
+      arm.move_on_activate_rad = number;
+    else if (key == "write_log")
+      arm.write_log = value;
     else {
       setError(error, ("unknown param " + key).c_str());
       return TELEOP_DRIVER_ERROR;
@@ -114,6 +129,10 @@ teleop_driver_result activate(teleop_driver* self, char* error) {
 teleop_driver_result read(teleop_driver* self, std::int64_t, teleop_driver_state* state, char* error) {
   Arm& arm = *reinterpret_cast<Arm*>(self);
   if (due(arm, arm.slow_read_after_s)) usleep(120000);
+  if (due(arm, arm.hang_read_after_s)) {
+    arm.hang_read_after_s = kNever;  // once
+    usleep(1500000);
+  }
   if (due(arm, arm.stale_after_s) && arm.have_stale) {
     *state = arm.stale;
     return TELEOP_DRIVER_OK;
@@ -164,7 +183,17 @@ void destroy(teleop_driver* self) { delete reinterpret_cast<Arm*>(self); }
 }  // namespace
 
 extern "C" const teleop_driver_api* teleop_driver_entry(uint32_t host_abi_version) {
-  static const teleop_driver_api api = {TELEOP_DRIVER_ABI_VERSION, "faulty_arm", TELEOP_DRIVER_MODE_POSITION,
-                                        create, configure, activate, read, write, deactivate, onError, destroy, nullptr};
+  static const teleop_driver_api api = {TELEOP_DRIVER_ABI_VERSION,
+                                        "faulty_arm",
+                                        TELEOP_DRIVER_MODE_POSITION,
+                                        create,
+                                        configure,
+                                        activate,
+                                        read,
+                                        write,
+                                        deactivate,
+                                        onError,
+                                        destroy,
+                                        nullptr};
   return host_abi_version == TELEOP_DRIVER_ABI_VERSION ? &api : nullptr;
 }

@@ -102,6 +102,7 @@ class DriverInstance {
   /// Why the last call failed: the plugin's text, or the check that failed.
   const std::string& errorText() const { return error_text_; }
   const DriverPlugin& plugin() const { return *plugin_; }
+  const DriverSetup& setup() const { return setup_; }
   /// Calls that took longer than one cycle (counted, not a fault below max_call_time).
   std::uint64_t slowCalls() const { return slow_calls_; }
   /// The longest read or write so far.

@@ -16,8 +16,8 @@ namespace teleop::driver {
 /// its real-time settings, decoupled from the station's loop and DDS.
 struct DriverThreadSettings {
   double rate_hz = 1000.0;
-  int priority = 0;       ///< SCHED_FIFO priority of the driver's thread (1..98); 0: normal scheduling
-  std::vector<int> cpus;  ///< CPUs the driver's thread may run on; empty: any
+  int priority = 0;       ///< SCHED_FIFO priority of the driver's thread (1..98); 0: the process's scheduling
+  std::vector<int> cpus;  ///< CPUs the driver's thread may run on; empty: the process's
   /// A set-point the station wrote longer ago than this is not written again: a station loop that
   /// stops (hangs) leaves the arm to its own command timeout instead of a set-point held forever.
   std::chrono::nanoseconds setpoint_max_age{std::chrono::milliseconds(50)};
@@ -40,6 +40,9 @@ struct CycleTiming {
 /// the station gave, checked and timed as DriverInstance does. The station's side (read, write)
 /// neither waits nor allocates. The first failure latches a fault in the thread: it then neither
 /// reads nor writes until recover(); a set-point from before the fault is never written after it.
+/// A thread that gives no new measurement for the instance's max_measurement_age + max_call_time
+/// + one period (a plugin call that never returns) is a fault the station sees at once (kStale),
+/// and the thread latches it as soon as it runs again.
 class DriverThread {
  public:
   /// Starts the thread; the real-time settings it may not use are warnings(). `instance` must
@@ -77,11 +80,12 @@ class DriverThread {
   void cycle(std::int64_t now_mono_ns);
   void latch(DriverStatus status);
   void record(std::int64_t lateness_ns);
+  /// Station side: true (and the thread told to latch) when the measurements stopped coming.
+  bool stalled();
 
   DriverInstance& instance_;
   DriverThreadSettings settings_;
   std::int64_t period_ns_;
-  double period_s_;
   TripleBuffer<teleop_driver_state> states_;
   TripleBuffer<Setpoint> setpoints_;
   teleop_driver_state state_{};          ///< the thread's
@@ -94,6 +98,10 @@ class DriverThread {
   std::atomic<std::uint64_t> recovered_{0};   ///< requests answered
   std::atomic<bool> recover_ok_{false};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> stall_seen_{false};  ///< the station found the thread hung: latch at the next cycle
+  std::int64_t stall_after_ns_;
+  std::int64_t last_write_mono_ns_ = 0;  ///< the thread's: its previous write (dt of the next)
+  bool stalled_ = false;                 ///< the station's
   std::array<std::atomic<std::uint64_t>, CycleTiming::kBins> histogram_{};
   std::atomic<std::uint64_t> cycles_{0}, missed_{0}, expired_{0};
   std::atomic<std::int64_t> lateness_max_ns_{0};
