@@ -96,7 +96,6 @@ async function readCsv(path, required = true) {
   const rows = [];
   for (let r = 1; r < records.length; ++r) {
     if (records[r].length !== header.length) {
-      if (r === records.length - 1) break;  // cut short at the end
       throw new InputError(`${path}:${r + 1}: ${records[r].length} fields, the header has ${header.length}`);
     }
     rows.push(Object.fromEntries(header.map((h, i) => [h, records[r][i]])));
