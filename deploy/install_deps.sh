@@ -13,6 +13,7 @@ packages=(
   openssl tzdata  # make_pki.sh; the time-zone tests (security_timezones)
   python3-yaml liburdfdom-tools  # tests reading config files; check_urdf (teleop_kin_urdf)
   dpkg-dev lintian file help2man  # the .deb package, its man pages and checks (package_install test)
+  cyclonedds-dev cyclonedds-tools  # a second DDS: the ROS 2 mirror's interop test (tests/ros2)
 )
 # teleop-view's page is bundled with npm (tools/teleop_view/web, npm ci from its lock file).
 # Debian's npm package; a nodejs from elsewhere (NodeSource) brings its own npm and conflicts with it.

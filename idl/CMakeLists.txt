@@ -42,3 +42,25 @@ target_link_libraries(teleop_idl PUBLIC fastcdr fastrtps)
 # Generated code is not ours to fix.
 target_compile_options(teleop_idl PRIVATE -w)
 set_target_properties(teleop_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The ROS 2 standard messages of the ROS 2 mirror (ros2/Ros2StandardMessages.idl: modules
+# pkg::msg::dds_, types ending in '_', as ROS 2 names them on the wire). Not part of the SDK:
+# only the mirror writes them.
+set(ros2_idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2/Ros2StandardMessages.idl)
+set(ros2_generated_dir ${idl_generated_root}/ros2_msgs)
+set(ros2_outputs ${ros2_generated_dir}/Ros2StandardMessages.h ${ros2_generated_dir}/Ros2StandardMessages.cxx
+                 ${ros2_generated_dir}/Ros2StandardMessagesPubSubTypes.h
+                 ${ros2_generated_dir}/Ros2StandardMessagesPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${ros2_outputs}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ros2_generated_dir}
+  COMMAND ${TELEOP_FASTDDSGEN} -replace -d ${ros2_generated_dir} ${ros2_idl}
+  DEPENDS ${ros2_idl}
+  COMMENT "fastddsgen: generating the ROS 2 standard message types"
+  VERBATIM)
+add_library(teleop_ros2_idl STATIC ${ros2_generated_dir}/Ros2StandardMessages.cxx
+                                   ${ros2_generated_dir}/Ros2StandardMessagesPubSubTypes.cxx)
+target_include_directories(teleop_ros2_idl SYSTEM PUBLIC ${idl_generated_root})
+target_include_directories(teleop_ros2_idl PRIVATE ${ros2_generated_dir})
+target_link_libraries(teleop_ros2_idl PUBLIC fastcdr fastrtps)
+target_compile_options(teleop_ros2_idl PRIVATE -w)

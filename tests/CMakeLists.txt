@@ -64,6 +64,7 @@ set_tests_properties(fuzz_short PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 3600 LABE
 
 # Multi-process loopback runs (teleop-launch), judged from their recordings.
 add_subdirectory(integration)
+add_subdirectory(ros2)
 
 # DDS Security: credential errors, uncredentialed and unpermitted participants.
 add_subdirectory(security)

@@ -1,6 +1,12 @@
 # Command-line tools over the libraries.
-add_executable(teleop-kin teleop_kin/main.cpp teleop_kin/number_list.cpp teleop_kin/urdf_writer.cpp)
-target_link_libraries(teleop-kin PRIVATE teleop::config teleop::ik CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The URDF of a robot file's D-H chain: what teleop-kin urdf writes and the ROS 2 mirror's TF.
+add_library(teleop_urdf STATIC urdf/urdf_tree.cpp urdf/urdf_writer.cpp)
+target_include_directories(teleop_urdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/urdf)
+target_link_libraries(teleop_urdf PUBLIC teleop::config Eigen3::Eigen)
+
+add_executable(teleop-kin teleop_kin/main.cpp teleop_kin/number_list.cpp)
+target_link_libraries(teleop-kin PRIVATE teleop::config teleop::ik teleop_urdf CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(teleopctl teleopctl/main.cpp teleopctl/console_group.cpp)
 target_link_libraries(teleopctl PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -43,3 +49,10 @@ target_link_libraries(teleop-robot-sim PRIVATE teleop::config teleop_sim_arms te
 add_executable(teleop-driver-jitter teleop_driver_jitter/main.cpp)
 target_link_libraries(teleop-driver-jitter PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_dependencies(teleop-driver-jitter teleop_slave_kinematic)
+
+# teleop-ros2-mirror: the system in ROS 2 naming on a domain of its own (docs/ros2.md).
+add_executable(teleop-ros2-mirror teleop_ros2_mirror/main.cpp teleop_ros2_mirror/ros2_mirror.cpp
+                                  teleop_ros2_mirror/ros2_domain.cpp teleop_ros2_mirror/ros2_conversion.cpp)
+target_include_directories(teleop-ros2-mirror PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/teleop_ros2_mirror)
+target_link_libraries(teleop-ros2-mirror PRIVATE teleop::station teleop_urdf teleop_ros2_idl CLI11::CLI11)
+target_compile_definitions(teleop-ros2-mirror PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

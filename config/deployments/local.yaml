@@ -38,5 +38,14 @@ transport:
       console: console               # teleopctl, and teleop-launch's operator commands
       observer: observer             # teleop-launch's recorder: reads everything, writes nothing
       viewer: viewer                 # teleop-view live: reads what it draws, writes nothing
+      ros2_mirror: observer          # teleop-ros2-mirror: reads everything, writes nothing here
     # The latency benchmark's extra slaves (slave2..slave8) are not here: they are identities of the
     # benchmark's own deployment and PKI (bench_growth.yaml).
+
+# The ROS 2 mirror (docs/ros2.md): teleop-ros2-mirror republishes the system for rviz2, ros2 topic
+# echo, rosbag2 and Foxglove on its own open domain (UDP only). This development deployment allows it.
+ros2_mirror:
+  enabled: true
+  domain_id: 0                       # ASSUMPTION: ROS 2's default ROS_DOMAIN_ID
+  rate_hz: 30
+  namespace: teleop

@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
   CLI::App* urdf = app.add_subcommand("urdf", "the robot file's chain as URDF on standard output (joint names, limits "
                                                "and velocities from the file; check_urdf accepts it)");
   addRobotOption(urdf, options);
-  teleop::kin_tool::UrdfOptions urdf_options;
+  teleop::urdf::UrdfOptions urdf_options;
   urdf->add_option("--effort", urdf_options.effort_nm,
                    "every joint's <limit effort> [N m]: the robot files give none (0: not known)")
       ->capture_default_str()
@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
     if (fk->parsed()) return runFk(options);
     if (jac->parsed()) return runJacobian(options);
     if (urdf->parsed()) {
-      std::cout << teleop::kin_tool::toUrdf(teleop::config::loadRobotConfig(options.robot_file), urdf_options);
+      std::cout << teleop::urdf::toUrdf(teleop::config::loadRobotConfig(options.robot_file), urdf_options);
       return 0;
     }
     return runIk(options);

@@ -2,6 +2,8 @@
 // of the types a recording is written as, keyed "pkg/Type". A schema is the type's own text
 // followed by every type it uses, each after a line of 80 "=" and "MSG: pkg/msg/Type" (the
 // ros2msg encoding of rosbag2's docs/message_definition_encoding.md).
+import { parse as parseDefinition } from "@foxglove/rosmsg";
+
 export const DEFINITIONS = {
   "builtin_interfaces/Time": "int32 sec\nuint32 nanosec\n",
   "diagnostic_msgs/DiagnosticArray": "std_msgs/Header header\nDiagnosticStatus[] status\n",
@@ -11,12 +13,16 @@ export const DEFINITIONS = {
   "geometry_msgs/PointStamped": "std_msgs/Header header\nPoint point\n",
   "geometry_msgs/Pose": "Point position\nQuaternion orientation\n",
   "geometry_msgs/PoseStamped": "std_msgs/Header header\nPose pose\n",
+  "geometry_msgs/Transform": "Vector3 translation\nQuaternion rotation\n",
+  "geometry_msgs/TransformStamped": "std_msgs/Header header\nstring child_frame_id\nTransform transform\n",
   "geometry_msgs/Quaternion": "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n",
   "geometry_msgs/Twist": "Vector3  linear\nVector3  angular\n",
   "geometry_msgs/TwistStamped": "std_msgs/Header header\nTwist twist\n",
   "geometry_msgs/Vector3": "float64 x\nfloat64 y\nfloat64 z\n",
   "sensor_msgs/JointState": "std_msgs/Header header\n\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n",
   "std_msgs/Header": "builtin_interfaces/Time stamp\nstring frame_id\n",
+  "std_msgs/String": "string data\n",
+  "tf2_msgs/TFMessage": "geometry_msgs/TransformStamped[] transforms\n",
 };
 
 /** The types `name` ("pkg/Type") uses, depth first, each once. */
@@ -45,4 +51,12 @@ export function schemaText(name) {
     text += `${"=".repeat(80)}\nMSG: ${pkg}/msg/${type}\n${DEFINITIONS[dep]}`;
   }
   return text;
+}
+
+/** The parsed definitions of `name` ("pkg/Type") for @foxglove/rosmsg2-serialization's
+ * MessageReader and MessageWriter. The parser resolves field types by the MSG lines' names,
+ * which the fields write without "/msg/" (as the .msg files do): parsed in that form, written
+ * (schemaText) in the spec's. */
+export function parsedDefinitions(name) {
+  return parseDefinition(schemaText(name).replace(/^MSG: ([^/\s]+)\/msg\//gm, "MSG: $1/"), { ros2: true });
 }

@@ -16,12 +16,11 @@
 import { open, readFile } from "node:fs/promises";
 import { isAbsolute, join, resolve } from "node:path";
 
-import { parse as parseDefinition } from "@foxglove/rosmsg";
 import { MessageWriter } from "@foxglove/rosmsg2-serialization";
 import { McapWriter } from "@mcap/core";
 import { parse as parseYaml } from "yaml";
 
-import { schemaText } from "./ros2_messages.mjs";
+import { parsedDefinitions, schemaText } from "./ros2_messages.mjs";
 
 const USAGE = `usage: teleop-mcap RUN_DIR [--out FILE]
 
@@ -219,10 +218,7 @@ async function main() {
     if (!schemas.has(type)) {
       const text = schemaText(type);
       schemas.set(type, await writer.registerSchema({ name: rosName, encoding: "ros2msg", data: new TextEncoder().encode(text) }));
-      // The parser resolves field types by the MSG lines' names, which the fields write without
-      // "/msg/" (as the .msg files do): parsed in that form, written in the spec's.
-      const parsable = text.replace(/^MSG: ([^/\s]+)\/msg\//gm, "MSG: $1/");
-      serializers.set(type, new MessageWriter(parseDefinition(parsable, { ros2: true })));
+      serializers.set(type, new MessageWriter(parsedDefinitions(type)));
     }
     channels.set(topic, await writer.registerChannel({ topic, schemaId: schemas.get(type), messageEncoding: "cdr", metadata: new Map() }));
   }

@@ -1,5 +1,6 @@
 #include "teleop/config/deployment_config.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -234,6 +235,41 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   return slave;
 }
 
+// A ROS 2 name: segments of letters, digits and '_', each not starting with a digit, joined by '/'.
+bool isRosNamespace(const std::string& name) {
+  if (name.empty()) return true;
+  bool segment_start = true;
+  for (char c : name) {
+    if (c == '/') {
+      if (segment_start) return false;  // empty segment, or a leading / trailing '/'
+      segment_start = true;
+    } else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+      if (segment_start && std::isdigit(static_cast<unsigned char>(c))) return false;
+      segment_start = false;
+    } else {
+      return false;
+    }
+  }
+  return !segment_start;
+}
+
+Ros2MirrorSettings readRos2Mirror(const ConfigNode& node) {
+  const ParameterReader r(node, kFile, "ros2_mirror");
+  Ros2MirrorSettings mirror;
+  r.read("enabled", mirror.enabled);
+  r.read("domain_id", mirror.domain_id);
+  r.read("rate_hz", mirror.rate_hz);
+  r.read("namespace", mirror.ros_namespace);
+  if (!isRosNamespace(mirror.ros_namespace)) {
+    r["namespace"].fail(
+        "'" + mirror.ros_namespace + "' is not a ROS 2 namespace",
+        "segments of letters, digits and _ (not starting with a digit) joined by /, no leading or "
+        "trailing /; \"\" for none");
+  }
+  r.read("master_base_offset_m", mirror.master_base_offset_m);
+  return mirror;
+}
+
 }  // namespace
 
 DeploymentConfig loadDeployment(const std::string& path) {
@@ -251,6 +287,16 @@ DeploymentConfig readDeployment(const ConfigNode& root) {
   deployment.mapper = readMapper(r["mapper"]);
   deployment.slave = readSlave(r["slave_station"]);
   deployment.transport = readTransport(r["transport"]);
+  if (r.has("ros2_mirror")) {
+    deployment.ros2_mirror = readRos2Mirror(r["ros2_mirror"]);
+    if (deployment.ros2_mirror.enabled &&
+        deployment.ros2_mirror.domain_id == deployment.transport.domain_id) {
+      r["ros2_mirror"]["domain_id"].fail(
+          "the mirror's domain is the deployment's own (transport.domain_id " +
+              std::to_string(deployment.transport.domain_id) + ")",
+          "another domain: the mirror's is open and must not be the secured system's");
+    }
+  }
   return deployment;
 }
 

@@ -200,15 +200,18 @@ std::vector<Parameter> realtimeKeys() {
 
 std::vector<Parameter> driverThreadKeys() {
   const driver::DriverThreadSettings d;
-  return {number("rate_hz", d.rate_hz, "Hz", atLeast(10), atMost(20000),
-                 "the driver thread's rate: a read and a write of the newest set-point per period"),
-          integer("priority", d.priority, atLeast(0), atMost(98),
-                  "SCHED_FIFO priority of the driver thread; 0: the process's scheduling (normal unless its realtime "
-                  "section sets a priority); a warning if not allowed"),
-          structured("cpus", T::kAny, false, "CPU indices (0..1023) the driver thread may run on; absent or []: the process's CPUs"),
-          number("setpoint_max_age_s", seconds(d.setpoint_max_age), "s", atLeast(1e-3), atMost(1),
-                 "a set-point the station wrote longer ago is not written again (a stopped station loop "
-                 "leaves the arm to its own command timeout); at least two station cycles (2 / rate_hz)")};
+  return {
+      number("rate_hz", d.rate_hz, "Hz", atLeast(10), atMost(20000),
+             "the driver thread's rate: a read and a write of the newest set-point per period"),
+      integer(
+          "priority", d.priority, atLeast(0), atMost(98),
+          "SCHED_FIFO priority of the driver thread; 0: the process's scheduling (normal unless its realtime "
+          "section sets a priority); a warning if not allowed"),
+      structured("cpus", T::kAny, false,
+                 "CPU indices (0..1023) the driver thread may run on; absent or []: the process's CPUs"),
+      number("setpoint_max_age_s", seconds(d.setpoint_max_age), "s", atLeast(1e-3), atMost(1),
+             "a set-point the station wrote longer ago is not written again (a stopped station loop "
+             "leaves the arm to its own command timeout); at least two station cycles (2 / rate_hz)")};
 }
 
 std::vector<ParameterSection> deploymentSections() {
@@ -219,6 +222,7 @@ std::vector<ParameterSection> deploymentSections() {
   const ImpairmentSettings impairment;
   const SecuritySettings security;
   const mapping::MappingParams mapping;
+  const Ros2MirrorSettings mirror;
   const std::string f = "deployment";
   std::vector<ParameterSection> sections = {
       {f,
@@ -228,7 +232,9 @@ std::vector<ParameterSection> deploymentSections() {
        {text("description", "-", "what the deployment is for"),
         section("transport", true, "DDS domain, profiles, topic prefix, impairment, security"),
         section("robots", true, "the robot files"), section("master_station", true, "teleop-master"),
-        section("mapper", true, "teleop-mapper"), section("slave_station", true, "teleop-slave")}},
+        section("mapper", true, "teleop-mapper"), section("slave_station", true, "teleop-slave"),
+        section("ros2_mirror", false,
+                "teleop-ros2-mirror: the system in ROS 2 naming (docs/ros2.md); absent: off")}},
       {f,
        "transport",
        "how every process of the deployment joins DDS (docs/transport.md)",
@@ -252,7 +258,8 @@ std::vector<ParameterSection> deploymentSections() {
             "security", T::kAny, true,
             "'open' (no DDS Security: trusted networks only) or a map of the PKI files (docs/security.md)"),
         choice("open_scope", transport.open_scope, {"loopback", "network"},
-               "with security 'open': loopback (this host only) or network (every interface, said explicitly)")}},
+               "with security 'open': loopback (this host only) or network (every interface, said "
+               "explicitly)")}},
       {f,
        "transport.impairment",
        "network impairment of what each process sends (docs/impairment.md); off by default",
@@ -426,6 +433,26 @@ std::vector<ParameterSection> deploymentSections() {
       {f, "master_station.realtime", kRealtimeDescription, realtimeKeys()},
       {f, "mapper.realtime", kRealtimeDescription, realtimeKeys()},
       {f, "slave_station.realtime", kRealtimeDescription, realtimeKeys()},
+      {f,
+       "ros2_mirror",
+       "the ROS 2 mirror: a read-only observer republishing joint states, EE poses, the commanded target, "
+       "TF, "
+       "the robots' URDF and the stations' state in ROS 2 naming on an open DDS domain of its own "
+       "(docs/ros2.md)",
+       {boolean("enabled", mirror.enabled,
+                "the deployment allows teleop-ros2-mirror (it refuses to start otherwise)"),
+        integer("domain_id", mirror.domain_id, atLeast(0), atMost(232),
+                "the mirror's DDS domain (ROS_DOMAIN_ID of the ROS 2 tools); not transport.domain_id"),
+        number("rate_hz", mirror.rate_hz, "Hz", atLeast(1), atMost(200),
+               "republish rate: the newest sample of each stream per period"),
+        text("namespace", mirror.ros_namespace,
+             "topics are rt/<namespace>/...; \"\" for none (tf, tf_static, diagnostics are global)"),
+        numbers("master_base_offset_m", 3,
+                vector3Text(mirror.master_base_offset_m[0], mirror.master_base_offset_m[1],
+                            mirror.master_base_offset_m[2]),
+                "m", atLeast(-kMaxWorkspaceM), atMost(kMaxWorkspaceM),
+                "display only: the master base in the TF frame 'world' (the slave base); rotated by the "
+                "index rotation")}},
       {f, "slave_station.driver_thread",
        "the slave driver's own thread: it reads the arm and writes the station's newest set-point every "
        "period, decoupled from the station's loop and DDS (docs/drivers.md)",
@@ -435,8 +462,9 @@ std::vector<ParameterSection> deploymentSections() {
   for (ParameterSection& section : sections) {
     const bool is_master = section.path == "master_station", is_slave = section.path == "slave_station";
     if (!is_master && !is_slave) continue;
-    const std::vector<Parameter> keys = is_master ? driverPluginKeys(master.driver_max_age, master.driver_max_call)
-                                                  : driverPluginKeys(slave.driver_max_age, slave.driver_max_call);
+    const std::vector<Parameter> keys = is_master
+                                            ? driverPluginKeys(master.driver_max_age, master.driver_max_call)
+                                            : driverPluginKeys(slave.driver_max_age, slave.driver_max_call);
     auto driver = std::find_if(section.parameters.begin(), section.parameters.end(),
                                [](const Parameter& p) { return p.key == "driver"; });
     section.parameters.insert(driver + 1, keys.begin(), keys.end());

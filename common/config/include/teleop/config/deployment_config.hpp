@@ -53,7 +53,7 @@ struct SecuritySettings {
   /// The identity CA may also be the permissions CA only when this says so (Fast DDS 2.9.1 lets
   /// a participant sign its own permissions when one CA does both).
   bool allow_shared_ca = false;
-  std::string purpose = "production";  ///< production | development (read by make_pki.sh)
+  std::string purpose = "production";   ///< production | development (read by make_pki.sh)
   std::vector<std::string> identities;  ///< station names that have credentials
   std::string identities_where;         ///< "file:line:col: key 'transport.security.identities': " for errors
 };
@@ -83,11 +83,11 @@ struct RealtimeSettings {
 
 /// master_station section.
 struct MasterStationConfig {
-  double rate_hz = 100.0;        ///< JointState publish rate (the seed's 10 ms step)
+  double rate_hz = 100.0;  ///< JointState publish rate (the seed's 10 ms step)
   /// sim | replay | plugin (driver_plugin): every one a driver plugin (docs/drivers.md), sim and
   /// replay the built-in ones.
   std::string driver = "sim";
-  std::string replay_file;       ///< CSV t_ns,seq,q1..qN for the replay driver
+  std::string replay_file;  ///< CSV t_ns,seq,q1..qN for the replay driver
   /// driver: plugin: a plugin name or path (relative to the deployment file) and its params.
   std::string driver_plugin;
   std::vector<std::pair<std::string, std::string>> driver_params;
@@ -187,6 +187,19 @@ struct SlaveStationConfig {
   RealtimeSettings realtime;
 };
 
+/// The ROS 2 mirror (teleop-ros2-mirror, docs/ros2.md): a read-only observer that republishes
+/// the system in ROS 2 naming on a DDS domain of its own. A deployment opts in.
+struct Ros2MirrorSettings {
+  bool enabled = false;
+  /// ASSUMPTION: ROS 2's default domain (ROS_DOMAIN_ID unset), where ROS 2 tools look first.
+  int domain_id = 0;
+  double rate_hz = 30.0;  ///< ASSUMPTION: rviz2 and plots need no more; the control path runs at 100 Hz+
+  std::string ros_namespace = "teleop";  ///< topics rt/<namespace>/...; "" none
+  /// ASSUMPTION (display only): where the master's base sits in the shared "world" frame, whose
+  /// origin is the slave's base; its rotation is the mapping's index rotation.
+  std::array<double, 3> master_base_offset_m = {0.0, -2.0, 0.0};
+};
+
 /// A deployment file under config/deployments/: where every station finds its robots, its
 /// DDS settings and its per-deployment tuning. Paths inside are relative to the file.
 struct DeploymentConfig {
@@ -197,6 +210,7 @@ struct DeploymentConfig {
   MasterStationConfig master;
   MapperConfig mapper;
   SlaveStationConfig slave;
+  Ros2MirrorSettings ros2_mirror;
 };
 
 /// Loads and validates a deployment file. Throws ConfigError.
