@@ -1,28 +1,48 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then runs the default teleoperation demo with
 # the master station, mapper and slave station as separate processes over Fast DDS, and turns the
-# recording into the report. Usage: deploy/demo.sh [--view] [OUT_DIR]   (default: out/demo)
+# recording into the report. Usage: deploy/demo.sh [--view] [--ros2-mirror] [OUT_DIR]   (default: out/demo)
 # --view: also start teleop-view (docs/viewer.md) on the demo's DDS domain and print the page's
 # URL (TELEOP_VIEW_PORT, default 8765; TELEOP_VIEW_WAIT seconds to open it first, default 10).
+# --ros2-mirror: also run teleop-ros2-mirror (docs/ros2.md), so that ROS 2 tools on this network
+# see the run on ROS_DOMAIN_ID ${TELEOP_ROS2_DOMAIN:-0} (rviz2, ros2 topic echo /teleop/slave/joint_states).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 view=0
-if [ "${1:-}" = "--view" ]; then
-  view=1
-  shift
-fi
+mirror=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --view) view=1; shift ;;
+    --ros2-mirror) mirror=1; shift ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --*) echo "demo.sh: unknown option '$1' (--view, --ros2-mirror)" >&2; exit 2 ;;
+    *) break ;;
+  esac
+done
 out="${1:-$root/out/demo}"
 mkdir -p "$(dirname "$out")"
 "$root/deploy/install_deps.sh"
 "$root/deploy/build.sh"
+# The viewer and the mirror run beside the demo and stop with it.
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill -INT "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+}
+trap cleanup EXIT
 if [ "$view" -eq 1 ]; then
   port="${TELEOP_VIEW_PORT:-8765}"
   "$root/build/bin/teleop-view" --config "$root/config/deployments/local.yaml" \
     --scenario "$root/config/scenarios/demo.yaml" --port "$port" &
-  view_pid=$!
-  trap 'kill -INT "$view_pid" 2>/dev/null || true; wait "$view_pid" 2>/dev/null || true' EXIT
+  pids+=($!)
   echo "[demo] watch it live: http://127.0.0.1:$port/ (starting in ${TELEOP_VIEW_WAIT:-10} s)"
   sleep "${TELEOP_VIEW_WAIT:-10}"
+fi
+if [ "$mirror" -eq 1 ]; then
+  "$root/build/bin/teleop-ros2-mirror" --config "$root/config/deployments/local.yaml" \
+    --ros-domain-id "${TELEOP_ROS2_DOMAIN:-0}" &
+  pids+=($!)
+  echo "[demo] ROS 2 mirror on ROS_DOMAIN_ID ${TELEOP_ROS2_DOMAIN:-0}: ros2 topic list; rviz2 (docs/ros2.md)"
 fi
 # teleop-launch starts the run again by itself if the stations are not ready in time (a
 # stalled DDS Security handshake, docs/security.md "Known problems").

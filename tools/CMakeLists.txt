@@ -51,8 +51,10 @@ target_link_libraries(teleop-driver-jitter PRIVATE teleop::station CLI11::CLI11 
 add_dependencies(teleop-driver-jitter teleop_slave_kinematic)
 
 # teleop-ros2-mirror: the system in ROS 2 naming on a domain of its own (docs/ros2.md).
+# The conversion to ROS 2 messages is its own library: no DDS, unit-tested (ros2_conversion_test).
+add_library(teleop_ros2_conversion STATIC teleop_ros2_mirror/ros2_conversion.cpp)
+target_include_directories(teleop_ros2_conversion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/teleop_ros2_mirror)
+target_link_libraries(teleop_ros2_conversion PUBLIC teleop::station teleop_urdf teleop_ros2_idl)
 add_executable(teleop-ros2-mirror teleop_ros2_mirror/main.cpp teleop_ros2_mirror/ros2_mirror.cpp
-                                  teleop_ros2_mirror/ros2_domain.cpp teleop_ros2_mirror/ros2_conversion.cpp)
-target_include_directories(teleop-ros2-mirror PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/teleop_ros2_mirror)
-target_link_libraries(teleop-ros2-mirror PRIVATE teleop::station teleop_urdf teleop_ros2_idl CLI11::CLI11)
-target_compile_definitions(teleop-ros2-mirror PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                  teleop_ros2_mirror/ros2_domain.cpp)
+target_link_libraries(teleop-ros2-mirror PRIVATE teleop_ros2_conversion CLI11::CLI11)

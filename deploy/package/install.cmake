@@ -5,7 +5,7 @@ include(CMakePackageConfigHelpers)
 
 # The programs and the built-in driver plugins (where the stations look: <bin>/../lib/teleop/drivers).
 install(TARGETS teleop-master teleop-mapper teleop-slave teleop-launch teleopctl teleop-robot-sim teleop-kin
-                teleop-params teleop-shm-clean teleop-master-offline
+                teleop-params teleop-shm-clean teleop-master-offline teleop-ros2-mirror
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(TARGETS teleop_slave_sim teleop_slave_kinematic teleop_slave_udp teleop_master_sim teleop_master_replay
                 teleop_master_udp
@@ -21,7 +21,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/deploy/package/copyright DESTINATION ${CMAKE
 find_program(TELEOP_HELP2MAN help2man)
 find_program(TELEOP_GZIP gzip REQUIRED)
 set(teleop_programs teleop-master teleop-mapper teleop-slave teleop-launch teleopctl teleop-robot-sim teleop-kin
-                    teleop-params teleop-shm-clean teleop-master-offline)
+                    teleop-params teleop-shm-clean teleop-master-offline teleop-ros2-mirror)
 set(teleop_doc_files ${CMAKE_BINARY_DIR}/package/changelog.gz)
 add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/package/changelog.gz
                    COMMAND ${TELEOP_GZIP} -9nc ${PROJECT_SOURCE_DIR}/deploy/package/changelog >

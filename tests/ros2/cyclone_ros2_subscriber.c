@@ -9,8 +9,12 @@
  * usage: cyclone-ros2-subscriber --domain N --duration S --out FILE TOPIC=TYPE[:latched] ...
  *   TYPE: sensor_msgs/JointState geometry_msgs/PoseStamped geometry_msgs/TwistStamped
  *         tf2_msgs/TFMessage std_msgs/String diagnostic_msgs/DiagnosticArray
- * Exit: 0 done, 1 DDS failure, 2 wrong arguments. */
+ *        cyclone-ros2-subscriber --domain N --duration S --out FILE --endpoints
+ *   instead: every writer and reader any participant announces on domain N (DDS discovery's
+ *   DCPSPublication and DCPSSubscription), a JSON line each: kind, topic, type.
+ * Stops after S seconds or at SIGINT / SIGTERM. Exit: 0 done, 1 DDS failure, 2 wrong arguments. */
 #include <inttypes.h>
+#include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -202,6 +206,15 @@ struct subscription {
   unsigned long received;
 };
 
+static volatile sig_atomic_t stop_requested = 0;
+static void on_signal(int signum) {
+  (void)signum;
+  stop_requested = 1;
+}
+
+/* Every endpoint announced on the domain, once each (a builtin-topic sample per discovery). */
+static int list_endpoints(dds_entity_t participant, FILE *out, int64_t until_ns);
+
 static int usage(const char *why) {
   fprintf(stderr,
           "cyclone-ros2-subscriber: %s\nusage: cyclone-ros2-subscriber --domain N --duration S --out FILE "
@@ -252,6 +265,7 @@ int main(int argc, char **argv) {
   const char *out_path = NULL;
   struct subscription subs[MAX_TOPICS];
   int n = 0;
+  bool endpoints = false;
   for (int i = 1; i < argc; ++i) {
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       printf("usage: cyclone-ros2-subscriber --domain N --duration S --out FILE TOPIC=TYPE[:latched] ...\n");
@@ -262,6 +276,8 @@ int main(int argc, char **argv) {
       duration_s = strtod(argv[++i], NULL);
     } else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
       out_path = argv[++i];
+    } else if (strcmp(argv[i], "--endpoints") == 0) {
+      endpoints = true;
     } else if (argv[i][0] != '-' && n < MAX_TOPICS) {
       struct subscription *sub = &subs[n];
       memset(sub, 0, sizeof *sub);
@@ -284,8 +300,10 @@ int main(int argc, char **argv) {
       return usage("unknown argument");
     }
   }
-  if (domain < 0 || domain > 232 || duration_s <= 0 || !out_path || n == 0)
-    return usage("--domain 0..232, --duration > 0, --out and at least one topic are needed");
+  if (domain < 0 || domain > 232 || duration_s <= 0 || !out_path || (n == 0) == !endpoints)
+    return usage("--domain 0..232, --duration > 0, --out and at least one topic (or --endpoints) are needed");
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
   FILE *out = fopen(out_path, "w");
   if (!out) {
     perror(out_path);
@@ -296,6 +314,12 @@ int main(int argc, char **argv) {
   if (participant < 0) {
     fprintf(stderr, "cyclone-ros2-subscriber: dds_create_participant: %s\n", dds_strretcode(participant));
     return 1;
+  }
+  if (endpoints) {
+    const int status = list_endpoints(participant, out, now_ns() + (int64_t)(duration_s * 1e9));
+    fclose(out);
+    dds_delete(participant);
+    return status;
   }
   for (int i = 0; i < n; ++i) {
     struct subscription *sub = &subs[i];
@@ -320,7 +344,7 @@ int main(int argc, char **argv) {
   struct ddsi_serdata *serdata[MAX_SAMPLES];
   dds_sample_info_t infos[MAX_SAMPLES];
   int status = 0;
-  while (now_ns() < until && status == 0) {
+  while (now_ns() < until && status == 0 && !stop_requested) {
     for (int i = 0; i < n && status == 0; ++i) {
       dds_return_t taken;
       while ((taken = dds_takecdr(subs[i].reader, serdata, MAX_SAMPLES, infos, DDS_ANY_STATE)) > 0) {
@@ -339,4 +363,36 @@ int main(int argc, char **argv) {
   fclose(out);
   dds_delete(participant);
   return status;
+}
+
+static int list_endpoints(dds_entity_t participant, FILE *out, int64_t until_ns) {
+  const dds_entity_t topics[2] = {DDS_BUILTIN_TOPIC_DCPSPUBLICATION, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION};
+  const char *kinds[2] = {"publication", "subscription"};
+  dds_entity_t readers[2];
+  for (int k = 0; k < 2; ++k) {
+    readers[k] = dds_create_reader(participant, topics[k], NULL, NULL);
+    if (readers[k] < 0) {
+      fprintf(stderr, "cyclone-ros2-subscriber: builtin reader: %s\n", dds_strretcode(readers[k]));
+      return 1;
+    }
+  }
+  void *samples[MAX_SAMPLES] = {NULL};
+  dds_sample_info_t infos[MAX_SAMPLES];
+  while (now_ns() < until_ns && !stop_requested) {
+    for (int k = 0; k < 2; ++k) {
+      const dds_return_t taken = dds_take(readers[k], samples, infos, MAX_SAMPLES, MAX_SAMPLES);
+      for (dds_return_t i = 0; i < taken; ++i) {
+        if (!infos[i].valid_data) continue;
+        const dds_builtintopic_endpoint_t *e = samples[i];
+        fprintf(out, "{\"kind\":\"%s\",\"topic\":", kinds[k]);
+        print_string(out, e->topic_name);
+        fputs(",\"type\":", out);
+        print_string(out, e->type_name);
+        fputs("}\n", out);
+      }
+      if (taken > 0) dds_return_loan(readers[k], samples, taken);
+    }
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  return 0;
 }

@@ -14,6 +14,7 @@
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/station/command_line.hpp"
+#include "teleop/station/deployment_stations.hpp"
 #include "teleop/station/shutdown_signal.hpp"
 #include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/participant.hpp"
@@ -22,7 +23,7 @@
 namespace {
 
 struct Options {
-  std::string deployment_file = std::string(TELEOP_SOURCE_DIR) + "/config/deployments/local.yaml";
+  std::string deployment_file;  ///< empty: station::defaultDeploymentFile()
   std::string name = "ros2_mirror";
   std::optional<int> ros_domain_id;
   std::optional<double> rate_hz;
@@ -32,7 +33,9 @@ struct Options {
 };
 
 int run(const Options& options) {
-  teleop::config::DeploymentConfig deployment = teleop::config::loadDeployment(options.deployment_file);
+  const std::string deployment_file =
+      options.deployment_file.empty() ? teleop::station::defaultDeploymentFile() : options.deployment_file;
+  teleop::config::DeploymentConfig deployment = teleop::config::loadDeployment(deployment_file);
   teleop::config::Ros2MirrorSettings& settings = deployment.ros2_mirror;
   if (!settings.enabled) {
     std::fprintf(
