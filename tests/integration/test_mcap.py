@@ -14,6 +14,9 @@ wrote them) and compares every message with the CSV recording:
 - joint states: the robot files' joint names and exactly the recorded joints; poses: exactly the
   recorded positions and quaternions, in ROS order (x, y, z, w); the command's twist; each Status
   row one DiagnosticStatus (level, name, message, values);
+- TF: one /tf message per recorded joint state (the URDF's revolute joints), one /tf_static
+  (world -> both bases, every fixed joint); composed along the slave's chain it gives the recorded
+  slave EE; each robot_description is `teleop-kin urdf` of the robot file;
 - bad input: no RUN_DIR, a folder without run.json, an unknown option: exit 2 with a message.
 """
 import os
@@ -22,6 +25,8 @@ import subprocess
 import sys
 import unittest
 import zlib
+
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 
@@ -152,8 +157,18 @@ class Cdr:
         return (self.f64(), self.f64(), self.f64())
 
 
+def decode_transform(c):
+    header, child = c.header(), c.string()
+    return {"parent": header[2], "stamp": header[0] * 1_000_000_000 + header[1], "child": child,
+            "translation": c.point(), "rotation": (c.f64(), c.f64(), c.f64(), c.f64())}
+
+
 def decode(type_name, data):
     c = Cdr(data)
+    if type_name == "tf2_msgs/msg/TFMessage":
+        return None, {"transforms": [decode_transform(c) for _ in range(c.u32())]}
+    if type_name == "std_msgs/msg/String":
+        return None, {"data": c.string()}
     h = c.header()
     if type_name == "sensor_msgs/msg/JointState":
         names = [c.string() for _ in range(c.u32())]
@@ -215,8 +230,9 @@ class McapOfADemo(unittest.TestCase):
         for name, encoding, text in self.schemas.values():
             self.assertEqual(encoding, "ros2msg", name)
             self.assertIn("/msg/", name)
-            self.assertIn("MSG: std_msgs/msg/Header", text, name)
-            self.assertIn("MSG: builtin_interfaces/msg/Time", text, name)
+            if name != "std_msgs/msg/String":  # the one type here without a header
+                self.assertIn("MSG: std_msgs/msg/Header", text, name)
+                self.assertIn("MSG: builtin_interfaces/msg/Time", text, name)
         self.assertEqual({e for _, _, e in self.channels.values()}, {"cdr"})
         log_times = [m[2] for m in self.messages]
         self.assertEqual(log_times, sorted(log_times), "messages not in time order")
@@ -246,7 +262,7 @@ class McapOfADemo(unittest.TestCase):
             decoded = self.by_topic(topic)
             self.check_stamps(decoded, rows)
             for (_, _, (_, _, frame), msg), row in zip(decoded, rows):
-                self.assertEqual(frame, "slave_base")
+                self.assertEqual(frame, "titan_base")
                 self.assertEqual(msg["position"], tuple(float(row[k]) for k in ("x", "y", "z")))
                 self.assertEqual(msg["orientation"], tuple(float(row[k]) for k in ("qx", "qy", "qz", "qw")))
         rows = csv_rows(self.run_.path("master_ee.csv"))
@@ -272,6 +288,47 @@ class McapOfADemo(unittest.TestCase):
             self.assertTrue(status["message"].startswith(row["state"]), status["message"])
             self.assertEqual(status["values"]["received"], row["received"])
         self.assertIn("engaged", {r["state"] for r in rows}, "the run never engaged: vacuous")
+
+    def test_tf_and_robot_description(self):
+        """TF as robot_state_publisher would send it from the URDF: composed along the slave's chain
+        at each recorded slave joint state it gives the recorded slave EE of the same sample."""
+        info = self.run_.run_json()
+        kin = os.path.join(lh.env_path("TELEOP_BIN_DIR"), "teleop-kin")
+        strip = lambda text: "\n".join(l for l in text.splitlines() if not l.startswith("<!--"))  # noqa: E731
+        for side in ("master", "slave"):
+            (description,) = self.by_topic(f"/{side}/robot_description")
+            urdf = subprocess.run([kin, "urdf", "--robot", info[f"{side}_robot"]], capture_output=True, text=True,
+                                  check=True).stdout
+            self.assertEqual(strip(description[3]["data"]), strip(urdf))
+        (static,) = self.by_topic("/tf_static")
+        tree = {t["child"]: t for t in static[3]["transforms"]}
+        self.assertEqual(tree["titan_base"]["parent"], "world")
+        self.assertEqual(tree["wam_base"]["parent"], "world")
+        moving = self.by_topic("/tf")
+        rows = {int(r["t_ns"]): r for r in csv_rows(self.run_.path("slave_ee.csv"))}
+        joint_rows = len(csv_rows(self.run_.path("master_joint_state.csv"))) + len(
+            csv_rows(self.run_.path("slave_joint_state.csv")))
+        self.assertEqual(len(moving), joint_rows, "one /tf message per recorded joint state")
+        checked = 0
+        for log_time, _, _, msg in moving:
+            if not msg["transforms"][0]["child"].startswith("titan_") or log_time not in rows:
+                continue
+            frames = {**tree, **{t["child"]: t for t in msg["transforms"]}}
+            frame, base_T_ee = "titan_ee", np.eye(4)
+            while frame != "titan_base":
+                t = frames[frame]
+                x, y, z, w = t["rotation"]
+                m = np.eye(4)
+                m[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                             [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                             [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+                m[:3, 3] = t["translation"]
+                base_T_ee = m @ base_T_ee
+                frame = t["parent"]
+            row = rows[log_time]
+            np.testing.assert_allclose(base_T_ee[:3, 3], [float(row[k]) for k in "xyz"], atol=1e-6)
+            checked += 1
+        self.assertGreater(checked, 100, "slave TF samples with a recorded EE: vacuous")
 
     def test_bad_input_is_refused_with_a_message(self):
         for args, wanted in (([], "no RUN_DIR"), (["/nonexistent-run"], "run.json"),

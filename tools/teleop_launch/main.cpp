@@ -665,6 +665,8 @@ class Launcher {
                  {"command_timeout_s", teleop::config::toSeconds(deployment_.slave.command_timeout)},
                  {"slave_base_R_master_base",
                   {{r(0, 0), r(0, 1), r(0, 2)}, {r(1, 0), r(1, 1), r(1, 2)}, {r(2, 0), r(2, 1), r(2, 2)}}},
+                 // Display only: where the master's base sits in the ROS 2 "world" frame (docs/ros2.md).
+                 {"master_base_offset_m", deployment_.ros2_mirror.master_base_offset_m},
                  {"domain_id", transport_config_.domain_id},
                  {"topic_prefix", transport_config_.topic_prefix},
                  {"engage_ns", engage_ns_},

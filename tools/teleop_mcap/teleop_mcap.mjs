@@ -12,8 +12,16 @@
 //   /slave/target_pose    geometry_msgs/msg/PoseStamped  cartesian_command.csv, the commanded target
 //   /slave/target_twist   geometry_msgs/msg/TwistStamped cartesian_command.csv, its twist
 //   /diagnostics          diagnostic_msgs/msg/DiagnosticArray  status.csv, one station per message
+//   /tf                   tf2_msgs/msg/TFMessage         each joint-state row: its arm's revolute joints
+//   /tf_static            tf2_msgs/msg/TFMessage         once: world -> both bases, every fixed joint
+//   /master/robot_description, /slave/robot_description  std_msgs/msg/String  once: the URDF
+// TF and the URDF come from `teleop-kin urdf` (TELEOP_KIN, set by build/bin/teleop-mcap); poses
+// are in the URDF base frames (wam_base, titan_base). The latched topics carry rosbag2's
+// offered_qos_profiles (reliable, transient local), so `ros2 bag play` latches them again.
 // Quaternions are written in ROS order (x, y, z, w); the recording has (w, x, y, z).
+import { execFile } from "node:child_process";
 import { open, readFile } from "node:fs/promises";
+import { promisify } from "node:util";
 import { isAbsolute, join, resolve } from "node:path";
 
 import { MessageWriter } from "@foxglove/rosmsg2-serialization";
@@ -21,6 +29,7 @@ import { McapWriter } from "@mcap/core";
 import { parse as parseYaml } from "yaml";
 
 import { parsedDefinitions, schemaText } from "./ros2_messages.mjs";
+import { movingTransforms, parseUrdf, placement, staticTransforms } from "./urdf_tf.mjs";
 
 const USAGE = `usage: teleop-mcap RUN_DIR [--out FILE]
 
@@ -128,6 +137,37 @@ async function jointNames(robotFile) {
   return doc.joints.map((j) => String(j.name));
 }
 
+/** The URDF text and its parsed joints of a robot file (teleop-kin urdf). */
+async function urdfOf(robotFile) {
+  const kin = process.env.TELEOP_KIN;
+  if (!kin) throw new InputError("TELEOP_KIN is not set: run teleop-mcap through build/bin/teleop-mcap");
+  let text;
+  try {
+    text = (await promisify(execFile)(kin, ["urdf", "--robot", robotFile], { maxBuffer: 1 << 24 })).stdout;
+  } catch (e) {
+    throw new InputError(`teleop-kin urdf --robot ${robotFile}: ${e.stderr || e.message}`);
+  }
+  return { text, ...parseUrdf(text) };
+}
+
+// rosbag2's offered_qos_profiles of a latched topic (reliable, transient local, keep last 1).
+const LATCHED_QOS = `- history: 1
+  depth: 1
+  reliability: 1
+  durability: 1
+  deadline:
+    sec: 2147483647
+    nsec: 4294967295
+  lifespan:
+    sec: 2147483647
+    nsec: 4294967295
+  liveliness: 1
+  liveliness_lease_duration:
+    sec: 2147483647
+    nsec: 4294967295
+  avoid_ros_namespace_conventions: false
+`;
+
 const DIAGNOSTIC_LEVEL = { idle: 0, engaged: 0, holding: 1, estopped: 2, fault: 2 };
 const DIAGNOSTIC_KEYS = ["hold_reason", "solver_status", "residual", "tracking_error_m", "received", "rejected", "stale",
                          "future", "foreign_writer", "unsafe", "dropped", "estop_latched_ns", "commands_refused", "secured"];
@@ -144,24 +184,34 @@ async function main() {
   const robotPath = (p) => (isAbsolute(p) ? p : resolve(runDir, p));
   const masterNames = await jointNames(robotPath(run.master_robot));
   const slaveNames = await jointNames(robotPath(run.slave_robot));
+  const masterUrdf = await urdfOf(robotPath(run.master_robot));
+  const slaveUrdf = await urdfOf(robotPath(run.slave_robot));
+  const masterBase = `${masterUrdf.robot}_base`, slaveBase = `${slaveUrdf.robot}_base`;
 
   const messages = [];  // {topic, tNs (BigInt), msg}
   const add = (topic, tNs, msg) => messages.push({ topic, tNs, msg });
   const header = (tNs, frame) => ({ stamp: stampOf(tNs), frame_id: frame });
   const csv = (name) => join(runDir, name);
 
-  for (const [file, topic, names] of [["master_joint_state.csv", "/master/joint_states", masterNames],
-                                      ["slave_joint_state.csv", "/slave/joint_states", slaveNames]]) {
+  for (const [file, topic, names, urdf] of [["master_joint_state.csv", "/master/joint_states", masterNames, masterUrdf],
+                                            ["slave_joint_state.csv", "/slave/joint_states", slaveNames, slaveUrdf]]) {
     for (const row of await readCsv(csv(file))) {
       const t = timeNs(row.t_ns, csv(file));
       const position = names.map((_, j) => number(row, `q${j + 1}`, csv(file)));
       add(topic, t, { header: header(t, ""), name: names, position, velocity: [], effort: [] });
+      let transforms;
+      try {
+        transforms = movingTransforms(urdf, names, position, stampOf(t));
+      } catch (e) {
+        throw new InputError(`${csv(file)}: ${e.message}`);
+      }
+      add("/tf", t, { transforms });
     }
   }
   for (const row of await readCsv(csv("master_ee.csv"))) {
     const p = (k) => number(row, k, csv("master_ee.csv"));
     const t = timeNs(row.t_ns, csv("master_ee.csv"));
-    add("/master/ee_point", t, { header: header(t, "master_base"), point: { x: p("x"), y: p("y"), z: p("z") } });
+    add("/master/ee_point", t, { header: header(t, masterBase), point: { x: p("x"), y: p("y"), z: p("z") } });
   }
   const pose = (row, path) => {
     const p = (k) => number(row, k, path);
@@ -169,15 +219,15 @@ async function main() {
   };
   for (const row of await readCsv(csv("slave_ee.csv"))) {
     const t = timeNs(row.t_ns, csv("slave_ee.csv"));
-    add("/slave/ee_pose", t, { header: header(t, "slave_base"), pose: pose(row, csv("slave_ee.csv")) });
+    add("/slave/ee_pose", t, { header: header(t, slaveBase), pose: pose(row, csv("slave_ee.csv")) });
   }
   for (const row of await readCsv(csv("cartesian_command.csv"))) {
     const path = csv("cartesian_command.csv");
     const p = (k) => number(row, k, path);
     const t = timeNs(row.t_ns, path);
-    add("/slave/target_pose", t, { header: header(t, "slave_base"), pose: pose(row, path) });
+    add("/slave/target_pose", t, { header: header(t, slaveBase), pose: pose(row, path) });
     add("/slave/target_twist", t, {
-      header: header(t, "slave_base"),
+      header: header(t, slaveBase),
       twist: { linear: { x: p("vx"), y: p("vy"), z: p("vz") }, angular: { x: p("wx"), y: p("wy"), z: p("wz") } },
     });
   }
@@ -192,13 +242,30 @@ async function main() {
   }
   // Time order across topics (each file is in arrival order, which may differ from t_ns by a little).
   messages.sort((a, b) => (a.tNs < b.tNs ? -1 : a.tNs > b.tNs ? 1 : 0));
+  // The latched topics once, at the start: the two URDFs, the fixed joints, and both bases in
+  // "world" (the slave's base; the master beside it, turned by the index rotation; docs/ros2.md).
+  if (messages.length) {
+    const t0 = messages[0].tNs;
+    const rotation = run.slave_base_R_master_base ?? [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+    const offset = run.master_base_offset_m ?? [0, -2, 0];
+    messages.unshift(
+      { topic: "/master/robot_description", tNs: t0, msg: { data: masterUrdf.text } },
+      { topic: "/slave/robot_description", tNs: t0, msg: { data: slaveUrdf.text } },
+      { topic: "/tf_static", tNs: t0, msg: { transforms: [
+        placement(slaveBase, [[1, 0, 0], [0, 1, 0], [0, 0, 1]], [0, 0, 0], stampOf(t0)),
+        placement(masterBase, rotation, offset, stampOf(t0)),
+        ...staticTransforms(masterUrdf, stampOf(t0)), ...staticTransforms(slaveUrdf, stampOf(t0))] } });
+  }
 
   const types = {
     "/master/joint_states": "sensor_msgs/JointState", "/slave/joint_states": "sensor_msgs/JointState",
     "/master/ee_point": "geometry_msgs/PointStamped", "/slave/ee_pose": "geometry_msgs/PoseStamped",
     "/slave/target_pose": "geometry_msgs/PoseStamped", "/slave/target_twist": "geometry_msgs/TwistStamped",
-    "/diagnostics": "diagnostic_msgs/DiagnosticArray",
+    "/diagnostics": "diagnostic_msgs/DiagnosticArray", "/tf": "tf2_msgs/TFMessage",
+    "/tf_static": "tf2_msgs/TFMessage", "/master/robot_description": "std_msgs/String",
+    "/slave/robot_description": "std_msgs/String",
   };
+  const latched = new Set(["/tf_static", "/master/robot_description", "/slave/robot_description"]);
   const file = await open(args.out, "w");
   let position = 0n;
   const writable = {
@@ -220,7 +287,8 @@ async function main() {
       schemas.set(type, await writer.registerSchema({ name: rosName, encoding: "ros2msg", data: new TextEncoder().encode(text) }));
       serializers.set(type, new MessageWriter(parsedDefinitions(type)));
     }
-    channels.set(topic, await writer.registerChannel({ topic, schemaId: schemas.get(type), messageEncoding: "cdr", metadata: new Map() }));
+    channels.set(topic, await writer.registerChannel({ topic, schemaId: schemas.get(type), messageEncoding: "cdr",
+      metadata: new Map(latched.has(topic) ? [["offered_qos_profiles", LATCHED_QOS]] : []) }));
   }
   const sequences = new Map();
   for (const m of messages) {
