@@ -5,9 +5,11 @@
 #   driver                         the driver plugin C ABI, its loader and thread (std, libdl, threads)
 #   config            <- ik, mapping, driver  the files into those layers' params structs (yaml-cpp, no DDS)
 #   transport                      Fast DDS participants, topics, QoS, security (no config types)
-#   station           <- config, transport  what the station applications share
+#   process           <- config, transport  what every process does alike: command line, logging, signals
+#   station           <- process        what the station applications share at run time
+#   console           <- station        the tools' side of a running system: operator commands, watches
 add_subdirectory(time)
 add_subdirectory(kinematics)
-foreach(layer ik mapping driver config transport station)
+foreach(layer ik mapping driver config transport process station console)
   add_subdirectory(${layer})
 endforeach()

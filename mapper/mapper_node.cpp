@@ -9,8 +9,8 @@
 #include <mutex>
 
 #include "teleop/config/duration.hpp"
+#include "teleop/process/shutdown_signal.hpp"
 #include "teleop/station/message_conversions.hpp"
-#include "teleop/station/shutdown_signal.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"

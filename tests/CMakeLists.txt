@@ -14,7 +14,7 @@ foreach(test_source ${unit_tests})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE teleop::kinematics teleop::ik teleop::mapping teleop::config
-                        teleop::transport teleop::station teleop::slave_core teleop::master_core teleop::mapper_core
+                        teleop::transport teleop::process teleop::station teleop::console teleop::slave_core teleop::master_core teleop::mapper_core
                         teleop::slave_station teleop::master_station teleop::mapper_node teleop::driver teleop::driver_wire
                         teleop_ros2_conversion GTest::gtest_main)
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)

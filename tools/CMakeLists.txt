@@ -9,11 +9,11 @@ add_executable(teleop-kin teleop_kin/main.cpp teleop_kin/number_list.cpp)
 target_link_libraries(teleop-kin PRIVATE teleop::config teleop::ik teleop_urdf CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(teleopctl teleopctl/main.cpp teleopctl/console_group.cpp)
-target_link_libraries(teleopctl PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(teleopctl PRIVATE teleop::console CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(teleop-launch teleop_launch/main.cpp teleop_launch/child_process.cpp teleop_launch/recorder.cpp
                              teleop_launch/run_event.cpp teleop_launch/shm_cleanup.cpp)
-target_link_libraries(teleop-launch PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(teleop-launch PRIVATE teleop::console CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(teleop-launch PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The launcher starts the stations from its own folder: build them with it.
 add_dependencies(teleop-launch teleop-master teleop-mapper teleop-slave teleop-robot-sim)
@@ -54,7 +54,7 @@ add_dependencies(teleop-driver-jitter teleop_slave_kinematic)
 # The conversion to ROS 2 messages is its own library: no DDS, unit-tested (ros2_conversion_test).
 add_library(teleop_ros2_conversion STATIC teleop_ros2_mirror/ros2_conversion.cpp)
 target_include_directories(teleop_ros2_conversion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/teleop_ros2_mirror)
-target_link_libraries(teleop_ros2_conversion PUBLIC teleop::station teleop_urdf teleop_ros2_idl)
+target_link_libraries(teleop_ros2_conversion PUBLIC teleop::console teleop_urdf teleop_ros2_idl)
 add_executable(teleop-ros2-mirror teleop_ros2_mirror/main.cpp teleop_ros2_mirror/ros2_mirror.cpp
                                   teleop_ros2_mirror/ros2_domain.cpp)
 target_link_libraries(teleop-ros2-mirror PRIVATE teleop_ros2_conversion CLI11::CLI11)

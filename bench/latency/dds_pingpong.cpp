@@ -1,10 +1,10 @@
 // teleop_dds_pingpong: the Fast DDS baseline of the end-to-end latency benchmark.
 //
-// A chain of processes (on one host, or across network namespaces with --netns): a source publishes a master-sized JointState (7 positions,
-// 7 velocities) at a fixed rate, HOPS-1 relays forward it, a sink takes it. Every process uses
-// the system's profiles file and stream QoS (teleop_stream_writer/reader: best effort, keep
-// last 4), so the only difference from master -> mapper -> slave is the stations' own work.
-// One-way latency = sink receive time - source time of the sample (one host, one clock).
+// A chain of processes (on one host, or across network namespaces with --netns): a source publishes a
+// master-sized JointState (7 positions, 7 velocities) at a fixed rate, HOPS-1 relays forward it, a sink takes
+// it. Every process uses the system's profiles file and stream QoS (teleop_stream_writer/reader: best effort,
+// keep last 4), so the only difference from master -> mapper -> slave is the stations' own work. One-way
+// latency = sink receive time - source time of the sample (one host, one clock).
 //
 // Shapes:
 //   chain    source -> relays -> sink, one reader per topic.
@@ -25,39 +25,38 @@
 // one JSON summary to --out. --netns ROLE=NAME starts a role inside a network namespace (`ip
 // netns exec`, as root), so that the chain crosses the same links as the stations of the netns
 // test bed (bench/latency/netns_baseline.py).
-#include <CLI/CLI.hpp>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 #include <type_traits>
 #include <vector>
 
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include "latency_stats.hpp"
-#include "teleop/msg/CartesianCommandPubSubTypes.h"
 #include "teleop/config/deployment_config.hpp"
-#include "teleop/station/transport_config_reader.hpp"
-#include "teleop/station/command_line.hpp"
+#include "teleop/msg/CartesianCommandPubSubTypes.h"
+#include "teleop/process/command_line.hpp"
+#include "teleop/process/shutdown_signal.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 #include "teleop/station/rate_loop.hpp"
-#include "teleop/station/shutdown_signal.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
 #include "teleop/transport/subscriber.hpp"
@@ -69,7 +68,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace dds = eprosima::fastdds::dds;
 using teleop::msg::JointState;
-using teleop::station::ShutdownSignal;
+using teleop::process::ShutdownSignal;
 using teleop::transport::wallClockNs;
 
 constexpr int kMasterJoints = 7;  // the WAM: the master JointState's size
@@ -105,7 +104,8 @@ std::string hopSuffix(int hop) { return "bench/hop" + std::to_string(hop); }
 
 teleop::transport::TopicSpec<JointState> hopSpec(const std::string& suffix) {
   // The stations' stream FIFO depth, so that the station-style chain takes samples as they do.
-  return {suffix.c_str(), kWriterProfile, kReaderProfile, teleop::transport::topics::kMasterJointState.mailbox_depth};
+  return {suffix.c_str(), kWriterProfile, kReaderProfile,
+          teleop::transport::topics::kMasterJointState.mailbox_depth};
 }
 
 /// With a deployment (--config) the chain runs on the system's topics and types, so that its
@@ -124,10 +124,10 @@ std::string stationOf(const std::string& role) {
 
 teleop::transport::TransportConfig transportConfig(const Options& o) {
   if (!o.deployment_file.empty()) {
-    teleop::station::TransportOverrides overrides;
+    teleop::process::TransportOverrides overrides;
     overrides.domain_id = static_cast<int>(o.domain_id);
     overrides.pki_dir = o.pki_dir;
-    return teleop::station::readTransportConfig(teleop::config::loadDeployment(o.deployment_file), overrides,
+    return teleop::process::readTransportConfig(teleop::config::loadDeployment(o.deployment_file), overrides,
                                                 stationOf(o.role));
   }
   teleop::transport::TransportConfig config;
@@ -148,9 +148,10 @@ class RawReader : public dds::DataReaderListener {
             std::function<void(T&)> on_sample)
       : participant_(participant), on_sample_(std::move(on_sample)) {
     dds::Topic& topic = participant_.topic(spec);
-    reader_ = participant_.subscriber().create_datareader(&topic, participant_.readerQos(kReaderProfile), this,
-                                                         dds::StatusMask::data_available());
-    if (reader_ == nullptr) throw std::runtime_error(std::string("cannot create a DataReader on ") + spec.suffix);
+    reader_ = participant_.subscriber().create_datareader(&topic, participant_.readerQos(kReaderProfile),
+                                                          this, dds::StatusMask::data_available());
+    if (reader_ == nullptr)
+      throw std::runtime_error(std::string("cannot create a DataReader on ") + spec.suffix);
   }
   ~RawReader() override { participant_.subscriber().delete_datareader(reader_); }
   RawReader(const RawReader&) = delete;
@@ -217,7 +218,8 @@ int runSource(const Options& o) {
 /// writes it on `out_spec` (a JointState, or the system's CartesianCommand with its stamps).
 template <typename Out>
 int relayRaw(const Options& o, teleop::transport::Participant& participant,
-             const teleop::transport::TopicSpec<JointState>& in_spec, const teleop::transport::TopicSpec<Out>& out_spec,
+             const teleop::transport::TopicSpec<JointState>& in_spec,
+             const teleop::transport::TopicSpec<Out>& out_spec,
              const teleop::transport::TopicSpec<JointState>& feedback_spec) {
   teleop::transport::Publisher<Out> out(participant, out_spec);
   Out forwarded;
@@ -231,7 +233,8 @@ int relayRaw(const Options& o, teleop::transport::Participant& participant,
     forwarded.publish_time_ns(wallClockNs());
     out.write(forwarded);
   });
-  std::optional<RawReader<JointState>> feedback;  // system shape: takes the sink's feedback, as the mapper the slave's state
+  std::optional<RawReader<JointState>>
+      feedback;  // system shape: takes the sink's feedback, as the mapper the slave's state
   if (o.shape == "system") feedback.emplace(participant, feedback_spec, [](JointState&) {});
   while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   return 0;
@@ -244,7 +247,8 @@ int runRelay(const Options& o) {
                     system_topics::kSlaveJointState);
   }
   const std::string in_suffix = hopSuffix(o.index - 1), out_suffix = hopSuffix(o.index);
-  if (o.mode == "raw") return relayRaw(o, participant, hopSpec(in_suffix), hopSpec(out_suffix), hopSpec(kFeedbackSuffix));
+  if (o.mode == "raw")
+    return relayRaw(o, participant, hopSpec(in_suffix), hopSpec(out_suffix), hopSpec(kFeedbackSuffix));
   teleop::transport::Publisher<JointState> out(participant, hopSpec(out_suffix));
   teleop::transport::Subscriber<JointState> in(participant, hopSpec(in_suffix));
   JointState sample;
@@ -341,10 +345,13 @@ int runObserver(const Options& o) {
   std::vector<std::unique_ptr<dds::DataReaderListener>> readers;
   auto count_joint = [&](JointState&) { ++received; };
   if (!o.deployment_file.empty()) {
-    readers.push_back(std::make_unique<RawReader<JointState>>(participant, system_topics::kMasterJointState, count_joint));
+    readers.push_back(
+        std::make_unique<RawReader<JointState>>(participant, system_topics::kMasterJointState, count_joint));
     readers.push_back(std::make_unique<RawReader<teleop::msg::CartesianCommand>>(
-        participant, system_topics::kSlaveCartesianCommand, [&](teleop::msg::CartesianCommand&) { ++received; }));
-    readers.push_back(std::make_unique<RawReader<JointState>>(participant, system_topics::kSlaveJointState, count_joint));
+        participant, system_topics::kSlaveCartesianCommand,
+        [&](teleop::msg::CartesianCommand&) { ++received; }));
+    readers.push_back(
+        std::make_unique<RawReader<JointState>>(participant, system_topics::kSlaveJointState, count_joint));
   } else {
     std::vector<std::string> suffixes;
     for (int hop = 0; hop < o.hops; ++hop) suffixes.push_back(hopSuffix(hop));
@@ -404,12 +411,29 @@ int orchestrate(const Options& o, const std::string& self) {
   fs::remove(sink_out);
   fs::remove(source_out);
   auto child = [&](const std::string& role, int index, const std::string& out) {
-    std::vector<std::string> args = {self, "--role", role, "--index", std::to_string(index),
-                                     "--hops", std::to_string(o.hops), "--rate-hz", std::to_string(o.rate_hz),
-                                     "--duration-s", std::to_string(o.duration_s), "--warmup-s",
-                                     std::to_string(o.warmup_s), "--mode", o.mode, "--domain-id",
-                                     std::to_string(o.domain_id), "--profiles", o.profiles_file,
-                                     "--participant-profile", o.participant_profile, "--shape", o.shape};
+    std::vector<std::string> args = {self,
+                                     "--role",
+                                     role,
+                                     "--index",
+                                     std::to_string(index),
+                                     "--hops",
+                                     std::to_string(o.hops),
+                                     "--rate-hz",
+                                     std::to_string(o.rate_hz),
+                                     "--duration-s",
+                                     std::to_string(o.duration_s),
+                                     "--warmup-s",
+                                     std::to_string(o.warmup_s),
+                                     "--mode",
+                                     o.mode,
+                                     "--domain-id",
+                                     std::to_string(o.domain_id),
+                                     "--profiles",
+                                     o.profiles_file,
+                                     "--participant-profile",
+                                     o.participant_profile,
+                                     "--shape",
+                                     o.shape};
     if (!out.empty()) args.insert(args.end(), {"--out", out});
     if (!o.deployment_file.empty()) args.insert(args.end(), {"--config", o.deployment_file});
     if (o.pki_dir) args.insert(args.end(), {"--pki-dir", *o.pki_dir});
@@ -424,7 +448,8 @@ int orchestrate(const Options& o, const std::string& self) {
   std::vector<pid_t> relays;
   for (int i = o.hops - 1; i >= 1; --i) relays.push_back(child("relay", i, ""));
   const pid_t source = child("source", 0, source_out);
-  for (const auto& [role, netns] : o.netns) std::printf("pingpong: %s in network namespace %s\n", role.c_str(), netns.c_str());
+  for (const auto& [role, netns] : o.netns)
+    std::printf("pingpong: %s in network namespace %s\n", role.c_str(), netns.c_str());
   std::printf("pingpong: %d hop(s), %s, %.0f Hz, %.1f s: sink %d, source %d, %zu relay(s)\n", o.hops,
               o.mode.c_str(), o.rate_hz, o.duration_s, static_cast<int>(sink), static_cast<int>(source),
               relays.size());
@@ -438,10 +463,10 @@ int orchestrate(const Options& o, const std::string& self) {
   const int observer_code = observer > 0 ? reap(observer, 10.0) : 0;
   int relay_failures = 0;
   for (pid_t relay : relays) relay_failures += reap(relay, 10.0) != 0 ? 1 : 0;
-  if (source_code != 0 || sink_code != 0 || relay_failures != 0 || observer_code != 0 || !fs::exists(sink_out) ||
-      !fs::exists(source_out)) {
-    std::fprintf(stderr, "pingpong: failed (source %d, sink %d, relay failures %d, observer %d)\n", source_code,
-                 sink_code, relay_failures, observer_code);
+  if (source_code != 0 || sink_code != 0 || relay_failures != 0 || observer_code != 0 ||
+      !fs::exists(sink_out) || !fs::exists(source_out)) {
+    std::fprintf(stderr, "pingpong: failed (source %d, sink %d, relay failures %d, observer %d)\n",
+                 source_code, sink_code, relay_failures, observer_code);
     return 1;
   }
   nlohmann::json sink_json = nlohmann::json::parse(std::ifstream(sink_out));
@@ -453,7 +478,8 @@ int orchestrate(const Options& o, const std::string& self) {
       {"hops", o.hops},
       {"mode", o.mode},
       {"shape", o.shape},
-      {"observer_received", observer > 0 ? nlohmann::json::parse(std::ifstream(observer_out))["received"] : nlohmann::json()},
+      {"observer_received",
+       observer > 0 ? nlohmann::json::parse(std::ifstream(observer_out))["received"] : nlohmann::json()},
       {"rate_hz", o.rate_hz},
       {"duration_s", o.duration_s},
       {"participant_profile", o.participant_profile},
@@ -470,8 +496,8 @@ int orchestrate(const Options& o, const std::string& self) {
   fs::remove(source_out);
   fs::remove(observer_out);
   const nlohmann::json& l = result["latency"];
-  std::printf("pingpong: %d hop(s) %s %.0f Hz: p50 %.1f us, p99 %.1f us, max %.1f us, lost %llu of %llu\n", o.hops,
-              o.mode.c_str(), o.rate_hz, l["p50_us"].get<double>(), l["p99_us"].get<double>(),
+  std::printf("pingpong: %d hop(s) %s %.0f Hz: p50 %.1f us, p99 %.1f us, max %.1f us, lost %llu of %llu\n",
+              o.hops, o.mode.c_str(), o.rate_hz, l["p50_us"].get<double>(), l["p99_us"].get<double>(),
               l["max_us"].get<double>(), static_cast<unsigned long long>(result["lost"].get<std::uint64_t>()),
               static_cast<unsigned long long>(counted_sent));
   return 0;
@@ -480,7 +506,8 @@ int orchestrate(const Options& o, const std::string& self) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"teleop_dds_pingpong: one-way latency of a chain of Fast DDS processes with the system's stream QoS"};
+  CLI::App app{
+      "teleop_dds_pingpong: one-way latency of a chain of Fast DDS processes with the system's stream QoS"};
   Options o;
   app.add_option("--role", o.role, "source | relay | sink (internal; without it: run the whole chain)")
       ->check(CLI::IsMember({"source", "relay", "sink", "observer"}));
@@ -488,15 +515,22 @@ int main(int argc, char** argv) {
   app.add_option("--hops", o.hops, "DDS hops from source to sink (2 = master -> mapper -> slave)")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
-  app.add_option("--rate-hz", o.rate_hz, "source publish rate")->capture_default_str()->check(CLI::Range(1.0, 100000.0));
-  app.add_option("--duration-s", o.duration_s, "measured streaming time")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--warmup-s", o.warmup_s, "streaming time before the measurement starts")->capture_default_str();
-  app.add_option("--mode", o.mode, "raw (Fast DDS listener) | station (teleop::transport mailbox + waitUntil)")
+  app.add_option("--rate-hz", o.rate_hz, "source publish rate")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100000.0));
+  app.add_option("--duration-s", o.duration_s, "measured streaming time")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--warmup-s", o.warmup_s, "streaming time before the measurement starts")
+      ->capture_default_str();
+  app.add_option("--mode", o.mode,
+                 "raw (Fast DDS listener) | station (teleop::transport mailbox + waitUntil)")
       ->capture_default_str()
       ->check(CLI::IsMember({"raw", "station"}));
-  app.add_option("--shape", o.shape,
-                 "chain (one reader per topic) | system (raw, 2 hops: plus the sink's feedback to the relay and "
-                 "an observer reading every topic, the system's data flow)")
+  app.add_option(
+         "--shape", o.shape,
+         "chain (one reader per topic) | system (raw, 2 hops: plus the sink's feedback to the relay and "
+         "an observer reading every topic, the system's data flow)")
       ->capture_default_str()
       ->check(CLI::IsMember({"chain", "system"}));
   app.add_option("--domain-id", o.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 232));
@@ -509,12 +543,15 @@ int main(int argc, char** argv) {
                  "master, relay = mapper, sink = slave, observer = observer identity) on the system's topics "
                  "(needs --hops 2); --profiles and --participant-profile are then the deployment's")
       ->check(CLI::ExistingFile);
-  app.add_option("--pki-dir", o.pki_dir, "with --config: DDS Security PKI, overriding $TELEOP_PKI_DIR and the deployment's");
-  app.add_flag("--open-network", o.open_network, "without --config: reach beyond this host (internal: --netns roles)");
+  app.add_option("--pki-dir", o.pki_dir,
+                 "with --config: DDS Security PKI, overriding $TELEOP_PKI_DIR and the deployment's");
+  app.add_flag("--open-network", o.open_network,
+               "without --config: reach beyond this host (internal: --netns roles)");
   std::vector<std::string> netns_args;
-  app.add_option("--netns", netns_args,
-                 "ROLE=NAME: start that role (source, relay, sink; relay: every relay) in network namespace NAME "
-                 "(needs root; repeat per role)")
+  app.add_option(
+         "--netns", netns_args,
+         "ROLE=NAME: start that role (source, relay, sink; relay: every relay) in network namespace NAME "
+         "(needs root; repeat per role)")
       ->check([](const std::string& text) -> std::string {
         const auto eq = text.find('=');
         const std::string role = text.substr(0, eq);
@@ -524,13 +561,15 @@ int main(int argc, char** argv) {
         }
         return {};
       });
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
+  if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
+    return *exit_code;
   for (const std::string& text : netns_args) {
     const auto eq = text.find('=');  // the option's check made sure there is one
     o.netns[text.substr(0, eq)] = text.substr(eq + 1);
   }
   if (!o.deployment_file.empty() && (o.hops != 2 || o.mode != "raw")) {
-    std::fprintf(stderr, "teleop_dds_pingpong: --config needs --hops 2 and --mode raw (the system's two topics)\n");
+    std::fprintf(stderr,
+                 "teleop_dds_pingpong: --config needs --hops 2 and --mode raw (the system's two topics)\n");
     return 2;
   }
   if (o.shape == "system" && (o.mode != "raw" || o.hops != 2)) {
@@ -547,7 +586,8 @@ int main(int argc, char** argv) {
     const std::string self = fs::read_symlink("/proc/self/exe", error).string();
     return orchestrate(o, error ? std::string(argv[0]) : self);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "teleop_dds_pingpong%s%s: %s\n", o.role.empty() ? "" : " ", o.role.c_str(), e.what());
+    std::fprintf(stderr, "teleop_dds_pingpong%s%s: %s\n", o.role.empty() ? "" : " ", o.role.c_str(),
+                 e.what());
     return 1;
   }
 }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "teleop/station/percentile.hpp"
+#include "teleop/process/percentile.hpp"
 
 namespace teleop::bench {
 
@@ -13,7 +13,7 @@ LatencySummary summarize(std::vector<std::int64_t>& latencies_ns) {
   std::sort(latencies_ns.begin(), latencies_ns.end());
   const std::size_t n = latencies_ns.size();
   // The project's one percentile rule (linear interpolation between the closest ranks).
-  auto rank = [&](double p) { return teleop::station::percentileOfSorted(latencies_ns, p) * 1e-3; };
+  auto rank = [&](double p) { return teleop::process::percentileOfSorted(latencies_ns, p) * 1e-3; };
   summary.count = n;
   summary.p50_us = rank(0.50);
   summary.p90_us = rank(0.90);
@@ -26,8 +26,8 @@ LatencySummary summarize(std::vector<std::int64_t>& latencies_ns) {
 }
 
 nlohmann::json toJson(const LatencySummary& s) {
-  return {{"count", s.count}, {"p50_us", s.p50_us}, {"p90_us", s.p90_us}, {"p99_us", s.p99_us},
-          {"max_us", s.max_us}, {"mean_us", s.mean_us}};
+  return {{"count", s.count},   {"p50_us", s.p50_us}, {"p90_us", s.p90_us},
+          {"p99_us", s.p99_us}, {"max_us", s.max_us}, {"mean_us", s.mean_us}};
 }
 
 std::uint64_t SequenceGapCounter::missing() {

@@ -16,7 +16,7 @@ struct LatencySummary {
 };
 
 /// Percentiles of `latencies_ns` (sorted in place) by the project's one rule
-/// (teleop/station/percentile.hpp: linear interpolation between the closest ranks). All zero when empty.
+/// (teleop/process/percentile.hpp: linear interpolation between the closest ranks). All zero when empty.
 LatencySummary summarize(std::vector<std::int64_t>& latencies_ns);
 
 /// `{"count": .., "p50_us": .., "p90_us": .., "p99_us": .., "max_us": .., "mean_us": ..}`.

@@ -6,7 +6,6 @@
 // time (the recorder's latency.csv rule, docs/recordings.md). Also counts the gaps in each
 // station's sequence numbers. Runs until SIGINT/SIGTERM, then writes a JSON summary to --out.
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -18,9 +17,9 @@
 
 #include "latency_stats.hpp"
 #include "teleop/config/deployment_config.hpp"
-#include "teleop/station/command_line.hpp"
-#include "teleop/station/shutdown_signal.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/process/command_line.hpp"
+#include "teleop/process/shutdown_signal.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/subscriber.hpp"
 #include "teleop/transport/topics.hpp"
@@ -43,10 +42,13 @@ int main(int argc, char** argv) {
   config.profiles_file = std::string(TELEOP_SOURCE_DIR) + "/config/dds/profiles.xml";
   std::string out;
   double expected_s = 120.0, rate_hz = 1000.0;
-  app.add_option("--domain-id", config.domain_id, "DDS domain of the run")->required()->check(CLI::Range(0, 232));
+  app.add_option("--domain-id", config.domain_id, "DDS domain of the run")
+      ->required()
+      ->check(CLI::Range(0, 232));
   app.add_option("--topic-prefix", config.topic_prefix, "topic prefix of the run")->capture_default_str();
   app.add_option("--profiles", config.profiles_file, "Fast DDS XML profiles file")->capture_default_str();
-  app.add_option("--participant-profile", config.participant_profile, "participant profile")->capture_default_str();
+  app.add_option("--participant-profile", config.participant_profile, "participant profile")
+      ->capture_default_str();
   std::string deployment_file;
   app.add_option("--config", deployment_file,
                  "deployment file: take the transport (and DDS Security, as the observer identity) from it; "
@@ -54,20 +56,22 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "JSON result file")->required();
   app.add_option("--expected-s", expected_s, "longest run, to size the buffers")->capture_default_str();
   app.add_option("--rate-hz", rate_hz, "slave sample rate, to size the buffers")->capture_default_str();
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
-  teleop::station::ShutdownSignal::install();
+  if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
+    return *exit_code;
+  teleop::process::ShutdownSignal::install();
   try {
     const auto expected = static_cast<std::size_t>(expected_s * rate_hz) + 1024;
     std::map<std::string, std::unique_ptr<StationSeries>> stations;
     if (!deployment_file.empty()) {
-      teleop::station::TransportOverrides overrides;
+      teleop::process::TransportOverrides overrides;
       overrides.domain_id = static_cast<int>(config.domain_id);
-      config = teleop::station::readTransportConfig(teleop::config::loadDeployment(deployment_file), overrides,
-                                                    "observer");
+      config = teleop::process::readTransportConfig(teleop::config::loadDeployment(deployment_file),
+                                                    overrides, "observer");
     }
     {
       teleop::transport::Participant participant(config);
-      teleop::transport::TopicSpec<teleop::msg::JointState> spec = teleop::transport::topics::kSlaveJointState;
+      teleop::transport::TopicSpec<teleop::msg::JointState> spec =
+          teleop::transport::topics::kSlaveJointState;
       spec.mailbox_depth = 8192;  // every sample, as the recorder does
       teleop::transport::Subscriber<teleop::msg::JointState> in(participant, spec);
       teleop::msg::JointState sample;
@@ -88,7 +92,7 @@ int main(int argc, char** argv) {
       };
       std::printf("probe: listening on %s, domain %u\n", in.topicName().c_str(), config.domain_id);
       std::fflush(stdout);
-      while (!teleop::station::ShutdownSignal::requested()) {
+      while (!teleop::process::ShutdownSignal::requested()) {
         in.waitUntil(std::chrono::steady_clock::now() + std::chrono::milliseconds(20));
         drain();
       }

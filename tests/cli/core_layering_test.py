@@ -15,7 +15,7 @@ CORE_FILES = (["mapper/mapper_core.hpp", "mapper/mapper_core.cpp", "master_stati
                  # the shell: the station, and the driver picked from the deployment's words
                  if os.path.basename(f) not in ("main.cpp", "slave_station.cpp", "slave_station.hpp",
                                                  "slave_drivers.cpp", "slave_drivers.hpp", "CMakeLists.txt")])
-FORBIDDEN = re.compile(r'#include\s*[<"](teleop/(transport|station|msg)/|fastdds/|fastrtps/)')
+FORBIDDEN = re.compile(r'#include\s*[<"](teleop/(transport|process|station|console|msg)/|fastdds/|fastrtps/)')
 CONFIG = re.compile(r'#include\s*[<"]teleop/config/')
 # Known debt (issue 22): these still take config types (the slave station's whole config, the
 # scenario, ConfigError for a bad replay file, the deployment's bounds for the warnings).

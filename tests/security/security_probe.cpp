@@ -3,7 +3,6 @@
 // and reports in JSON what Fast DDS let it do. With an open deployment it holds no credentials;
 // with a secured one it uses the identity given by --name. Test tool (tests/security).
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,7 +13,7 @@
 #include <thread>
 
 #include "teleop/config/deployment_config.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 #include "teleop/transport/publisher.hpp"
 #include "teleop/transport/subscriber.hpp"
 #include "teleop/transport/topics.hpp"
@@ -55,7 +54,9 @@ void writeOnce(Attempt<T>& a, const T& sample) {
 
 template <class T>
 nlohmann::json report(const Attempt<T>& a) {
-  return {{"created", a.writer != nullptr}, {"refused", a.refused}, {"written", a.written},
+  return {{"created", a.writer != nullptr},
+          {"refused", a.refused},
+          {"written", a.written},
           {"max_matched_readers", a.max_matched}};
 }
 
@@ -95,27 +96,30 @@ int main(int argc, char** argv) {
   std::vector<std::string> writes;
   bool read = false;
   double seconds = 3.0;
-  teleop::station::TransportOverrides overrides;
+  teleop::process::TransportOverrides overrides;
   app.add_option("--config", deployment_file, "deployment file (open: no credentials)")->required();
   app.add_option("--name", name, "identity to use in a secured deployment")->capture_default_str();
-  app.add_option("--write", writes,
-                 "topics to write: operator_command (RESET then ENGAGE), cartesian_command, slave_joint_state, "
-                 "master_joint_state, status (a 'slave' Status, state holding)")
-      ->check(CLI::IsMember({"operator_command", "cartesian_command", "slave_joint_state", "master_joint_state",
-                             "status"}));
+  app.add_option(
+         "--write", writes,
+         "topics to write: operator_command (RESET then ENGAGE), cartesian_command, slave_joint_state, "
+         "master_joint_state, status (a 'slave' Status, state holding)")
+      ->check(CLI::IsMember(
+          {"operator_command", "cartesian_command", "slave_joint_state", "master_joint_state", "status"}));
   app.add_flag("--read", read, "read every topic and count the samples");
   app.add_option("--seconds", seconds, "how long to write and read")->capture_default_str();
-  teleop::station::addTransportOptions(app, overrides);
+  teleop::process::addTransportOptions(app, overrides);
   CLI11_PARSE(app, argc, argv);
 
   try {
     const auto deployment = teleop::config::loadDeployment(deployment_file);
-    Participant participant(teleop::station::readTransportConfig(deployment, overrides, name));
+    Participant participant(teleop::process::readTransportConfig(deployment, overrides, name));
     Attempt<msg::OperatorCommand> operator_command;
     Attempt<msg::CartesianCommand> cartesian_command;
     Attempt<msg::JointState> slave_joint_state, master_joint_state;
     Attempt<msg::StationStatus> status;
-    auto wants = [&](const char* topic) { return std::find(writes.begin(), writes.end(), topic) != writes.end(); };
+    auto wants = [&](const char* topic) {
+      return std::find(writes.begin(), writes.end(), topic) != writes.end();
+    };
     if (wants("operator_command")) open(operator_command, participant, topics::kOperatorCommand);
     if (wants("cartesian_command")) open(cartesian_command, participant, topics::kSlaveCartesianCommand);
     if (wants("slave_joint_state")) open(slave_joint_state, participant, topics::kSlaveJointState);
@@ -176,14 +180,15 @@ int main(int argc, char** argv) {
       drain(read_status);
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    nlohmann::json out = {{"identity", participant.config().security.enabled ? name : std::string("none (open)")},
-                          {"secured", participant.secured()},
-                          {"write",
-                           {{"operator_command", report(operator_command)},
-                            {"cartesian_command", report(cartesian_command)},
-                            {"slave_joint_state", report(slave_joint_state)},
-                            {"master_joint_state", report(master_joint_state)},
-                            {"status", report(status)}}}};
+    nlohmann::json out = {
+        {"identity", participant.config().security.enabled ? name : std::string("none (open)")},
+        {"secured", participant.secured()},
+        {"write",
+         {{"operator_command", report(operator_command)},
+          {"cartesian_command", report(cartesian_command)},
+          {"slave_joint_state", report(slave_joint_state)},
+          {"master_joint_state", report(master_joint_state)},
+          {"status", report(status)}}}};
     if (read) {
       out["read"] = {{"master_joint_state", report(read_master)},
                      {"slave_joint_state", report(read_slave)},

@@ -1,12 +1,12 @@
 // CommandTracker: a station confirms a command only by acknowledging one of its writes in Status;
 // an e-stop only by reporting ESTOPPED; a refusal is final and says why.
-#include "teleop/station/command_tracker.hpp"
+#include "teleop/console/command_tracker.hpp"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-namespace teleop::station {
+namespace teleop::console {
 namespace {
 
 using Clock = CommandTracker::Clock;
@@ -79,12 +79,15 @@ TEST(CommandTracker, MergeTakesWhatAnotherConsoleHeardForTheStationsStillWaiting
   using std::chrono::milliseconds;
   CommandTracker first(msg::OPERATOR_ESTOP, {"master", "mapper", "slave"}, t0);
   first.addWrite(1, 100, t0);
-  first.onStatus(status("mapper", msg::STATION_ESTOPPED, 1, 100, msg::COMMAND_APPLIED), t0 + milliseconds(40));
+  first.onStatus(status("mapper", msg::STATION_ESTOPPED, 1, 100, msg::COMMAND_APPLIED),
+                 t0 + milliseconds(40));
   // A second console joined 2 s later; the master is heard only through it.
   CommandTracker second(msg::OPERATOR_ESTOP, {"master", "mapper", "slave"}, t0 + milliseconds(2000));
   second.addWrite(1, 200, t0 + milliseconds(2000));
-  second.onStatus(status("master", msg::STATION_ESTOPPED, 1, 200, msg::COMMAND_APPLIED), t0 + milliseconds(2100));
-  second.onStatus(status("mapper", msg::STATION_ESTOPPED, 1, 200, msg::COMMAND_APPLIED), t0 + milliseconds(2050));
+  second.onStatus(status("master", msg::STATION_ESTOPPED, 1, 200, msg::COMMAND_APPLIED),
+                  t0 + milliseconds(2100));
+  second.onStatus(status("mapper", msg::STATION_ESTOPPED, 1, 200, msg::COMMAND_APPLIED),
+                  t0 + milliseconds(2050));
   first.merge(second);
   EXPECT_FALSE(first.done());  // the slave, through neither
   EXPECT_EQ(first.stations()[0].state, CommandTracker::StationState::kConfirmed);
@@ -100,4 +103,4 @@ TEST(CommandTracker, NeedsAStation) {
 }
 
 }  // namespace
-}  // namespace teleop::station
+}  // namespace teleop::console

@@ -1,20 +1,21 @@
 // Deployment, scenario, master-constraint, slave-IK and mapping configuration: every shipped file
 // loads, every file in tests/data/bad_deployments/ fails with the error its first line announces
 // ("# expect: <text>"), the scenario trajectory's displacement and duration, and applyScenario().
+#include "teleop/config/deployment_config.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bound_warnings.hpp"
 #include "teleop/config/config_error.hpp"
 #include "teleop/config/config_node.hpp"
-#include "teleop/config/deployment_config.hpp"
 #include "teleop/config/mapping_config.hpp"
 #include "teleop/config/master_ik_config.hpp"
 #include "teleop/config/parameter_reader.hpp"
@@ -23,7 +24,7 @@
 #include "teleop/config/slave_ik_config.hpp"
 #include "teleop/ik/master_ik.hpp"
 #include "teleop/ik/slave_ik.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 
 namespace teleop::config {
 namespace {
@@ -75,7 +76,7 @@ TEST(DeploymentConfig, EveryShippedDeploymentLoads) {
     EXPECT_GT(d.slave.max_resume_jump_m, 0.0);
     EXPECT_LE(d.slave.max_resume_jump_m, 0.05);
     // The transport section, read by the station layer.
-    const transport::TransportConfig transport = station::readTransportConfig(d);
+    const transport::TransportConfig transport = process::readTransportConfig(d);
     EXPECT_TRUE(std::filesystem::is_regular_file(transport.profiles_file)) << transport.profiles_file;
     EXPECT_FALSE(transport.topic_prefix.empty());
   }
@@ -114,7 +115,8 @@ DeploymentConfig loadWithSlave(const std::string& name, const std::string& slave
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "teleop_deployment_config_test";
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / (name + ".yaml");
-  std::ofstream(file) << "base: " << kSourceDir << "/config/deployments/local_open.yaml\nslave_station:\n" << slave_lines;
+  std::ofstream(file) << "base: " << kSourceDir << "/config/deployments/local_open.yaml\nslave_station:\n"
+                      << slave_lines;
   return loadDeployment(file.string());
 }
 
@@ -185,7 +187,8 @@ TEST(DeploymentConfig, ShippedDeploymentsKeepTheSlaveBoundsNearTheirDefaults) {
 TEST(DeploymentConfig, EveryShippedScenarioLoads) {
   const auto files = yamlFilesIn(kSourceDir + "/config/scenarios");
   ASSERT_GE(files.size(), 9u);
-  const ik::MasterIkParams constraints = loadMasterIkParams(kSourceDir + "/config/master/wam_constraints.yaml");
+  const ik::MasterIkParams constraints =
+      loadMasterIkParams(kSourceDir + "/config/master/wam_constraints.yaml");
   for (const auto& file : files) {
     SCOPED_TRACE(file.string());
     ScenarioConfig s;
@@ -266,7 +269,7 @@ void loadAsTheProcessesDo(const std::filesystem::path& file) {
   const std::string name = file.filename().string();
   if (name.rfind("deployment_", 0) == 0) {
     const DeploymentConfig d = loadDeployment(file.string());
-    (void)station::readTransportConfig(d);
+    (void)process::readTransportConfig(d);
   } else if (name.rfind("scenario_", 0) == 0) {
     const ScenarioConfig s = loadScenario(file.string());
     if (s.slave_ik) (void)applySlaveIkOverrides(*s.slave_ik, SlaveStationConfig().ik);
@@ -288,8 +291,8 @@ TEST(DeploymentConfig, EveryBadFileGivesItsExpectedError) {
       ADD_FAILURE() << file << " loaded without error";
     } catch (const ConfigError& e) {
       const std::string message = e.what();
-      EXPECT_NE(message.find(expected), std::string::npos) << "file " << file << "\n  got: " << message
-                                                           << "\n  expected to contain: " << expected;
+      EXPECT_NE(message.find(expected), std::string::npos)
+          << "file " << file << "\n  got: " << message << "\n  expected to contain: " << expected;
       // Every message names the file it is about and fits on one line.
       EXPECT_NE(message.find(file.filename().string()), std::string::npos) << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << "error must be one line: " << message;
@@ -364,7 +367,8 @@ TEST(SlaveIkConfig, MissingKeysKeepTheGivenDefaults) {
   defaults.method = ik::SlaveIkMethod::kAdaptiveDamping;
   defaults.max_damping = 0.07;
   defaults.max_iterations = 17;
-  const ik::SlaveIkParams p = readSlaveIkParams(ConfigNode::loadString("damping: 0.2\n", "ik.yaml"), defaults);
+  const ik::SlaveIkParams p =
+      readSlaveIkParams(ConfigNode::loadString("damping: 0.2\n", "ik.yaml"), defaults);
   EXPECT_EQ(p.method, ik::SlaveIkMethod::kAdaptiveDamping);
   EXPECT_DOUBLE_EQ(p.max_damping, 0.07);
   EXPECT_EQ(p.max_iterations, 17);
@@ -402,12 +406,12 @@ TEST(ScenarioConfig, DisplacementAtKnownTimes) {
   EXPECT_TRUE(near(s.displacementAt(-1.0), Eigen::Vector3d::Zero()));
   EXPECT_TRUE(near(s.displacementAt(0.0), Eigen::Vector3d::Zero()));
   EXPECT_TRUE(near(s.displacementAt(0.5), Eigen::Vector3d::Zero()));  // still in the start delay
-  EXPECT_TRUE(near(s.displacementAt(1.5), {0.05, 0.0, 0.0}));          // 1 s into segment 1
-  EXPECT_TRUE(near(s.displacementAt(2.5), {0.10, 0.0, 0.0}));          // end of segment 1
-  EXPECT_TRUE(near(s.displacementAt(3.0), {0.10, -0.01, 0.02}));       // half of segment 2
-  EXPECT_TRUE(near(s.displacementAt(3.5), {0.10, -0.02, 0.04}));       // end of segment 2
-  EXPECT_TRUE(near(s.displacementAt(3.8), {0.10, -0.02, 0.04}));       // pause
-  EXPECT_TRUE(near(s.displacementAt(5.0), {0.09, -0.01, 0.04}));       // 1 s into segment 4
+  EXPECT_TRUE(near(s.displacementAt(1.5), {0.05, 0.0, 0.0}));         // 1 s into segment 1
+  EXPECT_TRUE(near(s.displacementAt(2.5), {0.10, 0.0, 0.0}));         // end of segment 1
+  EXPECT_TRUE(near(s.displacementAt(3.0), {0.10, -0.01, 0.02}));      // half of segment 2
+  EXPECT_TRUE(near(s.displacementAt(3.5), {0.10, -0.02, 0.04}));      // end of segment 2
+  EXPECT_TRUE(near(s.displacementAt(3.8), {0.10, -0.02, 0.04}));      // pause
+  EXPECT_TRUE(near(s.displacementAt(5.0), {0.09, -0.01, 0.04}));      // 1 s into segment 4
   const Eigen::Vector3d end(0.07, 0.01, 0.04);
   EXPECT_TRUE(near(s.displacementAt(7.0), end));
   EXPECT_TRUE(near(s.displacementAt(s.totalDuration()), end));  // held through the settle time
@@ -430,9 +434,11 @@ TEST(ScenarioConfig, DisplacementIsTheIntegralOfTheSegmentVelocity) {
     EXPECT_LT((s.displacementAt(segment_start) - integral).norm(), 1e-12);
   }
   double max_speed = 0.0;
-  for (const TrajectorySegment& segment : s.trajectory) max_speed = std::max(max_speed, segment.velocity_base.norm());
+  for (const TrajectorySegment& segment : s.trajectory)
+    max_speed = std::max(max_speed, segment.velocity_base.norm());
   for (double t = 0.0; t < s.totalDuration(); t += 0.001) {
-    EXPECT_LE((s.displacementAt(t + 0.001) - s.displacementAt(t)).norm(), 0.001 * max_speed + 1e-12) << "t " << t;
+    EXPECT_LE((s.displacementAt(t + 0.001) - s.displacementAt(t)).norm(), 0.001 * max_speed + 1e-12)
+        << "t " << t;
   }
 }
 

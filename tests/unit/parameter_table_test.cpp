@@ -2,6 +2,8 @@
 // with the one message format, defaults are applied and lie within their bounds, unknown keys are
 // refused with the list of declared keys, the table's bounds never admit what the IK solvers
 // refuse, and the runtime scale check uses the declared range.
+#include "teleop/config/parameter_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,10 +16,9 @@
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/master_ik_config.hpp"
 #include "teleop/config/parameter_reader.hpp"
-#include "teleop/config/parameter_table.hpp"
 #include "teleop/config/slave_ik_config.hpp"
 #include "teleop/mapping/mapping_params.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 #include "teleop/transport/impairment_params.hpp"
 
 namespace teleop::config {
@@ -32,7 +33,9 @@ std::string text(double value) {
   return out.str();
 }
 
-bool numeric(const Parameter& p) { return p.type == ParameterType::kNumber || p.type == ParameterType::kInteger; }
+bool numeric(const Parameter& p) {
+  return p.type == ParameterType::kNumber || p.type == ParameterType::kInteger;
+}
 
 /// Reads `key: value` from a one-line file as the section's reader does.
 void readOne(const ParameterSection& section, const Parameter& p, const std::string& value) {
@@ -71,7 +74,8 @@ TEST(ParameterTable, EveryBoundIsEnforcedWithTheOneMessageFormat) {
           const std::string message = e.what();
           EXPECT_EQ(message.rfind("t.yaml:1:", 0), 0u) << message;
           EXPECT_NE(message.find("key '" + p.key + "': value "), std::string::npos) << message;
-          EXPECT_NE(message.find(" is out of range (expected " + p.expected() + ")"), std::string::npos) << message;
+          EXPECT_NE(message.find(" is out of range (expected " + p.expected() + ")"), std::string::npos)
+              << message;
         }
         ++checked;
       }
@@ -87,8 +91,9 @@ TEST(ParameterTable, BoundsAreAcceptedWhereInclusive) {
       for (const auto& bound : {p.min, p.max}) {
         if (!bound || !bound->inclusive) continue;
         SCOPED_TRACE(section.path + " " + p.key);
-        const std::string value =
-            p.type == ParameterType::kInteger ? std::to_string(static_cast<long long>(bound->value)) : text(bound->value);
+        const std::string value = p.type == ParameterType::kInteger
+                                      ? std::to_string(static_cast<long long>(bound->value))
+                                      : text(bound->value);
         EXPECT_NO_THROW(readOne(section, p, value));
       }
     }
@@ -99,7 +104,8 @@ TEST(ParameterTable, DefaultsLieWithinTheirBounds) {
   for (const ParameterSection& section : parameterTable()) {
     for (const Parameter& p : section.parameters) {
       if (!numeric(p) || p.required || p.default_text.empty() || p.default_text == "-") continue;
-      EXPECT_TRUE(p.inRange(std::stod(p.default_text))) << section.path << " " << p.key << " = " << p.default_text;
+      EXPECT_TRUE(p.inRange(std::stod(p.default_text)))
+          << section.path << " " << p.key << " = " << p.default_text;
     }
   }
 }
@@ -121,7 +127,8 @@ TEST(ParameterTable, AbsentKeysTakeTheDeclaredDefaults) {
   EXPECT_DOUBLE_EQ(d.mapper.mapping.scale_translation, declared("mapper", "scale_translation"));
   EXPECT_EQ(d.transport.topic_prefix, parameter("deployment", "transport", "topic_prefix").default_text);
   EXPECT_EQ(d.slave.driver, parameter("deployment", "slave_station", "driver").default_text);
-  EXPECT_EQ(d.transport.impairment.seed, static_cast<std::uint32_t>(declared("transport.impairment", "seed")));
+  EXPECT_EQ(d.transport.impairment.seed,
+            static_cast<std::uint32_t>(declared("transport.impairment", "seed")));
   EXPECT_TRUE(d.transport.security.open);
 }
 
@@ -168,7 +175,8 @@ TEST(ParameterTable, ChoiceOutsideItsWordsNamesTheWords) {
     ADD_FAILURE() << "accepted";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "ik.yaml:1:9: key 'method': value 'newton' is unknown (expected pinv, dls, transpose or adaptive_dls)");
+              "ik.yaml:1:9: key 'method': value 'newton' is unknown (expected pinv, dls, transpose or "
+              "adaptive_dls)");
   }
 }
 
@@ -202,8 +210,8 @@ TEST(ParameterTable, MasterIkBoundsLieWithinTheSolverPreconditions) {
     for (const Parameter& p : section.parameters) {
       if (!numeric(p)) continue;
       for (const std::string& value : extremesOf(p)) {
-        const std::string yaml =
-            section.path.empty() ? p.key + ": " + value + "\n" : section.path + ":\n  " + p.key + ": " + value + "\n";
+        const std::string yaml = section.path.empty() ? p.key + ": " + value + "\n"
+                                                      : section.path + ":\n  " + p.key + ": " + value + "\n";
         SCOPED_TRACE(yaml);
         EXPECT_NO_THROW(readMasterIkParams(ConfigNode::loadString(yaml, "c.yaml")));
       }
@@ -224,7 +232,7 @@ TEST(ParameterTable, ScaleCommandsUseTheDeclaredRange) {
 // a deployment that gives no impairment must get exactly those.
 TEST(ParameterTable, TransportSettingsDefaultsAreTheTransportLayers) {
   const DeploymentConfig d = loadDeployment(kSourceDir + "/tests/data/minimal_deployment.yaml");
-  const transport::TransportConfig t = station::readTransportConfig(d);
+  const transport::TransportConfig t = process::readTransportConfig(d);
   const transport::ImpairmentParams expected;
   EXPECT_EQ(t.impairment.enabled, expected.enabled);
   EXPECT_EQ(t.impairment.delay_ms, expected.delay_ms);

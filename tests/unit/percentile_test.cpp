@@ -1,7 +1,7 @@
-// The one percentile rule (teleop/station/percentile.hpp): linear interpolation between the
+// The one percentile rule (teleop/process/percentile.hpp): linear interpolation between the
 // closest ranks. The Python definition (tools/report/recording_report/percentile.py) is tested
 // against the same values in tests/report/test_percentile.py.
-#include "teleop/station/percentile.hpp"
+#include "teleop/process/percentile.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 
 namespace {
 
-using teleop::station::percentile;
-using teleop::station::percentileOfSorted;
+using teleop::process::percentile;
+using teleop::process::percentileOfSorted;
 
 TEST(Percentile, InterpolatesBetweenClosestRanks) {
   const std::vector<double> values = {4.0, 1.0, 3.0, 2.0};  // sorted: 1 2 3 4, rank = p * 3

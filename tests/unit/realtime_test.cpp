@@ -1,5 +1,7 @@
 // Real-time settings of a station (<station>.realtime): read from the deployment file, applied to
 // the calling thread, and each one the process may not use reported instead of failing.
+#include "teleop/process/realtime.hpp"
+
 #include <gtest/gtest.h>
 #include <sched.h>
 
@@ -10,7 +12,6 @@
 
 #include "teleop/config/config_error.hpp"
 #include "teleop/config/deployment_config.hpp"
-#include "teleop/station/realtime.hpp"
 
 namespace teleop {
 namespace {
@@ -61,7 +62,8 @@ TEST(RealtimeSettings, EachStationReadsItsOwnSection) {
 
 TEST(RealtimeSettings, OutOfRangeValuesStopStartUpNamingTheKey) {
   const std::string priority = errorOf("slave_station:\n  realtime: {priority: 99}\n");
-  EXPECT_NE(priority.find("key 'slave_station.realtime.priority': value 99 is out of range"), std::string::npos)
+  EXPECT_NE(priority.find("key 'slave_station.realtime.priority': value 99 is out of range"),
+            std::string::npos)
       << priority;
   const std::string cpu = errorOf("mapper:\n  realtime: {cpus: [0, -1]}\n");
   EXPECT_NE(cpu.find("key 'mapper.realtime.cpus[1]'"), std::string::npos) << cpu;
@@ -80,7 +82,7 @@ struct Applied {
 Applied applyInThread(const config::RealtimeSettings& settings) {
   Applied applied;
   std::thread([&] {  // its own thread: the test process keeps its scheduling
-    applied.warnings = station::applyRealtime(settings);
+    applied.warnings = process::applyRealtime(settings);
     applied.policy = sched_getscheduler(0);
     cpu_set_t set;
     CPU_ZERO(&set);
@@ -90,7 +92,8 @@ Applied applyInThread(const config::RealtimeSettings& settings) {
     }
     const sched_param normal{};
     (void)sched_setscheduler(0, SCHED_OTHER, &normal);
-  }).join();
+  })
+      .join();
   return applied;
 }
 

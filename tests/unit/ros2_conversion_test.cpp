@@ -8,8 +8,8 @@
 #include <random>
 
 #include "teleop/config/robot_config.hpp"
+#include "teleop/console/operator_console.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
-#include "teleop/station/operator_console.hpp"
 
 namespace teleop::ros2_mirror {
 namespace {
@@ -76,9 +76,9 @@ TEST(Ros2Conversion, DiagnosticLevelsFollowTheStationState) {
     status.state(state);
     ros_msg::DiagnosticStatus out;
     toDiagnosticStatus(status, out);
-    EXPECT_EQ(out.level(), level) << station::toString(state);
+    EXPECT_EQ(out.level(), level) << console::toString(state);
     EXPECT_EQ(out.name(), "teleop/slave");
-    EXPECT_EQ(out.message(), station::toString(state));
+    EXPECT_EQ(out.message(), console::toString(state));
   }
   status.message("stale measurement");
   status.received_count(42);

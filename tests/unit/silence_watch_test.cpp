@@ -1,12 +1,12 @@
 // SilenceWatch: a tool that joined a running system knows which expected stream is silent, says
 // so once when it goes silent and once when it is heard again, and rejoins with a growing wait.
-#include "teleop/station/silence_watch.hpp"
+#include "teleop/console/silence_watch.hpp"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-namespace teleop::station {
+namespace teleop::console {
 namespace {
 
 using std::chrono::milliseconds;
@@ -113,7 +113,7 @@ TEST_F(TwoStreams, TheWaitStartsOverOnceEveryStreamIsHeard) {
   EXPECT_FALSE(watch.rejoinDue(14 * kS));
   watch.heard(master, 14 * kS);
   watch.heard(slave, 14 * kS);
-  watch.update(14 * kS);  // all heard: the wait is back to 5 s
+  watch.update(14 * kS);                   // all heard: the wait is back to 5 s
   EXPECT_FALSE(watch.rejoinDue(16 * kS));  // within the bounds
   EXPECT_FALSE(watch.rejoinDue(18 * kS));  // master silent since 14 s, but for 4 s only
   EXPECT_TRUE(watch.rejoinDue(19 * kS));   // 5 s since last heard, 14 s since the join
@@ -130,9 +130,10 @@ TEST_F(TwoStreams, AStreamHeardRecentlyDoesNotTriggerARejoinEvenIfOthersWereSile
 TEST(SilenceWatch, RefusesNoStreamsAndNonPositiveBounds) {
   EXPECT_THROW(SilenceWatch({}, 0), std::invalid_argument);
   EXPECT_THROW(SilenceWatch({{"slave", "status", milliseconds(0)}}, 0), std::invalid_argument);
-  EXPECT_THROW(SilenceWatch({{"slave", "status", seconds(1)}}, 0, SilenceWatch::RejoinPolicy{seconds(5), seconds(1)}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      SilenceWatch({{"slave", "status", seconds(1)}}, 0, SilenceWatch::RejoinPolicy{seconds(5), seconds(1)}),
+      std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace teleop::station
+}  // namespace teleop::console

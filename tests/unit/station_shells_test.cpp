@@ -5,6 +5,7 @@
 // base rotation of the deployment); e-stopped, the slave's set-point holds while the master moves
 // on; stop() ends every run() with exit code 0.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,16 +15,14 @@
 #include <mutex>
 #include <thread>
 
-#include <unistd.h>
-
 #include "mapper_node.hpp"
 #include "master_station.hpp"
 #include "slave_station.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
+#include "teleop/console/operator_console.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
-#include "teleop/station/operator_console.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 
 namespace teleop {
 namespace {
@@ -97,19 +96,21 @@ Eigen::Vector3d eePosition(const kin::ChainModel& model, const kin::JointVector&
 class StationShells : public ::testing::Test {
  protected:
   StationShells()
-      : deployment_(config::loadDeployment(std::string(TELEOP_SOURCE_DIR) + "/config/deployments/local_open.yaml")),
+      : deployment_(
+            config::loadDeployment(std::string(TELEOP_SOURCE_DIR) + "/config/deployments/local_open.yaml")),
         master_robot_(config::loadRobotConfig(deployment_.master_robot_file)),
         slave_robot_(config::loadRobotConfig(deployment_.slave_robot_file)),
-        state_root_(std::filesystem::temp_directory_path() / ("station_shells_test_" + std::to_string(::getpid()))) {
+        state_root_(std::filesystem::temp_directory_path() /
+                    ("station_shells_test_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(state_root_);
   }
   void TearDown() override { std::filesystem::remove_all(state_root_); }
 
   transport::TransportConfig transportOf(const std::string& name) const {
-    station::TransportOverrides overrides;
+    process::TransportOverrides overrides;
     overrides.domain_id = kDomain;
     overrides.topic_prefix = "shell_test";
-    return station::readTransportConfig(deployment_, overrides, name);
+    return process::readTransportConfig(deployment_, overrides, name);
   }
   std::string stateDir(const std::string& name) const { return (state_root_ / name).string(); }
 
@@ -120,7 +121,7 @@ class StationShells : public ::testing::Test {
 
 /// Polls the console until `done()` or `seconds` passed; the result of done().
 template <class Done>
-bool waitFor(station::OperatorConsole& console, double seconds, Done&& done) {
+bool waitFor(console::OperatorConsole& console, double seconds, Done&& done) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < until) {
     console.pollStatus();
@@ -136,19 +137,19 @@ TEST_F(StationShells, FollowInOneProcessAndHoldOnEstop) {
   FakeMasterDriver& master_arm = *master_driver;
   FakeSlaveDriver& slave_arm = *slave_driver;
 
-  slave::SlaveStation slave(deployment_.slave, slave_robot_, std::move(slave_driver), transportOf("slave"), "slave",
-                            stateDir("slave"));
+  slave::SlaveStation slave(deployment_.slave, slave_robot_, std::move(slave_driver), transportOf("slave"),
+                            "slave", stateDir("slave"));
   mapper::MapperNode mapper(deployment_.mapper, master_robot_, slave_robot_, transportOf("mapper"), "mapper",
                             stateDir("mapper"));
-  master::MasterStation master(deployment_.master, master_robot_, std::move(master_driver), transportOf("master"),
-                               "master", stateDir("master"), false);
+  master::MasterStation master(deployment_.master, master_robot_, std::move(master_driver),
+                               transportOf("master"), "master", stateDir("master"), false);
   int slave_code = -1, mapper_code = -1, master_code = -1;
   std::thread slave_thread([&] { slave_code = slave.run(); });
   std::thread mapper_thread([&] { mapper_code = mapper.run(); });
   std::thread master_thread([&] { master_code = master.run(); });
 
   transport::Participant console_participant(transportOf("console"));
-  station::OperatorConsole console(console_participant);
+  console::OperatorConsole console(console_participant);
   const auto state_of = [&](const std::string& name) {
     const auto& statuses = console.lastStatus();
     const auto it = statuses.find(name);
@@ -159,10 +160,13 @@ TEST_F(StationShells, FollowInOneProcessAndHoldOnEstop) {
   // The launcher's order: slave and mapper first; the master once the mapper has anchored.
   const Eigen::Vector3d master_p0 = eePosition(master_robot_.model, master_arm.published());
   const Eigen::Vector3d slave_p0 = eePosition(slave_robot_.model, slave_arm.position());
-  EXPECT_TRUE(console.command(msg::OPERATOR_ENGAGE, {"slave"}, std::chrono::seconds(10), "slave").allConfirmed());
-  EXPECT_TRUE(console.command(msg::OPERATOR_ENGAGE, {"mapper"}, std::chrono::seconds(10), "mapper").allConfirmed());
+  EXPECT_TRUE(
+      console.command(msg::OPERATOR_ENGAGE, {"slave"}, std::chrono::seconds(10), "slave").allConfirmed());
+  EXPECT_TRUE(
+      console.command(msg::OPERATOR_ENGAGE, {"mapper"}, std::chrono::seconds(10), "mapper").allConfirmed());
   EXPECT_TRUE(waitFor(console, 10.0, [&] { return engaged("mapper"); })) << "the mapper never anchored";
-  EXPECT_TRUE(console.command(msg::OPERATOR_ENGAGE, {"master"}, std::chrono::seconds(10), "master").allConfirmed());
+  EXPECT_TRUE(
+      console.command(msg::OPERATOR_ENGAGE, {"master"}, std::chrono::seconds(10), "master").allConfirmed());
 
   // 0.1 rad of the master's base joint (1 s at its speed), then time for the slave to settle.
   master_arm.target_offset = 0.1;
@@ -170,7 +174,8 @@ TEST_F(StationShells, FollowInOneProcessAndHoldOnEstop) {
   const Eigen::Vector3d master_dp = eePosition(master_robot_.model, master_arm.published()) - master_p0;
   const Eigen::Vector3d slave_dp = eePosition(slave_robot_.model, slave_arm.position()) - slave_p0;
   const mapping::MappingParams& mapping = deployment_.mapper.mapping;
-  const Eigen::Vector3d expected_dp = mapping.scale_translation * (mapping.slave_base_R_master_base * master_dp);
+  const Eigen::Vector3d expected_dp =
+      mapping.scale_translation * (mapping.slave_base_R_master_base * master_dp);
   ASSERT_GT(master_dp.norm(), 0.02) << "the master did not move";
   EXPECT_LT((slave_dp - expected_dp).norm(), 0.0005)
       << "slave moved " << slave_dp.transpose() << ", eq 4.3 says " << expected_dp.transpose();

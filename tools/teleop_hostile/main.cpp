@@ -13,8 +13,8 @@
 #include "hostile_participant.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
-#include "teleop/station/command_line.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/process/command_line.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 
 namespace {
 
@@ -38,13 +38,13 @@ int main(int argc, char** argv) {
       "writers' GUIDs and the times of what it did."};
   app.require_subcommand(1);
   std::string deployment_file = std::string(TELEOP_SOURCE_DIR) + "/config/deployments/local.yaml";
-  teleop::station::TransportOverrides overrides;
+  teleop::process::TransportOverrides overrides;
   AttackOptions o;
   std::string direction_text;
   app.add_option("--config", deployment_file, "deployment file of the system attacked")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
-  teleop::station::addTransportOptions(app, overrides);
+  teleop::process::addTransportOptions(app, overrides);
   app.add_option("--wait-readers", o.wait_readers_s, "seconds to wait for the system's readers to match")
       ->capture_default_str();
   std::string identity;
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
   add("engage-and-vanish", "an ENGAGE to every station, then SIGKILL to itself (a console gone mid-engage)");
   runs["engage-and-vanish"] = [&](auto& p, auto&) { return engageAndVanish(p, o); };
 
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
+  if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
     return *exit_code;
   // Per-attack defaults that differ from the shared options' defaults.
   CLI::App* chosen = app.get_subcommands().front();
@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
     slave_robot = &slave;
     // With --identity the attacker holds that identity's credentials (a station name of the PKI).
     const teleop::transport::TransportConfig transport =
-        teleop::station::readTransportConfig(deployment, overrides, identity);
+        teleop::process::readTransportConfig(deployment, overrides, identity);
     teleop::hostile::HostileParticipant participant(transport, slave);
     teleop::hostile::report(
         "attack", "\"name\": \"" + attack + "\", \"domain_id\": " + std::to_string(transport.domain_id));

@@ -24,13 +24,13 @@
 #include "shm_cleanup.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/scenario_config.hpp"
-#include "teleop/station/command_line.hpp"
-#include "teleop/station/deployment_stations.hpp"
-#include "teleop/station/operator_console.hpp"
-#include "teleop/station/percentile.hpp"
-#include "teleop/station/shutdown_signal.hpp"
-#include "teleop/station/silence_watch.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/console/deployment_stations.hpp"
+#include "teleop/console/operator_console.hpp"
+#include "teleop/console/silence_watch.hpp"
+#include "teleop/process/command_line.hpp"
+#include "teleop/process/percentile.hpp"
+#include "teleop/process/shutdown_signal.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
@@ -89,7 +89,7 @@ struct Options {
   // (Fast DDS 2.9.1, docs/security.md "Known problems") is stopped and started again.
   int start_attempts = 3;
   bool engage = true;
-  teleop::station::TransportOverrides overrides;
+  teleop::process::TransportOverrides overrides;
 };
 
 std::string selfDir() {
@@ -98,7 +98,7 @@ std::string selfDir() {
   return error ? "." : exe.parent_path().string();
 }
 
-std::vector<std::string> transportArgs(const teleop::station::TransportOverrides& o) {
+std::vector<std::string> transportArgs(const teleop::process::TransportOverrides& o) {
   std::vector<std::string> args;
   if (o.domain_id) args.insert(args.end(), {"--domain-id", std::to_string(*o.domain_id)});
   if (o.topic_prefix) args.insert(args.end(), {"--topic-prefix", *o.topic_prefix});
@@ -117,8 +117,8 @@ class Launcher {
         slave_robot_(teleop::config::loadRobotConfig(deployment_.slave_robot_file)),
         // Two identities (docs/security.md): the recorder reads as the observer, which may write
         // nothing; the run's operator commands go out as the console.
-        transport_config_(teleop::station::readTransportConfig(deployment_, options.overrides, "observer")),
-        console_config_(teleop::station::readTransportConfig(deployment_, options.overrides, "console")) {
+        transport_config_(teleop::process::readTransportConfig(deployment_, options.overrides, "observer")),
+        console_config_(teleop::process::readTransportConfig(deployment_, options.overrides, "console")) {
     for (const std::string& text : options.event_texts) {
       std::string error;
       auto event = teleop::launch::parseRunEvent(text, error);
@@ -213,7 +213,7 @@ class Launcher {
     teleop::transport::Participant participant(transport_config_);
     teleop::transport::Participant console_participant(console_config_);
     teleop::launch::Recorder recorder(participant, master_robot_, slave_robot_, options_.out_dir);
-    teleop::station::OperatorConsole console(console_participant);
+    teleop::console::OperatorConsole console(console_participant);
     std::printf("[launch] scenario '%s' (%s), %.1f s, domain %u, prefix '%s', recording to %s\n",
                 scenario_.name.c_str(), scenario_.seed_reference.c_str(), scenario_.totalDuration(),
                 transport_config_.domain_id, transport_config_.topic_prefix.c_str(),
@@ -244,7 +244,7 @@ class Launcher {
       if (failure.empty()) console.send(teleop::msg::OPERATOR_ENGAGE, "master");
     }
     if (failure.rfind(kNotReady, 0) == 0 && attempt < options_.start_attempts &&
-        !teleop::station::ShutdownSignal::requested()) {
+        !teleop::process::ShutdownSignal::requested()) {
       std::fprintf(stderr, "[launch] %s; start %d of %d: stopping everything and starting again\n",
                    failure.c_str(), attempt, options_.start_attempts);
       stopAll();
@@ -327,14 +327,14 @@ class Launcher {
     }
   }
 
-  std::string waitForStations(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
+  std::string waitForStations(teleop::console::OperatorConsole& console, teleop::launch::Recorder& recorder) {
     const auto deadline = Clock::now() + std::chrono::duration<double>(options_.startup_timeout_s);
     std::set<std::string> seen;
     bool mapper_hears_master = false;
     bool mapper_hears_slave = false;
     bool slave_hears_mapper = false;
     while (Clock::now() < deadline) {
-      if (teleop::station::ShutdownSignal::requested()) return "interrupted during start-up";
+      if (teleop::process::ShutdownSignal::requested()) return "interrupted during start-up";
       for (auto& [name, child] : children_) {
         if (!child->running()) {
           return name + " failed to start (exit code " + std::to_string(child->exitCode()) + "); its log " +
@@ -386,7 +386,7 @@ class Launcher {
            (slave_hears_mapper ? "hears" : "does not hear") + " the mapper)";
   }
 
-  void apply(const RunEvent& event, teleop::station::OperatorConsole& console) {
+  void apply(const RunEvent& event, teleop::console::OperatorConsole& console) {
     std::printf("[launch] t=%.2f s: %s\n", event.at_s, event.text.c_str());
     events_done_.push_back({{"at_s", event.at_s},
                             {"event", event.text},
@@ -399,7 +399,7 @@ class Launcher {
       const bool scale = *kind == teleop::msg::OPERATOR_SET_SCALE;
       tracked_.push_back(
           {events_done_.size() - 1,
-           console.issue(*kind, teleop::station::deploymentStations(deployment_), "",
+           console.issue(*kind, teleop::console::deploymentStations(deployment_), "",
                          scale ? event.translation_scale : 1.0, scale ? event.rotation_scale : 1.0),
            false});
       return;
@@ -459,16 +459,16 @@ class Launcher {
   /// Prints each scripted operator command's confirmation once it is complete (or, `final`, as
   /// far as it got) and records it in its run.json event: per station "confirmed" / "refused" /
   /// "not_confirmed" and the time from the first write [ms].
-  void reportConfirmations(const teleop::station::OperatorConsole& console, bool final) {
+  void reportConfirmations(const teleop::console::OperatorConsole& console, bool final) {
     for (Tracked& tracked : tracked_) {
-      const teleop::station::CommandTracker& tracker = console.tracker(tracked.id);
+      const teleop::console::CommandTracker& tracker = console.tracker(tracked.id);
       if (tracked.reported || (!tracker.done() && !final)) continue;
       tracked.reported = true;
       std::printf("[launch] %s: %s\n", events_done_[tracked.event]["event"].get<std::string>().c_str(),
                   tracker.summary(Clock::now()).c_str());
       nlohmann::json stations = nlohmann::json::object();
       for (const auto& station : tracker.stations()) {
-        using State = teleop::station::CommandTracker::StationState;
+        using State = teleop::console::CommandTracker::StationState;
         nlohmann::json entry = {{"state", station.state == State::kConfirmed ? "confirmed"
                                           : station.state == State::kRefused ? "refused"
                                                                              : "not_confirmed"}};
@@ -496,9 +496,9 @@ class Launcher {
   }
 
   /// Waits up to kAnchorTimeout for the mapper to report engaged (anchored on the slave's pose).
-  bool mapperAnchors(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
+  bool mapperAnchors(teleop::console::OperatorConsole& console, teleop::launch::Recorder& recorder) {
     const auto deadline = Clock::now() + kAnchorTimeout;
-    while (Clock::now() < deadline && !teleop::station::ShutdownSignal::requested()) {
+    while (Clock::now() < deadline && !teleop::process::ShutdownSignal::requested()) {
       console.pollStatus();
       recorder.poll();
       flushIfDue(recorder);
@@ -517,7 +517,7 @@ class Launcher {
     next_flush_ = Clock::now() + kFlushPeriod;
   }
 
-  int runScenario(teleop::station::OperatorConsole& console, teleop::launch::Recorder& recorder) {
+  int runScenario(teleop::console::OperatorConsole& console, teleop::launch::Recorder& recorder) {
     engage_ns_ = teleop::transport::wallClockNs();
     writeRunJson(recorder, "running");
     const auto start = Clock::now();
@@ -535,11 +535,11 @@ class Launcher {
     // running station silent for 5 s (then 10, 20, 40) makes the recorder listen through one
     // more participant (up to three; rows stay one per sample): `rejoin` counts a station
     // stopped by an event as heard, so only a station that runs and is not heard counts.
-    const std::vector<std::string> names = teleop::station::deploymentStations(deployment_);
-    const std::vector<teleop::station::SilenceWatch::Stream> streams =
-        teleop::station::deploymentStreams(deployment_, 2.0);
-    teleop::station::SilenceWatch silence(streams, teleop::transport::monotonicNs());
-    teleop::station::SilenceWatch rejoin(streams, teleop::transport::monotonicNs());
+    const std::vector<std::string> names = teleop::console::deploymentStations(deployment_);
+    const std::vector<teleop::console::SilenceWatch::Stream> streams =
+        teleop::console::deploymentStreams(deployment_, 2.0);
+    teleop::console::SilenceWatch silence(streams, teleop::transport::monotonicNs());
+    teleop::console::SilenceWatch rejoin(streams, teleop::transport::monotonicNs());
     // Every station was heard before the engage (the start waits for them): counted from now.
     for (std::size_t i = 0; i < streams.size(); ++i)
       silence.heard(static_cast<int>(i), teleop::transport::monotonicNs());
@@ -548,12 +548,12 @@ class Launcher {
     std::vector<std::uint64_t> rows_seen(streams.size(), 0);
     // The rows the recorder wrote for stream i so far (its joint states, or its station's Status).
     const auto rows_of = [&](std::size_t i) -> std::uint64_t {
-      const teleop::station::SilenceWatch::Stream& s = streams[i];
+      const teleop::console::SilenceWatch::Stream& s = streams[i];
       if (s.what == "status") return recorder.statusSamples(s.station);
       return s.station == names.front() ? recorder.masterSamples() : recorder.slaveSamples();
     };
     while (true) {
-      if (teleop::station::ShutdownSignal::requested()) {
+      if (teleop::process::ShutdownSignal::requested()) {
         std::fprintf(stderr, "[launch] interrupted\n");
         return 130;
       }
@@ -575,8 +575,8 @@ class Launcher {
         if (rows != rows_seen[i] || stopped) rejoin.heard(static_cast<int>(i), now_mono_ns);
         rows_seen[i] = rows;
       }
-      for (const teleop::station::SilenceWatch::Event& e : silence.update(now_mono_ns)) {
-        std::printf("[launch] %s\n", teleop::station::SilenceWatch::describe(e, "the engage").c_str());
+      for (const teleop::console::SilenceWatch::Event& e : silence.update(now_mono_ns)) {
+        std::printf("[launch] %s\n", teleop::console::SilenceWatch::describe(e, "the engage").c_str());
         std::fflush(stdout);
       }
       rejoin.update(now_mono_ns);
@@ -621,7 +621,7 @@ class Launcher {
                     scenario_.totalDuration(), static_cast<unsigned long long>(recorder.masterSamples()),
                     static_cast<unsigned long long>(recorder.commandSamples()),
                     static_cast<unsigned long long>(recorder.slaveSamples()),
-                    latencies.empty() ? 0.0 : teleop::station::percentile(latencies, 0.5) * 1e-6);
+                    latencies.empty() ? 0.0 : teleop::process::percentile(latencies, 0.5) * 1e-6);
         std::fflush(stdout);
       }
       std::this_thread::sleep_for(kRunPollPeriod);
@@ -783,10 +783,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 5));
   app.add_flag("!--no-engage", options.engage, "do not engage at the start (use --at T=engage)");
-  teleop::station::addTransportOptions(app, options.overrides);
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
+  teleop::process::addTransportOptions(app, options.overrides);
+  if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
     return *exit_code;
-  teleop::station::ShutdownSignal::install();
+  teleop::process::ShutdownSignal::install();
   try {
     Launcher launcher(options);
     const int code = launcher.run();

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "teleop/console/operator_console.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/station/message_conversions.hpp"
-#include "teleop/station/operator_console.hpp"
 #include "teleop/transport/topics.hpp"
 
 namespace teleop::launch {
@@ -60,15 +60,18 @@ Recorder::Recorder(transport::Participant& participant, const config::RobotConfi
       slave_data_(slave.model),
       master_csv_(openCsv(out_dir, "master_joint_state.csv", jointHeader(master.model.jointCount()))),
       slave_csv_(openCsv(out_dir, "slave_joint_state.csv", jointHeader(slave.model.jointCount()))),
-      master_ee_csv_(openCsv(out_dir, "master_ee.csv", withOrigin("t_ns,seq,x,y,z,joint4_x,joint4_y,joint4_z"))),
+      master_ee_csv_(
+          openCsv(out_dir, "master_ee.csv", withOrigin("t_ns,seq,x,y,z,joint4_x,joint4_y,joint4_z"))),
       slave_ee_csv_(openCsv(out_dir, "slave_ee.csv", withOrigin("t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz"))),
       command_csv_(openCsv(out_dir, "cartesian_command.csv",
                            withOrigin("t_ns,seq,source_t_ns,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,engaged"))),
-      status_csv_(openCsv(out_dir, "status.csv",
-                          withOrigin("t_ns,station,state,solver_status,residual,min_singular_value,tracking_error_m,"
-                                     "received,rejected,stale,hop_latency_last_ns,source_latency_last_ns,future,foreign_writer,"
-                                     "unsafe,dropped,hold_reason,message,estop_latched_ns,command_sequence,command_result,"
-                                     "command_note,commands_refused,secured,feedback"))),
+      status_csv_(openCsv(
+          out_dir, "status.csv",
+          withOrigin(
+              "t_ns,station,state,solver_status,residual,min_singular_value,tracking_error_m,"
+              "received,rejected,stale,hop_latency_last_ns,source_latency_last_ns,future,foreign_writer,"
+              "unsafe,dropped,hold_reason,message,estop_latched_ns,command_sequence,command_result,"
+              "command_note,commands_refused,secured,feedback"))),
       latency_csv_(openCsv(out_dir, "latency.csv", withOrigin("t_ns,seq,source_t_ns,e2e_ns"))) {
   latencies_ns_.reserve(1 << 16);
   sources_.push_back(std::make_unique<Source>(participant, nullptr));
@@ -76,7 +79,8 @@ Recorder::Recorder(transport::Participant& participant, const config::RobotConfi
 
 Recorder::~Recorder() = default;
 
-Recorder::Source::Source(transport::Participant& participant, std::unique_ptr<transport::Participant> owned_participant)
+Recorder::Source::Source(transport::Participant& participant,
+                         std::unique_ptr<transport::Participant> owned_participant)
     : owned(std::move(owned_participant)),
       master_sub(participant, deep(transport::topics::kMasterJointState)),
       slave_sub(participant, deep(transport::topics::kSlaveJointState)),
@@ -142,8 +146,8 @@ void Recorder::endRow(std::ofstream& out) const {
 }
 
 void Recorder::flush() {
-  for (std::ofstream* out : {&master_csv_, &slave_csv_, &master_ee_csv_, &slave_ee_csv_, &command_csv_, &status_csv_,
-                             &latency_csv_}) {
+  for (std::ofstream* out : {&master_csv_, &slave_csv_, &master_ee_csv_, &slave_ee_csv_, &command_csv_,
+                             &status_csv_, &latency_csv_}) {
     out->flush();
   }
 }
@@ -157,9 +161,10 @@ void Recorder::writeMaster(const msg::JointState& sample) {
   if (!station::jointsFromMessage(sample, master_.model.jointCount(), q)) return;  // recorded raw, no FK
   kin::forwardKinematics(master_.model, q, master_data_);
   const Eigen::Vector3d p = master_data_.base_T_ee().translation();
-  const Eigen::Vector3d joint4 = master_data_.base_T_frame[3].translation();  // joint four's centre (Table 3.1)
-  master_ee_csv_ << sample.source_time_ns() << ',' << sample.sequence_number() << ',' << p.x() << ',' << p.y() << ','
-                 << p.z() << ',' << joint4.x() << ',' << joint4.y() << ',' << joint4.z();
+  const Eigen::Vector3d joint4 =
+      master_data_.base_T_frame[3].translation();  // joint four's centre (Table 3.1)
+  master_ee_csv_ << sample.source_time_ns() << ',' << sample.sequence_number() << ',' << p.x() << ',' << p.y()
+                 << ',' << p.z() << ',' << joint4.x() << ',' << joint4.y() << ',' << joint4.z();
   endRow(master_ee_csv_);
 }
 
@@ -173,14 +178,14 @@ void Recorder::writeSlave(const msg::JointState& sample) {
   kin::forwardKinematics(slave_.model, q, slave_data_);
   const Eigen::Vector3d p = slave_data_.base_T_ee().translation();
   const Eigen::Quaterniond r(slave_data_.base_T_ee().linear());
-  slave_ee_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ',' << sample.source_time_ns() << ','
-                << p.x() << ',' << p.y() << ',' << p.z() << ',' << r.w() << ',' << r.x() << ',' << r.y() << ','
-                << r.z();
+  slave_ee_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ','
+                << sample.source_time_ns() << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << r.w()
+                << ',' << r.x() << ',' << r.y() << ',' << r.z();
   endRow(slave_ee_csv_);
   if (sample.source_time_ns() != 0 && sample.source_time_ns() != last_slave_source_ns_) {
     const std::int64_t e2e = sample.publish_time_ns() - sample.source_time_ns();
-    latency_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ',' << sample.source_time_ns() << ','
-                 << e2e;
+    latency_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ','
+                 << sample.source_time_ns() << ',' << e2e;
     endRow(latency_csv_);
     if (latencies_ns_.size() < latencies_ns_.capacity()) latencies_ns_.push_back(e2e);
     last_slave_source_ns_ = sample.source_time_ns();
@@ -189,10 +194,10 @@ void Recorder::writeSlave(const msg::JointState& sample) {
 
 void Recorder::writeCommand(const msg::CartesianCommand& sample) {
   const msg::Pose& pose = sample.base_T_target();
-  command_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ',' << sample.source_time_ns() << ','
-               << pose.position().x() << ',' << pose.position().y() << ',' << pose.position().z() << ','
-               << pose.orientation().w() << ',' << pose.orientation().x() << ',' << pose.orientation().y() << ','
-               << pose.orientation().z();
+  command_csv_ << sample.publish_time_ns() << ',' << sample.sequence_number() << ','
+               << sample.source_time_ns() << ',' << pose.position().x() << ',' << pose.position().y() << ','
+               << pose.position().z() << ',' << pose.orientation().w() << ',' << pose.orientation().x() << ','
+               << pose.orientation().y() << ',' << pose.orientation().z();
   for (double v : sample.twist()) command_csv_ << ',' << v;
   command_csv_ << ',' << (sample.engaged() ? 1 : 0);
   endRow(command_csv_);
@@ -201,14 +206,15 @@ void Recorder::writeCommand(const msg::CartesianCommand& sample) {
 
 void Recorder::writeStatus(const msg::StationStatus& s) {
   ++status_rows_[s.station_name().to_string()];
-  status_csv_ << s.publish_time_ns() << ',' << quoted(s.station_name().to_string()) << ',' << station::toString(s.state())
-              << ',' << station::toString(s.solver_status()) << ',' << s.residual() << ',' << s.min_singular_value()
-              << ',' << s.tracking_error_m() << ',' << s.received_count() << ',' << s.rejected_count() << ','
-              << s.stale_count() << ',' << s.hop_latency_last_ns() << ',' << s.source_latency_last_ns() << ','
-              << s.future_count() << ',' << s.foreign_writer_count() << ',' << s.unsafe_count() << ','
-              << s.dropped_count() << ',' << quoted(s.hold_reason().to_string()) << ',' << quoted(s.message().to_string())
-              << ',' << s.estop_latched_ns() << ',' << s.command_sequence() << ','
-              << station::toString(s.command_result()) << ',' << quoted(s.command_note().to_string()) << ','
+  status_csv_ << s.publish_time_ns() << ',' << quoted(s.station_name().to_string()) << ','
+              << console::toString(s.state()) << ',' << console::toString(s.solver_status()) << ','
+              << s.residual() << ',' << s.min_singular_value() << ',' << s.tracking_error_m() << ','
+              << s.received_count() << ',' << s.rejected_count() << ',' << s.stale_count() << ','
+              << s.hop_latency_last_ns() << ',' << s.source_latency_last_ns() << ',' << s.future_count()
+              << ',' << s.foreign_writer_count() << ',' << s.unsafe_count() << ',' << s.dropped_count() << ','
+              << quoted(s.hold_reason().to_string()) << ',' << quoted(s.message().to_string()) << ','
+              << s.estop_latched_ns() << ',' << s.command_sequence() << ','
+              << console::toString(s.command_result()) << ',' << quoted(s.command_note().to_string()) << ','
               << s.command_refused_count() << ',' << (s.secured() ? 1 : 0) << ',' << s.feedback_count();
   endRow(status_csv_);
 }

@@ -13,28 +13,28 @@
 #include "ros2_mirror.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
-#include "teleop/station/command_line.hpp"
-#include "teleop/station/deployment_stations.hpp"
-#include "teleop/station/shutdown_signal.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/console/deployment_stations.hpp"
+#include "teleop/process/command_line.hpp"
+#include "teleop/process/shutdown_signal.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
 namespace {
 
 struct Options {
-  std::string deployment_file;  ///< empty: station::defaultDeploymentFile()
+  std::string deployment_file;  ///< empty: console::defaultDeploymentFile()
   std::string name = "ros2_mirror";
   std::optional<int> ros_domain_id;
   std::optional<double> rate_hz;
   std::optional<std::string> ros_namespace;
   double duration_s = 0.0;
-  teleop::station::TransportOverrides overrides;
+  teleop::process::TransportOverrides overrides;
 };
 
 int run(const Options& options) {
   const std::string deployment_file =
-      options.deployment_file.empty() ? teleop::station::defaultDeploymentFile() : options.deployment_file;
+      options.deployment_file.empty() ? teleop::console::defaultDeploymentFile() : options.deployment_file;
   teleop::config::DeploymentConfig deployment = teleop::config::loadDeployment(deployment_file);
   teleop::config::Ros2MirrorSettings& settings = deployment.ros2_mirror;
   if (!settings.enabled) {
@@ -51,7 +51,7 @@ int run(const Options& options) {
   const auto master = teleop::config::loadRobotConfig(deployment.master_robot_file);
   const auto slave = teleop::config::loadRobotConfig(deployment.slave_robot_file);
   const teleop::transport::TransportConfig system_config =
-      teleop::station::readTransportConfig(deployment, options.overrides, options.name);
+      teleop::process::readTransportConfig(deployment, options.overrides, options.name);
   if (settings.domain_id == system_config.domain_id) {
     std::fprintf(
         stderr,
@@ -78,7 +78,7 @@ int run(const Options& options) {
   const auto until = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(options.duration_s));
   auto next = started;
-  while (!teleop::station::ShutdownSignal::requested() &&
+  while (!teleop::process::ShutdownSignal::requested() &&
          (options.duration_s <= 0 || std::chrono::steady_clock::now() < until)) {
     next += period;
     std::this_thread::sleep_until(next);
@@ -122,10 +122,10 @@ int main(int argc, char** argv) {
   app.add_option("--duration-s", options.duration_s, "stop after this long; 0: at SIGINT / SIGTERM [s]")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e6));
-  teleop::station::addTransportOptions(app, options.overrides);
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
+  teleop::process::addTransportOptions(app, options.overrides);
+  if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
     return *exit_code;
-  teleop::station::ShutdownSignal::install();
+  teleop::process::ShutdownSignal::install();
   try {
     return run(options);
   } catch (const std::exception& e) {

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "teleop/station/operator_console.hpp"
+#include "teleop/console/operator_console.hpp"
 
 namespace teleop::ros2_mirror {
 namespace {
@@ -108,7 +108,7 @@ void toTargetTwist(const msg::CartesianCommand& in, const std::string& frame, ro
 
 void toDiagnosticStatus(const msg::StationStatus& in, ros_msg::DiagnosticStatus& out) {
   const std::string station = in.station_name().to_string();
-  const std::string state = station::toString(in.state());
+  const std::string state = console::toString(in.state());
   const std::string message = in.message().to_string();
   out.level(levelOf(in.state()));
   out.name("teleop/" + station);
@@ -116,7 +116,7 @@ void toDiagnosticStatus(const msg::StationStatus& in, ros_msg::DiagnosticStatus&
   out.hardware_id(station);
   const std::pair<const char*, std::string> values[] = {
       {"hold_reason", in.hold_reason().to_string()},
-      {"solver_status", station::toString(in.solver_status())},
+      {"solver_status", console::toString(in.solver_status())},
       {"residual", text(in.residual())},
       {"tracking_error_m", text(in.tracking_error_m())},
       {"received", text(in.received_count())},

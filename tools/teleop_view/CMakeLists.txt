@@ -19,7 +19,7 @@ find_package(Threads REQUIRED)
 add_executable(teleop-view main.cpp csv_table.cpp recording.cpp replay_clock.cpp live_observer.cpp
                            scene_description.cpp view_frame.cpp web_server.cpp access_policy.cpp
                            control_message.cpp incident_log.cpp static_files.cpp)
-target_link_libraries(teleop-view PRIVATE teleop::station CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers
+target_link_libraries(teleop-view PRIVATE teleop::console CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers
                                           Threads::Threads)
 target_compile_definitions(teleop-view PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

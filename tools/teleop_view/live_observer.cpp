@@ -1,6 +1,6 @@
 #include "live_observer.hpp"
 
-#include "teleop/station/operator_console.hpp"
+#include "teleop/console/operator_console.hpp"
 #include "teleop/transport/topics.hpp"
 
 namespace teleop::view {
@@ -40,15 +40,18 @@ void LiveObserver::onJoint(void* counter, const msg::JointState& sample, const t
   static_cast<SeqGapCounter*>(counter)->note(sample.sequence_number());
 }
 
-void LiveObserver::onCommand(void* counter, const msg::CartesianCommand& sample, const transport::SampleOrigin&) {
+void LiveObserver::onCommand(void* counter, const msg::CartesianCommand& sample,
+                             const transport::SampleOrigin&) {
   static_cast<SeqGapCounter*>(counter)->note(sample.sequence_number());
 }
 
 LiveObserver::LiveObserver(transport::Participant& participant)
-    : master_sub_(participant, latestOnly(transport::topics::kMasterJointState, 1), &LiveObserver::onJoint, &master_gaps_),
-      slave_sub_(participant, latestOnly(transport::topics::kSlaveJointState, 1), &LiveObserver::onJoint, &slave_gaps_),
-      command_sub_(participant, latestOnly(transport::topics::kSlaveCartesianCommand, 1), &LiveObserver::onCommand,
-                   &command_gaps_),
+    : master_sub_(participant, latestOnly(transport::topics::kMasterJointState, 1), &LiveObserver::onJoint,
+                  &master_gaps_),
+      slave_sub_(participant, latestOnly(transport::topics::kSlaveJointState, 1), &LiveObserver::onJoint,
+                 &slave_gaps_),
+      command_sub_(participant, latestOnly(transport::topics::kSlaveCartesianCommand, 1),
+                   &LiveObserver::onCommand, &command_gaps_),
       status_sub_(participant, latestOnly(transport::topics::kStatus, 32)) {}
 
 LiveObserver::Arrivals LiveObserver::snapshot(ViewFrame& frame) {
@@ -59,21 +62,24 @@ LiveObserver::Arrivals LiveObserver::snapshot(ViewFrame& frame) {
   }
   if (slave_sub_.take(joint_msg_)) {
     frame.slave = jointSample(joint_msg_, true);
-    if (joint_msg_.source_time_ns() != 0) frame.e2e_ns = joint_msg_.publish_time_ns() - joint_msg_.source_time_ns();
+    if (joint_msg_.source_time_ns() != 0)
+      frame.e2e_ns = joint_msg_.publish_time_ns() - joint_msg_.source_time_ns();
     arrivals.slave = true;
   }
   if (command_sub_.take(command_msg_)) {
     const auto& p = command_msg_.base_T_target().position();
-    frame.command = CommandSample{command_msg_.publish_time_ns(), command_msg_.sequence_number(),
-                                  {p.x(), p.y(), p.z()}, command_msg_.engaged()};
+    frame.command = CommandSample{command_msg_.publish_time_ns(),
+                                  command_msg_.sequence_number(),
+                                  {p.x(), p.y(), p.z()},
+                                  command_msg_.engaged()};
     arrivals.command = true;
   }
   while (status_sub_.take(status_msg_)) {
     StationSample s;
     const msg::StationStatus& m = status_msg_;
     s.t_ns = m.publish_time_ns();
-    s.state = station::toString(m.state());
-    s.solver_status = station::toString(m.solver_status());
+    s.state = console::toString(m.state());
+    s.solver_status = console::toString(m.solver_status());
     s.residual = m.residual();
     s.min_singular_value = m.min_singular_value();
     s.tracking_error_m = m.tracking_error_m();

@@ -28,11 +28,11 @@
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/config/scenario_config.hpp"
-#include "teleop/station/command_line.hpp"
-#include "teleop/station/deployment_stations.hpp"
-#include "teleop/station/silence_watch.hpp"
-#include "teleop/station/shutdown_signal.hpp"
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/console/deployment_stations.hpp"
+#include "teleop/console/silence_watch.hpp"
+#include "teleop/process/command_line.hpp"
+#include "teleop/process/shutdown_signal.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/participant.hpp"
 #include "web_server.hpp"
@@ -58,10 +58,10 @@ struct Options {
   double client_timeout_s = 10.0;
   double silence_s = 2.0;
   double rejoin_after_s = 5.0;
-  teleop::station::TransportOverrides overrides;
+  teleop::process::TransportOverrides overrides;
 };
 
-using teleop::station::SilenceWatch;
+using teleop::console::SilenceWatch;
 
 /// The live viewer's DDS side: a participant with the viewer identity and its observer, made
 /// again (a new participant, so new DDS Security handshakes) when a stream stays silent.
@@ -93,7 +93,9 @@ void logSilenceEvents(const std::vector<SilenceWatch::Event>& events) {
 std::string defaultWebDir() {
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return ((error ? fs::path(".") : exe.parent_path()) / ".." / "share" / "teleop-view").lexically_normal().string();
+  return ((error ? fs::path(".") : exe.parent_path()) / ".." / "share" / "teleop-view")
+      .lexically_normal()
+      .string();
 }
 
 /// Replay: play / pause / speed / seek messages from the page (parseControlMessage). Anything
@@ -179,11 +181,11 @@ int run(const Options& options) {
   LiveSide live;
   std::optional<teleop::transport::TransportConfig> live_config;
   const std::vector<SilenceWatch::Stream> expected =
-      teleop::station::deploymentStreams(deployment, options.silence_s);
-  const std::vector<std::string> station_names = teleop::station::deploymentStations(deployment);
+      teleop::console::deploymentStreams(deployment, options.silence_s);
+  const std::vector<std::string> station_names = teleop::console::deploymentStations(deployment);
   std::optional<SilenceWatch> watch;
   if (!replay) {
-    live_config = teleop::station::readTransportConfig(deployment, options.overrides, "viewer");
+    live_config = teleop::process::readTransportConfig(deployment, options.overrides, "viewer");
     live.join(*live_config);
     const auto rejoin_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
         std::chrono::duration<double>(options.rejoin_after_s > 0 ? options.rejoin_after_s : 1e9));
@@ -228,10 +230,11 @@ int run(const Options& options) {
   const auto started = std::chrono::steady_clock::now();
   auto next = started;
   teleop::view::ViewFrame frame;
-  while (!teleop::station::ShutdownSignal::requested()) {
+  while (!teleop::process::ShutdownSignal::requested()) {
     next += period;
     std::this_thread::sleep_until(next);
-    if (std::chrono::steady_clock::now() > next + period) next = std::chrono::steady_clock::now();  // late: no burst
+    if (std::chrono::steady_clock::now() > next + period)
+      next = std::chrono::steady_clock::now();  // late: no burst
     if (replay) {
       const auto reading = clock->now();
       frame = recording->frameAt(reading.t_s);
@@ -266,7 +269,8 @@ int run(const Options& options) {
   if (watch) {
     // Exit 3: a station the deployment names was never heard from (a script sees it).
     std::string never;
-    for (const auto& s : teleop::view::silentStations(watch->silent(teleop::transport::monotonicNs()), expected))
+    for (const auto& s :
+         teleop::view::silentStations(watch->silent(teleop::transport::monotonicNs()), expected))
       if (!s.ever_heard) never += (never.empty() ? "" : ", ") + s.station;
     std::printf("teleop-view: %d rejoin(s)%s\n", watch->rejoins(),
                 never.empty() ? "" : ("; never heard: " + never).c_str());
@@ -289,7 +293,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", options.scenario_file,
                  "scenario file, for its constraint sphere (default with --replay: DIR/scenario.yaml)")
       ->check(CLI::ExistingFile);
-  app.add_option("--replay", options.replay_dir, "play a recording folder of teleop-launch instead of a live system")
+  app.add_option("--replay", options.replay_dir,
+                 "play a recording folder of teleop-launch instead of a live system")
       ->check(CLI::ExistingDirectory);
   app.add_option("--port", options.port, "TCP port of the page (0: any free port)")
       ->capture_default_str()
@@ -329,21 +334,24 @@ int main(int argc, char** argv) {
   app.add_option("--web-dir", options.web_dir,
                  "folder of the page (default: BUILD/share/teleop-view); only the regular files it holds at "
                  "start-up are served");
-  app.add_option("--silence-s", options.silence_s,
-                 "live: a station's stream is reported silent (page, log) after this long without a sample, or "
-                 "three of its periods if longer [s]")
+  app.add_option(
+         "--silence-s", options.silence_s,
+         "live: a station's stream is reported silent (page, log) after this long without a sample, or "
+         "three of its periods if longer [s]")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 3600.0));
-  app.add_option("--rejoin-after-s", options.rejoin_after_s,
-                 "live: re-create the DDS participant after a stream has been silent this long, waiting twice as "
-                 "long before each further rejoin (up to 8x) until all are heard; 0: never [s]")
+  app.add_option(
+         "--rejoin-after-s", options.rejoin_after_s,
+         "live: re-create the DDS participant after a stream has been silent this long, waiting twice as "
+         "long before each further rejoin (up to 8x) until all are heard; 0: never [s]")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 3600.0));
   app.add_flag("--paused", options.paused, "replay: start paused at t = 0");
   app.add_flag("--print-robots", options.print_robots, "print what GET /robots serves and exit");
-  teleop::station::addTransportOptions(app, options.overrides);
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv)) return *exit_code;
-  teleop::station::ShutdownSignal::install();
+  teleop::process::addTransportOptions(app, options.overrides);
+  if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
+    return *exit_code;
+  teleop::process::ShutdownSignal::install();
   try {
     return run(options);
   } catch (const std::exception& e) {

@@ -12,11 +12,12 @@ nlohmann::json jointJson(const JointSample& s) {
 
 }  // namespace
 
-std::vector<SilentStation> silentStations(const std::vector<station::SilenceWatch::Silent>& silent,
-                                          const std::vector<station::SilenceWatch::Stream>& expected) {
+std::vector<SilentStation> silentStations(const std::vector<console::SilenceWatch::Silent>& silent,
+                                          const std::vector<console::SilenceWatch::Stream>& expected) {
   std::vector<SilentStation> out;
-  for (const station::SilenceWatch::Stream& stream : expected) {
-    if (std::any_of(out.begin(), out.end(), [&](const SilentStation& s) { return s.station == stream.station; }))
+  for (const console::SilenceWatch::Stream& stream : expected) {
+    if (std::any_of(out.begin(), out.end(),
+                    [&](const SilentStation& s) { return s.station == stream.station; }))
       continue;
     SilentStation entry{stream.station, {}, false, 0.0, false, {}};
     std::size_t expected_count = 0;
@@ -44,19 +45,26 @@ std::vector<SilentStation> silentStations(const std::vector<station::SilenceWatc
 }
 
 nlohmann::json toJson(const ViewFrame& f) {
-  nlohmann::json j = {{"type", "frame"},        {"mode", f.mode},       {"t", f.t_s},
-                      {"duration", f.duration_s}, {"playing", f.playing}, {"speed", f.speed},
+  nlohmann::json j = {{"type", "frame"},
+                      {"mode", f.mode},
+                      {"t", f.t_s},
+                      {"duration", f.duration_s},
+                      {"playing", f.playing},
+                      {"speed", f.speed},
                       {"frame_mono_ns", f.frame_mono_ns}};
   j["master"] = f.master ? jointJson(*f.master) : nlohmann::json();
   j["slave"] = f.slave ? jointJson(*f.slave) : nlohmann::json();
   if (f.command) {
-    j["command"] = {{"t_ns", f.command->t_ns}, {"seq", f.command->seq}, {"p", f.command->p},
+    j["command"] = {{"t_ns", f.command->t_ns},
+                    {"seq", f.command->seq},
+                    {"p", f.command->p},
                     {"engaged", f.command->engaged}};
   } else {
     j["command"] = nullptr;
   }
   if (f.desired) {
-    j["desired"] = {{"desired", f.desired->desired}, {"actual", f.desired->actual},
+    j["desired"] = {{"desired", f.desired->desired},
+                    {"actual", f.desired->actual},
                     {"active_constraint", f.desired->active_constraint}};
   } else {
     j["desired"] = nullptr;

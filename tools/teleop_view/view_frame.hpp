@@ -2,13 +2,12 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "teleop/station/silence_watch.hpp"
+#include "teleop/console/silence_watch.hpp"
 
 namespace teleop::view {
 
@@ -63,13 +62,13 @@ struct SilentStation {
 };
 
 /// Groups a SilenceWatch's silent streams by station, in the order of `expected`.
-std::vector<SilentStation> silentStations(const std::vector<station::SilenceWatch::Silent>& silent,
-                                          const std::vector<station::SilenceWatch::Stream>& expected);
+std::vector<SilentStation> silentStations(const std::vector<console::SilenceWatch::Silent>& silent,
+                                          const std::vector<console::SilenceWatch::Stream>& expected);
 
 /// What the page shows at one display frame, live or replayed.
 struct ViewFrame {
-  std::string mode;     ///< "live" | "replay"
-  double t_s = 0;       ///< replay: position in the recording; live: since the viewer started [s]
+  std::string mode;       ///< "live" | "replay"
+  double t_s = 0;         ///< replay: position in the recording; live: since the viewer started [s]
   double duration_s = 0;  ///< replay only
   bool playing = false;   ///< replay only
   double speed = 1;       ///< replay only
@@ -81,7 +80,7 @@ struct ViewFrame {
   std::map<std::string, StationSample> stations;
   std::vector<SilentStation> silent;  ///< live only
   int rejoins = 0;                    ///< live only: participants re-created after a silence
-  std::int64_t frame_mono_ns = 0;  ///< when this frame was built (CLOCK_MONOTONIC of the viewer)
+  std::int64_t frame_mono_ns = 0;     ///< when this frame was built (CLOCK_MONOTONIC of the viewer)
 };
 
 nlohmann::json toJson(const ViewFrame& frame);

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "teleop/station/command_tracker.hpp"
-#include "teleop/station/operator_console.hpp"
+#include "teleop/console/command_tracker.hpp"
+#include "teleop/console/operator_console.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/transport_config.hpp"
 
@@ -24,7 +24,7 @@ class ConsoleGroup {
  public:
   static constexpr std::size_t kMaxConsoles = 3;
 
-  ConsoleGroup(station::OperatorConsole& first, transport::TransportConfig config);
+  ConsoleGroup(console::OperatorConsole& first, transport::TransportConfig config);
 
   bool canJoin() const { return consoles_.size() < kMaxConsoles; }
   /// One more console on a new participant; the current command is written through it too.
@@ -34,17 +34,17 @@ class ConsoleGroup {
 
   /// Makes `kind` the current command (the previous one is dropped) and writes it through every
   /// console.
-  void issue(msg::OperatorCommandKind kind, const std::vector<std::string>& confirmers, const std::string& target,
-             double translation_scale, double rotation_scale);
+  void issue(msg::OperatorCommandKind kind, const std::vector<std::string>& confirmers,
+             const std::string& target, double translation_scale, double rotation_scale);
   bool hasCommand() const { return current_.has_value(); }
   void finish() { current_.reset(); }
   /// The current command's confirmations merged over the consoles, timed from its first write.
-  station::CommandTracker tracker() const;
+  console::CommandTracker tracker() const;
 
   /// Takes every console's Status samples (and rewrites what is due); `on_sample` for each.
   template <class Callback>
   void pollStatus(Callback&& on_sample) {
-    for (station::OperatorConsole* console : consoles_) console->pollStatus(on_sample);
+    for (console::OperatorConsole* console : consoles_) console->pollStatus(on_sample);
   }
   void pollStatus() {
     pollStatus([](const msg::StationStatus&) {});
@@ -59,14 +59,14 @@ class ConsoleGroup {
     std::vector<std::string> confirmers;
     std::string target;
     double translation_scale, rotation_scale;
-    std::vector<std::pair<station::OperatorConsole*, std::size_t>> issued;  ///< console, its command id
+    std::vector<std::pair<console::OperatorConsole*, std::size_t>> issued;  ///< console, its command id
   };
-  void issueOn(station::OperatorConsole& console, Command& command);
+  void issueOn(console::OperatorConsole& console, Command& command);
 
   transport::TransportConfig config_;
   std::vector<std::unique_ptr<transport::Participant>> participants_;  ///< of the joined consoles
-  std::vector<std::unique_ptr<station::OperatorConsole>> joined_;
-  std::vector<station::OperatorConsole*> consoles_;  ///< the first, then the joined ones
+  std::vector<std::unique_ptr<console::OperatorConsole>> joined_;
+  std::vector<console::OperatorConsole*> consoles_;  ///< the first, then the joined ones
   std::optional<Command> current_;
 };
 

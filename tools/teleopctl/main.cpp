@@ -18,29 +18,29 @@
 #include "console_group.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/parameter_table.hpp"
-#include "teleop/station/command_line.hpp"
-#include "teleop/station/command_tracker.hpp"
-#include "teleop/station/deployment_stations.hpp"
-#include "teleop/station/operator_console.hpp"
-#include "teleop/station/silence_watch.hpp"
+#include "teleop/console/command_tracker.hpp"
+#include "teleop/console/deployment_stations.hpp"
+#include "teleop/console/operator_console.hpp"
+#include "teleop/console/silence_watch.hpp"
+#include "teleop/process/command_line.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 #include "teleop/station/station_name.hpp"
-#include "teleop/station/transport_config_reader.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/sample_origin.hpp"
 #include "teleop/transport/transport_error.hpp"
 
 namespace {
 
-using teleop::station::CommandTracker;
-using teleop::station::OperatorConsole;
+using teleop::console::CommandTracker;
+using teleop::console::OperatorConsole;
+using teleop::console::SilenceWatch;
 using teleop::ctl::ConsoleGroup;
-using teleop::station::SilenceWatch;
 using Clock = std::chrono::steady_clock;
 
 nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
   return {{"station", s.station_name().to_string()},
-          {"state", teleop::station::toString(s.state())},
-          {"solver_status", teleop::station::toString(s.solver_status())},
+          {"state", teleop::console::toString(s.state())},
+          {"solver_status", teleop::console::toString(s.solver_status())},
           {"residual", s.residual()},
           {"min_singular_value", s.min_singular_value()},
           {"tracking_error_m", s.tracking_error_m()},
@@ -60,7 +60,7 @@ nlohmann::json statusJson(const teleop::msg::StationStatus& s) {
            {{"writer", teleop::transport::toString(s.command_writer())},
             {"sequence", s.command_sequence()},
             {"publish_time_ns", s.command_publish_time_ns()},
-            {"result", teleop::station::toString(s.command_result())},
+            {"result", teleop::console::toString(s.command_result())},
             {"note", s.command_note().to_string()}}},
           {"commands_refused", s.command_refused_count()},
           {"secured", s.secured()},
@@ -72,7 +72,7 @@ void printTable(const std::map<std::string, teleop::msg::StationStatus>& statuse
               "track_err_mm", "received", "rejected", "stale", "hop_us", "source_us");
   for (const auto& [name, s] : statuses) {
     std::printf("%-10s %-9s %-14s %10.2e %12.3f %9llu %9llu %9llu %7.0f %12.0f  %s\n", name.c_str(),
-                teleop::station::toString(s.state()), teleop::station::toString(s.solver_status()),
+                teleop::console::toString(s.state()), teleop::console::toString(s.solver_status()),
                 s.residual(), s.tracking_error_m() * 1e3, static_cast<unsigned long long>(s.received_count()),
                 static_cast<unsigned long long>(s.rejected_count()),
                 static_cast<unsigned long long>(s.stale_count()),
@@ -96,7 +96,7 @@ nlohmann::json trackerJson(const CommandTracker& tracker) {
     if (!s.note.empty()) entry["note"] = s.note;
     stations.push_back(entry);
   }
-  return {{"command", teleop::station::commandName(tracker.kind())},
+  return {{"command", teleop::console::commandName(tracker.kind())},
           {"confirmed", tracker.allConfirmed()},
           {"writes", tracker.writes()},
           {"stations", stations}};
@@ -158,7 +158,8 @@ CommandTracker confirmedCommand(ConsoleGroup& group, teleop::msg::OperatorComman
         if (s.state == CommandTracker::StationState::kWaiting && !group.heard(s.name))
           unheard += (unheard.empty() ? "" : ", ") + s.name;
       if (!unheard.empty()) {
-        std::fprintf(stderr, "teleopctl: no status from %s after %.1f s: one more participant writes the command\n",
+        std::fprintf(stderr,
+                     "teleopctl: no status from %s after %.1f s: one more participant writes the command\n",
                      unheard.c_str(), std::chrono::duration<double>(now - last_join).count());
         if (const std::string problem = group.join(); !problem.empty())
           std::fprintf(stderr, "teleopctl: the extra participant failed: %s\n", problem.c_str());
@@ -267,13 +268,15 @@ int watch(ConsoleGroup& consoles, const std::vector<std::string>& stations, doub
   // --json) and once when heard again (docs/operator_console.md, "Silence").
   std::vector<SilenceWatch::Stream> expected;
   for (const std::string& name : stations)
-    expected.push_back({name, "status", std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                            std::chrono::duration<double>(silence_s))});
+    expected.push_back(
+        {name, "status",
+         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(silence_s))});
   // A station silent for rejoin_after_s: one more participant joins beside the first (no more
   // than ConsoleGroup::kMaxConsoles; the wait doubles each time).
   const auto rejoin_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(rejoin_after_s > 0 ? rejoin_after_s : 1e9));
-  SilenceWatch silence(expected, teleop::transport::monotonicNs(), SilenceWatch::RejoinPolicy{rejoin_wait, rejoin_wait * 4});
+  SilenceWatch silence(expected, teleop::transport::monotonicNs(),
+                       SilenceWatch::RejoinPolicy{rejoin_wait, rejoin_wait * 4});
   const auto on_status = [&](const teleop::msg::StationStatus& m) {
     silence.heard(silence.find(m.station_name().to_string(), "status"), teleop::transport::monotonicNs());
   };
@@ -321,8 +324,8 @@ int watch(ConsoleGroup& consoles, const std::vector<std::string>& stations, doub
     input_closed = input_closed || closed;
     if (!consoles.hasCommand() && !queued.empty()) {
       const ConsoleLine& next = queued.front();
-      consoles.issue(next.kind, confirmers(next.kind, next.target, stations), next.target, next.translation_scale,
-                     next.rotation_scale);
+      consoles.issue(next.kind, confirmers(next.kind, next.target, stations), next.target,
+                     next.translation_scale, next.rotation_scale);
       pending_deadline = Clock::now() + timeout;
       queued.pop_front();
     }
@@ -330,9 +333,10 @@ int watch(ConsoleGroup& consoles, const std::vector<std::string>& stations, doub
     const std::int64_t now_ns = teleop::transport::monotonicNs();
     if (rejoin_after_s > 0 && consoles.canJoin() && silence.rejoinDue(now_ns)) {
       std::string silent;
-      for (const SilenceWatch::Silent& q : silence.silent(now_ns)) silent += (silent.empty() ? "" : ", ") + q.station;
-      std::fprintf(stderr, "teleopctl: no status from %s: one more participant joins (%zu in all)\n", silent.c_str(),
-                   consoles.size() + 1);
+      for (const SilenceWatch::Silent& q : silence.silent(now_ns))
+        silent += (silent.empty() ? "" : ", ") + q.station;
+      std::fprintf(stderr, "teleopctl: no status from %s: one more participant joins (%zu in all)\n",
+                   silent.c_str(), consoles.size() + 1);
       if (const std::string problem = consoles.join(); !problem.empty())
         std::fprintf(stderr, "teleopctl: the extra participant failed: %s\n", problem.c_str());
       silence.rejoined(teleop::transport::monotonicNs());
@@ -340,8 +344,10 @@ int watch(ConsoleGroup& consoles, const std::vector<std::string>& stations, doub
     for (const SilenceWatch::Event& e : silence.update(now_ns)) {
       const bool went = e.kind == SilenceWatch::Event::Kind::kWentSilent;
       if (as_json) {
-        std::cout << nlohmann::json{{"event", went ? "silent" : "heard_again"}, {"station", e.station},
-                                    {"silent_s", e.silent_s}}.dump()
+        std::cout << nlohmann::json{{"event", went ? "silent" : "heard_again"},
+                                    {"station", e.station},
+                                    {"silent_s", e.silent_s}}
+                         .dump()
                   << std::endl;
       } else {
         std::fprintf(stderr, "teleopctl: %s\n", SilenceWatch::describe(e, "the start").c_str());
@@ -386,7 +392,7 @@ int main(int argc, char** argv) {
   double period_s = 1.0;
   double translation_scale = 1.0;
   double rotation_scale = 1.0;
-  teleop::station::TransportOverrides overrides;
+  teleop::process::TransportOverrides overrides;
   app.add_option(
          "--config", deployment_file,
          "deployment file (default: $TELEOP_DEPLOYMENT, else config/deployments/local.yaml of the tree this "
@@ -396,7 +402,7 @@ int main(int argc, char** argv) {
       "--stations", stations_text,
       "comma-separated stations that must confirm a command sent to all (default: the deployment's master, "
       "mapper and mapper.slave_name)");
-  teleop::station::addTransportOptions(app, overrides);
+  teleop::process::addTransportOptions(app, overrides);
 
   auto add_command = [&](const char* name, const char* help) {
     CLI::App* sub = app.add_subcommand(name, help);
@@ -412,10 +418,11 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(0, 64));
     sub->add_flag("--json", as_json, "print the outcome as one JSON line");
-    sub->add_option("--rejoin-after-s", rejoin_after_s,
-                    "while a station that must confirm has sent no Status this long after the last participant "
-                    "joined, one more participant (up to three) writes the command too: a stalled DDS Security "
-                    "handshake of one pair does not hold the command up to the timeout (0: never) [s]")
+    sub->add_option(
+           "--rejoin-after-s", rejoin_after_s,
+           "while a station that must confirm has sent no Status this long after the last participant "
+           "joined, one more participant (up to three) writes the command too: a stalled DDS Security "
+           "handshake of one pair does not hold the command up to the timeout (0: never) [s]")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 600.0));
     return sub;
@@ -470,26 +477,30 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.05, 600.0));
   watch->add_flag("--json", as_json, "print each command's outcome (and status) as a JSON line, no tables");
-  watch->add_option("--silence-s", silence_s,
-                    "a station whose Status has not arrived for this long is said to be silent, once, and once "
-                    "when heard again (stderr; a JSON line with --json) [s]")
+  watch
+      ->add_option(
+          "--silence-s", silence_s,
+          "a station whose Status has not arrived for this long is said to be silent, once, and once "
+          "when heard again (stderr; a JSON line with --json) [s]")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 3600.0));
-  watch->add_option("--rejoin-after-s", watch_rejoin_after_s,
-                    "a station silent this long: one more participant joins beside the first (up to three; the "
-                    "wait doubles each time, up to 4x); commands go out through each, a confirmation through any "
-                    "counts (0: never) [s]")
+  watch
+      ->add_option(
+          "--rejoin-after-s", watch_rejoin_after_s,
+          "a station silent this long: one more participant joins beside the first (up to three; the "
+          "wait doubles each time, up to 4x); commands go out through each, a confirmation through any "
+          "counts (0: never) [s]")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 3600.0));
 
-  if (const std::optional<int> exit_code = teleop::station::parseCommandLine(app, argc, argv))
+  if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
     return *exit_code;
 
   try {
-    if (deployment_file.empty()) deployment_file = teleop::station::defaultDeploymentFile();
+    if (deployment_file.empty()) deployment_file = teleop::console::defaultDeploymentFile();
     const auto deployment = teleop::config::loadDeployment(deployment_file);
     std::vector<std::string> stations =
-        stations_text.empty() ? teleop::station::deploymentStations(deployment) : splitList(stations_text);
+        stations_text.empty() ? teleop::console::deploymentStations(deployment) : splitList(stations_text);
     for (const std::string& station : stations) {
       if (const std::string problem = teleop::station::stationNameProblem(station); !problem.empty()) {
         std::cerr << "teleopctl: --stations: " << problem << "\n";
@@ -498,7 +509,7 @@ int main(int argc, char** argv) {
     }
     // The operator console's identity: may send operator commands and read Status, nothing else.
     const teleop::transport::TransportConfig console_config =
-        teleop::station::readTransportConfig(deployment, overrides, "console");
+        teleop::process::readTransportConfig(deployment, overrides, "console");
     teleop::transport::Participant participant(console_config);
     OperatorConsole console(participant);
     const auto timeout = std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
@@ -549,8 +560,9 @@ int main(int argc, char** argv) {
                 << "'; command not sent\n";
       return 1;
     }
-    const CommandTracker tracker = confirmedCommand(consoles, kind, confirmers(kind, target, stations), timeout,
-                                                    target, translation_scale, rotation_scale, rejoin_after_s);
+    const CommandTracker tracker =
+        confirmedCommand(consoles, kind, confirmers(kind, target, stations), timeout, target,
+                         translation_scale, rotation_scale, rejoin_after_s);
     if (tracker.writes() == 0) {
       std::cerr << "teleopctl: the command could not be written\n";
       return 1;

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <thread>
 
-#include "teleop/station/shutdown_signal.hpp"
+#include "teleop/process/shutdown_signal.hpp"
 
 namespace teleop::station {
 
 RateLoop::RateLoop(double rate_hz, const StopRequest* stop)
     : stop_(stop),
-      period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz))),
+      period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(1.0 / rate_hz))),
       next_(std::chrono::steady_clock::now()) {}
 
 bool RateLoop::waitNext() {
@@ -29,6 +30,8 @@ bool RateLoop::waitNext() {
   return !stopRequested();
 }
 
-bool RateLoop::stopRequested() const { return stop_ != nullptr ? stop_->requested() : ShutdownSignal::requested(); }
+bool RateLoop::stopRequested() const {
+  return stop_ != nullptr ? stop_->requested() : process::ShutdownSignal::requested();
+}
 
 }  // namespace teleop::station

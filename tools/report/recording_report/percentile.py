@@ -1,5 +1,5 @@
 """The one percentile rule of the project (Python side; the C++ side is
-common/station/include/teleop/station/percentile.hpp, same rule): linear interpolation between the
+common/station/include/teleop/process/percentile.hpp, same rule): linear interpolation between the
 two closest ranks, rank = fraction * (n - 1) on the sorted values (Hyndman & Fan type 7, numpy's
 default). Used by the report, the latency benchmark analysis and the tests."""
 import math

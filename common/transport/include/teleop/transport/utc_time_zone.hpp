@@ -11,7 +11,7 @@ namespace teleop::transport {
 /// is in the host's local time zone, at participant creation and again for every remote peer's
 /// permissions. West of UTC a fresh PKI is then "not valid yet" for |offset| hours; east of UTC
 /// permissions expire up to 14 h early. With the process in UTC, mktime reads the dates as UTC on
-/// every host. The stations' logs show UTC clock times as a consequence (station::initLogging
+/// every host. The stations' logs show UTC clock times as a consequence (process::initLogging
 /// calls this first). Not thread-safe (setenv): call before other threads read the
 /// environment, i.e. at start-up, before the first participant.
 void useUtcTimeZone();

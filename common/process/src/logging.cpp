@@ -1,4 +1,4 @@
-#include "teleop/station/logging.hpp"
+#include "teleop/process/logging.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -7,7 +7,7 @@
 
 #include "teleop/transport/utc_time_zone.hpp"
 
-namespace teleop::station {
+namespace teleop::process {
 
 void initLogging(const std::string& process_name) {
   // The process runs in UTC from its first log line on: a secured participant needs it anyway
@@ -21,4 +21,4 @@ void initLogging(const std::string& process_name) {
   spdlog::set_default_logger(logger);
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::process

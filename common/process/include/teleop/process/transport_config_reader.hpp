@@ -1,9 +1,9 @@
 #pragma once
 #include "teleop/config/deployment_config.hpp"
-#include "teleop/station/transport_overrides.hpp"
+#include "teleop/process/transport_overrides.hpp"
 #include "teleop/transport/transport_config.hpp"
 
-namespace teleop::station {
+namespace teleop::process {
 
 /// The transport settings of a deployment (parsed with the file by common/config) as the
 /// transport layer's TransportConfig, with the command-line overrides applied.
@@ -15,4 +15,4 @@ transport::TransportConfig readTransportConfig(const config::DeploymentConfig& d
                                                const TransportOverrides& overrides = {},
                                                const std::string& station_name = {});
 
-}  // namespace teleop::station
+}  // namespace teleop::process

@@ -1,4 +1,4 @@
-#include "teleop/station/realtime.hpp"
+#include "teleop/process/realtime.hpp"
 
 #include <sched.h>
 #include <sys/mman.h>
@@ -8,7 +8,7 @@
 
 #include "teleop/driver/cpu_set.hpp"
 
-namespace teleop::station {
+namespace teleop::process {
 
 std::vector<std::string> applyRealtime(const config::RealtimeSettings& settings) {
   std::vector<std::string> warnings;
@@ -36,4 +36,4 @@ std::vector<std::string> applyRealtime(const config::RealtimeSettings& settings)
   return warnings;
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::process

@@ -1,11 +1,12 @@
-#include "teleop/station/transport_overrides.hpp"
+#include "teleop/process/transport_overrides.hpp"
 
 #include <CLI/CLI.hpp>
 
-namespace teleop::station {
+namespace teleop::process {
 
 void addTransportOptions(CLI::App& app, TransportOverrides& overrides) {
-  app.add_option("--domain-id", overrides.domain_id, "DDS domain id, overriding the deployment's transport.domain_id")
+  app.add_option("--domain-id", overrides.domain_id,
+                 "DDS domain id, overriding the deployment's transport.domain_id")
       ->check(CLI::Range(0, 232));
   app.add_option("--topic-prefix", overrides.topic_prefix, "topic prefix, overriding transport.topic_prefix");
   app.add_option("--participant-profile", overrides.participant_profile,
@@ -15,4 +16,4 @@ void addTransportOptions(CLI::App& app, TransportOverrides& overrides) {
                  "transport.security.pki_dir");
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::process

@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-namespace teleop::station {
+namespace teleop::process {
 
 /// Sets up the process's logger: "[time] [name] [level] message" on stderr, the time in UTC (the
 /// process's time zone is made UTC first: transport::useUtcTimeZone). Level from the
@@ -9,4 +9,4 @@ namespace teleop::station {
 /// Stations log at set-up, on state changes and in periodic summaries, never per cycle.
 void initLogging(const std::string& process_name);
 
-}  // namespace teleop::station
+}  // namespace teleop::process

@@ -1,11 +1,11 @@
-#include "teleop/station/shutdown_signal.hpp"
+#include "teleop/process/shutdown_signal.hpp"
+
+#include <pthread.h>
 
 #include <atomic>
 #include <csignal>
 
-#include <pthread.h>
-
-namespace teleop::station {
+namespace teleop::process {
 namespace {
 
 std::atomic<bool> g_stop_requested{false};
@@ -33,4 +33,4 @@ bool ShutdownSignal::requested() { return g_stop_requested.load(); }
 
 void ShutdownSignal::request() { g_stop_requested.store(true); }
 
-}  // namespace teleop::station
+}  // namespace teleop::process

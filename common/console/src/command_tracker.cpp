@@ -1,10 +1,10 @@
-#include "teleop/station/command_tracker.hpp"
+#include "teleop/console/command_tracker.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
-namespace teleop::station {
+namespace teleop::console {
 namespace {
 
 std::string milliseconds(CommandTracker::Clock::duration d) {
@@ -130,4 +130,4 @@ std::string CommandTracker::summary(Clock::time_point now) const {
   return text;
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::console

@@ -1,8 +1,8 @@
-#include "teleop/station/command_line.hpp"
+#include "teleop/process/command_line.hpp"
 
 #include <CLI/CLI.hpp>
 
-namespace teleop::station {
+namespace teleop::process {
 
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   try {
@@ -13,4 +13,4 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   return std::nullopt;
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::process

@@ -6,7 +6,7 @@ namespace CLI {
 class App;
 }
 
-namespace teleop::station {
+namespace teleop::process {
 
 /// Command-line overrides of a deployment's transport section, so tests and side-by-side runs
 /// can move a deployment to a private domain or topic prefix without editing its file.
@@ -21,4 +21,4 @@ struct TransportOverrides {
 /// Adds --domain-id, --topic-prefix, --participant-profile and --pki-dir to a command line.
 void addTransportOptions(CLI::App& app, TransportOverrides& overrides);
 
-}  // namespace teleop::station
+}  // namespace teleop::process

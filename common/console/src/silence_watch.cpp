@@ -1,10 +1,10 @@
-#include "teleop/station/silence_watch.hpp"
+#include "teleop/console/silence_watch.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
-namespace teleop::station {
+namespace teleop::console {
 
 SilenceWatch::SilenceWatch(std::vector<Stream> streams, std::int64_t start_ns, RejoinPolicy policy)
     : policy_(policy), joined_ns_(start_ns), wait_(policy.first) {
@@ -13,7 +13,8 @@ SilenceWatch::SilenceWatch(std::vector<Stream> streams, std::int64_t start_ns, R
     throw std::invalid_argument("SilenceWatch: rejoin waits must be > 0 and longest >= first");
   for (Stream& s : streams) {
     if (s.bound.count() <= 0)
-      throw std::invalid_argument("SilenceWatch: the silence bound of " + s.station + " " + s.what + " must be > 0");
+      throw std::invalid_argument("SilenceWatch: the silence bound of " + s.station + " " + s.what +
+                                  " must be > 0");
     streams_.push_back(State{std::move(s), start_ns, false, false, 0, false});
   }
 }
@@ -21,7 +22,8 @@ SilenceWatch::SilenceWatch(std::vector<Stream> streams, std::int64_t start_ns, R
 std::string SilenceWatch::describe(const Event& e, const std::string& since) {
   char seconds[32];
   std::snprintf(seconds, sizeof seconds, "%.1f", e.silent_s);
-  if (e.kind == Event::Kind::kWentSilent) return "no " + e.what + " from " + e.station + " for " + seconds + " s";
+  if (e.kind == Event::Kind::kWentSilent)
+    return "no " + e.what + " from " + e.station + " for " + seconds + " s";
   if (e.first) return e.station + " " + e.what + " heard, " + seconds + " s after " + since;
   return e.station + " " + e.what + " heard again after " + seconds + " s of silence";
 }
@@ -50,7 +52,8 @@ std::vector<SilenceWatch::Silent> SilenceWatch::silent(std::int64_t now_ns) cons
   for (const State& s : streams_) {
     const std::int64_t quiet_ns = now_ns - s.last_ns;
     if (quiet_ns > s.stream.bound.count())
-      out.push_back(Silent{s.stream.station, s.stream.what, static_cast<double>(quiet_ns) * 1e-9, s.ever_heard});
+      out.push_back(
+          Silent{s.stream.station, s.stream.what, static_cast<double>(quiet_ns) * 1e-9, s.ever_heard});
   }
   return out;
 }
@@ -89,4 +92,4 @@ void SilenceWatch::rejoined(std::int64_t now_ns) {
   ++rejoins_;
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::console

@@ -1,4 +1,4 @@
-#include "teleop/station/transport_config_reader.hpp"
+#include "teleop/process/transport_config_reader.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 
 #include "teleop/config/config_error.hpp"
 
-namespace teleop::station {
+namespace teleop::process {
 namespace {
 
 static_assert(config::kMaxImpairmentDelayMs == transport::ImpairmentParams::kMaxDelayMs,
@@ -38,7 +38,8 @@ transport::ImpairmentParams toImpairment(const config::ImpairmentSettings& s) {
 }
 
 std::string replaceName(std::string pattern, const std::string& name) {
-  for (size_t at = pattern.find("{name}"); at != std::string::npos; at = pattern.find("{name}", at + name.size())) {
+  for (size_t at = pattern.find("{name}"); at != std::string::npos;
+       at = pattern.find("{name}", at + name.size())) {
     pattern.replace(at, 6, name);
   }
   return pattern;
@@ -70,7 +71,9 @@ transport::SecurityConfig toSecurity(const config::SecuritySettings& s, const Tr
   }
   auto file = [&](const std::string& pattern) {
     const std::filesystem::path relative = replaceName(pattern, station_name);
-    return (relative.is_absolute() ? relative : std::filesystem::path(pki_dir) / relative).lexically_normal().string();
+    return (relative.is_absolute() ? relative : std::filesystem::path(pki_dir) / relative)
+        .lexically_normal()
+        .string();
   };
   security.identity_ca = file(s.identity_ca);
   security.permissions_ca = file(s.permissions_ca);
@@ -88,7 +91,8 @@ transport::SecurityConfig toSecurity(const config::SecuritySettings& s, const Tr
 }  // namespace
 
 transport::TransportConfig readTransportConfig(const config::DeploymentConfig& deployment,
-                                               const TransportOverrides& overrides, const std::string& station_name) {
+                                               const TransportOverrides& overrides,
+                                               const std::string& station_name) {
   const config::TransportSettings& settings = deployment.transport;
   transport::TransportConfig transport;
   transport.domain_id = static_cast<std::uint32_t>(settings.domain_id);
@@ -106,4 +110,4 @@ transport::TransportConfig readTransportConfig(const config::DeploymentConfig& d
   return transport;
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::process

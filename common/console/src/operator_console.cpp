@@ -1,11 +1,11 @@
-#include "teleop/station/operator_console.hpp"
+#include "teleop/console/operator_console.hpp"
 
 #include <thread>
 
 #include "teleop/transport/topics.hpp"
 #include "teleop/transport/wall_clock.hpp"
 
-namespace teleop::station {
+namespace teleop::console {
 
 OperatorConsole::OperatorConsole(transport::Participant& participant)
     : command_pub_(participant, transport::topics::kOperatorCommand), status_sub_(participant, [] {
@@ -106,10 +106,14 @@ const char* toString(msg::StationState state) {
 
 const char* toString(msg::CommandResult result) {
   switch (result) {
-    case msg::COMMAND_NONE: return "none";
-    case msg::COMMAND_APPLIED: return "applied";
-    case msg::COMMAND_NO_EFFECT: return "no_effect";
-    case msg::COMMAND_REFUSED: return "refused";
+    case msg::COMMAND_NONE:
+      return "none";
+    case msg::COMMAND_APPLIED:
+      return "applied";
+    case msg::COMMAND_NO_EFFECT:
+      return "no_effect";
+    case msg::COMMAND_REFUSED:
+      return "refused";
   }
   return "unknown";
 }
@@ -130,4 +134,4 @@ const char* toString(msg::SolverStatus status) {
   return "unknown";
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::console

@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "teleop/console/command_tracker.hpp"
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/StationStatus.h"
-#include "teleop/station/command_tracker.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
 #include "teleop/transport/subscriber.hpp"
 
-namespace teleop::station {
+namespace teleop::console {
 
 /// The operator's side of the system (teleopctl, the launcher): sends OperatorCommands, follows
 /// their confirmation by the stations, and keeps the last StationStatus of every station. Not for
@@ -98,4 +98,4 @@ const char* toString(msg::StationState state);
 const char* toString(msg::SolverStatus status);
 const char* toString(msg::CommandResult result);
 
-}  // namespace teleop::station
+}  // namespace teleop::console

@@ -1,4 +1,4 @@
-#include "teleop/station/deployment_stations.hpp"
+#include "teleop/console/deployment_stations.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace teleop::station {
+namespace teleop::console {
 
 std::vector<std::string> deploymentStations(const config::DeploymentConfig& deployment) {
   return {"master", "mapper", deployment.mapper.slave_name};
@@ -50,4 +50,4 @@ std::string defaultDeploymentFile() {
                            (tried.empty() ? std::string("nothing: /proc/self/exe unreadable") : tried) + ")");
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::console

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace teleop::station {
+namespace teleop::process {
 
 /// Percentile `fraction` (0..1) of values already sorted ascending. Not for the per-cycle path of
 /// a station (callers sort first). Throws std::invalid_argument when empty or fraction is outside 0..1.
@@ -31,4 +31,4 @@ double percentile(std::vector<T> values, double fraction) {
   return percentileOfSorted(values, fraction);
 }
 
-}  // namespace teleop::station
+}  // namespace teleop::process

@@ -7,7 +7,7 @@
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/StationStatus.h"
 
-namespace teleop::station {
+namespace teleop::console {
 
 /// One operator command on its way to the stations, and which of them have confirmed it: a
 /// station confirms when its Status acknowledges one of this command's writes (sequence number
@@ -71,4 +71,4 @@ class CommandTracker {
 /// "engage", "estop", ... as teleopctl spells the commands.
 const char* commandName(msg::OperatorCommandKind kind);
 
-}  // namespace teleop::station
+}  // namespace teleop::console

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace teleop::station {
+namespace teleop::console {
 
 /// The streams a tool that joins a running system (viewer, console) expects, each with its
 /// silence bound: which are silent now, the moments one goes silent or is heard again (to say
@@ -14,8 +14,8 @@ namespace teleop::station {
 class SilenceWatch {
  public:
   struct Stream {
-    std::string station;  ///< the station that publishes it ("slave")
-    std::string what;     ///< "joint state", "status"
+    std::string station;             ///< the station that publishes it ("slave")
+    std::string what;                ///< "joint state", "status"
     std::chrono::nanoseconds bound;  ///< silent once nothing arrived for longer than this
   };
   struct Silent {
@@ -66,7 +66,7 @@ class SilenceWatch {
     std::int64_t last_ns = 0;
     bool ever_heard = false;
     bool reported_silent = false;
-    std::int64_t gap_ns = 0;  ///< the silence a sample ended, until update() reports it
+    std::int64_t gap_ns = 0;   ///< the silence a sample ended, until update() reports it
     bool first_heard = false;  ///< that sample was the first ever, until update() reports it
   };
   std::int64_t silentSinceNs(const State& s) const;
@@ -78,4 +78,4 @@ class SilenceWatch {
   int rejoins_ = 0;
 };
 
-}  // namespace teleop::station
+}  // namespace teleop::console

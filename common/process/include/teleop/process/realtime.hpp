@@ -4,7 +4,7 @@
 
 #include "teleop/config/deployment_config.hpp"
 
-namespace teleop::station {
+namespace teleop::process {
 
 /// Applies a station's real-time settings to the calling thread and the threads it starts later
 /// (call it before the station joins DDS, so the DDS threads inherit them): SCHED_FIFO at
@@ -13,4 +13,4 @@ namespace teleop::station {
 /// say which and why, for the station to log as warnings. Set-up only.
 std::vector<std::string> applyRealtime(const config::RealtimeSettings& settings);
 
-}  // namespace teleop::station
+}  // namespace teleop::process

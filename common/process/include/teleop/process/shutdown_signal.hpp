@@ -1,6 +1,6 @@
 #pragma once
 
-namespace teleop::station {
+namespace teleop::process {
 
 /// SIGINT / SIGTERM request a clean stop: the handler only sets a flag, loops poll it.
 /// install() once at start-up.
@@ -12,4 +12,4 @@ class ShutdownSignal {
   static void request();
 };
 
-}  // namespace teleop::station
+}  // namespace teleop::process
