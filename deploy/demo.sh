@@ -5,7 +5,7 @@
 # --view: also start teleop-view (docs/viewer.md) on the demo's DDS domain and print the page's
 # URL (TELEOP_VIEW_PORT, default 8765; TELEOP_VIEW_WAIT seconds to open it first, default 10).
 # --ros2-mirror: also run teleop-ros2-mirror (docs/ros2.md), so that ROS 2 tools on this network
-# see the run on ROS_DOMAIN_ID ${TELEOP_ROS2_DOMAIN:-0} (rviz2, ros2 topic echo /teleop/slave/joint_states).
+# see the run on ROS_DOMAIN_ID TELEOP_ROS2_DOMAIN (default 0): rviz2, ros2 topic echo /teleop/slave/joint_states.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 view=0

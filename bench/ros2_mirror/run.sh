@@ -48,6 +48,11 @@ for i in $(seq 1 "$runs"); do
     cleanup_pids=("${pids[@]}")
     for pid in "${cleanup_pids[@]}"; do kill -INT "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; done
     pids=()
+    # An "on" run whose mirror republished nothing would measure "off": refused.
+    if [ "$mirror" = on ] && ! grep -q "republished [1-9][0-9]* master and [1-9][0-9]* slave joint states" "$work/mirror-$i.out"; then
+      echo "run $i: the mirror republished nothing: $(cat "$work/mirror-$i.out")" >&2
+      exit 1
+    fi
     "$build/bin/teleop-report" "$run" --no-figures --quiet
   done
 done

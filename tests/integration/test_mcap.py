@@ -190,6 +190,17 @@ def decode(type_name, data):
     raise AssertionError(f"unexpected type {type_name}")
 
 
+def matrix(transform):
+    """4x4 of a decoded TransformStamped (translation, rotation x, y, z, w)."""
+    x, y, z, w = transform["rotation"]
+    m = np.eye(4)
+    m[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    m[:3, 3] = transform["translation"]
+    return m
+
+
 def csv_rows(path):
     import csv
     with open(path, newline="") as f:
@@ -268,7 +279,8 @@ class McapOfADemo(unittest.TestCase):
         rows = csv_rows(self.run_.path("master_ee.csv"))
         decoded = self.by_topic("/master/ee_point")
         self.check_stamps(decoded, rows)
-        for (_, _, _, msg), row in zip(decoded, rows):
+        for (_, _, (_, _, frame), msg), row in zip(decoded, rows):
+            self.assertEqual(frame, "wam_base")
             self.assertEqual(msg["point"], tuple(float(row[k]) for k in ("x", "y", "z")))
         rows = csv_rows(self.run_.path("cartesian_command.csv"))
         decoded = self.by_topic("/slave/target_twist")
@@ -280,7 +292,7 @@ class McapOfADemo(unittest.TestCase):
         rows = csv_rows(self.run_.path("status.csv"))
         decoded = self.by_topic("/diagnostics")
         self.assertEqual(len(decoded), len(rows))
-        levels = {"idle": 0, "engaged": 0, "holding": 1, "estopped": 2, "fault": 2}
+        levels = {"starting": 0, "idle": 0, "engaged": 0, "holding": 1, "estopped": 2, "fault": 2}
         for (_, _, _, msg), row in zip(decoded, rows):
             (status,) = msg["status"]
             self.assertEqual(status["name"], "teleop/" + row["station"])
@@ -304,31 +316,36 @@ class McapOfADemo(unittest.TestCase):
         tree = {t["child"]: t for t in static[3]["transforms"]}
         self.assertEqual(tree["titan_base"]["parent"], "world")
         self.assertEqual(tree["wam_base"]["parent"], "world")
+        np.testing.assert_allclose(matrix(tree["wam_base"])[:3, :3], np.array(info["slave_base_R_master_base"]),
+                                   atol=1e-12)
+        np.testing.assert_allclose(tree["wam_base"]["translation"], info["master_base_offset_m"], atol=1e-12)
+        fixed = sum(1 for side in ("master", "slave") for line in subprocess.run(
+            [kin, "urdf", "--robot", info[f"{side}_robot"]], capture_output=True, text=True,
+            check=True).stdout.splitlines() if 'type="fixed"' in line)
+        self.assertEqual(len(tree), fixed + 2, "tf_static: every fixed joint and the two bases")
         moving = self.by_topic("/tf")
-        rows = {int(r["t_ns"]): r for r in csv_rows(self.run_.path("slave_ee.csv"))}
         joint_rows = len(csv_rows(self.run_.path("master_joint_state.csv"))) + len(
             csv_rows(self.run_.path("slave_joint_state.csv")))
         self.assertEqual(len(moving), joint_rows, "one /tf message per recorded joint state")
-        checked = 0
-        for log_time, _, _, msg in moving:
-            if not msg["transforms"][0]["child"].startswith("titan_") or log_time not in rows:
-                continue
-            frames = {**tree, **{t["child"]: t for t in msg["transforms"]}}
-            frame, base_T_ee = "titan_ee", np.eye(4)
-            while frame != "titan_base":
-                t = frames[frame]
-                x, y, z, w = t["rotation"]
-                m = np.eye(4)
-                m[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                             [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                             [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-                m[:3, 3] = t["translation"]
-                base_T_ee = m @ base_T_ee
-                frame = t["parent"]
-            row = rows[log_time]
-            np.testing.assert_allclose(base_T_ee[:3, 3], [float(row[k]) for k in "xyz"], atol=1e-6)
-            checked += 1
-        self.assertGreater(checked, 100, "slave TF samples with a recorded EE: vacuous")
+        for robot, ee_file, with_orientation in (("titan", "slave_ee.csv", True), ("wam", "master_ee.csv", False)):
+            rows = {int(r["t_ns"]): r for r in csv_rows(self.run_.path(ee_file))}
+            checked = 0
+            for log_time, _, _, msg in moving:
+                if not msg["transforms"][0]["child"].startswith(robot + "_") or log_time not in rows:
+                    continue
+                frames = {**tree, **{t["child"]: t for t in msg["transforms"]}}
+                frame, base_T_ee = f"{robot}_ee", np.eye(4)
+                while frame != f"{robot}_base":
+                    base_T_ee = matrix(frames[frame]) @ base_T_ee
+                    frame = frames[frame]["parent"]
+                row = rows[log_time]
+                np.testing.assert_allclose(base_T_ee[:3, 3], [float(row[k]) for k in "xyz"], atol=1e-6)
+                if with_orientation:  # the recorded EE quaternion (w, x, y, z), 10 digits
+                    recorded = matrix({"translation": (0, 0, 0),
+                                       "rotation": tuple(float(row[k]) for k in ("qx", "qy", "qz", "qw"))})
+                    np.testing.assert_allclose(base_T_ee[:3, :3], recorded[:3, :3], atol=1e-6)
+                checked += 1
+            self.assertGreater(checked, 100, f"{robot}: TF samples with a recorded EE: vacuous")
 
     def test_bad_input_is_refused_with_a_message(self):
         for args, wanted in (([], "no RUN_DIR"), (["/nonexistent-run"], "run.json"),

@@ -8,7 +8,7 @@ if(CycloneDDS_FOUND)
   enable_language(C)  # Cyclone DDS is a C library; idlc writes C
   idlc_generate(TARGET teleop_ros2_cyclone_types FILES ${PROJECT_SOURCE_DIR}/idl/ros2/Ros2StandardMessages.idl)
   add_executable(cyclone-ros2-subscriber cyclone_ros2_subscriber.c)
-  target_link_libraries(cyclone-ros2-subscriber PRIVATE teleop_ros2_cyclone_types CycloneDDS::ddsc)
+  target_link_libraries(cyclone-ros2-subscriber PRIVATE teleop_ros2_cyclone_types CycloneDDS::ddsc m)
   set(cyclone_subscriber $<TARGET_FILE:cyclone-ros2-subscriber>)
 else()
   message(STATUS "Cyclone DDS not found: the ROS 2 mirror's interop test will show as skipped")

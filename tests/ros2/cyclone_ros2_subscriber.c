@@ -14,6 +14,7 @@
  *   DCPSPublication and DCPSSubscription), a JSON line each: kind, topic, type.
  * Stops after S seconds or at SIGINT / SIGTERM. Exit: 0 done, 1 DDS failure, 2 wrong arguments. */
 #include <inttypes.h>
+#include <math.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -51,7 +52,14 @@ static void print_string(FILE *out, const char *s) {
   fputc('"', out);
 }
 
-static void print_double(FILE *out, double v) { fprintf(out, "%.17g", v); }
+/* JSON has no NaN or infinity: null, which no check takes for a number. */
+static void print_double(FILE *out, double v) {
+  if (isfinite(v)) {
+    fprintf(out, "%.17g", v);
+  } else {
+    fputs("null", out);
+  }
+}
 
 static void print_doubles(FILE *out, const dds_sequence_double *seq) {
   fputc('[', out);

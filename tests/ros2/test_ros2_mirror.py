@@ -265,7 +265,12 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         static = {t["child_frame_id"]: (t["header"]["frame_id"], transform_matrix(t["transform"]))
                   for t in self.of("rt/tf_static")[0]["transforms"]}
         self.assertEqual(static["titan_base"][0], "world")
+        np.testing.assert_allclose(static["titan_base"][1], np.eye(4), atol=1e-12)
+        # The master beside the slave, turned as the index rotation turns its motions (docs/ros2.md).
         self.assertEqual(static["wam_base"][0], "world")
+        np.testing.assert_allclose(static["wam_base"][1][:3, :3], np.array(self.info["slave_base_R_master_base"]),
+                                   atol=1e-12)
+        np.testing.assert_allclose(static["wam_base"][1][:3, 3], self.info["master_base_offset_m"], atol=1e-12)
         for side, robot in (("slave", "titan"), ("master", "wam")):
             ee_by_stamp = {stamp_ns(m["header"]): m["pose"] for m in self.of(f"rt/{NAMESPACE}/{side}/ee_pose")}
             checked = 0
@@ -329,14 +334,18 @@ class MirrorWritesNothingToTheSystem(unittest.TestCase):
         domain = (lh.test_domain_id() + 2) % 233
         with tempfile.TemporaryDirectory() as tmp:
             endpoints = os.path.join(tmp, "endpoints.jsonl")
-            mirror = subprocess.Popen([os.path.join(bin_dir, "teleop-ros2-mirror"), "--config", lh.open_deployment(),
-                                       "--domain-id", str(domain), "--ros-domain-id", str((domain + 1) % 233),
-                                       "--duration-s", "8"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                      text=True)
-            subprocess.run([subscriber, "--domain", str(domain), "--duration", "6", "--out", endpoints, "--endpoints"],
-                           check=True, timeout=30)
-            out, _ = mirror.communicate(timeout=30)
-            self.assertEqual(mirror.returncode, 0, out)
+            mirror_out = os.path.join(tmp, "mirror.out")
+            with open(mirror_out, "w") as out:
+                mirror = subprocess.Popen([os.path.join(bin_dir, "teleop-ros2-mirror"), "--config",
+                                           lh.open_deployment(), "--domain-id", str(domain), "--ros-domain-id",
+                                           str((domain + 1) % 233)], stdout=out, stderr=subprocess.STDOUT)
+            try:
+                self.assertTrue(wait_for_line(mirror_out, "topics:", 30), open(mirror_out).read())
+                subprocess.run([subscriber, "--domain", str(domain), "--duration", "6", "--out", endpoints,
+                                "--endpoints"], check=True, timeout=30)
+            finally:
+                rc = stop(mirror)
+            self.assertEqual(rc, 0, open(mirror_out).read())
             with open(endpoints) as f:
                 seen = [json.loads(line) for line in f if not json.loads(line)["topic"].startswith("DCPS")]
         readers = {e["topic"] for e in seen if e["kind"] == "subscription"}
@@ -353,9 +362,10 @@ class MirrorWritesNothingToTheSystem(unittest.TestCase):
                               capture_output=True, text=True, timeout=30)
         self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
         self.assertIn("does not allow the ROS 2 mirror (ros2_mirror.enabled", done.stderr)
-        done = subprocess.run([os.path.join(bin_dir, "teleop-ros2-mirror"), "--rate-hz", "0"], capture_output=True,
-                              text=True, timeout=30)
-        self.assertEqual(done.returncode, 2, done.stdout + done.stderr)
+        for args in (["--rate-hz", "0"], ["--namespace", "lab//teleop"], ["--namespace", "9lab"]):
+            done = subprocess.run([os.path.join(bin_dir, "teleop-ros2-mirror"), *args], capture_output=True,
+                                  text=True, timeout=30)
+            self.assertEqual(done.returncode, 2, (args, done.stdout + done.stderr))
 
 
 if __name__ == "__main__":

@@ -505,5 +505,14 @@ TEST(ScenarioConfig, ShippedScenarioConstraintsMatchTheirNames) {
   }
 }
 
+// ros2_mirror.namespace and teleop-ros2-mirror --namespace: ROS 2's namespace rules.
+TEST(DeploymentConfig, RosNamespaces) {
+  EXPECT_EQ(rosNamespace("teleop"), std::optional<std::string>("teleop"));
+  EXPECT_EQ(rosNamespace("/lab/teleop_2"), std::optional<std::string>("lab/teleop_2"));
+  EXPECT_EQ(rosNamespace("/"), std::optional<std::string>(""));
+  for (const char* bad : {"lab//teleop", "teleop/", "9lab", "lab/2x", "te-leop", "//", "a b"})
+    EXPECT_FALSE(rosNamespace(bad).has_value()) << bad;
+}
+
 }  // namespace
 }  // namespace teleop::config

@@ -168,7 +168,9 @@ const LATCHED_QOS = `- history: 1
   avoid_ros_namespace_conventions: false
 `;
 
-const DIAGNOSTIC_LEVEL = { idle: 0, engaged: 0, holding: 1, estopped: 2, fault: 2 };
+// As teleop-ros2-mirror: a running station is OK, holding WARN, stopped ERROR; a state word not
+// known here STALE.
+const DIAGNOSTIC_LEVEL = { starting: 0, idle: 0, engaged: 0, holding: 1, estopped: 2, fault: 2 };
 const DIAGNOSTIC_KEYS = ["hold_reason", "solver_status", "residual", "tracking_error_m", "received", "rejected", "stale",
                          "future", "foreign_writer", "unsafe", "dropped", "estop_latched_ns", "commands_refused", "secured"];
 

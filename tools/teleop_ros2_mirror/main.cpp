@@ -42,17 +42,25 @@ int run(const Options& options) {
         stderr,
         "teleop-ros2-mirror: %s does not allow the ROS 2 mirror (ros2_mirror.enabled is false or absent; "
         "docs/ros2.md)\n",
-        options.deployment_file.c_str());
+        deployment_file.c_str());
     return 1;
   }
   if (options.ros_domain_id) settings.domain_id = *options.ros_domain_id;
   if (options.rate_hz) settings.rate_hz = *options.rate_hz;
-  if (options.ros_namespace) settings.ros_namespace = *options.ros_namespace;
+  if (options.ros_namespace) {
+    const std::optional<std::string> name = teleop::config::rosNamespace(*options.ros_namespace);
+    if (!name) {
+      std::fprintf(stderr, "teleop-ros2-mirror: --namespace '%s' is not a ROS 2 namespace (expected %s)\n",
+                   options.ros_namespace->c_str(), teleop::config::kRosNamespaceExpected);
+      return 2;
+    }
+    settings.ros_namespace = *name;
+  }
   const auto master = teleop::config::loadRobotConfig(deployment.master_robot_file);
   const auto slave = teleop::config::loadRobotConfig(deployment.slave_robot_file);
   const teleop::transport::TransportConfig system_config =
       teleop::process::readTransportConfig(deployment, options.overrides, options.name);
-  if (settings.domain_id == system_config.domain_id) {
+  if (static_cast<std::uint32_t>(settings.domain_id) == system_config.domain_id) {
     std::fprintf(
         stderr,
         "teleop-ros2-mirror: the ROS 2 domain %d is the system's own: choose another (--ros-domain-id)\n",
@@ -118,7 +126,7 @@ int main(int argc, char** argv) {
   app.add_option("--rate-hz", options.rate_hz, "republish rate, instead of ros2_mirror.rate_hz")
       ->check(CLI::Range(1.0, 200.0));
   app.add_option("--namespace", options.ros_namespace,
-                 "ROS 2 namespace of the topics, instead of ros2_mirror.namespace");
+                 "ROS 2 namespace of the topics (/ for none), instead of ros2_mirror.namespace");
   app.add_option("--duration-s", options.duration_s, "stop after this long; 0: at SIGINT / SIGTERM [s]")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e6));

@@ -74,7 +74,12 @@ void toJointState(const msg::JointState& in, std::int64_t stamp_ns, const std::v
   setHeader(out.header(), stamp_ns, "");
   out.name(names);
   out.position().assign(in.position().begin(), in.position().end());
-  out.velocity().assign(in.velocity().begin(), in.velocity().end());
+  // ROS: velocity empty or one per joint.
+  if (in.velocity().size() == in.position().size()) {
+    out.velocity().assign(in.velocity().begin(), in.velocity().end());
+  } else {
+    out.velocity().clear();
+  }
   out.effort().clear();
 }
 

@@ -33,8 +33,8 @@ ros_msg::Time rosTime(std::int64_t unix_ns);
 /// slave sample's publish time (when it was measured).
 std::int64_t sampleTimeNs(const msg::JointState& sample, bool slave);
 
-/// A JointState with the robot file's joint names; velocity as the sample has it (empty or one
-/// per joint), effort empty (the system carries none). frame_id empty, as ROS 2 publishers do.
+/// A JointState with the robot file's joint names; velocity as the sample has it when it has one
+/// per joint, else empty; effort empty (the system carries none). frame_id empty, as ROS 2 publishers do.
 void toJointState(const msg::JointState& in, std::int64_t stamp_ns, const std::vector<std::string>& names,
                   ros_msg::JointState& out);
 

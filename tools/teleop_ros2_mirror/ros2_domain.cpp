@@ -2,7 +2,6 @@
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <memory>
@@ -56,26 +55,15 @@ dds::DataWriter* Ros2Domain::createWriter(const std::string& topic_name, dds::Ty
     qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
     qos.history().depth = 10;
   }
-  // Unbounded strings and sequences: payloads grow as needed.
-  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  // Unbounded strings and sequences: each payload as large as its sample (fastddsgen's maximum
+  // size assumes 100 elements of 255 characters: 5 MB for a DiagnosticArray).
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   qos.data_sharing().off();
   // ROS 2 speaks XCDR1 (plain CDR).
   qos.representation().m_value.assign(1, dds::XCDR_DATA_REPRESENTATION);
   dds::DataWriter* writer = publisher_->create_datawriter(topic, qos);
   if (writer == nullptr) throw std::runtime_error("cannot create a DataWriter on " + topic_name);
   return writer;
-}
-
-int Ros2Domain::matchedReaders() const {
-  std::vector<dds::DataWriter*> writers;
-  publisher_->get_datawriters(writers);
-  int matched = 0;
-  for (dds::DataWriter* writer : writers) {
-    dds::PublicationMatchedStatus status;
-    writer->get_publication_matched_status(status);
-    matched += status.current_count;
-  }
-  return matched;
 }
 
 }  // namespace teleop::ros2_mirror

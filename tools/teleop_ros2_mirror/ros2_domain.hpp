@@ -1,5 +1,4 @@
 #pragma once
-#include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -7,21 +6,9 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <string>
 
-#include "ros2_msgs/Ros2StandardMessagesPubSubTypes.h"
+#include "zero_padded_pub_sub_type.hpp"
 
 namespace teleop::ros2_mirror {
-
-/// A generated type support whose payloads have zeroed padding: Fast CDR skips alignment bytes
-/// without writing them, so they would carry whatever the payload buffer held before (memory of
-/// this process on an open network) and two encodings of one message would differ.
-template <class Generated>
-class ZeroPaddedPubSubType : public Generated {
- public:
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
-    std::memset(payload->data, 0, payload->max_size);
-    return Generated::serialize(data, payload);
-  }
-};
 
 /// What a ROS 2 subscriber of a topic expects of its writer.
 enum class Ros2Durability {
@@ -45,9 +32,6 @@ class Ros2Domain {
     return createWriter(
         topic_name, eprosima::fastdds::dds::TypeSupport(new ZeroPaddedPubSubType<PubSubType>()), durability);
   }
-
-  /// Readers matched on every writer of this participant.
-  int matchedReaders() const;
 
  private:
   eprosima::fastdds::dds::DataWriter* createWriter(const std::string& topic_name,

@@ -1,7 +1,9 @@
 #include "ros2_mirror.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
+#include "ros2_msgs/Ros2StandardMessagesPubSubTypes.h"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/transport/topics.hpp"
 #include "urdf_writer.hpp"
@@ -90,7 +92,8 @@ void Ros2Mirror::publishLatched(std::int64_t now_ns) {
   for (Arm* arm : {&master_, &slave_}) {
     ros_msg::String description;
     description.data(urdf::toUrdf(arm->robot));
-    arm->description_writer->write(&description);
+    if (!arm->description_writer->write(&description))
+      throw std::runtime_error("cannot write " + arm->description_writer->get_topic()->get_name());
   }
   ros_msg::TFMessage fixed;
   // The world frame is the slave's base; the master is placed beside it, turned as the index
@@ -105,7 +108,7 @@ void Ros2Mirror::publishLatched(std::int64_t now_ns) {
   fixed.transforms().push_back(toTransform(world_T_master, now_ns, "world", master_.tree.base_link));
   appendStaticTransforms(master_.tree, now_ns, fixed);
   appendStaticTransforms(slave_.tree, now_ns, fixed);
-  tf_static_writer_->write(&fixed);
+  if (!tf_static_writer_->write(&fixed)) throw std::runtime_error("cannot write rt/tf_static");
 }
 
 void Ros2Mirror::republish(Arm& arm, transport::Subscriber<msg::JointState>& subscriber) {
@@ -121,7 +124,10 @@ void Ros2Mirror::republish(Arm& arm, transport::Subscriber<msg::JointState>& sub
   arm.q = Eigen::Map<const Eigen::VectorXd>(q.data(), joints);
   kin::forwardKinematics(arm.robot.model, arm.q, arm.chain);
   toPoseStamped(arm.chain.base_T_ee(), stamp, arm.tree.base_link, pose_out_);
-  toMovingTransforms(arm.tree, q, stamp, tf_out_);
+  if (!toMovingTransforms(arm.tree, q, stamp, tf_out_)) {
+    ++counts_.refused;
+    return;
+  }
   const bool written =
       arm.joint_writer->write(&joint_out_) && arm.ee_writer->write(&pose_out_) && tf_writer_->write(&tf_out_);
   if (!written) {

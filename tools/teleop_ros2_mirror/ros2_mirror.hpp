@@ -36,7 +36,8 @@ class Ros2Mirror {
              const config::RobotConfig& master, const config::RobotConfig& slave);
 
   /// robot_description of both arms and tf_static (every fixed joint, and world -> both bases),
-  /// transient local: a ROS 2 tool that joins later gets them too.
+  /// transient local: a ROS 2 tool that joins later gets them too. Throws std::runtime_error
+  /// when a writer refuses them.
   void publishLatched(std::int64_t now_ns);
 
   /// Republishes what arrived since the last tick: joint states, EE poses, TF, the commanded

@@ -36,7 +36,8 @@ std::string readFileText(const std::string& path) {
   text.resize(static_cast<size_t>(in.gcount()));
   if (text.size() > kMaxConfigFileBytes) {
     throw ConfigError(path + ":1:1: file is larger than " + std::to_string(kMaxConfigFileBytes) +
-                      " bytes (expected a config file of at most " + std::to_string(kMaxConfigFileBytes) + " bytes)");
+                      " bytes (expected a config file of at most " + std::to_string(kMaxConfigFileBytes) +
+                      " bytes)");
   }
   return text;
 }
@@ -45,7 +46,11 @@ std::string readFileText(const std::string& path) {
 
 ConfigNode::ConfigNode(std::unique_ptr<YAML::Node> node, std::string file, std::string key_path, int line,
                        int column)
-    : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)), line_(line), column_(column) {}
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      key_path_(std::move(key_path)),
+      line_(line),
+      column_(column) {}
 
 ConfigNode::ConfigNode(const ConfigNode& other)
     : node_(std::make_unique<YAML::Node>(*other.node_)),
@@ -92,7 +97,8 @@ ConfigNode ConfigNode::loadString(const std::string& text, const std::string& fi
   }
   const YAML::Mark mark = root->Mark();
   ConfigNode node(std::move(root), file, "", mark.line + 1, mark.column + 1);
-  if (!allow_base && node.sets("base")) node["base"].fail("names a base file in text that is not a file", "no 'base' key");
+  if (!allow_base && node.sets("base"))
+    node["base"].fail("names a base file in text that is not a file", "no 'base' key");
   return node;
 }
 
@@ -111,7 +117,8 @@ ConfigNode ConfigNode::loadChain(const std::string& path, std::vector<std::strin
   chain.push_back(std::filesystem::weakly_canonical(path, ignored).string());
   const std::string canonical_base = std::filesystem::weakly_canonical(base_path, ignored).string();
   if (std::find(chain.begin(), chain.end(), canonical_base) != chain.end()) {
-    base_key.fail("'" + base_path + "' is already in the chain of bases (a loop)", "a chain of base files that ends");
+    base_key.fail("'" + base_path + "' is already in the chain of bases (a loop)",
+                  "a chain of base files that ends");
   }
   if (static_cast<int>(chain.size()) >= kMaxBaseDepth) {
     base_key.fail("is the " + std::to_string(chain.size() + 1) + "th file of a chain of bases",
@@ -182,9 +189,9 @@ std::vector<ConfigNode> ConfigNode::elements(size_t min_size, size_t max_size) c
   if (!node_->IsSequence()) fail("is not a list", "a YAML list");
   const size_t size = node_->size();
   if (size < min_size || size > max_size) {
-    std::string expected = min_size == max_size ? std::to_string(min_size)
-                                                : "between " + std::to_string(min_size) + " and " +
-                                                      std::to_string(max_size);
+    std::string expected = min_size == max_size
+                               ? std::to_string(min_size)
+                               : "between " + std::to_string(min_size) + " and " + std::to_string(max_size);
     fail("has " + std::to_string(size) + " elements", expected + " elements");
   }
   std::vector<ConfigNode> result;
@@ -213,7 +220,8 @@ void ConfigNode::allowOnlyKeys(const std::vector<std::string>& keys) const {
     const YAML::Mark mark = entry.first.Mark();
     // A key such as `? [a, b]`, `{a: 1}: 2` or `~: 1` is no name at all.
     if (!entry.first.IsScalar()) {
-      ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, key_path_, mark.line + 1, mark.column + 1);
+      ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, key_path_, mark.line + 1,
+                       mark.column + 1);
       where.fail("has a key that is not a plain name", "one of: " + list);
     }
     const std::string& key = entry.first.Scalar();
@@ -243,7 +251,8 @@ std::vector<std::string> ConfigNode::keys() const {
   for (const auto& entry : *node_) {
     if (!entry.first.IsScalar()) {
       const YAML::Mark mark = entry.first.Mark();
-      ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, key_path_, mark.line + 1, mark.column + 1);
+      ConfigNode where(std::make_unique<YAML::Node>(entry.first), file_, key_path_, mark.line + 1,
+                       mark.column + 1);
       where.fail("has a key that is not a plain name", "names");
     }
     if (base_ && entry.second.IsNull()) continue;  // removes the base's key
@@ -263,10 +272,14 @@ double ConfigNode::asDouble() const {
   const std::string text = scalarText();
   double value = 0.0;
   switch (parseDouble(text, value)) {
-    case ParseStatus::kOk: return value;
-    case ParseStatus::kNotFinite: fail("value " + quoted(text) + " is not finite", "a finite number");
-    case ParseStatus::kOutOfRange: fail("value " + quoted(text) + " is out of range", "a finite number of double range");
-    default: fail("value " + quoted(text) + " is not a number", "a finite number");
+    case ParseStatus::kOk:
+      return value;
+    case ParseStatus::kNotFinite:
+      fail("value " + quoted(text) + " is not finite", "a finite number");
+    case ParseStatus::kOutOfRange:
+      fail("value " + quoted(text) + " is out of range", "a finite number of double range");
+    default:
+      fail("value " + quoted(text) + " is not a number", "a finite number");
   }
 }
 
@@ -283,11 +296,16 @@ double ConfigNode::asAngle() const {
   const std::string text = scalarText();
   double value = 0.0;
   switch (parseAngle(text, value)) {
-    case ParseStatus::kOk: return value;
-    case ParseStatus::kDivisionByZero: fail("value " + quoted(text) + " divides by zero", "an angle such as pi/2");
-    case ParseStatus::kNotFinite: fail("value " + quoted(text) + " is not finite", "a finite angle in radians");
-    case ParseStatus::kOutOfRange: fail("value " + quoted(text) + " is out of range", "a finite angle in radians");
-    default: fail("value " + quoted(text) + " is not an angle", "radians as a number or an expression like -pi/2");
+    case ParseStatus::kOk:
+      return value;
+    case ParseStatus::kDivisionByZero:
+      fail("value " + quoted(text) + " divides by zero", "an angle such as pi/2");
+    case ParseStatus::kNotFinite:
+      fail("value " + quoted(text) + " is not finite", "a finite angle in radians");
+    case ParseStatus::kOutOfRange:
+      fail("value " + quoted(text) + " is out of range", "a finite angle in radians");
+    default:
+      fail("value " + quoted(text) + " is not an angle", "radians as a number or an expression like -pi/2");
   }
 }
 
@@ -315,7 +333,8 @@ std::string ConfigNode::asString() const {
   const std::string text = scalarText();
   if (text.empty()) fail("is empty", "a non-empty string");
   // A "\0" escape in a quoted string: file names and station names end there in C APIs.
-  if (text.find('\0') != std::string::npos) fail("value " + quoted(text) + " contains a NUL character", "text");
+  if (text.find('\0') != std::string::npos)
+    fail("value " + quoted(text) + " contains a NUL character", "text");
   return text;
 }
 

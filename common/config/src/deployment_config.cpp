@@ -235,23 +235,28 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
   return slave;
 }
 
-// A ROS 2 name: segments of letters, digits and '_', each not starting with a digit, joined by '/'.
-bool isRosNamespace(const std::string& name) {
-  if (name.empty()) return true;
+}  // namespace
+
+std::optional<std::string> rosNamespace(const std::string& text) {
+  const std::string name = !text.empty() && text.front() == '/' ? text.substr(1) : text;
+  if (name.empty()) return name;  // "/": the root namespace
   bool segment_start = true;
   for (char c : name) {
     if (c == '/') {
-      if (segment_start) return false;  // empty segment, or a leading / trailing '/'
+      if (segment_start) return std::nullopt;  // an empty segment or a trailing '/'
       segment_start = true;
     } else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
-      if (segment_start && std::isdigit(static_cast<unsigned char>(c))) return false;
+      if (segment_start && std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
       segment_start = false;
     } else {
-      return false;
+      return std::nullopt;
     }
   }
-  return !segment_start;
+  if (segment_start) return std::nullopt;
+  return name;
 }
+
+namespace {
 
 Ros2MirrorSettings readRos2Mirror(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "ros2_mirror");
@@ -259,12 +264,11 @@ Ros2MirrorSettings readRos2Mirror(const ConfigNode& node) {
   r.read("enabled", mirror.enabled);
   r.read("domain_id", mirror.domain_id);
   r.read("rate_hz", mirror.rate_hz);
-  r.read("namespace", mirror.ros_namespace);
-  if (!isRosNamespace(mirror.ros_namespace)) {
-    r["namespace"].fail(
-        "'" + mirror.ros_namespace + "' is not a ROS 2 namespace",
-        "segments of letters, digits and _ (not starting with a digit) joined by /, no leading or "
-        "trailing /; \"\" for none");
+  if (r.has("namespace")) {
+    const std::string text = r.text("namespace");
+    const std::optional<std::string> name = rosNamespace(text);
+    if (!name) r["namespace"].fail("'" + text + "' is not a ROS 2 namespace", kRosNamespaceExpected);
+    mirror.ros_namespace = *name;
   }
   r.read("master_base_offset_m", mirror.master_base_offset_m);
   return mirror;

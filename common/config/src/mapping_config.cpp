@@ -11,7 +11,8 @@ mapping::MappingParams readMappingParams(const ParameterReader& r) {
   r.read("scale_translation", params.scale_translation);
   r.read("scale_rotation", params.scale_rotation);
   if (r.has("index_rpy_deg") && r.has("index_rotation")) {
-    node["index_rotation"].fail("given together with index_rpy_deg", "only one of index_rpy_deg, index_rotation");
+    node["index_rotation"].fail("given together with index_rpy_deg",
+                                "only one of index_rpy_deg, index_rotation");
   }
   if (r.has("index_rpy_deg")) {
     std::array<double, 3> rpy{0.0, 0.0, 0.0};

@@ -80,6 +80,8 @@ ik::MasterIkParams readMasterIkParams(const ConfigNode& node) {
   return p;
 }
 
-ik::MasterIkParams loadMasterIkParams(const std::string& path) { return readMasterIkParams(ConfigNode::loadFile(path)); }
+ik::MasterIkParams loadMasterIkParams(const std::string& path) {
+  return readMasterIkParams(ConfigNode::loadFile(path));
+}
 
 }  // namespace teleop::config

@@ -1,9 +1,8 @@
 #include "number_text.hpp"
 
-#include <sstream>
-
 #include <charconv>
 #include <cmath>
+#include <sstream>
 #include <system_error>
 
 namespace teleop::config {

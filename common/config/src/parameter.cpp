@@ -37,26 +37,37 @@ std::string Parameter::expected() const {
     return text;
   };
   switch (type) {
-    case ParameterType::kNumber: return "a number" + range();
+    case ParameterType::kNumber:
+      return "a number" + range();
     case ParameterType::kInteger: {
       // As inclusive integers, the way ConfigNode::asInt states its range.
-      const long long low = min ? static_cast<long long>(min->inclusive ? min->value : min->value + 1) : INT_MIN;
-      const long long high = max ? static_cast<long long>(max->inclusive ? max->value : max->value - 1) : INT_MAX;
+      const long long low =
+          min ? static_cast<long long>(min->inclusive ? min->value : min->value + 1) : INT_MIN;
+      const long long high =
+          max ? static_cast<long long>(max->inclusive ? max->value : max->value - 1) : INT_MAX;
       return "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
     }
-    case ParameterType::kBoolean: return "true or false";
-    case ParameterType::kText: return "a non-empty string";
-    case ParameterType::kChoice: return orList(choices);
-    case ParameterType::kAngle: return "radians as a number or an expression like -pi/2";
+    case ParameterType::kBoolean:
+      return "true or false";
+    case ParameterType::kText:
+      return "a non-empty string";
+    case ParameterType::kChoice:
+      return orList(choices);
+    case ParameterType::kAngle:
+      return "radians as a number or an expression like -pi/2";
     case ParameterType::kNumbers: {
       // count 0: one per joint of the robot, whatever its joint count.
       const std::string how_many = count == 0 ? "one number per joint" : std::to_string(count) + " numbers";
       return how_many + (range().empty() ? "" : ", each" + range());
     }
-    case ParameterType::kFile: return "a file, relative to this one";
-    case ParameterType::kSection: return "a map";
-    case ParameterType::kList: return "a list of maps";
-    case ParameterType::kAny: return "see the description";
+    case ParameterType::kFile:
+      return "a file, relative to this one";
+    case ParameterType::kSection:
+      return "a map";
+    case ParameterType::kList:
+      return "a list of maps";
+    case ParameterType::kAny:
+      return "see the description";
   }
   return "";
 }

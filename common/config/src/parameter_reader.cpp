@@ -39,12 +39,14 @@ ConfigNode ParameterReader::operator[](const std::string& key) const {
   return node_[key];
 }
 
-const Parameter& ParameterReader::declared(const std::string& key, std::initializer_list<ParameterType> types) const {
+const Parameter& ParameterReader::declared(const std::string& key,
+                                           std::initializer_list<ParameterType> types) const {
   const Parameter& p = section_.at(key);
   for (ParameterType type : types) {
     if (p.type == type) return p;
   }
-  throw std::logic_error("config key '" + section_.path + "." + key + "' is read as another type than declared");
+  throw std::logic_error("config key '" + section_.path + "." + key +
+                         "' is read as another type than declared");
 }
 
 double ParameterReader::checkedNumber(const ConfigNode& value_node, const Parameter& p) const {
@@ -62,8 +64,10 @@ void ParameterReader::read(const std::string& key, int& value) const {
   const Parameter& p = declared(key, {ParameterType::kInteger});
   if (!p.required && !node_.has(key)) return;
   // Integer bounds: an exclusive bound is the next integer inside.
-  const double low = p.min ? (p.min->inclusive ? p.min->value : p.min->value + 1.0) : std::numeric_limits<int>::min();
-  const double high = p.max ? (p.max->inclusive ? p.max->value : p.max->value - 1.0) : std::numeric_limits<int>::max();
+  const double low =
+      p.min ? (p.min->inclusive ? p.min->value : p.min->value + 1.0) : std::numeric_limits<int>::min();
+  const double high =
+      p.max ? (p.max->inclusive ? p.max->value : p.max->value - 1.0) : std::numeric_limits<int>::max();
   value = node_[key].asInt(static_cast<int>(low), static_cast<int>(high));
 }
 
@@ -71,7 +75,8 @@ void ParameterReader::read(const std::string& key, std::uint32_t& value) const {
   int as_int = static_cast<int>(value);
   read(key, as_int);
   const Parameter& p = section_.at(key);
-  if (!p.min || p.min->value < 0.0) throw std::logic_error("config key '" + key + "' is unsigned without a bound >= 0");
+  if (!p.min || p.min->value < 0.0)
+    throw std::logic_error("config key '" + key + "' is unsigned without a bound >= 0");
   value = static_cast<std::uint32_t>(as_int);
 }
 
@@ -102,7 +107,8 @@ void ParameterReader::read(const std::string& key, std::string& value) const {
 
 void ParameterReader::read(const std::string& key, std::chrono::nanoseconds& value) const {
   const Parameter& p = declared(key, {ParameterType::kNumber});
-  if (p.unit != "s") throw std::logic_error("config key '" + key + "' is read as a duration but its unit is not s");
+  if (p.unit != "s")
+    throw std::logic_error("config key '" + key + "' is read as a duration but its unit is not s");
   if (!p.required && !node_.has(key)) return;
   const double seconds = checkedNumber(node_[key], p);
   value = secondsToDuration(seconds);
@@ -124,7 +130,8 @@ void ParameterReader::read(const std::string& key, std::array<double, 3>& value)
 
 void ParameterReader::readDegrees(const std::string& key, double& radians) const {
   const Parameter& p = declared(key, {ParameterType::kNumber});
-  if (p.unit.rfind("deg", 0) != 0) throw std::logic_error("config key '" + key + "' is read in degrees but its unit is not deg");
+  if (p.unit.rfind("deg", 0) != 0)
+    throw std::logic_error("config key '" + key + "' is read in degrees but its unit is not deg");
   if (p.required || node_.has(key)) radians = checkedNumber(node_[key], p) * kDegToRad;
 }
 

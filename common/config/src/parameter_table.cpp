@@ -446,7 +446,8 @@ std::vector<ParameterSection> deploymentSections() {
         number("rate_hz", mirror.rate_hz, "Hz", atLeast(1), atMost(200),
                "republish rate: the newest sample of each stream per period"),
         text("namespace", mirror.ros_namespace,
-             "topics are rt/<namespace>/...; \"\" for none (tf, tf_static, diagnostics are global)"),
+             "ROS 2 namespace of the topics, rt/<namespace>/... (a leading / is allowed; / alone: none); tf, "
+             "tf_static and diagnostics are global"),
         numbers("master_base_offset_m", 3,
                 vector3Text(mirror.master_base_offset_m[0], mirror.master_base_offset_m[1],
                             mirror.master_base_offset_m[2]),

@@ -36,7 +36,8 @@ kin::JointLimits readJointLimits(const ConfigNode& node, std::string& name) {
   kin::JointLimits limits;
   r.readDegrees("position_min_deg", limits.position_min);
   r.readDegrees("position_max_deg", limits.position_max);
-  if (!(limits.position_min < limits.position_max)) node["position_max_deg"].fail("is not above position_min_deg", "max > min");
+  if (!(limits.position_min < limits.position_max))
+    node["position_max_deg"].fail("is not above position_min_deg", "max > min");
   r.readDegrees("velocity_max_deg_s", limits.velocity_max);
   r.readDegrees("acceleration_max_deg_s2", limits.acceleration_max);  // absent: 0, none declared
   return limits;
@@ -63,14 +64,16 @@ RobotConfig readRobotConfig(const ConfigNode& root) {
   const ConfigNode joints = root["joints"];
   std::vector<kin::JointLimits> limits;
   std::vector<std::string> joint_names;
-  for (const ConfigNode& joint_node : joints.elements(static_cast<size_t>(joint_count), static_cast<size_t>(joint_count))) {
+  for (const ConfigNode& joint_node :
+       joints.elements(static_cast<size_t>(joint_count), static_cast<size_t>(joint_count))) {
     std::string joint_name;
     limits.push_back(readJointLimits(joint_node, joint_name));
     joint_names.push_back(joint_name);
   }
 
   const ConfigNode initial = root["initial_deg"];
-  const std::vector<ConfigNode> initial_values = initial.elements(static_cast<size_t>(joint_count), static_cast<size_t>(joint_count));
+  const std::vector<ConfigNode> initial_values =
+      initial.elements(static_cast<size_t>(joint_count), static_cast<size_t>(joint_count));
   kin::JointVector initial_q(joint_count);
   for (int j = 0; j < joint_count; ++j) {
     const ConfigNode& value = initial_values[static_cast<size_t>(j)];

@@ -58,10 +58,14 @@ ScenarioConfig readScenario(const ConfigNode& root) {
     scenario.trajectory.push_back(segment);
   }
   const std::string constraint = r.text("constraint");
-  if (constraint == "none") scenario.constraint = ik::MasterConstraint::kNone;
-  else if (constraint == "joint_limit") scenario.constraint = ik::MasterConstraint::kJointLimit;
-  else if (constraint == "obstacle") scenario.constraint = ik::MasterConstraint::kObstacle;
-  else scenario.constraint = ik::MasterConstraint::kJointVolume;
+  if (constraint == "none")
+    scenario.constraint = ik::MasterConstraint::kNone;
+  else if (constraint == "joint_limit")
+    scenario.constraint = ik::MasterConstraint::kJointLimit;
+  else if (constraint == "obstacle")
+    scenario.constraint = ik::MasterConstraint::kObstacle;
+  else
+    scenario.constraint = ik::MasterConstraint::kJointVolume;
   if (r.has("master_law")) scenario.master_law = ik::masterIkLawFromString(r.text("master_law"));
   if (r.has("slave_ik")) scenario.slave_ik = readSlaveIkOverrides(r["slave_ik"]);
   if (r.has("slave_driver")) {

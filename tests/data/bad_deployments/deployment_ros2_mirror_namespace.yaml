@@ -1,4 +1,4 @@
-# expect: key 'ros2_mirror.namespace': '/teleop' is not a ROS 2 namespace
+# expect: key 'ros2_mirror.namespace': 'lab//teleop' is not a ROS 2 namespace
 description: a deployment with one defect (see the first line)
 
 transport:
@@ -34,4 +34,4 @@ slave_station:
 ros2_mirror:
   enabled: true
   domain_id: 7
-  namespace: /teleop
+  namespace: lab//teleop

@@ -194,11 +194,20 @@ struct Ros2MirrorSettings {
   /// ASSUMPTION: ROS 2's default domain (ROS_DOMAIN_ID unset), where ROS 2 tools look first.
   int domain_id = 0;
   double rate_hz = 30.0;  ///< ASSUMPTION: rviz2 and plots need no more; the control path runs at 100 Hz+
-  std::string ros_namespace = "teleop";  ///< topics rt/<namespace>/...; "" none
+  std::string ros_namespace = "teleop";  ///< topics rt/<namespace>/...; "" (written "/"): none
   /// ASSUMPTION (display only): where the master's base sits in the shared "world" frame, whose
   /// origin is the slave's base; its rotation is the mapping's index rotation.
   std::array<double, 3> master_base_offset_m = {0.0, -2.0, 0.0};
 };
+
+/// A ROS 2 namespace as written ("teleop", "/lab/teleop"; "/" the root) without its leading
+/// '/', or nullopt when it is none: segments of letters, digits and '_', not starting with a
+/// digit, joined by single '/'.
+std::optional<std::string> rosNamespace(const std::string& text);
+inline constexpr const char* kRosNamespaceExpected =
+    "segments of letters, digits and _ (not starting with a digit) joined by /, e.g. teleop or /lab/teleop; "
+    "/ for "
+    "none";
 
 /// A deployment file under config/deployments/: where every station finds its robots, its
 /// DDS settings and its per-deployment tuning. Paths inside are relative to the file.
