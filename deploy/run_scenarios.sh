@@ -19,13 +19,22 @@ for entry in jla_plus_y jla_minus_x obstacle_plus_z obstacle_plus_y jvlc_plus_z 
   scenario="${entry%%:*}"
   deployment=local
   [[ "$entry" == *:* ]] && deployment="${entry#*:}"
-  echo "== $scenario ($deployment)" >&2
-  status=0
-  "$root/build/bin/teleop-launch" --scenario "$root/config/scenarios/$scenario.yaml" \
-    --config "$root/config/deployments/$deployment.yaml" --out "$out/$scenario" \
-    --domain-id "$domain" >"$out/$scenario.log" 2>&1 || status=$?
-  [ "$status" -eq 0 ] || { echo "$scenario failed, see $out/$scenario.log" >&2; exit 1; }
-  "$root/build/bin/teleop-report" "$out/$scenario" --quiet --no-figures
+  # A stalled run (the master's scenario fell behind the wall clock on a loaded machine) draws
+  # figures that are not the scenario's: it is run again, up to three times.
+  for attempt in 1 2 3; do
+    echo "== $scenario ($deployment)${attempt/#1/}" >&2
+    status=0
+    "$root/build/bin/teleop-launch" --scenario "$root/config/scenarios/$scenario.yaml" \
+      --config "$root/config/deployments/$deployment.yaml" --out "$out/$scenario" \
+      --domain-id "$domain" >"$out/$scenario.log" 2>&1 || status=$?
+    [ "$status" -eq 0 ] || { echo "$scenario failed, see $out/$scenario.log" >&2; exit 1; }
+    "$root/build/bin/teleop-report" "$out/$scenario" --quiet --no-figures
+    quiet=0
+    /usr/bin/python3 "$root/tools/scenario_results.py" --check-quiet "$out/$scenario" || quiet=$?
+    [ "$quiet" -eq 0 ] && break
+    [ "$quiet" -eq 3 ] || exit 1
+    [ "$attempt" -lt 3 ] || { echo "$scenario stalled three times: run it on a quieter machine" >&2; exit 1; }
+  done
   runs+=("$out/$scenario")
 done
 /usr/bin/python3 "$root/tools/scenario_results.py" --figures "$figures" "${runs[@]}"

@@ -78,6 +78,9 @@ set_tests_properties(report_analysis PROPERTIES TIMEOUT 300 LABELS report
 # The one Python percentile rule (the C++ one: tests/unit/percentile_test.cpp).
 add_test(NAME report_percentile COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_percentile.py)
 set_tests_properties(report_percentile PROPERTIES LABELS report)
+# The chapter 6 figures come from quiet runs: a stalled run is told apart and refused.
+add_test(NAME report_master_clock COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_master_clock.py)
+set_tests_properties(report_master_clock PROPERTIES LABELS report TIMEOUT 120)
 
 # Network-namespace tests (root only; skipped otherwise): tests/netns/CMakeLists.txt.
 add_subdirectory(netns)

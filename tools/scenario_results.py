@@ -5,7 +5,12 @@ one PNG per run with the seed's panels: EE error over time, the constrained quan
 threshold, the EE path (desired and actual), and the Titan's EE error at matched times, each
 labelled with the seed figure it corresponds to.
 
+A stalled run (the master's scenario fell behind the wall clock: recording_report/master_clock.py)
+is refused: no row, no figure, exit 3 naming it. --check-quiet RUN_DIR... only checks that
+(deploy/run_scenarios.sh runs a stalled scenario again).
+
 Usage: scenario_results.py [--figures DIR] RUN_DIR... > table.md
+       scenario_results.py --check-quiet RUN_DIR...
 """
 import argparse
 import json
@@ -17,6 +22,10 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, "report"))
+
+from recording_report.master_clock import master_clock  # noqa: E402
+
+STALLED_EXIT = 3
 
 # What the seed says of each experiment (chapter 6), for the side-by-side column, and which of its
 # figures each panel corresponds to: (path, EE error, constraint, Titan path, Titan error).
@@ -196,7 +205,27 @@ def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("runs", nargs="+", help="run folders with report/summary.json")
     parser.add_argument("--figures", help="write one PNG per run into this folder")
+    parser.add_argument("--check-quiet", action="store_true",
+                        help="only check that every run is quiet (exit 0) or say which stalled (exit 3)")
     args = parser.parse_args(argv)
+    stalled = []
+    for run in args.runs:
+        try:
+            with open(os.path.join(run, "run.json")) as f:
+                info = json.load(f)
+            clock = master_clock(os.path.join(run, "master_joint_state.csv"), info["time_step_s"],
+                                 info["engage_ns"], info["end_ns"])
+        except (OSError, ValueError, KeyError) as e:
+            print(f"scenario_results: {run}: {e}", file=sys.stderr)
+            return 1
+        if clock.stalled():
+            stalled.append(run)
+            print(f"scenario_results: {run}: a stalled run ({clock.describe()}): no row and no figure from it; "
+                  "run it again on a quiet machine", file=sys.stderr)
+    if stalled:
+        return STALLED_EXIT
+    if args.check_quiet:
+        return 0
     print("| scenario | WAM max / RMS [mm] | Titan max / RMS at matched times [mm] | "
           "constraint (range, threshold, activation, held) | extended J smallest sigma while active | "
           "largest WAM EE step per cycle [mm] | seed |")
