@@ -40,17 +40,27 @@ SEED = {
                         ("6.8", "6.9", "6.10", None, None)),
     "obstacle_plus_y": ("+Y 5 cm/s: error varies smoothly; distance slowly approaches the threshold",
                         ("6.11", "6.12", "6.13", None, None)),
+    # The seed simulated the Titan kinematically with lambda 3.5 for every trajectory: its Titan
+    # figures are labelled on the titan_kinematic_* runs (like for like); the runs on the
+    # deployment's lagged (30 ms servo) sim driver are labelled "lagged", with no seed figure.
     "jvlc_plus_z": ("+Z 5 cm/s: WAM error a little higher than obstacle, initial offset then catches up; "
                     "joint four reaches the sphere and stays on it; Titan max error 0.5 mm",
-                    ("6.15", "6.16", "6.19", "6.17", "6.18")),
+                    ("6.15", "6.16", "6.19", "lagged", "lagged")),
     "jvlc_plus_x": ("+X 5 cm/s: error increases, then constant; Titan error very small",
-                    ("6.20", "6.21", "6.23", "6.22", None)),
-    "titan_dls_plus_z": ("Titan DLS 3.5, +Z 4 cm/s: error peaks early, then decreases slowly, smooth",
-                         (None, None, None, None, "6.24")),
-    "titan_dls_xz": ("Titan DLS 3.5, -X +Z 4 cm/s: as above", (None, None, None, None, "6.25")),
+                    ("6.20", "6.21", "6.23", "lagged", "lagged")),
+    "titan_dls_plus_z": ("Titan DLS 3.5, +Z 4 cm/s: error peaks early, then decreases slowly, smooth "
+                         "(the seed's is kinematic: titan_kinematic_plus_z)",
+                         (None, None, None, "lagged", "lagged")),
+    "titan_dls_xz": ("Titan DLS 3.5, -X +Z 4 cm/s: as above (the seed's is kinematic: titan_kinematic_xz)",
+                     (None, None, None, "lagged", "lagged")),
+    "titan_kinematic_plus_z": ("Titan DLS 3.5, +Z 4 cm/s, kinematic: error peaks early, then decreases slowly, "
+                               "smooth", (None, None, None, None, "6.24")),
+    "titan_kinematic_xz": ("Titan DLS 3.5, -X +Z 4 cm/s, kinematic: as above", (None, None, None, None, "6.25")),
     "titan_kinematic_lambda35": ("Titan under JVLC +Z, kinematic simulation, DLS 3.5: max 0.5 mm",
-                                 (None, None, None, None, "6.18")),
-    "titan_kinematic_lambdasq35": ("as above, 3.5 read as lambda^2", (None, None, None, None, "6.18")),
+                                 (None, None, None, "6.17", "6.18")),
+    "titan_kinematic_lambdasq35": ("as above, 3.5 read as lambda^2", (None, None, None, "6.17", "6.18")),
+    "titan_kinematic_jvlc_plus_x": ("Titan under JVLC +X, kinematic simulation, DLS 3.5: error very small",
+                                    (None, None, None, "6.22", None)),
     "demo": ("(not in the seed)", (None, None, None, None, None)),
 }
 
@@ -149,9 +159,16 @@ def figure(run, summary, desired, out_dir):
     analysis, st, se, sa, stgt = slave_series(run)
     st = st - (desired["t_ns"][0] - analysis.t0_ns) * 1e-9
 
-    fig = plt.figure(figsize=(11, 7.5), dpi=60)
+    def titled(text, seed):
+        """A panel's title with its seed figure, or saying the run is lagged (not like for like)."""
+        if seed == "lagged":
+            return f"{text} (lagged 30 ms servo: not the seed's kinematic simulation)"
+        return f"{text} (seed Fig {seed})" if seed else text
+
+    fig = plt.figure(figsize=(16, 8), dpi=60)
+    grid = fig.add_gridspec(2, 6)  # top: the three series over time; bottom: the two paths
     fig.suptitle(f"{name}: {summary['scenario'].get('seed_reference') or ''}", fontsize=11)
-    ax = fig.add_subplot(2, 2, 1)
+    ax = fig.add_subplot(grid[0, 0:2])
     for i, axis in enumerate("xyz"):
         ax.plot(t, (d[:, i] - a[:, i]) * 1e3, label=f"e_{axis}")
     ax.plot(t, np.linalg.norm(d - a, axis=1) * 1e3, "k", lw=1, label="|e|")
@@ -160,7 +177,7 @@ def figure(run, summary, desired, out_dir):
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
 
-    ax = fig.add_subplot(2, 2, 2)
+    ax = fig.add_subplot(grid[0, 2:4])
     if facts:
         sc, u = facts["scale"], facts["unit"]
         ax.plot(facts["t"], facts["value"] * sc, label=facts["name"])
@@ -176,24 +193,28 @@ def figure(run, summary, desired, out_dir):
         ax.text(0.5, 0.5, "no constraint", ha="center", transform=ax.transAxes)
     ax.grid(alpha=0.3)
 
-    ax = fig.add_subplot(2, 2, 3, projection="3d")
+    ax = fig.add_subplot(grid[1, 0:3], projection="3d")
     ax.plot(d[:, 0], d[:, 1], d[:, 2], "b--", label="desired")
     ax.plot(a[:, 0], a[:, 1], a[:, 2], "r", label="actual")
     ax.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]",
            title=f"WAM EE path (seed Fig {figs[0]})" if figs[0] else "WAM EE path")
     ax.legend(fontsize=7)
 
-    ax = fig.add_subplot(2, 2, 4)
+    ax = fig.add_subplot(grid[0, 4:6])
     if len(se):
         for i, axis in enumerate("xyz"):
             ax.plot(st, se[:, i] * 1e3, label=f"e_{axis}")
         ax.plot(st, np.linalg.norm(se, axis=1) * 1e3, "k", lw=1, label="|e|")
         ax.legend(fontsize=7)
-    title = "Titan EE error at matched times"
-    if figs[4]:
-        title += f" (seed Fig {figs[4]})"
-    ax.set(xlabel="t [s]", ylabel="Titan EE error [mm]", title=title)
+    ax.set(xlabel="t [s]", ylabel="Titan EE error [mm]", title=titled("Titan EE error at matched times", figs[4]))
     ax.grid(alpha=0.3)
+
+    ax = fig.add_subplot(grid[1, 3:6], projection="3d")
+    if len(sa):
+        ax.plot(stgt[:, 0], stgt[:, 1], stgt[:, 2], "b--", label="commanded")
+        ax.plot(sa[:, 0], sa[:, 1], sa[:, 2], "r", label="actual")
+        ax.legend(fontsize=7)
+    ax.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title=titled("Titan EE path", figs[3]))
     fig.tight_layout()
     path = os.path.join(out_dir, f"{name}.png")
     fig.savefig(path)

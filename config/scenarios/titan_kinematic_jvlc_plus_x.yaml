@@ -1,0 +1,12 @@
+name: titan_kinematic_jvlc_plus_x
+description: Titan DLS lambda = 3.5, kinematic slave (no servo lag), master as jvlc_plus_x (EE +X at 5 cm/s under JVLC)
+seed_reference: "6.1.3, Fig 6.22 (the Titan's path of the +X run; its error very small)"
+# jvlc_plus_x's master with the seed's Titan simulation (kinematic, lambda 3.5), for the Titan's
+# path and error like for like; jvlc_plus_x itself runs the deployment's lagged sim driver.
+time_step_s: 0.01
+master_initial_deg: [0, 0, 60, 120, 0, 45, 0]   # ASSUMPTION: jvlc_plus_x's start
+trajectory:
+  - {velocity_m_s: [0.05, 0.0, 0.0], duration_s: 6.0}
+constraint: jvlc
+slave_driver: kinematic
+slave_ik: {method: dls, damping: 3.5}
