@@ -97,12 +97,15 @@ def constraint_facts(summary, desired):
              "active_steps": int(np.sum(active)), "steps": len(active)}
     facts["first_active_s"] = float(t[np.argmax(active)]) if active.any() else None
     if threshold is not None:
-        if name == "joint_volume":
-            reached = value >= threshold - 0.002           # within 2 mm of the sphere
-        elif name == "obstacle":
-            reached = value >= threshold - 0.002
+        # "Reached": within 2 mm of the sphere or 0.2 deg of the lock; "crossed": at or past it.
+        if name in ("joint_volume", "obstacle"):
+            reached, crossed = value >= threshold - 0.002, value >= threshold
+            facts["near_text"] = "2 mm"
         else:
-            reached = value <= threshold + math.radians(0.2)
+            reached, crossed = value <= threshold + math.radians(0.2), value <= threshold
+            facts["near_text"] = "0.2 deg"
+        if crossed.any():
+            facts["crossed_s"] = float(t[np.argmax(crossed)])
         if reached.any():
             after = value[np.argmax(reached):]
             facts["reached_s"] = float(t[np.argmax(reached)])
@@ -132,8 +135,9 @@ def row(run, summary, desired):
         first = "never" if facts["first_active_s"] is None else f"{facts['first_active_s']:.2f} s"
         held = ""
         if "after_min" in facts:
-            held = (f"; after reaching it ({facts['reached_s']:.2f} s): {facts['after_min'] * sc:.1f}.."
-                    f"{facts['after_max'] * sc:.1f} {u}")
+            crossed = f", at it {facts['crossed_s']:.2f} s" if "crossed_s" in facts else ", never at it"
+            held = (f"; within {facts['near_text']} of it from {facts['reached_s']:.2f} s{crossed}; from then "
+                    f"{facts['after_min'] * sc:.1f}..{facts['after_max'] * sc:.1f} {u}")
         constraint = (f"{facts['name']}: {np.min(facts['value']) * sc:.1f}..{np.max(facts['value']) * sc:.1f} {u}, "
                       f"threshold {facts['threshold'] * sc:.1f}; first active {first}{held}")
         sigma = "n/a" if facts["ext_sigma_active_min"] is None else f"{facts['ext_sigma_active_min']:.3f}"
