@@ -4,7 +4,7 @@ seed_reference: "6.1.3, Fig 6.22 (the Titan's path of the +X run; its error very
 # jvlc_plus_x's master with the seed's Titan simulation (kinematic, lambda 3.5), for the Titan's
 # path and error like for like; jvlc_plus_x itself runs the deployment's lagged sim driver.
 time_step_s: 0.01
-master_initial_deg: [0, 0, 60, 120, 0, 45, 0]   # ASSUMPTION: jvlc_plus_x's start
+master_initial_deg: [0, 0, -120, 60, 0, 30, 0]   # ASSUMPTION: jvlc_plus_x's start (its search)
 trajectory:
   - {velocity_m_s: [0.05, 0.0, 0.0], duration_s: 6.0}
 constraint: jvlc
