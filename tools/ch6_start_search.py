@@ -16,7 +16,7 @@ Criteria (what the seed's chapter 6 says of every experiment):
       joint_limit  "tries to reach zero immediately" after the lock:
                    shape = error at the end / largest error before the lock
       obstacle     "no drastic change", the distance "slowly approaches" the threshold and is held:
-                   shape = largest EE step per cycle [mm] + |final distance - threshold| / 10 mm
+                   shape = (largest error + |final distance - threshold|) / 10 mm
 A start meeting every hard criterion is "feasible"; feasible starts are ranked by shape.
 
 Usage: ch6_start_search.py --scenario config/scenarios/jvlc_plus_x.yaml
@@ -75,9 +75,11 @@ def judge(rows, constraint, threshold, hold_steps, motion_steps, args):
     sigma = [float(r["min_singular_value"]) for r in rows]
     ext = [float(r["extended_min_singular_value"]) for r in rows]
     step = [float(r["ee_step_m"]) for r in rows]
+    joint_step = [float(r["joint_step_max_rad"]) for r in rows]
     first = next((k for k, a in enumerate(active) if a), None)
     m = {"start_sigma": sigma[0], "first_active_s": None if first is None else (first - hold_steps) * 0.01,
-         "max_error_mm": max(error) * 1e3, "end_error_mm": error[-1] * 1e3, "max_step_mm": max(step) * 1e3}
+         "max_error_mm": max(error) * 1e3, "end_error_mm": error[-1] * 1e3, "max_step_mm": max(step) * 1e3,
+         "max_joint_step_deg": math.degrees(max(joint_step))}
     m["active_sigma"] = min((e for e, a in zip(ext, active) if a), default=None)
     problems = []
     if sigma[0] < args.min_start_sigma:
@@ -98,7 +100,8 @@ def judge(rows, constraint, threshold, hold_steps, motion_steps, args):
         before = max(error[:first]) if first else 0.0
         m["shape"] = (error[-1] / before) if before else float("inf")
     else:
-        m["shape"] = max(step) * 1e3 + abs(value[-1] - threshold) * 1e3 / 10.0
+        m["final_distance_mm"] = value[-1] * 1e3
+        m["shape"] = (max(error) + abs(value[-1] - threshold)) * 1e3 / 10.0
     m["problems"] = problems
     return m
 
@@ -159,11 +162,13 @@ def main(argv):
         fa = "never" if r.get("first_active_s") is None else f"{r['first_active_s']:.2f}"
         sig = "n/a" if r.get("active_sigma") is None else f"{r['active_sigma']:.3f}"
         return (f"| {', '.join(f'{v:g}' for v in r['start_deg'])} | {r.get('start_sigma', 0):.3f} | {fa} | {sig} | "
-                f"{r.get('max_error_mm', 0):.1f} | {r.get('end_error_mm', 0):.1f} | {r.get('shape', float('nan')):.2f} | "
+                f"{r.get('max_error_mm', 0):.1f} | {r.get('end_error_mm', 0):.1f} | {r.get('max_joint_step_deg', 0):.2f} | "
+                f"{r.get('shape', float('nan')):.2f} | "
                 f"{'; '.join(r['problems']) or 'feasible'} |")
     print(f"{scenario['name']}: {len(results)} starts, {len(feasible)} feasible ({constraint}, threshold {threshold:g})")
-    print("| start [deg] | start sigma | first active [s] | ext. sigma active | max err [mm] | end err [mm] | shape | verdict |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| start [deg] | start sigma | first active [s] | ext. sigma active | max err [mm] | end err [mm] | "
+          "largest joint step [deg/cycle] | shape | verdict |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in feasible[:args.top]:
         print(line(r))
     print(line(own) + " (the scenario's start)")
