@@ -349,7 +349,13 @@ class AccessControl(unittest.TestCase):
             cls.procs.append(subprocess.Popen(
                 [os.path.join(BIN, exe), "--config", SECURED, "--pki-dir", PKI, "--domain-id", str(DOMAIN)],
                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        # As assertStationsUnchanged: a fresh teleopctl's handshake with a station now and then
+        # never completes (docs/security.md, "Known problems"): ask again, each time a new participant.
         cls.before = cls.status(wait_s=4.0)
+        for _ in range(2):
+            if all(station in cls.before for station in ("slave", "mapper")):
+                break
+            cls.before = {**cls.status(wait_s=4.0), **cls.before}
 
     @classmethod
     def tearDownClass(cls):
