@@ -166,7 +166,7 @@ def figure(run, summary, desired, out_dir):
     def titled(text, seed):
         """A panel's title with its seed figure, or saying the run is lagged (not like for like)."""
         if seed == "lagged":
-            return f"{text} (lagged 30 ms servo: not the seed's kinematic simulation)"
+            return f"{text} (lagged: not like for like)"
         return f"{text} (seed Fig {seed})" if seed else text
 
     fig = plt.figure(figsize=(16, 8), dpi=60)
