@@ -201,8 +201,10 @@ class Replay(CredentialedCase):
                                  "--seq-start", "1000")))
 
     def test_replayed_commands_move_nothing(self):
-        first_start, _ = self.attack_window("replay", 1)
-        _, second_end = self.attack_window("replay", 2)
+        # Both replays' span: a secured attacker whose handshake stalled (docs/security.md, "Known
+        # problems") may run its replay after the second one has ended.
+        (start_1, end_1), (start_2, end_2) = self.attack_window("replay", 1), self.attack_window("replay", 2)
+        first_start, second_end = min(start_1, start_2), max(end_1, end_2)
         moved, _, samples = judge.motion_after(self.run_, first_start, second_end)
         self.assertGreater(samples, 100, self.info())
         self.assertLessEqual(moved, HOLD_POSITION_BOUND_M, f"the slave moved {moved * 1e3:.2f} mm with the replay")
