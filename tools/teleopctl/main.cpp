@@ -228,35 +228,38 @@ std::string parseConsoleLine(const std::string& line, ConsoleLine& out) {
   return "unknown command '" + word + "' (engage, disengage, estop, reset, scale C [CR], status, quit)";
 }
 
-/// Lines of standard input, read on their own thread so that the console keeps serving.
+/// Lines of standard input, read on their own thread so that the console keeps serving. The
+/// thread is detached (it blocks in getline until input ends, which may be after `watch` has
+/// returned on "quit"), so what it writes to is shared with it, never owned by the reader alone.
 class LineReader {
  public:
-  LineReader()
-      : thread_([this] {
-          for (std::string line; std::getline(std::cin, line);) {
-            const std::lock_guard<std::mutex> lock(mutex_);
-            lines_.push_back(line);
-          }
-          const std::lock_guard<std::mutex> lock(mutex_);
-          closed_ = true;
-        }) {
-    thread_.detach();  // blocked in getline until input ends; the process may exit before
+  LineReader() : state_(std::make_shared<State>()) {
+    std::thread([state = state_] {
+      for (std::string line; std::getline(std::cin, line);) {
+        const std::lock_guard<std::mutex> lock(state->mutex);
+        state->lines.push_back(line);
+      }
+      const std::lock_guard<std::mutex> lock(state->mutex);
+      state->closed = true;
+    }).detach();
   }
   /// The next line, if one is waiting; `closed` when input has ended and nothing is left.
   std::optional<std::string> next(bool& closed) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    closed = closed_ && lines_.empty();
-    if (lines_.empty()) return std::nullopt;
-    std::string line = lines_.front();
-    lines_.pop_front();
+    const std::lock_guard<std::mutex> lock(state_->mutex);
+    closed = state_->closed && state_->lines.empty();
+    if (state_->lines.empty()) return std::nullopt;
+    std::string line = state_->lines.front();
+    state_->lines.pop_front();
     return line;
   }
 
  private:
-  std::mutex mutex_;
-  std::deque<std::string> lines_;
-  bool closed_ = false;
-  std::thread thread_;
+  struct State {
+    std::mutex mutex;
+    std::deque<std::string> lines;
+    bool closed = false;
+  };
+  std::shared_ptr<State> state_;
 };
 
 /// teleopctl watch: one participant for the whole session (no security handshake per command),
