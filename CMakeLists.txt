@@ -43,6 +43,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# A station's params (header only, <station>/include): what its core takes, below config, which
+# derives the deployment's (or a scenario's) section from it, so every default is stated once.
+function(teleop_station_params station)
+  add_library(teleop_${station}_params INTERFACE)
+  add_library(teleop::${station}_params ALIAS teleop_${station}_params)
+  target_include_directories(teleop_${station}_params INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                                $<INSTALL_INTERFACE:include>)
+  set_target_properties(teleop_${station}_params PROPERTIES EXPORT_NAME ${station}_params)
+  target_link_libraries(teleop_${station}_params INTERFACE ${ARGN})
+endfunction()
+
 add_subdirectory(common)
 foreach(station master_station mapper slave_station)
   add_subdirectory(${station})

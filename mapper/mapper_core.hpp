@@ -4,21 +4,10 @@
 
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/kinematics/chain_model.hpp"
+#include "teleop/mapper/core_params.hpp"
 #include "teleop/mapping/cartesian_mapper.hpp"
 
 namespace teleop::mapper {
-
-/// The mapper's rules, in its own units.
-struct MapperCoreParams {
-  mapping::MappingParams mapping;                             ///< scale C and indexing (eq 4.3)
-  std::chrono::nanoseconds master_timeout{250'000'000};       ///< no master sample: stop commanding
-  std::chrono::nanoseconds slave_state_max_age{100'000'000};  ///< anchor only on a slave state this fresh
-  /// Master joint j may travel at most velocity_max_j * factor per second of arrival time
-  /// (monotonic), plus one burst: samples that arrive bunched after a network stall.
-  double master_jump_factor = 1.5;
-  /// ASSUMPTION: five 10 ms master periods arrive together after a stall.
-  std::chrono::nanoseconds master_jump_burst{50'000'000};
-};
 
 /// What the core did with a master sample.
 enum class MasterOutcome {

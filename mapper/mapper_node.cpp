@@ -22,16 +22,6 @@ namespace {
 // operator commands, the slave's state and the shutdown flag.
 constexpr auto kIdleWake = std::chrono::milliseconds(5);
 
-MapperCoreParams coreParams(const config::MapperConfig& config) {
-  MapperCoreParams params;
-  params.mapping = config.mapping;
-  params.master_timeout = config.master_timeout;
-  params.slave_state_max_age = config.slave_state_max_age;
-  params.master_jump_factor = config.master_jump_factor;
-  params.master_jump_burst = config.master_jump_burst;
-  return params;
-}
-
 station::StreamGuardParams guardParams(const config::MapperConfig& config,
                                        std::chrono::nanoseconds writer_silence) {
   return {config.max_sample_age.count(), config.max_clock_skew.count(), writer_silence.count()};
@@ -52,7 +42,7 @@ MapperNode::MapperNode(const config::MapperConfig& mapper_config, const config::
       config_(mapper_config),
       master_robot_(master_robot),
       slave_robot_(slave_robot),
-      core_(master_robot_.model, slave_robot_.model, coreParams(mapper_config)),
+      core_(master_robot_.model, slave_robot_.model, mapper_config),
       participant_(transport_config),
       // Commands from before this start are the console's history (transient local): the
       // operator's engage is still in force, a scale still applies, a reset still clears.

@@ -10,7 +10,6 @@
 #include <cstring>
 #include <sstream>
 
-#include "teleop/config/config_error.hpp"
 #include "teleop/time/duration.hpp"
 
 namespace teleop::master {
@@ -44,19 +43,19 @@ std::string readRegularFile(const std::string& path, std::size_t max_bytes) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     const int error = errno;
-    throw config::ConfigError(path + ": cannot open replay file: " +
-                              (error == ELOOP ? std::string("it is a symbolic link (give the file itself)")
-                                              : std::string(std::strerror(error))));
+    throw ReplayFileError(path + ": cannot open replay file: " +
+                          (error == ELOOP ? std::string("it is a symbolic link (give the file itself)")
+                                          : std::string(std::strerror(error))));
   }
   struct stat info {};
   if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
     ::close(fd);
-    throw config::ConfigError(path + ": not a regular file (expected a CSV recording)");
+    throw ReplayFileError(path + ": not a regular file (expected a CSV recording)");
   }
   if (static_cast<std::size_t>(info.st_size) > max_bytes) {
     ::close(fd);
-    throw config::ConfigError(path + ": " + std::to_string(info.st_size) + " bytes (at most " +
-                              std::to_string(max_bytes) + ")");
+    throw ReplayFileError(path + ": " + std::to_string(info.st_size) + " bytes (at most " +
+                          std::to_string(max_bytes) + ")");
   }
   std::string text(static_cast<std::size_t>(info.st_size), '\0');
   std::size_t done = 0;
@@ -82,16 +81,15 @@ ReplayMasterDriver::ReplayMasterDriver(const std::string& path, const kin::Chain
   std::string line;
   int line_number = 1;
   if (!std::getline(in, line))
-    throw config::ConfigError(path + ":1: empty file (expected a header with t_ns,seq,q1..)");
+    throw ReplayFileError(path + ":1: empty file (expected a header with t_ns,seq,q1..)");
   const std::vector<std::string> header = splitCsv(line);
   std::vector<std::size_t> column(wanted.size());
   for (std::size_t k = 0; k < wanted.size(); ++k) {
     std::size_t i = 0;
     while (i < header.size() && header[i] != wanted[k]) ++i;
     if (i == header.size()) {
-      throw config::ConfigError(path + ":1: header '" + line.substr(0, 200) + "' has no column '" +
-                                wanted[k] + "' (expected t_ns, seq, q1..q" + std::to_string(joint_count) +
-                                ")");
+      throw ReplayFileError(path + ":1: header '" + line.substr(0, 200) + "' has no column '" + wanted[k] +
+                            "' (expected t_ns, seq, q1..q" + std::to_string(joint_count) + ")");
     }
     column[k] = i;
   }
@@ -100,42 +98,42 @@ ReplayMasterDriver::ReplayMasterDriver(const std::string& path, const kin::Chain
     if (line.empty()) continue;
     const std::string where = path + ":" + std::to_string(line_number) + ": ";
     if (line.size() > kMaxLineBytes)
-      throw config::ConfigError(where + "line longer than " + std::to_string(kMaxLineBytes) + " bytes");
+      throw ReplayFileError(where + "line longer than " + std::to_string(kMaxLineBytes) + " bytes");
     if (times_ns_.size() == kMaxRows)
-      throw config::ConfigError(where + "more than " + std::to_string(kMaxRows) + " rows");
+      throw ReplayFileError(where + "more than " + std::to_string(kMaxRows) + " rows");
     const std::vector<std::string> fields = splitCsv(line);
     if (fields.size() != header.size()) {
-      throw config::ConfigError(where + std::to_string(fields.size()) + " fields (expected " +
-                                std::to_string(header.size()) + ", as the header)");
+      throw ReplayFileError(where + std::to_string(fields.size()) + " fields (expected " +
+                            std::to_string(header.size()) + ", as the header)");
     }
     std::int64_t t_ns = 0;
     std::uint64_t seq = 0;
     kin::JointVector q(joint_count);
     if (!parseInteger(fields[column[0]], t_ns) || t_ns <= 0) {
-      throw config::ConfigError(where + "t_ns '" + fields[column[0]] + "' is not a positive integer [ns]");
+      throw ReplayFileError(where + "t_ns '" + fields[column[0]] + "' is not a positive integer [ns]");
     }
     if (!parseInteger(fields[column[1]], seq)) {
-      throw config::ConfigError(where + "seq '" + fields[column[1]] + "' is not an integer >= 0");
+      throw ReplayFileError(where + "seq '" + fields[column[1]] + "' is not an integer >= 0");
     }
     for (int j = 0; j < joint_count; ++j) {
       const std::string& text = fields[column[static_cast<size_t>(j + 2)]];
       if (!parseDouble(text, q[j])) {
-        throw config::ConfigError(where + "q" + std::to_string(j + 1) + " '" + text +
-                                  "' is not a finite decimal number [rad]");
+        throw ReplayFileError(where + "q" + std::to_string(j + 1) + " '" + text +
+                              "' is not a finite decimal number [rad]");
       }
       if (!(q[j] >= model.positionMin()[j] && q[j] <= model.positionMax()[j])) {
-        throw config::ConfigError(
+        throw ReplayFileError(
             where + "q" + std::to_string(j + 1) + " = " + text + " rad is outside the joint's limits [" +
             std::to_string(model.positionMin()[j]) + ", " + std::to_string(model.positionMax()[j]) + "] rad");
       }
     }
     if (!times_ns_.empty() && t_ns <= times_ns_.back()) {
-      throw config::ConfigError(where + "time " + std::to_string(t_ns) + " does not increase");
+      throw ReplayFileError(where + "time " + std::to_string(t_ns) + " does not increase");
     }
     times_ns_.push_back(t_ns);
     positions_.push_back(q);
   }
-  if (times_ns_.empty()) throw config::ConfigError(path + ": no samples");
+  if (times_ns_.empty()) throw ReplayFileError(path + ": no samples");
 }
 
 void ReplayMasterDriver::start(std::int64_t now_ns) {

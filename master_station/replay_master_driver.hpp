@@ -1,4 +1,5 @@
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -6,6 +7,12 @@
 #include "teleop/kinematics/chain_model.hpp"
 
 namespace teleop::master {
+
+/// A replay file that cannot be played: the message names the file and, where it applies, the line.
+class ReplayFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Plays a recorded joint trajectory: a CSV with header t_ns,seq,q1,...,qN (the format
 /// teleop-launch records), rows in increasing time. Before start() it holds the first row;
@@ -19,7 +26,7 @@ class ReplayMasterDriver final : public MasterDriver {
   static constexpr std::size_t kMaxRows = 4'000'000;    ///< 66 min at 1 kHz
   static constexpr std::size_t kMaxLineBytes = 64u << 10;
 
-  /// Reads and validates the whole file. Throws config::ConfigError naming file and line.
+  /// Reads and validates the whole file. Throws ReplayFileError naming file and line.
   ReplayMasterDriver(const std::string& path, const kin::ChainModel& model);
 
   void start(std::int64_t now_ns) override;

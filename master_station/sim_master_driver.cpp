@@ -9,21 +9,27 @@
 namespace teleop::master {
 
 SimMasterDriver::SimMasterDriver(const kin::ChainModel& model, const kin::JointVector& q0,
-                                 const ik::MasterIkParams& params, const config::ScenarioConfig& scenario)
-    : model_(model), scenario_(scenario), params_(params), ik_(model, params), data_(model), q_(q0), q_previous_(q0) {
+                                 const ik::MasterIkParams& params, const ScriptedMotion& motion)
+    : model_(model),
+      motion_(motion),
+      params_(params),
+      ik_(model, params),
+      data_(model),
+      q_(q0),
+      q_previous_(q0) {
   if (!ik_.reset(q0)) throw std::invalid_argument("sim master: invalid initial configuration");
   kin::forwardKinematics(model_, q_, data_);
   base_T_start_ = data_.base_T_ee();
-  log_.reserve(static_cast<size_t>(std::ceil(scenario_.totalDuration() / scenario_.time_step_s)) + 16);
+  log_.reserve(static_cast<size_t>(std::ceil(motion_.totalDuration() / motion_.time_step_s)) + 16);
 }
 
 void SimMasterDriver::start(std::int64_t /*now_ns*/) { started_ = true; }
 
 void SimMasterDriver::computeNextStep() {
-  const double dt = scenario_.time_step_s;
+  const double dt = motion_.time_step_s;
   const double t = static_cast<double>(step_ + 1) * dt;
   kin::Transform base_T_desired = base_T_start_;
-  base_T_desired.translation() += scenario_.displacementAt(t);
+  base_T_desired.translation() += motion_.displacementAt(t);
   q_next_ = q_;
   kin::forwardKinematics(model_, q_, data_);
   const Eigen::Vector3d previous_ee = data_.base_T_ee().translation();
@@ -46,7 +52,7 @@ void SimMasterDriver::prepareNext() {
 }
 
 bool SimMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) {
-  const double dt = scenario_.time_step_s;
+  const double dt = motion_.time_step_s;
   q_previous_ = q_;  // holding still (not started or finished): zero velocity
   if (started_ && !finished_) {
     if (!next_ready_) computeNextStep();  // the first step, or a caller without prepareNext()
@@ -57,7 +63,7 @@ bool SimMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::JointV
       next_row_.t_ns = now_ns;
       log_.push_back(next_row_);
     }
-    finished_ = static_cast<double>(step_) * dt >= scenario_.totalDuration();
+    finished_ = static_cast<double>(step_) * dt >= motion_.totalDuration();
   }
   q = q_;
   qdot = (q_ - q_previous_) / dt;

@@ -3,20 +3,20 @@
 #include <vector>
 
 #include "master_driver.hpp"
-#include "teleop/config/scenario_config.hpp"
 #include "teleop/ik/master_ik.hpp"
+#include "teleop/master/scripted_motion.hpp"
 
 namespace teleop::master {
 
 /// The seed's autonomous mode (chapter 6): the EE follows the scenario's straight-line
 /// trajectory from its initial pose with the orientation held, and the constrained WAM IK
-/// (MasterIk, eqs 4.29-4.33) turns it into joints, one step per cycle of scenario.time_step_s.
+/// (MasterIk, eqs 4.29-4.33) turns it into joints, one step per cycle of motion.time_step_s.
 /// Keeps a log of desired and actual EE positions and constraint distances (preallocated),
 /// written as CSV by writeLog() after the run.
 class SimMasterDriver final : public MasterDriver {
  public:
   SimMasterDriver(const kin::ChainModel& model, const kin::JointVector& q0, const ik::MasterIkParams& params,
-                  const config::ScenarioConfig& scenario);
+                  const ScriptedMotion& motion);
 
   void start(std::int64_t now_ns) override;
   bool read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) override;
@@ -45,7 +45,7 @@ class SimMasterDriver final : public MasterDriver {
   };
 
   kin::ChainModel model_;
-  config::ScenarioConfig scenario_;
+  ScriptedMotion motion_;
   ik::MasterIkParams params_;
   ik::MasterIk ik_;
   kin::ChainData data_;

@@ -5,7 +5,7 @@
 namespace teleop::slave {
 
 BreachHistory::BreachHistory(int count, std::chrono::nanoseconds window)
-    : count_(std::clamp(count, 1, config::kMaxBreachFaultCount)), window_ns_(window.count()) {}
+    : count_(std::clamp(count, 1, kMaxBreachFaultCount)), window_ns_(window.count()) {}
 
 bool BreachHistory::noteBreach(std::int64_t now_mono_ns) {
   times_[static_cast<std::size_t>(next_)] = now_mono_ns;

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cstdint>
 
-#include "teleop/config/deployment_config.hpp"
+#include "teleop/slave/controller_params.hpp"
 
 namespace teleop::slave {
 
@@ -12,7 +12,7 @@ namespace teleop::slave {
 /// sender that keeps breaching: `count` breaches within `window` latch a fault. Real-time safe.
 class BreachHistory {
  public:
-  /// count in [1, config::kMaxBreachFaultCount] (the config's declared range).
+  /// count in [1, kMaxBreachFaultCount] (the declared range of breach_fault_count).
   BreachHistory(int count, std::chrono::nanoseconds window);
 
   /// Notes a breach at now_mono_ns; true when it is the count-th within the window.
@@ -20,7 +20,7 @@ class BreachHistory {
   void clear() { size_ = 0; }
 
  private:
-  std::array<std::int64_t, config::kMaxBreachFaultCount> times_{};
+  std::array<std::int64_t, kMaxBreachFaultCount> times_{};
   int count_;
   std::int64_t window_ns_;
   int next_ = 0;  ///< where the next breach goes (a ring of the last count_ breaches)

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "teleop/time/duration.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/time/duration.hpp"
 
 namespace teleop::slave {
 namespace {
@@ -74,18 +74,18 @@ const char* toString(FaultReason reason) {
   return "unknown";
 }
 
-SlaveController::SlaveController(const kin::ChainModel& model, const config::SlaveStationConfig& config,
+SlaveController::SlaveController(const kin::ChainModel& model, const ControllerParams& params,
                                  const kin::JointVector& q_measured)
     : model_(model),
-      config_(config),
-      ik_(model, config.ik),
+      params_(params),
+      ik_(model, params.ik),
       data_(model),
       limiter_(model),
-      divergence_(config.max_joint_divergence_rad, config.divergence_fault_time),
-      budget_(config.max_ee_speed_m_s, config.max_ee_angular_speed_rad_s, time::toSeconds(config.ee_burst)),
-      breaches_(config.breach_fault_count, config.breach_fault_window),
+      divergence_(params.max_joint_divergence_rad, params.divergence_fault_time),
+      budget_(params.max_ee_speed_m_s, params.max_ee_angular_speed_rad_s, time::toSeconds(params.ee_burst)),
+      breaches_(params.breach_fault_count, params.breach_fault_window),
       q_ik_(q_measured),
-      max_dt_s_(2.0 / config.rate_hz) {
+      max_dt_s_(2.0 / params.rate_hz) {
   if (!usable(q_measured, model.jointCount())) {
     throw std::invalid_argument("slave controller: the measured start joints are not " +
                                 std::to_string(model.jointCount()) + " finite values");
@@ -181,7 +181,7 @@ bool SlaveController::inWorkspace(const kin::Transform& base_T_target) const {
   const Eigen::Vector3d p = base_T_target.translation();
   for (int i = 0; i < 3; ++i) {
     const auto axis = static_cast<std::size_t>(i);
-    if (!(p[i] >= config_.workspace_min_m[axis] && p[i] <= config_.workspace_max_m[axis])) return false;
+    if (!(p[i] >= params_.workspace_min_m[axis] && p[i] <= params_.workspace_max_m[axis])) return false;
   }
   return true;
 }
@@ -201,8 +201,8 @@ CommandOutcome SlaveController::onCommand(const kin::Transform& base_T_target, b
     // Resume only from where the arm is, in position and orientation: a target elsewhere would
     // make the arm jump or swing.
     const double jump = (base_T_target.translation() - setpointPose().translation()).norm();
-    if (jump > config_.max_resume_jump_m ||
-        angleBetween(base_T_target, setpointPose()) > config_.max_resume_angle_rad ||
+    if (jump > params_.max_resume_jump_m ||
+        angleBetween(base_T_target, setpointPose()) > params_.max_resume_angle_rad ||
         !inWorkspace(base_T_target) || !budget_.allows(travel_m, travel_rad)) {
       ++refused_jumps_;
       return CommandOutcome::kRefusedJump;
@@ -218,7 +218,7 @@ CommandOutcome SlaveController::onCommand(const kin::Transform& base_T_target, b
     } else if (!budget_.allows(travel_m, travel_rad)) {
       breach = HoldReason::kTooFast;
     } else if ((base_T_target.translation() - setpointPose().translation()).norm() >
-               config_.max_tracking_error_m) {
+               params_.max_tracking_error_m) {
       breach = HoldReason::kTrackingError;
     }
     if (breach != HoldReason::kNone) {
@@ -262,7 +262,7 @@ void SlaveController::update(std::int64_t now_mono_ns, const kin::JointVector& q
     }
   }
   if (state_ == SlaveState::kEngaged &&
-      now_mono_ns - last_command_mono_ns_ > config_.command_timeout.count()) {
+      now_mono_ns - last_command_mono_ns_ > params_.command_timeout.count()) {
     ++timeouts_;
     hold(HoldReason::kTimeout);
   }

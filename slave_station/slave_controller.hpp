@@ -5,10 +5,10 @@
 #include "divergence_monitor.hpp"
 #include "ee_travel_budget.hpp"
 #include "setpoint_limiter.hpp"
-#include "teleop/config/deployment_config.hpp"
 #include "teleop/ik/slave_ik.hpp"
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/kinematics/chain_model.hpp"
+#include "teleop/slave/controller_params.hpp"
 
 namespace teleop::slave {
 
@@ -72,7 +72,7 @@ class SlaveController {
  public:
   /// q_measured: the arm's joints at start, where the set-point starts. Throws
   /// std::invalid_argument for bad IK parameters or a model without acceleration limits (set-up only).
-  SlaveController(const kin::ChainModel& model, const config::SlaveStationConfig& config,
+  SlaveController(const kin::ChainModel& model, const ControllerParams& params,
                   const kin::JointVector& q_measured);
 
   /// Idle -> armed. A set-point at rest is taken from q_measured (the arm's joints now).
@@ -142,7 +142,7 @@ class SlaveController {
   bool following() const { return state_ == SlaveState::kEngaged && has_target_; }
 
   const kin::ChainModel& model_;
-  config::SlaveStationConfig config_;
+  ControllerParams params_;
   ik::SlaveIk ik_;
   kin::ChainData data_;
   SetpointLimiter limiter_;

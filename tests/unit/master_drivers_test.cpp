@@ -250,7 +250,7 @@ TEST(ReplayMasterDriver, RejectsBadFilesNamingFileAndLine) {
     try {
       ReplayMasterDriver driver(file.path(), chainOf(3));
       ADD_FAILURE() << c.name << ": loaded without error";
-    } catch (const config::ConfigError& e) {
+    } catch (const ReplayFileError& e) {
       const std::string message = e.what();
       EXPECT_EQ(message.rfind(file.path(), 0), 0u)
           << c.name << ": message must start with the path: " << message;
@@ -264,7 +264,7 @@ TEST(ReplayMasterDriver, RejectsBadFilesNamingFileAndLine) {
     try {
       ReplayMasterDriver driver(special, chainOf(3));
       ADD_FAILURE() << special << " loaded";
-    } catch (const config::ConfigError& e) {
+    } catch (const ReplayFileError& e) {
       EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
     }
   }
@@ -276,14 +276,14 @@ TEST(ReplayMasterDriver, RejectsBadFilesNamingFileAndLine) {
     try {
       ReplayMasterDriver driver(link, chainOf(3));
       ADD_FAILURE() << "a symbolic link loaded";
-    } catch (const config::ConfigError& e) {
+    } catch (const ReplayFileError& e) {
       EXPECT_NE(std::string(e.what()).find("symbolic link"), std::string::npos) << e.what();
     }
   }
   try {
     ReplayMasterDriver driver("/nonexistent/replay.csv", chainOf(3));
     ADD_FAILURE() << "missing file loaded";
-  } catch (const config::ConfigError& e) {
+  } catch (const ReplayFileError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/replay.csv"), std::string::npos) << e.what();
   }
 }

@@ -147,7 +147,7 @@ TEST(ParameterTable, SlaveSafetyBoundsHaveTheRangesOfARealCell) {
   EXPECT_LE(range("max_tracking_error_m").max->value, 0.25);
   EXPECT_LE(range("command_timeout_s").max->value, 2.0);
   EXPECT_LE(range("max_joint_divergence_rad").max->value, 0.5);
-  EXPECT_LE(range("breach_fault_count").max->value, static_cast<double>(kMaxBreachFaultCount));
+  EXPECT_LE(range("breach_fault_count").max->value, static_cast<double>(slave::kMaxBreachFaultCount));
   EXPECT_GE(range("breach_fault_window_s").min->value, 0.1);
   // The robot file's acceleration limit is bounded like its velocity limit.
   const Parameter& acceleration = parameter("robot", "joints[]", "acceleration_max_deg_s2");

@@ -796,7 +796,7 @@ TEST(SlaveController, PropertySetpointsStayFiniteInsideLimitsWithinVelocityAndAc
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     config::SlaveStationConfig c;
-    c.breach_fault_count = config::kMaxBreachFaultCount;  // keep it engaging: judge the motion limits
+    c.breach_fault_count = kMaxBreachFaultCount;  // keep it engaging: judge the motion limits
     c.breach_fault_window = std::chrono::milliseconds(100);
     Fixture f(c);
     f.engageAtEe();
@@ -1034,7 +1034,7 @@ TEST(SlaveController, HoldAndResumeDoNotRefillTheEeTravelBudget) {
   // followed target moves no farther than 0.25 m/s x window + one burst (25 mm); the issue
   // measured 0.43 m in 1 s.
   config::SlaveStationConfig c;
-  c.breach_fault_count = config::kMaxBreachFaultCount;
+  c.breach_fault_count = kMaxBreachFaultCount;
   c.breach_fault_window = std::chrono::milliseconds(100);
   const double burst_m = c.max_ee_speed_m_s * config::toSeconds(c.ee_burst);
   {

@@ -409,7 +409,7 @@ std::vector<ParameterSection> deploymentSections() {
                "(STATION_FAULT, joint_divergence; cleared by RESET)"),
         number("divergence_fault_s", seconds(slave.divergence_fault_time), "s", atLeast(0.01), atMost(2),
                "how long the divergence must last"),
-        integer("breach_fault_count", slave.breach_fault_count, atLeast(1), atMost(kMaxBreachFaultCount),
+        integer("breach_fault_count", slave.breach_fault_count, atLeast(1), atMost(slave::kMaxBreachFaultCount),
                 "this many refused-unsafe commands (too fast, outside workspace, tracking error) within "
                 "breach_fault_window_s latch a fault (repeated_breaches; cleared by RESET)"),
         number("breach_fault_window_s", seconds(slave.breach_fault_window), "s", atLeast(0.1), atMost(600),

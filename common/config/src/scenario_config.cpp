@@ -13,26 +13,6 @@ constexpr double kMaxSegmentSpeed = 0.5;
 
 }  // namespace
 
-double ScenarioConfig::motionDuration() const {
-  double total = 0.0;
-  for (const auto& segment : trajectory) total += segment.duration_s;
-  return total;
-}
-
-double ScenarioConfig::totalDuration() const { return start_delay_s + motionDuration() + settle_s; }
-
-Eigen::Vector3d ScenarioConfig::displacementAt(double t) const {
-  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
-  double remaining = t - start_delay_s;
-  for (const auto& segment : trajectory) {
-    if (remaining <= 0.0) break;
-    const double used = std::min(remaining, segment.duration_s);
-    displacement += segment.velocity_base * used;
-    remaining -= used;
-  }
-  return displacement;
-}
-
 ScenarioConfig loadScenario(const std::string& path) { return readScenario(ConfigNode::loadFile(path)); }
 
 ScenarioConfig readScenario(const ConfigNode& root) {

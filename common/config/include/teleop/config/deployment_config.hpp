@@ -9,8 +9,8 @@
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/duration.hpp"
 #include "teleop/driver/driver_thread.hpp"
-#include "teleop/ik/slave_ik_params.hpp"
-#include "teleop/mapping/mapping_params.hpp"
+#include "teleop/mapper/core_params.hpp"
+#include "teleop/slave/controller_params.hpp"
 
 namespace teleop::config {
 
@@ -102,24 +102,15 @@ struct MasterStationConfig {
   RealtimeSettings realtime;
 };
 
-/// mapper section.
-struct MapperConfig {
-  mapping::MappingParams mapping;                        ///< scale C and indexing (eq 4.3)
-  std::chrono::nanoseconds master_timeout{250'000'000};  ///< no master sample for this long: stop commanding
+/// mapper section: the core's params (their defaults are there, stated once) and the shell's
+/// own keys.
+struct MapperConfig : mapper::MapperCoreParams {
   std::string slave_name = "slave";  ///< the slave station whose Status triggers re-anchoring
   double status_rate_hz = 10.0;
   std::chrono::nanoseconds max_sample_age{
       250'000'000};  ///< master/slave samples whose source is older are stale
   std::chrono::nanoseconds max_clock_skew{
       50'000'000};  ///< samples stamped later than now + this are future-dated
-  std::chrono::nanoseconds slave_state_max_age{
-      100'000'000};  ///< anchor only on a slave JointState this recent
-  /// Master joint j may travel at most velocity_max_j * this per second of arrival time (plus
-  /// one burst); a sample beyond is rejected as a jump.
-  double master_jump_factor = 1.5;
-  /// ASSUMPTION: five 10 ms master periods may arrive together after a stall (the jump budget's
-  /// burst, with 1 mrad).
-  std::chrono::nanoseconds master_jump_burst{50'000'000};
   /// Map a master sample on the DDS reception thread that delivered it (no hand-off to the loop
   /// thread: a thread wake-up less per sample); false: always on the loop thread. Off by
   /// default until two rare test failures around a killed mapper are explained
@@ -128,38 +119,14 @@ struct MapperConfig {
   RealtimeSettings realtime;
 };
 
-/// Largest slave_station.breach_fault_count (the controller keeps that many breach times).
-inline constexpr int kMaxBreachFaultCount = 100;
-
-/// slave_station section.
-struct SlaveStationConfig {
-  double rate_hz = 100.0;             ///< control and JointState publish rate
-  ik::SlaveIkParams ik;               ///< DLS by default
+/// slave_station section: the controller's params (their defaults are there, stated once) and
+/// the shell's own keys.
+struct SlaveStationConfig : slave::ControllerParams {
   double max_cycle_rate_hz = 1000.0;  ///< ceiling of the control rate: faster commands are coalesced
   int max_cycle_burst = 3;            ///< cycles the ceiling lets run back to back (bunched commands)
-  std::chrono::nanoseconds command_timeout{
-      250'000'000};  ///< no valid command for this long (monotonic): hold
   std::chrono::nanoseconds max_command_age{250'000'000};  ///< commands whose master sample is older are stale
   std::chrono::nanoseconds max_clock_skew{
-      50'000'000};                   ///< commands stamped later than now + this are future-dated
-  double max_resume_jump_m = 0.005;  ///< a target farther than this from the EE after a hold is refused
-  double max_resume_angle_rad =
-      0.05;                        ///< a target rotated more than this from the EE after a hold is refused
-  double max_ee_speed_m_s = 0.25;  ///< commanded EE linear speed bound
-  double max_ee_angular_speed_rad_s = 1.0;  ///< commanded EE angular speed bound
-  std::chrono::nanoseconds ee_burst{
-      100'000'000};                    ///< the target may run ahead of the speed bounds by this much
-  double max_tracking_error_m = 0.05;  ///< target farther than this from the set-point EE: hold
-  std::array<double, 3> workspace_min_m{0.2, -1.6, -0.8};  ///< target box, slave base frame
-  std::array<double, 3> workspace_max_m{2.3, 1.6, 1.6};
-  /// A measured joint farther than this [rad] from its set-point for divergence_fault_time
-  /// latches a fault (a stuck valve, a displaced or sagging arm).
-  double max_joint_divergence_rad = 0.05;
-  std::chrono::nanoseconds divergence_fault_time{250'000'000};
-  /// This many refused-unsafe commands (too fast, outside the workspace, tracking error) within
-  /// breach_fault_window latch a fault.
-  int breach_fault_count = 3;
-  std::chrono::nanoseconds breach_fault_window{10'000'000'000};
+      50'000'000};  ///< commands stamped later than now + this are future-dated
   /// Test use, simulated drivers only: the arm's start joints [rad] (empty: the robot file's
   /// initial_deg), and a joint (1..N; 0: none) that freezes sim_jam_after_s after the arm first moves.
   std::vector<double> sim_start_q;

@@ -9,30 +9,24 @@
 #include "teleop/ik/master_constraint.hpp"
 #include "teleop/ik/master_ik_params.hpp"
 #include "teleop/kinematics/types.hpp"
+#include "teleop/master/scripted_motion.hpp"
 
 namespace teleop::config {
 
-/// One straight piece of the master EE trajectory: constant linear velocity, orientation held.
-struct TrajectorySegment {
-  Eigen::Vector3d velocity_base = Eigen::Vector3d::Zero();  ///< [m/s], WAM base frame
-  double duration_s = 0.0;                                  ///< [s]
-};
+using TrajectorySegment = master::TrajectorySegment;
 
 /// A chapter 6 experiment (or the demo): the master's autonomous EE trajectory from its initial
-/// pose, the constraint that resolves its redundancy, and the slave IK to use.
-struct ScenarioConfig {
+/// pose (the scripted motion), the constraint that resolves its redundancy, and the slave IK to use.
+struct ScenarioConfig : master::ScriptedMotion {
   std::string name;
   std::string description;
   std::string seed_reference;  ///< e.g. "6.1.3, Fig 6.15-6.19"
-  double time_step_s = 0.01;   ///< the seed's 10 ms
-  double start_delay_s = 0.5;  ///< hold before the motion starts [s]
-  double settle_s = 1.0;       ///< hold after the motion ends [s]
-  std::vector<TrajectorySegment> trajectory;
   /// The master's start configuration [rad] (key master_initial_deg, degrees in the file); unset:
   /// the robot file's initial configuration. The seed fixes none: each scenario says why it chose one.
   std::optional<std::vector<double>> master_initial_q;
   std::string master_initial_where;  ///< "file:line:col: key 'master_initial_deg': " (for errors)
-  ik::MasterConstraint constraint = ik::MasterConstraint::kNone;  ///< constraint: none | joint_limit | obstacle | jvlc
+  ik::MasterConstraint constraint =
+      ik::MasterConstraint::kNone;  ///< constraint: none | joint_limit | obstacle | jvlc
   std::optional<ik::MasterIkLaw> master_law;
   /// Slave IK overrides (keys of SlaveIkParams), applied over the deployment's slave settings
   /// with applySlaveIkOverrides().
@@ -41,12 +35,6 @@ struct ScenarioConfig {
   /// slave_station.driver by the slave station given this scenario; unset: the deployment's.
   std::optional<std::string> slave_driver;
   std::string source_path;
-
-  double motionDuration() const;
-  /// start_delay_s + motion + settle_s.
-  double totalDuration() const;
-  /// Master EE displacement [m] from the initial pose at time t [s] since the scenario start.
-  Eigen::Vector3d displacementAt(double t) const;
 };
 
 /// Loads a file under config/scenarios/. Throws ConfigError.
