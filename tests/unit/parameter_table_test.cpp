@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -16,6 +19,7 @@
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/master_ik_config.hpp"
 #include "teleop/config/parameter_reader.hpp"
+#include "teleop/config/scenario_config.hpp"
 #include "teleop/config/slave_ik_config.hpp"
 #include "teleop/mapping/mapping_params.hpp"
 #include "teleop/process/transport_config_reader.hpp"
@@ -82,6 +86,51 @@ TEST(ParameterTable, EveryBoundIsEnforcedWithTheOneMessageFormat) {
     }
   }
   EXPECT_GT(checked, 100);
+}
+
+// Each numeric key, set just outside a bound in a real file on a real base, is refused by the
+// file's own loader: the loader reads every key the table declares (a key declared but never read
+// would be accepted whatever its value).
+TEST(ParameterTable, EveryNumericKeyIsReadByItsFilesLoader) {
+  const std::string dir = ::testing::TempDir();
+  const std::map<std::string, std::pair<std::string, std::function<void(const std::string&)>>> files = {
+      {"deployment",
+       {kSourceDir + "/tests/data/minimal_deployment.yaml",
+        [](const std::string& f) { (void)loadDeployment(f); }}},
+      {"scenario",
+       {kSourceDir + "/config/scenarios/demo.yaml", [](const std::string& f) { (void)loadScenario(f); }}},
+      {"constraints",
+       {kSourceDir + "/config/master/wam_constraints.yaml",
+        [](const std::string& f) { (void)loadMasterIkParams(f); }}},
+  };
+  int checked = 0;
+  for (const ParameterSection& section : parameterTable()) {
+    const auto file = files.find(section.file);
+    if (file == files.end() || section.path.find("[]") != std::string::npos) continue;
+    for (const Parameter& p : section.parameters) {
+      if (!numeric(p) || !p.min) continue;
+      const bool integer = p.type == ParameterType::kInteger;
+      const double bad = outside(*p.min, -1.0, integer);
+      // base: the shipped file; then the section's maps down to the key.
+      std::string yaml = "base: " + file->second.first + "\n", indent;
+      std::stringstream path(section.path);
+      for (std::string part; !section.path.empty() && std::getline(path, part, '.'); indent += "  ")
+        yaml += indent + part + ":\n";
+      yaml +=
+          indent + p.key + ": " + (integer ? std::to_string(static_cast<long long>(bad)) : text(bad)) + "\n";
+      const std::string name = dir + "/every_key_" + std::to_string(checked) + ".yaml";
+      std::ofstream(name) << yaml;
+      SCOPED_TRACE(section.file + ": " + section.path + " " + p.key + "\n" + yaml);
+      try {
+        file->second.second(name);
+        ADD_FAILURE() << "accepted: the loader does not read this key";
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find(p.key + "': value "), std::string::npos) << e.what();
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 80);
 }
 
 TEST(ParameterTable, BoundsAreAcceptedWhereInclusive) {

@@ -17,16 +17,7 @@ const std::string kFile = "deployment";
 ImpairmentSettings readImpairment(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "transport.impairment");
   ImpairmentSettings p;
-  r.read("enabled", p.enabled);
-  r.read("delay_ms", p.delay_ms);
-  r.read("jitter_ms", p.jitter_ms);
-  r.read("jitter_distribution", p.jitter_distribution);
-  r.read("loss_pct", p.loss_pct);
-  r.read("duplicate_pct", p.duplicate_pct);
-  r.read("reorder_pct", p.reorder_pct);
-  r.read("preserve_order", p.preserve_order);
-  r.read("seed", p.seed);
-  r.read("queue_capacity", p.queue_capacity);
+  r.readDeclared(p);
   // Rules across keys (reorder needs a delay, delay + 3 jitter within the bound) are the transport
   // layer's ImpairmentParams::validate(), applied with this location when the settings are converted.
   p.where = node.where();
@@ -50,7 +41,7 @@ SecuritySettings readSecurity(const ConfigNode& node) {
   }
   const ParameterReader r(node, kFile, "transport.security");
   security.open = false;
-  r.read("protection", security.protection);
+  r.readDeclared(security);
   if (r.has("pki_dir")) {
     security.pki_dir = resolvePath(node["pki_dir"].file(), r.text("pki_dir"));
   } else {
@@ -60,15 +51,6 @@ SecuritySettings readSecurity(const ConfigNode& node) {
       security.pki_dir_missing = e.what();
     }
   }
-  r.read("identity_ca", security.identity_ca);
-  r.read("permissions_ca", security.permissions_ca);
-  r.read("governance", security.governance);
-  r.read("certificate", security.certificate);
-  r.read("private_key", security.private_key);
-  r.read("permissions", security.permissions);
-  r.read("identity_crl", security.identity_crl);
-  r.read("allow_shared_ca", security.allow_shared_ca);
-  r.read("purpose", security.purpose);
   const ConfigNode identities = r["identities"];
   security.identities_where = identities.where();
   security.identities = identities.keys();
@@ -79,8 +61,7 @@ SecuritySettings readSecurity(const ConfigNode& node) {
 RealtimeSettings readRealtime(const ConfigNode& node, const std::string& path) {
   const ParameterReader r(node, kFile, path);
   RealtimeSettings realtime;
-  r.read("priority", realtime.priority);
-  r.read("lock_memory", realtime.lock_memory);
+  r.readDeclared(realtime);
   if (r.has("cpus")) {
     for (const ConfigNode& cpu : r["cpus"].elements(0, 1024)) realtime.cpus.push_back(cpu.asInt(0, 1023));
   }
@@ -90,27 +71,20 @@ RealtimeSettings readRealtime(const ConfigNode& node, const std::string& path) {
 driver::DriverThreadSettings readDriverThread(const ConfigNode& node, const std::string& path) {
   const ParameterReader r(node, kFile, path);
   driver::DriverThreadSettings thread;
-  r.read("rate_hz", thread.rate_hz);
-  r.read("priority", thread.priority);
+  r.readDeclared(thread);
   if (r.has("cpus")) {
     for (const ConfigNode& cpu : r["cpus"].elements(0, 1024)) thread.cpus.push_back(cpu.asInt(0, 1023));
   }
-  r.read("setpoint_max_age_s", thread.setpoint_max_age);
   return thread;
 }
 
 TransportSettings readTransport(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "transport");
   TransportSettings transport;
-  r.read("domain_id", transport.domain_id);
-  r.read("profiles_file", transport.profiles_file);
-  if (r.has("qos_file")) r.read("qos_file", transport.qos_file);
-  r.read("participant_profile", transport.participant_profile);
-  r.read("topic_prefix", transport.topic_prefix);
+  r.readDeclared(transport);
   if (r.has("impairment")) transport.impairment = readImpairment(r["impairment"]);
   transport.security = readSecurity(r["security"]);
   if (r.has("open_scope")) {
-    r.read("open_scope", transport.open_scope);
     if (!transport.security.open) {
       r["open_scope"].fail("'" + transport.open_scope + "' on a secured deployment",
                            "no open_scope: it applies only with 'security: open' (docs/security.md)");
@@ -142,15 +116,9 @@ void readDriverPlugin(const ParameterReader& r, const ConfigNode& node, const st
 MasterStationConfig readMaster(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "master_station");
   MasterStationConfig master;
-  r.read("rate_hz", master.rate_hz);
-  r.read("status_rate_hz", master.status_rate_hz);
-  r.read("driver", master.driver);
+  r.readDeclared(master);
   if (master.driver == "replay") master.replay_file = r.text("replay_file");
   readDriverPlugin(r, node, master.driver, master.driver_plugin, master.driver_params);
-  r.read("driver_max_age_s", master.driver_max_age);
-  r.read("driver_max_call_s", master.driver_max_call);
-  r.read("constraints", master.constraints_file);
-  r.read("max_clock_skew_s", master.max_clock_skew);
   if (r.has("realtime")) master.realtime = readRealtime(r["realtime"], "master_station.realtime");
   return master;
 }
@@ -159,15 +127,7 @@ MapperConfig readMapper(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "mapper");
   MapperConfig mapper;
   mapper.mapping = readMappingParams(r);
-  r.read("master_timeout_s", mapper.master_timeout);
-  r.read("slave_name", mapper.slave_name);
-  r.read("status_rate_hz", mapper.status_rate_hz);
-  r.read("cycle_on_reception", mapper.cycle_on_reception);
-  r.read("max_sample_age_s", mapper.max_sample_age);
-  r.read("max_clock_skew_s", mapper.max_clock_skew);
-  r.read("slave_state_max_age_s", mapper.slave_state_max_age);
-  r.read("master_jump_factor", mapper.master_jump_factor);
-  r.read("master_jump_burst_s", mapper.master_jump_burst);
+  r.readDeclared(mapper);
   if (r.has("realtime")) mapper.realtime = readRealtime(r["realtime"], "mapper.realtime");
   return mapper;
 }
@@ -175,35 +135,18 @@ MapperConfig readMapper(const ConfigNode& node) {
 SlaveStationConfig readSlave(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "slave_station");
   SlaveStationConfig slave;
-  r.read("rate_hz", slave.rate_hz);
+  r.readDeclared(slave);
   if (r.has("ik")) slave.ik = readSlaveIkParams(r["ik"]);
-  r.read("command_timeout_s", slave.command_timeout);
-  r.read("max_command_age_s", slave.max_command_age);
-  r.read("max_resume_jump_m", slave.max_resume_jump_m);
-  r.read("max_cycle_rate_hz", slave.max_cycle_rate_hz);
-  r.read("max_cycle_burst", slave.max_cycle_burst);
   if (slave.max_cycle_rate_hz < slave.rate_hz) {
     node["max_cycle_rate_hz"].fail("is below rate_hz (" + std::to_string(slave.rate_hz) + ")",
                                    "a ceiling >= rate_hz");
   }
-  r.read("max_clock_skew_s", slave.max_clock_skew);
-  r.read("max_resume_angle_rad", slave.max_resume_angle_rad);
-  r.read("max_ee_speed_m_s", slave.max_ee_speed_m_s);
-  r.read("max_ee_angular_speed_rad_s", slave.max_ee_angular_speed_rad_s);
-  r.read("ee_burst_s", slave.ee_burst);
-  r.read("max_tracking_error_m", slave.max_tracking_error_m);
-  r.read("workspace_min_m", slave.workspace_min_m);
-  r.read("workspace_max_m", slave.workspace_max_m);
   for (std::size_t i = 0; i < 3; ++i) {
     if (slave.workspace_min_m[i] >= slave.workspace_max_m[i]) {
       node.fail("workspace_min_m is not below workspace_max_m on axis " + std::to_string(i),
                 "a box with min < max on every axis");
     }
   }
-  r.read("max_joint_divergence_rad", slave.max_joint_divergence_rad);
-  r.read("divergence_fault_s", slave.divergence_fault_time);
-  r.read("breach_fault_count", slave.breach_fault_count);
-  r.read("breach_fault_window_s", slave.breach_fault_window);
   if (r.has("sim_start_deg")) {
     // One per joint of the slave robot: the station checks the count and the limits against it.
     const Parameter& declared = r.section().at("sim_start_deg");
@@ -211,15 +154,7 @@ SlaveStationConfig readSlave(const ConfigNode& node) {
       slave.sim_start_q.push_back(value.asDouble(declared.min->value, declared.max->value) * M_PI / 180.0);
     }
   }
-  r.read("sim_jam_joint", slave.sim_jam_joint);
-  r.read("sim_jam_after_s", slave.sim_jam_after_s);
-  r.read("driver", slave.driver);
   readDriverPlugin(r, node, slave.driver, slave.driver_plugin, slave.driver_params);
-  r.read("driver_max_age_s", slave.driver_max_age);
-  r.read("driver_max_call_s", slave.driver_max_call);
-  r.read("time_constant_s", slave.time_constant_s);
-  r.read("status_rate_hz", slave.status_rate_hz);
-  r.read("cycle_on_reception", slave.cycle_on_reception);
   if (r.has("driver_thread")) {
     const ConfigNode thread = r["driver_thread"];
     slave.driver_thread = readDriverThread(thread, "slave_station.driver_thread");
@@ -261,16 +196,13 @@ namespace {
 Ros2MirrorSettings readRos2Mirror(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "ros2_mirror");
   Ros2MirrorSettings mirror;
-  r.read("enabled", mirror.enabled);
-  r.read("domain_id", mirror.domain_id);
-  r.read("rate_hz", mirror.rate_hz);
+  r.readDeclared(mirror);
   if (r.has("namespace")) {
     const std::string text = r.text("namespace");
     const std::optional<std::string> name = rosNamespace(text);
     if (!name) r["namespace"].fail("'" + text + "' is not a ROS 2 namespace", kRosNamespaceExpected);
     mirror.ros_namespace = *name;
   }
-  r.read("master_base_offset_m", mirror.master_base_offset_m);
   return mirror;
 }
 
@@ -285,8 +217,7 @@ DeploymentConfig readDeployment(const ConfigNode& root) {
   const ParameterReader robots(r["robots"], kFile, "robots");
   DeploymentConfig deployment;
   deployment.path = root.file();
-  robots.read("master", deployment.master_robot_file);
-  robots.read("slave", deployment.slave_robot_file);
+  robots.readDeclared(deployment);
   deployment.master = readMaster(r["master_station"]);
   deployment.mapper = readMapper(r["mapper"]);
   deployment.slave = readSlave(r["slave_station"]);

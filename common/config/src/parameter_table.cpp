@@ -10,10 +10,12 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "number_text.hpp"
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/deployment_config.hpp"
+#include "teleop/config/parameter_reader.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/driver/driver_thread.hpp"
 #include "teleop/ik/master_ik_params.hpp"
@@ -132,19 +134,6 @@ Parameter structured(std::string key, ParameterType type, bool required, std::st
   return p;
 }
 
-// driver: plugin's four keys, the same in both stations' sections (docs/drivers.md).
-std::vector<Parameter> driverPluginKeys(std::chrono::nanoseconds max_age, std::chrono::nanoseconds max_call) {
-  return {text("driver_plugin", "",
-               "driver: plugin: a plugin name (lib<name>.so on the driver search path) or the plugin's path, "
-               "relative to this file (required with driver: plugin)"),
-          structured("driver_params", T::kAny, false,
-                     "driver: plugin: a map of the plugin's own params (scalars), given to it as text"),
-          number("driver_max_age_s", seconds(max_age), "s", atLeast(1e-3), atMost(1),
-                 "a driver measurement older than this when read is a driver fault"),
-          number("driver_max_call_s", seconds(max_call), "s", atLeast(1e-3), atMost(1),
-                 "a driver read or write that takes longer is a driver fault")};
-}
-
 Parameter section(std::string key, bool required, std::string description) {
   return structured(std::move(key), T::kSection, required, std::move(description));
 }
@@ -153,32 +142,159 @@ std::string vector3Text(double x, double y, double z) {
   return "[" + formatNumber(x) + ", " + formatNumber(y) + ", " + formatNumber(z) + "]";
 }
 
+/// The words of an enum: toString() of each of its values (the enum's one list, next to it).
+template <class E, std::size_t N>
+std::vector<std::string> wordsOf(const E (&values)[N]) {
+  std::vector<std::string> words;
+  for (E value : values) words.emplace_back(ik::toString(value));
+  return words;
+}
+
+// The rows of a section that fills a struct S: each binds its key to S's field (`member`, of S or
+// of a base S derives from), takes its default from S's initialiser and is read by
+// ParameterReader::readDeclared, so a key is declared in its row alone.
+template <class S>
+class Fields {
+ public:
+  template <class M, class B>
+  Parameter number(M B::*member, std::string key, std::string unit, Bound min, Bound max,
+                   std::string description) const {
+    return bind(member, config::number(std::move(key), asNumber(defaults_.*member), std::move(unit), min, max,
+                                       std::move(description)));
+  }
+  template <class M, class B>
+  Parameter number(M B::*member, std::string key, std::string unit, const ik::ParamRange& range,
+                   std::string description) const {
+    return number(member, std::move(key), std::move(unit), lowerOf(range), upperOf(range),
+                  std::move(description));
+  }
+  template <class M, class B>
+  Parameter integer(M B::*member, std::string key, Bound min, Bound max, std::string description) const {
+    return bind(member, config::integer(std::move(key), static_cast<int>(defaults_.*member), min, max,
+                                        std::move(description)));
+  }
+  template <class M, class B>
+  Parameter integer(M B::*member, std::string key, const ik::ParamRange& range,
+                    std::string description) const {
+    return integer(member, std::move(key), lowerOf(range), upperOf(range), std::move(description));
+  }
+  template <class B>
+  Parameter boolean(bool B::*member, std::string key, std::string description) const {
+    return bind(member, config::boolean(std::move(key), defaults_.*member, std::move(description)));
+  }
+  template <class B>
+  Parameter text(std::string B::*member, std::string key, std::string description) const {
+    return bind(member, config::text(std::move(key), defaults_.*member, std::move(description)));
+  }
+  template <class B>
+  Parameter choice(std::string B::*member, std::string key, std::vector<std::string> words,
+                   std::string description) const {
+    return bind(member,
+                config::choice(std::move(key), defaults_.*member, std::move(words), std::move(description)));
+  }
+  /// An enum field: its words are toString() of `values`, the enum's one list.
+  template <class E, class B, std::size_t N>
+  Parameter choice(E B::*member, std::string key, const E (&values)[N], std::string description) const {
+    Parameter p =
+        config::choice(key, ik::toString(defaults_.*member), wordsOf(values), std::move(description));
+    p.read_into = [member, key, &values](const ParameterReader& r, void* target) {
+      if (!r.has(key)) return;
+      const std::string word = r.text(key);  // one of the words: checked by the reader
+      for (E value : values)
+        if (word == ik::toString(value)) static_cast<S*>(target)->*member = value;
+    };
+    p.bound_to = &typeid(S);
+    return p;
+  }
+  template <class B>
+  Parameter file(std::string B::*member, std::string key, bool required, std::string description) const {
+    return bind(member, config::file(std::move(key), required, std::move(description)));
+  }
+  template <class B>
+  Parameter numbers(std::array<double, 3> B::*member, std::string key, std::string unit,
+                    std::optional<Bound> min, std::optional<Bound> max, std::string description) const {
+    const std::array<double, 3>& d = defaults_.*member;
+    return bind(member, config::numbers(std::move(key), 3, vector3Text(d[0], d[1], d[2]), std::move(unit),
+                                        min, max, std::move(description)));
+  }
+  template <class B>
+  Parameter numbers(Eigen::Vector3d B::*member, std::string key, std::string unit, std::optional<Bound> min,
+                    std::optional<Bound> max, std::string description) const {
+    const Eigen::Vector3d& d = defaults_.*member;
+    return bind(member, config::numbers(std::move(key), 3, vector3Text(d.x(), d.y(), d.z()), std::move(unit),
+                                        min, max, std::move(description)));
+  }
+  /// A field in radians whose key is in degrees (unit "deg").
+  template <class B>
+  Parameter degrees(double B::*member, std::string key, const ik::ParamRange& radians_range,
+                    std::string description) const {
+    Parameter p = config::number(key, defaults_.*member * kRadToDeg, "deg", radians_range.scaled(kRadToDeg),
+                                 std::move(description));
+    p.read_into = [member, key](const ParameterReader& r, void* target) {
+      r.readDegrees(key, static_cast<S*>(target)->*member);
+    };
+    p.bound_to = &typeid(S);
+    return p;
+  }
+
+ private:
+  static double asNumber(double v) { return v; }
+  static double asNumber(std::chrono::nanoseconds d) { return seconds(d); }
+
+  template <class M, class B>
+  static Parameter bind(M B::*member, Parameter p) {
+    static_assert(std::is_base_of_v<B, S>, "the field is not S's");
+    p.read_into = [member, key = p.key](const ParameterReader& r, void* target) {
+      r.read(key, static_cast<S*>(target)->*member);
+    };
+    p.bound_to = &typeid(S);
+    return p;
+  }
+
+  const S defaults_{};
+};
+
+// driver: plugin's four keys, the same in both stations' sections (docs/drivers.md).
+template <class S>
+std::vector<Parameter> driverPluginKeys(const Fields<S>& f) {
+  return {text("driver_plugin", "",
+               "driver: plugin: a plugin name (lib<name>.so on the driver search path) or the plugin's path, "
+               "relative to this file (required with driver: plugin)"),
+          structured("driver_params", T::kAny, false,
+                     "driver: plugin: a map of the plugin's own params (scalars), given to it as text"),
+          f.number(&S::driver_max_age, "driver_max_age_s", "s", atLeast(1e-3), atMost(1),
+                   "a driver measurement older than this when read is a driver fault"),
+          f.number(&S::driver_max_call, "driver_max_call_s", "s", atLeast(1e-3), atMost(1),
+                   "a driver read or write that takes longer is a driver fault")};
+}
+
 // ---- deployment file -----------------------------------------------------------------------
 
 std::vector<Parameter> slaveIkKeys() {
   using S = ik::SlaveIkParams;
-  const S d;
+  const Fields<S> f;
   return {
-      choice("method", ik::toString(d.method), {"pinv", "dls", "transpose", "adaptive_dls"},
-             "update rule: pseudo-inverse (4.2.1), damped least squares (eq 4.11), Jacobian transpose (eq "
-             "4.18), "
-             "adaptive damping"),
-      number("orientation_weight", d.orientation_weight, "m/rad", S::kOrientationWeightRange,
-             "w: 1 rad of orientation error weighs as much as w metres of position error"),
-      number("tolerance", d.tolerance, "m", S::kToleranceRange,
-             "converged when the weighted error is below this"),
-      integer("max_iterations", d.max_iterations, S::kMaxIterationsRange, "iterations per solve (per cycle)"),
-      number("max_step_rad", d.max_step_rad, "rad", S::kMaxStepRadRange,
-             "largest change of any joint in one iteration; a larger step is scaled down as a whole"),
-      number("condition_number_cutoff", d.condition_number_cutoff, "", S::kConditionNumberCutoffRange,
-             "pinv: singular values below sigma_max / this are dropped (the seed's 25)"),
-      integer("max_halvings", d.max_halvings, S::kMaxHalvingsRange, "pinv: halvings of dx per iteration"),
-      number("damping", d.damping, "m", S::kDampingRange, "dls: lambda of eq 4.11 (the seed's 3.5)"),
-      number("transpose_gain", d.transpose_gain, "", S::kTransposeGainRange,
-             "transpose: multiplier on Buss's step length"),
-      number("singular_threshold", d.singular_threshold, "m", S::kSingularThresholdRange,
-             "adaptive_dls: damping switches on below this smallest singular value"),
-      number("max_damping", d.max_damping, "m", S::kMaxDampingRange, "adaptive_dls: largest lambda"),
+      f.choice(&S::method, "method", ik::kSlaveIkMethods,
+               "update rule: pseudo-inverse (4.2.1), damped least squares (eq 4.11), Jacobian transpose (eq "
+               "4.18), "
+               "adaptive damping"),
+      f.number(&S::orientation_weight, "orientation_weight", "m/rad", S::kOrientationWeightRange,
+               "w: 1 rad of orientation error weighs as much as w metres of position error"),
+      f.number(&S::tolerance, "tolerance", "m", S::kToleranceRange,
+               "converged when the weighted error is below this"),
+      f.integer(&S::max_iterations, "max_iterations", S::kMaxIterationsRange,
+                "iterations per solve (per cycle)"),
+      f.number(&S::max_step_rad, "max_step_rad", "rad", S::kMaxStepRadRange,
+               "largest change of any joint in one iteration; a larger step is scaled down as a whole"),
+      f.number(&S::condition_number_cutoff, "condition_number_cutoff", "", S::kConditionNumberCutoffRange,
+               "pinv: singular values below sigma_max / this are dropped (the seed's 25)"),
+      f.integer(&S::max_halvings, "max_halvings", S::kMaxHalvingsRange, "pinv: halvings of dx per iteration"),
+      f.number(&S::damping, "damping", "m", S::kDampingRange, "dls: lambda of eq 4.11 (the seed's 3.5)"),
+      f.number(&S::transpose_gain, "transpose_gain", "", S::kTransposeGainRange,
+               "transpose: multiplier on Buss's step length"),
+      f.number(&S::singular_threshold, "singular_threshold", "m", S::kSingularThresholdRange,
+               "adaptive_dls: damping switches on below this smallest singular value"),
+      f.number(&S::max_damping, "max_damping", "m", S::kMaxDampingRange, "adaptive_dls: largest lambda"),
   };
 }
 
@@ -188,41 +304,51 @@ const char* const kRealtimeDescription =
     "them); each one it may not use is a warning and the station runs without it (docs/deployment.md)";
 
 std::vector<Parameter> realtimeKeys() {
-  const RealtimeSettings d;
+  using R = RealtimeSettings;
+  const Fields<R> f;
   return {
-      integer(
-          "priority", d.priority, atLeast(0), atMost(98),
+      f.integer(
+          &R::priority, "priority", atLeast(0), atMost(98),
           "SCHED_FIFO priority of the process's threads; 0: normal scheduling. The kernel's RT throttling "
           "(sched_rt_runtime_us) keeps a share of every core for the rest of the host"),
       structured("cpus", T::kAny, false, "CPU indices (0..1023) the process may run on; absent or []: any"),
-      boolean("lock_memory", d.lock_memory, "mlockall: every page of the process stays in memory")};
+      f.boolean(&R::lock_memory, "lock_memory", "mlockall: every page of the process stays in memory")};
 }
 
 std::vector<Parameter> driverThreadKeys() {
-  const driver::DriverThreadSettings d;
+  using D = driver::DriverThreadSettings;
+  const Fields<D> f;
   return {
-      number("rate_hz", d.rate_hz, "Hz", atLeast(10), atMost(20000),
-             "the driver thread's rate: a read and a write of the newest set-point per period"),
-      integer(
-          "priority", d.priority, atLeast(0), atMost(98),
+      f.number(&D::rate_hz, "rate_hz", "Hz", atLeast(10), atMost(20000),
+               "the driver thread's rate: a read and a write of the newest set-point per period"),
+      f.integer(
+          &D::priority, "priority", atLeast(0), atMost(98),
           "SCHED_FIFO priority of the driver thread; 0: the process's scheduling (normal unless its realtime "
           "section sets a priority); a warning if not allowed"),
       structured("cpus", T::kAny, false,
                  "CPU indices (0..1023) the driver thread may run on; absent or []: the process's CPUs"),
-      number("setpoint_max_age_s", seconds(d.setpoint_max_age), "s", atLeast(1e-3), atMost(1),
-             "a set-point the station wrote longer ago is not written again (a stopped station loop "
-             "leaves the arm to its own command timeout); at least two station cycles (2 / rate_hz)")};
+      f.number(&D::setpoint_max_age, "setpoint_max_age_s", "s", atLeast(1e-3), atMost(1),
+               "a set-point the station wrote longer ago is not written again (a stopped station loop "
+               "leaves the arm to its own command timeout); at least two station cycles (2 / rate_hz)")};
 }
 
 std::vector<ParameterSection> deploymentSections() {
-  const MasterStationConfig master;
-  const MapperConfig mapper;
-  const SlaveStationConfig slave;
-  const TransportSettings transport;
-  const ImpairmentSettings impairment;
-  const SecuritySettings security;
+  using MS = MasterStationConfig;
+  using MP = MapperConfig;
+  using SS = SlaveStationConfig;
+  using TS = TransportSettings;
+  using IS = ImpairmentSettings;
+  using SE = SecuritySettings;
+  using RM = Ros2MirrorSettings;
+  const Fields<MS> fm;
+  const Fields<MP> fp;
+  const Fields<SS> fs;
+  const Fields<TS> ft;
+  const Fields<IS> fi;
+  const Fields<SE> fe;
+  const Fields<RM> fr;
+  const Fields<DeploymentConfig> fd;
   const mapping::MappingParams mapping;
-  const Ros2MirrorSettings mirror;
   const std::string f = "deployment";
   std::vector<ParameterSection> sections = {
       {f,
@@ -238,66 +364,67 @@ std::vector<ParameterSection> deploymentSections() {
       {f,
        "transport",
        "how every process of the deployment joins DDS (docs/transport.md)",
-       {[] {
-          Parameter p = integer("domain_id", 0, atLeast(0), atMost(232),
-                                "DDS domain id (the default RTPS port mapping's range)");
+       {[&] {
+          Parameter p = ft.integer(&TS::domain_id, "domain_id", atLeast(0), atMost(232),
+                                   "DDS domain id (the default RTPS port mapping's range)");
           p.required = true;
           p.default_text.clear();
           return p;
         }(),
-        file("profiles_file", true, "Fast DDS XML file of the participant profiles (transports, discovery)"),
-        file("qos_file", false,
-             "Fast DDS XML file of the topics' writer and reader QoS (default: qos.xml next to "
-             "profiles_file)"),
-        text("participant_profile", transport.participant_profile,
-             "participant profile of profiles_file to create the participant from"),
-        text("topic_prefix", transport.topic_prefix, "first part of every topic name"),
+        ft.file(&TS::profiles_file, "profiles_file", true,
+                "Fast DDS XML file of the participant profiles (transports, discovery)"),
+        ft.file(&TS::qos_file, "qos_file", false,
+                "Fast DDS XML file of the topics' writer and reader QoS (default: qos.xml next to "
+                "profiles_file)"),
+        ft.text(&TS::participant_profile, "participant_profile",
+                "participant profile of profiles_file to create the participant from"),
+        ft.text(&TS::topic_prefix, "topic_prefix", "first part of every topic name"),
         section("impairment", false,
                 "delay, jitter, loss of every datagram this process sends (docs/impairment.md)"),
         structured(
             "security", T::kAny, true,
             "'open' (no DDS Security: trusted networks only) or a map of the PKI files (docs/security.md)"),
-        choice("open_scope", transport.open_scope, {"loopback", "network"},
-               "with security 'open': loopback (this host only) or network (every interface, said "
-               "explicitly)")}},
+        ft.choice(&TS::open_scope, "open_scope", {"loopback", "network"},
+                  "with security 'open': loopback (this host only) or network (every interface, said "
+                  "explicitly)")}},
       {f,
        "transport.impairment",
        "network impairment of what each process sends (docs/impairment.md); off by default",
-       {boolean("enabled", impairment.enabled, "off: the transports of the XML profile, unchanged"),
-        number("delay_ms", impairment.delay_ms, "ms", atLeast(0), atMost(kMaxImpairmentDelayMs),
-               "mean one-way delay"),
-        number("jitter_ms", impairment.jitter_ms, "ms", atLeast(0), atMost(kMaxImpairmentDelayMs),
-               "jitter around delay_ms (half-width: uniform; standard deviation: normal)"),
-        choice("jitter_distribution", impairment.jitter_distribution, {"uniform", "normal"},
-               "how the jitter is drawn"),
-        number("loss_pct", impairment.loss_pct, "%", atLeast(0), atMost(100), "datagrams dropped"),
-        number("duplicate_pct", impairment.duplicate_pct, "%", atLeast(0), atMost(100),
-               "datagrams sent twice"),
-        number("reorder_pct", impairment.reorder_pct, "%", atLeast(0), atMost(100),
-               "datagrams that bypass the delay"),
-        boolean("preserve_order", impairment.preserve_order, "hold datagrams so none overtakes another"),
-        integer("seed", static_cast<int>(impairment.seed), atLeast(0), atMost(2147483647), "random seed"),
-        integer("queue_capacity", static_cast<int>(impairment.queue_capacity), atLeast(1),
-                atMost(kMaxImpairmentQueueCapacity), "datagrams held at most")}},
+       {fi.boolean(&IS::enabled, "enabled", "off: the transports of the XML profile, unchanged"),
+        fi.number(&IS::delay_ms, "delay_ms", "ms", atLeast(0), atMost(kMaxImpairmentDelayMs),
+                  "mean one-way delay"),
+        fi.number(&IS::jitter_ms, "jitter_ms", "ms", atLeast(0), atMost(kMaxImpairmentDelayMs),
+                  "jitter around delay_ms (half-width: uniform; standard deviation: normal)"),
+        fi.choice(&IS::jitter_distribution, "jitter_distribution", {"uniform", "normal"},
+                  "how the jitter is drawn"),
+        fi.number(&IS::loss_pct, "loss_pct", "%", atLeast(0), atMost(100), "datagrams dropped"),
+        fi.number(&IS::duplicate_pct, "duplicate_pct", "%", atLeast(0), atMost(100), "datagrams sent twice"),
+        fi.number(&IS::reorder_pct, "reorder_pct", "%", atLeast(0), atMost(100),
+                  "datagrams that bypass the delay"),
+        fi.boolean(&IS::preserve_order, "preserve_order", "hold datagrams so none overtakes another"),
+        fi.integer(&IS::seed, "seed", atLeast(0), atMost(2147483647), "random seed"),
+        fi.integer(&IS::queue_capacity, "queue_capacity", atLeast(1), atMost(kMaxImpairmentQueueCapacity),
+                   "datagrams held at most")}},
       {f,
        "transport.security",
        "DDS Security (docs/security.md): the PKI of the deployment",
-       {choice("protection", "", {"encrypt", "sign"}, "what AES-GCM-GMAC does to data and discovery"),
+       {fe.choice(&SE::protection, "protection", {"encrypt", "sign"},
+                  "what AES-GCM-GMAC does to data and discovery"),
         text("pki_dir", "",
              "PKI directory, relative to the deployment file (--pki-dir and $TELEOP_PKI_DIR override it)"),
-        text("identity_ca", security.identity_ca, "relative to pki_dir"),
-        text("permissions_ca", security.permissions_ca, "relative to pki_dir"),
-        text("governance", security.governance, "relative to pki_dir"),
-        text("certificate", security.certificate, "relative to pki_dir; {name} = the station's --name"),
-        text("private_key", security.private_key, "relative to pki_dir; {name} = the station's --name"),
-        text("permissions", security.permissions, "relative to pki_dir; {name} = the station's --name"),
-        text("identity_crl", security.identity_crl,
-             "relative to pki_dir; the identity CA's revocation list, required (make_pki.sh makes it)"),
-        boolean("allow_shared_ca", security.allow_shared_ca,
-                "accept one CA as identity CA and permissions CA (refused unless true)"),
-        choice("purpose", security.purpose, {"production", "development"},
-               "production: the PKI grants only transport.domain_id; development: the domains range "
-               "(tests, benchmarks; read by deploy/security/make_pki.sh)"),
+        fe.text(&SE::identity_ca, "identity_ca", "relative to pki_dir"),
+        fe.text(&SE::permissions_ca, "permissions_ca", "relative to pki_dir"),
+        fe.text(&SE::governance, "governance", "relative to pki_dir"),
+        fe.text(&SE::certificate, "certificate", "relative to pki_dir; {name} = the station's --name"),
+        fe.text(&SE::private_key, "private_key", "relative to pki_dir; {name} = the station's --name"),
+        fe.text(&SE::permissions, "permissions", "relative to pki_dir; {name} = the station's --name"),
+        fe.text(&SE::identity_crl, "identity_crl",
+                "relative to pki_dir; the identity CA's revocation list, required (make_pki.sh makes it)"),
+        fe.boolean(&SE::allow_shared_ca, "allow_shared_ca",
+                   "accept one CA as identity CA and permissions CA (refused unless true)"),
+        fe.choice(&SE::purpose, "purpose", {"production", "development"},
+                  "production: the PKI grants only transport.domain_id; development: the domains range "
+                  "(tests, benchmarks; read by deploy/security/make_pki.sh)"),
         structured("domains", T::kAny, false,
                    "[first, last] domain ids the permissions grant, purpose development only "
                    "(read by deploy/security/make_pki.sh)"),
@@ -305,22 +432,26 @@ std::vector<ParameterSection> deploymentSections() {
       {f,
        "robots",
        "the two arms",
-       {file("master", true, "master robot file (config/robots/wam.yaml)"),
-        file("slave", true, "slave robot file (config/robots/titan.yaml)")}},
+       {fd.file(&DeploymentConfig::master_robot_file, "master", true,
+                "master robot file (config/robots/wam.yaml)"),
+        fd.file(&DeploymentConfig::slave_robot_file, "slave", true,
+                "slave robot file (config/robots/titan.yaml)")}},
       {f,
        "master_station",
        "teleop-master",
-       {number("rate_hz", master.rate_hz, "Hz", atLeast(1), atMost(10000),
-               "JointState publish rate (the seed's 10 ms step)"),
-        choice("driver", master.driver, {"sim", "replay", "plugin"},
-               "the master arm's driver plugin (docs/drivers.md): sim: the scenario through the constrained "
-               "IK; replay: a CSV; plugin: the one driver_plugin names"),
+       {fm.number(&MS::rate_hz, "rate_hz", "Hz", atLeast(1), atMost(10000),
+                  "JointState publish rate (the seed's 10 ms step)"),
+        fm.choice(
+            &MS::driver, "driver", {"sim", "replay", "plugin"},
+            "the master arm's driver plugin (docs/drivers.md): sim: the scenario through the constrained "
+            "IK; replay: a CSV; plugin: the one driver_plugin names"),
         file("replay_file", false, "replay driver: CSV t_ns,seq,q1..qN (required with driver: replay)"),
-        file("constraints", true, "master IK / constraints file (config/master/wam_constraints.yaml)"),
-        number("status_rate_hz", master.status_rate_hz, "Hz", atLeast(0.1), atMost(1000),
-               "Status publish rate"),
-        number("max_clock_skew_s", seconds(master.max_clock_skew), "s", atLeast(0), atMost(1),
-               "operator commands stamped later than now + this are refused (all but ESTOP)"),
+        fm.file(&MS::constraints_file, "constraints", true,
+                "master IK / constraints file (config/master/wam_constraints.yaml)"),
+        fm.number(&MS::status_rate_hz, "status_rate_hz", "Hz", atLeast(0.1), atMost(1000),
+                  "Status publish rate"),
+        fm.number(&MS::max_clock_skew, "max_clock_skew_s", "s", atLeast(0), atMost(1),
+                  "operator commands stamped later than now + this are refused (all but ESTOP)"),
         section("realtime", false, "real-time settings of the process")}},
       {f,
        "mapper",
@@ -335,24 +466,24 @@ std::vector<ParameterSection> deploymentSections() {
                 "index rotation, master base in slave base: fixed-axis roll, pitch, yaw (R = Rz Ry Rx)"),
         structured("index_rotation", T::kAny, false,
                    "the same as a 3x3 rotation matrix [[r11, r12, r13], ...] (instead of index_rpy_deg)"),
-        number("master_timeout_s", seconds(mapper.master_timeout), "s", atLeast(1e-3), atMost(10),
-               "no master sample for this long: stop commanding"),
-        text("slave_name", mapper.slave_name, "the slave station whose Status triggers re-anchoring"),
-        number("status_rate_hz", mapper.status_rate_hz, "Hz", atLeast(0.1), atMost(1000),
-               "Status publish rate"),
-        boolean("cycle_on_reception", mapper.cycle_on_reception,
-                "map a master sample on the DDS thread that delivered it; false: on the loop thread"),
-        number("max_sample_age_s", seconds(mapper.max_sample_age), "s", atLeast(1e-3), atMost(10),
-               "master and slave samples whose source is older than this are stale"),
-        number("max_clock_skew_s", seconds(mapper.max_clock_skew), "s", atLeast(0), atMost(10),
-               "samples stamped later than now + this are future-dated"),
-        number("slave_state_max_age_s", seconds(mapper.slave_state_max_age), "s", atLeast(1e-3), atMost(10),
-               "anchor only on a slave JointState that arrived this recently"),
-        number("master_jump_burst_s", seconds(mapper.master_jump_burst), "s", atLeast(0), atMost(1),
-               "master samples may arrive bunched over this much time: the jump budget's burst (+1 mrad)"),
-        number("master_jump_factor", mapper.master_jump_factor, "", atLeast(1), atMost(100),
-               "master joints may travel at most velocity_max * this per second of arrival time (plus one "
-               "burst)"),
+        fp.number(&MP::master_timeout, "master_timeout_s", "s", atLeast(1e-3), atMost(10),
+                  "no master sample for this long: stop commanding"),
+        fp.text(&MP::slave_name, "slave_name", "the slave station whose Status triggers re-anchoring"),
+        fp.number(&MP::status_rate_hz, "status_rate_hz", "Hz", atLeast(0.1), atMost(1000),
+                  "Status publish rate"),
+        fp.boolean(&MP::cycle_on_reception, "cycle_on_reception",
+                   "map a master sample on the DDS thread that delivered it; false: on the loop thread"),
+        fp.number(&MP::max_sample_age, "max_sample_age_s", "s", atLeast(1e-3), atMost(10),
+                  "master and slave samples whose source is older than this are stale"),
+        fp.number(&MP::max_clock_skew, "max_clock_skew_s", "s", atLeast(0), atMost(10),
+                  "samples stamped later than now + this are future-dated"),
+        fp.number(&MP::slave_state_max_age, "slave_state_max_age_s", "s", atLeast(1e-3), atMost(10),
+                  "anchor only on a slave JointState that arrived this recently"),
+        fp.number(&MP::master_jump_burst, "master_jump_burst_s", "s", atLeast(0), atMost(1),
+                  "master samples may arrive bunched over this much time: the jump budget's burst (+1 mrad)"),
+        fp.number(&MP::master_jump_factor, "master_jump_factor", "", atLeast(1), atMost(100),
+                  "master joints may travel at most velocity_max * this per second of arrival time (plus one "
+                  "burst)"),
         section("realtime", false, "real-time settings of the process")}},
       // Safety bounds (docs/safety.md): each range is what a real cell could need, so that no
       // deployment file can switch a bound off (issue 20); the station warns at start for a bound
@@ -360,70 +491,71 @@ std::vector<ParameterSection> deploymentSections() {
       {f,
        "slave_station",
        "teleop-slave: IK, safety limits, driver (docs/safety.md)",
-       {number("rate_hz", slave.rate_hz, "Hz", atLeast(1), atMost(10000),
-               "control and JointState publish rate"),
+       {fs.number(&SS::rate_hz, "rate_hz", "Hz", atLeast(1), atMost(10000),
+                  "control and JointState publish rate"),
         section("ik", false, "the slave IK"),
-        number("command_timeout_s", seconds(slave.command_timeout), "s", atLeast(1e-3), atMost(2),
-               "no valid command for this long (monotonic): hold still"),
-        number("max_command_age_s", seconds(slave.max_command_age), "s", atLeast(1e-3), atMost(2),
-               "commands whose master sample is older are stale"),
-        number("max_resume_jump_m", slave.max_resume_jump_m, "m", atLeast(0), atMost(0.05),
-               "after a hold, a target farther than this from the EE is refused"),
-        choice("driver", slave.driver, {"sim", "kinematic", "plugin"},
-               "the arm's driver plugin (docs/drivers.md): sim: hydraulic-like lag; kinematic: no lag (the "
-               "seed's simulation); plugin: the one driver_plugin names"),
-        number("time_constant_s", slave.time_constant_s, "s", atLeast(0), atMost(10),
-               "sim: first-order lag of each joint"),
-        number("status_rate_hz", slave.status_rate_hz, "Hz", atLeast(0.1), atMost(1000),
-               "Status publish rate"),
-        boolean("cycle_on_reception", slave.cycle_on_reception,
-                "run a command's cycle (IK, driver) on the DDS thread that delivered it; false: on the loop "
-                "thread"),
-        number("max_cycle_rate_hz", slave.max_cycle_rate_hz, "Hz", atLeast(1), atMost(10000),
-               "ceiling of the control rate, >= rate_hz, on average: faster commands are coalesced"),
-        integer("max_cycle_burst", slave.max_cycle_burst, atLeast(1), atMost(100),
-                "cycles the ceiling lets run back to back (bunched commands each get one)"),
-        number("max_clock_skew_s", seconds(slave.max_clock_skew), "s", atLeast(0), atMost(1),
-               "commands stamped later than now + this are future-dated"),
-        number("max_resume_angle_rad", slave.max_resume_angle_rad, "rad", atLeast(0), atMost(0.5),
-               "after a hold, a target rotated more than this from the EE is refused"),
-        number(
-            "max_ee_speed_m_s", slave.max_ee_speed_m_s, "m/s", atLeast(1e-3), atMost(1),
+        fs.number(&SS::command_timeout, "command_timeout_s", "s", atLeast(1e-3), atMost(2),
+                  "no valid command for this long (monotonic): hold still"),
+        fs.number(&SS::max_command_age, "max_command_age_s", "s", atLeast(1e-3), atMost(2),
+                  "commands whose master sample is older are stale"),
+        fs.number(&SS::max_resume_jump_m, "max_resume_jump_m", "m", atLeast(0), atMost(0.05),
+                  "after a hold, a target farther than this from the EE is refused"),
+        fs.choice(
+            &SS::driver, "driver", {"sim", "kinematic", "plugin"},
+            "the arm's driver plugin (docs/drivers.md): sim: hydraulic-like lag; kinematic: no lag (the "
+            "seed's simulation); plugin: the one driver_plugin names"),
+        fs.number(&SS::time_constant_s, "time_constant_s", "s", atLeast(0), atMost(10),
+                  "sim: first-order lag of each joint"),
+        fs.number(&SS::status_rate_hz, "status_rate_hz", "Hz", atLeast(0.1), atMost(1000),
+                  "Status publish rate"),
+        fs.boolean(
+            &SS::cycle_on_reception, "cycle_on_reception",
+            "run a command's cycle (IK, driver) on the DDS thread that delivered it; false: on the loop "
+            "thread"),
+        fs.number(&SS::max_cycle_rate_hz, "max_cycle_rate_hz", "Hz", atLeast(1), atMost(10000),
+                  "ceiling of the control rate, >= rate_hz, on average: faster commands are coalesced"),
+        fs.integer(&SS::max_cycle_burst, "max_cycle_burst", atLeast(1), atMost(100),
+                   "cycles the ceiling lets run back to back (bunched commands each get one)"),
+        fs.number(&SS::max_clock_skew, "max_clock_skew_s", "s", atLeast(0), atMost(1),
+                  "commands stamped later than now + this are future-dated"),
+        fs.number(&SS::max_resume_angle_rad, "max_resume_angle_rad", "rad", atLeast(0), atMost(0.5),
+                  "after a hold, a target rotated more than this from the EE is refused"),
+        fs.number(
+            &SS::max_ee_speed_m_s, "max_ee_speed_m_s", "m/s", atLeast(1e-3), atMost(1),
             "commanded EE linear speed bound (token bucket over monotonic time, never refilled by a resume)"),
-        number("max_ee_angular_speed_rad_s", slave.max_ee_angular_speed_rad_s, "rad/s", atLeast(1e-3),
-               atMost(3), "commanded EE angular speed bound"),
-        number("ee_burst_s", seconds(slave.ee_burst), "s", atLeast(0), atMost(0.5),
-               "the target may run ahead of the speed bounds by this much time"),
-        number("max_tracking_error_m", slave.max_tracking_error_m, "m", atLeast(1e-4), atMost(0.25),
-               "target farther than this from the set-point EE: hold"),
-        numbers("workspace_min_m", 3,
-                vector3Text(slave.workspace_min_m[0], slave.workspace_min_m[1], slave.workspace_min_m[2]),
-                "m", atLeast(-kMaxWorkspaceM), atMost(kMaxWorkspaceM),
-                "target box, slave base frame: lower corner (below workspace_max_m)"),
-        numbers("workspace_max_m", 3,
-                vector3Text(slave.workspace_max_m[0], slave.workspace_max_m[1], slave.workspace_max_m[2]),
-                "m", atLeast(-kMaxWorkspaceM), atMost(kMaxWorkspaceM),
-                "target box, slave base frame: upper corner"),
-        number("max_joint_divergence_rad", slave.max_joint_divergence_rad, "rad", atLeast(1e-3), atMost(0.5),
-               "a measured joint this far from its set-point for divergence_fault_s latches a fault "
-               "(STATION_FAULT, joint_divergence; cleared by RESET)"),
-        number("divergence_fault_s", seconds(slave.divergence_fault_time), "s", atLeast(0.01), atMost(2),
-               "how long the divergence must last"),
-        integer("breach_fault_count", slave.breach_fault_count, atLeast(1), atMost(slave::kMaxBreachFaultCount),
-                "this many refused-unsafe commands (too fast, outside workspace, tracking error) within "
-                "breach_fault_window_s latch a fault (repeated_breaches; cleared by RESET)"),
-        number("breach_fault_window_s", seconds(slave.breach_fault_window), "s", atLeast(0.1), atMost(600),
-               "the window of breach_fault_count"),
+        fs.number(&SS::max_ee_angular_speed_rad_s, "max_ee_angular_speed_rad_s", "rad/s", atLeast(1e-3),
+                  atMost(3), "commanded EE angular speed bound"),
+        fs.number(&SS::ee_burst, "ee_burst_s", "s", atLeast(0), atMost(0.5),
+                  "the target may run ahead of the speed bounds by this much time"),
+        fs.number(&SS::max_tracking_error_m, "max_tracking_error_m", "m", atLeast(1e-4), atMost(0.25),
+                  "target farther than this from the set-point EE: hold"),
+        fs.numbers(&SS::workspace_min_m, "workspace_min_m", "m", atLeast(-kMaxWorkspaceM),
+                   atMost(kMaxWorkspaceM),
+                   "target box, slave base frame: lower corner (below workspace_max_m)"),
+        fs.numbers(&SS::workspace_max_m, "workspace_max_m", "m", atLeast(-kMaxWorkspaceM),
+                   atMost(kMaxWorkspaceM), "target box, slave base frame: upper corner"),
+        fs.number(&SS::max_joint_divergence_rad, "max_joint_divergence_rad", "rad", atLeast(1e-3),
+                  atMost(0.5),
+                  "a measured joint this far from its set-point for divergence_fault_s latches a fault "
+                  "(STATION_FAULT, joint_divergence; cleared by RESET)"),
+        fs.number(&SS::divergence_fault_time, "divergence_fault_s", "s", atLeast(0.01), atMost(2),
+                  "how long the divergence must last"),
+        fs.integer(&SS::breach_fault_count, "breach_fault_count", atLeast(1),
+                   atMost(slave::kMaxBreachFaultCount),
+                   "this many refused-unsafe commands (too fast, outside workspace, tracking error) within "
+                   "breach_fault_window_s latch a fault (repeated_breaches; cleared by RESET)"),
+        fs.number(&SS::breach_fault_window, "breach_fault_window_s", "s", atLeast(0.1), atMost(600),
+                  "the window of breach_fault_count"),
         numbers("sim_start_deg", 0, "-", "deg", atLeast(-720), atMost(720),
                 "test use, sim and kinematic drivers: the simulated arm's start joints, one per slave joint, "
                 "within "
                 "its limits (default: the robot file's initial_deg); the set-point starts there too"),
-        integer("sim_jam_joint", slave.sim_jam_joint, atLeast(0), atMost(kin::kMaxJoints),
-                "test use, sim and kinematic drivers: joint q1..qN that freezes (a stuck valve) "
-                "sim_jam_after_s after "
-                "the arm first moves; 0: none"),
-        number("sim_jam_after_s", slave.sim_jam_after_s, "s", atLeast(0), atMost(3600),
-               "test use: when the sim_jam_joint freezes, in driver time after the arm's first motion"),
+        fs.integer(&SS::sim_jam_joint, "sim_jam_joint", atLeast(0), atMost(kin::kMaxJoints),
+                   "test use, sim and kinematic drivers: joint q1..qN that freezes (a stuck valve) "
+                   "sim_jam_after_s after "
+                   "the arm first moves; 0: none"),
+        fs.number(&SS::sim_jam_after_s, "sim_jam_after_s", "s", atLeast(0), atMost(3600),
+                  "test use: when the sim_jam_joint freezes, in driver time after the arm's first motion"),
         section("driver_thread", false,
                 "the driver's calls on a thread of their own, at their own rate and real-time settings "
                 "(docs/drivers.md); absent: in the station's loop"),
@@ -439,21 +571,19 @@ std::vector<ParameterSection> deploymentSections() {
        "TF, "
        "the robots' URDF and the stations' state in ROS 2 naming on an open DDS domain of its own "
        "(docs/ros2.md)",
-       {boolean("enabled", mirror.enabled,
-                "the deployment allows teleop-ros2-mirror (it refuses to start otherwise)"),
-        integer("domain_id", mirror.domain_id, atLeast(0), atMost(232),
-                "the mirror's DDS domain (ROS_DOMAIN_ID of the ROS 2 tools); not transport.domain_id"),
-        number("rate_hz", mirror.rate_hz, "Hz", atLeast(1), atMost(200),
-               "republish rate: the newest sample of each stream per period"),
-        text("namespace", mirror.ros_namespace,
+       {fr.boolean(&RM::enabled, "enabled",
+                   "the deployment allows teleop-ros2-mirror (it refuses to start otherwise)"),
+        fr.integer(&RM::domain_id, "domain_id", atLeast(0), atMost(232),
+                   "the mirror's DDS domain (ROS_DOMAIN_ID of the ROS 2 tools); not transport.domain_id"),
+        fr.number(&RM::rate_hz, "rate_hz", "Hz", atLeast(1), atMost(200),
+                  "republish rate: the newest sample of each stream per period"),
+        text("namespace", RM{}.ros_namespace,
              "ROS 2 namespace of the topics, rt/<namespace>/... (a leading / is allowed; / alone: none); tf, "
              "tf_static and diagnostics are global"),
-        numbers("master_base_offset_m", 3,
-                vector3Text(mirror.master_base_offset_m[0], mirror.master_base_offset_m[1],
-                            mirror.master_base_offset_m[2]),
-                "m", atLeast(-kMaxWorkspaceM), atMost(kMaxWorkspaceM),
-                "display only: the master base in the TF frame 'world' (the slave base); rotated by the "
-                "index rotation")}},
+        fr.numbers(&RM::master_base_offset_m, "master_base_offset_m", "m", atLeast(-kMaxWorkspaceM),
+                   atMost(kMaxWorkspaceM),
+                   "display only: the master base in the TF frame 'world' (the slave base); rotated by the "
+                   "index rotation")}},
       {f, "slave_station.driver_thread",
        "the slave driver's own thread: it reads the arm and writes the station's newest set-point every "
        "period, decoupled from the station's loop and DDS (docs/drivers.md)",
@@ -463,9 +593,7 @@ std::vector<ParameterSection> deploymentSections() {
   for (ParameterSection& section : sections) {
     const bool is_master = section.path == "master_station", is_slave = section.path == "slave_station";
     if (!is_master && !is_slave) continue;
-    const std::vector<Parameter> keys = is_master
-                                            ? driverPluginKeys(master.driver_max_age, master.driver_max_call)
-                                            : driverPluginKeys(slave.driver_max_age, slave.driver_max_call);
+    const std::vector<Parameter> keys = is_master ? driverPluginKeys(fm) : driverPluginKeys(fs);
     auto driver = std::find_if(section.parameters.begin(), section.parameters.end(),
                                [](const Parameter& p) { return p.key == "driver"; });
     section.parameters.insert(driver + 1, keys.begin(), keys.end());
@@ -476,7 +604,8 @@ std::vector<ParameterSection> deploymentSections() {
 // ---- scenario file ---------------------------------------------------------------------------
 
 std::vector<ParameterSection> scenarioSections() {
-  const ScenarioConfig s;
+  using S = ScenarioConfig;
+  const Fields<S> fs;
   const std::string f = "scenario";
   return {
       {f,
@@ -484,15 +613,16 @@ std::vector<ParameterSection> scenarioSections() {
        "a chapter 6 experiment or the demo (config/scenarios/)",
        {text("name", "", "scenario name"), text("description", "-", "what it shows"),
         text("seed_reference", "-", "where in the seed, e.g. \"6.1.3, Fig 6.15-6.19\""),
-        number("time_step_s", s.time_step_s, "s", atLeast(1e-4), atMost(1),
-               "the master's step (the seed's 10 ms)"),
-        number("start_delay_s", s.start_delay_s, "s", atLeast(0), atMost(60),
-               "hold before the motion starts"),
-        number("settle_s", s.settle_s, "s", atLeast(0), atMost(60), "hold after the motion ends"),
+        fs.number(&S::time_step_s, "time_step_s", "s", atLeast(1e-4), atMost(1),
+                  "the master's step (the seed's 10 ms)"),
+        fs.number(&S::start_delay_s, "start_delay_s", "s", atLeast(0), atMost(60),
+                  "hold before the motion starts"),
+        fs.number(&S::settle_s, "settle_s", "s", atLeast(0), atMost(60), "hold after the motion ends"),
         structured("trajectory", T::kList, true, "1 to 100 straight segments of the master EE"),
         choice("constraint", "", {"none", "joint_limit", "obstacle", "jvlc"},
                "the constraint that resolves the master's redundancy"),
-        choice("master_law", "-", {"transpose", "dls"}, "master IK law (default: the constraints file's)"),
+        choice("master_law", "-", wordsOf(ik::kMasterIkLaws),
+               "master IK law (default: the constraints file's)"),
         section("slave_ik", false, "overrides of the deployment's slave_station.ik keys"),
         choice("slave_driver", "-", {"sim", "kinematic"},
                "the slave driver the experiment needs, applied over the deployment's slave_station.driver "
@@ -558,21 +688,26 @@ std::vector<ParameterSection> robotSections() {
 
 // ---- constraints file (master IK) --------------------------------------------------------------
 
-/// The activation-rule keys of one constraint, bounds from its kRuleRanges. `to_file` converts
-/// the struct's unit to the file's (the joint limit's margins are degrees in the file).
+/// The activation-rule keys of one constraint, bounds from its kRuleRanges; the joint limit's
+/// margins are degrees in the file (radians in the struct).
 template <class Params>
-std::vector<Parameter> activationRuleKeys(const Params& d, const std::string& unit, double to_file) {
+std::vector<Parameter> activationRuleKeys(bool in_degrees) {
   const ik::ActivationRuleRanges& r = Params::kRuleRanges;
-  const std::string suffix = unit == "deg" ? "_deg" : "";
+  const Fields<Params> f;
+  const auto margin = [&](double Params::*member, const std::string& key, const ik::ParamRange& range,
+                          std::string description) {
+    return in_degrees ? f.degrees(member, key + "_deg", range, std::move(description))
+                      : f.number(member, key, "m", range, std::move(description));
+  };
   return {
-      number("activation_margin" + suffix, d.activation_margin * to_file, unit,
-             r.activation_margin.scaled(to_file), "margin at which the row switches in (<= 0)"),
-      number("release_margin" + suffix, d.release_margin * to_file, unit, r.release_margin.scaled(to_file),
+      margin(&Params::activation_margin, "activation_margin", r.activation_margin,
+             "margin at which the row switches in (<= 0)"),
+      margin(&Params::release_margin, "release_margin", r.release_margin,
              "margin above which the row is always released"),
-      number("gain", d.gain, "", r.gain, "K entry of the added row"),
-      number("correction_limit" + suffix, d.correction_limit * to_file, unit,
-             r.correction_limit.scaled(to_file), "largest violation fed to the row; 0: no clamp"),
-      number("blend_width" + suffix, d.blend_width * to_file, unit, r.blend_width.scaled(to_file),
+      f.number(&Params::gain, "gain", "", r.gain, "K entry of the added row"),
+      margin(&Params::correction_limit, "correction_limit", r.correction_limit,
+             "largest violation fed to the row; 0: no clamp"),
+      margin(&Params::blend_width, "blend_width", r.blend_width,
              "activation blend: margin over which the row's weight rises"),
   };
 }
@@ -586,64 +721,63 @@ std::vector<ParameterSection> constraintSections() {
   using JL = ik::JointLimitConstraintParams;
   using OB = ik::ObstacleConstraintParams;
   using JV = ik::JointVolumeConstraintParams;
-  const M d;
+  const Fields<M> fm;
+  const Fields<JL> fl;
+  const Fields<OB> fo;
+  const Fields<JV> fv;
   const std::string f = "constraints";
   std::vector<Parameter> joint_limit{
-      boolean("enabled", d.joint_limit.enabled, "a scenario's constraint key enables exactly one"),
-      integer("joint_index", d.joint_limit.joint_index, JL::kJointIndexRange,
-              "constrained joint, 0-based (1 = q2)"),
-      choice("side", ik::toString(d.joint_limit.side), {"lower", "upper"}, "which limit is guarded"),
-      number("limit_deg", d.joint_limit.limit * kRadToDeg, "deg", JL::kLimitRange.scaled(kRadToDeg),
-             "the limit (the seed's -30 deg)"),
-      number("threshold_deg", d.joint_limit.threshold * kRadToDeg, "deg",
-             JL::kThresholdRange.scaled(kRadToDeg),
-             "d_hat_q (eq 4.22): the joint is held at limit + threshold"),
+      fl.boolean(&JL::enabled, "enabled", "a scenario's constraint key enables exactly one"),
+      fl.integer(&JL::joint_index, "joint_index", JL::kJointIndexRange,
+                 "constrained joint, 0-based (1 = q2)"),
+      fl.choice(&JL::side, "side", ik::kJointLimitSides, "which limit is guarded"),
+      fl.degrees(&JL::limit, "limit_deg", JL::kLimitRange, "the limit (the seed's -30 deg)"),
+      fl.degrees(&JL::threshold, "threshold_deg", JL::kThresholdRange,
+                 "d_hat_q (eq 4.22): the joint is held at limit + threshold"),
   };
-  append(joint_limit, activationRuleKeys(d.joint_limit, "deg", kRadToDeg));
+  append(joint_limit, activationRuleKeys<JL>(true));
   std::vector<Parameter> obstacle{
-      boolean("enabled", d.obstacle.enabled, "a scenario's constraint key enables exactly one"),
-      numbers("centre_base", 3,
-              vector3Text(d.obstacle.centre_base.x(), d.obstacle.centre_base.y(), d.obstacle.centre_base.z()),
-              "m", std::nullopt, std::nullopt, "c: centre of the spherical obstacle, WAM base frame"),
-      number("radius", d.obstacle.radius, "m", OB::kRadiusRange, "d_hat_o: the sphere's radius (8 in)"),
-      integer("line_frame", d.obstacle.line_frame, OB::kLineFrameRange,
-              "frame whose origin, with the base's, defines the upper-arm line"),
-      number("point_distance", d.obstacle.point_distance, "m", OB::kPointDistanceRange,
-             "avoiding point's distance along that line"),
+      fo.boolean(&OB::enabled, "enabled", "a scenario's constraint key enables exactly one"),
+      fo.numbers(&OB::centre_base, "centre_base", "m", std::nullopt, std::nullopt,
+                 "c: centre of the spherical obstacle, WAM base frame"),
+      fo.number(&OB::radius, "radius", "m", OB::kRadiusRange, "d_hat_o: the sphere's radius (8 in)"),
+      fo.integer(&OB::line_frame, "line_frame", OB::kLineFrameRange,
+                 "frame whose origin, with the base's, defines the upper-arm line"),
+      fo.number(&OB::point_distance, "point_distance", "m", OB::kPointDistanceRange,
+                "avoiding point's distance along that line"),
   };
-  append(obstacle, activationRuleKeys(d.obstacle, "m", 1.0));
+  append(obstacle, activationRuleKeys<OB>(false));
   std::vector<Parameter> joint_volume{
-      boolean("enabled", d.joint_volume.enabled, "a scenario's constraint key enables exactly one"),
-      integer("frame", d.joint_volume.frame, JV::kFrameRange,
-              "frame whose origin stays inside the sphere (3: joint four)"),
-      number("radius", d.joint_volume.radius, "m", JV::kRadiusRange, "d_hat_o (6 in)"),
+      fv.boolean(&JV::enabled, "enabled", "a scenario's constraint key enables exactly one"),
+      fv.integer(&JV::frame, "frame", JV::kFrameRange,
+                 "frame whose origin stays inside the sphere (3: joint four)"),
+      fv.number(&JV::radius, "radius", "m", JV::kRadiusRange, "d_hat_o (6 in)"),
   };
-  append(joint_volume, activationRuleKeys(d.joint_volume, "m", 1.0));
+  append(joint_volume, activationRuleKeys<JV>(false));
   return {
       {f,
        "",
        "the master's constrained closed-loop IK (config/master/, docs/ik_master.md)",
-       {choice("law", ik::toString(d.law), {"transpose", "dls"},
-               "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),
-        number("alpha", d.alpha, "", M::kAlphaRange, "alpha of eq 4.31"),
-        number("position_gain", d.position_gain, "1/s", M::kPositionGainRange,
-               "K entries of the 3 position rows"),
-        number("orientation_gain", d.orientation_gain, "1/s", M::kOrientationGainRange,
-               "K entries of the 3 orientation rows"),
-        integer("substeps", d.substeps, M::kSubstepsRange, "integration sub-steps per cycle"),
-        number("damping", d.damping, "m", M::kDampingRange, "lambda of the dls law"),
-        number("constraint_weight", d.constraint_weight, "", M::kConstraintWeightRange,
-               "dls law: weight of the active constraint row"),
-        number("velocity_limit_scale", d.velocity_limit_scale, "", M::kVelocityLimitScaleRange,
-               "joint speeds capped at this fraction of the robot's velocity limits"),
-        number("max_ee_speed", d.max_ee_speed, "m/s", M::kMaxEeSpeedRange,
-               "EE speed bound in every sub-step; 0: none"),
-        choice("activation", ik::toString(d.activation), {"switch", "blend"},
-               "how constraint rows are switched in"),
-        number("position_tolerance", d.position_tolerance, "m", M::kPositionToleranceRange,
-               "converged below this EE position error"),
-        number("orientation_tolerance", d.orientation_tolerance, "rad", M::kOrientationToleranceRange,
-               "converged below this EE orientation error"),
+       {fm.choice(&M::law, "law", ik::kMasterIkLaws, "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),
+        fm.number(&M::alpha, "alpha", "", M::kAlphaRange, "alpha of eq 4.31"),
+        fm.number(&M::position_gain, "position_gain", "1/s", M::kPositionGainRange,
+                  "K entries of the 3 position rows"),
+        fm.number(&M::orientation_gain, "orientation_gain", "1/s", M::kOrientationGainRange,
+                  "K entries of the 3 orientation rows"),
+        fm.integer(&M::substeps, "substeps", M::kSubstepsRange, "integration sub-steps per cycle"),
+        fm.number(&M::damping, "damping", "m", M::kDampingRange, "lambda of the dls law"),
+        fm.number(&M::constraint_weight, "constraint_weight", "", M::kConstraintWeightRange,
+                  "dls law: weight of the active constraint row"),
+        fm.number(&M::velocity_limit_scale, "velocity_limit_scale", "", M::kVelocityLimitScaleRange,
+                  "joint speeds capped at this fraction of the robot's velocity limits"),
+        fm.number(&M::max_ee_speed, "max_ee_speed", "m/s", M::kMaxEeSpeedRange,
+                  "EE speed bound in every sub-step; 0: none"),
+        fm.choice(&M::activation, "activation", ik::kConstraintActivations,
+                  "how constraint rows are switched in"),
+        fm.number(&M::position_tolerance, "position_tolerance", "m", M::kPositionToleranceRange,
+                  "converged below this EE position error"),
+        fm.number(&M::orientation_tolerance, "orientation_tolerance", "rad", M::kOrientationToleranceRange,
+                  "converged below this EE orientation error"),
         section("joint_limit", false, "joint-limit avoidance (4.3.2, eqs 4.22-4.24)"),
         section("obstacle", false, "obstacle avoidance (4.3.3, eqs 4.25-4.28)"),
         section("joint_volume", false, "joint volume limitation constraint (4.3.4)")}},

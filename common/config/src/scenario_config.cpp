@@ -22,9 +22,7 @@ ScenarioConfig readScenario(const ConfigNode& root) {
   scenario.name = r.text("name");
   r.read("description", scenario.description);
   r.read("seed_reference", scenario.seed_reference);
-  r.read("time_step_s", scenario.time_step_s);
-  r.read("start_delay_s", scenario.start_delay_s);
-  r.read("settle_s", scenario.settle_s);
+  r.readDeclared(scenario);
   for (const ConfigNode& node : r["trajectory"].elements(1, 100)) {
     const ParameterReader segment_reader(node, "scenario", "trajectory[]");
     TrajectorySegment segment;
@@ -46,7 +44,8 @@ ScenarioConfig readScenario(const ConfigNode& root) {
     scenario.constraint = ik::MasterConstraint::kObstacle;
   else
     scenario.constraint = ik::MasterConstraint::kJointVolume;
-  if (r.has("master_law")) scenario.master_law = ik::masterIkLawFromString(r.text("master_law"));
+  if (r.has("master_law"))
+    scenario.master_law = ik::masterIkLawFromString(r.text("master_law"));  // a declared word
   if (r.has("slave_ik")) scenario.slave_ik = readSlaveIkOverrides(r["slave_ik"]);
   if (r.has("slave_driver")) {
     std::string driver;

@@ -36,8 +36,8 @@ const char* toString(MasterIkLaw law) {
 }
 
 std::optional<MasterIkLaw> masterIkLawFromString(std::string_view name) {
-  if (name == "transpose") return MasterIkLaw::kJacobianTranspose;
-  if (name == "dls") return MasterIkLaw::kDampedLeastSquares;
+  for (MasterIkLaw law : kMasterIkLaws)
+    if (name == toString(law)) return law;
   return std::nullopt;
 }
 
@@ -50,8 +50,8 @@ const char* toString(ConstraintActivation activation) {
 }
 
 std::optional<ConstraintActivation> constraintActivationFromString(std::string_view name) {
-  if (name == "switch") return ConstraintActivation::kSwitch;
-  if (name == "blend") return ConstraintActivation::kBlend;
+  for (ConstraintActivation activation : kConstraintActivations)
+    if (name == toString(activation)) return activation;
   return std::nullopt;
 }
 
@@ -64,8 +64,8 @@ const char* toString(JointLimitSide side) {
 }
 
 std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name) {
-  if (name == "lower") return JointLimitSide::kLower;
-  if (name == "upper") return JointLimitSide::kUpper;
+  for (JointLimitSide side : kJointLimitSides)
+    if (name == toString(side)) return side;
   return std::nullopt;
 }
 

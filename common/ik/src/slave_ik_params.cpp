@@ -26,8 +26,7 @@ const char* toString(SlaveIkMethod method) {
 }
 
 std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name) {
-  for (SlaveIkMethod m : {SlaveIkMethod::kPseudoInverse, SlaveIkMethod::kDampedLeastSquares,
-                          SlaveIkMethod::kJacobianTranspose, SlaveIkMethod::kAdaptiveDamping})
+  for (SlaveIkMethod m : kSlaveIkMethods)
     if (name == toString(m)) return m;
   return std::nullopt;
 }

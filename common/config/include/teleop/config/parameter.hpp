@@ -1,9 +1,13 @@
 #pragma once
+#include <functional>
 #include <optional>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 namespace teleop::config {
+
+class ParameterReader;
 
 /// What a key holds in a config file.
 enum class ParameterType {
@@ -29,16 +33,21 @@ struct Bound {
 /// The one declaration of a config key: its type, default, unit, bounds and meaning. The readers
 /// (ParameterReader), the bounds checks and docs/parameters.md all come from these.
 struct Parameter {
-  std::string key;             ///< key inside its section
+  std::string key;  ///< key inside its section
   ParameterType type = ParameterType::kNumber;
-  bool required = false;       ///< false: the default applies when the key is absent
-  std::string default_text;    ///< the default as the docs show it ("" for a required key)
-  std::string unit;            ///< "s", "m", "deg", "Hz", ... ("" when none)
-  std::optional<Bound> min;    ///< numbers, integers, every entry of kNumbers
+  bool required = false;     ///< false: the default applies when the key is absent
+  std::string default_text;  ///< the default as the docs show it ("" for a required key)
+  std::string unit;          ///< "s", "m", "deg", "Hz", ... ("" when none)
+  std::optional<Bound> min;  ///< numbers, integers, every entry of kNumbers
   std::optional<Bound> max;
   std::vector<std::string> choices;  ///< kChoice
-  std::size_t count = 0;       ///< kNumbers: how many
+  std::size_t count = 0;             ///< kNumbers: how many
   std::string description;
+  /// The field the key fills, when the table binds one (ParameterReader::readDeclared reads
+  /// every bound key of a section); unbound keys are read by their section's reader. The
+  /// target is an object of *bound_to's type.
+  std::function<void(const ParameterReader&, void* target)> read_into;
+  const std::type_info* bound_to = nullptr;
 
   /// True when `value` is within [min, max] as declared (finite numbers only). Real-time safe.
   bool inRange(double value) const;

@@ -1,10 +1,10 @@
 #pragma once
+#include <Eigen/Core>
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/parameter.hpp"
@@ -38,6 +38,19 @@ class ParameterReader {
   void read(const std::string& key, std::array<double, 3>& value) const;
   /// A key in degrees (unit "deg") into a field in radians.
   void readDegrees(const std::string& key, double& radians) const;
+
+  /// Reads every key the table binds to a field of `target` (the struct the section fills):
+  /// type, bounds and default handling as read() does. Keys the table does not bind are left
+  /// to the section's reader.
+  template <class S>
+  void readDeclared(S& target) const {
+    for (const Parameter& p : section_.parameters) {
+      if (!p.read_into) continue;
+      if (*p.bound_to != typeid(S))
+        throw std::logic_error("config key '" + section_.path + "." + p.key + "' is bound to another struct");
+      p.read_into(*this, &target);
+    }
+  }
 
   /// The value of a required (or present) number / integer / word.
   double number(const std::string& key) const;

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -7,12 +8,10 @@
 
 namespace teleop::config {
 
-/// A slave IK section that overrides only the keys it names (a scenario's slave_ik), parsed at
-/// load time: the values, which keys were given, and where the section is (for errors).
+/// A slave IK section that overrides only the keys it names (a scenario's slave_ik), checked at
+/// load time (keys, types, bounds) and applied over a deployment's settings later.
 struct SlaveIkOverrides {
-  ik::SlaveIkParams values;
-  std::vector<std::string> keys;
-  std::string where;  ///< "file:line:col: key 'slave_ik': "
+  std::shared_ptr<const ConfigNode> node;  ///< the section
 };
 
 /// Reads a deployment's slave_station.ik (keys named after the SlaveIkParams fields; `method` is

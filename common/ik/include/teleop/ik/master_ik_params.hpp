@@ -17,6 +17,9 @@ enum class MasterIkLaw {
   kDampedLeastSquares,
 };
 
+/// Every law: with toString(), the one table of the words config files use.
+inline constexpr MasterIkLaw kMasterIkLaws[] = {MasterIkLaw::kJacobianTranspose,
+                                                MasterIkLaw::kDampedLeastSquares};
 /// Short name of a law ("transpose", "dls"), as used in config files.
 const char* toString(MasterIkLaw law);
 /// Inverse of toString(); std::nullopt for an unknown name. Set-up only.
@@ -34,6 +37,8 @@ enum class ConstraintActivation {
   kBlend,
 };
 
+inline constexpr ConstraintActivation kConstraintActivations[] = {ConstraintActivation::kSwitch,
+                                                                  ConstraintActivation::kBlend};
 /// "switch" / "blend".
 const char* toString(ConstraintActivation activation);
 std::optional<ConstraintActivation> constraintActivationFromString(std::string_view name);
@@ -44,6 +49,7 @@ enum class JointLimitSide {
   kUpper,  ///< d_q = limit - q_i, row -u_i^T
 };
 
+inline constexpr JointLimitSide kJointLimitSides[] = {JointLimitSide::kLower, JointLimitSide::kUpper};
 /// "lower" / "upper".
 const char* toString(JointLimitSide side);
 std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name);

@@ -14,6 +14,10 @@ enum class SlaveIkMethod {
   kAdaptiveDamping,     ///< DLS with damping from the smallest singular value (Nakamura/Maciejewski)
 };
 
+/// Every method: with toString(), the one table of the words config files use.
+inline constexpr SlaveIkMethod kSlaveIkMethods[] = {SlaveIkMethod::kPseudoInverse, SlaveIkMethod::kDampedLeastSquares,
+                                                    SlaveIkMethod::kJacobianTranspose,
+                                                    SlaveIkMethod::kAdaptiveDamping};
 /// Short name of a method ("pinv", "dls", "transpose", "adaptive_dls"), as used in config files.
 const char* toString(SlaveIkMethod method);
 /// Inverse of toString(); std::nullopt for an unknown name. Set-up only.
