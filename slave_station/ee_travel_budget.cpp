@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "teleop/time/duration.hpp"
+
 namespace teleop::slave {
 
 EeTravelBudget::EeTravelBudget(double linear_speed_m_s, double angular_speed_rad_s, double burst_s)
@@ -14,7 +16,7 @@ EeTravelBudget::EeTravelBudget(double linear_speed_m_s, double angular_speed_rad
 
 void EeTravelBudget::refill(std::int64_t now_mono_ns) {
   if (refilled_once_ && now_mono_ns > refilled_mono_ns_) {
-    const double elapsed_s = static_cast<double>(now_mono_ns - refilled_mono_ns_) * 1e-9;
+    const double elapsed_s = time::secondsBetween(refilled_mono_ns_, now_mono_ns);
     linear_m_ = std::min(linear_cap_m_, linear_m_ + linear_speed_ * elapsed_s);
     angular_rad_ = std::min(angular_cap_rad_, angular_rad_ + angular_speed_ * elapsed_s);
   }

@@ -14,7 +14,7 @@ add_library(teleop_driver src/driver_plugin.cpp src/driver_thread.cpp)
 add_library(teleop::driver ALIAS teleop_driver)
 set_target_properties(teleop_driver PROPERTIES EXPORT_NAME driver)
 find_package(Threads REQUIRED)
-target_link_libraries(teleop_driver PUBLIC teleop_driver_sdk ${CMAKE_DL_LIBS} Threads::Threads)
+target_link_libraries(teleop_driver PUBLIC teleop_driver_sdk teleop::time ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(teleop_driver
                            PRIVATE TELEOP_INSTALLED_DRIVER_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/teleop/drivers")
 

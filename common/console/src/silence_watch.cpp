@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "teleop/time/duration.hpp"
+
 namespace teleop::console {
 
 SilenceWatch::SilenceWatch(std::vector<Stream> streams, std::int64_t start_ns, RejoinPolicy policy)
@@ -53,7 +55,7 @@ std::vector<SilenceWatch::Silent> SilenceWatch::silent(std::int64_t now_ns) cons
     const std::int64_t quiet_ns = now_ns - s.last_ns;
     if (quiet_ns > s.stream.bound.count())
       out.push_back(
-          Silent{s.stream.station, s.stream.what, static_cast<double>(quiet_ns) * 1e-9, s.ever_heard});
+          Silent{s.stream.station, s.stream.what, time::toSeconds(std::chrono::nanoseconds(quiet_ns)), s.ever_heard});
   }
   return out;
 }
@@ -67,10 +69,10 @@ std::vector<SilenceWatch::Event> SilenceWatch::update(std::int64_t now_ns) {
     any_silent = any_silent || is_silent;
     if (is_silent && !s.reported_silent) {
       events.push_back(Event{Event::Kind::kWentSilent, s.stream.station, s.stream.what,
-                             static_cast<double>(quiet_ns) * 1e-9, false});
+                             time::toSeconds(std::chrono::nanoseconds(quiet_ns)), false});
     } else if (!is_silent && s.reported_silent) {
       events.push_back(Event{Event::Kind::kHeardAgain, s.stream.station, s.stream.what,
-                             static_cast<double>(s.gap_ns) * 1e-9, s.first_heard});
+                             time::toSeconds(std::chrono::nanoseconds(s.gap_ns)), s.first_heard});
       s.gap_ns = 0;
     }
     s.reported_silent = is_silent;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "teleop/driver/cpu_set.hpp"
+#include "teleop/time/duration.hpp"
 
 namespace teleop::driver {
 namespace {
@@ -158,7 +159,7 @@ void DriverThread::cycle(std::int64_t now_mono_ns) {
     return;
   }
   // dt: the real time since the previous set-point, 0 for the first after a (re)start or a pause.
-  const double dt_s = setpoint_live_ ? static_cast<double>(now_mono_ns - last_write_mono_ns_) * 1e-9 : 0.0;
+  const double dt_s = setpoint_live_ ? time::secondsBetween(last_write_mono_ns_, now_mono_ns) : 0.0;
   setpoint_live_ = true;
   last_write_mono_ns_ = now_mono_ns;
   const DriverStatus written = instance_.write(setpoint_.position.data(), setpoint_.joint_count, dt_s);
