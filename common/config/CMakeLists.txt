@@ -6,4 +6,5 @@ target_include_directories(teleop_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
                                                 $<INSTALL_INTERFACE:include>)
 set_target_properties(teleop_config PROPERTIES EXPORT_NAME config)
 target_link_libraries(teleop_config PUBLIC teleop::time teleop::kinematics teleop::ik teleop::mapping teleop::driver
-                                           teleop::master_params teleop::slave_params teleop::mapper_params PRIVATE yaml-cpp)
+                                           teleop::master_params teleop::slave_params teleop::mapper_params
+                                           teleop::transport_params PRIVATE yaml-cpp)

@@ -238,16 +238,18 @@ TEST(ImpairmentParams, ValidateRejectsEachOutOfRangeField) {
     try {
       params.validate();
       ADD_FAILURE() << "accepted a bad " << field;
-    } catch (const TransportError& error) {
+    } catch (const std::invalid_argument& error) {
       EXPECT_NE(std::string(error.what()).find("impairment." + field), std::string::npos)
           << error.what();
     }
+    // The transport's set-up error, as a participant or an impairment transport raises it.
+    EXPECT_THROW(checkImpairment(params), TransportError) << field;
   }
-  EXPECT_EQ(teleop::transport::parseJitterDistribution("normal"), JitterDistribution::kNormal);
-  EXPECT_EQ(teleop::transport::parseJitterDistribution(
+  EXPECT_EQ(teleop::transport::jitterDistributionFromString("normal"), JitterDistribution::kNormal);
+  EXPECT_EQ(teleop::transport::jitterDistributionFromString(
                 teleop::transport::toString(JitterDistribution::kUniform)),
             JitterDistribution::kUniform);
-  EXPECT_THROW(teleop::transport::parseJitterDistribution("pareto"), TransportError);
+  EXPECT_FALSE(teleop::transport::jitterDistributionFromString("pareto").has_value());
 }
 
 // ---------------------------------------------------------------- over a fake lower transport

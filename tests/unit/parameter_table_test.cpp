@@ -282,17 +282,7 @@ TEST(ParameterTable, ScaleCommandsUseTheDeclaredRange) {
 TEST(ParameterTable, TransportSettingsDefaultsAreTheTransportLayers) {
   const DeploymentConfig d = loadDeployment(kSourceDir + "/tests/data/minimal_deployment.yaml");
   const transport::TransportConfig t = process::readTransportConfig(d);
-  const transport::ImpairmentParams expected;
-  EXPECT_EQ(t.impairment.enabled, expected.enabled);
-  EXPECT_EQ(t.impairment.delay_ms, expected.delay_ms);
-  EXPECT_EQ(t.impairment.jitter_ms, expected.jitter_ms);
-  EXPECT_EQ(t.impairment.jitter_distribution, expected.jitter_distribution);
-  EXPECT_EQ(t.impairment.loss_pct, expected.loss_pct);
-  EXPECT_EQ(t.impairment.duplicate_pct, expected.duplicate_pct);
-  EXPECT_EQ(t.impairment.reorder_pct, expected.reorder_pct);
-  EXPECT_EQ(t.impairment.preserve_order, expected.preserve_order);
-  EXPECT_EQ(t.impairment.seed, expected.seed);
-  EXPECT_EQ(t.impairment.queue_capacity, expected.queue_capacity);
+  // (transport.impairment is read into the transport's own ImpairmentParams: no second copy.)
   EXPECT_EQ(t.participant_profile, transport::TransportConfig().participant_profile);
   EXPECT_EQ(t.topic_prefix, transport::TransportConfig().topic_prefix);
   EXPECT_EQ(t.domain_id, 80u);

@@ -14,13 +14,11 @@ namespace {
 
 const std::string kFile = "deployment";
 
-ImpairmentSettings readImpairment(const ConfigNode& node) {
-  const ParameterReader r(node, kFile, "transport.impairment");
-  ImpairmentSettings p;
-  r.readDeclared(p);
-  // Rules across keys (reorder needs a delay, delay + 3 jitter within the bound) are the transport
-  // layer's ImpairmentParams::validate(), applied with this location when the settings are converted.
-  p.where = node.where();
+// Rules across keys (reorder needs a delay, delay + 3 jitter within the bound) are
+// ImpairmentParams::validate(), applied with the section's location when a process reads it.
+transport::ImpairmentParams readImpairment(const ConfigNode& node) {
+  transport::ImpairmentParams p;
+  ParameterReader(node, kFile, "transport.impairment").readDeclared(p);
   return p;
 }
 
@@ -82,7 +80,10 @@ TransportSettings readTransport(const ConfigNode& node) {
   const ParameterReader r(node, kFile, "transport");
   TransportSettings transport;
   r.readDeclared(transport);
-  if (r.has("impairment")) transport.impairment = readImpairment(r["impairment"]);
+  if (r.has("impairment")) {
+    transport.impairment = readImpairment(r["impairment"]);
+    transport.impairment_where = r["impairment"].where();
+  }
   transport.security = readSecurity(r["security"]);
   if (r.has("open_scope")) {
     if (!transport.security.open) {

@@ -146,7 +146,7 @@ std::string vector3Text(double x, double y, double z) {
 template <class E, std::size_t N>
 std::vector<std::string> wordsOf(const E (&values)[N]) {
   std::vector<std::string> words;
-  for (E value : values) words.emplace_back(ik::toString(value));
+  for (E value : values) words.emplace_back(toString(value));  // the enum's own (found by its namespace)
   return words;
 }
 
@@ -196,12 +196,12 @@ class Fields {
   template <class E, class B, std::size_t N>
   Parameter choice(E B::*member, std::string key, const E (&values)[N], std::string description) const {
     Parameter p =
-        config::choice(key, ik::toString(defaults_.*member), wordsOf(values), std::move(description));
+        config::choice(key, toString(defaults_.*member), wordsOf(values), std::move(description));
     p.read_into = [member, key, &values](const ParameterReader& r, void* target) {
       if (!r.has(key)) return;
       const std::string word = r.text(key);  // one of the words: checked by the reader
       for (E value : values)
-        if (word == ik::toString(value)) static_cast<S*>(target)->*member = value;
+        if (word == toString(value)) static_cast<S*>(target)->*member = value;
     };
     p.bound_to = &typeid(S);
     return p;
@@ -337,7 +337,7 @@ std::vector<ParameterSection> deploymentSections() {
   using MP = MapperConfig;
   using SS = SlaveStationConfig;
   using TS = TransportSettings;
-  using IS = ImpairmentSettings;
+  using IS = transport::ImpairmentParams;
   using SE = SecuritySettings;
   using RM = Ros2MirrorSettings;
   const Fields<MS> fm;
@@ -391,11 +391,11 @@ std::vector<ParameterSection> deploymentSections() {
        "transport.impairment",
        "network impairment of what each process sends (docs/impairment.md); off by default",
        {fi.boolean(&IS::enabled, "enabled", "off: the transports of the XML profile, unchanged"),
-        fi.number(&IS::delay_ms, "delay_ms", "ms", atLeast(0), atMost(kMaxImpairmentDelayMs),
+        fi.number(&IS::delay_ms, "delay_ms", "ms", atLeast(0), atMost(IS::kMaxDelayMs),
                   "mean one-way delay"),
-        fi.number(&IS::jitter_ms, "jitter_ms", "ms", atLeast(0), atMost(kMaxImpairmentDelayMs),
+        fi.number(&IS::jitter_ms, "jitter_ms", "ms", atLeast(0), atMost(IS::kMaxDelayMs),
                   "jitter around delay_ms (half-width: uniform; standard deviation: normal)"),
-        fi.choice(&IS::jitter_distribution, "jitter_distribution", {"uniform", "normal"},
+        fi.choice(&IS::jitter_distribution, "jitter_distribution", transport::kJitterDistributions,
                   "how the jitter is drawn"),
         fi.number(&IS::loss_pct, "loss_pct", "%", atLeast(0), atMost(100), "datagrams dropped"),
         fi.number(&IS::duplicate_pct, "duplicate_pct", "%", atLeast(0), atMost(100), "datagrams sent twice"),
@@ -403,7 +403,7 @@ std::vector<ParameterSection> deploymentSections() {
                   "datagrams that bypass the delay"),
         fi.boolean(&IS::preserve_order, "preserve_order", "hold datagrams so none overtakes another"),
         fi.integer(&IS::seed, "seed", atLeast(0), atMost(2147483647), "random seed"),
-        fi.integer(&IS::queue_capacity, "queue_capacity", atLeast(1), atMost(kMaxImpairmentQueueCapacity),
+        fi.integer(&IS::queue_capacity, "queue_capacity", atLeast(1), atMost(IS::kMaxQueueCapacity),
                    "datagrams held at most")}},
       {f,
        "transport.security",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "teleop/config/config_error.hpp"
@@ -10,31 +11,15 @@
 namespace teleop::process {
 namespace {
 
-static_assert(config::kMaxImpairmentDelayMs == transport::ImpairmentParams::kMaxDelayMs,
-              "the deployment file's impairment bound is the transport's");
-static_assert(config::kMaxImpairmentQueueCapacity == transport::ImpairmentParams::kMaxQueueCapacity,
-              "the deployment file's queue bound is the transport's");
-
-transport::ImpairmentParams toImpairment(const config::ImpairmentSettings& s) {
-  transport::ImpairmentParams p;
-  p.enabled = s.enabled;
-  p.delay_ms = s.delay_ms;
-  p.jitter_ms = s.jitter_ms;
-  p.jitter_distribution = transport::parseJitterDistribution(s.jitter_distribution);
-  p.loss_pct = s.loss_pct;
-  p.duplicate_pct = s.duplicate_pct;
-  p.reorder_pct = s.reorder_pct;
-  p.preserve_order = s.preserve_order;
-  p.seed = s.seed;
-  p.queue_capacity = s.queue_capacity;
-  // The rules across keys live in ImpairmentParams::validate(); its message gets the section's
-  // file, line and key.
+// The rules across keys live in ImpairmentParams::validate(); its message gets the section's
+// file, line and key.
+transport::ImpairmentParams checkedImpairment(const config::TransportSettings& t) {
   try {
-    p.validate();
-  } catch (const transport::TransportError& e) {
-    throw config::ConfigError(s.where + e.what());
+    t.impairment.validate();
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(t.impairment_where + e.what());
   }
-  return p;
+  return t.impairment;
 }
 
 std::string replaceName(std::string pattern, const std::string& name) {
@@ -100,7 +85,7 @@ transport::TransportConfig readTransportConfig(const config::DeploymentConfig& d
   transport.qos_file = settings.qos_file;
   transport.participant_profile = settings.participant_profile;
   transport.topic_prefix = settings.topic_prefix;
-  transport.impairment = toImpairment(settings.impairment);
+  transport.impairment = checkedImpairment(settings);
   if (overrides.domain_id) transport.domain_id = static_cast<std::uint32_t>(*overrides.domain_id);
   if (overrides.topic_prefix) transport.topic_prefix = *overrides.topic_prefix;
   if (overrides.participant_profile) transport.participant_profile = *overrides.participant_profile;

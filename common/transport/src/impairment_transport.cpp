@@ -6,7 +6,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <utility>
+
+#include "teleop/transport/transport_error.hpp"
 
 namespace teleop::transport {
 
@@ -87,9 +90,17 @@ ImpairmentStats ImpairmentCounters::snapshot() const {
 
 // ------------------------------------------------------------------------------ model
 
+void checkImpairment(const ImpairmentParams& params) {
+  try {
+    params.validate();
+  } catch (const std::invalid_argument& e) {
+    throw TransportError(e.what());
+  }
+}
+
 ImpairmentModel::ImpairmentModel(const ImpairmentParams& params)
     : params_(params), rng_(params.seed) {
-  params_.validate();
+  checkImpairment(params_);
 }
 
 double ImpairmentModel::uniform01() {
@@ -145,7 +156,7 @@ ImpairmentTransportDescriptor::ImpairmentTransportDescriptor(
   if (!low_level_descriptor) {
     throw TransportError("impairment transport needs a lower transport descriptor");
   }
-  params.validate();
+  checkImpairment(params);
 }
 
 rtps::TransportInterface* ImpairmentTransportDescriptor::create_transport() const {

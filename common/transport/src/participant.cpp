@@ -20,6 +20,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "teleop/transport/credentials_check.hpp"
+#include "teleop/transport/impairment_transport.hpp"
 #include "teleop/transport/loopback_scope.hpp"
 #include "teleop/transport/security_properties.hpp"
 #include "teleop/transport/shm_ports.hpp"
@@ -69,7 +70,7 @@ void validate(const TransportConfig& config) {
                          "': use letters, digits, '_' and single '/' separators, with no "
                          "leading or trailing '/'");
   }
-  config.impairment.validate();
+  checkImpairment(config.impairment);
 }
 
 void loadProfileFile(const std::string& path) {

@@ -11,29 +11,12 @@
 #include "teleop/driver/driver_thread.hpp"
 #include "teleop/mapper/core_params.hpp"
 #include "teleop/slave/controller_params.hpp"
+#include "teleop/transport/impairment_params.hpp"
 
 namespace teleop::config {
 
 // Defaults are the struct initialisers below; keys, bounds, units and meanings are declared once
 // in common/config/src/parameter_table.cpp (docs/parameters.md).
-
-/// transport.impairment: plain settings; the transport layer turns them into its ImpairmentParams.
-struct ImpairmentSettings {
-  bool enabled = false;
-  double delay_ms = 0.0;                        ///< [ms]
-  double jitter_ms = 0.0;                       ///< [ms]
-  std::string jitter_distribution = "uniform";  ///< uniform | normal
-  double loss_pct = 0.0;                        ///< [%]
-  double duplicate_pct = 0.0;                   ///< [%]
-  double reorder_pct = 0.0;                     ///< [%]
-  bool preserve_order = false;
-  std::uint32_t seed = 1;
-  std::uint32_t queue_capacity = 256;
-  std::string where;  ///< "file:line:col: key 'transport.impairment': " (empty: the file has none)
-};
-/// Longest delay + 3 jitter an impairment may hold a datagram [ms], and its queue's bound.
-inline constexpr double kMaxImpairmentDelayMs = 60000.0;
-inline constexpr int kMaxImpairmentQueueCapacity = 65536;
 
 /// transport.security: 'open', or where the PKI's files are ({name}: the station's --name).
 struct SecuritySettings {
@@ -65,7 +48,10 @@ struct TransportSettings {
   std::string qos_file;       ///< resolved, exists; empty: the transport layer's default
   std::string participant_profile = "teleop_participant";
   std::string topic_prefix = "teleop";
-  ImpairmentSettings impairment;
+  transport::ImpairmentParams impairment;  ///< transport.impairment, read into the transport's own params
+  /// "file:line:col: key 'transport.impairment': " (empty: the file has none), for the errors of
+  /// ImpairmentParams::validate() (rules across keys), raised when a process reads the section.
+  std::string impairment_where;
   SecuritySettings security;
   /// Who can reach an open deployment (security: open): "loopback" (default: this host only, the
   /// UDP transports bound to the loopback interface) or "network" (every interface: said so

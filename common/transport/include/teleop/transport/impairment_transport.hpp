@@ -55,6 +55,9 @@ struct DatagramFate {
 /// two models with equal params give equal sequences of fates, on every platform (the uniform
 /// and normal variates are computed here from std::mt19937_64, whose output the standard fixes).
 /// Not thread-safe; next() does not allocate.
+/// params.validate(), its complaint as a TransportError (the transport layer's set-up error).
+void checkImpairment(const ImpairmentParams& params);
+
 class ImpairmentModel {
  public:
   /// Validates `params` (throws TransportError); `enabled` is not looked at.

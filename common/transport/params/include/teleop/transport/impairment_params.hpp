@@ -1,9 +1,10 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <optional>
+#include <stdexcept>
 #include <string>
-
-#include "teleop/transport/transport_error.hpp"
+#include <string_view>
 
 namespace teleop::transport {
 
@@ -17,9 +18,19 @@ enum class JitterDistribution {
   kNormal,
 };
 
+/// Every distribution: with toString(), the one table of the words config files use.
+inline constexpr JitterDistribution kJitterDistributions[] = {JitterDistribution::kUniform,
+                                                              JitterDistribution::kNormal};
+
+/// "uniform" / "normal".
+inline const char* toString(JitterDistribution distribution) {
+  return distribution == JitterDistribution::kNormal ? "normal" : "uniform";
+}
+
 /// Network impairment applied by ImpairmentTransport to every RTPS datagram a participant sends
 /// (user data, discovery, heartbeats, acknowledgements): a stand-in for `tc qdisc ... netem`
-/// where the kernel has no netem. Plain data; off by default. See docs/impairment.md.
+/// where the kernel has no netem. Plain data (header only, below config: the deployment's
+/// transport.impairment section is read into it directly); off by default. See docs/impairment.md.
 ///
 /// Per datagram and destination, in this order: lost with probability loss_pct; else a second
 /// copy is made with probability duplicate_pct; each copy independently either bypasses the delay
@@ -58,12 +69,12 @@ struct ImpairmentParams {
   static constexpr double kMaxDelayMs = 60000.0;
   static constexpr std::uint32_t kMaxQueueCapacity = 65536;
 
-  /// Throws TransportError naming the first offending field ("impairment.loss_pct = 120 ...").
+  /// Throws std::invalid_argument naming the first offending field ("impairment.loss_pct = 120 ...").
   void validate() const {
     checkRange("delay_ms", delay_ms, 0.0, kMaxDelayMs);
     checkRange("jitter_ms", jitter_ms, 0.0, kMaxDelayMs);
     if (delay_ms + 3.0 * jitter_ms > kMaxDelayMs) {
-      throw TransportError("impairment.delay_ms + 3 * impairment.jitter_ms = " +
+      throw std::invalid_argument("impairment.delay_ms + 3 * impairment.jitter_ms = " +
                            std::to_string(delay_ms + 3.0 * jitter_ms) + " exceeds " +
                            std::to_string(kMaxDelayMs) + " ms");
     }
@@ -71,12 +82,12 @@ struct ImpairmentParams {
     checkRange("duplicate_pct", duplicate_pct, 0.0, 100.0);
     checkRange("reorder_pct", reorder_pct, 0.0, 100.0);
     if (reorder_pct > 0.0 && delay_ms <= 0.0) {
-      throw TransportError("impairment.reorder_pct = " + std::to_string(reorder_pct) +
+      throw std::invalid_argument("impairment.reorder_pct = " + std::to_string(reorder_pct) +
                            " needs impairment.delay_ms > 0: a datagram can only overtake "
                            "delayed ones");
     }
     if (queue_capacity < 1 || queue_capacity > kMaxQueueCapacity) {
-      throw TransportError("impairment.queue_capacity = " + std::to_string(queue_capacity) +
+      throw std::invalid_argument("impairment.queue_capacity = " + std::to_string(queue_capacity) +
                            " is outside 1.." + std::to_string(kMaxQueueCapacity));
     }
   }
@@ -84,26 +95,17 @@ struct ImpairmentParams {
  private:
   static void checkRange(const char* name, double value, double low, double high) {
     if (!std::isfinite(value) || value < low || value > high) {
-      throw TransportError(std::string("impairment.") + name + " = " + std::to_string(value) +
+      throw std::invalid_argument(std::string("impairment.") + name + " = " + std::to_string(value) +
                            " is outside " + std::to_string(low) + ".." + std::to_string(high));
     }
   }
 };
 
-/// "uniform" or "normal" (the config file spelling). Throws TransportError for anything else.
-inline JitterDistribution parseJitterDistribution(const std::string& name) {
-  if (name == "uniform") {
-    return JitterDistribution::kUniform;
-  }
-  if (name == "normal") {
-    return JitterDistribution::kNormal;
-  }
-  throw TransportError("impairment.jitter_distribution '" + name +
-                       "' is neither 'uniform' nor 'normal'");
-}
-
-inline const char* toString(JitterDistribution distribution) {
-  return distribution == JitterDistribution::kNormal ? "normal" : "uniform";
+/// Inverse of toString(); std::nullopt for any other word.
+inline std::optional<JitterDistribution> jitterDistributionFromString(std::string_view name) {
+  for (JitterDistribution d : kJitterDistributions)
+    if (name == toString(d)) return d;
+  return std::nullopt;
 }
 
 }  // namespace teleop::transport
