@@ -3,7 +3,8 @@
 #   kinematics                     D-H chains, FK, Jacobians (Eigen only)
 #   ik, mapping       <- kinematics  the solvers; the CSPM step
 #   driver                         the driver plugin C ABI, its loader and thread (std, libdl, threads)
-#   config            <- ik, mapping, driver  the files into those layers' params structs (yaml-cpp, no DDS)
+#   params (<station>/include, transport/params)  what each core and the impairment take (header only)
+#   config            <- ik, mapping, driver, params  the files into those params structs (yaml-cpp, no DDS)
 #   transport                      Fast DDS participants, topics, QoS, security (no config types)
 #   process           <- config, transport  what every process does alike: command line, logging, signals
 #   station           <- process        what the station applications share at run time
