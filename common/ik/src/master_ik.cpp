@@ -201,11 +201,74 @@ void MasterIk::solveRate(int rows, kin::JointVector& q_dot) {
   q_dot.noalias() = jacobian_e_.transpose() * gram_ldlt_.solve(error_e_);
 }
 
+void MasterIk::substepRate(const kin::Twist& e, const StepGains& gains, double& weight, int& blocked) {
+  // Unconstrained rate (eq 4.18): EE rows only, constraint row zero.
+  jacobian_e_.topRows<6>() = jacobian_;
+  jacobian_e_.row(kConstraintRow).setZero();
+  error_e_.head<3>() = gains.k_p * e.head<3>();
+  error_e_.segment<3>(3) = gains.k_r * e.tail<3>();
+  error_e_[kConstraintRow] = 0.0;
+  solveRate(6, q_dot_task_);
+
+  blocked = 0;
+  if (gains.blend) {
+    weight = updateBlend();
+  } else {
+    updateActivation(q_dot_task_, blocked);
+    weight = active_ == MasterConstraint::kNone ? 0.0 : 1.0;
+  }
+  if (active_ == MasterConstraint::kNone) {
+    q_dot_ = q_dot_task_;
+  } else {
+    // Extended Jacobian and error (eqs 4.29-4.33) with the active row.
+    const ConstraintRow& r = rowOf(active_);
+    const double k_c = gains.of(gainOf(active_));
+    const double scale = weight * (gains.dls ? params_.constraint_weight * r.dls_scale : 1.0);
+    double e_c = r.error;
+    // Blend: only the violation past the threshold drives the row (inside the band the row
+    // must not pull towards the threshold).
+    if (gains.blend && r.margin >= 0.0) e_c = 0.0;
+    const double cap = errorCapOf(active_);
+    if (cap > 0.0) e_c = std::clamp(e_c, -cap, cap);
+    jacobian_e_.row(kConstraintRow) = scale * r.row.transpose();
+    error_e_[kConstraintRow] = k_c * scale * e_c;
+    solveRate(7, q_dot_);
+  }
+  if (!q_dot_.allFinite()) q_dot_.setZero();  // cannot happen with finite inputs; never integrate NaN
+}
+
+bool MasterIk::boundRate(const kin::JointVector& v_max, bool& ee_bounded) {
+  // Keep the direction, bound the speed by the model's velocity limits.
+  const bool velocity_scaled = kin::scaleStepWithinBounds(q_dot_, v_max);
+  if (params_.max_ee_speed > 0.0) {
+    // Bound the EE's linear speed: a cycle then never jolts the EE by more than max_ee_speed dt.
+    const double ee_speed = (jacobian_.topRows<3>() * q_dot_).norm();
+    if (ee_speed > params_.max_ee_speed) {
+      q_dot_ *= params_.max_ee_speed / ee_speed;
+      ee_bounded = true;
+    }
+  }
+  return velocity_scaled;
+}
+
+bool MasterIk::integrate(double h, kin::JointVector& q) {
+  bool clamped = false;
+  q_next_ = q + h * q_dot_;
+  for (int j = 0; j < model_.jointCount(); ++j) {
+    const kin::JointLimits& lim = model_.limits(j);
+    if (q_next_[j] < lim.position_min || q_next_[j] > lim.position_max) {
+      q_next_[j] = std::clamp(q_next_[j], lim.position_min, lim.position_max);
+      clamped = true;
+    }
+  }
+  q = q_next_;
+  return clamped;
+}
+
 MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, kin::JointVector& q) {
   MasterIkResult result;
-  const int n = model_.jointCount();
-  if (!kin::isRigidTransform(base_T_desired) || !std::isfinite(dt) || !(dt > 0.0) || q.size() != n ||
-      !q.allFinite()) {
+  if (!kin::isRigidTransform(base_T_desired) || !std::isfinite(dt) || !(dt > 0.0) ||
+      q.size() != model_.jointCount() || !q.allFinite()) {
     result.input_rejected = true;
     result.solve.status = SolveStatus::kNotConverged;
     result.active_constraint = active_;
@@ -213,19 +276,17 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
   }
   if (!has_reset_) reset(q);
 
-  const double h = dt / params_.substeps;
-  const bool dls = params_.law == MasterIkLaw::kDampedLeastSquares;
-  // DLS: alpha k h is the fraction of a row's error removed per sub-step; capping it at 1 (a full
-  // Newton step) keeps the explicit integration from overshooting whatever dt is.
-  const auto gain = [&](double k) { return dls ? std::min(params_.alpha * k, 1.0 / h) : k; };
-  const double k_p = gain(params_.position_gain);
-  const double k_r = gain(params_.orientation_gain);
+  StepGains gains;
+  gains.h = dt / params_.substeps;
+  gains.dls = params_.law == MasterIkLaw::kDampedLeastSquares;
+  gains.alpha = params_.alpha;
+  gains.blend = params_.activation == ConstraintActivation::kBlend;
+  gains.k_p = gains.of(params_.position_gain);
+  gains.k_r = gains.of(params_.orientation_gain);
   const kin::JointVector v_max = model_.velocityMax() * params_.velocity_limit_scale;
-  bool velocity_scaled = false, clamped = false;
+  bool velocity_scaled = false, clamped = false, ee_bounded = false;
   double min_sigma = std::numeric_limits<double>::infinity();
   double extended_sigma = 0.0, weight = 0.0;
-  bool ee_bounded = false;
-  const bool blend = params_.activation == ConstraintActivation::kBlend;
   int blocked = 0;
 
   for (int s = 0; s < params_.substeps; ++s) {
@@ -242,60 +303,9 @@ MasterIkResult MasterIk::step(const kin::Transform& base_T_desired, double dt, k
     }
     evaluateConstraints(q);
     if (s == 0) extended_sigma = extendedMinSingularValue();
-
-    // Unconstrained rate (eq 4.18): EE rows only, constraint row zero.
-    jacobian_e_.topRows<6>() = jacobian_;
-    jacobian_e_.row(kConstraintRow).setZero();
-    error_e_.head<3>() = k_p * e.head<3>();
-    error_e_.segment<3>(3) = k_r * e.tail<3>();
-    error_e_[kConstraintRow] = 0.0;
-    solveRate(6, q_dot_task_);
-
-    blocked = 0;
-    if (blend) {
-      weight = updateBlend();
-    } else {
-      updateActivation(q_dot_task_, blocked);
-      weight = active_ == MasterConstraint::kNone ? 0.0 : 1.0;
-    }
-    if (active_ == MasterConstraint::kNone) {
-      q_dot_ = q_dot_task_;
-    } else {
-      // Extended Jacobian and error (eqs 4.29-4.33) with the active row.
-      const ConstraintRow& r = rowOf(active_);
-      const double k_c = gain(gainOf(active_));
-      const double scale = weight * (dls ? params_.constraint_weight * r.dls_scale : 1.0);
-      double e_c = r.error;
-      // Blend: only the violation past the threshold drives the row (inside the band the row
-      // must not pull towards the threshold).
-      if (blend && r.margin >= 0.0) e_c = 0.0;
-      const double cap = errorCapOf(active_);
-      if (cap > 0.0) e_c = std::clamp(e_c, -cap, cap);
-      jacobian_e_.row(kConstraintRow) = scale * r.row.transpose();
-      error_e_[kConstraintRow] = k_c * scale * e_c;
-      solveRate(7, q_dot_);
-    }
-    if (!q_dot_.allFinite()) q_dot_.setZero();  // cannot happen with finite inputs; never integrate NaN
-
-    // Keep the direction, bound the speed by the model's velocity limits.
-    if (kin::scaleStepWithinBounds(q_dot_, v_max)) velocity_scaled = true;
-    if (params_.max_ee_speed > 0.0) {
-      // Bound the EE's linear speed: a cycle then never jolts the EE by more than max_ee_speed dt.
-      const double ee_speed = (jacobian_.topRows<3>() * q_dot_).norm();
-      if (ee_speed > params_.max_ee_speed) {
-        q_dot_ *= params_.max_ee_speed / ee_speed;
-        ee_bounded = true;
-      }
-    }
-    q_next_ = q + h * q_dot_;
-    for (int j = 0; j < n; ++j) {
-      const kin::JointLimits& lim = model_.limits(j);
-      if (q_next_[j] < lim.position_min || q_next_[j] > lim.position_max) {
-        q_next_[j] = std::clamp(q_next_[j], lim.position_min, lim.position_max);
-        clamped = true;
-      }
-    }
-    q = q_next_;
+    substepRate(e, gains, weight, blocked);
+    if (boundRate(v_max, ee_bounded)) velocity_scaled = true;
+    if (integrate(gains.h, q)) clamped = true;
   }
 
   // Report the state after the last sub-step.

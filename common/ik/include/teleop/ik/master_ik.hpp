@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -92,6 +93,26 @@ class MasterIk {
   using ExtendedVector = Eigen::Matrix<double, 7, 1>;
   using ExtendedSquare = Eigen::Matrix<double, 7, 7>;
 
+  /// The per-step gains: K entries after the DLS cap, the sub-step, the law and activation.
+  struct StepGains {
+    double h = 0.0;      ///< sub-step [s]
+    double alpha = 0.0;  ///< alpha of eq 4.31
+    bool dls = false, blend = false;
+    double k_p = 0.0, k_r = 0.0;
+    /// A row's K entry k as the law uses it. DLS: alpha k h is the fraction of the row's error
+    /// removed per sub-step; capping it at 1 (a full Newton step) keeps the explicit integration
+    /// from overshooting whatever dt is.
+    double of(double k) const { return dls ? std::min(alpha * k, 1.0 / h) : k; }
+  };
+  /// One sub-step's joint rate into q_dot_ at the current data_ / jacobian_ (pose error e):
+  /// the task alone (eq 4.18), the activation rule, and with an active row the extended
+  /// Jacobian (eqs 4.29-4.33). Sets the row's weight and the rows the rule kept out.
+  void substepRate(const kin::Twist& e, const StepGains& gains, double& weight, int& blocked);
+  /// Bounds q_dot_ by the velocity limits (direction kept) and the EE speed; true when the
+  /// velocity bound scaled it, ee_bounded when the EE bound did.
+  bool boundRate(const kin::JointVector& v_max, bool& ee_bounded);
+  /// q += h q_dot_, clamped to the position limits; true when a joint was clamped.
+  bool integrate(double h, kin::JointVector& q);
   // q_dot of the selected law for the first `rows` rows of jacobian_e_ / weighted error_e_.
   void solveRate(int rows, kin::JointVector& q_dot);
   // Evaluates the enabled constraints at the current data_ (and q) into rows_.
