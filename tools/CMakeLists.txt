@@ -11,7 +11,7 @@ target_link_libraries(teleop-kin PRIVATE teleop::config teleop::ik teleop_urdf C
 add_executable(teleopctl teleopctl/main.cpp teleopctl/console_group.cpp)
 target_link_libraries(teleopctl PRIVATE teleop::console CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-add_executable(teleop-launch teleop_launch/main.cpp teleop_launch/child_process.cpp teleop_launch/recorder.cpp
+add_executable(teleop-launch teleop_launch/main.cpp teleop_launch/launcher.cpp teleop_launch/child_process.cpp teleop_launch/recorder.cpp
                              teleop_launch/run_event.cpp teleop_launch/shm_cleanup.cpp)
 target_link_libraries(teleop-launch PRIVATE teleop::console CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(teleop-launch PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
