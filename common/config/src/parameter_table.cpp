@@ -603,6 +603,12 @@ std::vector<ParameterSection> deploymentSections() {
 
 // ---- scenario file ---------------------------------------------------------------------------
 
+std::vector<std::string> scenarioConstraintWords() {
+  std::vector<std::string> words;
+  for (const ConstraintWord& w : kScenarioConstraintWords) words.emplace_back(w.word);
+  return words;
+}
+
 std::vector<ParameterSection> scenarioSections() {
   using S = ScenarioConfig;
   const Fields<S> fs;
@@ -619,7 +625,7 @@ std::vector<ParameterSection> scenarioSections() {
                   "hold before the motion starts"),
         fs.number(&S::settle_s, "settle_s", "s", atLeast(0), atMost(60), "hold after the motion ends"),
         structured("trajectory", T::kList, true, "1 to 100 straight segments of the master EE"),
-        choice("constraint", "", {"none", "joint_limit", "obstacle", "jvlc"},
+        choice("constraint", "", scenarioConstraintWords(),
                "the constraint that resolves the master's redundancy"),
         choice("master_law", "-", wordsOf(ik::kMasterIkLaws),
                "master IK law (default: the constraints file's)"),

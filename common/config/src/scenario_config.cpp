@@ -35,15 +35,9 @@ ScenarioConfig readScenario(const ConfigNode& root) {
     segment.duration_s = segment_reader.number("duration_s");
     scenario.trajectory.push_back(segment);
   }
-  const std::string constraint = r.text("constraint");
-  if (constraint == "none")
-    scenario.constraint = ik::MasterConstraint::kNone;
-  else if (constraint == "joint_limit")
-    scenario.constraint = ik::MasterConstraint::kJointLimit;
-  else if (constraint == "obstacle")
-    scenario.constraint = ik::MasterConstraint::kObstacle;
-  else
-    scenario.constraint = ik::MasterConstraint::kJointVolume;
+  const std::string constraint = r.text("constraint");  // one of the declared words
+  for (const ConstraintWord& w : kScenarioConstraintWords)
+    if (constraint == w.word) scenario.constraint = w.constraint;
   if (r.has("master_law"))
     scenario.master_law = ik::masterIkLawFromString(r.text("master_law"));  // a declared word
   if (r.has("slave_ik")) scenario.slave_ik = readSlaveIkOverrides(r["slave_ik"]);

@@ -15,6 +15,19 @@ namespace teleop::config {
 
 using TrajectorySegment = master::TrajectorySegment;
 
+/// A scenario's `constraint` words (the files say "jvlc" for the joint volume constraint, the
+/// seed's name): the one table the key's declaration and its reader use.
+struct ConstraintWord {
+  const char* word;
+  ik::MasterConstraint constraint;
+};
+inline constexpr ConstraintWord kScenarioConstraintWords[] = {
+    {"none", ik::MasterConstraint::kNone},
+    {"joint_limit", ik::MasterConstraint::kJointLimit},
+    {"obstacle", ik::MasterConstraint::kObstacle},
+    {"jvlc", ik::MasterConstraint::kJointVolume},
+};
+
 /// A chapter 6 experiment (or the demo): the master's autonomous EE trajectory from its initial
 /// pose (the scripted motion), the constraint that resolves its redundancy, and the slave IK to use.
 struct ScenarioConfig : master::ScriptedMotion {
