@@ -76,6 +76,7 @@ class RestartChecks:
     PROFILE = None  # the deployment's own (UDPv4 only)
     DEPLOYMENT = "local_open.yaml"
     BAD_ALLOWED = 0
+    OTHERS_BAD_ALLOWED = 0  # cycles in which a station that stayed up may lose its stream
 
     @classmethod
     def setUpClass(cls):
@@ -117,8 +118,9 @@ class RestartChecks:
     def test_others_not_disturbed(self):
         disturbed = [(c["cycle"], c["others_max_gap_s"]) for c in self.cycles
                      if max(c["others_max_gap_s"].values()) > OTHERS_GAP_S]
-        self.assertEqual(disturbed, [], f"a station that stayed up lost its stream for more than {OTHERS_GAP_S} s\n"
-                         + self.describe())
+        self.assertLessEqual(len(disturbed), self.OTHERS_BAD_ALLOWED,
+                             f"a station that stayed up lost its stream for more than {OTHERS_GAP_S} s: {disturbed}, "
+                             f"{self.OTHERS_BAD_ALLOWED} allowed\n" + self.describe())
 
 
 class RestartMaster(RestartChecks, unittest.TestCase):
@@ -156,6 +158,11 @@ class RestartMapperSharedMemory(RestartChecks, unittest.TestCase):
 
     STATION = "mapper"
     PROFILE = "teleop_participant"
+    # On shared memory a mapper's restart sometimes stalls the others' streams at the recorder for
+    # about a second (4 of 50 cycles in bench/results/restart.md, docs/restart_recovery.md; the
+    # shipped UDPv4 transport: none, and its classes allow none). One of the five may; two or more
+    # fail, as restarts that disturb the others as a rule would.
+    OTHERS_BAD_ALLOWED = 1
 
     def test_new_ports_fresh_to_every_writer(self):
         seen = [c for c in self.cycles if c["new_ports"]]
