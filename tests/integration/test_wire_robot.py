@@ -217,7 +217,10 @@ class MasterDeviceOnTheWire(WireRun):
     @classmethod
     def prepare(cls):
         trajectory = os.path.join(cls.folder, "device_trajectory.csv")
-        cls.trajectory = write_device_trajectory(trajectory)
+        # The device plays from its first greeting, on its own clock: long enough that a run whose
+        # secured start stalled and began again (teleop-launch --start-attempts, 20 s each) still
+        # records it moving.
+        cls.trajectory = write_device_trajectory(trajectory, seconds=90.0)
         return ("--replay", trajectory)
 
     def kill_mono(self):
