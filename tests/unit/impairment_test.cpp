@@ -245,11 +245,6 @@ TEST(ImpairmentParams, ValidateRejectsEachOutOfRangeField) {
     // The transport's set-up error, as a participant or an impairment transport raises it.
     EXPECT_THROW(checkImpairment(params), TransportError) << field;
   }
-  EXPECT_EQ(teleop::transport::jitterDistributionFromString("normal"), JitterDistribution::kNormal);
-  EXPECT_EQ(teleop::transport::jitterDistributionFromString(
-                teleop::transport::toString(JitterDistribution::kUniform)),
-            JitterDistribution::kUniform);
-  EXPECT_FALSE(teleop::transport::jitterDistributionFromString("pareto").has_value());
 }
 
 // ---------------------------------------------------------------- over a fake lower transport

@@ -63,12 +63,6 @@ const char* toString(JointLimitSide side) {
   return "unknown";
 }
 
-std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name) {
-  for (JointLimitSide side : kJointLimitSides)
-    if (name == toString(side)) return side;
-  return std::nullopt;
-}
-
 void JointLimitConstraintParams::validate() const {
   require(joint_index, kJointIndexRange, "joint_limit.joint_index");
   require(limit, kLimitRange, "joint_limit.limit");

@@ -52,7 +52,6 @@ enum class JointLimitSide {
 inline constexpr JointLimitSide kJointLimitSides[] = {JointLimitSide::kLower, JointLimitSide::kUpper};
 /// "lower" / "upper".
 const char* toString(JointLimitSide side);
-std::optional<JointLimitSide> jointLimitSideFromString(std::string_view name);
 
 /// Bounds of the activation-rule fields every constraint has (activation_margin, release_margin,
 /// gain, correction_limit, blend_width), for margins in a unit whose largest sensible value is

@@ -1,10 +1,8 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 
 namespace teleop::transport {
 
@@ -100,12 +98,5 @@ struct ImpairmentParams {
     }
   }
 };
-
-/// Inverse of toString(); std::nullopt for any other word.
-inline std::optional<JitterDistribution> jitterDistributionFromString(std::string_view name) {
-  for (JitterDistribution d : kJitterDistributions)
-    if (name == toString(d)) return d;
-  return std::nullopt;
-}
 
 }  // namespace teleop::transport
