@@ -1,8 +1,8 @@
 // teleop-view --replay of a committed recording in headless Chromium: the page loads with no
 // console errors, both arms are drawn (the canvas is not blank, its pixels change when the
 // slider moves), the joint angles and station states the page reports at a time are the
-// recording's, and a malformed recording gives its message on the page and on stderr. Bound
-// beyond 127.0.0.1 (127.0.0.2), the page opened with the printed URL (its token) works, one
+// recording's, the page connects again to a teleop-view restarted on its port, and a malformed
+// recording gives its message on the page and on stderr. Bound beyond 127.0.0.1 (127.0.0.2), the page opened with the printed URL (its token) works, one
 // opened without the token gets nothing.
 // Usage: node replay_test.mjs TELEOP_VIEW RECORDING MALFORMED_RECORDING SCREENSHOT_PNG
 import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -40,9 +40,26 @@ const pageUp = () => window.teleopView.ready && window.teleopView.state().frames
 const joints = (row) => Object.keys(row).filter((k) => /^q\d+$/.test(k)).sort((a, b) => a.slice(1) - b.slice(1))
   .map((k) => Number(row[k]));
 
+// A control message sent while the page's socket is down is lost (the page connects again by itself;
+// the viewer closes a client whose browser, starved of CPU, answers no ping within
+// --client-timeout-s): the action is done again every 3 s until the page shows its effect.
+async function until(page, action, predicate, arg) {
+  const deadline = Date.now() + PAGE_UP_MS;
+  for (;;) {
+    await action();
+    const left = deadline - Date.now();
+    try {
+      await waitFor(page, predicate, arg, Math.max(1, Math.min(3000, left)), { quiet: left > 3000 });
+      return;
+    } catch (e) {
+      if (Date.now() >= deadline) throw e;
+    }
+  }
+}
+
 async function seekTo(page, t) {
-  await page.evaluate((t) => window.teleopView.seek(t), t);
-  await waitFor(page, (t) => { const s = window.teleopView.state(); return s.t !== null && Math.abs(s.t - t) < 1e-9; }, t);
+  await until(page, () => page.evaluate((t) => window.teleopView.seek(t), t),
+    (t) => { const s = window.teleopView.state(); return s.t !== null && Math.abs(s.t - t) < 1e-9; }, t);
   return state(page);
 }
 
@@ -95,12 +112,11 @@ try {
   const blank = early.map((v, i) => (i % 4 === 3 ? v : [0x1d, 0x20, 0x26][i % 4]));
   const drawn = differing(early, blank);
   check(drawn > 0.02, `canvas not blank (${(100 * drawn).toFixed(1)} % of pixels differ from the background)`, failures);
-  await page.evaluate((v) => {
+  await until(page, () => page.evaluate((v) => {
     const slider = document.getElementById('slider');
     slider.value = String(v);
     slider.dispatchEvent(new Event('input'));
-  }, 0.95 * duration);
-  await waitFor(page, () => Math.abs(window.teleopView.state().t - Number(document.getElementById('slider').value)) < 1e-6 &&
+  }, 0.95 * duration), () => Math.abs(window.teleopView.state().t - Number(document.getElementById('slider').value)) < 1e-6 &&
     window.teleopView.state().t > 0.9 * Number(document.getElementById('slider').max));
   const late = await canvasPixels(page);
   const moved = differing(early, late);
@@ -111,17 +127,31 @@ try {
   check(spheres.length === 1 && spheres[0].kind === 'jvlc', `the scenario's JVLC sphere is drawn (${JSON.stringify(spheres)})`, failures);
 
   // Play runs the clock.
-  await page.evaluate(() => { window.teleopView.seek(0); window.teleopView.play(); });
-  await waitFor(page, () => window.teleopView.state().playing === true && window.teleopView.state().t > 0.3);
+  await until(page, () => page.evaluate(() => { window.teleopView.seek(0); window.teleopView.play(); }),
+    () => window.teleopView.state().playing === true && window.teleopView.state().t > 0.3);
   check(true, 'play advances the replay', failures);
   await page.evaluate(() => window.teleopView.pause());
   await seekTo(page, 0.6 * duration);
   await page.screenshot({ path: screenshot });
   console.log(`screenshot: ${screenshot}`);
   check(errors.length === 0, `no console errors (${JSON.stringify(errors)})`, failures);
-  await page.close();
   const code = await stopViewer(viewer);
   check(code === 0, `teleop-view stops on SIGINT with exit code 0 (${code})`, failures);
+
+  // --- teleop-view restarted on the same port: the open page connects again by itself and replays
+  await waitFor(page, () => !window.teleopView.state().connected);
+  const said = await page.evaluate(() => document.getElementById('connection').textContent);
+  check(/^disconnected .*trying again in/.test(said), `the page says it lost teleop-view (${JSON.stringify(said)})`,
+    failures);
+  const port = new URL(viewer.url).port;
+  const again = await startViewer(exe, ['--replay', recording, '--paused', '--port', port]);
+  await waitFor(page, () => window.teleopView.state().connected && window.teleopView.state().reconnects >= 1,
+    undefined, PAGE_UP_MS);
+  const resumed = await seekTo(page, 0.5 * duration);
+  check(resumed.master !== null && resumed.reconnects >= 1,
+    `the page reconnected to the restarted teleop-view (${resumed.reconnects}x) and replays`, failures);
+  await page.close();
+  check((await stopViewer(again)) === 0, 'the restarted teleop-view stops with exit code 0', failures);
 
   // --- a malformed recording: the message on the page and on stderr, the page still works
   const bad = await startViewer(exe, ['--replay', malformed, '--paused']);

@@ -27,10 +27,11 @@ process.on('exit', () => { for (const proc of started) if (proc.exitCode === nul
 // The viewers' output, for the report of a waitFor that timed out.
 const viewers = [];
 
-/** Starts teleop-view with args (plus --port 0); resolves with {proc, url, stderr()} once it serves. */
+/** Starts teleop-view with args (plus --port 0 unless they name a port); resolves with
+ *  {proc, url, stderr()} once it serves. */
 export function startViewer(exe, args) {
   return new Promise((resolve, reject) => {
-    const proc = spawn(exe, [...args, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const proc = spawn(exe, args.includes('--port') ? args : [...args, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
     started.add(proc);
     let out = '', err = '';
     const timer = setTimeout(() => reject(new Error(`teleop-view did not start: ${out}${err}`)), 30000);
@@ -112,12 +113,14 @@ export async function pageReport(page) {
 }
 
 /** Waits until predicate(arg) is true in the page. On a timeout, prints what the page and every
- *  viewer this process started say (pageReport, the viewers' stderr and stdout tails), then throws. */
-export async function waitFor(page, predicate, arg, timeoutMs = 30000) {
+ *  viewer this process started say (pageReport, the viewers' stderr and stdout tails), then throws;
+ *  quiet: throws without the report (a caller that tries again). */
+export async function waitFor(page, predicate, arg, timeoutMs = 30000, { quiet = false } = {}) {
   const started = Date.now();
   try {
     await page.waitForFunction(predicate, { timeout: timeoutMs, polling: 50 }, arg);
   } catch (e) {
+    if (quiet) throw e;
     const report = await pageReport(page);
     console.error(`waitFor timed out after ${Date.now() - started} ms waiting for ${predicate}` +
       (arg === undefined ? '' : ` (${JSON.stringify(arg)})`) + `\npage: ${JSON.stringify(report, null, 1)}`);

@@ -30,6 +30,8 @@ window.addEventListener('error', (e) => showProblem(`page error: ${e.message}`))
 // Side by side: the master base stands this far along +y of the slave base (the index rotation still
 // applies). Overlaid: the master base is placed so its EE at the first frame is at the slave's EE.
 const SIDE_BY_SIDE_OFFSET = new THREE.Vector3(0, 1.6, 0);
+const RECONNECT_FIRST_MS = 500;
+const RECONNECT_MAX_MS = 5000;
 
 class Viewer {
   constructor(scene, session, replay) {
@@ -40,6 +42,8 @@ class Viewer {
     this.frame = null;
     this.framesReceived = 0;
     this.connected = false;
+    this.reconnects = 0;  // sockets opened after the first
+    this.retryDelayMs = 0;
     // When the start-up steps happened [ms since navigation]: a test whose page is slow to come up
     // reads where the time went (the first render compiles every shader, on the CPU under SwiftShader).
     this.timing = { viewer_created: Math.round(performance.now()) };
@@ -167,17 +171,25 @@ class Viewer {
     $('follow').onchange = (e) => { this.follow = e.target.value; };
   }
 
+  // The page keeps its socket: when it closes (teleop-view restarted, or it closed a client whose
+  // browser was too busy to answer a ping within --client-timeout-s) the page connects again, after
+  // 0.5 s, doubling to at most 5 s; the next frame brings it back to the replay clock or live run.
   connect() {
     const ws = new WebSocket(`ws://${window.location.host}${withToken('/ws')}`);
     this.ws = ws;
     ws.onopen = () => {
       this.connected = true;
+      this.retryDelayMs = 0;
+      if (this.timing.socket_open) ++this.reconnects;
       this.timing.socket_open = this.timing.socket_open || Math.round(performance.now());
-      $('connection').textContent = 'connected';
+      $('connection').textContent = this.reconnects ? `connected (reconnected ${this.reconnects}x)` : 'connected';
     };
     ws.onclose = () => {
       this.connected = false;
-      $('connection').textContent = 'disconnected (teleop-view stopped?)';
+      this.retryDelayMs = Math.min(RECONNECT_MAX_MS, this.retryDelayMs ? 2 * this.retryDelayMs : RECONNECT_FIRST_MS);
+      $('connection').textContent =
+        `disconnected (teleop-view stopped?); trying again in ${(this.retryDelayMs / 1000).toFixed(1)} s`;
+      setTimeout(() => this.connect(), this.retryDelayMs);
     };
     ws.onmessage = (event) => {
       const message = JSON.parse(event.data);
@@ -295,6 +307,7 @@ class Viewer {
     return {
       mode: this.mode,
       connected: this.connected,
+      reconnects: this.reconnects,
       framesReceived: this.framesReceived,
       t: f ? f.t : null,
       playing: f ? f.playing : null,
