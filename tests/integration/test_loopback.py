@@ -435,37 +435,48 @@ class RestartCase(RunCase):
 
     docs/restart_recovery.md "Open": on the secured deployment the DDS Security matching of a
     restarted participant sometimes does not complete within the run (5 of 150 restarts of the
-    benchmark). A run in which the restarted station's stream never reached its peer (the peer's
-    Status counter HEARD_BY did not grow after the restart) is run once more, and says so on stderr;
-    the properties are judged on that run. Any other failure is judged as it is."""
+    benchmark), in either direction. A run in which one of the restarted station's streams never
+    reached its peer (a Status counter of HEARD_BY did not grow after the restart) is run once more,
+    and says so on stderr; the properties are judged on that run. Any other failure is judged as it
+    is."""
 
     RESTARTED = None
     BACK_AFTER = None  # the event after which the slave must be engaged again
-    HEARD_BY = None    # (station, status.csv column) that counts the restarted station's samples
+    # (station, status.csv column) pairs, one per stream to or from the restarted station: each
+    # counts that stream's samples at its reader. A counter of the restarted station itself starts
+    # again from 0 (a new process): it is heard once it counts anything.
+    HEARD_BY = ()
 
     @classmethod
     def setUpClass(cls):
         super().setUpClass()
-        if cls.HEARD_BY is not None and not cls.restarted_station_heard(cls.run_):
-            print(f"[test] {cls.NAME}: the restarted {cls.RESTARTED} was never heard by {cls.HEARD_BY[0]} "
-                  f"(its '{cls.HEARD_BY[1]}' did not grow after the restart: the DDS Security matching did not "
-                  "complete, docs/restart_recovery.md \"Open\"); running once more", file=sys.stderr)
+        unheard = cls.streams_not_heard(cls.run_)
+        if unheard:
+            print(f"[test] {cls.NAME}: after the restart of {cls.RESTARTED}, {', '.join(unheard)} did not grow "
+                  "(the DDS Security matching did not complete, docs/restart_recovery.md \"Open\"); running once more",
+                  file=sys.stderr)
             cls.run_ = lh.LaunchRun(cls.NAME, cls.SCENARIO, domain_id(), events=cls.EVENTS,
                                     deployment=cls.DEPLOYMENT).run()
 
     @classmethod
-    def restarted_station_heard(cls, run):
+    def streams_not_heard(cls, run):
+        """The HEARD_BY counters, as "station's column", that did not grow after the restart."""
         start = next((e for e in cls.EVENTS if e.endswith(f"=start:{cls.RESTARTED}")), None)
         events = {e["event"]: int(e["wall_ns"]) for e in run.run_json().get("events", [])}
         if start is None or start not in events:
-            return True  # nothing to judge: the tests say what is wrong
-        peer, column = cls.HEARD_BY
-        status = run.table("status.csv", {"t_ns": lh.INT, "station": lh.STR, column: lh.FLOAT}, allow_nonfinite=True)
-        rows = sorted((int(t), float(v)) for t, n, v in zip(status["t_ns"], status["station"], status[column])
-                      if n == peer)
-        before = [v for t, v in rows if t < events[start]]
-        after = [v for t, v in rows if t >= events[start]]
-        return bool(after) and max(after) > (before[-1] if before else 0.0)
+            return []  # nothing to judge: the tests say what is wrong
+        unheard = []
+        for peer, column in cls.HEARD_BY:
+            status = run.table("status.csv", {"t_ns": lh.INT, "station": lh.STR, column: lh.FLOAT},
+                               allow_nonfinite=True)
+            rows = sorted((int(t), float(v)) for t, n, v in zip(status["t_ns"], status["station"], status[column])
+                          if n == peer)
+            before = [v for t, v in rows if t < events[start]]
+            after = [v for t, v in rows if t >= events[start]]
+            floor = 0.0 if peer == cls.RESTARTED or not before else before[-1]
+            if not after or max(after) <= floor:
+                unheard.append(f"{peer}'s '{column}'")
+        return unheard
 
     def slave_states_after(self, event):
         t0 = self.event_ns(event)
@@ -508,7 +519,7 @@ class MapperRestart(RestartCase):
     SCENARIO = "config/scenarios/demo.yaml"
     EVENTS = ("3=kill:mapper", "4.5=start:mapper")
     RESTARTED = "mapper"
-    HEARD_BY = ("slave", "received")
+    HEARD_BY = (("slave", "received"), ("mapper", "feedback"), ("mapper", "received"))
     BACK_AFTER = "4.5=start:mapper"
 
 
@@ -521,7 +532,7 @@ class MasterRestart(RestartCase):
     SCENARIO = "config/scenarios/demo.yaml"
     EVENTS = ("3=kill:master", "4=start:master", "6=engage")
     RESTARTED = "master"
-    HEARD_BY = ("mapper", "received")
+    HEARD_BY = (("mapper", "received"),)
     BACK_AFTER = "6=engage"
 
     def test_no_lost_master_samples(self):
@@ -545,7 +556,7 @@ class SlaveRestart(RestartCase):
     SCENARIO = "config/scenarios/demo.yaml"
     EVENTS = ("3=kill:slave", "4=start:slave", "6=engage")
     RESTARTED = "slave"
-    HEARD_BY = ("mapper", "feedback")
+    HEARD_BY = (("mapper", "feedback"), ("slave", "received"))
     BACK_AFTER = "6=engage"
 
     def test_restarted_slave_waits_for_engage(self):
