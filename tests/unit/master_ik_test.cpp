@@ -384,7 +384,10 @@ TEST(MasterIkParams, ValidateNamesTheField) {
       p.validate();
       ADD_FAILURE() << "no throw for " << field;
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("'" + field + "'"), std::string::npos) << e.what();
+      // "key = value: expected ...", the one format of every params validate().
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(field, 0), 0u) << message;
+      EXPECT_NE(message.find(": expected "), std::string::npos) << message;
     }
   };
   EXPECT_NO_THROW(ik::MasterIkParams{}.validate());

@@ -72,10 +72,6 @@ Parameter number(std::string key, double fallback, std::string unit, const ik::P
                 std::move(description));
 }
 
-Parameter integer(std::string key, int fallback, const ik::ParamRange& range, std::string description) {
-  return integer(std::move(key), fallback, lowerOf(range), upperOf(range), std::move(description));
-}
-
 Parameter boolean(std::string key, bool fallback, std::string description) {
   Parameter p;
   p.key = std::move(key);

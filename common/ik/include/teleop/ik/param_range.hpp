@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <string_view>
 
 namespace teleop::ik {
 
@@ -30,5 +31,11 @@ struct ParamRange {
   /// "in (0, 100]". Set-up only.
   std::string text() const;
 };
+
+/// Throws std::invalid_argument "key = value: expected what", the one message format of every
+/// params validate() (a loader puts "file:line: " before it). Set-up only.
+[[noreturn]] void throwInvalidParam(std::string_view key, double value, std::string_view expected);
+/// throwInvalidParam(key, value, range.text()) unless range contains value (NaN never). Set-up only.
+void requireInRange(double value, const ParamRange& range, std::string_view key);
 
 }  // namespace teleop::ik
