@@ -37,6 +37,43 @@ def env_path(name, default=None):
     return value
 
 
+def work_dir():
+    """Where the run folders go: TELEOP_ITEST_WORK_DIR (default ./itest_runs)."""
+    return env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
+
+
+def side_folder(name):
+    """work_dir()/name, made if missing: a folder of the test's own beside LaunchRun's run
+    folders (what must outlive a run goes there: LaunchRun empties its folder first)."""
+    folder = os.path.join(work_dir(), name)
+    os.makedirs(folder, exist_ok=True)
+    return folder
+
+
+def fresh_path(folder, name):
+    """folder/name, with an earlier run's file of that name removed: it must not pass for this run's."""
+    path = os.path.join(folder, name)
+    if os.path.exists(path):
+        os.remove(path)
+    return path
+
+
+def read_timed_rows(path, first_value=1):
+    """(mono_ns, [float, ...]) of each line of a space-separated log a test's driver or robot
+    process wrote: mono_ns first, the values from column first_value on. [] when there is no log."""
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [(int(p[0]), [float(x) for x in p[first_value:]]) for p in (line.split() for line in f) if p]
+
+
+def stop_child(proc, timeout_s, sig=signal.SIGINT):
+    """Stops a process the test started (subprocess.Popen): sig, then SIGKILL after timeout_s
+    (process_stop, the one stop of the launcher's Python side). Returns its exit code."""
+    process_stop.stop_process(proc.pid, timeout_s, sig, proc)
+    return proc.wait()
+
+
 # Exit code of a test process some of whose tests were skipped (and none failed): ctest shows the
 # test as skipped (SKIP_RETURN_CODE in the CMake registration), not as passed.
 SKIP_RETURN_CODE = 77
@@ -115,8 +152,7 @@ class LaunchRun:
         self.name = name
         self.bin_dir = env_path("TELEOP_BIN_DIR")
         self.source_dir = env_path("TELEOP_SOURCE_DIR", SOURCE_DIR)
-        work_dir = env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
-        self.out_dir = os.path.join(work_dir, name)
+        self.out_dir = os.path.join(work_dir(), name)
         self.scenario = scenario if os.path.isabs(scenario) else os.path.join(self.source_dir, scenario)
         self.deployment = (deployment if deployment is None or os.path.isabs(deployment)
                            else os.path.join(self.source_dir, deployment))
@@ -278,6 +314,33 @@ class LaunchRun:
                 f"exit {self.returncode}{' (timed out, stopped by the test)' if self.timed_out else ''}"
                 f"{f', after {self.start_attempts()} starts' if self.start_attempts() > 1 else ''}\n"
                 f"--- launcher stdout (tail)\n{tail(self.stdout, 12)}--- launcher stderr (tail)\n{tail(self.stderr, 12)}")
+
+
+class RunAssertions:
+    """Look-ups and checks of the test class's run (cls.run_, a LaunchRun), mixed into a
+    unittest.TestCase: an event missing from run.json fails the test."""
+
+    def event_ns(self, text):
+        """wall_ns of the run.json event whose text is `text`."""
+        for event in self.run_.run_json()["events"]:
+            if event["event"] == text:
+                return int(event["wall_ns"])
+        self.fail(f"event {text!r} not in run.json: {self.run_.run_json().get('events')}\n{self.run_.describe()}")
+
+    def event_mono_ns(self, prefix):
+        """mono_ns of the first run.json event whose text starts with `prefix`."""
+        t = self.run_.event_mono_ns(prefix)
+        self.assertIsNotNone(t, f"event {prefix!r} not in run.json\n{self.run_.describe()}")
+        return t
+
+    def assert_reset_to_idle_then_engaged(self, slave_status, reset_t, engage_t):
+        """The slave's first state after the RESET at reset_t is idle, and the ENGAGE at engage_t
+        engages it again. slave_status: its (t, state, ...) rows, t on the clock of reset_t."""
+        after_reset = [row[1] for row in slave_status if row[0] > reset_t]
+        self.assertTrue(after_reset, "no slave status after the RESET")
+        self.assertEqual(after_reset[0], "idle", after_reset[:5])
+        self.assertIn("engaged", [row[1] for row in slave_status if row[0] > engage_t],
+                      "the slave did not engage again after the RESET")
 
 
 def tail(text, lines):

@@ -52,38 +52,22 @@ def write_deployment(folder, params):
     return path
 
 
-def read_writes(path):
-    """(mono_ns, [q1..qN]) of each set-point the plugin received."""
-    if not os.path.exists(path):
-        return []
-    with open(path) as f:
-        return [(int(p[0]), [float(x) for x in p[1:]]) for p in (line.split() for line in f) if p]
-
-
-class ArmFaultMidRun(unittest.TestCase):
+class ArmFaultMidRun(lh.RunAssertions, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
-        cls.folder = os.path.join(work, "driver_fault_plugin")  # not the run folder: the harness empties that
-        os.makedirs(cls.folder, exist_ok=True)
-        cls.write_log = os.path.join(cls.folder, "writes.log")
-        if os.path.exists(cls.write_log):
-            os.remove(cls.write_log)
+        cls.folder = lh.side_folder("driver_fault_plugin")
+        cls.write_log = lh.fresh_path(cls.folder, "writes.log")
         deployment = write_deployment(cls.folder, {"fault_after_s": FAULT_AFTER_S, "recover": 1,
                                                    "move_on_activate_rad": MOVED_RAD, "write_log": cls.write_log})
         cls.run_ = lh.LaunchRun("driver_fault", "config/scenarios/demo.yaml", lh.test_domain_id(),
                                 deployment=deployment,
                                 events=(f"{ENGAGE_WHILE_FAULTED_S}=engage", f"{RESET_S}=reset",
                                         f"{ENGAGE_AGAIN_S}=engage")).run()
-        cls.writes = read_writes(cls.write_log)
+        # (mono_ns, [q1..qN]) of each set-point the plugin received.
+        cls.writes = lh.read_timed_rows(cls.write_log)
 
     def slave_status(self):
         return self.run_.station_status("slave")
-
-    def event_mono_ns(self, prefix):
-        t = self.run_.event_mono_ns(prefix)
-        self.assertIsNotNone(t, f"event {prefix!r} not in run.json\n{self.run_.describe()}")
-        return t
 
     def first_fault(self):
         faults = [row for row in self.slave_status() if row[1] == "fault"]
@@ -127,11 +111,8 @@ class ArmFaultMidRun(unittest.TestCase):
         self.assertAlmostEqual(after[0][0], before[-1][0] + MOVED_RAD, delta=1e-6)
         for j in range(1, len(after[0])):
             self.assertAlmostEqual(after[0][j], before[-1][j], delta=1e-6)
-        states_after = [state for t, state, _, _ in self.slave_status() if t > reset_mono]
-        self.assertTrue(states_after, "no slave status after the RESET")
-        self.assertEqual(states_after[0], "idle", states_after[:5])
-        engage_mono = self.event_mono_ns(f"{ENGAGE_AGAIN_S}=engage")
-        self.assertIn("engaged", [state for t, state, _, _ in self.slave_status() if t > engage_mono])
+        self.assert_reset_to_idle_then_engaged(self.slave_status(), reset_mono,
+                                               self.event_mono_ns(f"{ENGAGE_AGAIN_S}=engage"))
         self.assertIn("RESET: the driver is active again", self.run_.log("slave"))
 
 

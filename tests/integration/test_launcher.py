@@ -65,9 +65,7 @@ class LauncherKilled(unittest.TestCase):
         cls.domain = lh.test_domain_id()
         bin_dir = lh.env_path("TELEOP_BIN_DIR")
         source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
-        work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
-        cls.out = os.path.join(work, "launcher_killed")
-        os.makedirs(cls.out, exist_ok=True)
+        cls.out = lh.side_folder("launcher_killed")
         for entry in os.listdir(cls.out):
             path = os.path.join(cls.out, entry)
             if os.path.isfile(path):
@@ -191,11 +189,9 @@ class StartAgainWhenNotReady(unittest.TestCase):
         cls.stall = os.path.join(os.path.dirname(os.path.realpath(__file__)), "data", "first_start_stalls.sh")
 
     def launch(self, name, attempts):
-        work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
+        work = lh.work_dir()
         os.makedirs(work, exist_ok=True)
-        marker = os.path.join(work, name + ".first_start")
-        if os.path.exists(marker):
-            os.remove(marker)
+        marker = lh.fresh_path(work, name + ".first_start")
         args = ["--startup-timeout", self.STARTUP_TIMEOUT_S, "--start-attempts", str(attempts),
                 "--wrap", f"slave={self.stall} {marker}"]
         run = lh.LaunchRun(name, "config/scenarios/titan_dls_plus_z.yaml", lh.test_domain_id(),
@@ -233,8 +229,7 @@ class SignProtection(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         source = lh.env_path("TELEOP_SOURCE_DIR")
-        work = os.path.join(lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs")), "sign")
-        os.makedirs(work, exist_ok=True)
+        work = lh.side_folder("sign")
         base = os.path.join(source, "config", "deployments", "local.yaml")
         with open(base) as f:
             cls.base_encrypts = "protection: encrypt" in f.read()

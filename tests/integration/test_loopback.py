@@ -73,7 +73,7 @@ def rot_z(deg):
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
-class RunCase(unittest.TestCase):
+class RunCase(lh.RunAssertions, unittest.TestCase):
     """Runs the scenario once for the class; the test methods judge the recording."""
 
     NAME = None
@@ -103,12 +103,6 @@ class RunCase(unittest.TestCase):
         if not hasattr(type(self), "summary_"):
             type(self).summary_ = self.run_.report()
         return type(self).summary_
-
-    def event_ns(self, text):
-        for event in self.run_.run_json()["events"]:
-            if event["event"] == text:
-                return int(event["wall_ns"])
-        self.fail(f"event {text!r} not in run.json: {self.run_.run_json().get('events')}\n{self.info()}")
 
     # --- checks shared by every run
     def test_run_ends_and_exits_0(self):
@@ -598,32 +592,30 @@ class StartupFailure(unittest.TestCase):
         self.assertEqual(run.leftover, [])
         self.assertEqual([n for n, o in run.new_shm.items() if o == "ours"], [])
 
+    def assert_refused_before_start(self, run, *stderr_texts):
+        """The launcher exited non-zero, naming each of stderr_texts, and started no station."""
+        info = run.describe()
+        self.assertFalse(run.timed_out, info)
+        self.assertNotEqual(run.returncode, 0, info)
+        for text in stderr_texts:
+            self.assertIn(text, run.stderr, info)
+        self.assertEqual(run.leftover, [])
+        self.assertEqual(run.station_pids, {s: set() for s in lh.STATIONS}, "a station was started")
+
     def test_bad_scenario_refused_before_start(self):
         # A scenario's slave_ik is parsed with the scenario (common/config), so the launcher refuses
         # an invalid one (damping < 0) with file, line and key before it starts anything.
         run = lh.LaunchRun("startup_failure_scenario", os.path.join(DATA, "bad_slave_ik_scenario.yaml"),
                            domain_id(), timeout_s=30.0).run()
-        info = run.describe()
-        self.assertFalse(run.timed_out, info)
-        self.assertNotEqual(run.returncode, 0, info)
-        self.assertIn("bad_slave_ik_scenario.yaml", run.stderr, info)
-        self.assertIn("slave_ik.damping", run.stderr, info)
-        self.assertEqual(run.leftover, [])
-        self.assertEqual(run.station_pids, {s: set() for s in lh.STATIONS}, "a station was started")
+        self.assert_refused_before_start(run, "bad_slave_ik_scenario.yaml", "slave_ik.damping")
 
     def test_bad_deployment_refused_before_start(self):
         # The launcher validates the deployment itself (loadDeployment) before starting anything:
         # a bad slave value is reported with file, line and key, and no station runs.
         run = lh.LaunchRun("startup_failure_deployment", "config/scenarios/demo.yaml", domain_id(),
                            deployment=os.path.join(DATA, "local_bad_slave.yaml"), timeout_s=30.0).run()
-        info = run.describe()
-        self.assertFalse(run.timed_out, info)
-        self.assertNotEqual(run.returncode, 0, info)
-        self.assertIn("local_bad_slave.yaml", run.stderr, info)
-        self.assertIn("rate_hz", run.stderr, info)
-        self.assertEqual(run.leftover, [])
-        self.assertEqual(run.station_pids, {s: set() for s in lh.STATIONS}, "a station was started")
-        self.assertEqual([n for n, o in run.new_shm.items() if o == "ours"], [], info)
+        self.assert_refused_before_start(run, "local_bad_slave.yaml", "rate_hz")
+        self.assertEqual([n for n, o in run.new_shm.items() if o == "ours"], [], run.describe())
 
 
 if __name__ == "__main__":

@@ -53,8 +53,7 @@ SECURED_BAD_ALLOWED = 2
 def run_cycles(station, name, participant_profile=None, deployment="local.yaml"):
     """restart_cycles.py's run of `station` (CYCLES cycles) into the work folder; its cycles.json."""
     source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
-    work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
-    out = os.path.join(work, name)
+    out = os.path.join(lh.work_dir(), name)
     cmd = ["/usr/bin/python3", os.path.join(source, "bench", "restart", "restart_cycles.py"), "run",
            "--station", station, "--cycles", str(CYCLES), "--domain-id", str(lh.test_domain_id()),
            "--bin-dir", lh.env_path("TELEOP_BIN_DIR"), "--out", out,
@@ -135,22 +134,23 @@ class RestartSlave(RestartChecks, unittest.TestCase):
     STATION = "slave"
 
 
-class RestartMasterSecured(RestartChecks, unittest.TestCase):
+class SecuredRestartChecks(RestartChecks):
+    """The secured deployment, where DDS Security's matching may make SECURED_BAD_ALLOWED cycles go wrong."""
+
+    DEPLOYMENT = "local.yaml"
+    BAD_ALLOWED = SECURED_BAD_ALLOWED
+
+
+class RestartMasterSecured(SecuredRestartChecks, unittest.TestCase):
     STATION = "master"
-    DEPLOYMENT = "local.yaml"
-    BAD_ALLOWED = SECURED_BAD_ALLOWED
 
 
-class RestartMapperSecured(RestartChecks, unittest.TestCase):
+class RestartMapperSecured(SecuredRestartChecks, unittest.TestCase):
     STATION = "mapper"
-    DEPLOYMENT = "local.yaml"
-    BAD_ALLOWED = SECURED_BAD_ALLOWED
 
 
-class RestartSlaveSecured(RestartChecks, unittest.TestCase):
+class RestartSlaveSecured(SecuredRestartChecks, unittest.TestCase):
     STATION = "slave"
-    DEPLOYMENT = "local.yaml"
-    BAD_ALLOWED = SECURED_BAD_ALLOWED
 
 
 class RestartMapperSharedMemory(RestartChecks, unittest.TestCase):

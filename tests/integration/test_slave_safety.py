@@ -67,7 +67,7 @@ def robot_limits(robot_file):
             np.radians([j["acceleration_max_deg_s2"] for j in joints]))
 
 
-class SlaveSafetyRun(unittest.TestCase):
+class SlaveSafetyRun(lh.RunAssertions, unittest.TestCase):
     """Runs the demo once on the class's deployment; the test methods judge the recording."""
 
     NAME = None
@@ -97,12 +97,6 @@ class SlaveSafetyRun(unittest.TestCase):
         rows = [(int(t), s, r, m) for t, n, s, r, m in zip(status["t_ns"], status["station"], status["state"],
                                                            status["hold_reason"], status["message"]) if n == "slave"]
         return sorted(rows)
-
-    def event_ns(self, text):
-        for event in self.run_.run_json()["events"]:
-            if event["event"] == text:
-                return int(event["wall_ns"])
-        self.fail(f"event {text!r} not in run.json\n{self.info()}")
 
     def first_engaged_command_ns(self):
         commands = self.run_.commands()
@@ -247,15 +241,11 @@ class JammedJoint(SlaveSafetyRun):
     def test_reset_starts_from_the_arm_and_engages_again(self):
         reset_ns = self.event_ns(f"{RESET_S}=reset")
         engage_ns = self.event_ns(f"{ENGAGE_AGAIN_S}=engage")
-        after_reset = [state for t, state, _, _ in self.slave_status() if t > reset_ns]
-        self.assertTrue(after_reset, "no slave status after the reset")
-        self.assertEqual(after_reset[0], "idle", after_reset[:5])
+        self.assert_reset_to_idle_then_engaged(self.slave_status(), reset_ns, engage_ns)
         # Between the RESET and the next ENGAGE nothing moves: the set-point was taken from the
         # jammed arm, not driven back to where it was commanded before the fault.
         moved = self.motion_between(reset_ns, engage_ns)
         self.assertLessEqual(float(np.max(moved)), RESEED_STILL_RAD, f"joints moved {moved} after the reset")
-        self.assertIn("engaged", [state for t, state, _, _ in self.slave_status() if t > engage_ns],
-                      "the slave did not engage again after the RESET")
 
     def test_velocity_and_acceleration_within_the_limits(self):
         # The jammed joint itself stops at once when it jams: that is the fault, not a command.

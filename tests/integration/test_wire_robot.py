@@ -89,14 +89,11 @@ def write_device_trajectory(path, seconds=14.0, rate_hz=100.0):
 
 
 def read_commands(path):
-    """(mono_ns, [q1..q6]) of each Command a robot process applied."""
-    if not os.path.exists(path):
-        return []
-    with open(path) as f:
-        return [(int(p[0]), [float(x) for x in p[2:]]) for p in (line.split() for line in f) if p]
+    """(mono_ns, [q1..q6]) of each Command a robot process applied (its lines: mono_ns seq q1..q6)."""
+    return lh.read_timed_rows(path, first_value=2)
 
 
-class WireRun(unittest.TestCase):
+class WireRun(lh.RunAssertions, unittest.TestCase):
     NAME = None
     EVENTS = ()
     ROBOT_ARGS = ()
@@ -113,15 +110,10 @@ class WireRun(unittest.TestCase):
     def setUpClass(cls):
         if cls.NAME is None:
             raise unittest.SkipTest("base class")
-        work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
-        cls.folder = os.path.join(work, cls.NAME + "_robot")  # not the run folder: the harness empties that
-        os.makedirs(cls.folder, exist_ok=True)
+        cls.folder = lh.side_folder(cls.NAME + "_robot")
         cls.port = port_of_test()
-        cls.first_log = os.path.join(cls.folder, "commands_first.log")
-        cls.second_log = os.path.join(cls.folder, "commands_second.log")
-        for log in (cls.first_log, cls.second_log):
-            if os.path.exists(log):
-                os.remove(log)
+        cls.first_log = lh.fresh_path(cls.folder, "commands_first.log")
+        cls.second_log = lh.fresh_path(cls.folder, "commands_second.log")
         cls.robot_out = open(os.path.join(cls.folder, "robot.log"), "w")
         cls.robot = subprocess.Popen(robot_command(cls.port, "--command-log", cls.first_log, *cls.prepare(),
                                                    robot=cls.ROBOT),
@@ -139,11 +131,6 @@ class WireRun(unittest.TestCase):
 
     def slave_status(self):
         return self.run_.station_status("slave")
-
-    def event_mono_ns(self, prefix):
-        t = self.run_.event_mono_ns(prefix)
-        self.assertIsNotNone(t, f"event {prefix!r} not in run.json\n{self.run_.describe()}")
-        return t
 
     def test_run_completed_on_the_wire(self):
         self.assertEqual(self.run_.returncode, 0, self.run_.describe())
@@ -178,10 +165,7 @@ class RobotKilledAndRestarted(WireRun):
         np.testing.assert_allclose(commands[0][1], np.radians(RESTART_START_DEG), atol=1e-6,
                                    err_msg="the first Command after the RESET is not where the arm is")
         engage_mono = self.event_mono_ns(f"{ENGAGE_AGAIN_S}=engage")
-        states = [state for t, state, _, _ in self.slave_status() if t > reset_mono]
-        self.assertTrue(states, "no slave status after the RESET")
-        self.assertEqual(states[0], "idle", states[:5])
-        self.assertIn("engaged", [state for t, state, _, _ in self.slave_status() if t > engage_mono])
+        self.assert_reset_to_idle_then_engaged(self.slave_status(), reset_mono, engage_mono)
         self.assertGreater(len([c for c in commands if c[0] > engage_mono]), 50, "Commands did not flow again")
 
 

@@ -26,7 +26,6 @@ Skipped (and shown as skipped) without Cyclone DDS or node.
 import json
 import math
 import os
-import signal
 import subprocess
 import sys
 import tempfile
@@ -97,16 +96,6 @@ def wait_for_line(proc_out_path, text, timeout_s):
     return False
 
 
-def stop(proc, timeout_s=20.0):
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGINT)
-    try:
-        return proc.wait(timeout=timeout_s)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        return proc.wait()
-
-
 class Ros2MirrorOfADemo(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -141,8 +130,8 @@ class Ros2MirrorOfADemo(unittest.TestCase):
             cls.run_ = lh.LaunchRun("ros2_mirror_demo", "config/scenarios/demo.yaml", cls.domain).run()
             time.sleep(1.0)  # the last samples cross the mirror
         finally:
-            cls.cyclone_rc = stop(cls.cyclone) if hasattr(cls, "cyclone") else None
-            cls.mirror_rc = stop(cls.mirror)
+            cls.cyclone_rc = lh.stop_child(cls.cyclone, 20.0) if hasattr(cls, "cyclone") else None
+            cls.mirror_rc = lh.stop_child(cls.mirror, 20.0)
         with open(mirror_out) as f:
             cls.mirror_text = f.read()
         with open(subscriber_out) as f:
@@ -191,6 +180,17 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         self.assertEqual(set(summary["by_topic"]), set(TOPICS))
         self.assertEqual(summary["failures"], [])
 
+    def matched_to_recording(self, messages, rows, what):
+        """(the messages stamped within the recording, [(message, its recorded row)] of those whose
+        stamp is a recorded sample's time): more than 150 within, and 98 % of them recorded (the
+        recorder keeps every sample; the mirror republishes the newest: each is one of them)."""
+        during = within(messages, rows)
+        self.assertGreater(len(during), 150, f"{what} during the recording")
+        matched = [(m, rows[stamp_ns(m["header"])]) for m in during if stamp_ns(m["header"]) in rows]
+        self.assertGreaterEqual(len(matched), 0.98 * len(during),
+                                f"{what}: {len(matched)} of {len(during)} stamps recorded")
+        return during, matched
+
     def check_joint_states(self, side, recording, time_key):
         names = robot_joint_names(self.robot_path(side))
         rows = {int(r[time_key]): r for r in self._csv(recording)}
@@ -198,18 +198,11 @@ class Ros2MirrorOfADemo(unittest.TestCase):
             self.assertEqual(m["name"], names)
             self.assertEqual(len(m["position"]), len(names))
             self.assertEqual(m["effort"], [])
-        states = within(self.of(f"rt/{NAMESPACE}/{side}/joint_states"), rows)
-        self.assertGreater(len(states), 150, f"{side}: joint states during the recording")
-        found = 0
-        for m in states:
-            row = rows.get(stamp_ns(m["header"]))
-            if row is None:
-                continue
-            found += 1
+        _, matched = self.matched_to_recording(self.of(f"rt/{NAMESPACE}/{side}/joint_states"), rows,
+                                               f"{side}: joint states")
+        for m, row in matched:
             recorded = [float(row[f"q{j + 1}"]) for j in range(len(names))]
             np.testing.assert_allclose(m["position"], recorded, rtol=1e-9, atol=1e-9)
-        # The recorder keeps every sample; the mirror republishes the newest: each is one of them.
-        self.assertGreaterEqual(found, 0.98 * len(states), f"{side}: {found} of {len(states)} stamps recorded")
 
     def test_joint_states_are_the_recorded_joints_with_the_robot_files_names(self):
         self.check_joint_states("master", "master_joint_state.csv", "t_ns")
@@ -217,21 +210,14 @@ class Ros2MirrorOfADemo(unittest.TestCase):
 
     def check_poses(self, topic, recording):
         rows = {int(r["t_ns"]): r for r in self._csv(recording)}
-        poses = within(self.of(topic), rows)
-        self.assertGreater(len(poses), 150, f"{topic} during the recording")
-        found = 0
-        for m in poses:
-            row = rows.get(stamp_ns(m["header"]))
-            if row is None:
-                continue
-            found += 1
+        poses, matched = self.matched_to_recording(self.of(topic), rows, topic)
+        for m, row in matched:
             p, q = m["pose"]["position"], m["pose"]["orientation"]
             np.testing.assert_allclose([p["x"], p["y"], p["z"]], [float(row[k]) for k in "xyz"], atol=1e-8)
             ros = np.array([q["x"], q["y"], q["z"], q["w"]])
             recorded = np.array([float(row[k]) for k in ("qx", "qy", "qz", "qw")])
             self.assertLess(min(np.abs(ros - recorded).max(), np.abs(ros + recorded).max()), 1e-8,
                             f"{topic}: quaternion (x, y, z, w) {ros} vs recorded {recorded}")
-        self.assertGreaterEqual(found, 0.98 * len(poses), f"{topic}: {found} of {len(poses)} stamps recorded")
         return poses
 
     def test_ee_and_target_poses_in_ros_order(self):
@@ -249,17 +235,13 @@ class Ros2MirrorOfADemo(unittest.TestCase):
                                            atol=1e-9)
         # The master's EE: master_ee.csv has its position.
         rows = {int(r["t_ns"]): r for r in self._csv("master_ee.csv")}
-        masters = within(self.of(f"rt/{NAMESPACE}/master/ee_pose"), rows)
-        self.assertGreater(len(masters), 150)
-        matched = 0
+        masters, matched = self.matched_to_recording(self.of(f"rt/{NAMESPACE}/master/ee_pose"), rows,
+                                                     "master ee_pose")
+        for m, row in matched:
+            p = m["pose"]["position"]
+            np.testing.assert_allclose([p["x"], p["y"], p["z"]], [float(row[k]) for k in "xyz"], atol=1e-8)
         for m in masters:
-            row = rows.get(stamp_ns(m["header"]))
-            if row is not None:
-                matched += 1
-                p = m["pose"]["position"]
-                np.testing.assert_allclose([p["x"], p["y"], p["z"]], [float(row[k]) for k in "xyz"], atol=1e-8)
             self.assertEqual(m["header"]["frame_id"], "wam_base")
-        self.assertGreaterEqual(matched, 0.98 * len(masters))
 
     def test_tf_composes_to_the_ee_pose(self):
         static = {t["child_frame_id"]: (t["header"]["frame_id"], transform_matrix(t["transform"]))
@@ -344,7 +326,7 @@ class MirrorWritesNothingToTheSystem(unittest.TestCase):
                 subprocess.run([subscriber, "--domain", str(domain), "--duration", "6", "--out", endpoints,
                                 "--endpoints"], check=True, timeout=30)
             finally:
-                rc = stop(mirror)
+                rc = lh.stop_child(mirror, 20.0)
             self.assertEqual(rc, 0, open(mirror_out).read())
             with open(endpoints) as f:
                 seen = [json.loads(line) for line in f if not json.loads(line)["topic"].startswith("DCPS")]

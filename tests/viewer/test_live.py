@@ -50,16 +50,6 @@ def start_viewer_args(deployment, domain_id, log_path, args):
     raise AssertionError(f"teleop-view did not start: {line}")
 
 
-def stop(proc, sig=signal.SIGINT, timeout=15):
-    if proc.poll() is None:
-        proc.send_signal(sig)
-    try:
-        return proc.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        return proc.wait()
-
-
 class LiveViewer(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -70,9 +60,8 @@ class LiveViewer(unittest.TestCase):
         domain_id = lh.test_domain_id()
         work = lh.env_path("TELEOP_ITEST_WORK_DIR")
         os.makedirs(work, exist_ok=True)
-        cls.pages_path = os.path.join(work, "viewer_live_pages.jsonl")
-        if os.path.exists(cls.pages_path):  # an earlier run's "opened" must not start this run
-            os.remove(cls.pages_path)
+        # An earlier run's "opened" must not start this run.
+        cls.pages_path = lh.fresh_path(work, "viewer_live_pages.jsonl")
         cls.viewers = [start_viewer(deployment, domain_id, os.path.join(work, f"viewer_{n}.log")) for n in "ab"]
         node = os.environ.get("TELEOP_NODE", "node")
         # The browser is the test's own instrument: niced and fed 10 frames/s, so its software
@@ -88,8 +77,8 @@ class LiveViewer(unittest.TestCase):
             cls.launch = lh.LaunchRun("viewer_live", SCENARIO, domain_id, deployment=deployment).run()
         finally:
             time.sleep(0.5)  # the last frames of the run reach the pages
-            cls.pages_code = stop(cls.pages, signal.SIGTERM, 30)
-            cls.viewer_codes = [stop(proc) for proc, _ in cls.viewers]
+            cls.pages_code = lh.stop_child(cls.pages, 30, signal.SIGTERM)
+            cls.viewer_codes = [lh.stop_child(proc, 15) for proc, _ in cls.viewers]
         with open(cls.pages_path) as f:
             cls.lines = [json.loads(line) for line in f if line.strip()]
         cls.samples = [line["a1"] for line in cls.lines if "a1" in line and "error" not in line["a1"]]

@@ -17,7 +17,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "integration"))
 
 import launch_harness as lh  # noqa: E402
-from test_live import start_viewer_args, stop  # noqa: E402
+from test_live import start_viewer_args  # noqa: E402
 
 SOURCE = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
 SCENARIO = os.path.join(SOURCE, "config", "scenarios", "titan_dls_plus_z.yaml")
@@ -55,11 +55,8 @@ class SilenceAndRejoin(unittest.TestCase):
         domain_id = lh.test_domain_id()
         work = lh.env_path("TELEOP_ITEST_WORK_DIR")
         os.makedirs(work, exist_ok=True)
-        cls.pages_path = os.path.join(work, "viewer_silence_pages.jsonl")
-        cls.log_path = os.path.join(work, "viewer_silence.log")
-        for path in (cls.pages_path, cls.log_path):
-            if os.path.exists(path):
-                os.remove(path)
+        cls.pages_path = lh.fresh_path(work, "viewer_silence_pages.jsonl")
+        cls.log_path = lh.fresh_path(work, "viewer_silence.log")
         cls.viewer, url = start_viewer_args(
             DEPLOYMENT, domain_id, cls.log_path,
             ["--scenario", SCENARIO, "--rate-hz", "10", "--silence-s", "1.5", "--rejoin-after-s", "3"])
@@ -79,8 +76,8 @@ class SilenceAndRejoin(unittest.TestCase):
             wait_until(lambda: any(all_silent(line) for line in read_lines(cls.pages_path)[cls.after_run_lines:]),
                        30, "the page to name the stopped stations, every stream of each")
         finally:
-            cls.pages_code = stop(cls.pages, signal.SIGTERM, 30)
-            cls.viewer_code = stop(cls.viewer)
+            cls.pages_code = lh.stop_child(cls.pages, 30, signal.SIGTERM)
+            cls.viewer_code = lh.stop_child(cls.viewer, 15)
         cls.lines = read_lines(cls.pages_path)
         cls.states = [line for line in cls.lines if "silence" in line]
         with open(cls.log_path) as f:
