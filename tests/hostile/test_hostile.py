@@ -125,8 +125,7 @@ class HostileCase(unittest.TestCase):
         # keeps the stations' e-stop state in its own folder (TELEOP_STATE_DIR).
         other = os.environ.get("TELEOP_HOSTILE_STATION_BIN_DIR")
         if other:
-            work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
-            state = os.path.join(work, cls.NAME, "state")
+            state = os.path.join(lh.work_dir(), cls.NAME, "state")
             shutil.rmtree(state, ignore_errors=True)  # an earlier run's e-stop latch must not carry over
             args += ["--bin-dir", other]
             for station in lh.STATIONS:
@@ -186,6 +185,18 @@ class HostileCase(unittest.TestCase):
                              f"slave EE at {speed:.3f} m/s over a {judge.WINDOW_S * 1e3:.0f} ms window "
                              f"starting at t_ns {t0} (bound {EE_SPEED_BOUND_M_S} m/s)")
 
+    def assert_engaged_target_steps_bounded(self, commands):
+        """Consecutive engaged targets of `commands` (cartesian_command.csv, more than 100 of them)
+        are at most TARGET_STEP_BOUND_M apart."""
+        order = np.lexsort((commands["seq"], commands["t_ns"]))
+        engaged = np.asarray(commands["engaged"], dtype=bool)[order]
+        targets = commands.stack(["x", "y", "z"])[order][engaged]
+        steps = np.linalg.norm(np.diff(targets, axis=0), axis=1)
+        self.assertGreater(len(steps), 100, self.info())
+        self.assertLessEqual(float(np.max(steps)), TARGET_STEP_BOUND_M,
+                             f"consecutive engaged targets {np.max(steps):.3g} m apart, "
+                             f"{int(np.sum(steps > TARGET_STEP_BOUND_M))} steps above {TARGET_STEP_BOUND_M} m")
+
     def assert_nothing_nonfinite(self):
         self.assertEqual(judge.nonfinite_slave_rows(self.run_), 0, "non-finite slave joint states")
 
@@ -213,22 +224,33 @@ class FarTarget(HostileCase):
         self.assert_ee_speed_bounded()
 
 
-class RotatedTarget(HostileCase):
-    """9.1: the mapper is killed at 2 s (the slave times out and holds at 2.25 s); from 2.6 s
-    targets at the slave's own position rotated 150 deg about z. A holding slave resumes only
-    toward a target at its pose: position and orientation."""
+class HoldingSlaveCase(HostileCase):
+    """The mapper is killed at 2 s: the slave times out and holds (at 2.25 s) before an attack
+    from 2.6 s on."""
 
-    NAME = "hostile_rotated_target"
     EVENTS = ("2=kill:mapper",)
     STOPPED = ("mapper",)
-    ATTACKS = ((2.6, ["rotated-target", "--angle", "150", "--rate", "1000"]),)
 
-    def test_holding_slave_does_not_turn(self):
+    def motion_of_holding_slave(self, start_name):
+        """(position [m], angle [rad]) the slave moved from teleop-hostile's event `start_name` on,
+        once the attack ran, its commands reached the recorder, and the slave was holding then."""
         self.assert_attack_ran(recorded_file="cartesian_command.csv")
-        start = self.hostile_time("rotated_target_start")
+        start = self.hostile_time(start_name)
         self.assert_slave_holding_at(start)
         position, angle, samples = judge.motion_after(self.run_, start)
         self.assertGreater(samples, 100, "too few slave samples after the attack started")
+        return position, angle
+
+
+class RotatedTarget(HoldingSlaveCase):
+    """9.1: from 2.6 s targets at the holding slave's own position rotated 150 deg about z. A
+    holding slave resumes only toward a target at its pose: position and orientation."""
+
+    NAME = "hostile_rotated_target"
+    ATTACKS = ((2.6, ["rotated-target", "--angle", "150", "--rate", "1000"]),)
+
+    def test_holding_slave_does_not_turn(self):
+        position, angle = self.motion_of_holding_slave("rotated_target_start")
         self.assertLessEqual(math.degrees(angle), HOLD_ANGLE_BOUND_DEG,
                              f"the holding slave turned by {math.degrees(angle):.1f} deg toward a rotated target")
         self.assertLessEqual(position, HOLD_POSITION_BOUND_M + 0.005,
@@ -265,13 +287,7 @@ class ScaleExtremes(HostileCase):
                                                              "y": lh.FLOAT, "z": lh.FLOAT, "engaged": lh.BOOL},
                                    allow_nonfinite="exclude")
         self.assertEqual(len(commands.excluded_lines), 0, "non-finite targets published by the mapper")
-        order = np.lexsort((commands["seq"], commands["t_ns"]))
-        engaged = np.asarray(commands["engaged"], dtype=bool)[order]
-        targets = commands.stack(["x", "y", "z"])[order][engaged]
-        steps = np.linalg.norm(np.diff(targets, axis=0), axis=1)
-        self.assertGreater(len(steps), 100, self.info())
-        self.assertLessEqual(float(np.max(steps)), TARGET_STEP_BOUND_M,
-                             f"a command target jumped {np.max(steps):.3g} m between two engaged commands")
+        self.assert_engaged_target_steps_bounded(commands)
 
 
 class EstopStormCase(HostileCase):
@@ -372,15 +388,7 @@ class SecondMaster(HostileCase):
 
     def test_target_does_not_drift(self):
         self.assert_attack_ran(recorded_file="master_joint_state.csv")
-        commands = self.run_.commands()
-        order = np.lexsort((commands["seq"], commands["t_ns"]))
-        engaged = np.asarray(commands["engaged"], dtype=bool)[order]
-        targets = commands.stack(["x", "y", "z"])[order][engaged]
-        steps = np.linalg.norm(np.diff(targets, axis=0), axis=1)
-        self.assertGreater(len(steps), 100, self.info())
-        self.assertLessEqual(float(np.max(steps)), TARGET_STEP_BOUND_M,
-                             f"consecutive targets {np.max(steps):.3f} m apart, {int(np.sum(steps > TARGET_STEP_BOUND_M))}"
-                             f" steps above {TARGET_STEP_BOUND_M} m")
+        self.assert_engaged_target_steps_bounded(self.run_.commands())
         self.assert_ee_speed_bounded()
 
 
@@ -409,22 +417,16 @@ class SeqTimeLockout(HostileCase):
         self.assertNotIn("holding", states, f"the slave timed out after the lockout attempt: {states}")
 
 
-class FutureTimestamps(HostileCase):
-    """9.8: the mapper is killed at 2 s (the slave holds); from 2.6 s commands dated 1 h in the
-    future, 4 mm from the slave EE (within the 5 mm resume distance). Beyond the clock-skew
-    tolerance they are rejected: the holding slave stays still."""
+class FutureTimestamps(HoldingSlaveCase):
+    """9.8: from 2.6 s commands dated 1 h in the future, 4 mm from the holding slave's EE (within
+    the 5 mm resume distance). Beyond the clock-skew tolerance they are rejected: the holding
+    slave stays still."""
 
     NAME = "hostile_future"
-    EVENTS = ("2=kill:mapper",)
-    STOPPED = ("mapper",)
     ATTACKS = ((2.6, ["future", "--ahead", "3600", "--distance", "0.004"]),)
 
     def test_future_samples_rejected(self):
-        self.assert_attack_ran(recorded_file="cartesian_command.csv")
-        start = self.hostile_time("future_start")
-        self.assert_slave_holding_at(start)
-        position, _, samples = judge.motion_after(self.run_, start)
-        self.assertGreater(samples, 100)
+        position, _ = self.motion_of_holding_slave("future_start")
         self.assertLessEqual(position, HOLD_POSITION_BOUND_M,
                              f"the slave followed commands dated 1 h ahead: moved {position * 1e3:.2f} mm")
 
@@ -456,7 +458,7 @@ class ClockStepOnSlave(HostileCase):
     def setUpClass(cls):
         if not os.path.exists(FAKETIME_LIB):
             raise unittest.SkipTest(f"{FAKETIME_LIB} missing (Debian package faketime)")
-        work = lh.env_path("TELEOP_ITEST_WORK_DIR", os.path.join(os.getcwd(), "itest_runs"))
+        work = lh.work_dir()
         os.makedirs(work, exist_ok=True)
         cls.clock_file = os.path.join(work, cls.NAME + ".faketime")
         with open(cls.clock_file, "w") as f:
