@@ -75,6 +75,13 @@ class CredentialErrors(unittest.TestCase):
         self.assertEqual(r.returncode, 1, f"teleop-slave should refuse to start:\n{r.stdout}\n{r.stderr}")
         return r.stdout + r.stderr
 
+    def assertSlaveRefuses(self, *expected):
+        """teleop-slave with the broken PKI stops at start-up, its message naming each of `expected`
+        (the file at fault, the reason)."""
+        out = self.start_slave()
+        for text in expected:
+            self.assertIn(text, out)
+
     def assertStarts(self, config=SECURED):
         p = subprocess.Popen([os.path.join(BIN, "teleop-slave"), "--config", config, "--pki-dir", self.pki,
                               "--domain-id", str(DOMAIN)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -134,17 +141,13 @@ class CredentialErrors(unittest.TestCase):
                             "<topic>teleop/slave/cartesian_command</topic><topic>teleop/operator/command</topic>", 1)
         with open(path, "w", encoding="utf-8") as f:
             f.write(text)
-        out = self.start_slave()
-        self.assertIn(path, out)
-        self.assertIn("signature does not verify", out)
+        self.assertSlaveRefuses(path, "signature does not verify")
 
     def test_permissions_signed_by_another_ca(self):
         path = os.path.join(self.slave, "permissions.p7s")
         # Signed by the identity CA instead of the permissions CA.
         self.sign(os.path.join(self.slave, "permissions.xml"), path, "identity_ca")
-        out = self.start_slave()
-        self.assertIn(path, out)
-        self.assertIn("another CA signed it", out)
+        self.assertSlaveRefuses(path, "another CA signed it")
 
     def test_tampered_governance(self):
         path = os.path.join(self.pki, "governance.p7s")
@@ -152,9 +155,7 @@ class CredentialErrors(unittest.TestCase):
             text = f.read()
         with open(path, "w", encoding="utf-8") as f:
             f.write(text.replace("<data_protection_kind>ENCRYPT", "<data_protection_kind>NONE", 1))
-        out = self.start_slave()
-        self.assertIn(path, out)
-        self.assertIn("signature does not verify", out)
+        self.assertSlaveRefuses(path, "signature does not verify")
 
     def test_expired_certificate(self):
         cert = os.path.join(self.slave, "cert.pem")
@@ -172,39 +173,28 @@ class CredentialErrors(unittest.TestCase):
         openssl("req", "-new", "-key", os.path.join(self.slave, "key.pem"), "-subj", "/O=teleop/CN=slave", "-out", csr)
         openssl("ca", "-batch", "-config", os.path.join(work, "ca.cnf"), "-cert", ca + ".pem", "-keyfile", ca + ".key",
                 "-startdate", "20200101000000Z", "-enddate", "20200201000000Z", "-in", csr, "-out", cert, "-notext")
-        out = self.start_slave()
-        self.assertIn(cert, out)
-        self.assertIn("expired on", out)
+        self.assertSlaveRefuses(cert, "expired on")
 
     def test_key_does_not_match_certificate(self):
         key = os.path.join(self.slave, "key.pem")
         shutil.copyfile(os.path.join(self.pki, "identities", "master", "key.pem"), key)
         os.chmod(key, 0o600)
-        out = self.start_slave()
-        self.assertIn(key, out)
-        self.assertIn("does not match certificate", out)
+        self.assertSlaveRefuses(key, "does not match certificate")
 
     def test_permissions_for_another_subject(self):
         path = os.path.join(self.slave, "permissions.p7s")
         shutil.copyfile(os.path.join(self.pki, "identities", "master", "permissions.p7s"), path)
-        out = self.start_slave()
-        self.assertIn(path, out)
-        self.assertIn("is for another subject", out)
-        self.assertIn("CN=master,O=teleop", out)
+        self.assertSlaveRefuses(path, "is for another subject", "CN=master,O=teleop")
 
     def test_key_readable_by_others(self):
         key = os.path.join(self.slave, "key.pem")
         os.chmod(key, 0o644)
-        out = self.start_slave()
-        self.assertIn(key, out)
-        self.assertIn("accessible by group or others", out)
+        self.assertSlaveRefuses(key, "accessible by group or others")
 
     def test_missing_certificate(self):
         cert = os.path.join(self.slave, "cert.pem")
         os.remove(cert)
-        out = self.start_slave()
-        self.assertIn(cert, out)
-        self.assertIn("does not exist", out)
+        self.assertSlaveRefuses(cert, "does not exist")
 
     # --- a governance weaker than the deployment's protection (issue 21, item 1) ---------------
     # Each is signed validly by the permissions CA: the signature check alone accepted them.
@@ -212,11 +202,7 @@ class CredentialErrors(unittest.TestCase):
     def assertGovernanceRefused(self, edit, *expected):
         """The governance changed by `edit` (text -> text) and re-signed validly: the slave stops,
         naming the file and each of `expected`."""
-        path = self.resign_governance(edit)
-        out = self.start_slave()
-        self.assertIn(path, out)
-        for text in expected:
-            self.assertIn(text, out)
+        self.assertSlaveRefuses(self.resign_governance(edit), *expected)
 
     def test_governance_allowing_unauthenticated_participants(self):
         self.assertGovernanceRefused(lambda t: t.replace(
@@ -261,10 +247,7 @@ class CredentialErrors(unittest.TestCase):
 
     def test_one_ca_for_identities_and_permissions(self):
         self.shared_ca()
-        out = self.start_slave()
-        self.assertIn(os.path.join(self.pki, "permissions_ca.pem"), out)
-        self.assertIn("is the identity CA", out)
-        self.assertIn("allow_shared_ca", out)
+        self.assertSlaveRefuses(os.path.join(self.pki, "permissions_ca.pem"), "is the identity CA", "allow_shared_ca")
 
     def test_one_ca_is_accepted_when_the_deployment_says_so(self):
         self.shared_ca()
@@ -278,17 +261,13 @@ class CredentialErrors(unittest.TestCase):
             with self.subTest(name):
                 leaked = os.path.join(self.pki, name + ".key")
                 shutil.copyfile(self.ca_key(name)[1], leaked)
-                out = self.start_slave()
-                self.assertIn(leaked, out)
-                self.assertIn("holds the private key of the " + name.replace("_ca", " CA"), out)
+                self.assertSlaveRefuses(leaked, "holds the private key of the " + name.replace("_ca", " CA"))
                 os.remove(leaked)
 
     def test_ca_private_key_under_another_name_in_an_identity_folder(self):
         leaked = os.path.join(self.pki, "identities", "master", "backup.pem")
         shutil.copyfile(self.ca_key("identity_ca")[1], leaked)
-        out = self.start_slave()
-        self.assertIn(leaked, out)
-        self.assertIn("private key of the identity CA", out)
+        self.assertSlaveRefuses(leaked, "private key of the identity CA")
 
     # --- revocation (issue 21, item 2) ---------------------------------------------------------
 
@@ -300,29 +279,21 @@ class CredentialErrors(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         for f in ("cert.pem", "key.pem", "permissions.p7s"):
             shutil.copy2(os.path.join(old, f), os.path.join(self.slave, f))
-        out = self.start_slave()
-        self.assertIn(os.path.join(self.slave, "cert.pem"), out)
-        self.assertIn("is revoked by the identity CRL", out)
-        self.assertIn(os.path.join(self.pki, "identity_crl.pem"), out)
+        self.assertSlaveRefuses(os.path.join(self.slave, "cert.pem"), "is revoked by the identity CRL",
+                                os.path.join(self.pki, "identity_crl.pem"))
 
     def test_missing_crl(self):
         crl = os.path.join(self.pki, "identity_crl.pem")
         os.remove(crl)
-        out = self.start_slave()
-        self.assertIn(crl, out)
-        self.assertIn("does not exist", out)
+        self.assertSlaveRefuses(crl, "does not exist")
 
     def test_crl_of_another_ca(self):
         crl = self.make_crl("permissions_ca")
-        out = self.start_slave()
-        self.assertIn(crl, out)
-        self.assertIn("was not issued by the identity CA", out)
+        self.assertSlaveRefuses(crl, "was not issued by the identity CA")
 
     def test_expired_crl(self):
         crl = self.make_crl("identity_ca", "-crl_lastupdate", "20250101000000Z", "-crl_nextupdate", "20250201000000Z")
-        out = self.start_slave()
-        self.assertIn(crl, out)
-        self.assertIn("expired on", out)
+        self.assertSlaveRefuses(crl, "expired on")
 
     def test_crl_not_signed_by_the_identity_ca(self):
         # The identity CA's name, another key: a forged CRL (e.g. one that revokes nothing).
@@ -334,9 +305,7 @@ class CredentialErrors(unittest.TestCase):
                 "-subj", "/O=teleop/CN=teleop identity CA")
         self.ca = forger
         crl = self.make_crl("identity_ca")
-        out = self.start_slave()
-        self.assertIn(crl, out)
-        self.assertIn("signature does not verify with the identity CA", out)
+        self.assertSlaveRefuses(crl, "signature does not verify with the identity CA")
 
 
 class AccessControl(unittest.TestCase):
