@@ -58,6 +58,19 @@ class Folder(unittest.TestCase):
         with open(path, "w") as stream:
             stream.write("\n".join(lines))
 
+    def set_field(self, name, line_number, column, value):
+        """Writes `value` over the field of index `column` in line line_number of CSV file `name`."""
+        self.rewrite_line(name, line_number, lambda line: ",".join(
+            value if i == column else f for i, f in enumerate(line.split(","))))
+
+    def read_run_json(self):
+        with open(os.path.join(self.dir, "run.json")) as stream:
+            return json.load(stream)
+
+    def write_run_json(self, run):
+        with open(os.path.join(self.dir, "run.json"), "w") as stream:
+            json.dump(run, stream)
+
 
 class KnownErrors(Folder):
     """Every figure of merit against values computed from the model, not from the report."""
@@ -168,16 +181,13 @@ class RunJsonLayouts(Folder):
     def test_nested_layout_reads_the_same(self):
         m = syn.write(self.dir)
         flat = analyse(load_recording(self.dir)).summary
-        path = os.path.join(self.dir, "run.json")
-        with open(path) as stream:
-            run = json.load(stream)
+        run = self.read_run_json()
         nested = {"scenario": {"name": run["scenario"], "seed_reference": run["seed_reference"],
                                "constraint": "jvlc"},
                   "mapping": {"scale": {"translation": run["scale_translation"], "rotation": 1.0},
                               "slave_base_R_master_base": sum(run["slave_base_R_master_base"], [])},
                   "engage_ns": 0, "events": [{"t_ns": m.t_ns[100], "kind": "clutch"}]}
-        with open(path, "w") as stream:
-            json.dump(nested, stream)
+        self.write_run_json(nested)
         s = analyse(load_recording(self.dir)).summary
         self.assertEqual(s["mapping_path"], flat["mapping_path"])
         self.assertEqual(s["scenario"]["constraint"], "joint_volume")
@@ -257,12 +267,9 @@ class CutRecording(Folder):
         lines = self.cut("slave_ee.csv", 9)              # mid-number, no newline
         self.cut("cartesian_command.csv", 1)             # only the newline lost
         self.cut("master_joint_state.csv", 25)           # fields missing
-        run_path = os.path.join(self.dir, "run.json")
-        with open(run_path) as stream:
-            run = json.load(stream)
+        run = self.read_run_json()
         run["result"] = "running"
-        with open(run_path, "w") as stream:
-            json.dump(run, stream)
+        self.write_run_json(run)
         code, _out, err = run_cli(self.dir, "--no-figures", "--quiet")
         self.assertEqual(code, 0, err)
         self.assertIn(f"slave_ee.csv: line {lines}: last row cut short", err)
@@ -351,12 +358,9 @@ class MappingCheckCanFail(Folder):
 
     def test_missing_mapping_facts_fall_back_with_a_warning(self):
         syn.write(self.dir)
-        path = os.path.join(self.dir, "run.json")
-        with open(path) as stream:
-            run = json.load(stream)
+        run = self.read_run_json()
         del run["scale_translation"], run["slave_base_R_master_base"]
-        with open(path, "w") as stream:
-            json.dump(run, stream)
+        self.write_run_json(run)
         s = analyse(load_recording(self.dir)).summary
         self.assertEqual(s["mapping_path"]["scale_translation"], 1.0)
         self.assertTrue(any("slave_base_R_master_base" in w for w in s["warnings"]))
@@ -404,12 +408,9 @@ class OptionalFiles(Folder):
 
     def test_constraint_inferred_when_run_json_does_not_name_it(self):
         syn.write(self.dir)
-        path = os.path.join(self.dir, "run.json")
-        with open(path) as stream:
-            run = json.load(stream)
+        run = self.read_run_json()
         del run["constraint"]
-        with open(path, "w") as stream:
-            json.dump(run, stream)
+        self.write_run_json(run)
         c = analyse(load_recording(self.dir)).summary["constraints"]
         self.assertEqual((c["active"], c["active_from"]), ("joint_volume", "master_desired.csv"))
 
@@ -447,25 +448,19 @@ class BadData(Folder):
         self.expect_error("slave_ee.csv", "line 5", "9 fields")
 
     def test_not_a_number(self):
-        self.rewrite_line("cartesian_command.csv", 7, lambda l: ",".join(
-            "abc" if i == 4 else f for i, f in enumerate(l.split(","))))
+        self.set_field("cartesian_command.csv", 7, 4, "abc")
         self.expect_error("cartesian_command.csv", "line 7", "column 'y'", "'abc'")
 
     def test_non_finite_run_json_scale(self):
         # Non-finite samples are rejected samples (RejectedSamples); a non-finite fact of the
         # run itself is still an error.
-        path = os.path.join(self.dir, "run.json")
-        with open(path) as stream:
-            text = stream.read()
-        run = json.loads(text)
+        run = self.read_run_json()
         run["scale_translation"] = float("nan")
-        with open(path, "w") as stream:
-            json.dump(run, stream)
+        self.write_run_json(run)
         self.expect_error("run.json", "scale translation", "finite")
 
     def test_fractional_time(self):
-        self.rewrite_line("latency.csv", 4, lambda l: ",".join(
-            "12.5" if i == 3 else f for i, f in enumerate(l.split(","))))
+        self.set_field("latency.csv", 4, 3, "12.5")
         self.expect_error("latency.csv", "line 4", "column 'e2e_ns'", "integer")
 
     def test_bad_engaged_flag(self):
@@ -487,12 +482,9 @@ class BadData(Folder):
         self.expect_error("run.json", "line 3", "column")
 
     def test_bad_rotation_in_run_json(self):
-        path = os.path.join(self.dir, "run.json")
-        with open(path) as stream:
-            run = json.load(stream)
+        run = self.read_run_json()
         run["slave_base_R_master_base"] = [[1, 0, 0], [0, 2, 0], [0, 0, 1]]
-        with open(path, "w") as stream:
-            json.dump(run, stream)
+        self.write_run_json(run)
         self.expect_error("run.json", "slave_base_R_master_base", "rotation")
 
 
