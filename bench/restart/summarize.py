@@ -25,6 +25,8 @@ MEASURES = ("heard_s", "hears_s", "recovered_s", "loop_s")
 STATION_ORDER = {"master": 0, "mapper": 1, "slave": 2}
 # A gap this long in a stream of a station that stays up counts as a disturbance (10 periods at 100 Hz).
 DISTURBED_GAP_S = 0.1
+# The processes whose CPU share transport_latency.py measures, in the tables' order.
+CPU_PROCESSES = ("master", "mapper", "slave", "launcher")
 
 
 def distribution(values, target_s):
@@ -96,13 +98,17 @@ def latency_medians(rows):
         medians.append({"rate_hz": rate, "transport": transport, "repeats": len(runs),
                         "p50_us": med([r["e2e"].get("p50_us") for r in runs]),
                         "p99_us": med([r["e2e"].get("p99_us") for r in runs]),
-                        "cpu_pct": {s: med([r["cpu_pct"].get(s) for r in runs])
-                                    for s in ("master", "mapper", "slave", "launcher")}})
+                        "cpu_pct": {s: med([r["cpu_pct"].get(s) for r in runs]) for s in CPU_PROCESSES}})
     return medians
 
 
 def fmt(v, digits=2):
     return "-" if v is None else f"{v:.{digits}f}"
+
+
+def cpu_cell(cpu_pct):
+    """A table cell of the CPU shares: master / mapper / slave / launcher."""
+    return " / ".join(fmt(cpu_pct.get(s), 1) for s in CPU_PROCESSES)
 
 
 def markdown(doc):
@@ -145,19 +151,16 @@ def markdown(doc):
                   "| transport | rate [Hz] | repeats | e2e p50 / p99 [µs] | CPU % master / mapper / slave / launcher |",
                   "|---|---|---|---|---|"]
         for m in doc["latency_medians"]:
-            c = m["cpu_pct"]
             lines.append(f"| {m['transport']} | {m['rate_hz']:g} | {m['repeats']} | {fmt(m['p50_us'], 0)} / "
-                         f"{fmt(m['p99_us'], 0)} | {fmt(c.get('master'), 1)} / {fmt(c.get('mapper'), 1)} / "
-                         f"{fmt(c.get('slave'), 1)} / {fmt(c.get('launcher'), 1)} |")
+                         f"{fmt(m['p99_us'], 0)} | {cpu_cell(m['cpu_pct'])} |")
         lines += ["", "Every run:", "",
                   "| transport | rate [Hz] | run | e2e p50 / p90 / p99 / max [µs] | samples | CPU % master / mapper / slave / launcher |",
                   "|---|---|---|---|---|---|"]
         for r in doc["latency"]:
-            e, c = r["e2e"], r["cpu_pct"]
+            e = r["e2e"]
             lines.append(f"| {r['transport']} | {r['rate_hz']:g} | {r['run']} | {fmt(e.get('p50_us'), 0)} / {fmt(e.get('p90_us'), 0)} / "
                          f"{fmt(e.get('p99_us'), 0)} / {fmt(e.get('max_us'), 0)} | {e['count']} | "
-                         f"{fmt(c.get('master'), 1)} / {fmt(c.get('mapper'), 1)} / {fmt(c.get('slave'), 1)} / "
-                         f"{fmt(c.get('launcher'), 1)} |")
+                         f"{cpu_cell(r['cpu_pct'])} |")
         lines.append("")
     lines += ["## Recovered time of every cycle [s]", ""]
     for r in doc["restart"]:
