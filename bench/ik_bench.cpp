@@ -188,6 +188,21 @@ void registerKdlStep(const std::string& name, const BenchRobot& robot, KdlVeloci
   });
 }
 
+/// The timed loop of a KDL position solver: one CartToJnt per iteration, cycling through the
+/// robot's problems.
+template <class Solver>
+void timeKdlSolves(benchmark::State& state, Solver& solver, const BenchRobot& robot, const SolveStats& stats) {
+  KDL::JntArray q(robot.chain.getNrOfJoints());
+  size_t i = 0;
+  for (auto _ : state) {
+    const IkProblem& problem = robot.problems[i];
+    benchmark::DoNotOptimize(solver.CartToJnt(problem.seed_kdl, problem.base_T_target_kdl, q));
+    benchmark::DoNotOptimize(q.data.data());
+    i = (i + 1) % robot.problems.size();
+  }
+  setCounters(state, stats);
+}
+
 void registerKdlNr(const std::string& name, const BenchRobot& robot, KdlVelocity kind,
                    const std::string& label) {
   SolveStats stats;
@@ -208,15 +223,7 @@ void registerKdlNr(const std::string& name, const BenchRobot& robot, KdlVelocity
     KDL::ChainFkSolverPos_recursive fk(robot.chain);
     KDL::ChainIkSolverPos_NR solver(robot.chain, fk, *velocity_solver, static_cast<unsigned>(kMaxIterations),
                                     kNrEps);
-    KDL::JntArray q(robot.chain.getNrOfJoints());
-    size_t i = 0;
-    for (auto _ : state) {
-      const IkProblem& problem = robot.problems[i];
-      benchmark::DoNotOptimize(solver.CartToJnt(problem.seed_kdl, problem.base_T_target_kdl, q));
-      benchmark::DoNotOptimize(q.data.data());
-      i = (i + 1) % robot.problems.size();
-    }
-    setCounters(state, stats);
+    timeKdlSolves(state, solver, robot, stats);
     state.SetLabel(label);
   });
 }
@@ -236,15 +243,7 @@ void registerKdlLma(const std::string& name, const BenchRobot& robot, const std:
   }
   benchmark::RegisterBenchmark(name.c_str(), [&robot, stats, label](benchmark::State& state) {
     KDL::ChainIkSolverPos_LMA solver(robot.chain, taskWeight(), kTolerance, kMaxIterations);
-    KDL::JntArray q(robot.chain.getNrOfJoints());
-    size_t i = 0;
-    for (auto _ : state) {
-      const IkProblem& problem = robot.problems[i];
-      benchmark::DoNotOptimize(solver.CartToJnt(problem.seed_kdl, problem.base_T_target_kdl, q));
-      benchmark::DoNotOptimize(q.data.data());
-      i = (i + 1) % robot.problems.size();
-    }
-    setCounters(state, stats);
+    timeKdlSolves(state, solver, robot, stats);
     state.SetLabel(label);
   });
 }

@@ -38,20 +38,8 @@
 namespace {
 
 namespace rtps = eprosima::fastdds::rtps;
-using eprosima::fastrtps::rtps::IPLocator;
-using eprosima::fastrtps::rtps::Locator_t;
-using eprosima::fastrtps::rtps::LocatorList_t;
-using eprosima::fastrtps::rtps::LocatorsIterator;
-using eprosima::fastrtps::rtps::octet;
-using eprosima::fastrtps::rtps::SenderResource;
-using teleop::transport::DatagramFate;
-using teleop::transport::ImpairmentModel;
-using teleop::transport::ImpairmentParams;
-using teleop::transport::ImpairmentStats;
-using teleop::transport::ImpairmentTransport;
-using teleop::transport::ImpairmentTransportDescriptor;
-using teleop::transport::JitterDistribution;
-using teleop::transport::TransportError;
+using namespace eprosima::fastrtps::rtps;  // the transport interface it plugs into
+using namespace teleop::transport;  // the layer under test
 using Clock = std::chrono::steady_clock;
 
 /// Bound of 5 standard deviations of a binomial count of n trials with probability p.
@@ -644,10 +632,6 @@ TEST(ImpairmentTransport, OutputChannelsOfTheLowerTransportAreOpenedOnceAndWrapp
 const std::string kProfiles = std::string(TELEOP_SOURCE_DIR) + "/config/dds/profiles.xml";
 namespace topics = teleop::transport::topics;
 namespace msg = teleop::msg;
-using teleop::transport::Participant;
-using teleop::transport::Publisher;
-using teleop::transport::Subscriber;
-using teleop::transport::TransportConfig;
 
 TransportConfig participantConfig(std::uint32_t domain, const std::string& profile,
                                   const ImpairmentParams& impairment = ImpairmentParams{}) {

@@ -954,28 +954,18 @@ TEST(SlaveController, FloodOfCyclesNeverExceedsTheLimitsOverRealTime) {
 
 // ---- item 6: the EE travel budget and repeated breaches ---------------------------------------
 
-/// The bypass at 1 kHz for 1 s: resume (+4.5 mm from the set-point EE, within the 5 mm
-/// resume distance), burst (+24.75 mm, within a full burst allowance), breach (+1 m: hold), again
-/// and again. Returns the followed targets with their times.
-std::vector<std::pair<std::int64_t, Eigen::Vector3d>> holdResumeAttack(Fixture& f) {
+using FollowedTargets = std::vector<std::pair<std::int64_t, Eigen::Vector3d>>;
+
+/// Engaged at the EE, 1000 cycles of 1 ms, each sending the target `next(i, setpoint EE pose,
+/// last followed target)` along `direction`; returns the followed targets with their times.
+template <class Next>
+FollowedTargets runAttack(Fixture& f, Next next) {
   f.engageAtEe();
-  std::vector<std::pair<std::int64_t, Eigen::Vector3d>> followed{
-      {f.now_ns, f.controller.target().translation()}};
-  const Eigen::Vector3d direction = Eigen::Vector3d(0.0, 1.0, 0.3).normalized();
+  FollowedTargets followed{{f.now_ns, f.controller.target().translation()}};
   Eigen::Vector3d last = f.controller.setpointPose().translation();
   for (int i = 0; i < 1000; ++i) {
     kin::Transform target = f.controller.setpointPose();
-    switch (i % 3) {
-      case 0:
-        target.translation() += 0.0045 * direction;
-        break;
-      case 1:
-        target.translation() = last + 0.02475 * direction;
-        break;
-      default:
-        target.translation() = last + 1.0 * direction;
-        break;
-    }
+    target.translation() = next(i, target.translation(), last);
     if (f.command(target) == CommandOutcome::kFollowed) {
       last = target.translation();
       followed.emplace_back(f.now_ns, last);
@@ -983,36 +973,36 @@ std::vector<std::pair<std::int64_t, Eigen::Vector3d>> holdResumeAttack(Fixture& 
     f.cycle(0.001);
   }
   return followed;
+}
+
+const Eigen::Vector3d kAttackDirection = Eigen::Vector3d(0.0, 1.0, 0.3).normalized();
+
+/// The bypass at 1 kHz for 1 s: resume (+4.5 mm from the set-point EE, within the 5 mm
+/// resume distance), burst (+24.75 mm, within a full burst allowance), breach (+1 m: hold), again
+/// and again.
+FollowedTargets holdResumeAttack(Fixture& f) {
+  return runAttack(f, [](int i, const Eigen::Vector3d& setpoint, const Eigen::Vector3d& last) -> Eigen::Vector3d {
+    switch (i % 3) {
+      case 0: return setpoint + 0.0045 * kAttackDirection;
+      case 1: return last + 0.02475 * kAttackDirection;
+      default: return last + 1.0 * kAttackDirection;
+    }
+  });
 }
 
 /// A harder variant: resume at the set-point EE + 4.5 mm, then run the target ahead at 0.5 m/s
 /// (twice the bound) until refused, and again: the set-point gets moving, so only the budget
 /// bounds how far the target gets. Before the fix each resume refilled a whole burst.
-std::vector<std::pair<std::int64_t, Eigen::Vector3d>> resumeAndRunAttack(Fixture& f) {
-  f.engageAtEe();
-  std::vector<std::pair<std::int64_t, Eigen::Vector3d>> followed{
-      {f.now_ns, f.controller.target().translation()}};
-  const Eigen::Vector3d direction = Eigen::Vector3d(0.0, 1.0, 0.3).normalized();
-  Eigen::Vector3d last = f.controller.setpointPose().translation();
-  for (int i = 0; i < 1000; ++i) {
-    kin::Transform target = f.controller.setpointPose();
-    if (f.controller.state() == SlaveState::kEngaged) {
-      target.translation() = last + 0.0005 * direction;
-    } else {
-      target.translation() += 0.0045 * direction;
-    }
-    if (f.command(target) == CommandOutcome::kFollowed) {
-      last = target.translation();
-      followed.emplace_back(f.now_ns, last);
-    }
-    f.cycle(0.001);
-  }
-  return followed;
+FollowedTargets resumeAndRunAttack(Fixture& f) {
+  return runAttack(f, [&f](int, const Eigen::Vector3d& setpoint, const Eigen::Vector3d& last) -> Eigen::Vector3d {
+    return f.controller.state() == SlaveState::kEngaged ? last + 0.0005 * kAttackDirection
+                                                        : setpoint + 0.0045 * kAttackDirection;
+  });
 }
 
 /// Over every pair of followed targets: their distance, and the path between them, minus what
 /// the bound allows (speed x window + one burst); the largest excess [m] (<= 0: within).
-double worstTravelExcess(const std::vector<std::pair<std::int64_t, Eigen::Vector3d>>& followed,
+double worstTravelExcess(const FollowedTargets& followed,
                          const config::SlaveStationConfig& c) {
   const double burst_m = c.max_ee_speed_m_s * config::toSeconds(c.ee_burst);
   double worst_excess_m = -burst_m;

@@ -30,13 +30,7 @@
 
 namespace {
 
-using teleop::transport::Participant;
-using teleop::transport::Publisher;
-using teleop::transport::SampleMailbox;
-using teleop::transport::Subscriber;
-using teleop::transport::TopicSpec;
-using teleop::transport::TransportConfig;
-using teleop::transport::TransportError;
+using namespace teleop::transport;  // the layer under test
 namespace topics = teleop::transport::topics;
 namespace msg = teleop::msg;
 
