@@ -401,14 +401,21 @@ TEST(SimMasterDriver, FollowsAMultiSegmentTrajectoryAndFinishesAtItsEnd) {
   EXPECT_TRUE(run.held_after_finish);
 }
 
+/// A scenario of one straight segment (displacement [m] in the base frame over duration_s),
+/// 0.1 s before and after it.
+config::ScenarioConfig oneSegment(const std::string& name, const Eigen::Vector3d& displacement, double duration_s) {
+  config::ScenarioConfig scenario;
+  scenario.name = name;
+  scenario.start_delay_s = 0.1;
+  scenario.settle_s = 0.1;
+  scenario.trajectory = {{displacement, duration_s}};
+  return scenario;
+}
+
 TEST(SimMasterDriver, HoldingAfterTheEndReportsZeroVelocity) {
   // MasterDriver::read() gives the velocities "for this cycle"; after the scenario's end the
   // driver no longer steps, so the arm is still.
-  config::ScenarioConfig scenario;
-  scenario.name = "short";
-  scenario.start_delay_s = 0.1;
-  scenario.settle_s = 0.1;
-  scenario.trajectory = {{Eigen::Vector3d(0.0, 0.05, 0.0), 0.3}};
+  const config::ScenarioConfig scenario = oneSegment("short", Eigen::Vector3d(0.0, 0.05, 0.0), 0.3);
   const auto& wam = test::wam();
   SimMasterDriver driver(wam.model, wam.initial_q, paramsFor(scenario), scenario);
   driver.start(0);
@@ -449,11 +456,7 @@ TEST(SimMasterDriver, EveryShippedScenarioDrivesTheIkAlongItsDisplacement) {
 }
 
 TEST(SimMasterDriver, WritesItsLogAfterTheRun) {
-  config::ScenarioConfig scenario;
-  scenario.name = "line";
-  scenario.start_delay_s = 0.1;
-  scenario.settle_s = 0.1;
-  scenario.trajectory = {{Eigen::Vector3d(0.0, 0.0, 0.05), 0.5}};
+  const config::ScenarioConfig scenario = oneSegment("line", Eigen::Vector3d(0.0, 0.0, 0.05), 0.5);
   const auto& wam = test::wam();
   SimMasterDriver driver(wam.model, wam.initial_q, paramsFor(scenario), scenario);
   driver.start(0);

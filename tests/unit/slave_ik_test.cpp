@@ -293,11 +293,12 @@ RoundTripStats roundTrips(const SlaveIkParams& params, double perturbation, int 
   return stats;
 }
 
-TEST(SlaveIk, RoundTripsOverTheWholeJointRange) {
-  // Robust rules: any target inside the limits, small (0.05 rad) and moderate (0.3 rad) seeds.
-  for (SlaveIkMethod method : {SlaveIkMethod::kDampedLeastSquares, SlaveIkMethod::kAdaptiveDamping}) {
+/// For each method, small (0.05 rad) and moderate (0.3 rad) seeds: 95 % of the round trips
+/// converge, every converged one within tolerance, none outside the joint limits.
+void expectRoundTrips(const std::vector<SlaveIkMethod>& methods, int trials, double max_condition, unsigned seed) {
+  for (SlaveIkMethod method : methods) {
     for (double perturbation : {0.05, 0.3}) {
-      const RoundTripStats s = roundTrips(paramsFor(method), perturbation, 200, 1e300, 3);
+      const RoundTripStats s = roundTrips(paramsFor(method), perturbation, trials, max_condition, seed);
       SCOPED_TRACE(std::string(toString(method)) + " perturbation " + std::to_string(perturbation));
       EXPECT_GE(s.converged, 0.95 * s.trials);
       EXPECT_EQ(s.mismatched, 0);
@@ -306,17 +307,14 @@ TEST(SlaveIk, RoundTripsOverTheWholeJointRange) {
   }
 }
 
+TEST(SlaveIk, RoundTripsOverTheWholeJointRange) {
+  // Robust rules: any target inside the limits, small (0.05 rad) and moderate (0.3 rad) seeds.
+  expectRoundTrips({SlaveIkMethod::kDampedLeastSquares, SlaveIkMethod::kAdaptiveDamping}, 200, 1e300, 3);
+}
+
 TEST(SlaveIk, RoundTripsAwayFromSingularities) {
   // Every rule, targets whose weighted Jacobian has condition number <= 15 (below the cut-off 25).
-  for (SlaveIkMethod method : kAllMethods) {
-    for (double perturbation : {0.05, 0.3}) {
-      const RoundTripStats s = roundTrips(paramsFor(method), perturbation, 80, 15.0, 5);
-      SCOPED_TRACE(std::string(toString(method)) + " perturbation " + std::to_string(perturbation));
-      EXPECT_GE(s.converged, 0.95 * s.trials);
-      EXPECT_EQ(s.mismatched, 0);
-      EXPECT_EQ(s.outside_limits, 0);
-    }
-  }
+  expectRoundTrips(kAllMethods, 80, 15.0, 5);
 }
 
 TEST(SlaveIk, PseudoInverseFailuresAreAlwaysFlagged) {
