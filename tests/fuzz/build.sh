@@ -4,12 +4,8 @@
 # its libFuzzer runtime is missing.
 # Usage: tests/fuzz/build.sh SOURCE_DIR FUZZ_BUILD_DIR
 set -euo pipefail
-if [ "${1:-}" = "--help" ] || [ $# -ne 2 ]; then
-  echo "usage: $0 SOURCE_DIR FUZZ_BUILD_DIR   (builds tests/fuzz harnesses with clang-14; 77 = no clang-14)"
-  [ "${1:-}" = "--help" ] && exit 0 || exit 2
-fi
-source_dir="$(cd "$1" && pwd)"
-build_dir="$2"
+source "$(dirname "${BASH_SOURCE[0]}")/fuzz_common.sh"
+fuzz_dirs "   (builds tests/fuzz harnesses with clang-14; 77 = no clang-14)" 2 "$@"
 if ! command -v clang++-14 >/dev/null || ! compgen -G "/usr/lib/llvm-14/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null; then
   echo "SKIPPED: clang-14 with libFuzzer (packages clang-14 libclang-rt-14-dev) is not installed"
   exit 77

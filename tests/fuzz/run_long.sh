@@ -8,18 +8,11 @@
 # Environment: TELEOP_FUZZ_HARNESSES="a b" runs only those (e.g. two shells, one per core);
 # TELEOP_FUZZ_SKIP_BUILD=1 uses the harnesses already built.
 set -uo pipefail
-if [ "${1:-}" = "--help" ] || [ $# -lt 2 ]; then
-  echo "usage: $0 SOURCE_DIR FUZZ_BUILD_DIR [RUNS (default 1000000)]"
-  [ "${1:-}" = "--help" ] && exit 0 || exit 2
-fi
-source_dir="$(cd "$1" && pwd)"
-build_dir="$2"
+source "$(dirname "${BASH_SOURCE[0]}")/fuzz_common.sh"
+fuzz_dirs " [RUNS (default 1000000)]" "" "$@"
 runs="${3:-1000000}"
-fuzz_dir="$source_dir/tests/fuzz"
 if [ -z "${TELEOP_FUZZ_SKIP_BUILD:-}" ]; then
-  "$fuzz_dir/build.sh" "$source_dir" "$build_dir" >"$build_dir.build.log" 2>&1
-  status=$?
-  [ "$status" -eq 0 ] || { tail -40 "$build_dir.build.log"; exit "$status"; }
+  build_harnesses || exit $?
 fi
 harnesses="${TELEOP_FUZZ_HARNESSES:-$(cat "$fuzz_dir/harnesses.txt")}"
 source "$fuzz_dir/sanitizer_env.sh"
@@ -29,15 +22,13 @@ echo "|---|---|---|---|---|---|---|"
 overall=0
 while read -r harness; do
   work="$build_dir/corpus-long/$harness"
-  mkdir -p "$work" "$build_dir/artifacts"
   log="$build_dir/$harness.long.log"
   start=$(date +%s)
-  "$build_dir/bin/$harness" -runs="$runs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$build_dir/artifacts/$harness-" "$work" "$fuzz_dir/corpus/$harness" >"$log" 2>&1
+  fuzz_harness "$harness" "$work" "$log" -runs="$runs"
   result=$?
   seconds=$(( $(date +%s) - start ))
-  executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  executions=$(fuzz_stat number_of_executed_units "$log" || echo "?")
+  rate=$(fuzz_stat average_exec_per_sec "$log" || echo "?")
   files=$(find "$work" -type f | wc -l)
   bytes=$(du -sb "$work" | cut -f1)
   crashes=$(find "$build_dir/artifacts" -name "$harness-*" -type f | wc -l)
