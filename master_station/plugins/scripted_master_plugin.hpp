@@ -4,8 +4,6 @@
 // driver. `Make` builds the driver from the params (configure); `Finish` runs at destroy (the
 // sim's log). read() plays the script at the station's wall clock of the cycle (the time the
 // sample is stamped with) and stamps the measurement on CLOCK_MONOTONIC.
-#include <time.h>
-
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -15,6 +13,7 @@
 
 #include "../master_driver.hpp"
 #include "teleop/driver/driver_api.h"
+#include "teleop/driver/plugin_support.hpp"
 
 namespace teleop::master::plugin {
 
@@ -28,15 +27,9 @@ struct ScriptedArm {
   std::string finish_error;
 };
 
-inline std::int64_t clockNs(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-inline void setError(char* error, const std::string& text) {
-  std::snprintf(error, TELEOP_DRIVER_ERROR_SIZE, "%s", text.c_str());
-}
+using driver::plugin::guarded;
+using driver::plugin::monotonicNs;
+using driver::plugin::setError;
 
 /// The param `key`, or throws naming it.
 inline const std::string& required(const Params& params, const std::string& key) {
@@ -56,27 +49,21 @@ const teleop_driver_api* scriptedMasterApi(const char* name) {
       TELEOP_DRIVER_MODE_POSITION,
       // create
       [](const teleop_driver_config* config, char* error) -> teleop_driver* {
-        try {
+        return guarded<teleop_driver*>(error, nullptr, [&] {
           auto* self = new ScriptedArm;
           self->n = config->joint_count;
           for (std::uint32_t i = 0; i < config->param_count; ++i) self->params[config->param_keys[i]] = config->param_values[i];
           self->q = self->qdot = kin::JointVector::Zero(self->n);
           return reinterpret_cast<teleop_driver*>(self);
-        } catch (const std::exception& e) {
-          setError(error, e.what());
-          return nullptr;
-        }
+        });
       },
       // configure: the script is read and checked here
       [](teleop_driver* handle, char* error) -> teleop_driver_result {
         auto* self = reinterpret_cast<ScriptedArm*>(handle);
-        try {
+        return guarded(error, TELEOP_DRIVER_ERROR, [&] {
           self->driver = make(self->params);
           return TELEOP_DRIVER_OK;
-        } catch (const std::exception& e) {
-          setError(error, e.what());
-          return TELEOP_DRIVER_ERROR;
-        }
+        });
       },
       // activate
       [](teleop_driver*, char*) -> teleop_driver_result { return TELEOP_DRIVER_OK; },
@@ -87,7 +74,7 @@ const teleop_driver_api* scriptedMasterApi(const char* name) {
           setError(error, "the script has no sample");
           return TELEOP_DRIVER_ERROR;
         }
-        state->stamp_ns = clockNs(CLOCK_MONOTONIC);
+        state->stamp_ns = monotonicNs();
         state->joint_count = static_cast<std::uint32_t>(self->q.size());
         for (Eigen::Index j = 0; j < self->q.size(); ++j) {
           state->position[j] = self->q[j];

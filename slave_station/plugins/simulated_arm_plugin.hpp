@@ -3,8 +3,6 @@
 // behind the plugin ABI (teleop/driver/driver_api.h), as any lab's driver would be. Params, as
 // text: start_rad (comma-separated, one per joint; default the robot file's initial pose),
 // jam_joint (1..N, 0: none), jam_after_s, and for sim time_constant_s.
-#include <time.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,6 +16,7 @@
 #include "../sim_arm_settings.hpp"
 #include "../slave_driver.hpp"
 #include "teleop/driver/driver_api.h"
+#include "teleop/driver/plugin_support.hpp"
 
 namespace teleop::slave::plugin {
 
@@ -37,20 +36,14 @@ struct SimulatedArm {
   kin::JointVector q, qdot, setpoint;
 };
 
-inline void setError(char* error, const std::string& text) {
-  std::snprintf(error, TELEOP_DRIVER_ERROR_SIZE, "%s", text.c_str());
-}
+using driver::plugin::guarded;
+using driver::plugin::monotonicNs;
+using driver::plugin::setError;
 
 inline bool parseNumber(const std::string& text, double& value) {
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   return !text.empty() && end != nullptr && *end == '\0';
-}
-
-inline std::int64_t monotonicNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
 /// The table for one simulation; `with_lag` says whether time_constant_s is one of its params.
@@ -62,7 +55,7 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
       TELEOP_DRIVER_MODE_POSITION,
       // create
       [](const teleop_driver_config* config, char* error) -> teleop_driver* {
-        try {
+        return guarded<teleop_driver*>(error, nullptr, [&] {
           auto* self = new SimulatedArm;
           const Eigen::Index n = config->joint_count;
           self->arm.velocity_max = Eigen::Map<const kin::JointVector>(config->velocity_max, n);
@@ -72,15 +65,12 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
           for (std::uint32_t i = 0; i < config->param_count; ++i)
             self->params.emplace_back(config->param_keys[i], config->param_values[i]);
           return reinterpret_cast<teleop_driver*>(self);
-        } catch (const std::exception& e) {
-          setError(error, e.what());
-          return nullptr;
-        }
+        });
       },
       // configure: the params
       [](teleop_driver* handle, char* error) -> teleop_driver_result {
         auto* self = reinterpret_cast<SimulatedArm*>(handle);
-        try {
+        return guarded(error, TELEOP_DRIVER_ERROR, [&] {
           const Eigen::Index n = self->arm.velocity_max.size();
           for (const auto& [key, value] : self->params) {
             double number = 0.0;
@@ -115,10 +105,7 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
           self->driver = make(self->arm);
           self->q = self->qdot = self->setpoint = kin::JointVector::Zero(n);
           return TELEOP_DRIVER_OK;
-        } catch (const std::exception& e) {
-          setError(error, e.what());
-          return TELEOP_DRIVER_ERROR;
-        }
+        });
       },
       // activate: a simulation is always ready
       [](teleop_driver*, char*) -> teleop_driver_result { return TELEOP_DRIVER_OK; },

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "teleop/driver/driver_api.h"
+#include "teleop/driver/plugin_support.hpp"
 #include "teleop/driver/udp_socket.hpp"
 #include "teleop/driver/wire_protocol.hpp"
 
@@ -32,15 +33,9 @@ namespace {
 
 namespace wire = teleop::driver::wire;
 
-std::int64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-void setError(char* error, const std::string& text) {
-  std::snprintf(error, TELEOP_DRIVER_ERROR_SIZE, "%s", text.c_str());
-}
+using teleop::driver::plugin::guarded;
+using teleop::driver::plugin::setError;
+constexpr auto nowNs = teleop::driver::plugin::monotonicNs;
 
 struct WireArm {
   std::uint32_t joint_count = 0;
@@ -126,21 +121,18 @@ bool send(WireArm& arm, const wire::Command& message) {
 }
 
 teleop_driver* create(const teleop_driver_config* config, char* error) {
-  try {
+  return guarded<teleop_driver*>(error, nullptr, [&] {
     auto* arm = new WireArm;
     arm->joint_count = config->joint_count;
     for (std::uint32_t i = 0; i < config->param_count; ++i)
       arm->params.emplace_back(config->param_keys[i], config->param_values[i]);
     return reinterpret_cast<teleop_driver*>(arm);
-  } catch (const std::exception& e) {
-    setError(error, e.what());
-    return nullptr;
-  }
+  });
 }
 
 teleop_driver_result configure(teleop_driver* self, char* error) {
   WireArm& arm = *reinterpret_cast<WireArm*>(self);
-  try {
+  return guarded(error, TELEOP_DRIVER_ERROR, [&] {
     std::string bind_text = "0.0.0.0:0";
     for (const auto& [key, value] : arm.params) {
       if (key == "robot") {
@@ -164,10 +156,7 @@ teleop_driver_result configure(teleop_driver* self, char* error) {
     splitAddress(bind_text, host, port);
     arm.socket = std::make_unique<teleop::driver::UdpSocket>(host, port);
     return TELEOP_DRIVER_OK;
-  } catch (const std::exception& e) {
-    setError(error, e.what());
-    return TELEOP_DRIVER_ERROR;
-  }
+  });
 }
 
 teleop_driver_result activate(teleop_driver* self, char* error) {

@@ -25,14 +25,11 @@
 #include <vector>
 
 #include "teleop/driver/driver_api.h"
+#include "teleop/driver/plugin_support.hpp"
 
 namespace {
 
-std::int64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+constexpr auto nowNs = teleop::driver::plugin::monotonicNs;
 
 constexpr double kNever = 1e9;
 
@@ -51,7 +48,7 @@ struct Arm {
   bool have_stale = false;
 };
 
-void setError(char* error, const char* text) { std::snprintf(error, TELEOP_DRIVER_ERROR_SIZE, "%s", text); }
+using teleop::driver::plugin::setError;
 
 double since(const Arm& arm) { return static_cast<double>(nowNs() - arm.activated_ns) * 1e-9; }
 bool due(const Arm& arm, double after_s) { return !arm.recovered && since(arm) >= after_s; }
