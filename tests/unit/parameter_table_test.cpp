@@ -277,8 +277,8 @@ TEST(ParameterTable, ScaleCommandsUseTheDeclaredRange) {
   }
 }
 
-// The transport layer keeps its own defaults for code that builds an ImpairmentParams directly;
-// a deployment that gives no impairment must get exactly those.
+// A deployment that names no profile, prefix or impairment gets the transport layer's defaults
+// (both sides start from transport/participant_defaults.hpp and ImpairmentParams).
 TEST(ParameterTable, TransportSettingsDefaultsAreTheTransportLayers) {
   const DeploymentConfig d = loadDeployment(kSourceDir + "/tests/data/minimal_deployment.yaml");
   const transport::TransportConfig t = process::readTransportConfig(d);

@@ -12,6 +12,7 @@
 #include "teleop/mapper/core_params.hpp"
 #include "teleop/slave/controller_params.hpp"
 #include "teleop/transport/impairment_params.hpp"
+#include "teleop/transport/participant_defaults.hpp"
 
 namespace teleop::config {
 
@@ -46,8 +47,8 @@ struct TransportSettings {
   int domain_id = 0;          ///< 0..232
   std::string profiles_file;  ///< resolved against the deployment file; exists
   std::string qos_file;       ///< resolved, exists; empty: the transport layer's default
-  std::string participant_profile = "teleop_participant";
-  std::string topic_prefix = "teleop";
+  std::string participant_profile = transport::kDefaultParticipantProfile;
+  std::string topic_prefix = transport::kDefaultTopicPrefix;
   transport::ImpairmentParams impairment;  ///< transport.impairment, read into the transport's own params
   /// "file:line:col: key 'transport.impairment': " (empty: the file has none), for the errors of
   /// ImpairmentParams::validate() (rules across keys), raised when a process reads the section.

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "teleop/transport/impairment_params.hpp"
+#include "teleop/transport/participant_defaults.hpp"
 #include "teleop/transport/security_config.hpp"
 
 namespace teleop::transport {
@@ -20,10 +21,10 @@ struct TransportConfig {
   /// differs between deployments (normally config/dds/profiles.xml). Required.
   std::string profiles_file;
   /// Name of the <participant> profile in profiles_file to create the participant from.
-  std::string participant_profile = "teleop_participant";
+  std::string participant_profile = kDefaultParticipantProfile;
   /// First part of every topic name: "<topic_prefix>/master/joint_state" etc. Letters, digits,
   /// '_' and '/' only; no leading, trailing or doubled '/'.
-  std::string topic_prefix = "teleop";
+  std::string topic_prefix = kDefaultTopicPrefix;
   /// Network impairment of everything this participant sends (off by default). When enabled,
   /// the participant uses only UDPv4 wrapped in an ImpairmentTransport (docs/impairment.md).
   ImpairmentParams impairment;

@@ -1,0 +1,13 @@
+#pragma once
+
+namespace teleop::transport {
+
+/// The defaults of where a participant joins, declared once: transport::TransportConfig and the
+/// deployment file's `transport` section (config::TransportSettings, the parameter table and
+/// docs/parameters.md) start from these.
+/// The <participant> profile of config/dds/profiles.xml a participant is created from.
+inline constexpr const char* kDefaultParticipantProfile = "teleop_participant";
+/// First part of every topic name ("teleop/master/joint_state").
+inline constexpr const char* kDefaultTopicPrefix = "teleop";
+
+}  // namespace teleop::transport
