@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bound_warnings.hpp"
+#include "expected_error.hpp"
 #include "teleop/config/config_error.hpp"
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/mapping_config.hpp"
@@ -256,14 +257,6 @@ TEST(DeploymentConfig, ShippedConstraintsFileHoldsTheStructDefaults) {
 // ---------------------------------------------------------------------------------------------
 // Bad files: the file name's prefix says which loader reads it.
 
-std::string expectedError(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string first_line;
-  std::getline(in, first_line);
-  const std::string marker = "# expect: ";
-  return first_line.rfind(marker, 0) == 0 ? first_line.substr(marker.size()) : "";
-}
-
 /// Loads a file the way the processes do; throws what they would see.
 void loadAsTheProcessesDo(const std::filesystem::path& file) {
   const std::string name = file.filename().string();
@@ -284,7 +277,7 @@ TEST(DeploymentConfig, EveryBadFileGivesItsExpectedError) {
   int files = 0;
   for (const auto& file : yamlFilesIn(kSourceDir + "/tests/data/bad_deployments")) {
     ++files;
-    const std::string expected = expectedError(file);
+    const std::string expected = test::expectedError(file);
     ASSERT_FALSE(expected.empty()) << file << " has no '# expect:' first line";
     try {
       loadAsTheProcessesDo(file);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "expected_error.hpp"
 #include "teleop/config/config_error.hpp"
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/robot_config.hpp"
@@ -109,19 +110,11 @@ TEST(RobotConfig, MissingFileNamesThePath) {
   }
 }
 
-std::string expectedError(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string first_line;
-  std::getline(in, first_line);
-  const std::string marker = "# expect: ";
-  return first_line.rfind(marker, 0) == 0 ? first_line.substr(marker.size()) : "";
-}
-
 TEST(RobotConfig, EveryBadFileGivesItsExpectedError) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kSourceDir + "/tests/data/bad_robots")) {
     ++files;
-    const std::string expected = expectedError(entry.path());
+    const std::string expected = test::expectedError(entry.path());
     ASSERT_FALSE(expected.empty()) << entry.path() << " has no '# expect:' first line";
     try {
       config::loadRobotConfig(entry.path().string());
