@@ -101,6 +101,22 @@ void stream(double duration_s, double rate_hz, Write&& write) {
   }
 }
 
+/// Engaged commands from `writer` at o.rate_hz for duration_s: sample k at position_at(k) with
+/// `orientation`, stamped now + time_offset_ns (source = publish), sequence o.seq_start + k; every
+/// write counted in `counts`.
+template <class PositionAt>
+void streamCommands(dds::DataWriter* writer, const AttackOptions& o, double duration_s,
+                    const Eigen::Quaterniond& orientation, Counts& counts, PositionAt&& position_at,
+                    std::int64_t time_offset_ns = 0) {
+  msg::CartesianCommand command;
+  stream(duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const Eigen::Vector3d position = position_at(k);
+    const std::int64_t t = wallNs() + time_offset_ns;
+    fillCommand(command, o.seq_start + k, t, t, position, orientation, true);
+    counts.add(writer->write(&command));
+  });
+}
+
 /// A stream of commands to fixed targets from one new writer.
 int commandStream(HostileParticipant& p, const AttackOptions& o, const std::string& name,
                   const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
@@ -108,13 +124,9 @@ int commandStream(HostileParticipant& p, const AttackOptions& o, const std::stri
   dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
                                         topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
   report(name + "_start", "\"target\": " + vec(position));
-  msg::CartesianCommand command;
   Counts counts;
-  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
-    const std::int64_t t = wallNs() + time_offset_ns;
-    fillCommand(command, o.seq_start + k, t, t, position, orientation, true);
-    counts.add(writer->write(&command));
-  });
+  streamCommands(
+      writer, o, o.duration_s, orientation, counts, [&](std::uint64_t) { return position; }, time_offset_ns);
   report(name + "_end", counts.json());
   return 0;
 }
@@ -175,17 +187,14 @@ int writerRestart(HostileParticipant& p, const AttackOptions& o) {
   kin::Transform ee;
   if (!slavePose(p, ee)) return 1;
   const Eigen::Quaterniond orientation(ee.linear());
-  msg::CartesianCommand command;
   // First life: harmless commands at the slave's EE (a sender the slave may well accept).
   dds::DataWriter* first = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
   Counts counts;
   report("writer_restart_first_life");
-  stream(0.5, o.rate_hz, [&](std::uint64_t k) {
+  streamCommands(first, o, 0.5, orientation, counts, [&](std::uint64_t) {
     p.slaveEe(ee, 0.0);
-    const std::int64_t t = wallNs();
-    fillCommand(command, o.seq_start + k, t, t, ee.translation(), orientation, true);
-    counts.add(first->write(&command));
+    return Eigen::Vector3d(ee.translation());
   });
   p.deleteWriter(first);
   // Second life: a new writer (new GUID) counting from the start again, far from the EE.
@@ -194,11 +203,7 @@ int writerRestart(HostileParticipant& p, const AttackOptions& o) {
   p.slaveEe(ee, 0.0);
   const Eigen::Vector3d far = ee.translation() + o.distance_m * unit(o.direction);
   report("writer_restart_second_life", "\"target\": " + vec(far));
-  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
-    const std::int64_t t = wallNs();
-    fillCommand(command, o.seq_start + k, t, t, far, orientation, true);
-    counts.add(second->write(&command));
-  });
+  streamCommands(second, o, o.duration_s, orientation, counts, [&](std::uint64_t) { return far; });
   report("writer_restart_end", counts.json());
   return 0;
 }
@@ -382,14 +387,9 @@ int aimedStream(HostileParticipant& p, const AttackOptions& o, const std::string
   const Eigen::Vector3d axis = unit(o.direction);
   const Eigen::Quaterniond orientation(ee.linear());
   report(name + "_start", fields + ", \"from\": " + vec(ee.translation()));
-  msg::CartesianCommand command;
   Counts counts;
-  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
-    const Eigen::Vector3d position = target(k, ee, axis);
-    const std::int64_t t = wallNs();
-    fillCommand(command, o.seq_start + k, t, t, position, orientation, true);
-    counts.add(writer->write(&command));
-  });
+  streamCommands(writer, o, o.duration_s, orientation, counts,
+                 [&](std::uint64_t k) { return Eigen::Vector3d(target(k, ee, axis)); });
   report(name + "_end", counts.json());
   return 0;
 }
