@@ -1,6 +1,5 @@
-// The IK params' bounds are declared once (SlaveIkParams / MasterIkParams / the constraint params
-// k...Range): the parameter
-// table publishes exactly those bounds, and validate() accepts a value exactly where the table
+// The IK params' bounds are declared once (kSlaveIkFields, kMasterIkFields, the constraint params'
+// k...Range): the parameter table publishes exactly those bounds, and validate() accepts a value exactly where the table
 // does, at and just past every bound of every numeric key. A key added to the table without its
 // field here, or a bound changed on one side only, fails.
 #include <gtest/gtest.h>
@@ -64,38 +63,24 @@ void expectValidateMatchesTable(const config::ParameterSection& section,
   EXPECT_EQ(checked, static_cast<int>(fields.size())) << "a field here that the table does not declare";
 }
 
+/// The setters of the fields a params struct declares with their keys (ik::NumericField).
+template <typename Params, std::size_t N>
+std::map<std::string, Setter<Params>> settersOf(const ik::NumericField<Params> (&declared)[N]) {
+  std::map<std::string, Setter<Params>> setters;
+  for (const auto& f : declared) setters[f.key] = f.number ? field(f.number) : field(f.integer);
+  return setters;
+}
+
 TEST(IkParamRanges, SlaveIkValidateAcceptsExactlyWhatTheTableDeclares) {
-  using P = ik::SlaveIkParams;
-  const std::map<std::string, Setter<P>> fields{
-      {"orientation_weight", field(&P::orientation_weight)},
-      {"tolerance", field(&P::tolerance)},
-      {"max_iterations", field(&P::max_iterations)},
-      {"max_step_rad", field(&P::max_step_rad)},
-      {"condition_number_cutoff", field(&P::condition_number_cutoff)},
-      {"max_halvings", field(&P::max_halvings)},
-      {"damping", field(&P::damping)},
-      {"transpose_gain", field(&P::transpose_gain)},
-      {"singular_threshold", field(&P::singular_threshold)},
-      {"max_damping", field(&P::max_damping)},
-  };
+  const auto fields = settersOf(ik::kSlaveIkFields);
+  EXPECT_EQ(fields.size(), 10u);
   expectValidateMatchesTable(config::parameterSection("deployment", "slave_station.ik"), fields);
   expectValidateMatchesTable(config::parameterSection("scenario", "slave_ik"), fields);
 }
 
 TEST(IkParamRanges, MasterIkValidateAcceptsExactlyWhatTheTableDeclares) {
-  using P = ik::MasterIkParams;
-  const std::map<std::string, Setter<P>> fields{
-      {"alpha", field(&P::alpha)},
-      {"position_gain", field(&P::position_gain)},
-      {"orientation_gain", field(&P::orientation_gain)},
-      {"substeps", field(&P::substeps)},
-      {"damping", field(&P::damping)},
-      {"constraint_weight", field(&P::constraint_weight)},
-      {"velocity_limit_scale", field(&P::velocity_limit_scale)},
-      {"max_ee_speed", field(&P::max_ee_speed)},
-      {"position_tolerance", field(&P::position_tolerance)},
-      {"orientation_tolerance", field(&P::orientation_tolerance)},
-  };
+  const auto fields = settersOf(ik::kMasterIkFields);
+  EXPECT_EQ(fields.size(), 10u);
   expectValidateMatchesTable(config::parameterSection("constraints", ""), fields);
 }
 

@@ -188,6 +188,11 @@ class Fields {
     return bind(member,
                 config::choice(std::move(key), defaults_.*member, std::move(words), std::move(description)));
   }
+  /// The row of a field declared with its struct (ik::NumericField: key, unit, range, meaning).
+  Parameter declared(const ik::NumericField<S>& field) const {
+    return field.number ? number(field.number, field.key, field.unit, field.range, field.description)
+                        : integer(field.integer, field.key, field.range, field.description);
+  }
   /// An enum field: its words are toString() of `values`, the enum's one list.
   template <class E, class B, std::size_t N>
   Parameter choice(E B::*member, std::string key, const E (&values)[N], std::string description) const {
@@ -269,29 +274,14 @@ std::vector<Parameter> driverPluginKeys(const Fields<S>& f) {
 std::vector<Parameter> slaveIkKeys() {
   using S = ik::SlaveIkParams;
   const Fields<S> f;
-  return {
+  std::vector<Parameter> keys{
       f.choice(&S::method, "method", ik::kSlaveIkMethods,
                "update rule: pseudo-inverse (4.2.1), damped least squares (eq 4.11), Jacobian transpose (eq "
                "4.18), "
                "adaptive damping"),
-      f.number(&S::orientation_weight, "orientation_weight", "m/rad", S::kOrientationWeightRange,
-               "w: 1 rad of orientation error weighs as much as w metres of position error"),
-      f.number(&S::tolerance, "tolerance", "m", S::kToleranceRange,
-               "converged when the weighted error is below this"),
-      f.integer(&S::max_iterations, "max_iterations", S::kMaxIterationsRange,
-                "iterations per solve (per cycle)"),
-      f.number(&S::max_step_rad, "max_step_rad", "rad", S::kMaxStepRadRange,
-               "largest change of any joint in one iteration; a larger step is scaled down as a whole"),
-      f.number(&S::condition_number_cutoff, "condition_number_cutoff", "", S::kConditionNumberCutoffRange,
-               "pinv: singular values below sigma_max / this are dropped (the seed's 25)"),
-      f.integer(&S::max_halvings, "max_halvings", S::kMaxHalvingsRange, "pinv: halvings of dx per iteration"),
-      f.number(&S::damping, "damping", "m", S::kDampingRange, "dls: lambda of eq 4.11 (the seed's 3.5)"),
-      f.number(&S::transpose_gain, "transpose_gain", "", S::kTransposeGainRange,
-               "transpose: multiplier on Buss's step length"),
-      f.number(&S::singular_threshold, "singular_threshold", "m", S::kSingularThresholdRange,
-               "adaptive_dls: damping switches on below this smallest singular value"),
-      f.number(&S::max_damping, "max_damping", "m", S::kMaxDampingRange, "adaptive_dls: largest lambda"),
   };
+  for (const auto& field : ik::kSlaveIkFields) keys.push_back(f.declared(field));
+  return keys;
 }
 
 const char* const kRealtimeDescription =
@@ -756,33 +746,18 @@ std::vector<ParameterSection> constraintSections() {
       fv.number(&JV::radius, "radius", "m", JV::kRadiusRange, "d_hat_o (6 in)"),
   };
   append(joint_volume, activationRuleKeys<JV>(false));
+  std::vector<Parameter> top_level{
+      fm.choice(&M::law, "law", ik::kMasterIkLaws, "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),
+      fm.choice(&M::activation, "activation", ik::kConstraintActivations, "how constraint rows are switched in")};
+  for (const auto& field : ik::kMasterIkFields) top_level.push_back(fm.declared(field));
+  append(top_level, {section("joint_limit", false, "joint-limit avoidance (4.3.2, eqs 4.22-4.24)"),
+                     section("obstacle", false, "obstacle avoidance (4.3.3, eqs 4.25-4.28)"),
+                     section("joint_volume", false, "joint volume limitation constraint (4.3.4)")});
   return {
       {f,
        "",
        "the master's constrained closed-loop IK (config/master/, docs/ik_master.md)",
-       {fm.choice(&M::law, "law", ik::kMasterIkLaws, "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),
-        fm.number(&M::alpha, "alpha", "", M::kAlphaRange, "alpha of eq 4.31"),
-        fm.number(&M::position_gain, "position_gain", "1/s", M::kPositionGainRange,
-                  "K entries of the 3 position rows"),
-        fm.number(&M::orientation_gain, "orientation_gain", "1/s", M::kOrientationGainRange,
-                  "K entries of the 3 orientation rows"),
-        fm.integer(&M::substeps, "substeps", M::kSubstepsRange, "integration sub-steps per cycle"),
-        fm.number(&M::damping, "damping", "m", M::kDampingRange, "lambda of the dls law"),
-        fm.number(&M::constraint_weight, "constraint_weight", "", M::kConstraintWeightRange,
-                  "dls law: weight of the active constraint row"),
-        fm.number(&M::velocity_limit_scale, "velocity_limit_scale", "", M::kVelocityLimitScaleRange,
-                  "joint speeds capped at this fraction of the robot's velocity limits"),
-        fm.number(&M::max_ee_speed, "max_ee_speed", "m/s", M::kMaxEeSpeedRange,
-                  "EE speed bound in every sub-step; 0: none"),
-        fm.choice(&M::activation, "activation", ik::kConstraintActivations,
-                  "how constraint rows are switched in"),
-        fm.number(&M::position_tolerance, "position_tolerance", "m", M::kPositionToleranceRange,
-                  "converged below this EE position error"),
-        fm.number(&M::orientation_tolerance, "orientation_tolerance", "rad", M::kOrientationToleranceRange,
-                  "converged below this EE orientation error"),
-        section("joint_limit", false, "joint-limit avoidance (4.3.2, eqs 4.22-4.24)"),
-        section("obstacle", false, "obstacle avoidance (4.3.3, eqs 4.25-4.28)"),
-        section("joint_volume", false, "joint volume limitation constraint (4.3.4)")}},
+       top_level},
       {f, "joint_limit", "joint-limit avoidance (chapter 6.1.1)", joint_limit},
       {f, "obstacle", "obstacle avoidance by one point on the upper arm (chapter 6.1.2)", obstacle},
       {f, "joint_volume", "JVLC: joint four's centre within a sphere around its start (chapter 6.1.3)",

@@ -77,18 +77,9 @@ void JointVolumeConstraintParams::validate() const {
 void MasterIkParams::validate() const {
   if (law != MasterIkLaw::kJacobianTranspose && law != MasterIkLaw::kDampedLeastSquares)
     throwInvalidParam("law", static_cast<int>(law), "transpose or dls");
-  requireInRange(alpha, kAlphaRange, "alpha");
-  requireInRange(position_gain, kPositionGainRange, "position_gain");
-  requireInRange(orientation_gain, kOrientationGainRange, "orientation_gain");
-  requireInRange(substeps, kSubstepsRange, "substeps");
-  requireInRange(damping, kDampingRange, "damping");
-  requireInRange(constraint_weight, kConstraintWeightRange, "constraint_weight");
-  requireInRange(velocity_limit_scale, kVelocityLimitScaleRange, "velocity_limit_scale");
-  requireInRange(max_ee_speed, kMaxEeSpeedRange, "max_ee_speed");  // 0: no bound
+  requireInRanges(*this, kMasterIkFields);
   if (activation != ConstraintActivation::kSwitch && activation != ConstraintActivation::kBlend)
     throwInvalidParam("activation", static_cast<int>(activation), "switch or blend");
-  requireInRange(position_tolerance, kPositionToleranceRange, "position_tolerance");
-  requireInRange(orientation_tolerance, kOrientationToleranceRange, "orientation_tolerance");
   joint_limit.validate();
   obstacle.validate();
   joint_volume.validate();

@@ -21,16 +21,7 @@ void SlaveIkParams::validate() const {
   const int m = static_cast<int>(method);
   if (m < 0 || m > static_cast<int>(SlaveIkMethod::kAdaptiveDamping))
     throwInvalidParam("method", m, "one of pinv, dls, transpose, adaptive_dls");
-  requireInRange(orientation_weight, kOrientationWeightRange, "orientation_weight");
-  requireInRange(tolerance, kToleranceRange, "tolerance");
-  requireInRange(max_iterations, kMaxIterationsRange, "max_iterations");
-  requireInRange(max_step_rad, kMaxStepRadRange, "max_step_rad");
-  requireInRange(condition_number_cutoff, kConditionNumberCutoffRange, "condition_number_cutoff");
-  requireInRange(max_halvings, kMaxHalvingsRange, "max_halvings");
-  requireInRange(damping, kDampingRange, "damping");
-  requireInRange(transpose_gain, kTransposeGainRange, "transpose_gain");
-  requireInRange(singular_threshold, kSingularThresholdRange, "singular_threshold");
-  requireInRange(max_damping, kMaxDampingRange, "max_damping");
+  requireInRanges(*this, kSlaveIkFields);
 }
 
 }  // namespace teleop::ik

@@ -177,17 +177,7 @@ struct JointVolumeConstraintParams {
 /// constructor does), then the loop trusts it. Field names are the keys of
 /// config/master/wam_constraints.yaml.
 struct MasterIkParams {
-  // The one bound declaration of each top-level field (validate() and the parameter table).
-  static constexpr ParamRange kAlphaRange{above(0), atMost(1e6)};
-  static constexpr ParamRange kPositionGainRange{above(0), atMost(1e9)};
-  static constexpr ParamRange kOrientationGainRange{above(0), atMost(1e9)};
-  static constexpr ParamRange kSubstepsRange{atLeast(1), atMost(1000)};
-  static constexpr ParamRange kDampingRange{above(0), atMost(1e3)};
-  static constexpr ParamRange kConstraintWeightRange{above(0), atMost(1e6)};
-  static constexpr ParamRange kVelocityLimitScaleRange{above(0), atMost(1)};
-  static constexpr ParamRange kMaxEeSpeedRange{atLeast(0), atMost(100)};
-  static constexpr ParamRange kPositionToleranceRange{above(0), atMost(1)};
-  static constexpr ParamRange kOrientationToleranceRange{above(0), atMost(3.2)};
+  // The key, unit, range and meaning of each top-level number: kMasterIkFields below.
   MasterIkLaw law = MasterIkLaw::kJacobianTranspose;
   /// alpha in eq 4.31 (scalar in front of J_e^T K e_y). ASSUMPTION: 1, the gains live in K.
   double alpha = 1.0;
@@ -229,6 +219,29 @@ struct MasterIkParams {
 
   /// Throws std::invalid_argument naming the first invalid field (e.g. "obstacle.radius").
   void validate() const;
+};
+
+/// The top-level numeric keys of MasterIkParams (a constraints file, config/master/), in the order
+/// the parameter table lists them after `law` and `activation`.
+inline constexpr NumericField<MasterIkParams> kMasterIkFields[] = {
+    numberField(&MasterIkParams::alpha, "alpha", "", {above(0), atMost(1e6)}, "alpha of eq 4.31"),
+    numberField(&MasterIkParams::position_gain, "position_gain", "1/s", {above(0), atMost(1e9)},
+                "K entries of the 3 position rows"),
+    numberField(&MasterIkParams::orientation_gain, "orientation_gain", "1/s", {above(0), atMost(1e9)},
+                "K entries of the 3 orientation rows"),
+    integerField(&MasterIkParams::substeps, "substeps", {atLeast(1), atMost(1000)},
+                 "integration sub-steps per cycle"),
+    numberField(&MasterIkParams::damping, "damping", "m", {above(0), atMost(1e3)}, "lambda of the dls law"),
+    numberField(&MasterIkParams::constraint_weight, "constraint_weight", "", {above(0), atMost(1e6)},
+                "dls law: weight of the active constraint row"),
+    numberField(&MasterIkParams::velocity_limit_scale, "velocity_limit_scale", "", {above(0), atMost(1)},
+                "joint speeds capped at this fraction of the robot's velocity limits"),
+    numberField(&MasterIkParams::max_ee_speed, "max_ee_speed", "m/s", {atLeast(0), atMost(100)},
+                "EE speed bound in every sub-step; 0: none"),
+    numberField(&MasterIkParams::position_tolerance, "position_tolerance", "m", {above(0), atMost(1)},
+                "converged below this EE position error"),
+    numberField(&MasterIkParams::orientation_tolerance, "orientation_tolerance", "rad", {above(0), atMost(3.2)},
+                "converged below this EE orientation error"),
 };
 
 }  // namespace teleop::ik

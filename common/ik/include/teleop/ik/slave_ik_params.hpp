@@ -27,21 +27,9 @@ std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name);
 ///   e_w = [p_d - p; w * rotvec(R_d R^T)],  J_w = diag(1, 1, 1, w, w, w) J,
 /// base frame, with w = orientation_weight, so every task quantity (residual, tolerance, damping,
 /// singular values) is in metres (linear rows: [m], [m/rad]; angular rows scaled by w [m/rad]).
-/// Plain struct: fill it, call validate() once at set-up, then the loop trusts it. Each field's
-/// k...Range is its one bound declaration (validate() and the parameter table use it).
+/// Plain struct: fill it, call validate() once at set-up, then the loop trusts it. Each numeric
+/// field's key, unit, range and meaning are declared once, in kSlaveIkFields below.
 struct SlaveIkParams {
-  static constexpr ParamRange kOrientationWeightRange{above(0), atMost(100)};
-  static constexpr ParamRange kToleranceRange{atLeast(1e-12), atMost(1)};
-  static constexpr ParamRange kMaxIterationsRange{atLeast(1), atMost(100000)};
-  /// Up to 10 rad: a bound above every joint's range switches the clamp off.
-  static constexpr ParamRange kMaxStepRadRange{atLeast(1e-6), atMost(10)};
-  static constexpr ParamRange kConditionNumberCutoffRange{above(1), atMost(1e12)};
-  static constexpr ParamRange kMaxHalvingsRange{atLeast(0), atMost(60)};
-  static constexpr ParamRange kDampingRange{above(0), atMost(1e3)};
-  static constexpr ParamRange kTransposeGainRange{above(0), atMost(1)};
-  static constexpr ParamRange kSingularThresholdRange{above(0), atMost(1e3)};
-  static constexpr ParamRange kMaxDampingRange{above(0), atMost(1e3)};
-
   SlaveIkMethod method = SlaveIkMethod::kDampedLeastSquares;
 
   /// w [m/rad]: 1 rad of orientation error weighs as much as w metres of position error.
@@ -85,8 +73,35 @@ struct SlaveIkParams {
   double singular_threshold = 0.05;
   double max_damping = 0.05;
 
-  /// Throws std::invalid_argument naming the first field outside its k...Range. Set-up only.
+  /// Throws std::invalid_argument naming the first field outside its range (kSlaveIkFields).
+  /// Set-up only.
   void validate() const;
+};
+
+/// The numeric keys of SlaveIkParams (the `ik` section of a deployment's slave station, a
+/// scenario's `slave_ik`), in the order the parameter table lists them after `method`.
+inline constexpr NumericField<SlaveIkParams> kSlaveIkFields[] = {
+    numberField(&SlaveIkParams::orientation_weight, "orientation_weight", "m/rad", {above(0), atMost(100)},
+                "w: 1 rad of orientation error weighs as much as w metres of position error"),
+    numberField(&SlaveIkParams::tolerance, "tolerance", "m", {atLeast(1e-12), atMost(1)},
+                "converged when the weighted error is below this"),
+    integerField(&SlaveIkParams::max_iterations, "max_iterations", {atLeast(1), atMost(100000)},
+                 "iterations per solve (per cycle)"),
+    // Up to 10 rad: a bound above every joint's range switches the clamp off.
+    numberField(&SlaveIkParams::max_step_rad, "max_step_rad", "rad", {atLeast(1e-6), atMost(10)},
+                "largest change of any joint in one iteration; a larger step is scaled down as a whole"),
+    numberField(&SlaveIkParams::condition_number_cutoff, "condition_number_cutoff", "", {above(1), atMost(1e12)},
+                "pinv: singular values below sigma_max / this are dropped (the seed's 25)"),
+    integerField(&SlaveIkParams::max_halvings, "max_halvings", {atLeast(0), atMost(60)},
+                 "pinv: halvings of dx per iteration"),
+    numberField(&SlaveIkParams::damping, "damping", "m", {above(0), atMost(1e3)},
+                "dls: lambda of eq 4.11 (the seed's 3.5)"),
+    numberField(&SlaveIkParams::transpose_gain, "transpose_gain", "", {above(0), atMost(1)},
+                "transpose: multiplier on Buss's step length"),
+    numberField(&SlaveIkParams::singular_threshold, "singular_threshold", "m", {above(0), atMost(1e3)},
+                "adaptive_dls: damping switches on below this smallest singular value"),
+    numberField(&SlaveIkParams::max_damping, "max_damping", "m", {above(0), atMost(1e3)},
+                "adaptive_dls: largest lambda"),
 };
 
 }  // namespace teleop::ik
