@@ -415,6 +415,16 @@ TEST(MasterIkParams, ValidateNamesTheField) {
   p = {};
   p.velocity_limit_scale = 1.5;
   expectField(p, "velocity_limit_scale");
+  // An enum cast from a number none of its values has: named, with the words it may be.
+  p = {};
+  p.law = static_cast<ik::MasterIkLaw>(9);
+  expectField(p, "law");
+  p = {};
+  p.activation = static_cast<ik::ConstraintActivation>(9);
+  expectField(p, "activation");
+  p = {};
+  p.joint_limit.side = static_cast<ik::JointLimitSide>(9);
+  expectField(p, "joint_limit.side");
   // Model-dependent fields are checked by the constructor.
   p = {};
   p.joint_limit.joint_index = 7;

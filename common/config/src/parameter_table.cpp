@@ -18,6 +18,7 @@
 #include "teleop/config/parameter_reader.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/driver/driver_thread.hpp"
+#include "teleop/ik/enum_words.hpp"
 #include "teleop/ik/master_ik_params.hpp"
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/kinematics/chain_model.hpp"
@@ -200,9 +201,8 @@ class Fields {
         config::choice(key, toString(defaults_.*member), wordsOf(values), std::move(description));
     p.read_into = [member, key, &values](const ParameterReader& r, void* target) {
       if (!r.has(key)) return;
-      const std::string word = r.text(key);  // one of the words: checked by the reader
-      for (E value : values)
-        if (word == toString(value)) static_cast<S*>(target)->*member = value;
+      // One of the words: checked by the reader.
+      if (const auto value = ik::fromWord(r.text(key), values)) static_cast<S*>(target)->*member = *value;
     };
     p.bound_to = &typeid(S);
     return p;

@@ -53,6 +53,7 @@ const char* toString(JointLimitSide side) {
 
 void JointLimitConstraintParams::validate() const {
   requireInRange(joint_index, kJointIndexRange, "joint_limit.joint_index");
+  requireOneOf(side, kJointLimitSides, "joint_limit.side");
   requireInRange(limit, kLimitRange, "joint_limit.limit");
   requireInRange(threshold, kThresholdRange, "joint_limit.threshold");
   requireRule(*this, "joint_limit.");
@@ -75,11 +76,9 @@ void JointVolumeConstraintParams::validate() const {
 }
 
 void MasterIkParams::validate() const {
-  if (law != MasterIkLaw::kJacobianTranspose && law != MasterIkLaw::kDampedLeastSquares)
-    throwInvalidParam("law", static_cast<int>(law), "transpose or dls");
+  requireOneOf(law, kMasterIkLaws, "law");
   requireInRanges(*this, kMasterIkFields);
-  if (activation != ConstraintActivation::kSwitch && activation != ConstraintActivation::kBlend)
-    throwInvalidParam("activation", static_cast<int>(activation), "switch or blend");
+  requireOneOf(activation, kConstraintActivations, "activation");
   joint_limit.validate();
   obstacle.validate();
   joint_volume.validate();

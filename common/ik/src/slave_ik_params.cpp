@@ -18,9 +18,7 @@ const char* toString(SlaveIkMethod method) {
 std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name) { return fromWord(name, kSlaveIkMethods); }
 
 void SlaveIkParams::validate() const {
-  const int m = static_cast<int>(method);
-  if (m < 0 || m > static_cast<int>(SlaveIkMethod::kAdaptiveDamping))
-    throwInvalidParam("method", m, "one of pinv, dls, transpose, adaptive_dls");
+  requireOneOf(method, kSlaveIkMethods, "method");
   requireInRanges(*this, kSlaveIkFields);
 }
 
