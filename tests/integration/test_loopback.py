@@ -459,10 +459,10 @@ class RestartCase(RunCase):
         events = {e["event"]: int(e["wall_ns"]) for e in run.run_json().get("events", [])}
         if start is None or start not in events:
             return []  # nothing to judge: the tests say what is wrong
+        columns = {"t_ns": lh.INT, "station": lh.STR, **{column: lh.FLOAT for _, column in cls.HEARD_BY}}
+        status = run.table("status.csv", columns, allow_nonfinite=True)
         unheard = []
         for peer, column in cls.HEARD_BY:
-            status = run.table("status.csv", {"t_ns": lh.INT, "station": lh.STR, column: lh.FLOAT},
-                               allow_nonfinite=True)
             rows = sorted((int(t), float(v)) for t, n, v in zip(status["t_ns"], status["station"], status[column])
                           if n == peer)
             before = [v for t, v in rows if t < events[start]]
