@@ -11,12 +11,12 @@ figures="${2:-$out/figures}"
 domain="${DOMAIN_ID:-60}"
 mkdir -p "$out"
 runs=()
-# scenario[:deployment]; the titan_kinematic_* runs use the kinematic slave driver (no servo lag),
-# as the seed's simulation had none.
+# scenario[:deployment]; the titan_kinematic_* runs name the kinematic slave driver (no servo lag)
+# in their files (slave_driver: kinematic), as the seed's simulation had none.
 for entry in jla_plus_y jla_minus_x obstacle_plus_z obstacle_plus_y jvlc_plus_z jvlc_plus_x \
              titan_dls_plus_z titan_dls_xz titan_kinematic_plus_z titan_kinematic_xz titan_kinematic_jvlc_plus_x \
-             titan_kinematic_lambda35:local_kinematic \
-             titan_kinematic_lambdasq35:local_kinematic demo; do
+             titan_kinematic_lambda35 \
+             titan_kinematic_lambdasq35 demo; do
   scenario="${entry%%:*}"
   deployment=local
   [[ "$entry" == *:* ]] && deployment="${entry#*:}"

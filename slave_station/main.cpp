@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   teleop::station::addStationOptions(app, options, "slave");
   std::string scenario_file;
   app.add_option("--scenario", scenario_file,
-                 "scenario file whose slave_ik and slave_driver override the deployment's")
+                 "scenario file whose slave_ik, slave_driver and slave_start_deg override the deployment's")
       ->check(CLI::ExistingFile);
   return teleop::station::runStation(
       app, argc, argv, "slave", options, [&](const auto& deployment, const auto& transport) {
@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
                          *scenario.slave_driver, slave_config.driver);
             slave_config.driver = *scenario.slave_driver;
           }
+          // Where the experiment's simulated arm starts (checked against the robot by the driver set-up).
+          if (scenario.slave_start_q) slave_config.sim_start_q = *scenario.slave_start_q;
         }
         const auto robot = teleop::config::loadRobotConfig(deployment.slave_robot_file);
         auto driver = teleop::slave::makeSlaveDriver(slave_config, robot);

@@ -78,7 +78,8 @@ set_tests_properties(report_analysis PROPERTIES TIMEOUT 300 LABELS report
 # The one Python percentile rule (the C++ one: tests/unit/percentile_test.cpp).
 add_test(NAME report_percentile COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_percentile.py)
 set_tests_properties(report_percentile PROPERTIES LABELS report)
-# The chapter 6 start-pose search (tools/ch6_start_search.py) on a small grid.
+# The chapter 6 start searches (tools/ch6_start_search.py: master start and obstacle centre;
+# tools/ch6_slave_start_search.py: the Titan start) on small grids.
 add_test(NAME ch6_start_search_cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/ch6_start_search_test.py
                                            ${PROJECT_SOURCE_DIR} $<TARGET_FILE:teleop-master-offline>)
 set_tests_properties(ch6_start_search_cli PROPERTIES LABELS report TIMEOUT 120)

@@ -17,10 +17,29 @@ Criteria (what the seed's chapter 6 says of every experiment):
                    shape = error at the end / largest error before the lock
       obstacle     "no drastic change", the distance "slowly approaches" the threshold and is held:
                    shape = (largest error + |final distance - threshold|) / 10 mm
+  for the obstacle also (6.1.2, Fig 6.10: "increasing the distance to the threshold. Once it has
+  reached the threshold ... maintaining the distance at the threshold"; the shoulder pitch "does
+  not exceed 15 deg"): the distance comes within 2 mm of the threshold, does not go back in by more
+  than 2 mm, ends within --held-mm of it, and the shoulder pitch stays at most --max-pitch-deg
+  once the point is out.
 A start meeting every hard criterion is "feasible"; feasible starts are ranked by shape.
+
+The obstacle's centre is the other value the seed leaves open ("at the armrest"). With
+--centre-depth the search also places it: for each start, the centre is put at the avoiding
+point's start position plus (radius - depth) n, so that the point starts `depth` inside the sphere,
+for every depth of the range and every direction n of --centre-directions (evenly spread on the
+unit sphere, only those with n_x > 0: the sphere on the operator's side of the upper arm, where the
+seed's arm falls). The chosen centre is printed with each line; put it in
+config/master/wam_constraints.yaml (obstacle.centre_base) and the start in the scenario files.
+
+Several --scenario files are judged together (one arm at one armrest: the same start and centre
+for the obstacle's +Z and +Y runs): a candidate is feasible when it is feasible in every one, and
+its shape is the worst of them. The grid is built on the first file's start.
 
 Usage: ch6_start_search.py --scenario config/scenarios/jvlc_plus_x.yaml
          [--grid "q3=-120:120:30" --grid "q4=30:150:30" ...] [--top 10] [--json OUT]
+       ch6_start_search.py --scenario config/scenarios/obstacle_plus_z.yaml
+         --scenario config/scenarios/obstacle_plus_y.yaml --centre-depth 2:20:6 --centre-directions 60
 A joint without --grid keeps the scenario's start value. Prints the ranked table (markdown) and the
 scenario's own start's line; exit 0, 1 when nothing is feasible, 2 on bad arguments.
 """
@@ -59,11 +78,43 @@ def parse_grid(text):
     return joint, values
 
 
-def run_offline(exe, scenario, start_deg, out):
-    subprocess.run([exe, "--scenario", scenario, "--out", out, "--initial-deg", ",".join(f"{v:g}" for v in start_deg)],
-                   check=True, capture_output=True, text=True)
+def depth_range(text):
+    """'2:20:6' [mm] -> [2, 8, 14, 20]."""
+    try:
+        lo, hi, step = (float(v) for v in text.split(":"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}': expected FROM:TO:STEP [mm]")
+    if lo <= 0 or step <= 0 or hi < lo:
+        raise argparse.ArgumentTypeError(f"'{text}': 0 < FROM <= TO, STEP > 0")
+    count = int(math.floor((hi - lo) / step + 1e-9)) + 1
+    return [round(lo + k * step, 6) for k in range(count)]
+
+
+def fibonacci_directions(count):
+    """`count` unit vectors spread evenly on the sphere, those pointing to +X (n_x > 0) kept."""
+    out = []
+    golden = math.pi * (3.0 - math.sqrt(5.0))
+    for k in range(count):
+        z = 1.0 - 2.0 * (k + 0.5) / count
+        r = math.sqrt(max(0.0, 1.0 - z * z))
+        n = (r * math.cos(golden * k), r * math.sin(golden * k), z)
+        if n[0] > 1e-9:
+            out.append(n)
+    return out
+
+
+def run_offline(exe, scenario, start_deg, out, centre_offset=None):
+    """master_desired.csv rows of one offline run and the obstacle centre it used (None: the file's)."""
+    cmd = [exe, "--scenario", scenario, "--out", out, "--initial-deg", ",".join(f"{v:g}" for v in start_deg)]
+    if centre_offset is not None:
+        cmd += ["--obstacle-centre-from-start", ",".join(f"{v:.6f}" for v in centre_offset)]
+    done = subprocess.run(cmd, check=True, capture_output=True, text=True)
+    centre = None
+    for text in done.stdout.splitlines():
+        if text.startswith("obstacle centre:"):
+            centre = [float(v) for v in text.split(":", 1)[1].split(",")]
     with open(out, newline="") as f:
-        return list(csv.DictReader(f))
+        return list(csv.DictReader(f)), centre
 
 
 def judge(rows, constraint, threshold, hold_steps, motion_steps, args):
@@ -91,29 +142,68 @@ def judge(rows, constraint, threshold, hold_steps, motion_steps, args):
     if constraint in ("joint_volume", "joint_limit") and first is not None:
         if not 0.15 * motion_steps <= first - hold_steps <= 0.85 * motion_steps:
             problems.append("not mid-run")
-    if constraint == "obstacle" and value[0] >= threshold:
-        problems.append("starts outside the sphere")
-    if constraint == "jvlc" or constraint == "joint_volume":
+    if constraint == "joint_volume":
         at = error[first] if first is not None else None
         m["shape"] = (error[-1] / at) if at else float("inf")
     elif constraint == "joint_limit":
         before = max(error[:first]) if first else 0.0
         m["shape"] = (error[-1] / before) if before else float("inf")
     else:
+        m["start_distance_mm"] = value[0] * 1e3
         m["final_distance_mm"] = value[-1] * 1e3
         m["shape"] = (max(error) + abs(value[-1] - threshold)) * 1e3 / 10.0
+        if value[0] >= threshold:
+            problems.append("starts outside the sphere")
+        out = next((k for k, v in enumerate(value) if v >= threshold - 0.002), None)
+        if out is None:
+            problems.append("never reaches the threshold")
+        else:
+            m["out_s"] = (out - hold_steps) * 0.01
+            pitch = [math.degrees(float(r["constrained_joint_rad"])) for r in rows[out:]]
+            m["max_pitch_out_deg"] = max(pitch)
+            if min(value[out:]) < threshold - 0.002:
+                problems.append("back into the sphere")
+            if abs(value[-1] - threshold) * 1e3 > args.held_mm:
+                problems.append("not held at the threshold")
+            if m["max_pitch_out_deg"] > args.max_pitch_deg:
+                problems.append(f"pitch {m['max_pitch_out_deg']:.0f} deg")
     m["problems"] = problems
+    return m
+
+
+def worst(metrics):
+    """One candidate judged in several scenarios: every problem, the worst shape and error."""
+    if len(metrics) == 1:
+        return metrics[0]
+    m = {"per_scenario": metrics, "problems": sorted({p for x in metrics for p in x["problems"]})}
+    for key, pick in (("shape", max), ("max_error_mm", max), ("end_error_mm", max), ("start_sigma", min),
+                      ("max_joint_step_deg", max), ("max_pitch_out_deg", max)):
+        values = [x[key] for x in metrics if x.get(key) is not None]
+        m[key] = pick(values) if values else None
+    sig = [x["active_sigma"] for x in metrics if x.get("active_sigma") is not None]
+    m["active_sigma"] = min(sig) if sig else None
+    m["first_active_s"] = metrics[0].get("first_active_s")
+    m["final_distance_mm"] = [x.get("final_distance_mm") for x in metrics]
     return m
 
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--scenario", required=True)
+    parser.add_argument("--scenario", required=True, action="append",
+                        help="scenario file (repeatable: judged together, same start and centre)")
     parser.add_argument("--grid", action="append", type=parse_grid, default=[],
                         help="qN=FROM:TO:STEP in degrees (repeatable); other joints keep the scenario's start")
+    parser.add_argument("--centre-depth", type=depth_range,
+                        help="obstacle only: FROM:TO:STEP [mm], how deep inside the sphere the point starts")
+    parser.add_argument("--centre-directions", type=int, default=60,
+                        help="with --centre-depth: directions spread on the sphere (those with n_x > 0 tried)")
     parser.add_argument("--top", type=int, default=10)
     parser.add_argument("--min-start-sigma", type=float, default=0.05)
     parser.add_argument("--min-active-sigma", type=float, default=0.05)
+    parser.add_argument("--held-mm", type=float, default=5.0,
+                        help="obstacle: the distance at the end within this of the threshold [mm]")
+    parser.add_argument("--max-pitch-deg", type=float, default=15.0,
+                        help="obstacle: the shoulder pitch once the point is out at most this [deg] (the seed's 15)")
     parser.add_argument("--offline", default=os.path.join(ROOT, "build", "bin", "teleop-master-offline"))
     parser.add_argument("--constraints", default=os.path.join(ROOT, "config", "master", "wam_constraints.yaml"))
     parser.add_argument("--json", help="write every start's metrics here")
@@ -121,61 +211,87 @@ def main(argv):
     if not os.path.exists(args.offline):
         print(f"ch6_start_search: {args.offline} not built (deploy/build.sh)", file=sys.stderr)
         return 2
-    with open(args.scenario) as f:
-        scenario = yaml.safe_load(f)
-    constraint = {"jvlc": "joint_volume", "jla": "joint_limit"}.get(scenario["constraint"], scenario["constraint"])
-    if constraint not in QUANTITY:
-        print(f"ch6_start_search: {args.scenario}: constraint {scenario['constraint']} has no search", file=sys.stderr)
+    scenarios = []
+    for path in args.scenario:
+        with open(path) as f:
+            scenarios.append(yaml.safe_load(f))
+    constraints = {{"jvlc": "joint_volume", "jla": "joint_limit"}.get(x["constraint"], x["constraint"]) for x in scenarios}
+    constraint = constraints.pop()
+    if constraints or constraint not in QUANTITY:
+        print(f"ch6_start_search: {', '.join(args.scenario)}: constraint(s) {', '.join(x['constraint'] for x in scenarios)}: "
+              "one constraint with a search expected", file=sys.stderr)
+        return 2
+    if args.centre_depth and constraint != "obstacle":
+        print("ch6_start_search: --centre-depth places the obstacle: an obstacle scenario expected", file=sys.stderr)
         return 2
     with open(args.constraints) as f:
         params = yaml.safe_load(f)
     threshold = {"joint_volume": lambda p: p["joint_volume"]["radius"],
                  "obstacle": lambda p: p["obstacle"]["radius"],
                  "joint_limit": lambda p: math.radians(p["joint_limit"]["limit_deg"])}[constraint](params)
-    base = scenario.get("master_initial_deg") or [0, 0, 0, 90, 0, 45, 0]
-    hold_steps = int(round(float(scenario.get("start_delay_s", 0.5)) / scenario["time_step_s"]))
-    motion_steps = int(round(sum(s["duration_s"] for s in scenario["trajectory"]) / scenario["time_step_s"]))
+    base = scenarios[0].get("master_initial_deg") or [0, 0, 0, 90, 0, 45, 0]
     axes = [[v] for v in base]
     for joint, values in args.grid:
         axes[joint] = values
+    starts = list(itertools.product(*axes))
+    if tuple(base) not in starts:
+        starts.append(tuple(base))
+    offsets = [None]
+    if args.centre_depth:
+        offsets += [tuple((threshold - depth * 1e-3) * c for c in n)
+                    for depth in args.centre_depth for n in fibonacci_directions(args.centre_directions)]
+    candidates = [(start, offset) for start in starts for offset in offsets]
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "run.csv")
-        starts = list(itertools.product(*axes))
-        if tuple(base) not in starts:
-            starts.append(tuple(base))
-        for n, start in enumerate(starts, 1):
+        for n, (start, offset) in enumerate(candidates, 1):
             if n % 100 == 0:
-                print(f"ch6_start_search: {n}/{len(starts)} starts", file=sys.stderr)
-            try:
-                rows = run_offline(args.offline, args.scenario, start, out)
-            except subprocess.CalledProcessError as e:
-                results.append({"start_deg": list(start), "problems": ["refused: " + e.stderr.strip()[:80]]})
-                continue
-            m = judge(rows, constraint, threshold, hold_steps, motion_steps, args)
+                print(f"ch6_start_search: {n}/{len(candidates)} candidates", file=sys.stderr)
+            metrics, centre, refused = [], None, None
+            for path, scenario in zip(args.scenario, scenarios):
+                hold_steps = int(round(float(scenario.get("start_delay_s", 0.5)) / scenario["time_step_s"]))
+                motion_steps = int(round(sum(s["duration_s"] for s in scenario["trajectory"]) / scenario["time_step_s"]))
+                try:
+                    rows, centre = run_offline(args.offline, path, start, out, offset)
+                except subprocess.CalledProcessError as e:
+                    refused = "refused: " + e.stderr.strip()[:80]
+                    break
+                metrics.append(judge(rows, constraint, threshold, hold_steps, motion_steps, args))
+            m = {"problems": [refused]} if refused else worst(metrics)
             m["start_deg"] = list(start)
+            if offset is not None:
+                m["centre_base"] = centre
+                m["start_depth_mm"] = round(threshold * 1e3 - math.dist(offset, (0, 0, 0)) * 1e3, 3)
             results.append(m)
     feasible = sorted((r for r in results if not r["problems"]), key=lambda r: r["shape"])
-    own = next(r for r in results if r["start_deg"] == list(base))
+    own = next(r for r in results if r["start_deg"] == list(base) and "centre_base" not in r)
+
+    def num(r, key, fmt):
+        v = r.get(key)
+        return "n/a" if v is None else format(v, fmt)
 
     def line(r):
-        fa = "never" if r.get("first_active_s") is None else f"{r['first_active_s']:.2f}"
-        sig = "n/a" if r.get("active_sigma") is None else f"{r['active_sigma']:.3f}"
-        return (f"| {', '.join(f'{v:g}' for v in r['start_deg'])} | {r.get('start_sigma', 0):.3f} | {fa} | {sig} | "
-                f"{r.get('max_error_mm', 0):.1f} | {r.get('end_error_mm', 0):.1f} | {r.get('max_joint_step_deg', 0):.2f} | "
-                f"{r.get('shape', float('nan')):.2f} | "
-                f"{'; '.join(r['problems']) or 'feasible'} |")
-    print(f"{scenario['name']}: {len(results)} starts, {len(feasible)} feasible ({constraint}, threshold {threshold:g})")
-    print("| start [deg] | start sigma | first active [s] | ext. sigma active | max err [mm] | end err [mm] | "
-          "largest joint step [deg/cycle] | shape | verdict |")
-    print("|---|---|---|---|---|---|---|---|---|")
+        centre = "" if not args.centre_depth else (
+            f" {', '.join(f'{v:.4f}' for v in r['centre_base'])} ({r['start_depth_mm']:g} mm in) |"
+            if "centre_base" in r else " the file's |")
+        return (f"| {', '.join(f'{v:g}' for v in r['start_deg'])} |{centre} {num(r, 'start_sigma', '.3f')} | "
+                f"{num(r, 'first_active_s', '.2f')} | {num(r, 'active_sigma', '.3f')} | "
+                f"{num(r, 'max_error_mm', '.1f')} | {num(r, 'end_error_mm', '.1f')} | {num(r, 'max_joint_step_deg', '.2f')} | "
+                f"{num(r, 'shape', '.2f')} | {'; '.join(r['problems']) or 'feasible'} |")
+    names = ", ".join(x["name"] for x in scenarios)
+    print(f"{names}: {len(results)} candidates, {len(feasible)} feasible ({constraint}, threshold {threshold:g})")
+    centre_head = (" obstacle centre [m] |", "---|") if args.centre_depth else ("", "")
+    print(f"| start [deg] |{centre_head[0]} start sigma | first active [s] | ext. sigma active | max err [mm] | "
+          "end err [mm] | largest joint step [deg/cycle] | shape | verdict |")
+    print(f"|---|{centre_head[1]}---|---|---|---|---|---|---|---|")
     for r in feasible[:args.top]:
         print(line(r))
     print(line(own) + " (the scenario's start)")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"scenario": args.scenario, "constraint": constraint, "threshold": threshold,
-                       "criteria": {"min_start_sigma": args.min_start_sigma, "min_active_sigma": args.min_active_sigma},
+            json.dump({"scenarios": args.scenario, "constraint": constraint, "threshold": threshold,
+                       "criteria": {"min_start_sigma": args.min_start_sigma, "min_active_sigma": args.min_active_sigma,
+                                    "held_mm": args.held_mm, "max_pitch_deg": args.max_pitch_deg},
                        "results": results}, f, indent=1)
     return 0 if feasible else 1
 

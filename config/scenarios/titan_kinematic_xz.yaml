@@ -4,6 +4,20 @@ seed_reference: "6.2, Fig 6.25"
 # As titan_kinematic_plus_z: the seed's kinematic simulation, lambda 3.5; titan_dls_xz is the
 # same motion on the lagged sim driver.
 time_step_s: 0.01
+# ASSUMPTION (no start pose in the seed): the master's start by tools/ch6_start_search.py, the
+# best of 275 q2 = 0 starts (6 feasible): joint four reaches its sphere at 2.9 s of 5 with the
+# extended Jacobian at 0.066 (wam.yaml's initial pose: 0.000 there, q1 and q3 coaxial, and the
+# master fell 65 mm behind its line); WAM error 7.6 mm at most, 0.6 mm at the end:
+#   tools/ch6_start_search.py --scenario config/scenarios/titan_kinematic_xz.yaml \
+#     --grid q3=-150:150:30 --grid q4=30:150:30 --grid q6=0:60:15
+master_initial_deg: [0, 0, 60, 90, 0, 45, 0]
+# ASSUMPTION (the seed gives no Titan start): one Titan start for every chapter 6 run, chosen by
+# tools/ch6_slave_start_search.py over the four kinematic Titan runs (feasible in all four, the
+# largest Titan error of the four lowest: 0.50 mm offline; titan.yaml's initial pose nears full
+# stretch on JVLC +X, 8.2 mm; with the shoulder at 75 deg the X-Z run ends at its 95 deg limit):
+#   tools/ch6_slave_start_search.py --scenario config/scenarios/titan_kinematic_jvlc_plus_x.yaml \
+#     --grid j2=45:90:15 --grid j3=-150:-90:15 --grid j4=45:90:15   (and the other three)
+slave_start_deg: [0, 60, -120, 90, 0, 0]
 trajectory:
   - {velocity_m_s: [-0.04, 0.0, 0.04], duration_s: 5.0}
 constraint: jvlc

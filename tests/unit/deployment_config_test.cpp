@@ -297,12 +297,41 @@ TEST(DeploymentConfig, EveryBadFileGivesItsExpectedError) {
 TEST(DeploymentConfig, TheKinematicScenariosNameTheirSlaveDriver) {
   // The seed's Titan runs were a kinematic simulation: these scenarios say so themselves, so that
   // teleop-launch --scenario on any deployment runs them as intended.
-  for (const char* name : {"titan_kinematic_lambda35", "titan_kinematic_lambdasq35"}) {
+  for (const char* name : {"titan_kinematic_lambda35", "titan_kinematic_lambdasq35", "titan_kinematic_plus_z",
+                           "titan_kinematic_xz", "titan_kinematic_jvlc_plus_x"}) {
     const ScenarioConfig s = loadScenario(kSourceDir + "/config/scenarios/" + name + ".yaml");
     ASSERT_TRUE(s.slave_driver.has_value()) << name;
     EXPECT_EQ(*s.slave_driver, "kinematic") << name;
   }
   EXPECT_FALSE(loadScenario(kSourceDir + "/config/scenarios/demo.yaml").slave_driver.has_value());
+}
+
+TEST(DeploymentConfig, TheChapter6ScenariosStartTheTitanWhereTheirSearchChose) {
+  // One Titan start for every chapter 6 run (tools/ch6_slave_start_search.py), in radians; the
+  // demo keeps the deployment's (the robot file's initial pose).
+  const ScenarioConfig reference = loadScenario(kSourceDir + "/config/scenarios/titan_kinematic_lambda35.yaml");
+  ASSERT_TRUE(reference.slave_start_q.has_value());
+  ASSERT_EQ(reference.slave_start_q->size(), 6u);
+  EXPECT_NEAR((*reference.slave_start_q)[1], 60.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR((*reference.slave_start_q)[2], -120.0 * M_PI / 180.0, 1e-12);
+  for (const char* name : {"jla_plus_y", "obstacle_plus_y", "jvlc_plus_x", "titan_dls_xz", "titan_kinematic_xz"}) {
+    const ScenarioConfig s = loadScenario(kSourceDir + "/config/scenarios/" + name + ".yaml");
+    ASSERT_TRUE(s.slave_start_q.has_value()) << name;
+    EXPECT_EQ(*s.slave_start_q, *reference.slave_start_q) << name;
+  }
+  EXPECT_FALSE(loadScenario(kSourceDir + "/config/scenarios/demo.yaml").slave_start_q.has_value());
+  // A start of the wrong length is refused at load, naming the file, line and key.
+  const std::string text =
+      "name: x\ntime_step_s: 0.01\nslave_start_deg: [0, 60, -120]\n"
+      "trajectory:\n  - {velocity_m_s: [0, 0, 0.01], duration_s: 1}\nconstraint: none\n";
+  try {
+    (void)readScenario(ConfigNode::loadString(text, "short_start.yaml"));
+    ADD_FAILURE() << "a 3-joint Titan start loaded";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("short_start.yaml:3"), std::string::npos) << message;
+    EXPECT_NE(message.find("slave_start_deg"), std::string::npos) << message;
+  }
 }
 
 TEST(DeploymentConfig, MissingFileNamesThePath) {

@@ -620,7 +620,10 @@ std::vector<ParameterSection> scenarioSections() {
                "the slave driver the experiment needs, applied over the deployment's slave_station.driver "
                "(kinematic: the seed's simulation without servo lag); default: the deployment's"),
         numbers("master_initial_deg", 7, "-", "deg", std::nullopt, std::nullopt,
-                "the master's start configuration (default: the robot file's initial_deg)")}},
+                "the master's start configuration (default: the robot file's initial_deg)"),
+        numbers("slave_start_deg", 6, "-", "deg", std::nullopt, std::nullopt,
+                "the simulated slave's start joints, applied over the deployment's slave_station.sim_start_deg "
+                "(sim and kinematic drivers; default: the deployment's, else the robot file's initial_deg)")}},
       {f,
        "trajectory[]",
        "one straight segment: constant linear velocity, orientation held",

@@ -46,6 +46,11 @@ ScenarioConfig readScenario(const ConfigNode& root) {
     r.read("slave_driver", driver);
     scenario.slave_driver = driver;
   }
+  if (r.has("slave_start_deg")) {
+    std::vector<double> q = r["slave_start_deg"].asDoubles(6);  // the Titan's 6 joints
+    for (double& v : q) v *= M_PI / 180.0;
+    scenario.slave_start_q = q;
+  }
   if (r.has("master_initial_deg")) {
     const ConfigNode node = r["master_initial_deg"];
     std::vector<double> q = node.asDoubles(7);  // the WAM's 7 joints

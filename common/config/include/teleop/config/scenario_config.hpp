@@ -47,6 +47,10 @@ struct ScenarioConfig : master::ScriptedMotion {
   /// The slave driver the experiment needs ("sim" | "kinematic"), applied over the deployment's
   /// slave_station.driver by the slave station given this scenario; unset: the deployment's.
   std::optional<std::string> slave_driver;
+  /// The simulated slave's start joints [rad] (key slave_start_deg, degrees in the file), applied
+  /// over the deployment's slave_station.sim_start_deg by the slave station given this scenario
+  /// (sim and kinematic drivers only); unset: the deployment's, else the robot file's initial pose.
+  std::optional<std::vector<double>> slave_start_q;
   std::string source_path;
 };
 
