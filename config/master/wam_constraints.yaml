@@ -38,13 +38,14 @@ joint_limit:
 # Obstacle avoidance (4.3.3, eqs 4.25-4.28; chapter 6.1.2): one point on the upper arm outside a sphere.
 obstacle:
   enabled: false
-  # ASSUMPTION: the seed puts the sphere at the armrest without coordinates, but says that with it
-  # the shoulder pitch does not exceed 15 deg (6.1.2) and that the arm falls towards the operator,
-  # who sits in front (+X, where the EE is). The centre is on the circle the avoiding point sweeps
-  # in the X-Z plane (0.45 m from the shoulder), placed so the sphere's boundary is where that point
-  # is at q2 = +15 deg (q1 = q3 = 0): c at 45.8 deg from the vertical. The shoulder cannot then
-  # tilt the upper arm towards the operator beyond about 15 deg.
-  centre_base: [0.3225, 0.0, 0.3139]   # c [m], WAM base frame
+  # ASSUMPTION: the seed puts the sphere "at the armrest" without coordinates. Placed with the
+  # obstacle runs' start by tools/ch6_start_search.py (the command is in
+  # config/scenarios/obstacle_plus_z.yaml): on the operator's side (+X) of the upper arm, 14 mm
+  # nearer than the radius to the avoiding point at the start, where the +Z and +Y motions keep
+  # pushing the point into the sphere, so that the distance is held at the threshold as in the
+  # seed's Fig 6.10 and 6.13. (The former centre (0.3225, 0, 0.3139), at a 15 deg shoulder pitch
+  # on the X-Z circle, let the motions carry the point away to 250 mm.)
+  centre_base: [0.2682, 0.0957, 0.3663]   # c [m], WAM base frame
   radius: 0.2032          # d_hat_o [m] = 8 in (seed)
   line_frame: 3           # origin of frame 3 of Table 3.1 = joint four's centre
   point_distance: 0.45    # [m] from the base origin (J1-J3 intersection) along that line (seed)

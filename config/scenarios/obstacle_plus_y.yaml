@@ -2,13 +2,18 @@ name: obstacle_plus_y
 description: obstacle avoidance (8 in sphere at the armrest), EE +Y at 5 cm/s
 seed_reference: "6.1.2, Fig 6.11-6.13"
 time_step_s: 0.01
-# ASSUMPTION (no start pose in the seed; both obstacle runs start from the same one, as one arm
-# at one armrest): base yaw 20, shoulder pitch 25, shoulder roll 20, elbow 90, gimbal (0, 45, 0)
-# deg. The seed's runs start with the avoiding point inside the sphere (Fig 6.10); here it starts
-# 35 mm inside (|d_o| = 0.168 m of 0.2032), the shoulder pitch 10 deg past the 15 deg the obstacle
-# allows, and q2 != 0 keeps q1 and q3 apart (the extended Jacobian's smallest singular value
-# stays above 0.06 while the row is active; at q2 = 0 it is 0).
-master_initial_deg: [20, 25, 20, 90, 0, 45, 0]
+# ASSUMPTION (no start pose or obstacle centre in the seed; both obstacle runs start from the same
+# pose with the same sphere, as one arm at one armrest): chosen with the obstacle centre
+# (config/master/wam_constraints.yaml) by tools/ch6_start_search.py over 4672 start/centre pairs,
+# judged on both runs together by the seed's Fig 6.8-6.13: the avoiding point starts 14 mm inside
+# the sphere, the distance rises to the threshold and is held there to the end in both runs (203.2
+# mm), the error starts higher (18.7 mm) and decays to zero; extended Jacobian 0.055 while active.
+# The seed's "shoulder pitch does not exceed 15 deg" is not met with it (21.4 deg at most): no pair
+# of the search meets both (docs/results.md).
+#   tools/ch6_start_search.py --scenario config/scenarios/obstacle_plus_z.yaml \
+#     --scenario config/scenarios/obstacle_plus_y.yaml --grid q1=-20:20:20 --grid q2=5:20:5 \
+#     --grid q3=-20:20:20 --grid q4=60:120:60 --centre-depth 2:14:6 --centre-directions 40
+master_initial_deg: [-20, 20, 0, 60, 0, 45, 0]
 # ASSUMPTION (the seed gives no Titan start): one Titan start for every chapter 6 run, chosen by
 # tools/ch6_slave_start_search.py over the four kinematic Titan runs (feasible in all four, the
 # largest Titan error of the four lowest: 0.50 mm offline; titan.yaml's initial pose nears full

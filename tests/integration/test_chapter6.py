@@ -113,7 +113,7 @@ class ObstaclePlusZ(Chapter6Case):
 
     def test_starts_inside_reaches_threshold_and_stays_out(self):
         d = self.log["obstacle_distance_m"]
-        self.assertLess(float(d[0]), OBSTACLE_RADIUS_M - 0.02, "the seed's run starts inside the sphere")
+        self.assertLess(float(d[0]), OBSTACLE_RADIUS_M - 0.01, "the seed's run starts inside the sphere")
         self.assertTrue(self.active[0] or self.active[1], "the row should act from the start (inside)")
         reached = d >= OBSTACLE_RADIUS_M - REACH_M
         self.assertTrue(reached.any(), "the avoiding point never reached the threshold")

@@ -193,15 +193,15 @@ TEST_P(MasterIkLawTest, ObstacleAvoidingPointLeavesAndStaysOutOfSphere) {
     const char* label;
     double bound;
   };
-  // Start: config/scenarios/obstacle_plus_*.yaml (the avoiding point 35 mm inside the sphere,
-  // q2 = 25 deg so q1 and q3 are apart). Bounds [m]: the EE leaves the line while the row pushes
+  // Start: config/scenarios/obstacle_plus_*.yaml (the avoiding point 14 mm inside the sphere,
+  // q2 = 20 deg so q1 and q3 are apart). Bounds [m]: the EE leaves the line while the row pushes
   // the point out (at most max_ee_speed dt = 1.5 mm per cycle), then returns to it.
   kin::JointVector obstacle_start(7);
-  obstacle_start << 20, 25, 20, 90, 0, 45, 0;
+  obstacle_start << -20, 20, 0, 60, 0, 45, 0;
   obstacle_start *= kDeg;
   const Case cases[] = {
-      {obstacle_start, {0.0, 0.0, 0.04}, "obstacle +Z 4cm/s (scenario start)", 0.06},
-      {obstacle_start, {0.0, 0.05, 0.0}, "obstacle +Y 5cm/s (scenario start)", 0.06},
+      {obstacle_start, {0.0, 0.0, 0.04}, "obstacle +Z 4cm/s (scenario start)", 0.03},
+      {obstacle_start, {0.0, 0.05, 0.0}, "obstacle +Y 5cm/s (scenario start)", 0.03},
   };
   for (const Case& c : cases) {
     const Trace t = run(p, c.q0, c.v, 8.0, Watch::kObstacle, c.label, tolerance);
@@ -474,12 +474,12 @@ double largestEeStep(const ik::MasterIkParams& p, kin::JointVector q, const Eige
 }
 
 TEST_P(MasterIkLawTest, EeStepPerCycleIsBounded) {
-  // The obstacle scenarios' start: the avoiding point 35 mm inside the sphere, so the row pushes
+  // The obstacle scenarios' start: the avoiding point 14 mm inside the sphere, so the row pushes
   // hard in the first cycles. With the bound, no cycle moves the EE more than max_ee_speed dt;
   // without it the same start jolts the EE by several times that.
   ik::MasterIkParams p = withLaw(GetParam());
   p.obstacle.enabled = true;
-  const kin::JointVector q0 = degrees({20, 25, 20, 90, 0, 45, 0});
+  const kin::JointVector q0 = degrees({-20, 20, 0, 60, 0, 45, 0});
   const double bounded = largestEeStep(p, q0, {0.0, 0.0, 0.04}, 200);
   EXPECT_LE(bounded, p.max_ee_speed * kDt + 1e-9);
   if (GetParam() == ik::MasterIkLaw::kJacobianTranspose) {
@@ -523,7 +523,7 @@ TEST(MasterIk, ExtendedJacobianConditioningIsReported) {
   kin::JointVector q = test::wam().initial_q;
   solver.reset(q);
   EXPECT_LT(solver.step(eeAt(q), kDt, q).extended_min_singular_value, 1e-6);
-  q = degrees({20, 25, 20, 90, 0, 45, 0});
+  q = degrees({-20, 20, 0, 60, 0, 45, 0});
   solver.reset(q);
   EXPECT_GT(solver.step(eeAt(q), kDt, q).extended_min_singular_value, 0.05);
   ik::MasterIk unconstrained(test::wam().model, ik::MasterIkParams{});

@@ -120,9 +120,9 @@ struct ObstacleConstraintParams {
   static constexpr ActivationRuleRanges kRuleRanges = activationRuleRanges(10.0);
   bool enabled = false;
   /// c: centre of the spherical obstacle in the WAM base frame [m].
-  /// ASSUMPTION: the seed puts it at the armrest without coordinates; placed so the sphere's
-  /// boundary is at a shoulder pitch of +15 deg (6.1.2); see config/master/wam_constraints.yaml.
-  Eigen::Vector3d centre_base{0.3225, 0.0, 0.3139};
+  /// ASSUMPTION: the seed puts it at the armrest without coordinates; placed by the chapter 6
+  /// search (tools/ch6_start_search.py); see config/master/wam_constraints.yaml.
+  Eigen::Vector3d centre_base{0.2682, 0.0957, 0.3663};
   /// d_hat_o [m]: the sphere's radius, 8 in (chapter 6.1.2).
   double radius = 0.2032;
   /// Frame whose origin, with the base origin (the J1-J3 intersection), defines the upper-arm
