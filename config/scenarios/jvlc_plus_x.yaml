@@ -13,12 +13,13 @@ time_step_s: 0.01
 # is caught up once the constraint acts (0.2 mm at the end).
 master_initial_deg: [0, 0, -120, 60, 0, 30, 0]
 # ASSUMPTION (the seed gives no Titan start): one Titan start for every chapter 6 run, chosen by
-# tools/ch6_slave_start_search.py over the four kinematic Titan runs (feasible in all four, the
-# largest Titan error of the four lowest: 0.50 mm offline; titan.yaml's initial pose nears full
-# stretch on JVLC +X, 8.2 mm; with the shoulder at 75 deg the X-Z run ends at its 95 deg limit):
-#   tools/ch6_slave_start_search.py --scenario config/scenarios/titan_kinematic_jvlc_plus_x.yaml \
-#     --grid j2=45:90:15 --grid j3=-150:-90:15 --grid j4=45:90:15   (and the other three)
-slave_start_deg: [0, 60, -120, 90, 0, 0]
+# tools/ch6_slave_start_search.py over all 13 of them: feasible in every one (within reach, no
+# joint at a limit), and of those the lowest largest Titan error of the four kinematic Titan runs
+# (0.51 mm offline). titan.yaml's initial pose nears full stretch on JVLC +X (8.2 mm); with the
+# wrist pitch at 90 deg JLA -X ends at a joint limit. Per scenario:
+#   tools/ch6_slave_start_search.py --scenario config/scenarios/<name>.yaml \
+#     --grid j2=45:90:15 --grid j3=-150:-90:15 --grid j4=45:90:15
+slave_start_deg: [0, 60, -120, 75, 0, 0]
 trajectory:
   - {velocity_m_s: [0.05, 0.0, 0.0], duration_s: 6.0}   # ASSUMPTION: 6 s
 constraint: jvlc

@@ -67,7 +67,7 @@ with tempfile.TemporaryDirectory() as tmp:
         failures.append(f"slave start search: exit {done.returncode}: {done.stderr}")
     else:
         starts = {tuple(r["start_deg"]): r for r in json.load(open(out))["results"]}
-        own = starts.get((0, 60, -120, 90, 0, 0))
+        own = starts.get((0, 60, -120, 75, 0, 0))
         if not own or own["problems"] or own["max_error_mm"] >= 0.6:
             failures.append(f"the scenario's Titan start: {own}")
         robot = starts.get((0, 45, -90, 45, 0, 0))
