@@ -32,6 +32,11 @@ unit sphere, only those with n_x > 0: the sphere on the operator's side of the u
 seed's arm falls). The chosen centre is printed with each line; put it in
 config/master/wam_constraints.yaml (obstacle.centre_base) and the start in the scenario files.
 
+The gains, the hold and the EE speed cap are values the seed leaves open too: --set KEY=V1,V2,...
+(repeatable) tries every combination of them, KEY a key of the constraints file (dotted for a
+section: position_gain, max_ee_speed, joint_volume.gain) or of the scenario (scenario.start_delay_s);
+each candidate is then a start with one combination (the files' own values are always tried).
+
 Several --scenario files are judged together (one arm at one armrest: the same start and centre
 for the obstacle's +Z and +Y runs): a candidate is feasible when it is feasible in every one, and
 its shape is the worst of them. The grid is built on the first file's start.
@@ -44,6 +49,7 @@ A joint without --grid keeps the scenario's start value. Prints the ranked table
 scenario's own start's line; exit 0, 1 when nothing is feasible, 2 on bad arguments.
 """
 import argparse
+import copy
 import csv
 import itertools
 import json
@@ -103,9 +109,38 @@ def fibonacci_directions(count):
     return out
 
 
-def run_offline(exe, scenario, start_deg, out, centre_offset=None):
+def parse_setting(text):
+    """'joint_volume.gain=1e4,1e5' -> ('joint_volume.gain', [10000.0, 100000.0])."""
+    try:
+        key, values = text.split("=")
+        numbers = [float(v) for v in values.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}': expected KEY=V1,V2,... (numbers)")
+    if not key.strip() or not numbers:
+        raise argparse.ArgumentTypeError(f"'{text}': expected KEY=V1,V2,...")
+    return key.strip(), numbers
+
+
+def with_setting(document, dotted, value, what, must_exist=True):
+    """A copy of a parsed YAML file with one (dotted) key set; the key must exist in it unless
+    must_exist is False (a scenario key left at its default; the offline tool checks the name)."""
+    out = copy.deepcopy(document)
+    node, parts = out, dotted.split(".")
+    for part in parts[:-1]:
+        if not isinstance(node.get(part), dict):
+            raise KeyError(f"--set {dotted}: {what} has no section '{part}'")
+        node = node[part]
+    if must_exist and parts[-1] not in node:
+        raise KeyError(f"--set {dotted}: {what} has no key '{parts[-1]}'")
+    node[parts[-1]] = value
+    return out
+
+
+def run_offline(exe, scenario, start_deg, out, centre_offset=None, constraints=None):
     """master_desired.csv rows of one offline run and the obstacle centre it used (None: the file's)."""
     cmd = [exe, "--scenario", scenario, "--out", out, "--initial-deg", ",".join(f"{v:g}" for v in start_deg)]
+    if constraints:
+        cmd += ["--constraints", constraints]
     if centre_offset is not None:
         cmd += ["--obstacle-centre-from-start", ",".join(f"{v:.6f}" for v in centre_offset)]
     done = subprocess.run(cmd, check=True, capture_output=True, text=True)
@@ -197,6 +232,8 @@ def main(argv):
                         help="obstacle only: FROM:TO:STEP [mm], how deep inside the sphere the point starts")
     parser.add_argument("--centre-directions", type=int, default=60,
                         help="with --centre-depth: directions spread on the sphere (those with n_x > 0 tried)")
+    parser.add_argument("--set", action="append", type=parse_setting, default=[], dest="settings",
+                        help="KEY=V1,V2,... (repeatable): a constraints-file key (dotted) or scenario.KEY, each value tried")
     parser.add_argument("--top", type=int, default=10)
     parser.add_argument("--min-start-sigma", type=float, default=0.05)
     parser.add_argument("--min-active-sigma", type=float, default=0.05)
@@ -240,31 +277,61 @@ def main(argv):
     if args.centre_depth:
         offsets += [tuple((threshold - depth * 1e-3) * c for c in n)
                     for depth in args.centre_depth for n in fibonacci_directions(args.centre_directions)]
-    candidates = [(start, offset) for start in starts for offset in offsets]
+    settings = [{}] + [dict(zip((k for k, _ in args.settings), combo))
+                       for combo in itertools.product(*(values for _, values in args.settings))] if args.settings else [{}]
+    candidates = [(start, offset, setting) for start in starts for offset in offsets for setting in settings]
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "run.csv")
-        for n, (start, offset) in enumerate(candidates, 1):
+        # One set of files per combination of --set values (the files' own: the given paths).
+        files = []
+        try:
+            for k, setting in enumerate(settings):
+                if not setting:
+                    files.append((args.constraints, list(args.scenario), scenarios))
+                    continue
+                doc, docs = params, list(scenarios)
+                for key, value in setting.items():
+                    if key.startswith("scenario."):
+                        docs = [with_setting(d, key[len("scenario."):], value, path, False) for d, path in zip(docs, args.scenario)]
+                    else:
+                        doc = with_setting(doc, key, value, args.constraints)
+                paths = []
+                for i, d in enumerate(docs):
+                    paths.append(os.path.join(tmp, f"scenario_{k}_{i}.yaml"))
+                    with open(paths[-1], "w") as f:
+                        yaml.safe_dump(d, f)
+                constraints_path = os.path.join(tmp, f"constraints_{k}.yaml")
+                with open(constraints_path, "w") as f:
+                    yaml.safe_dump(doc, f)
+                files.append((constraints_path, paths, docs))
+        except KeyError as e:
+            print(f"ch6_start_search: {e.args[0]}", file=sys.stderr)
+            return 2
+        for n, (start, offset, setting) in enumerate(candidates, 1):
             if n % 100 == 0:
                 print(f"ch6_start_search: {n}/{len(candidates)} candidates", file=sys.stderr)
             metrics, centre, refused = [], None, None
-            for path, scenario in zip(args.scenario, scenarios):
+            constraints_path, paths, docs = files[settings.index(setting)]
+            for path, scenario in zip(paths, docs):
                 hold_steps = int(round(float(scenario.get("start_delay_s", 0.5)) / scenario["time_step_s"]))
                 motion_steps = int(round(sum(s["duration_s"] for s in scenario["trajectory"]) / scenario["time_step_s"]))
                 try:
-                    rows, centre = run_offline(args.offline, path, start, out, offset)
+                    rows, centre = run_offline(args.offline, path, start, out, offset, constraints_path)
                 except subprocess.CalledProcessError as e:
                     refused = "refused: " + e.stderr.strip()[:80]
                     break
                 metrics.append(judge(rows, constraint, threshold, hold_steps, motion_steps, args))
             m = {"problems": [refused]} if refused else worst(metrics)
             m["start_deg"] = list(start)
+            if setting:
+                m["settings"] = setting
             if offset is not None:
                 m["centre_base"] = centre
                 m["start_depth_mm"] = round(threshold * 1e3 - math.dist(offset, (0, 0, 0)) * 1e3, 3)
             results.append(m)
     feasible = sorted((r for r in results if not r["problems"]), key=lambda r: r["shape"])
-    own = next(r for r in results if r["start_deg"] == list(base) and "centre_base" not in r)
+    own = next(r for r in results if r["start_deg"] == list(base) and "centre_base" not in r and "settings" not in r)
 
     def num(r, key, fmt):
         v = r.get(key)
@@ -274,6 +341,8 @@ def main(argv):
         centre = "" if not args.centre_depth else (
             f" {', '.join(f'{v:.4f}' for v in r['centre_base'])} ({r['start_depth_mm']:g} mm in) |"
             if "centre_base" in r else " the file's |")
+        if args.settings:
+            centre += (" " + ", ".join(f"{k} {v:g}" for k, v in r["settings"].items()) + " |") if "settings" in r else " the files' |"
         return (f"| {', '.join(f'{v:g}' for v in r['start_deg'])} |{centre} {num(r, 'start_sigma', '.3f')} | "
                 f"{num(r, 'first_active_s', '.2f')} | {num(r, 'active_sigma', '.3f')} | "
                 f"{num(r, 'max_error_mm', '.1f')} | {num(r, 'end_error_mm', '.1f')} | {num(r, 'max_joint_step_deg', '.2f')} | "
@@ -281,6 +350,8 @@ def main(argv):
     names = ", ".join(x["name"] for x in scenarios)
     print(f"{names}: {len(results)} candidates, {len(feasible)} feasible ({constraint}, threshold {threshold:g})")
     centre_head = (" obstacle centre [m] |", "---|") if args.centre_depth else ("", "")
+    if args.settings:
+        centre_head = (centre_head[0] + " settings |", centre_head[1] + "---|")
     print(f"| start [deg] |{centre_head[0]} start sigma | first active [s] | ext. sigma active | max err [mm] | "
           "end err [mm] | largest joint step [deg/cycle] | shape | verdict |")
     print(f"|---|{centre_head[1]}---|---|---|---|---|---|---|---|")

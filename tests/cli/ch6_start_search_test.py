@@ -2,7 +2,8 @@
 """tools/ch6_start_search.py (issue 25): a small grid on jvlc_plus_x gives one line per feasible start
 and the scenario's own start, the JSON holds every start with its metrics, the scenario's start
 (chosen by this search) is feasible, a start whose extended Jacobian is singular on the sphere
-(the former one) is told so, and a bad grid exits 2. The obstacle centre search places the centre
+(the former one) is told so, and a bad grid exits 2; --set tries constraint-file values (a stiffer EE gain, a smaller error) and
+refuses a key the file does not have. The obstacle centre search places the centre
 so that the avoiding point starts the asked depth inside the sphere. tools/ch6_slave_start_search.py
 on titan_kinematic_jvlc_plus_x: the scenario's Titan start (chosen by it) is feasible with a Titan
 error about the seed's 0.5 mm (under 0.6 mm offline, kinematic), titan.yaml's initial pose is told near singular,
@@ -42,6 +43,24 @@ with tempfile.TemporaryDirectory() as tmp:
                          capture_output=True, text=True, timeout=60)
     if bad.returncode != 2 or "joint 1..7" not in bad.stderr:
         failures.append(f"a bad grid: exit {bad.returncode}, {bad.stderr}")
+    # Gains tried as values too: each --set value is a run of its own, the files' own one among them.
+    out = os.path.join(tmp, "gains.json")
+    done = subprocess.run(["/usr/bin/python3", tool, "--scenario", scenario, "--offline", offline,
+                           "--set", "position_gain=100,1000", "--json", out], capture_output=True, text=True, timeout=60)
+    if done.returncode not in (0, 1):
+        failures.append(f"--set: exit {done.returncode}: {done.stderr}")
+    else:
+        results = json.load(open(out))["results"]
+        gains = sorted(r.get("settings", {}).get("position_gain", 0) for r in results)
+        errors = {r.get("settings", {}).get("position_gain", 0): r["max_error_mm"] for r in results}
+        if gains != [0, 100, 1000]:
+            failures.append(f"--set runs: {gains}, expected the files' and 100, 1000")
+        elif not errors[100] > errors[1000]:
+            failures.append(f"a stiffer EE gain did not lower the error: {errors}")
+    bad = subprocess.run(["/usr/bin/python3", tool, "--scenario", scenario, "--offline", offline, "--set", "no_such_key=1"],
+                         capture_output=True, text=True, timeout=60)
+    if bad.returncode != 2 or "no_such_key" not in bad.stderr:
+        failures.append(f"--set of an unknown key: exit {bad.returncode}, {bad.stderr}")
     # The obstacle's centre placed from the start: 2 and 14 mm inside, two directions.
     out = os.path.join(tmp, "obstacle.json")
     obstacle = os.path.join(source, "config", "scenarios", "obstacle_plus_z.yaml")
