@@ -4,9 +4,12 @@ seed_reference: "6.1.3, Fig 6.15-6.19"
 time_step_s: 0.01
 # The seed (6.1.3): "the initial shoulder pitch angle is zero", and joint four's position there
 # is the sphere's centre. ASSUMPTION for the rest: shoulder roll 60, elbow 120, gimbal (0, 45, 0)
-# deg, chosen (teleop-master-offline sweep) so that joint four reaches its 6 in sphere during the
-# run (about 2 s for +Z, 3.5 s for +X) and the extended Jacobian is the least singular found on
-# the sphere (smallest singular value about 0.02; every q2 = 0 start tried gave <= 0.02).
+# deg. tools/ch6_start_search.py finds no start that meets the seed's criteria (docs/results.md):
+# none keeps the extended Jacobian on the sphere above 0.05, with the files' gains or any of 55
+# gain / speed-cap combinations; this one reaches the sphere mid-run (2.08 s of 6) at 0.020:
+#   tools/ch6_start_search.py --scenario config/scenarios/jvlc_plus_z.yaml \
+#     --grid q3=-150:150:30 --grid q4=30:150:30 --grid q6=0:60:15 --set position_gain=100,300,1000 \
+#     --set orientation_gain=20,60,200 --set joint_volume.gain=1e4,1e5,1e6 --set max_ee_speed=0.15,0.3
 master_initial_deg: [0, 0, 60, 120, 0, 45, 0]
 # ASSUMPTION (the seed gives no Titan start): one Titan start for every chapter 6 run, chosen by
 # tools/ch6_slave_start_search.py over all 13 of them: feasible in every one (within reach, no
