@@ -59,6 +59,8 @@ foreach(station master_station mapper slave_station)
   add_subdirectory(${station})
 endforeach()
 add_subdirectory(tools)
+# The bilateral loop model and its wall-contact benchmark (docs/bilateral.md): small, always built.
+add_subdirectory(bench/bilateral)
 # Build-tree development PKIs for the secured default deployments (docs/security.md).
 add_subdirectory(deploy/security)
 

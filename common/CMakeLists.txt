@@ -2,6 +2,7 @@
 #   time                           seconds <-> durations (header only, std only)
 #   kinematics                     D-H chains, FK, Jacobians (Eigen only)
 #   ik, mapping       <- kinematics  the solvers; the CSPM step
+#   bilateral                      contact, force bounds, time-domain passivity (Eigen only)
 #   driver                         the driver plugin C ABI, its loader and thread (std, libdl, threads)
 #   params (<station>/include, transport/params)  what each core and the impairment take (header only)
 #   config            <- ik, mapping, driver, params  the files into those params structs (yaml-cpp, no DDS)
@@ -11,6 +12,6 @@
 #   console           <- station        the tools' side of a running system: operator commands, watches
 add_subdirectory(time)
 add_subdirectory(kinematics)
-foreach(layer ik mapping driver config transport process station console)
+foreach(layer ik mapping bilateral driver config transport process station console)
   add_subdirectory(${layer})
 endforeach()

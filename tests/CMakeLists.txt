@@ -16,7 +16,7 @@ foreach(test_source ${unit_tests})
   target_link_libraries(${test_name} PRIVATE teleop::kinematics teleop::ik teleop::mapping teleop::config
                         teleop::transport teleop::process teleop::station teleop::console teleop::slave_core teleop::master_core teleop::mapper_core
                         teleop::slave_station teleop::master_station teleop::mapper_node teleop::driver teleop::driver_wire
-                        teleop_ros2_conversion GTest::gtest_main)
+                        teleop_ros2_conversion teleop::bilateral teleop_bilateral_loop GTest::gtest_main)
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${test_name} PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   TELEOP_TEST_DRIVER_DIR="${TELEOP_TEST_DRIVER_DIR}")
