@@ -31,21 +31,14 @@ import yaml
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+from ch6_start_search import joint_grid  # noqa: E402  (the one grid syntax of both searches)
 AT_JOINT_LIMIT = 3  # ik::SolveStatus::kAtJointLimit (common/ik/include/teleop/ik/solve_result.hpp)
 
 
 def parse_grid(text):
-    """'j3=-120:-60:15' -> (2, [-120, -105, ..., -60])."""
-    try:
-        name, spec = text.split("=")
-        joint = int(name.strip().lstrip("jq")) - 1
-        lo, hi, step = (float(v) for v in spec.split(":"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}': expected jN=FROM:TO:STEP (degrees)")
-    if not 0 <= joint < 6 or step <= 0 or hi < lo:
-        raise argparse.ArgumentTypeError(f"'{text}': joint 1..6, STEP > 0, TO >= FROM")
-    count = int((hi - lo) / step + 1e-9) + 1
-    return joint, [round(lo + k * step, 6) for k in range(count)]
+    """A grid of the Titan's six joints: 'j3=-120:-60:15'."""
+    return joint_grid(text, 6, "j")
 
 
 def judge(rows, args):

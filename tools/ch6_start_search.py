@@ -67,21 +67,24 @@ QUANTITY = {"joint_volume": "joint_four_distance_m", "obstacle": "obstacle_dista
             "joint_limit": "constrained_joint_rad"}
 
 
-def parse_grid(text):
-    """'q3=-120:120:30' -> (2, [-120, -90, ..., 120])."""
+def joint_grid(text, joints, letter):
+    """'q3=-120:120:30' -> (2, [-120, -90, ..., 120]): a joint (letter and 1..joints) and its
+    values in degrees, FROM to TO in steps of STEP."""
     try:
         name, spec = text.split("=")
-        joint = int(name.strip().lstrip("q")) - 1
+        joint = int(name.strip().lstrip(letter)) - 1
         lo, hi, step = (float(v) for v in spec.split(":"))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}': expected qN=FROM:TO:STEP (degrees)")
-    if not 0 <= joint < 7 or step <= 0 or hi < lo:
-        raise argparse.ArgumentTypeError(f"'{text}': joint 1..7, STEP > 0, TO >= FROM")
-    values, v = [], lo
-    while v <= hi + 1e-9:
-        values.append(round(v, 6))
-        v += step
-    return joint, values
+        raise argparse.ArgumentTypeError(f"'{text}': expected {letter}N=FROM:TO:STEP (degrees)")
+    if not 0 <= joint < joints or step <= 0 or hi < lo:
+        raise argparse.ArgumentTypeError(f"'{text}': joint 1..{joints}, STEP > 0, TO >= FROM")
+    count = int((hi - lo) / step + 1e-9) + 1
+    return joint, [round(lo + k * step, 6) for k in range(count)]
+
+
+def parse_grid(text):
+    """A grid of the WAM's seven joints: 'q3=-120:120:30'."""
+    return joint_grid(text, 7, "q")
 
 
 def depth_range(text):
