@@ -3,6 +3,7 @@
 # force sent to the operator. Eigen only, no I/O, no clock.
 add_library(teleop_bilateral
   src/contact_environment.cpp
+  src/force_gate.cpp
   src/force_limiter.cpp
   src/passivity_port.cpp)
 add_library(teleop::bilateral ALIAS teleop_bilateral)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "teleop/bilateral/contact_environment.hpp"
+#include "teleop/bilateral/force_gate.hpp"
 #include "teleop/bilateral/force_limiter.hpp"
 #include "teleop/bilateral/passivity_port.hpp"
 #include "wall_loop.hpp"
@@ -76,6 +77,37 @@ TEST(ForceLimiter, BoundsTheForceAndItsRateAndDropsToZeroAtOnce) {
   EXPECT_EQ(limiter.refusedCount(), 1);
   EXPECT_THROW(ForceLimiter({0.0, 1.0}), std::invalid_argument);
   EXPECT_THROW(ForceLimiter({1.0, std::nan("")}), std::invalid_argument);
+}
+
+TEST(ForceGate, OnlyAFreshSampleWhileEngagedReachesTheOperator) {
+  using bilateral::ForceGate;
+  using bilateral::ForceGateState;
+  const ForceGate gate({std::chrono::milliseconds(50), std::chrono::milliseconds(50)});
+  const std::int64_t now = 1'000'000'000'000;
+  const std::int64_t ms = 1'000'000;
+  EXPECT_EQ(gate.check(now, now - 10 * ms, true, false), ForceGateState::kPassing);
+  EXPECT_EQ(gate.check(now, now - 10 * ms, true, true), ForceGateState::kEstopped) << "e-stop wins";
+  EXPECT_EQ(gate.check(now, now - 10 * ms, false, false), ForceGateState::kDisengaged);
+  EXPECT_EQ(gate.check(now, -1, true, false), ForceGateState::kNoSample);
+  EXPECT_EQ(gate.check(now, now - 51 * ms, true, false), ForceGateState::kStale) << "a lost or late stream";
+  // The clock steps: back by an hour, every held sample is "from the future"; forward, stale.
+  EXPECT_EQ(gate.check(now - 3600'000 * ms, now - 10 * ms, true, false), ForceGateState::kFuture);
+  EXPECT_EQ(gate.check(now + 3600'000 * ms, now - 10 * ms, true, false), ForceGateState::kStale);
+  EXPECT_THROW(ForceGate({std::chrono::nanoseconds(0), std::chrono::milliseconds(1)}), std::invalid_argument);
+}
+
+TEST(ForceGate, AClosedGateZeroesTheForceAtOnceAndItRisesAgainAtTheRateBound) {
+  using bilateral::ForceGateState;
+  ForceLimiter limiter({15.0, 3000.0});
+  const Eigen::Vector3d push(0.0, 0.0, -12.0);
+  for (int k = 0; k < 20; ++k) (void)bilateral::gatedForce(limiter, ForceGateState::kPassing, push, 0.001);
+  EXPECT_NEAR(limiter.last().norm(), 12.0, 1e-9);
+  for (ForceGateState closed : {ForceGateState::kEstopped, ForceGateState::kDisengaged, ForceGateState::kStale,
+                                ForceGateState::kFuture, ForceGateState::kNoSample}) {
+    EXPECT_EQ(bilateral::gatedForce(limiter, closed, push, 0.001), Eigen::Vector3d::Zero()) << toString(closed);
+    EXPECT_NEAR(bilateral::gatedForce(limiter, ForceGateState::kPassing, push, 0.001).norm(), 3.0, 1e-9)
+        << "after " << toString(closed) << " the force rises from zero, not back to 12 N at once";
+  }
 }
 
 /// Random power at a port against a remote energy that grows slowly: the channel is asked to put
