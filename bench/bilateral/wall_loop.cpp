@@ -45,8 +45,8 @@ double swing(const std::vector<double>& x, std::size_t from, std::size_t to) {
 }  // namespace
 
 WallLoopResult runWallLoop(const WallLoopParams& p) {
-  if (!(p.dt > 0.0) || p.round_trip_delay_s < 0.0 || !(p.master_mass > 0.0) || !(p.duration_s > 0.0))
-    throw std::invalid_argument("wall loop: dt, mass and duration > 0, delay >= 0 expected");
+  if (!(p.dt > 0.0) || p.round_trip_delay_s < 0.0 || !(p.duration_s > 0.0))
+    throw std::invalid_argument("wall loop: dt and duration > 0, delay >= 0 expected");
   // Axis x; the wall at x = 0, free space x < 0 (normal -x).
   bilateral::ContactEnvironment wall;
   wall.addPlane({Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX(), p.wall_stiffness, p.wall_damping});
@@ -58,7 +58,8 @@ WallLoopResult runWallLoop(const WallLoopParams& p) {
   Delay<MasterToSlave> to_slave(one_way);
   Delay<SlaveToMaster> to_master(one_way);
 
-  double x_m = -p.start_gap, v_m = 0.0, x_s = -p.start_gap;
+  bilateral::MasterDevice device(p.device, Eigen::Vector3d(-p.start_gap, 0.0, 0.0));
+  double x_s = -p.start_gap;
   double slave_force = 0.0;          // contact force on the slave, x component
   SlaveToMaster at_master;           // the newest the master has received
   MasterToSlave at_slave;
@@ -70,16 +71,13 @@ WallLoopResult runWallLoop(const WallLoopParams& p) {
     // The operator: a spring-damper hand toward a reference moving into the wall, then held.
     const double x_ref = std::min(-p.start_gap + p.approach_speed * t, p.push_depth);
     const double v_ref = x_ref < p.push_depth ? p.approach_speed : 0.0;
-    const double hand = p.hand_stiffness * (x_ref - x_m) + p.hand_damping * (v_ref - v_m);
     // Master side: the reflected force, bounded, then kept passive against the slave's energy.
     const Eigen::Vector3d reflected(p.force_scale * at_master.force, 0.0, 0.0);
     const Eigen::Vector3d bounded = limiter.limit(reflected, p.dt);
-    Eigen::Vector3d applied = master_port.passForce(bounded, Eigen::Vector3d(v_m, 0.0, 0.0), at_master.energy_in, p.dt);
+    Eigen::Vector3d applied = master_port.passForce(bounded, device.velocity(), at_master.energy_in, p.dt);
     if (applied.norm() > p.limits.max_force) applied *= p.limits.max_force / applied.norm();
-    // The device: m a = hand + reflected - b v (semi-implicit Euler).
-    v_m += (hand + applied.x() - p.master_damping * v_m) / p.master_mass * p.dt;
-    x_m += v_m * p.dt;
-    at_slave = to_slave.pass({v_m, master_port.energyIn()});
+    device.step(Eigen::Vector3d(x_ref, 0.0, 0.0), Eigen::Vector3d(v_ref, 0.0, 0.0), applied, p.dt);
+    at_slave = to_slave.pass({device.velocity().x(), master_port.energyIn()});
     // Slave side: the commanded velocity kept passive against the master's energy; the kinematic
     // slave moves as commanded; the wall answers.
     const Eigen::Vector3d contact = wall.forceOnEe(Eigen::Vector3d(x_s, 0.0, 0.0), Eigen::Vector3d::Zero());
@@ -93,7 +91,7 @@ WallLoopResult runWallLoop(const WallLoopParams& p) {
 
     const double channel = master_port.energyIn() + slave_port.energyIn() - master_port.energyOut() - slave_port.energyOut();
     r.t.push_back(t);
-    r.master_x.push_back(x_m);
+    r.master_x.push_back(device.position().x());
     r.slave_x.push_back(x_s);
     r.slave_force.push_back(slave_force);
     r.master_force.push_back(applied.x());
@@ -107,7 +105,7 @@ WallLoopResult runWallLoop(const WallLoopParams& p) {
   if (r.contact) r.first_swing = swing(r.slave_x, static_cast<std::size_t>(first_contact), first_contact + second);
   r.last_swing = swing(r.slave_x, r.slave_x.size() - second, r.slave_x.size());
   r.dissipated = master_port.dissipated() + slave_port.dissipated();
-  r.final_drift = x_m - x_s;
+  r.final_drift = device.position().x() - x_s;
   r.final_operator_force = r.master_force.back();
   return r;
 }

@@ -9,6 +9,7 @@
 
 #include "teleop/bilateral/contact_environment.hpp"
 #include "teleop/bilateral/force_limiter.hpp"
+#include "teleop/bilateral/master_device.hpp"
 #include "teleop/bilateral/passivity_port.hpp"
 
 namespace teleop::bench {
@@ -19,10 +20,7 @@ struct WallLoopParams {
   bool passivity = false;            ///< the passivity controllers on (observers always run)
   bilateral::PassivityParams passivity_params;
   bilateral::ForceLimits limits;     ///< the bound on the operator's force
-  double master_mass = 0.5;          ///< [kg] the device's moving mass. ASSUMPTION: a desktop haptic arm
-  double master_damping = 1.0;       ///< [N s/m] its friction. ASSUMPTION
-  double hand_stiffness = 400.0;     ///< [N/m] operator model: a hand's grip. ASSUMPTION
-  double hand_damping = 5.0;         ///< [N s/m]. ASSUMPTION
+  bilateral::MasterDeviceParams device;  ///< the device and the operator's hand
   double approach_speed = 0.05;      ///< [m/s] the hand's reference, toward the wall (the seed's 5 cm/s)
   double push_depth = 0.01;          ///< [m] the reference stops this far beyond the wall
   double start_gap = 0.02;           ///< [m] free space between the EE and the wall at the start

@@ -5,6 +5,7 @@ add_library(teleop_bilateral
   src/contact_environment.cpp
   src/force_gate.cpp
   src/force_limiter.cpp
+  src/master_device.cpp
   src/passivity_port.cpp)
 add_library(teleop::bilateral ALIAS teleop_bilateral)
 target_include_directories(teleop_bilateral PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -11,6 +11,7 @@
 #include "teleop/bilateral/contact_environment.hpp"
 #include "teleop/bilateral/force_gate.hpp"
 #include "teleop/bilateral/force_limiter.hpp"
+#include "teleop/bilateral/master_device.hpp"
 #include "teleop/bilateral/passivity_port.hpp"
 #include "wall_loop.hpp"
 
@@ -108,6 +109,29 @@ TEST(ForceGate, AClosedGateZeroesTheForceAtOnceAndItRisesAgainAtTheRateBound) {
     EXPECT_NEAR(bilateral::gatedForce(limiter, ForceGateState::kPassing, push, 0.001).norm(), 3.0, 1e-9)
         << "after " << toString(closed) << " the force rises from zero, not back to 12 N at once";
   }
+}
+
+TEST(MasterDevice, TheHandPullsItAndAReflectedForcePushesItBack) {
+  using bilateral::MasterDevice;
+  const bilateral::MasterDeviceParams params;  // 0.5 kg, 1 N s/m, hand 400 N/m, 5 N s/m
+  const Eigen::Vector3d target(0.1, -0.05, 0.2);
+  MasterDevice free_hand(params, Eigen::Vector3d::Zero());
+  for (int k = 0; k < 5000; ++k) ASSERT_TRUE(free_hand.step(target, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.001));
+  EXPECT_LT((free_hand.position() - target).norm(), 1e-4) << "at rest where the hand means to be";
+  // A wall's 4 N pushes back along -z: the hand holds the device where its spring balances it,
+  // 4 N / 400 N/m = 10 mm short of its target, as a person's hand would be.
+  MasterDevice pushed(params, Eigen::Vector3d::Zero());
+  for (int k = 0; k < 5000; ++k) pushed.step(target, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, -4.0), 0.001);
+  EXPECT_NEAR(pushed.position().z(), target.z() - 0.01, 1e-4);
+  EXPECT_NEAR(pushed.handForce().z(), 4.0, 1e-3);
+  // Bad input moves nothing; bad params are refused at set-up.
+  const Eigen::Vector3d before = pushed.position();
+  EXPECT_FALSE(pushed.step({std::nan(""), 0.0, 0.0}, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.001));
+  EXPECT_FALSE(pushed.step(target, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0));
+  EXPECT_EQ(pushed.position(), before);
+  bilateral::MasterDeviceParams massless = params;
+  massless.mass = 0.0;
+  EXPECT_THROW(MasterDevice(massless, Eigen::Vector3d::Zero()), std::invalid_argument);
 }
 
 /// Random power at a port against a remote energy that grows slowly: the channel is asked to put
