@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   nlohmann::json summary = nlohmann::json::array();
-  std::printf("| round trip [ms] | passivity | deepest penetration [mm] | largest operator force [N] | swing 1 s after contact [mm] | swing in the last 1 s [mm] | lowest channel energy [J] | dissipated [J] | master - slave at the end [mm] | operator force at the end [N] | verdict |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| round trip [ms] | passivity | deepest penetration [mm] | largest operator force [N] | swing 1 s after contact [mm] | swing in the last 1 s [mm] | lowest channel energy [J] | dissipated [J] | master - slave at the end [mm] | operator force at the end [N] | force tracking RMS [N] | verdict |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   try {
     for (double delay_ms : delays_ms) {
       for (bool passivity : {false, true}) {
@@ -48,10 +48,10 @@ int main(int argc, char** argv) {
         p.round_trip_delay_s = delay_ms * 1e-3;
         p.passivity = passivity;
         const teleop::bench::WallLoopResult r = teleop::bench::runWallLoop(p);
-        std::printf("| %g | %s | %.2f | %.2f | %.2f | %.2f | %.4f | %.4f | %.2f | %.2f | %s |\n", delay_ms,
+        std::printf("| %g | %s | %.2f | %.2f | %.2f | %.2f | %.4f | %.4f | %.2f | %.2f | %.2f | %s |\n", delay_ms,
                     passivity ? "on" : "off", r.max_penetration * 1e3, r.max_master_force, r.first_swing * 1e3,
                     r.last_swing * 1e3, r.min_channel_energy, r.dissipated, r.final_drift * 1e3,
-                    r.final_operator_force, verdict(r));
+                    r.final_operator_force, r.force_tracking_rms, verdict(r));
         summary.push_back({{"round_trip_ms", delay_ms},
                            {"passivity", passivity},
                            {"max_penetration_m", r.max_penetration},
@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
                            {"dissipated_j", r.dissipated},
                            {"final_drift_m", r.final_drift},
                            {"final_operator_force_n", r.final_operator_force},
+                           {"force_tracking_rms_n", r.force_tracking_rms},
                            {"verdict", verdict(r)}});
         if (!csv_dir.empty()) {
           const std::string path = csv_dir + "/wall_" + std::to_string(static_cast<int>(delay_ms)) + "ms_" +

@@ -102,7 +102,15 @@ WallLoopResult runWallLoop(const WallLoopParams& p) {
   }
   r.contact = first_contact >= 0;
   const std::size_t second = static_cast<std::size_t>(std::lround(1.0 / p.dt));
-  if (r.contact) r.first_swing = swing(r.slave_x, static_cast<std::size_t>(first_contact), first_contact + second);
+  if (r.contact) {
+    r.first_swing = swing(r.slave_x, static_cast<std::size_t>(first_contact), first_contact + second);
+    double sum = 0.0;
+    for (std::size_t k = static_cast<std::size_t>(first_contact); k < r.t.size(); ++k) {
+      const double e = r.master_force[k] - r.slave_force[k];
+      sum += e * e;
+    }
+    r.force_tracking_rms = std::sqrt(sum / static_cast<double>(r.t.size() - static_cast<std::size_t>(first_contact)));
+  }
   r.last_swing = swing(r.slave_x, r.slave_x.size() - second, r.slave_x.size());
   r.dissipated = master_port.dissipated() + slave_port.dissipated();
   r.final_drift = device.position().x() - x_s;

@@ -40,6 +40,9 @@ struct WallLoopResult {
   double dissipated = 0.0;           ///< [J] removed by both passivity controllers
   double final_drift = 0.0;          ///< [m] master minus slave position at the end (the controllers' drift)
   double final_operator_force = 0.0; ///< [N] the force at the operator's hand at the end
+  /// [N] transparency: RMS of (the operator's force - the slave's contact force at the same
+  /// instant) from the first contact on (0: the operator feels exactly what the slave touches)
+  double force_tracking_rms = 0.0;
   bool contact = false;              ///< the slave touched the wall
 };
 

@@ -221,6 +221,7 @@ TEST(WallLoop, WithoutDelayTheOperatorFeelsTheWall) {
     ASSERT_TRUE(r.contact);
     EXPECT_LT(r.last_swing, 0.2e-3) << passivity;
     EXPECT_NEAR(r.master_force.back(), r.slave_force.back(), 0.05) << passivity;
+    EXPECT_LT(r.force_tracking_rms, 0.2) << "from the first contact on, what the hand feels is what the slave touches";
     EXPECT_LT(r.slave_force.back(), -1.0) << "the wall pushes the slave back (-x) while the hand pushes in";
   }
 }
