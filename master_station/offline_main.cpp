@@ -26,35 +26,28 @@
 
 namespace {
 
+/// Comma-separated numbers; `size` of them (0: any number, checked by the caller).
 std::vector<double> parseList(const std::string& text, size_t size, const char* what) {
   std::vector<double> values;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) values.push_back(std::stod(item));
-  if (values.size() != size) throw std::invalid_argument(std::string(what) + ": expected " + std::to_string(size) + " numbers");
+  if (size != 0 && values.size() != size) throw std::invalid_argument(std::string(what) + ": expected " + std::to_string(size) + " numbers");
   return values;
 }
 
 /// The slave side of the offline chain: master EE pose -> CSPM target -> slave IK -> kinematic arm.
 class OfflineSlave {
  public:
-  OfflineSlave(const teleop::config::DeploymentConfig& deployment, const teleop::config::ScenarioConfig& scenario,
-               const std::string& start_deg)
+  /// The slave starts at the scenario's slave_start_deg (checked against the slave robot), else at
+  /// the robot file's initial pose.
+  OfflineSlave(const teleop::config::DeploymentConfig& deployment, const teleop::config::ScenarioConfig& scenario)
       : robot_(teleop::config::loadRobotConfig(deployment.slave_robot_file)),
         mapper_(deployment.mapper.mapping),
         ik_(robot_.model, scenario.slave_ik ? teleop::config::applySlaveIkOverrides(*scenario.slave_ik, deployment.slave.ik)
                                             : deployment.slave.ik),
         data_(robot_.model),
-        q_(robot_.initial_q) {
-    if (!start_deg.empty()) {
-      const auto v = parseList(start_deg, static_cast<size_t>(q_.size()), "--slave-start-deg");
-      for (int j = 0; j < q_.size(); ++j) q_[j] = v[static_cast<size_t>(j)] * M_PI / 180.0;
-      for (int j = 0; j < q_.size(); ++j)
-        if (!robot_.model.limits(j).contains(q_[j]))
-          throw std::invalid_argument("--slave-start-deg: joint " + std::to_string(j + 1) + " outside the limits of " +
-                                      robot_.source_path);
-    }
-  }
+        q_(teleop::config::slaveStartOf(scenario, robot_).value_or(robot_.initial_q)) {}
 
   /// One master sample; the first engages (anchors at the slave's start). Writes a CSV row.
   void follow(const teleop::kin::Transform& master_base_T_ee, double t, std::FILE* out) {
@@ -158,12 +151,13 @@ int main(int argc, char** argv) {
     std::optional<OfflineSlave> slave;
     std::FILE* slave_csv = nullptr;
     if (!slave_out.empty()) {
-      std::string start = slave_start_deg;
-      if (start.empty() && scenario.slave_start_q) {
-        for (size_t j = 0; j < scenario.slave_start_q->size(); ++j)
-          start += (j ? "," : "") + std::to_string((*scenario.slave_start_q)[j] * 180.0 / M_PI);
+      teleop::config::ScenarioConfig chain = scenario;
+      if (!slave_start_deg.empty()) {
+        chain.slave_start_q = parseList(slave_start_deg, 0, "--slave-start-deg");  // its size: checked against the robot
+        for (double& v : *chain.slave_start_q) v *= M_PI / 180.0;
+        chain.slave_start_where = "--slave-start-deg: ";
       }
-      slave.emplace(teleop::config::loadDeployment(deployment_file), scenario, start);
+      slave.emplace(teleop::config::loadDeployment(deployment_file), chain);
       slave_csv = std::fopen(slave_out.c_str(), "w");
       if (!slave_csv) throw std::runtime_error(slave_out + ": cannot write");
       slave->header(slave_csv);

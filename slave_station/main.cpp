@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       app, argc, argv, "slave", options, [&](const auto& deployment, const auto& transport) {
         teleop::station::useRealtime(deployment.slave.realtime, "slave");
         teleop::config::SlaveStationConfig slave_config = deployment.slave;
+        const auto robot = teleop::config::loadRobotConfig(deployment.slave_robot_file);
         if (!scenario_file.empty()) {
           const auto scenario = teleop::config::loadScenario(scenario_file);
           if (scenario.slave_ik)
@@ -33,10 +34,11 @@ int main(int argc, char** argv) {
                          *scenario.slave_driver, slave_config.driver);
             slave_config.driver = *scenario.slave_driver;
           }
-          // Where the experiment's simulated arm starts (checked against the robot by the driver set-up).
-          if (scenario.slave_start_q) slave_config.sim_start_q = *scenario.slave_start_q;
+          // Where the experiment's simulated arm starts, checked against the robot here so that an
+          // error names the scenario's key.
+          if (const auto start = teleop::config::slaveStartOf(scenario, robot))
+            slave_config.sim_start_q.assign(start->data(), start->data() + start->size());
         }
-        const auto robot = teleop::config::loadRobotConfig(deployment.slave_robot_file);
         auto driver = teleop::slave::makeSlaveDriver(slave_config, robot);
         spdlog::info("slave: driver plugin {}", driver->plugin().describe());
         const teleop::driver::DriverThread* driver_thread = driver->thread();

@@ -320,6 +320,24 @@ TEST(DeploymentConfig, TheChapter6ScenariosStartTheTitanWhereTheirSearchChose) {
     EXPECT_EQ(*s.slave_start_q, *reference.slave_start_q) << name;
   }
   EXPECT_FALSE(loadScenario(kSourceDir + "/config/scenarios/demo.yaml").slave_start_q.has_value());
+  // Checked against the slave robot (as the slave station does before its driver starts): within
+  // the limits it is the start; a joint beyond them is refused naming the scenario's key.
+  const RobotConfig titan = loadRobotConfig(kSourceDir + "/config/robots/titan.yaml");
+  const std::optional<kin::JointVector> start = slaveStartOf(reference, titan);
+  ASSERT_TRUE(start.has_value());
+  EXPECT_NEAR((*start)[3], 75.0 * M_PI / 180.0, 1e-12);
+  EXPECT_FALSE(slaveStartOf(loadScenario(kSourceDir + "/config/scenarios/demo.yaml"), titan).has_value());
+  const std::string beyond =
+      "name: x\ntime_step_s: 0.01\nslave_start_deg: [0, 60, -120, 75, 0, 500]\n"
+      "trajectory:\n  - {velocity_m_s: [0, 0, 0.01], duration_s: 1}\nconstraint: none\n";
+  try {
+    (void)slaveStartOf(readScenario(ConfigNode::loadString(beyond, "beyond.yaml")), titan);
+    ADD_FAILURE() << "a Titan start beyond its limits was taken";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("beyond.yaml:3"), std::string::npos) << message;
+    EXPECT_NE(message.find("joint 6"), std::string::npos) << message;
+  }
   // A start of the wrong length is refused at load, naming the file, line and key.
   const std::string text =
       "name: x\ntime_step_s: 0.01\nslave_start_deg: [0, 60, -120]\n"

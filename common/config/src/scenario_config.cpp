@@ -47,9 +47,11 @@ ScenarioConfig readScenario(const ConfigNode& root) {
     scenario.slave_driver = driver;
   }
   if (r.has("slave_start_deg")) {
-    std::vector<double> q = r["slave_start_deg"].asDoubles(6);  // the Titan's 6 joints
+    const ConfigNode node = r["slave_start_deg"];
+    std::vector<double> q = node.asDoubles(6);  // the Titan's 6 joints
     for (double& v : q) v *= M_PI / 180.0;
     scenario.slave_start_q = q;
+    scenario.slave_start_where = node.where();
   }
   if (r.has("master_initial_deg")) {
     const ConfigNode node = r["master_initial_deg"];
@@ -61,11 +63,13 @@ ScenarioConfig readScenario(const ConfigNode& root) {
   return scenario;
 }
 
-kin::JointVector masterStartOf(const ScenarioConfig& scenario, const RobotConfig& robot) {
-  if (!scenario.master_initial_q) return robot.initial_q;
-  const std::vector<double>& q = *scenario.master_initial_q;
+namespace {
+
+/// A scenario's start joints [rad] checked against the robot: its joint count and position limits.
+/// `where` is the key's "file:line:col: key '...': " for the error.
+kin::JointVector checkedStart(const std::vector<double>& q, const std::string& where, const RobotConfig& robot) {
   auto fail = [&](const std::string& problem, const std::string& expected) {
-    throw ConfigError(scenario.master_initial_where + problem + " (expected " + expected + ")");
+    throw ConfigError(where + problem + " (expected " + expected + ")");
   };
   if (static_cast<int>(q.size()) != robot.model.jointCount())
     fail("has " + std::to_string(q.size()) + " joints",
@@ -79,6 +83,18 @@ kin::JointVector masterStartOf(const ScenarioConfig& scenario, const RobotConfig
     out[j] = q[j];
   }
   return out;
+}
+
+}  // namespace
+
+kin::JointVector masterStartOf(const ScenarioConfig& scenario, const RobotConfig& robot) {
+  if (!scenario.master_initial_q) return robot.initial_q;
+  return checkedStart(*scenario.master_initial_q, scenario.master_initial_where, robot);
+}
+
+std::optional<kin::JointVector> slaveStartOf(const ScenarioConfig& scenario, const RobotConfig& robot) {
+  if (!scenario.slave_start_q) return std::nullopt;
+  return checkedStart(*scenario.slave_start_q, scenario.slave_start_where, robot);
 }
 
 ik::MasterIkParams applyScenario(const ScenarioConfig& scenario, ik::MasterIkParams params) {

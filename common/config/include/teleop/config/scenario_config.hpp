@@ -51,6 +51,7 @@ struct ScenarioConfig : master::ScriptedMotion {
   /// over the deployment's slave_station.sim_start_deg by the slave station given this scenario
   /// (sim and kinematic drivers only); unset: the deployment's, else the robot file's initial pose.
   std::optional<std::vector<double>> slave_start_q;
+  std::string slave_start_where;  ///< "file:line:col: key 'slave_start_deg': " (for errors)
   std::string source_path;
 };
 
@@ -63,6 +64,9 @@ ScenarioConfig readScenario(const ConfigNode& root);
 /// initial configuration. Throws ConfigError (naming the scenario file, line and key) when the
 /// scenario's pose has the wrong joint count or lies outside the robot's joint limits. Set-up only.
 kin::JointVector masterStartOf(const ScenarioConfig& scenario, const RobotConfig& robot);
+/// The slave's start for a scenario: its slave_start_deg checked likewise against the slave robot
+/// (the error names the scenario file, line and key); unset: nullopt. Set-up only.
+std::optional<kin::JointVector> slaveStartOf(const ScenarioConfig& scenario, const RobotConfig& robot);
 
 /// The master IK parameters for a scenario: the constraint file's values with only the
 /// scenario's constraint enabled, and its update law if it names one.
