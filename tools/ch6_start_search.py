@@ -78,8 +78,13 @@ def joint_grid(text, joints, letter):
         raise argparse.ArgumentTypeError(f"'{text}': expected {letter}N=FROM:TO:STEP (degrees)")
     if not 0 <= joint < joints or step <= 0 or hi < lo:
         raise argparse.ArgumentTypeError(f"'{text}': joint 1..{joints}, STEP > 0, TO >= FROM")
-    count = int((hi - lo) / step + 1e-9) + 1
-    return joint, [round(lo + k * step, 6) for k in range(count)]
+    return joint, steps(lo, hi, step)
+
+
+def steps(lo, hi, step):
+    """lo, lo + step, ... up to hi (included when a whole number of steps away)."""
+    count = int(math.floor((hi - lo) / step + 1e-9)) + 1
+    return [round(lo + k * step, 6) for k in range(count)]
 
 
 def parse_grid(text):
@@ -95,8 +100,7 @@ def depth_range(text):
         raise argparse.ArgumentTypeError(f"'{text}': expected FROM:TO:STEP [mm]")
     if lo <= 0 or step <= 0 or hi < lo:
         raise argparse.ArgumentTypeError(f"'{text}': 0 < FROM <= TO, STEP > 0")
-    count = int(math.floor((hi - lo) / step + 1e-9)) + 1
-    return [round(lo + k * step, 6) for k in range(count)]
+    return steps(lo, hi, step)
 
 
 def fibonacci_directions(count):
@@ -215,11 +219,9 @@ def worst(metrics):
         return metrics[0]
     m = {"per_scenario": metrics, "problems": sorted({p for x in metrics for p in x["problems"]})}
     for key, pick in (("shape", max), ("max_error_mm", max), ("end_error_mm", max), ("start_sigma", min),
-                      ("max_joint_step_deg", max), ("max_pitch_out_deg", max)):
+                      ("active_sigma", min), ("max_joint_step_deg", max), ("max_pitch_out_deg", max)):
         values = [x[key] for x in metrics if x.get(key) is not None]
         m[key] = pick(values) if values else None
-    sig = [x["active_sigma"] for x in metrics if x.get("active_sigma") is not None]
-    m["active_sigma"] = min(sig) if sig else None
     m["first_active_s"] = metrics[0].get("first_active_s")
     m["final_distance_mm"] = [x.get("final_distance_mm") for x in metrics]
     return m
@@ -276,13 +278,14 @@ def main(argv):
     starts = list(itertools.product(*axes))
     if tuple(base) not in starts:
         starts.append(tuple(base))
-    offsets = [None]
+    # (depth [mm], centre - avoiding point at the start [m]); (None, None): the file's centre.
+    offsets = [(None, None)]
     if args.centre_depth:
-        offsets += [tuple((threshold - depth * 1e-3) * c for c in n)
+        offsets += [(depth, tuple((threshold - depth * 1e-3) * c for c in n))
                     for depth in args.centre_depth for n in fibonacci_directions(args.centre_directions)]
     settings = [{}] + [dict(zip((k for k, _ in args.settings), combo))
                        for combo in itertools.product(*(values for _, values in args.settings))] if args.settings else [{}]
-    candidates = [(start, offset, setting) for start in starts for offset in offsets for setting in settings]
+    candidates = [(start, offset, k) for start in starts for offset in offsets for k in range(len(settings))]
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "run.csv")
@@ -311,11 +314,11 @@ def main(argv):
         except KeyError as e:
             print(f"ch6_start_search: {e.args[0]}", file=sys.stderr)
             return 2
-        for n, (start, offset, setting) in enumerate(candidates, 1):
+        for n, (start, (depth, offset), k) in enumerate(candidates, 1):
             if n % 100 == 0:
                 print(f"ch6_start_search: {n}/{len(candidates)} candidates", file=sys.stderr)
             metrics, centre, refused = [], None, None
-            constraints_path, paths, docs = files[settings.index(setting)]
+            constraints_path, paths, docs = files[k]
             for path, scenario in zip(paths, docs):
                 hold_steps = int(round(float(scenario.get("start_delay_s", 0.5)) / scenario["time_step_s"]))
                 motion_steps = int(round(sum(s["duration_s"] for s in scenario["trajectory"]) / scenario["time_step_s"]))
@@ -327,11 +330,11 @@ def main(argv):
                 metrics.append(judge(rows, constraint, threshold, hold_steps, motion_steps, args))
             m = {"problems": [refused]} if refused else worst(metrics)
             m["start_deg"] = list(start)
-            if setting:
-                m["settings"] = setting
+            if settings[k]:
+                m["settings"] = settings[k]
             if offset is not None:
                 m["centre_base"] = centre
-                m["start_depth_mm"] = round(threshold * 1e3 - math.dist(offset, (0, 0, 0)) * 1e3, 3)
+                m["start_depth_mm"] = depth
             results.append(m)
     feasible = sorted((r for r in results if not r["problems"]), key=lambda r: r["shape"])
     own = next(r for r in results if r["start_deg"] == list(base) and "centre_base" not in r and "settings" not in r)
