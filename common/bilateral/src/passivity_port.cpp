@@ -29,41 +29,34 @@ void PassivityPort::book(double power, double remote_energy_in, double dt) {
   unremoved_ = std::max(unremoved_, energy_out_ - remote_energy_in);
 }
 
+Eigen::Vector3d PassivityPort::limitPower(const Eigen::Vector3d& output, const Eigen::Vector3d& conjugate,
+                                          double max_gain, double remote_energy_in, double dt) {
+  last_gain_ = 0.0;
+  if (!output.allFinite() || !conjugate.allFinite() || !finiteStep(remote_energy_in, dt)) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d out = output;
+  const double power = output.dot(conjugate);
+  const double excess = energy_out_ + std::max(0.0, power) * dt - remote_energy_in;
+  const double conjugate_sq = conjugate.squaredNorm();
+  if (params_.enabled && excess > 0.0 && conjugate_sq > 1e-12) {
+    // The gain that removes exactly the excess this cycle: g |c|^2 dt = excess.
+    last_gain_ = std::min(excess / (dt * conjugate_sq), max_gain);
+    out -= last_gain_ * conjugate;
+    dissipated_ += last_gain_ * conjugate_sq * dt;
+  }
+  book(out.dot(conjugate), remote_energy_in, dt);
+  return out;
+}
+
 Eigen::Vector3d PassivityPort::passForce(const Eigen::Vector3d& force, const Eigen::Vector3d& velocity,
                                          double remote_energy_in, double dt) {
-  last_gain_ = 0.0;
-  if (!force.allFinite() || !velocity.allFinite() || !finiteStep(remote_energy_in, dt)) return Eigen::Vector3d::Zero();
-  Eigen::Vector3d out = force;
-  const double power = force.dot(velocity);
-  const double excess = energy_out_ + std::max(0.0, power) * dt - remote_energy_in;
-  const double speed_sq = velocity.squaredNorm();
-  if (params_.enabled && excess > 0.0 && speed_sq > 1e-12) {
-    // The damper that removes exactly the excess this cycle: alpha |v|^2 dt = excess.
-    last_gain_ = std::min(excess / (dt * speed_sq), params_.max_damping);
-    out -= last_gain_ * velocity;
-    dissipated_ += last_gain_ * speed_sq * dt;
-  }
-  book(out.dot(velocity), remote_energy_in, dt);
-  return out;
+  // P = F . v; the damper F' = F - alpha v.
+  return limitPower(force, velocity, params_.max_damping, remote_energy_in, dt);
 }
 
 Eigen::Vector3d PassivityPort::passVelocity(const Eigen::Vector3d& velocity, const Eigen::Vector3d& contact_force,
                                             double remote_energy_in, double dt) {
-  last_gain_ = 0.0;
-  if (!velocity.allFinite() || !contact_force.allFinite() || !finiteStep(remote_energy_in, dt))
-    return Eigen::Vector3d::Zero();
-  Eigen::Vector3d out = velocity;
-  const double power = -contact_force.dot(velocity);
-  const double excess = energy_out_ + std::max(0.0, power) * dt - remote_energy_in;
-  const double force_sq = contact_force.squaredNorm();
-  if (params_.enabled && excess > 0.0 && force_sq > 1e-12) {
-    // The admittance that removes exactly the excess this cycle: beta |f_e|^2 dt = excess.
-    last_gain_ = std::min(excess / (dt * force_sq), params_.max_admittance);
-    out += last_gain_ * contact_force;
-    dissipated_ += last_gain_ * force_sq * dt;
-  }
-  book(-contact_force.dot(out), remote_energy_in, dt);
-  return out;
+  // P = -f_e . v = v . (-f_e); the admittance v' = v - beta (-f_e) = v + beta f_e.
+  return limitPower(velocity, -contact_force, params_.max_admittance, remote_energy_in, dt);
 }
 
 }  // namespace teleop::bilateral

@@ -53,6 +53,10 @@ class PassivityPort {
   const PassivityParams& params() const { return params_; }
 
  private:
+  /// Both causalities: the channel's output y (force or velocity) and its power conjugate c at
+  /// the port (P = y . c); y' = y - g c with the gain g (at most max_gain) that removes the excess.
+  Eigen::Vector3d limitPower(const Eigen::Vector3d& output, const Eigen::Vector3d& conjugate, double max_gain,
+                             double remote_energy_in, double dt);
   /// Books one cycle's power after the controller acted.
   void book(double power, double remote_energy_in, double dt);
 
