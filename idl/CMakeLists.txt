@@ -4,7 +4,7 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(TELEOP_FASTDDSGEN fastddsgen REQUIRED)
 
-set(idl_names Geometry JointState CartesianCommand OperatorCommand StationStatus)
+set(idl_names Geometry JointState CartesianCommand OperatorCommand StationStatus Wrench)
 set(idl_generated_root ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(idl_generated_dir ${idl_generated_root}/teleop/msg)
 

@@ -12,7 +12,9 @@ int main(int argc, char** argv) {
     teleop::station::useRealtime(deployment.mapper.realtime, "mapper");
     const auto master_robot = teleop::config::loadRobotConfig(deployment.master_robot_file);
     const auto slave_robot = teleop::config::loadRobotConfig(deployment.slave_robot_file);
-    teleop::mapper::MapperNode node(deployment.mapper, master_robot, slave_robot, transport, options.name,
+    teleop::config::MapperConfig mapper_config = deployment.mapper;
+    mapper_config.force_feedback = deployment.force_feedback;
+    teleop::mapper::MapperNode node(mapper_config, master_robot, slave_robot, transport, options.name,
                                     options.state_dir);
     return node.run();
   });

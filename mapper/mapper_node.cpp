@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <mutex>
 
 #include "teleop/config/duration.hpp"
+#include "teleop/mapping/force_mapping.hpp"
 #include "teleop/process/shutdown_signal.hpp"
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
@@ -59,10 +61,18 @@ MapperNode::MapperNode(const config::MapperConfig& mapper_config, const config::
       status_pub_(participant_, station_name, mapper_config.status_rate_hz),
       master_guard_(guardParams(mapper_config, mapper_config.master_timeout)),
       slave_guard_(guardParams(mapper_config, mapper_config.slave_state_max_age)),
+      wrench_guard_({mapper_config.force_feedback.max_age.count(), mapper_config.max_clock_skew.count(),
+                     mapper_config.force_feedback.max_age.count()}),
       q_master_(master_robot_.initial_q),
       q_slave_(slave_robot_.initial_q),
       time_origin_ns_(transport::wallClockNs()) {
   if (operator_.latchedAtStart()) spdlog::warn("mapper '{}': {}", name_, operator_.startLatchNote());
+  if (config_.force_feedback.enabled) {
+    wrench_sub_.emplace(participant_, transport::topics::kSlaveWrench);
+    force_pub_.emplace(participant_, transport::topics::kMasterForce);
+    spdlog::info("mapper '{}': force feedback on: slave wrench -> master force, scale {} N/N", name_,
+                 config_.force_feedback.force_scale);
+  }
   spdlog::info(
       "mapper '{}': master '{}' -> slave '{}', scale C = {} (translation), {} (rotation), "
       "domain {}, prefix '{}'",
@@ -145,6 +155,38 @@ void MapperNode::handleSlaveStatus(std::int64_t now_mono_ns) {
   }
 }
 
+void MapperNode::handleSlaveWrench(std::int64_t now_wall_ns) {
+  while (wrench_sub_->take(wrench_msg_, wrench_origin_)) {
+    // As the joint states: only the configured slave's participant (another slave-role identity
+    // cannot push the operator's hand).
+    if (!slave_participant_ || !sameParticipant(wrench_origin_.writer_guid, *slave_participant_)) {
+      ++foreign_wrench_;
+      continue;
+    }
+    Eigen::Vector3d force_slave, torque_slave;
+    const bool valid = station::wrenchFromMessage(wrench_msg_, force_slave, torque_slave);
+    // Judged by the measurement's time: an old contact force is as wrong as an old pose.
+    if (!station::isAccepted(wrench_guard_.check(
+            {wrench_msg_.sequence_number(), wrench_msg_.measured_time_ns(), wrench_msg_.publish_time_ns()},
+            wrench_origin_, now_wall_ns, valid))) {
+      continue;
+    }
+    // The operator feels the slave only while the slave follows the operator.
+    if (!core_.engaged()) continue;
+    const double scale = config_.force_feedback.force_scale;
+    force_msg_.sequence_number(++force_sequence_);
+    force_msg_.source_time_ns(wrench_msg_.source_time_ns());
+    force_msg_.measured_time_ns(wrench_msg_.measured_time_ns());
+    force_msg_.publish_time_ns(std::max(now_wall_ns, wrench_msg_.measured_time_ns()));
+    station::toMessage(mapping::toMasterFrame(force_slave, core_.mappingParams(), scale), force_msg_.force());
+    station::toMessage(mapping::toMasterFrame(torque_slave, core_.mappingParams(), scale), force_msg_.torque());
+    force_msg_.energy_in_j(std::isfinite(wrench_msg_.energy_in_j()) ? wrench_msg_.energy_in_j() : 0.0);
+    // The master books its port's power in the slave's units: the motion is scaled by C, the force by `scale`.
+    force_msg_.power_scale(scale > 0.0 ? core_.mappingParams().scale_translation / scale : 0.0);
+    if (!force_pub_->write(force_msg_)) ++write_failures_;
+  }
+}
+
 void MapperNode::handleMasterJointState(std::int64_t now_wall_ns) {
   while (master_sub_.take(master_msg_, master_origin_)) {
     const bool valid = station::jointsFromMessage(master_msg_, master_robot_.model.jointCount(), q_master_);
@@ -152,6 +194,8 @@ void MapperNode::handleMasterJointState(std::int64_t now_wall_ns) {
         {master_msg_.sequence_number(), master_msg_.source_time_ns(), master_msg_.publish_time_ns()},
         master_origin_, now_wall_ns, valid);
     if (!station::isAccepted(verdict)) continue;
+    // Passed on to the slave's passivity controller as it came (a non-finite one as none).
+    master_energy_in_ = std::isfinite(master_msg_.energy_in_j()) ? master_msg_.energy_in_j() : 0.0;
     const double time_s = config::secondsBetween(time_origin_ns_, master_msg_.source_time_ns());
     mapping::MappingOutput output;
     const MasterOutcome outcome = core_.onMasterSample(q_master_, time_s, master_origin_.arrival_mono_ns,
@@ -169,6 +213,7 @@ void MapperNode::publishCommand(const mapping::MappingOutput& output, std::int64
   station::toMessage(output.slave_base_T_target, command_msg_.base_T_target());
   for (int i = 0; i < 6; ++i) command_msg_.twist()[static_cast<size_t>(i)] = output.twist_slave_base[i];
   command_msg_.engaged(output.movesSlave());
+  command_msg_.master_energy_in_j(master_energy_in_);
   if (!command_pub_.write(command_msg_)) ++write_failures_;
 }
 
@@ -184,7 +229,8 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
   status.feedback_count(slave_guard_.counters().received);
   status.dropped_count(operator_.overwrittenCount());
   status.foreign_writer_count(master_guard_.counters().second_writer + slave_guard_.counters().second_writer +
-                              foreign_status_ + foreign_slave_state_);
+                              wrench_guard_.counters().second_writer + foreign_status_ + foreign_slave_state_ +
+                              foreign_wrench_);
   if (force) {
     std::string message = "anchors " + std::to_string(core_.anchors()) + ", master timeouts " +
                           std::to_string(core_.masterTimeouts()) + ", master jumps rejected " +
@@ -209,6 +255,7 @@ void MapperNode::cycle() {
   operator_.poll(*this, now_wall_ns);
   handleSlaveJointState(now_wall_ns);
   handleSlaveStatus(transport::monotonicNs());
+  if (wrench_sub_) handleSlaveWrench(now_wall_ns);
   handleMasterJointState(now_wall_ns);
   core_.tick(transport::monotonicNs());
   if (core_.masterTimedOut() != reported_timeout_) {

@@ -10,6 +10,7 @@
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/StationStatus.h"
+#include "teleop/msg/Wrench.h"
 #include "teleop/station/operator_channel.hpp"
 #include "teleop/station/reception_cycle.hpp"
 #include "teleop/station/status_publisher.hpp"
@@ -48,6 +49,8 @@ class MapperNode {
   void handleSlaveJointState(std::int64_t now_wall_ns);
   void handleSlaveStatus(std::int64_t now_mono_ns);
   void handleMasterJointState(std::int64_t now_wall_ns);
+  /// Force feedback: the slave's newest wrench, from the slave it follows, to the master's frame.
+  void handleSlaveWrench(std::int64_t now_wall_ns);
   void publishCommand(const mapping::MappingOutput& output, std::int64_t source_time_ns,
                       std::int64_t now_wall_ns);
   void publishStatus(std::int64_t now_wall_ns, bool force);
@@ -73,14 +76,23 @@ class MapperNode {
   transport::Subscriber<msg::JointState> slave_sub_;
   transport::Subscriber<msg::StationStatus> status_sub_;
   transport::Publisher<msg::CartesianCommand> command_pub_;
+  // Force feedback on only.
+  std::optional<transport::Subscriber<msg::Wrench>> wrench_sub_;
+  std::optional<transport::Publisher<msg::Wrench>> force_pub_;
   station::StatusPublisher status_pub_;
   station::StreamGuard master_guard_;
   station::StreamGuard slave_guard_;
+  station::StreamGuard wrench_guard_;
 
   msg::JointState master_msg_, slave_msg_;
   transport::SampleOrigin master_origin_, slave_origin_, status_origin_;
   msg::StationStatus slave_status_msg_;
   msg::CartesianCommand command_msg_;
+  msg::Wrench wrench_msg_, force_msg_;
+  transport::SampleOrigin wrench_origin_;
+  std::uint64_t force_sequence_ = 0;
+  double master_energy_in_ = 0.0;  ///< the newest accepted master JointState's energy_in_j [J]
+  std::uint64_t foreign_wrench_ = 0;  ///< wrenches not from the configured slave
   kin::JointVector q_master_, q_slave_;
   std::int64_t time_origin_ns_ = 0;
   std::uint64_t command_sequence_ = 0;

@@ -6,7 +6,7 @@ teleop_station_params(master Eigen3::Eigen)
 add_library(teleop_master_core sim_master_driver.cpp replay_master_driver.cpp)
 add_library(teleop::master_core ALIAS teleop_master_core)
 target_include_directories(teleop_master_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(teleop_master_core PUBLIC teleop::time teleop::ik teleop::master_params)
+target_link_libraries(teleop_master_core PUBLIC teleop::time teleop::ik teleop::bilateral teleop::master_params)
 
 # The built-in driver plugins (docs/drivers.md): the scripted master arms behind the plugin ABI,
 # loaded by the station like a master device's driver, from <build>/lib/teleop/drivers.

@@ -24,10 +24,12 @@ int main(int argc, char** argv) {
       app, argc, argv, "master", options, [&](const auto& deployment, const auto& transport) {
         teleop::station::useRealtime(deployment.master.realtime, "master");
         const auto robot = teleop::config::loadRobotConfig(deployment.master_robot_file);
-        auto driver = teleop::master::makeMasterDriver(deployment.master, robot, run);
+        teleop::config::MasterStationConfig master_config = deployment.master;
+        master_config.force_feedback = deployment.force_feedback;
+        auto driver = teleop::master::makeMasterDriver(master_config, robot, run);
         spdlog::info("master: driver plugin {}", driver->instance().plugin().describe());
         // The driver (and a sim driver's log) ends with the station.
-        teleop::master::MasterStation station(deployment.master, robot, std::move(driver), transport, options.name,
+        teleop::master::MasterStation station(master_config, robot, std::move(driver), transport, options.name,
                                               options.state_dir, exit_at_end);
         return station.run();
       });

@@ -25,10 +25,16 @@ class MasterCore {
   void onReset() { estopped_ = false; }
   EngageOutcome onEngage() {
     if (estopped_) return EngageOutcome::kRefusedEstopped;
+    clutched_in_ = true;
     if (engaged_) return EngageOutcome::kAlreadyEngaged;
     engaged_ = true;
     return EngageOutcome::kStartDriver;
   }
+  /// The operator clutched out: the master goes on (it is the operator's arm), but no force
+  /// reaches the hand until the next ENGAGE.
+  void onDisengage() { clutched_in_ = false; }
+  /// Force feedback may reach the operator: engaged, clutched in, not e-stopped.
+  bool forceMayReach() const { return engaged_ && clutched_in_ && !estopped_; }
 
   /// What Status reports: an e-stop first, then engaged, else idle.
   State state() const { return estopped_ ? State::kEstopped : engaged_ ? State::kEngaged : State::kIdle; }
@@ -36,6 +42,7 @@ class MasterCore {
 
  private:
   bool engaged_ = false;
+  bool clutched_in_ = false;
   bool estopped_ = false;
 };
 

@@ -23,6 +23,17 @@ class MasterDriver {
   /// sample here, so that its own work is not between a sample's time stamp and its publication
   /// (a hardware driver's read() is an encoder read of a few microseconds). Default: nothing.
   virtual void prepareNext() {}
+  /// True for a device that can push on the operator's hand (force feedback): displayEffort()
+  /// works. Default: a read-only arm.
+  virtual bool displaysForce() const { return false; }
+  /// The joint torques [N m] to display this cycle (J^T f of the reflected force; zero when no
+  /// force may reach the operator), dt [s] since the previous one. False when the driver failed
+  /// (faultText() says why). Real-time safe.
+  virtual bool displayEffort(const kin::JointVector& tau, double dt) {
+    (void)tau;
+    (void)dt;
+    return false;
+  }
   /// Why the last read() returned false because the driver failed ("" if it did not).
   virtual std::string faultText() const { return {}; }
 };

@@ -1,5 +1,6 @@
 #include "master_drivers.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "teleop/station/driver_setup.hpp"
@@ -17,6 +18,14 @@ std::unique_ptr<PluginMasterDriver> makeMasterDriver(const config::MasterStation
     setup.params = {{"robot_file", robot.source_path}, {"constraints_file", config.constraints_file},
                     {"scenario", run.scenario_file}};
     if (!run.log_dir.empty()) setup.params.emplace_back("log_dir", run.log_dir);
+    // Force feedback: the sim's EE is a device held by a modelled hand, which the force pushes.
+    if (config.force_feedback.enabled) {
+      const bilateral::MasterDeviceParams device = config.force_feedback.device();
+      char text[128];
+      std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g,%.17g", device.mass, device.damping, device.hand_stiffness,
+                    device.hand_damping);
+      setup.params.emplace_back("device", text);
+    }
   } else if (config.driver == "replay") {
     plugin = "teleop_master_replay";
     setup.params = {{"robot_file", robot.source_path}, {"replay_file", config.replay_file}};

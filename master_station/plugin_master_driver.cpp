@@ -19,6 +19,10 @@ bool PluginMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::Joi
   return true;
 }
 
+bool PluginMasterDriver::displayEffort(const kin::JointVector& tau, double dt) {
+  return instance_.writeEffort(tau.data(), static_cast<std::uint32_t>(tau.size()), dt) == driver::DriverStatus::kOk;
+}
+
 void PluginMasterDriver::prepareNext() { instance_.notify(TELEOP_DRIVER_EVENT_PUBLISHED, 0); }
 
 }  // namespace teleop::master

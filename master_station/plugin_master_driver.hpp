@@ -22,6 +22,8 @@ class PluginMasterDriver final : public MasterDriver {
   bool read(std::int64_t now_ns, kin::JointVector& q, kin::JointVector& qdot) override;
   bool finished() const override { return (state_.flags & TELEOP_DRIVER_STATE_FINISHED) != 0u; }
   void prepareNext() override;
+  bool displaysForce() const override { return instance_.takesEffort(); }
+  bool displayEffort(const kin::JointVector& tau, double dt) override;
   std::string faultText() const override { return instance_.errorText(); }
 
   const driver::DriverInstance& instance() const { return instance_; }

@@ -4,7 +4,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "teleop/bilateral/ee_wrench.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/kinematics/jacobian.hpp"
 
 namespace teleop::master {
 
@@ -16,7 +18,8 @@ SimMasterDriver::SimMasterDriver(const kin::ChainModel& model, const kin::JointV
       ik_(model, params),
       data_(model),
       q_(q0),
-      q_previous_(q0) {
+      q_previous_(q0),
+      jacobian_base_(6, model.jointCount()) {
   if (!ik_.reset(q0)) throw std::invalid_argument("sim master: invalid initial configuration");
   kin::forwardKinematics(model_, q_, data_);
   base_T_start_ = data_.base_T_ee();
@@ -25,15 +28,43 @@ SimMasterDriver::SimMasterDriver(const kin::ChainModel& model, const kin::JointV
 
 void SimMasterDriver::start(std::int64_t /*now_ns*/) { started_ = true; }
 
+void SimMasterDriver::holdByHand(const bilateral::MasterDeviceParams& device) {
+  device_.emplace(device, base_T_start_.translation());
+}
+
+bool SimMasterDriver::displayEffort(const kin::JointVector& tau, double /*dt*/) {
+  if (!device_ || tau.size() != q_.size()) return false;
+  kin::forwardKinematics(model_, q_, data_);
+  kin::jacobianBase(model_, data_, jacobian_base_);
+  bilateral::EeWrench wrench;
+  bilateral::wrenchFromJointEfforts(jacobian_base_, tau, wrench);  // zero for a non-finite torque
+  displayed_ = wrench.force;
+  return true;
+}
+
 void SimMasterDriver::computeNextStep() {
   const double dt = motion_.time_step_s;
   const double t = static_cast<double>(step_ + 1) * dt;
   kin::Transform base_T_desired = base_T_start_;
-  base_T_desired.translation() += motion_.displacementAt(t);
+  const Eigen::Vector3d path = base_T_start_.translation() + motion_.displacementAt(t);
+  base_T_desired.translation() = path;
+  if (device_) {
+    // The hand pulls the device toward the path, the displayed force pushes it back; the arm
+    // follows the device.
+    const Eigen::Vector3d path_velocity = (motion_.displacementAt(t) - motion_.displacementAt(t - dt)) / dt;
+    device_->step(path, path_velocity, displayed_, dt);
+    base_T_desired.translation() = device_->position();
+  }
   q_next_ = q_;
   kin::forwardKinematics(model_, q_, data_);
   const Eigen::Vector3d previous_ee = data_.base_T_ee().translation();
-  const ik::MasterIkResult result = ik_.step(base_T_desired, dt, q_next_);
+  ik::MasterIkResult result = ik_.step(base_T_desired, dt, q_next_);
+  // The arm is the device: a few more steps toward it, so that the force acts where the arm is
+  // (the closed-loop IK alone lags by its gain). ASSUMPTION: 0.1 mm is the device's own precision.
+  constexpr int kDeviceSteps = 8;
+  constexpr double kDeviceTolerance = 1e-4;
+  for (int i = 1; device_ && i < kDeviceSteps && result.position_error > kDeviceTolerance; ++i)
+    result = ik_.step(base_T_desired, dt, q_next_);
   kin::forwardKinematics(model_, q_next_, data_);
   next_row_ = {0,
                base_T_desired.translation(),
@@ -43,7 +74,9 @@ void SimMasterDriver::computeNextStep() {
                (ik_.jointVolumePoint(q_next_) - ik_.jointVolumeCentre()).norm(),
                q_next_[params_.joint_limit.joint_index],
                (data_.base_T_ee().translation() - previous_ee).norm(),
-               (q_next_ - q_).cwiseAbs().maxCoeff()};
+               (q_next_ - q_).cwiseAbs().maxCoeff(),
+               path,
+               displayed_};
   next_ready_ = true;
 }
 
@@ -75,7 +108,8 @@ void SimMasterDriver::writeLog(const std::string& path) const {
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "t_ns,desired_x,desired_y,desired_z,actual_x,actual_y,actual_z,active_constraint,"
          "constrained_joint_rad,obstacle_distance_m,joint_four_distance_m,position_error_m,ee_step_m,"
-         "joint_step_max_rad,min_singular_value,extended_min_singular_value,constraint_weight\n";
+         "joint_step_max_rad,min_singular_value,extended_min_singular_value,constraint_weight,path_x,path_y,path_z,"
+         "displayed_fx,displayed_fy,displayed_fz\n";
   out.precision(9);
   for (const LogRow& row : log_) {
     out << row.t_ns << ',' << row.desired.x() << ',' << row.desired.y() << ',' << row.desired.z() << ','
@@ -83,7 +117,9 @@ void SimMasterDriver::writeLog(const std::string& path) const {
         << ik::toString(row.result.active_constraint) << ',' << row.constrained_joint << ','
         << row.obstacle_distance << ',' << row.joint_four_distance << ',' << row.result.position_error << ','
         << row.ee_step << ',' << row.joint_step << ',' << row.result.solve.min_singular_value << ','
-        << row.result.extended_min_singular_value << ',' << row.result.constraint_weight << '\n';
+        << row.result.extended_min_singular_value << ',' << row.result.constraint_weight << ',' << row.path.x()
+        << ',' << row.path.y() << ',' << row.path.z() << ',' << row.displayed.x() << ',' << row.displayed.y() << ','
+        << row.displayed.z() << '\n';
   }
 }
 

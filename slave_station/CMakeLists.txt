@@ -18,7 +18,7 @@ target_link_libraries(teleop_slave_core PUBLIC teleop::time teleop::ik teleop::s
 # by the station like any lab's driver, from <build>/lib/teleop/drivers.
 foreach(arm sim kinematic)
   add_library(teleop_slave_${arm} MODULE plugins/${arm}_slave_plugin.cpp)
-  target_link_libraries(teleop_slave_${arm} PRIVATE teleop_sim_arms teleop::driver_sdk)
+  target_link_libraries(teleop_slave_${arm} PRIVATE teleop_sim_arms teleop::driver_sdk teleop::config)
   set_target_properties(teleop_slave_${arm} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/teleop/drivers
                                                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()

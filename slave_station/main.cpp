@@ -6,6 +6,7 @@
 
 #include "slave_drivers.hpp"
 #include "slave_station.hpp"
+#include "teleop/config/config_error.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/config/slave_ik_config.hpp"
 #include "teleop/station/station_main.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
       app, argc, argv, "slave", options, [&](const auto& deployment, const auto& transport) {
         teleop::station::useRealtime(deployment.slave.realtime, "slave");
         teleop::config::SlaveStationConfig slave_config = deployment.slave;
+        slave_config.force_feedback = deployment.force_feedback;
         const auto robot = teleop::config::loadRobotConfig(deployment.slave_robot_file);
         if (!scenario_file.empty()) {
           const auto scenario = teleop::config::loadScenario(scenario_file);
@@ -38,6 +40,17 @@ int main(int argc, char** argv) {
           // error names the scenario's key.
           if (const auto start = teleop::config::slaveStartOf(scenario, robot))
             slave_config.sim_start_q.assign(start->data(), start->data() + start->size());
+          // The walls of the experiment's world are the simulation's: a real arm has its own.
+          if (!scenario.contact.empty()) {
+            if (slave_config.driver == "plugin") {
+              throw teleop::config::ConfigError(scenario.contact_where + "the walls of a simulated "
+                                                "world, but the slave drives a plugin (" +
+                                                slave_config.driver_plugin + "): expected the sim or kinematic driver");
+            }
+            slave_config.sim_contact = scenario.contact;
+            spdlog::info("slave: scenario '{}': {} wall(s) in the simulated arm's world", scenario.name,
+                         scenario.contact.size());
+          }
         }
         auto driver = teleop::slave::makeSlaveDriver(slave_config, robot);
         spdlog::info("slave: driver plugin {}", driver->plugin().describe());

@@ -32,6 +32,12 @@ bool PluginSlaveDriver::read(kin::JointVector& q, kin::JointVector& qdot) {
   return ok;
 }
 
+bool PluginSlaveDriver::effort(kin::JointVector& tau) const {
+  for (Eigen::Index j = 0; j < tau.size() && j < static_cast<Eigen::Index>(TELEOP_DRIVER_MAX_JOINTS); ++j)
+    tau[j] = state_.effort[j];
+  return true;
+}
+
 bool PluginSlaveDriver::recover() {
   if (thread_) return thread_->recover(kRecoverTimeout) && thread_->read(state_) == driver::DriverStatus::kOk;
   return instance_.activate() && instance_.read(driver::wallClockNs(), state_) == driver::DriverStatus::kOk;

@@ -24,6 +24,8 @@ class PluginSlaveDriver final : public SlaveDriver {
 
   bool command(const kin::JointVector& q_setpoint, double dt) override;
   bool read(kin::JointVector& q, kin::JointVector& qdot) override;
+  /// The plugin's efforts (0 where its arm measures none).
+  bool effort(kin::JointVector& tau) const override;
   bool recover() override;
   std::string faultText() const override;
 

@@ -21,6 +21,12 @@ class SlaveDriver {
   /// Measured joint positions [rad] and velocities [rad/s]; false when there is no usable
   /// measurement (the arm's fault, a stale or non-finite one): the station faults.
   virtual bool read(kin::JointVector& q, kin::JointVector& qdot) = 0;
+  /// The joint efforts [N m] of the last read() (the arm's torque sensors, or what a simulation's
+  /// walls cause); false when the arm measures none. Real-time safe.
+  virtual bool effort(kin::JointVector& tau) const {
+    (void)tau;
+    return false;
+  }
   /// After a fault, at the operator's RESET: true once the driver works again (read() then gives
   /// the arm's pose, where the set-point starts again).
   virtual bool recover() { return true; }

@@ -6,6 +6,7 @@
 
 #include "plugin_slave_driver.hpp"
 #include "sim_arm_settings.hpp"
+#include "sim_contact_text.hpp"
 #include "teleop/station/driver_setup.hpp"
 
 namespace teleop::slave {
@@ -51,6 +52,7 @@ std::string numberText(double value) {
 // The built-in simulations' params (slave_station/plugins/simulated_arm_plugin.hpp), from the
 // deployment's sim_* and time_constant_s keys, checked above against the robot.
 std::vector<std::pair<std::string, std::string>> simulatedArmParams(const config::SlaveStationConfig& config,
+                                                                    const config::RobotConfig& robot,
                                                                     const SimArmSettings& arm) {
   std::string start;
   for (Eigen::Index j = 0; j < arm.q_start.size(); ++j) start += (j ? "," : "") + numberText(arm.q_start[j]);
@@ -58,6 +60,10 @@ std::vector<std::pair<std::string, std::string>> simulatedArmParams(const config
                                                              {"jam_joint", std::to_string(arm.jam_joint + 1)},
                                                              {"jam_after_s", numberText(arm.jam_after_s)}};
   if (config.driver == "sim") params.emplace_back("time_constant_s", numberText(config.time_constant_s));
+  if (!config.sim_contact.empty()) {
+    params.emplace_back("robot_file", robot.source_path);
+    params.emplace_back("contact", contactText(config.sim_contact));
+  }
   return params;
 }
 
@@ -77,7 +83,7 @@ std::unique_ptr<PluginSlaveDriver> makeSlaveDriver(const config::SlaveStationCon
   if (config.driver == "plugin") {
     setup.params = config.driver_params;
   } else {
-    setup.params = simulatedArmParams(config, simulatedArm(config, robot));
+    setup.params = simulatedArmParams(config, robot, simulatedArm(config, robot));
   }
   return std::make_unique<PluginSlaveDriver>(
       driver::DriverPlugin::load(slaveDriverPlugin(config), driver::driverSearchPath()), setup,

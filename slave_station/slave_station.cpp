@@ -10,7 +10,9 @@
 #include <thread>
 
 #include "bound_warnings.hpp"
+#include "teleop/bilateral/ee_wrench.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/kinematics/jacobian.hpp"
 #include "teleop/station/message_conversions.hpp"
 #include "teleop/transport/monotonic_clock.hpp"
 #include "teleop/transport/topics.hpp"
@@ -89,10 +91,21 @@ SlaveStation::SlaveStation(const config::SlaveStationConfig& slave_config, const
                                                 slave_config.command_timeout.count()}),
       q_setpoint_(q_measured_),
       qdot_measured_(kin::JointVector::Zero(q_measured_.size())),
+      effort_measured_(kin::JointVector::Zero(q_measured_.size())),
+      jacobian_measured_(6, q_measured_.size()),
+      slave_port_(slave_config.force_feedback.passivityParams()),
+      max_yield_speed_(0.5 * slave_config.max_ee_speed_m_s),
       period_(std::chrono::duration_cast<Clock::duration>(
           std::chrono::duration<double>(1.0 / slave_config.rate_hz))),
       ceiling_(slave_config.max_cycle_rate_hz, slave_config.max_cycle_burst) {
   joint_msg_.station_id(name_);
+  if (config_.force_feedback.enabled) {
+    wrench_pub_.emplace(participant_, transport::topics::kSlaveWrench);
+    spdlog::info("slave '{}': force feedback on: the EE contact wrench from the driver's joint efforts, every cycle",
+                 name_);
+  }
+  if (!config_.sim_contact.empty())
+    spdlog::info("slave '{}': the simulated arm's world has {} wall(s)", name_, config_.sim_contact.size());
   if (operator_.latchedAtStart()) spdlog::warn("slave '{}': {}", name_, operator_.startLatchNote());
   spdlog::info(
       "slave '{}': robot '{}' ({} joints), IK {} (damping {}), {} Hz, command timeout {} s, domain {}, "
@@ -155,15 +168,22 @@ bool SlaveStation::handleCartesianCommands(std::int64_t now_wall_ns) {
         {command_msg_.sequence_number(), command_msg_.source_time_ns(), command_msg_.publish_time_ns()},
         command_origin_, now_wall_ns, valid);
     if (!station::isAccepted(verdict)) continue;
-    if (verdict == station::SampleVerdict::kNewWriter) controller_.onWriterChange();
+    if (verdict == station::SampleVerdict::kNewWriter) {
+      controller_.onWriterChange();
+      // A new mapper's (or master's) energies count from their start: the port starts again.
+      slave_port_ = bilateral::PassivityPort(config_.force_feedback.passivityParams());
+    }
     // Commands that arrived together are coalesced: the newest wins; the speed bounds judge the
     // whole step from the previous target.
     have_command = true;
     base_T_target = sample_T_target;
     mapper_engaged = command_msg_.engaged();
     source_time_ns = command_msg_.source_time_ns();
+    if (std::isfinite(command_msg_.master_energy_in_j())) master_energy_in_ = command_msg_.master_energy_in_j();
     arrival_mono_ns = command_origin_.arrival_mono_ns;
   }
+  // The passivity controller's yield (zero without force feedback): every bound judges the target with it.
+  base_T_target.translation() += yield_offset_;
   if (have_command &&
       controller_.onCommand(base_T_target, mapper_engaged, arrival_mono_ns) == CommandOutcome::kFollowed) {
     last_source_time_ns_ = source_time_ns;
@@ -177,6 +197,40 @@ void SlaveStation::publishJointState(std::int64_t now_wall_ns) {
   joint_msg_.publish_time_ns(now_wall_ns);
   station::toMessage(q_measured_, &qdot_measured_, joint_msg_);
   if (!joint_pub_.write(joint_msg_)) ++joint_write_failures_;
+}
+
+void SlaveStation::publishWrench(std::int64_t now_wall_ns) {
+  bilateral::EeWrench wrench;
+  kin::forwardKinematics(robot_.model, q_measured_, measured_data_);
+  kin::jacobianBase(robot_.model, measured_data_, jacobian_measured_);
+  // An arm without effort sensing reports none: a zero wrench says "no contact known".
+  if (driver_->effort(effort_measured_))
+    bilateral::wrenchFromJointEfforts(jacobian_measured_, effort_measured_, wrench);
+  const double dt = controller_.lastDt();
+  if (controller_.state() == SlaveState::kEngaged && dt > 0.0) {
+    // The port's power is the arm's real exchange with what it touches: its measured EE velocity
+    // against the contact force (the commanded velocity would book a lagging arm's bounce as
+    // energy the wall never gave back). Drift compensation: the return toward the master's path is
+    // part of the velocity the port puts out, so the controller admits it only while the channel
+    // stays passive.
+    const Eigen::Vector3d v_measured = jacobian_measured_.topRows<3>() * qdot_measured_;
+    const Eigen::Vector3d wanted = v_measured - config_.force_feedback.drift_gain * yield_offset_;
+    const Eigen::Vector3d passed = slave_port_.passVelocity(wanted, wrench.force, master_energy_in_, dt);
+    Eigen::Vector3d yield = passed - v_measured;
+    if (yield.norm() > max_yield_speed_) yield *= max_yield_speed_ / yield.norm();
+    yield_offset_ += yield * dt;
+  } else {
+    yield_offset_.setZero();  // not following: the next anchor is at the slave's pose
+  }
+  wrench_msg_.sequence_number(++wrench_sequence_);
+  wrench_msg_.source_time_ns(std::min(last_source_time_ns_, now_wall_ns));
+  wrench_msg_.measured_time_ns(now_wall_ns);
+  wrench_msg_.publish_time_ns(now_wall_ns);
+  station::toMessage(wrench.force, wrench_msg_.force());
+  station::toMessage(wrench.torque, wrench_msg_.torque());
+  wrench_msg_.energy_in_j(slave_port_.energyIn());
+  wrench_msg_.power_scale(0.0);
+  if (!wrench_pub_->write(wrench_msg_)) ++wrench_write_failures_;
 }
 
 void SlaveStation::publishStatus(std::int64_t now_wall_ns, bool force) {
@@ -285,6 +339,7 @@ void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
   // applied) then includes this cycle's IK and driver step.
   const std::int64_t now_wall_ns = transport::wallClockNs();
   publishJointState(now_wall_ns);
+  if (wrench_pub_) publishWrench(now_wall_ns);
   const bool changed = controller_.state() != reported_state_;
   if (changed) {
     if (controller_.state() == SlaveState::kFaulted) {
@@ -353,6 +408,13 @@ int SlaveStation::run() {
       controller_.unsafeCommands(), controller_.timeouts(), controller_.faults(),
       controller_.velocityLimitedCycles(), controller_.accelerationLimitedCycles(), joint_write_failures_,
       operator_.overwrittenCount());
+  if (wrench_pub_) {
+    spdlog::info(
+        "slave '{}': force feedback: wrenches published {}, write failures {}; channel energy in {:.4f} J / out "
+        "{:.4f} J, dissipated {:.4f} J, largest excess not removed {:.4f} J",
+        name_, wrench_sequence_, wrench_write_failures_, slave_port_.energyIn(), slave_port_.energyOut(),
+        slave_port_.dissipated(), slave_port_.unremoved());
+  }
   return 0;
 }
 

@@ -6,11 +6,13 @@
 
 #include "slave_controller.hpp"
 #include "slave_driver.hpp"
+#include "teleop/bilateral/passivity_port.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
+#include "teleop/msg/Wrench.h"
 #include "teleop/station/cycle_ceiling.hpp"
 #include "teleop/station/operator_channel.hpp"
 #include "teleop/station/reception_cycle.hpp"
@@ -56,6 +58,12 @@ class SlaveStation {
   /// True if one was accepted by the stream guard.
   bool handleCartesianCommands(std::int64_t now_wall_ns);
   void publishJointState(std::int64_t now_wall_ns);
+  /// The EE contact wrench from the driver's joint efforts (force feedback on), and the slave's
+  /// passivity controller: while engaged, the slave yields along the contact force by as much as
+  /// keeps its port's output energy within the master's input (yield_offset_, added to every
+  /// target); the offset is dropped whenever the slave stops following (the next anchor is at its
+  /// pose).
+  void publishWrench(std::int64_t now_wall_ns);
   void publishStatus(std::int64_t now_wall_ns, bool force);
   /// Why the slave holds or faulted ("" otherwise): Status hold_reason.
   const char* reasonText() const;
@@ -91,13 +99,23 @@ class SlaveStation {
   transport::Subscriber<msg::CartesianCommand> command_sub_;
   station::OperatorChannel operator_;
   transport::Publisher<msg::JointState> joint_pub_;
+  std::optional<transport::Publisher<msg::Wrench>> wrench_pub_;  ///< force feedback on only
   station::StatusPublisher status_pub_;
   station::StreamGuard command_guard_;
 
   msg::CartesianCommand command_msg_;
   transport::SampleOrigin command_origin_;
   msg::JointState joint_msg_;
+  msg::Wrench wrench_msg_;
   kin::JointVector q_setpoint_, qdot_measured_;
+  kin::JointVector effort_measured_;
+  kin::Jacobian jacobian_measured_;
+  bilateral::PassivityPort slave_port_;
+  double master_energy_in_ = 0.0;  ///< the master port's E_in, as the newest command carries it [J]
+  Eigen::Vector3d yield_offset_ = Eigen::Vector3d::Zero();  ///< the controller's displacement of the target [m]
+  double max_yield_speed_;  ///< [m/s] half the EE speed bound: a yield never makes a command too fast
+  std::uint64_t wrench_sequence_ = 0;
+  std::uint64_t wrench_write_failures_ = 0;
   std::int64_t last_source_time_ns_ = 0;
   std::uint64_t joint_sequence_ = 0;
   std::uint64_t joint_write_failures_ = 0;

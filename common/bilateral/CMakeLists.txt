@@ -5,5 +5,5 @@
 include(${CMAKE_CURRENT_LIST_DIR}/../teleop_layer.cmake)
 teleop_layer(bilateral
   SOURCES src/contact_environment.cpp src/force_gate.cpp src/force_limiter.cpp src/master_device.cpp
-          src/passivity_port.cpp
-  LINKS Eigen3::Eigen)
+          src/passivity_port.cpp src/ee_wrench.cpp
+  LINKS Eigen3::Eigen teleop::kinematics)

@@ -9,11 +9,13 @@ Used by make_pki.sh (which does the openssl work); not meant to be run by hand.
   pki_documents.py permissions DEPLOYMENT NAME SUBJECT NOT_BEFORE NOT_AFTER OUT.xml
 
 Roles and what each may write and read (deny by default):
-  master   writes master/joint_state, status (partition = its name); reads operator/command
-  mapper   writes slave/cartesian_command, status (its name); reads master/joint_state,
-           slave/joint_state, operator/command, status (every partition)
-  slave    writes slave/joint_state, status (its name); reads slave/cartesian_command,
-           operator/command
+  master   writes master/joint_state, status (partition = its name); reads operator/command,
+           master/force
+  mapper   writes slave/cartesian_command, master/force, status (its name); reads
+           master/joint_state, slave/joint_state, slave/wrench, operator/command, status (every
+           partition)
+  slave    writes slave/joint_state, slave/wrench, status (its name); reads
+           slave/cartesian_command, operator/command
   console  writes operator/command; reads status (every partition)
   observer writes nothing; reads every topic (status: every partition): the recorder, the probes
   viewer   writes nothing; reads master/joint_state, slave/joint_state, slave/cartesian_command
@@ -35,14 +37,16 @@ CART_CMD = "slave/cartesian_command"
 SLAVE_JS = "slave/joint_state"
 OPERATOR = "operator/command"
 STATUS = "status"
+SLAVE_WRENCH = "slave/wrench"
+MASTER_FORCE = "master/force"
 
 # role -> (topics written, topics read); STATUS is always partitioned (see publish_blocks).
 ROLES = {
-    "master": ([MASTER_JS, STATUS], [OPERATOR]),
-    "mapper": ([CART_CMD, STATUS], [MASTER_JS, SLAVE_JS, OPERATOR, STATUS]),
-    "slave": ([SLAVE_JS, STATUS], [CART_CMD, OPERATOR]),
+    "master": ([MASTER_JS, STATUS], [OPERATOR, MASTER_FORCE]),
+    "mapper": ([CART_CMD, MASTER_FORCE, STATUS], [MASTER_JS, SLAVE_JS, SLAVE_WRENCH, OPERATOR, STATUS]),
+    "slave": ([SLAVE_JS, SLAVE_WRENCH, STATUS], [CART_CMD, OPERATOR]),
     "console": ([OPERATOR], [STATUS]),
-    "observer": ([], [MASTER_JS, CART_CMD, SLAVE_JS, OPERATOR, STATUS]),
+    "observer": ([], [MASTER_JS, CART_CMD, SLAVE_JS, SLAVE_WRENCH, MASTER_FORCE, OPERATOR, STATUS]),
     "viewer": ([], [MASTER_JS, SLAVE_JS, CART_CMD, STATUS]),
 }
 PURPOSES = ("production", "development")

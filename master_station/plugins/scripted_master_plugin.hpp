@@ -23,7 +23,7 @@ struct ScriptedArm {
   std::uint32_t n = 0;
   Params params;
   std::unique_ptr<MasterDriver> driver;
-  kin::JointVector q, qdot;
+  kin::JointVector q, qdot, tau;
   std::string finish_error;
 };
 
@@ -41,19 +41,21 @@ inline const std::string& required(const Params& params, const std::string& key)
 using MakeMaster = std::unique_ptr<MasterDriver> (*)(const Params&);
 using FinishMaster = void (*)(const MasterDriver&, const Params&);
 
-template <MakeMaster make, FinishMaster finish>
+/// `with_effort`: the driver may display a force (MasterDriver::displaysForce, the sim's device):
+/// the table declares the effort mode and write() hands the torques to displayEffort().
+template <MakeMaster make, FinishMaster finish, bool with_effort = false>
 const teleop_driver_api* scriptedMasterApi(const char* name) {
   static const teleop_driver_api api = {
       TELEOP_DRIVER_ABI_VERSION,
       name,
-      TELEOP_DRIVER_MODE_POSITION,
+      with_effort ? TELEOP_DRIVER_MODE_POSITION | TELEOP_DRIVER_MODE_EFFORT : TELEOP_DRIVER_MODE_POSITION,
       // create
       [](const teleop_driver_config* config, char* error) -> teleop_driver* {
         return guarded<teleop_driver*>(error, nullptr, [&] {
           auto* self = new ScriptedArm;
           self->n = config->joint_count;
           for (std::uint32_t i = 0; i < config->param_count; ++i) self->params[config->param_keys[i]] = config->param_values[i];
-          self->q = self->qdot = kin::JointVector::Zero(self->n);
+          self->q = self->qdot = self->tau = kin::JointVector::Zero(self->n);
           return reinterpret_cast<teleop_driver*>(self);
         });
       },
@@ -85,10 +87,23 @@ const teleop_driver_api* scriptedMasterApi(const char* name) {
         state->flags = self->driver->finished() ? TELEOP_DRIVER_STATE_FINISHED : 0u;
         return TELEOP_DRIVER_OK;
       },
-      // write: a master arm is read only
-      [](teleop_driver*, const teleop_driver_command*, char* error) -> teleop_driver_result {
-        setError(error, "a master arm takes no set-points");
-        return TELEOP_DRIVER_ERROR;
+      // write: no positions for a master arm; efforts for a device that displays a force
+      [](teleop_driver* handle, const teleop_driver_command* command, char* error) -> teleop_driver_result {
+        auto* self = reinterpret_cast<ScriptedArm*>(handle);
+        if (!with_effort || command->mode != TELEOP_DRIVER_MODE_EFFORT || !self->driver->displaysForce()) {
+          setError(error, "a master arm takes no set-points (effort: only a sim device held by a hand)");
+          return TELEOP_DRIVER_ERROR;
+        }
+        if (command->joint_count != self->n) {
+          setError(error, "effort of another joint count");
+          return TELEOP_DRIVER_ERROR;
+        }
+        self->tau = Eigen::Map<const kin::JointVector>(command->effort, self->n);
+        if (!self->driver->displayEffort(self->tau, command->dt_s)) {
+          setError(error, "the device did not take the effort");
+          return TELEOP_DRIVER_ERROR;
+        }
+        return TELEOP_DRIVER_OK;
       },
       // deactivate
       [](teleop_driver*, char*) -> teleop_driver_result { return TELEOP_DRIVER_OK; },

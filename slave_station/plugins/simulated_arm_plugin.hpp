@@ -2,7 +2,10 @@
 // The C table of a built-in simulated slave arm (sim, kinematic): a SlaveDriver simulation
 // behind the plugin ABI (teleop/driver/driver_api.h), as any lab's driver would be. Params, as
 // text: start_rad (comma-separated, one per joint; default the robot file's initial pose),
-// jam_joint (1..N, 0: none), jam_after_s, and for sim time_constant_s.
+// jam_joint (1..N, 0: none), jam_after_s, for sim time_constant_s, and for a world with walls
+// contact (sim_contact_text.hpp) with robot_file (the arm's robot file, for its kinematics): the
+// walls' force on the EE is reported as the joint efforts it causes, tau = J^T [f; 0]. The arm is
+// position-controlled and stiff: a wall does not stop it, it pushes back on it.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,9 +17,14 @@
 #include <vector>
 
 #include "../sim_arm_settings.hpp"
+#include "../sim_contact_text.hpp"
 #include "../slave_driver.hpp"
 #include "teleop/driver/driver_api.h"
+#include "teleop/config/robot_config.hpp"
 #include "teleop/driver/plugin_support.hpp"
+#include "teleop/kinematics/chain_data.hpp"
+#include "teleop/kinematics/forward_kinematics.hpp"
+#include "teleop/kinematics/jacobian.hpp"
 
 namespace teleop::slave::plugin {
 
@@ -28,8 +36,27 @@ struct ArmParams {
 };
 using MakeArm = std::unique_ptr<SlaveDriver> (*)(const ArmParams&);
 
+/// The arm's world: its walls and the kinematics that place its EE among them.
+struct ContactWorld {
+  ContactWorld(const kin::ChainModel& chain, bilateral::ContactEnvironment walls)
+      : model(chain), environment(std::move(walls)), data(model), jacobian_base(6, model.jointCount()) {}
+  /// The joint efforts [N m] the walls cause at q moving at qdot. Real-time safe.
+  void effort(const kin::JointVector& q, const kin::JointVector& qdot, double* tau) {
+    kin::forwardKinematics(model, q, data);
+    kin::jacobianBase(model, data, jacobian_base);
+    const Eigen::Vector3d v_base = jacobian_base.topRows<3>() * qdot;
+    const Eigen::Vector3d f_base = environment.forceOnEe(data.base_T_ee().translation(), v_base);
+    for (Eigen::Index j = 0; j < q.size(); ++j) tau[j] = jacobian_base.col(j).head<3>().dot(f_base);
+  }
+  kin::ChainModel model;
+  bilateral::ContactEnvironment environment;
+  kin::ChainData data;
+  kin::Jacobian jacobian_base;
+};
+
 struct SimulatedArm {
   std::vector<std::pair<std::string, std::string>> params;
+  std::unique_ptr<ContactWorld> world;  ///< null: free space
   std::vector<double> position_min, position_max;
   ArmParams arm;
   std::unique_ptr<SlaveDriver> driver;
@@ -72,6 +99,7 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
         auto* self = reinterpret_cast<SimulatedArm*>(handle);
         return guarded(error, TELEOP_DRIVER_ERROR, [&] {
           const Eigen::Index n = self->arm.velocity_max.size();
+          std::string robot_file, contact;
           for (const auto& [key, value] : self->params) {
             double number = 0.0;
             if (key == "start_rad") {
@@ -96,11 +124,24 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
               self->arm.arm.jam_after_s = number;
             } else if (with_lag && key == "time_constant_s" && parseNumber(value, number) && number >= 0) {
               self->arm.time_constant_s = number;
+            } else if (key == "robot_file") {
+              robot_file = value;
+            } else if (key == "contact") {
+              contact = value;
             } else {
               throw std::runtime_error("param " + key + " = '" + value + "': expected start_rad (list), jam_joint (0.." +
                                        std::to_string(n) + "), jam_after_s (>= 0)" +
-                                       (with_lag ? ", time_constant_s (>= 0)" : ""));
+                                       (with_lag ? ", time_constant_s (>= 0)" : "") +
+                                       ", contact (planes) with robot_file");
             }
+          }
+          if (!contact.empty()) {
+            if (robot_file.empty()) throw std::runtime_error("param contact needs robot_file (the arm's kinematics)");
+            const config::RobotConfig robot = config::loadRobotConfig(robot_file);
+            if (robot.model.jointCount() != n)
+              throw std::runtime_error("robot_file " + robot_file + " has " + std::to_string(robot.model.jointCount()) +
+                                       " joints, the arm " + std::to_string(n));
+            self->world = std::make_unique<ContactWorld>(robot.model, contactFromText(contact));
           }
           self->driver = make(self->arm);
           self->q = self->qdot = self->setpoint = kin::JointVector::Zero(n);
@@ -118,8 +159,9 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
         for (Eigen::Index j = 0; j < self->q.size(); ++j) {
           state->position[j] = self->q[j];
           state->velocity[j] = self->qdot[j];
-          state->effort[j] = 0.0;  // a kinematic model has no effort
+          state->effort[j] = 0.0;  // free space: no effort
         }
+        if (self->world) self->world->effort(self->q, self->qdot, state->effort);
         state->fault = 0;
         state->flags = 0;
         return TELEOP_DRIVER_OK;
@@ -127,6 +169,10 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
       // write
       [](teleop_driver* handle, const teleop_driver_command* command, char* error) -> teleop_driver_result {
         auto* self = reinterpret_cast<SimulatedArm*>(handle);
+        if (command->mode != TELEOP_DRIVER_MODE_POSITION) {
+          setError(error, "a simulated slave arm takes position set-points only");
+          return TELEOP_DRIVER_ERROR;
+        }
         if (command->joint_count != static_cast<std::uint32_t>(self->setpoint.size())) {
           setError(error, "set-point of " + std::to_string(command->joint_count) + " joints");
           return TELEOP_DRIVER_ERROR;

@@ -57,7 +57,9 @@ TEST(DriverPluginLoad, RefusesWhatIsNoUsablePlugin) {
   std::filesystem::remove(garbage);
 
   EXPECT_NE(loadError("teleop_test_no_entry").find("no teleop_driver_entry symbol"), std::string::npos);
-  EXPECT_NE(loadError("teleop_test_wrong_abi").find("built for driver ABI version 2, this station speaks 1"),
+  EXPECT_NE(loadError("teleop_test_wrong_abi").find("built for driver ABI version " + std::to_string(TELEOP_DRIVER_ABI_VERSION + 1) +
+                                                          ", this station speaks " +
+                                                          std::to_string(TELEOP_DRIVER_ABI_VERSION)),
             std::string::npos)
       << loadError("teleop_test_wrong_abi");
   EXPECT_NE(loadError("teleop_test_incomplete").find("its table has no read function"), std::string::npos);

@@ -223,6 +223,9 @@ DeploymentConfig readDeployment(const ConfigNode& root) {
   deployment.mapper = readMapper(r["mapper"]);
   deployment.slave = readSlave(r["slave_station"]);
   deployment.transport = readTransport(r["transport"]);
+  if (r.has("force_feedback")) {
+    ParameterReader(r["force_feedback"], kFile, "force_feedback").readDeclared(deployment.force_feedback);
+  }
   if (r.has("ros2_mirror")) {
     deployment.ros2_mirror = readRos2Mirror(r["ros2_mirror"]);
     if (deployment.ros2_mirror.enabled &&

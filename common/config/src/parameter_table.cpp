@@ -326,6 +326,7 @@ std::vector<ParameterSection> deploymentSections() {
   using IS = transport::ImpairmentParams;
   using SE = SecuritySettings;
   using RM = Ros2MirrorSettings;
+  using FF = bilateral::ForceFeedbackParams;
   const Fields<MS> fm;
   const Fields<MP> fp;
   const Fields<SS> fs;
@@ -333,6 +334,7 @@ std::vector<ParameterSection> deploymentSections() {
   const Fields<IS> fi;
   const Fields<SE> fe;
   const Fields<RM> fr;
+  const Fields<FF> ff;
   const Fields<DeploymentConfig> fd;
   const mapping::MappingParams mapping;
   const std::string f = "deployment";
@@ -346,7 +348,10 @@ std::vector<ParameterSection> deploymentSections() {
         section("robots", true, "the robot files"), section("master_station", true, "teleop-master"),
         section("mapper", true, "teleop-mapper"), section("slave_station", true, "teleop-slave"),
         section("ros2_mirror", false,
-                "teleop-ros2-mirror: the system in ROS 2 naming (docs/ros2.md); absent: off")}},
+                "teleop-ros2-mirror: the system in ROS 2 naming (docs/ros2.md); absent: off"),
+        section("force_feedback", false,
+                "bilateral teleoperation: the slave's contact force to the operator (docs/bilateral.md); "
+                "absent: off")}},
       {f,
        "transport",
        "how every process of the deployment joins DDS (docs/transport.md)",
@@ -570,6 +575,38 @@ std::vector<ParameterSection> deploymentSections() {
                    atMost(kMaxWorkspaceM),
                    "display only: the master base in the TF frame 'world' (the slave base); rotated by the "
                    "index rotation")}},
+      {f,
+       "force_feedback",
+       "bilateral teleoperation (docs/bilateral.md): the slave publishes its EE contact wrench, the mapper "
+       "maps it to the master's frame, the master station displays it within these bounds",
+       {ff.boolean(&FF::enabled, "enabled", "force feedback on (all three stations read it)"),
+        ff.number(&FF::force_scale, "force_scale", "N/N", atLeast(0), atMost(10),
+                  "operator force per slave force, after the index rotation (the mapper)"),
+        ff.number(&FF::max_force, "max_force_n", "N", atLeast(0.1), atMost(100),
+                  "largest force norm at the operator's hand (the master station)"),
+        ff.number(&FF::max_rate, "max_force_rate_n_s", "N/s", atLeast(1), atMost(100000),
+                  "largest change of that force per second"),
+        ff.number(&FF::max_age, "max_age_s", "s", atLeast(1e-3), atMost(1),
+                  "a force whose slave measurement is older than this is not displayed (zero force)"),
+        ff.number(&FF::max_skew, "max_clock_skew_s", "s", atLeast(0), atMost(1),
+                  "a force stamped later than now + this is not displayed (zero force)"),
+        ff.boolean(&FF::passivity, "passivity",
+                   "time-domain passivity control on both ends of the channel; false: observers only"),
+        ff.number(&FF::max_damping, "passivity_max_damping_n_s_m", "N s/m", atLeast(0), atMost(100000),
+                  "the master's controller: largest damping it adds (slave units)"),
+        ff.number(&FF::max_admittance, "passivity_max_admittance_m_n_s", "m/(N s)", atLeast(0), atMost(1),
+                  "the slave's controller: largest admittance it adds (the slave yields along its contact force)"),
+        ff.number(&FF::drift_gain, "passivity_drift_gain_1_s", "1/s", atLeast(0), atMost(100),
+                  "the slave takes its yield back at this rate when the channel's energy allows (drift "
+                  "compensation); 0: never"),
+        ff.number(&FF::device_mass, "sim_device_mass_kg", "kg", atLeast(0.01), atMost(100),
+                  "sim master driver: the device's moving mass per Cartesian axis"),
+        ff.number(&FF::device_damping, "sim_device_damping_n_s_m", "N s/m", atLeast(0), atMost(1000),
+                  "sim master driver: the device's friction"),
+        ff.number(&FF::hand_stiffness, "sim_hand_stiffness_n_m", "N/m", atLeast(0), atMost(100000),
+                  "sim master driver: the modelled hand's grip, pulling toward the scenario's path"),
+        ff.number(&FF::hand_damping, "sim_hand_damping_n_s_m", "N s/m", atLeast(0), atMost(1000),
+                  "sim master driver: the modelled hand's damping")}},
       {f, "slave_station.driver_thread",
        "the slave driver's own thread: it reads the arm and writes the station's newest set-point every "
        "period, decoupled from the station's loop and DDS (docs/drivers.md)",
@@ -623,7 +660,21 @@ std::vector<ParameterSection> scenarioSections() {
                 "the master's start configuration (default: the robot file's initial_deg)"),
         numbers("slave_start_deg", 6, "-", "deg", std::nullopt, std::nullopt,
                 "the simulated slave's start joints, applied over the deployment's slave_station.sim_start_deg "
-                "(sim and kinematic drivers; default: the deployment's, else the robot file's initial_deg)")}},
+                "(sim and kinematic drivers; default: the deployment's, else the robot file's initial_deg)"),
+        structured("contact", T::kList, false,
+                   "walls the simulated slave's EE can touch, slave base frame (sim and kinematic drivers; at most 8); "
+                   "absent: free space")}},
+      {f,
+       "contact[]",
+       "one wall: a half-space in the slave base frame, a spring and damper in parallel (docs/bilateral.md)",
+       {numbers("point_m", 3, "[0, 0, 0]", "m", atLeast(-kMaxWorkspaceM), atMost(kMaxWorkspaceM),
+                "a point on the surface"),
+        numbers("normal", 3, "[0, 0, 1]", "", atLeast(-1e6), atMost(1e6),
+                "direction into free space (made unit; not zero)"),
+        number("stiffness_n_m", bilateral::ContactPlane{}.stiffness, "N/m", atLeast(0), atMost(1e7),
+               "the wall's stiffness k_e"),
+        number("damping_n_s_m", bilateral::ContactPlane{}.damping, "N s/m", atLeast(0), atMost(1e5),
+               "the wall's damping b_e")}},
       {f,
        "trajectory[]",
        "one straight segment: constant linear velocity, orientation held",

@@ -53,6 +53,21 @@ ScenarioConfig readScenario(const ConfigNode& root) {
     scenario.slave_start_q = q;
     scenario.slave_start_where = node.where();
   }
+  if (r.has("contact")) {
+    scenario.contact_where = r["contact"].where();
+    for (const ConfigNode& node : r["contact"].elements(1, bilateral::ContactEnvironment::kMaxPlanes)) {
+      const ParameterReader plane_reader(node, "scenario", "contact[]");
+      bilateral::ContactPlane plane;
+      plane_reader.read("point_m", plane.point_base);
+      plane_reader.read("normal", plane.normal_base);
+      // Any direction will do for the normal: it is made unit here (a zero one is refused).
+      if (!(plane.normal_base.norm() > 1e-9)) node["normal"].fail("is a zero vector", "a direction into free space");
+      plane.normal_base.normalize();
+      plane_reader.read("stiffness_n_m", plane.stiffness);
+      plane_reader.read("damping_n_s_m", plane.damping);
+      scenario.contact.push_back(plane);
+    }
+  }
   if (r.has("master_initial_deg")) {
     const ConfigNode node = r["master_initial_deg"];
     std::vector<double> q = node.asDoubles(7);  // the WAM's 7 joints

@@ -232,7 +232,12 @@ DriverStatus DriverInstance::read(std::int64_t now_wall_ns, teleop_driver_state&
 DriverStatus DriverInstance::write(const double* position, std::uint32_t joint_count, double dt_s) {
   if (!active_) return DriverStatus::kNotActive;
   if (joint_count != joint_count_) return fail(DriverStatus::kWrongCount, "set-point of another joint count");
+  command_.mode = TELEOP_DRIVER_MODE_POSITION;
   for (std::uint32_t j = 0; j < joint_count_; ++j) command_.position[j] = position[j];
+  return submit(dt_s);
+}
+
+DriverStatus DriverInstance::submit(double dt_s) {
   command_.dt_s = dt_s;
   error_[0] = '\0';
   const auto start = std::chrono::steady_clock::now();
@@ -241,6 +246,20 @@ DriverStatus DriverInstance::write(const double* position, std::uint32_t joint_c
   if (result != TELEOP_DRIVER_OK) return fail(DriverStatus::kFailed, error_);
   if (!in_time) return fail(DriverStatus::kOverrun, "");
   return DriverStatus::kOk;
+}
+
+bool DriverInstance::takesEffort() const { return (plugin_->api().command_modes & TELEOP_DRIVER_MODE_EFFORT) != 0u; }
+
+DriverStatus DriverInstance::writeEffort(const double* effort, std::uint32_t joint_count, double dt_s) {
+  if (!active_) return DriverStatus::kNotActive;
+  if (!takesEffort()) return fail(DriverStatus::kFailed, "the plugin takes no effort set-points");
+  if (joint_count != joint_count_) return fail(DriverStatus::kWrongCount, "set-point of another joint count");
+  for (std::uint32_t j = 0; j < joint_count_; ++j) {
+    if (!std::isfinite(effort[j])) return fail(DriverStatus::kFailed, "a non-finite effort set-point");
+    command_.effort[j] = effort[j];
+  }
+  command_.mode = TELEOP_DRIVER_MODE_EFFORT;
+  return submit(dt_s);
 }
 
 DriverStatus DriverInstance::notify(std::uint32_t event, std::int64_t now_ns) {

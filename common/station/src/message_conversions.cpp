@@ -15,6 +15,21 @@ void toMessage(const kin::Transform& pose, msg::Pose& out) {
   out.orientation().z(q.z());
 }
 
+void toMessage(const Eigen::Vector3d& v, msg::Vector3& out) {
+  out.x(v.x());
+  out.y(v.y());
+  out.z(v.z());
+}
+
+bool wrenchFromMessage(const msg::Wrench& in, Eigen::Vector3d& force, Eigen::Vector3d& torque) {
+  const Eigen::Vector3d f(in.force().x(), in.force().y(), in.force().z());
+  const Eigen::Vector3d m(in.torque().x(), in.torque().y(), in.torque().z());
+  if (!f.allFinite() || !m.allFinite()) return false;
+  force = f;
+  torque = m;
+  return true;
+}
+
 bool fromMessage(const msg::Pose& in, kin::Transform& out) {
   const Eigen::Vector3d p(in.position().x(), in.position().y(), in.position().z());
   const Eigen::Quaterniond q(in.orientation().w(), in.orientation().x(), in.orientation().y(), in.orientation().z());

@@ -239,7 +239,8 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
     checkCredentials(config_.security, config_.domain_id,
                      {topicName(topics::kMasterJointState.suffix), topicName(topics::kSlaveCartesianCommand.suffix),
                       topicName(topics::kSlaveJointState.suffix), topicName(topics::kOperatorCommand.suffix),
-                      topicName(topics::kStatus.suffix)});
+                      topicName(topics::kStatus.suffix), topicName(topics::kSlaveWrench.suffix),
+                      topicName(topics::kMasterForce.suffix)});
     addSecurityProperties(qos, config_.security);
   }
 
@@ -300,6 +301,8 @@ Participant::Participant(TransportConfig config) : config_(std::move(config)) {
     topic(topics::kSlaveJointState);
     topic(topics::kOperatorCommand);
     topic(topics::kStatus);
+    topic(topics::kSlaveWrench);
+    topic(topics::kMasterForce);
   } catch (...) {
     destroy();
     throw;

@@ -1,4 +1,4 @@
-# expect: key 'mapper_placement': unknown key (expected one of: description, transport, robots, master_station, mapper, slave_station, ros2_mirror)
+# expect: key 'mapper_placement': unknown key (expected one of: description, transport, robots, master_station, mapper, slave_station, ros2_mirror, force_feedback)
 description: a deployment with one defect (see the first line)
 
 transport:

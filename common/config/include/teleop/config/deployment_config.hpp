@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "teleop/bilateral/contact_environment.hpp"
+#include "teleop/bilateral/force_feedback_params.hpp"
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/duration.hpp"
 #include "teleop/driver/driver_thread.hpp"
@@ -87,12 +89,16 @@ struct MasterStationConfig {
   /// Operator commands stamped later than now + this are refused (all but ESTOP).
   std::chrono::nanoseconds max_clock_skew{50'000'000};
   RealtimeSettings realtime;
+  /// The deployment's force_feedback section, set by the station's main (not keys of this section).
+  bilateral::ForceFeedbackParams force_feedback;
 };
 
 /// mapper section: the core's params (their defaults are there, stated once) and the shell's
 /// own keys.
 struct MapperConfig : mapper::MapperCoreParams {
   std::string slave_name = "slave";  ///< the slave station whose Status triggers re-anchoring
+  /// The deployment's force_feedback section, set by the mapper's main (not keys of this section).
+  bilateral::ForceFeedbackParams force_feedback;
   double status_rate_hz = 10.0;
   std::chrono::nanoseconds max_sample_age{
       250'000'000};  ///< master/slave samples whose source is older are stale
@@ -119,6 +125,13 @@ struct SlaveStationConfig : slave::ControllerParams {
   std::vector<double> sim_start_q;
   int sim_jam_joint = 0;
   double sim_jam_after_s = 0.0;
+  /// Simulated drivers only: the walls of the arm's world (from a scenario's contact key, not a
+  /// deployment key); the simulation reports their force on the EE as joint efforts.
+  std::vector<bilateral::ContactPlane> sim_contact;
+  /// Publish the EE contact wrench (teleop/slave/wrench) every cycle when
+  /// force_feedback.enabled, with the slave's passivity controller: the deployment's
+  /// force_feedback section, set by the station's main (not keys of this section).
+  bilateral::ForceFeedbackParams force_feedback;
   /// sim (hydraulic-like lag) | kinematic (no lag, as the seed's simulation) | plugin (driver_plugin):
   /// every one a driver plugin (docs/drivers.md), sim and kinematic the built-in ones.
   std::string driver = "sim";
@@ -174,6 +187,7 @@ struct DeploymentConfig {
   MapperConfig mapper;
   SlaveStationConfig slave;
   Ros2MirrorSettings ros2_mirror;
+  bilateral::ForceFeedbackParams force_feedback;  ///< section force_feedback (absent: off)
 };
 
 /// Loads and validates a deployment file. Throws ConfigError.

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "teleop/bilateral/contact_environment.hpp"
 #include "teleop/config/config_node.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/config/slave_ik_config.hpp"
@@ -52,6 +53,11 @@ struct ScenarioConfig : master::ScriptedMotion {
   /// (sim and kinematic drivers only); unset: the deployment's, else the robot file's initial pose.
   std::optional<std::vector<double>> slave_start_q;
   std::string slave_start_where;  ///< "file:line:col: key 'slave_start_deg': " (for errors)
+  /// What the simulated slave's EE can touch (key contact, slave base frame): walls of the slave's
+  /// world, applied by the slave station to its simulated arm (sim and kinematic drivers), which
+  /// reports the contact as joint efforts (docs/bilateral.md). Empty: free space.
+  std::vector<bilateral::ContactPlane> contact;
+  std::string contact_where;  ///< "file:line:col: key 'contact': " (for errors)
   std::string source_path;
 };
 

@@ -29,7 +29,7 @@ extern "C" {
 #endif
 
 /* Raised on any change of the structs or the table below; the station refuses another. */
-#define TELEOP_DRIVER_ABI_VERSION 1u
+#define TELEOP_DRIVER_ABI_VERSION 2u
 /* The most joints an arm may have through this interface. */
 #define TELEOP_DRIVER_MAX_JOINTS 16u
 /* Room for an error text a call writes (including its terminating 0). */
@@ -41,8 +41,11 @@ typedef enum teleop_driver_result {
   TELEOP_DRIVER_ERROR = 1 /* the call failed; its error text says why */
 } teleop_driver_result;
 
-/* Command modes (a bit mask in teleop_driver_api.command_modes). Version 1 stations write
- * joint positions only; a plugin must support that mode. */
+/* Command modes (a bit mask in teleop_driver_api.command_modes). A plugin must support the
+ * position mode (a slave station writes positions). A master device that can push on the
+ * operator's hand (bilateral teleoperation, docs/bilateral.md) also declares the effort mode: the
+ * master station with force feedback on writes joint torques (J^T f, the reflected force) every
+ * cycle, zero whenever no force may reach the operator. */
 #define TELEOP_DRIVER_MODE_POSITION 1u
 #define TELEOP_DRIVER_MODE_VELOCITY 2u
 #define TELEOP_DRIVER_MODE_EFFORT 4u
@@ -82,10 +85,11 @@ typedef struct teleop_driver_state {
 
 /* One set-point. */
 typedef struct teleop_driver_command {
-  uint32_t mode;                    /* TELEOP_DRIVER_MODE_POSITION */
+  uint32_t mode;                    /* TELEOP_DRIVER_MODE_POSITION or TELEOP_DRIVER_MODE_EFFORT */
   uint32_t joint_count;
-  double position[TELEOP_DRIVER_MAX_JOINTS]; /* [rad] */
+  double position[TELEOP_DRIVER_MAX_JOINTS]; /* [rad], mode POSITION */
   double dt_s;                      /* the real time since the previous set-point [s] (0 first) */
+  double effort[TELEOP_DRIVER_MAX_JOINTS];   /* [N m], mode EFFORT: finite, within the station's force bound */
 } teleop_driver_command;
 
 typedef struct teleop_driver teleop_driver; /* the plugin's instance, opaque to the station */

@@ -95,6 +95,11 @@ class DriverInstance {
   DriverStatus read(std::int64_t now_ns, teleop_driver_state& state);
   /// One position set-point for the arm's joints.
   DriverStatus write(const double* position, std::uint32_t joint_count, double dt_s);
+  /// One effort set-point (joint torques [N m]) for a plugin that declares the effort mode;
+  /// kFailed (a fault) for one that does not, or for a non-finite torque.
+  DriverStatus writeEffort(const double* effort, std::uint32_t joint_count, double dt_s);
+  /// The plugin declares TELEOP_DRIVER_MODE_EFFORT.
+  bool takesEffort() const;
   /// A station event (TELEOP_DRIVER_EVENT_*) at the station's wall clock `now_ns`; kOk when the
   /// plugin has no on_event. A failure is a fault like a failed read.
   DriverStatus notify(std::uint32_t event, std::int64_t now_ns);
@@ -110,6 +115,8 @@ class DriverInstance {
 
  private:
   DriverStatus fail(DriverStatus status, const char* what);
+  /// Hands command_ (its mode and values set) to the plugin's write, timed.
+  DriverStatus submit(double dt_s);
   /// The call's duration against the bounds; kOverrun (and a fault) beyond max_call_time.
   bool timed(std::chrono::steady_clock::time_point start);
 

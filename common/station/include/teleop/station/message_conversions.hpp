@@ -6,6 +6,7 @@
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/Geometry.h"
 #include "teleop/msg/JointState.h"
+#include "teleop/msg/Wrench.h"
 
 namespace teleop::station {
 
@@ -15,6 +16,12 @@ void toMessage(const kin::Transform& pose, msg::Pose& out);
 /// Transform from a pose message. False (out untouched) when a value is not finite or the
 /// quaternion's norm is off by more than 1e-6 (a corrupted or foreign sample).
 bool fromMessage(const msg::Pose& in, kin::Transform& out);
+
+/// A vector message from a vector.
+void toMessage(const Eigen::Vector3d& v, msg::Vector3& out);
+
+/// The force and torque of a wrench message: false when a value is not finite (outputs untouched).
+bool wrenchFromMessage(const msg::Wrench& in, Eigen::Vector3d& force, Eigen::Vector3d& torque);
 
 /// Copies q (and qdot, when given with the same size) into the message's sequences.
 void toMessage(const kin::JointVector& q, const kin::JointVector* qdot, msg::JointState& out);

@@ -6,6 +6,7 @@
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/StationStatus.h"
+#include "teleop/msg/Wrench.h"
 
 namespace teleop::transport {
 
@@ -34,5 +35,7 @@ bool fitsBounds(const msg::CartesianCommand& sample);
 bool fitsBounds(const msg::OperatorCommand& sample);
 /// state and solver_status are IDL enumerators.
 bool fitsBounds(const msg::StationStatus& sample);
+/// No sequences: always true.
+inline bool fitsBounds(const msg::Wrench& /*sample*/) { return true; }
 
 }  // namespace teleop::transport

@@ -3,6 +3,7 @@
 #include "teleop/msg/JointStatePubSubTypes.h"
 #include "teleop/msg/OperatorCommandPubSubTypes.h"
 #include "teleop/msg/StationStatusPubSubTypes.h"
+#include "teleop/msg/WrenchPubSubTypes.h"
 #include "teleop/transport/safe_pub_sub_type.hpp"
 
 namespace teleop::transport {
@@ -26,6 +27,10 @@ struct MessageTraits<msg::OperatorCommand> {
 template <>
 struct MessageTraits<msg::StationStatus> {
   using PubSubType = SafePubSubType<msg::StationStatusPubSubType>;
+};
+template <>
+struct MessageTraits<msg::Wrench> {
+  using PubSubType = SafePubSubType<msg::WrenchPubSubType>;
 };
 
 }  // namespace teleop::transport

@@ -3,6 +3,7 @@
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/StationStatus.h"
+#include "teleop/msg/Wrench.h"
 #include "teleop/transport/topic_spec.hpp"
 
 namespace teleop::transport::topics {
@@ -23,6 +24,11 @@ inline constexpr TopicSpec<msg::CartesianCommand> kSlaveCartesianCommand{
 /// Slave arm joints, slave_station -> mapper, recorder.
 inline constexpr TopicSpec<msg::JointState> kSlaveJointState{
     "slave/joint_state", "teleop_stream_writer", "teleop_stream_reader", 1};
+/// The slave's contact wrench at the EE, slave base frame, slave_station -> mapper, recorder
+/// (bilateral teleoperation; written only with force_feedback enabled). The newest counts.
+inline constexpr TopicSpec<msg::Wrench> kSlaveWrench{"slave/wrench", "teleop_stream_writer", "teleop_stream_reader", 1};
+/// The force for the operator, master base frame, mapper -> master_station, recorder.
+inline constexpr TopicSpec<msg::Wrench> kMasterForce{"master/force", "teleop_stream_writer", "teleop_stream_reader", 1};
 /// Engage / disengage / e-stop / reset / scale, teleopctl -> stations. The reader keeps 256 in
 /// its own history without data-sharing (a data-sharing reader reads from the writer's history,
 /// which a storm of commands overwrites), and the stations' mailboxes hold 64; drops are counted.
