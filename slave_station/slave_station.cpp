@@ -208,19 +208,22 @@ void SlaveStation::publishWrench(std::int64_t now_wall_ns) {
     bilateral::wrenchFromJointEfforts(jacobian_measured_, effort_measured_, wrench);
   const double dt = controller_.lastDt();
   if (controller_.state() == SlaveState::kEngaged && dt > 0.0) {
-    // The port's power is the arm's real exchange with what it touches: its measured EE velocity
-    // against the contact force (the commanded velocity would book a lagging arm's bounce as
-    // energy the wall never gave back). Drift compensation: the return toward the master's path is
-    // part of the velocity the port puts out, so the controller admits it only while the channel
-    // stays passive.
-    const Eigen::Vector3d v_measured = jacobian_measured_.topRows<3>() * qdot_measured_;
-    const Eigen::Vector3d wanted = v_measured - config_.force_feedback.drift_gain * yield_offset_;
+    // The port's velocity is the arm's measured EE velocity less the controller's own yield of the
+    // last cycle (the part of the motion the channel caused): the commanded velocity would book a
+    // lagging arm's bounce as energy the wall gave back, the measured one alone would book the
+    // yield itself as such. Drift compensation: the return toward the master's path is part of
+    // the velocity the port puts out, so the controller admits it only while the channel stays
+    // passive.
+    const Eigen::Vector3d v_channel = jacobian_measured_.topRows<3>() * qdot_measured_ - yield_velocity_;
+    const Eigen::Vector3d wanted = v_channel - config_.force_feedback.drift_gain * yield_offset_;
     const Eigen::Vector3d passed = slave_port_.passVelocity(wanted, wrench.force, master_energy_in_, dt);
-    Eigen::Vector3d yield = passed - v_measured;
+    Eigen::Vector3d yield = passed - v_channel;
     if (yield.norm() > max_yield_speed_) yield *= max_yield_speed_ / yield.norm();
+    yield_velocity_ = yield;
     yield_offset_ += yield * dt;
   } else {
     yield_offset_.setZero();  // not following: the next anchor is at the slave's pose
+    yield_velocity_.setZero();
   }
   wrench_msg_.sequence_number(++wrench_sequence_);
   wrench_msg_.source_time_ns(std::min(last_source_time_ns_, now_wall_ns));

@@ -13,8 +13,12 @@ force_feedback:
   max_force_rate_n_s: 3000           # ASSUMPTION: 15 N in 5 ms (docs/bilateral.md: slower lags the loop)
   max_age_s: 0.05                    # ASSUMPTION: five 10 ms cycles; an older force is not displayed
   max_clock_skew_s: 0.05
-  passivity: false
+  passivity: true                    # time-domain passivity control on both ends (false: observers only)
+  passivity_max_damping_n_s_m: 500   # ASSUMPTION: the master controller's largest damping (slave units)
+  passivity_max_admittance_m_n_s: 0.01   # ASSUMPTION: a 100 N contact may yield at 1 m/s (the yield is capped at half the EE speed bound)
+  passivity_drift_gain_1_s: 2.0      # ASSUMPTION: the yield taken back with a 0.5 s time constant
   sim_device_mass_kg: 0.5            # ASSUMPTION: a desktop device's moving mass per axis
   sim_device_damping_n_s_m: 1.0
   sim_hand_stiffness_n_m: 400        # ASSUMPTION: a gripping hand (the standard operator model)
-  sim_hand_damping_n_s_m: 20.0
+  sim_hand_damping_n_s_m: 20.0       # ASSUMPTION: a firm grip (5 N s/m let the first impact bounce the
+                                     # light device faster than the slave's EE speed bound: it held)

@@ -79,6 +79,10 @@ teleop_run_test(integration_wire_impaired test_wire_robot.py ImpairedLink 164)
 teleop_run_test(integration_wire_master_device test_wire_robot.py MasterDeviceOnTheWire 192)
 # A recording as MCAP, read back with the test's own MCAP and CDR reader (tests/integration/test_mcap.py).
 teleop_run_test(integration_mcap test_mcap.py McapOfADemo 193)
+# Force feedback through the stations (tests/integration/test_force_feedback.py): a wall felt,
+# the bounds, the e-stop, the channel's passivity.
+teleop_run_test(integration_force_feedback_passivity test_force_feedback.py ContactWithPassivity 220)
+teleop_run_test(integration_force_feedback_no_passivity test_force_feedback.py ContactWithoutPassivity 221)
 
 # Operator commands against the running system (tests/integration/test_operator_safety.py): an
 # e-stop confirmed by every station, latches no history or clock can clear.

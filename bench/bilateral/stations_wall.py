@@ -1,0 +1,143 @@
+#!/usr/bin/python3
+"""The wall benchmark over the real stations (docs/bilateral.md, "Measured: the stations"):
+teleop-launch runs master station, mapper and slave station as separate processes with force
+feedback on (config/deployments/local_force_feedback.yaml) and the contact scenario
+(config/scenarios/contact_wall_plus_x.yaml), at each round-trip delay with the passivity
+controllers off and on. The delay is the project's own injection (transport.impairment.delay_ms,
+docs/impairment.md): every datagram each process sends is held RTT/4, so the four hops of the
+loop (master -> mapper -> slave -> mapper -> master) add up to the round trip.
+
+  bench/bilateral/stations_wall.py --out DIR [--delays-ms 0 20 100 200] [--json FILE] [--markdown FILE]
+
+Per run it reports the deepest penetration of the slave's EE into the wall, the largest force
+at the operator's hand, the slave's swing over the last second (a sustained oscillation keeps
+swinging), the force at the end, the channel energies each station booked, and a verdict.
+Progress goes to stderr, one line per run.
+"""
+import argparse
+import csv
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+WALL_X = 1.4459  # the scenario's wall, slave base frame [m]
+ENERGY = re.compile(r"channel energy in ([0-9.]+) J / out ([0-9.]+) J")
+SWING_LIMIT_M = 0.002  # more swing than this in the last second: still oscillating
+
+
+def deployment_text(delay_ms, passivity, max_age_s):
+    return (f"# written by bench/bilateral/stations_wall.py\n"
+            f"base: {os.path.join(ROOT, 'config/deployments/local_force_feedback.yaml')}\n"
+            f"description: wall benchmark, round trip {delay_ms} ms, passivity {passivity}\n"
+            f"transport:\n  impairment:\n    enabled: {'true' if delay_ms > 0 else 'false'}\n"
+            f"    delay_ms: {delay_ms / 4.0}\n"
+            f"force_feedback:\n  passivity: {'true' if passivity else 'false'}\n  max_age_s: {max_age_s}\n")
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def energy(log_path):
+    with open(log_path, errors="replace") as f:
+        found = ENERGY.findall(f.read())
+    return tuple(float(v) for v in found[-1]) if found else (float("nan"), float("nan"))
+
+
+def judge(run_dir):
+    master = sorted(rows(os.path.join(run_dir, "master_desired.csv")), key=lambda r: int(r["t_ns"]))
+    slave = sorted(rows(os.path.join(run_dir, "slave_ee.csv")), key=lambda r: int(r["t_ns"]))
+    force = [(float(r["displayed_fx"]) ** 2 + float(r["displayed_fy"]) ** 2 + float(r["displayed_fz"]) ** 2) ** 0.5
+             for r in master]
+    x = [float(r["x"]) for r in slave]
+    t_end = int(slave[-1]["t_ns"])
+    last_s = [float(r["x"]) for r in slave if int(r["t_ns"]) > t_end - 1_000_000_000]
+    end_rows = [r for r in master if int(r["t_ns"]) > int(master[-1]["t_ns"]) - 300_000_000]
+    master_in, master_out = energy(os.path.join(run_dir, "master.log"))
+    slave_in, slave_out = energy(os.path.join(run_dir, "slave.log"))
+    with open(os.path.join(run_dir, "slave.log"), errors="replace") as f:
+        holds = len(re.findall(r"-> holding", f.read()))
+    swing = max(last_s) - min(last_s)
+    end_force = sum(abs(float(r["displayed_fx"])) for r in end_rows) / max(1, len(end_rows))
+    end_gap = sum(float(r["path_x"]) - float(r["desired_x"]) for r in end_rows) / max(1, len(end_rows))
+    on_wall = last_s and min(last_s) > WALL_X - 0.0005
+    verdict = ("sustained oscillation" if swing > SWING_LIMIT_M
+               else "settled on the wall" if on_wall else "settled, wall lost (drift)")
+    return {
+        "deepest_penetration_mm": 1000.0 * max(0.0, max(x) - WALL_X),
+        "largest_operator_force_n": max(force),
+        "slave_swing_last_1s_mm": 1000.0 * swing,
+        "operator_force_at_end_n": end_force,
+        "hand_ahead_of_device_at_end_mm": 1000.0 * end_gap,
+        "master_energy_in_j": master_in, "master_energy_out_j": master_out,
+        "slave_energy_in_j": slave_in, "slave_energy_out_j": slave_out,
+        "slave_holds": holds,
+        "verdict": verdict,
+    }
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", required=True, help="folder for the runs (one sub-folder each)")
+    parser.add_argument("--delays-ms", type=float, nargs="+", default=[0, 20, 100, 200],
+                        help="round-trip delays [ms] (default: 0 20 100 200)")
+    parser.add_argument("--max-age-s", type=float, default=0.25,
+                        help="force_feedback.max_age_s of the runs: the force must be younger than the "
+                             "round trip's slave-to-master half (default 0.25; the deployment's 0.05 refuses "
+                             "a force delayed by 100 ms)")
+    parser.add_argument("--domain-id", type=int, default=222, help="DDS domain of the runs (default 222)")
+    parser.add_argument("--bin-dir", default=os.path.join(ROOT, "build", "bin"), help="the stations' executables")
+    parser.add_argument("--json", help="write the results as JSON")
+    parser.add_argument("--markdown", help="write the results as a markdown table")
+    args = parser.parse_args()
+    launch = os.path.join(args.bin_dir, "teleop-launch")
+    if not os.access(launch, os.X_OK):
+        sys.exit(f"stations_wall: no {launch}: build first (deploy/build.sh)")
+    os.makedirs(args.out, exist_ok=True)
+    results = []
+    for delay in args.delays_ms:
+        for passivity in (False, True):
+            name = f"rtt{int(delay)}ms_{'on' if passivity else 'off'}"
+            run_dir = os.path.join(args.out, name)
+            config = os.path.join(args.out, f"{name}.yaml")
+            with open(config, "w") as f:
+                f.write(deployment_text(delay, passivity, args.max_age_s))
+            start = time.monotonic()
+            done = subprocess.run([launch, "--scenario", os.path.join(ROOT, "config/scenarios/contact_wall_plus_x.yaml"),
+                                   "--config", config, "--out", run_dir, "--domain-id", str(args.domain_id)],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            if done.returncode != 0:
+                sys.exit(f"stations_wall: {name}: teleop-launch exited {done.returncode}:\n{done.stderr[-2000:]}")
+            result = {"round_trip_ms": delay, "passivity": passivity, **judge(run_dir)}
+            results.append(result)
+            print(f"[{len(results)}/{2 * len(args.delays_ms)}] {name}: {result['verdict']}, deepest "
+                  f"{result['deepest_penetration_mm']:.2f} mm, largest force {result['largest_operator_force_n']:.2f} N "
+                  f"({time.monotonic() - start:.0f} s)", file=sys.stderr)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"command": " ".join(sys.argv), "runs": results}, f, indent=2)
+    table = ["| round trip [ms] | passivity | deepest penetration [mm] | largest operator force [N] | slave swing "
+             "in the last 1 s [mm] | operator force at the end [N] | hand ahead of the device at the end [mm] | "
+             "energy master in / out [J] | energy slave in / out [J] | slave holds | verdict |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in results:
+        table.append(f"| {r['round_trip_ms']:g} | {'on' if r['passivity'] else 'off'} | {r['deepest_penetration_mm']:.2f} | "
+                     f"{r['largest_operator_force_n']:.2f} | {r['slave_swing_last_1s_mm']:.2f} | "
+                     f"{r['operator_force_at_end_n']:.2f} | {r['hand_ahead_of_device_at_end_mm']:.1f} | "
+                     f"{r['master_energy_in_j']:.3f} / {r['master_energy_out_j']:.3f} | "
+                     f"{r['slave_energy_in_j']:.3f} / {r['slave_energy_out_j']:.3f} | {r['slave_holds']} | {r['verdict']} |")
+    text = "\n".join(table) + "\n"
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
