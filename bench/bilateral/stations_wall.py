@@ -29,13 +29,14 @@ ENERGY = re.compile(r"channel energy in ([0-9.]+) J / out ([0-9.]+) J")
 SWING_LIMIT_M = 0.002  # more swing than this in the last second: still oscillating
 
 
-def deployment_text(delay_ms, passivity, max_age_s):
+def deployment_text(delay_ms, passivity, max_age_s, drift_gain):
     return (f"# written by bench/bilateral/stations_wall.py\n"
             f"base: {os.path.join(ROOT, 'config/deployments/local_force_feedback.yaml')}\n"
             f"description: wall benchmark, round trip {delay_ms} ms, passivity {passivity}\n"
             f"transport:\n  impairment:\n    enabled: {'true' if delay_ms > 0 else 'false'}\n"
             f"    delay_ms: {delay_ms / 4.0}\n"
-            f"force_feedback:\n  passivity: {'true' if passivity else 'false'}\n  max_age_s: {max_age_s}\n")
+            f"force_feedback:\n  passivity: {'true' if passivity else 'false'}\n  max_age_s: {max_age_s}\n"
+            + (f"  passivity_drift_gain_1_s: {drift_gain}\n" if drift_gain is not None else ""))
 
 
 def rows(path):
@@ -91,7 +92,12 @@ def main():
                         help="force_feedback.max_age_s of the runs: the force must be younger than the "
                              "round trip's slave-to-master half (default 0.25; the deployment's 0.05 refuses "
                              "a force delayed by 100 ms)")
-    parser.add_argument("--domain-id", type=int, default=222, help="DDS domain of the runs (default 222)")
+    parser.add_argument("--drift-gain", type=float,
+                        help="force_feedback.passivity_drift_gain_1_s of the runs (default: the deployment's)")
+    parser.add_argument("--settle-s", type=float, default=5.0,
+                        help="how long the hand keeps pushing after its path stops (the scenario's settle_s; "
+                             "default 5: a contact that settles slowly is judged settled)")
+    parser.add_argument("--domain-id", type=int, default=224, help="DDS domain of the runs (default 224)")
     parser.add_argument("--bin-dir", default=os.path.join(ROOT, "build", "bin"), help="the stations' executables")
     parser.add_argument("--json", help="write the results as JSON")
     parser.add_argument("--markdown", help="write the results as a markdown table")
@@ -100,6 +106,14 @@ def main():
     if not os.access(launch, os.X_OK):
         sys.exit(f"stations_wall: no {launch}: build first (deploy/build.sh)")
     os.makedirs(args.out, exist_ok=True)
+    # The contact scenario with the hold the benchmark needs.
+    scenario = os.path.join(args.out, "contact_wall_plus_x.yaml")
+    with open(os.path.join(ROOT, "config/scenarios/contact_wall_plus_x.yaml")) as f:
+        text = f.read()
+    if not re.search(r"^settle_s: .*$", text, flags=re.M):
+        sys.exit("stations_wall: the contact scenario has no settle_s line")
+    with open(scenario, "w") as f:
+        f.write(re.sub(r"^settle_s: .*$", f"settle_s: {args.settle_s}", text, flags=re.M))
     results = []
     for delay in args.delays_ms:
         for passivity in (False, True):
@@ -107,9 +121,9 @@ def main():
             run_dir = os.path.join(args.out, name)
             config = os.path.join(args.out, f"{name}.yaml")
             with open(config, "w") as f:
-                f.write(deployment_text(delay, passivity, args.max_age_s))
+                f.write(deployment_text(delay, passivity, args.max_age_s, args.drift_gain))
             start = time.monotonic()
-            done = subprocess.run([launch, "--scenario", os.path.join(ROOT, "config/scenarios/contact_wall_plus_x.yaml"),
+            done = subprocess.run([launch, "--scenario", scenario,
                                    "--config", config, "--out", run_dir, "--domain-id", str(args.domain_id)],
                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
             if done.returncode != 0:

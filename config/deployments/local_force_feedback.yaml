@@ -16,7 +16,8 @@ force_feedback:
   passivity: true                    # time-domain passivity control on both ends (false: observers only)
   passivity_max_damping_n_s_m: 500   # ASSUMPTION: the master controller's largest damping (slave units)
   passivity_max_admittance_m_n_s: 0.01   # ASSUMPTION: a 100 N contact may yield at 1 m/s (the yield is capped at half the EE speed bound)
-  passivity_drift_gain_1_s: 2.0      # ASSUMPTION: the yield taken back with a 0.5 s time constant
+  passivity_drift_gain_1_s: 0.0      # ASSUMPTION: no drift compensation: only so is the contact stable at every
+                                     # measured delay (0.5: the force at rest comes back, 20 ms swings; docs/bilateral.md)
   sim_device_mass_kg: 0.5            # ASSUMPTION: a desktop device's moving mass per axis
   sim_device_damping_n_s_m: 1.0
   sim_hand_stiffness_n_m: 400        # ASSUMPTION: a gripping hand (the standard operator model)

@@ -83,6 +83,7 @@ teleop_run_test(integration_mcap test_mcap.py McapOfADemo 193)
 # the bounds, the e-stop, the channel's passivity.
 teleop_run_test(integration_force_feedback_passivity test_force_feedback.py ContactWithPassivity 220)
 teleop_run_test(integration_force_feedback_no_passivity test_force_feedback.py ContactWithoutPassivity 221)
+teleop_run_test(integration_force_feedback_mapper_killed test_force_feedback.py MapperKilledWhilePressing 222)
 
 # Operator commands against the running system (tests/integration/test_operator_safety.py): an
 # e-stop confirmed by every station, latches no history or clock can clear.

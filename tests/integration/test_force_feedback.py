@@ -20,6 +20,7 @@ sys.path.insert(0, HERE)
 import launch_harness as lh  # noqa: E402
 
 DEPLOYMENT = "config/deployments/local_force_feedback.yaml"
+NO_PASSIVITY = "tests/integration/data/force_feedback_no_passivity.yaml"
 SCENARIO = "config/scenarios/contact_wall_plus_x.yaml"
 WALL_X = 1.4459      # the scenario's wall, slave base frame [m]
 MAX_FORCE_N = 15.0   # the deployment's max_force_n
@@ -92,9 +93,51 @@ class ForceFeedbackCase(unittest.TestCase, lh.RunAssertions):
 
 
 class ContactWithPassivity(ForceFeedbackCase):
-    """Passivity control on (the deployment's default), an e-stop while the slave presses on the
-    wall: nothing reaches the hand from the cycle after the master latched it."""
+    """Passivity control on (the deployment's default): the wall felt at the impact, the bound, and
+    the channel passive as both stations book it."""
     NAME = "force_feedback_passivity"
+
+    def test_the_channel_stays_passive(self):
+        """Each port's output within the other side's input (the controllers' rule, checked on
+        what the stations booked): E_out(master) <= E_in(slave), E_out(slave) <= E_in(master)."""
+        master_in, master_out = channel_energy(self.run_, "master")
+        slave_in, slave_out = channel_energy(self.run_, "slave")
+        self.assertGreater(slave_out, 0.05, "no energy went into the wall: the test shows nothing")
+        self.assertLessEqual(master_out, slave_in + 0.02, (master_in, master_out, slave_in, slave_out))
+        self.assertLessEqual(slave_out, master_in + 0.02, (master_in, master_out, slave_in, slave_out))
+
+
+class MapperKilledWhilePressing(ForceFeedbackCase):
+    """The mapper is killed (SIGKILL) while the slave bounces on the wall (passivity off, so the
+    hand is pushed most of the time): the force stream ends, and the hand gets nothing from
+    max_age_s after the last sample could have been measured (the kill) on, although the master
+    station never hears why."""
+    NAME = "force_feedback_mapper_killed"
+    DEPLOYMENT = NO_PASSIVITY
+    PASSIVITY = False
+    EVENTS = ("2.6=kill:mapper",)
+    MAX_AGE_S = 0.05  # the deployment's force_feedback.max_age_s
+
+    def test_the_force_ends_within_its_max_age(self):
+        t_kill = self.event_ns("2.6=kill:mapper")
+        t_ns, force, _, _ = displayed(self.run_)
+        pressing = force[(t_ns < t_kill) & (t_ns > t_kill - 500_000_000)]
+        self.assertGreater(np.abs(pressing).max(), 1.0, "no force before the kill: the test shows nothing")
+        # The last sample was measured before the kill; max_age_s later the gate closes; a row
+        # shows the previous cycle's force: one cycle more, and the launcher's event stamp.
+        after = force[t_ns >= t_kill + (self.MAX_AGE_S + 2 * CYCLE_S) * 1e9]
+        self.assertGreater(len(after), 20, self.info())
+        self.assertEqual(np.abs(after).max(), 0.0, "a force reached the operator after its stream died")
+
+
+class ContactWithoutPassivity(ForceFeedbackCase):
+    """Passivity control off: the contact bounces over the loop's delay (so the hand is pushed most
+    of the time), but the force the operator gets stays within its norm and rate bounds (the bounds
+    catch it); an e-stop while it bounces: nothing reaches the hand from the cycle after the master
+    latched it."""
+    NAME = "force_feedback_no_passivity"
+    DEPLOYMENT = NO_PASSIVITY
+    PASSIVITY = False
     EVENTS = ("2.8=estop",)
 
     def test_nothing_reaches_the_hand_once_estopped(self):
@@ -110,25 +153,12 @@ class ContactWithPassivity(ForceFeedbackCase):
         self.assertGreater(len(after), 20, self.info())
         self.assertEqual(np.abs(after).max(), 0.0, "a force reached the operator after the e-stop")
 
-    def test_the_channel_stays_passive(self):
-        """Each port's output within the other side's input (the controllers' rule, checked on
-        what the stations booked): E_out(master) <= E_in(slave), E_out(slave) <= E_in(master)."""
-        master_in, master_out = channel_energy(self.run_, "master")
-        slave_in, slave_out = channel_energy(self.run_, "slave")
-        self.assertGreater(slave_out, 0.05, "no energy went into the wall: the test shows nothing")
-        self.assertLessEqual(master_out, slave_in + 0.02, (master_in, master_out, slave_in, slave_out))
-        self.assertLessEqual(slave_out, master_in + 0.02, (master_in, master_out, slave_in, slave_out))
-
-
-class ContactWithoutPassivity(ForceFeedbackCase):
-    """Passivity control off: the contact may oscillate over the loop's delay, but the force the
-    operator gets stays within its norm and rate bounds (the bounds catch it)."""
-    NAME = "force_feedback_no_passivity"
-    DEPLOYMENT = "tests/integration/data/force_feedback_no_passivity.yaml"
-    PASSIVITY = False
 
     def test_the_force_changes_within_its_rate_bound(self):
         t_ns, force, _, _ = displayed(self.run_)
+        # Until the e-stop (which zeroes the force at once, by design).
+        keep = t_ns < self.event_ns("2.8=estop")
+        t_ns, force = t_ns[keep], force[keep]
         step = np.linalg.norm(np.diff(force, axis=0), axis=1)
         dt = np.diff(t_ns) * 1e-9
         # The bound is per master cycle (its nominal period): a late cycle's step is still one step.

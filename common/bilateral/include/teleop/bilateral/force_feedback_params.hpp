@@ -30,8 +30,10 @@ struct ForceFeedbackParams {
   double max_admittance = 0.001;
   /// [1/s] position drift compensation at the slave: the yield is taken back at this rate
   /// whenever the channel's energy allows (the return passes the same controller), so the slave
-  /// comes back onto the master's path. ASSUMPTION: 2 1/s, a 0.5 s time constant. 0: none.
-  double drift_gain = 2.0;
+  /// comes back onto the master's path. ASSUMPTION: 0, none: measured over the stations
+  /// (docs/bilateral.md) only without it is the contact stable at every delay; 0.5 1/s brings the
+  /// force at rest back at 0, 100 and 200 ms but swings 4 mm at 20 ms, 2 1/s bounces everywhere.
+  double drift_gain = 0.0;
   // The sim master driver's device and hand (MasterDevice).
   double device_mass = MasterDeviceParams{}.mass;
   double device_damping = MasterDeviceParams{}.damping;
