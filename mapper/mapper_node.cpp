@@ -179,9 +179,11 @@ void MapperNode::handleSlaveWrench(std::int64_t now_wall_ns) {
     force_msg_.measured_time_ns(wrench_msg_.measured_time_ns());
     force_msg_.publish_time_ns(std::max(now_wall_ns, wrench_msg_.measured_time_ns()));
     station::toMessage(mapping::toMasterFrame(force_slave, core_.mappingParams(), scale), force_msg_.force());
-    station::toMessage(mapping::toMasterFrame(torque_slave, core_.mappingParams(), scale), force_msg_.torque());
+    station::toMessage(mapping::toMasterFrame(torque_slave, core_.mappingParams(), scale),
+                       force_msg_.torque());
     force_msg_.energy_in_j(std::isfinite(wrench_msg_.energy_in_j()) ? wrench_msg_.energy_in_j() : 0.0);
-    // The master books its port's power in the slave's units: the motion is scaled by C, the force by `scale`.
+    // The master books its port's power in the slave's units: the motion is scaled by C, the force by
+    // `scale`.
     force_msg_.power_scale(scale > 0.0 ? core_.mappingParams().scale_translation / scale : 0.0);
     if (!force_pub_->write(force_msg_)) ++write_failures_;
   }
@@ -229,8 +231,8 @@ void MapperNode::publishStatus(std::int64_t now_wall_ns, bool force) {
   status.feedback_count(slave_guard_.counters().received);
   status.dropped_count(operator_.overwrittenCount());
   status.foreign_writer_count(master_guard_.counters().second_writer + slave_guard_.counters().second_writer +
-                              wrench_guard_.counters().second_writer + foreign_status_ + foreign_slave_state_ +
-                              foreign_wrench_);
+                              wrench_guard_.counters().second_writer + foreign_status_ +
+                              foreign_slave_state_ + foreign_wrench_);
   if (force) {
     std::string message = "anchors " + std::to_string(core_.anchors()) + ", master timeouts " +
                           std::to_string(core_.masterTimeouts()) + ", master jumps rejected " +

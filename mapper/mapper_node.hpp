@@ -91,7 +91,7 @@ class MapperNode {
   msg::Wrench wrench_msg_, force_msg_;
   transport::SampleOrigin wrench_origin_;
   std::uint64_t force_sequence_ = 0;
-  double master_energy_in_ = 0.0;  ///< the newest accepted master JointState's energy_in_j [J]
+  double master_energy_in_ = 0.0;     ///< the newest accepted master JointState's energy_in_j [J]
   std::uint64_t foreign_wrench_ = 0;  ///< wrenches not from the configured slave
   kin::JointVector q_master_, q_slave_;
   std::int64_t time_origin_ns_ = 0;

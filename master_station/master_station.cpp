@@ -14,8 +14,8 @@
 
 namespace teleop::master {
 
-MasterStation::MasterStation(const config::MasterStationConfig& master_config, const config::RobotConfig& robot,
-                             std::unique_ptr<MasterDriver> driver,
+MasterStation::MasterStation(const config::MasterStationConfig& master_config,
+                             const config::RobotConfig& robot, std::unique_ptr<MasterDriver> driver,
                              const transport::TransportConfig& transport_config,
                              const std::string& station_name, const std::string& state_dir, bool exit_at_end)
     : name_(station_name),
@@ -36,7 +36,8 @@ MasterStation::MasterStation(const config::MasterStationConfig& master_config, c
       jacobian_base_(6, model_.jointCount()),
       tau_(kin::JointVector::Zero(model_.jointCount())),
       // A force sample is judged by its slave measurement time; a silent stream ends the writer.
-      force_guard_({master_config.force_feedback.max_age.count(), master_config.force_feedback.max_skew.count(),
+      force_guard_({master_config.force_feedback.max_age.count(),
+                    master_config.force_feedback.max_skew.count(),
                     master_config.force_feedback.max_age.count()}),
       force_gate_(master_config.force_feedback.gate()),
       force_limiter_(master_config.force_feedback.limits()),
@@ -88,9 +89,12 @@ namespace {
 
 msg::StationState toMessage(MasterCore::State state) {
   switch (state) {
-    case MasterCore::State::kEstopped: return msg::STATION_ESTOPPED;
-    case MasterCore::State::kEngaged: return msg::STATION_ENGAGED;
-    case MasterCore::State::kIdle: break;
+    case MasterCore::State::kEstopped:
+      return msg::STATION_ESTOPPED;
+    case MasterCore::State::kEngaged:
+      return msg::STATION_ENGAGED;
+    case MasterCore::State::kIdle:
+      break;
   }
   return msg::STATION_IDLE;
 }
@@ -102,9 +106,10 @@ bool MasterStation::displayForce(std::int64_t now_ns, double dt) {
     Eigen::Vector3d force, torque;
     const bool valid = station::wrenchFromMessage(force_msg_, force, torque);
     const station::SampleVerdict verdict = force_guard_.check(
-        {force_msg_.sequence_number(), force_msg_.measured_time_ns(), force_msg_.publish_time_ns()}, force_origin_,
-        now_ns, valid && std::isfinite(force_msg_.energy_in_j()) && std::isfinite(force_msg_.power_scale()) &&
-                    force_msg_.power_scale() >= 0.0);
+        {force_msg_.sequence_number(), force_msg_.measured_time_ns(), force_msg_.publish_time_ns()},
+        force_origin_, now_ns,
+        valid && std::isfinite(force_msg_.energy_in_j()) && std::isfinite(force_msg_.power_scale()) &&
+            force_msg_.power_scale() >= 0.0);
     if (!station::isAccepted(verdict)) continue;
     // A new mapper's (or slave's) energies count from their start: the port starts again.
     if (verdict == station::SampleVerdict::kNewWriter)
@@ -123,7 +128,8 @@ bool MasterStation::displayForce(std::int64_t now_ns, double dt) {
   const Eigen::Vector3d v_scaled = power_scale_ * (jacobian_base_.topRows<3>() * qdot_);
   Eigen::Vector3d force = master_port_.passForce(bounded, v_scaled, slave_energy_in_, dt);
   if (gate_state_ != bilateral::ForceGateState::kPassing) force.setZero();
-  if (force.norm() > config_.force_feedback.max_force) force *= config_.force_feedback.max_force / force.norm();
+  if (force.norm() > config_.force_feedback.max_force)
+    force *= config_.force_feedback.max_force / force.norm();
   if (gate_state_ == bilateral::ForceGateState::kPassing) {
     ++force_cycles_passing_;
   } else {
@@ -136,11 +142,13 @@ bool MasterStation::displayForce(std::int64_t now_ns, double dt) {
 
 std::string MasterStation::forceSummary() const {
   return fmt::format(
-      "force gate {}, cycles displayed {}, zeroed {}, largest {:.2f} N, channel energy in {:.4f} J / out {:.4f} J, "
+      "force gate {}, cycles displayed {}, zeroed {}, largest {:.2f} N, channel energy in {:.4f} J / out "
+      "{:.4f} J, "
       "dissipated {:.4f} J, largest excess not removed {:.4f} J, samples refused {}",
       bilateral::toString(gate_state_), force_cycles_passing_, force_cycles_zeroed_, force_displayed_max_,
-      master_port_.energyIn(), master_port_.energyOut(), master_port_.dissipated(), master_port_.unremoved(), force_guard_.counters().rejected + force_guard_.counters().stale +
-                                               force_guard_.counters().future + force_guard_.counters().second_writer);
+      master_port_.energyIn(), master_port_.energyOut(), master_port_.dissipated(), master_port_.unremoved(),
+      force_guard_.counters().rejected + force_guard_.counters().stale + force_guard_.counters().future +
+          force_guard_.counters().second_writer);
 }
 
 int MasterStation::run() {
@@ -170,7 +178,8 @@ int MasterStation::run() {
           new_fault = true;
         }
         // Said when the force starts or stops reaching the operator, not per cycle.
-        if ((was == bilateral::ForceGateState::kPassing) != (gate_state_ == bilateral::ForceGateState::kPassing))
+        if ((was == bilateral::ForceGateState::kPassing) !=
+            (gate_state_ == bilateral::ForceGateState::kPassing))
           spdlog::info("master '{}': force feedback {}", name_, bilateral::toString(gate_state_));
       }
       driver_->prepareNext();

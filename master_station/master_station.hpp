@@ -4,20 +4,20 @@
 #include <string>
 
 #include "master_core.hpp"
+#include "master_driver.hpp"
 #include "teleop/bilateral/force_gate.hpp"
 #include "teleop/bilateral/force_limiter.hpp"
 #include "teleop/bilateral/passivity_port.hpp"
-#include "master_driver.hpp"
 #include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/Wrench.h"
-#include "teleop/station/stream_guard.hpp"
 #include "teleop/station/operator_channel.hpp"
 #include "teleop/station/status_publisher.hpp"
 #include "teleop/station/stop_request.hpp"
+#include "teleop/station/stream_guard.hpp"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/publisher.hpp"
 #include "teleop/transport/subscriber.hpp"
@@ -85,9 +85,9 @@ class MasterStation {
   transport::SampleOrigin force_origin_;
   bilateral::PassivityPort master_port_;
   Eigen::Vector3d force_desired_ = Eigen::Vector3d::Zero();  ///< the newest accepted sample's force [N]
-  double slave_energy_in_ = 0.0;  ///< the slave port's E_in, as the newest sample carries it [J]
-  double power_scale_ = 0.0;      ///< slave power per master power, from the newest sample
-  std::int64_t force_measured_ns_ = -1;                      ///< its slave measurement time; -1: none
+  double slave_energy_in_ = 0.0;         ///< the slave port's E_in, as the newest sample carries it [J]
+  double power_scale_ = 0.0;             ///< slave power per master power, from the newest sample
+  std::int64_t force_measured_ns_ = -1;  ///< its slave measurement time; -1: none
   bilateral::ForceGateState gate_state_ = bilateral::ForceGateState::kNoSample;
   std::uint64_t force_cycles_passing_ = 0, force_cycles_zeroed_ = 0;
   double force_displayed_max_ = 0.0;

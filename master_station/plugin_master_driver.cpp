@@ -20,7 +20,8 @@ bool PluginMasterDriver::read(std::int64_t now_ns, kin::JointVector& q, kin::Joi
 }
 
 bool PluginMasterDriver::displayEffort(const kin::JointVector& tau, double dt) {
-  return instance_.writeEffort(tau.data(), static_cast<std::uint32_t>(tau.size()), dt) == driver::DriverStatus::kOk;
+  return instance_.writeEffort(tau.data(), static_cast<std::uint32_t>(tau.size()), dt) ==
+         driver::DriverStatus::kOk;
 }
 
 void PluginMasterDriver::prepareNext() { instance_.notify(TELEOP_DRIVER_EVENT_PUBLISHED, 0); }

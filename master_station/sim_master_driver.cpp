@@ -108,7 +108,8 @@ void SimMasterDriver::writeLog(const std::string& path) const {
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "t_ns,desired_x,desired_y,desired_z,actual_x,actual_y,actual_z,active_constraint,"
          "constrained_joint_rad,obstacle_distance_m,joint_four_distance_m,position_error_m,ee_step_m,"
-         "joint_step_max_rad,min_singular_value,extended_min_singular_value,constraint_weight,path_x,path_y,path_z,"
+         "joint_step_max_rad,min_singular_value,extended_min_singular_value,constraint_weight,path_x,path_y,"
+         "path_z,"
          "displayed_fx,displayed_fy,displayed_fz\n";
   out.precision(9);
   for (const LogRow& row : log_) {
@@ -117,9 +118,9 @@ void SimMasterDriver::writeLog(const std::string& path) const {
         << ik::toString(row.result.active_constraint) << ',' << row.constrained_joint << ','
         << row.obstacle_distance << ',' << row.joint_four_distance << ',' << row.result.position_error << ','
         << row.ee_step << ',' << row.joint_step << ',' << row.result.solve.min_singular_value << ','
-        << row.result.extended_min_singular_value << ',' << row.result.constraint_weight << ',' << row.path.x()
-        << ',' << row.path.y() << ',' << row.path.z() << ',' << row.displayed.x() << ',' << row.displayed.y() << ','
-        << row.displayed.z() << '\n';
+        << row.result.extended_min_singular_value << ',' << row.result.constraint_weight << ','
+        << row.path.x() << ',' << row.path.y() << ',' << row.path.z() << ',' << row.displayed.x() << ','
+        << row.displayed.y() << ',' << row.displayed.z() << '\n';
   }
 }
 

@@ -55,7 +55,8 @@ msg::SolverStatus solverStatus(ik::SolveStatus status) {
 // Where the set-point starts: the arm's joints, never a pose of the robot file.
 kin::JointVector measuredJoints(SlaveDriver& driver, int joint_count) {
   kin::JointVector q(joint_count), qdot(joint_count);
-  if (!driver.read(q, qdot)) throw std::runtime_error("the slave driver's first read failed: " + driver.faultText());
+  if (!driver.read(q, qdot))
+    throw std::runtime_error("the slave driver's first read failed: " + driver.faultText());
   return q;
 }
 
@@ -69,7 +70,8 @@ std::string degreesText(const kin::JointVector& q) {
 }  // namespace
 
 SlaveStation::SlaveStation(const config::SlaveStationConfig& slave_config, const config::RobotConfig& robot,
-                           std::unique_ptr<SlaveDriver> driver, const transport::TransportConfig& transport_config,
+                           std::unique_ptr<SlaveDriver> driver,
+                           const transport::TransportConfig& transport_config,
                            const std::string& station_name, const std::string& state_dir)
     : name_(station_name),
       config_(slave_config),
@@ -101,8 +103,9 @@ SlaveStation::SlaveStation(const config::SlaveStationConfig& slave_config, const
   joint_msg_.station_id(name_);
   if (config_.force_feedback.enabled) {
     wrench_pub_.emplace(participant_, transport::topics::kSlaveWrench);
-    spdlog::info("slave '{}': force feedback on: the EE contact wrench from the driver's joint efforts, every cycle",
-                 name_);
+    spdlog::info(
+        "slave '{}': force feedback on: the EE contact wrench from the driver's joint efforts, every cycle",
+        name_);
   }
   if (!config_.sim_contact.empty())
     spdlog::info("slave '{}': the simulated arm's world has {} wall(s)", name_, config_.sim_contact.size());
@@ -179,7 +182,8 @@ bool SlaveStation::handleCartesianCommands(std::int64_t now_wall_ns) {
     base_T_target = sample_T_target;
     mapper_engaged = command_msg_.engaged();
     source_time_ns = command_msg_.source_time_ns();
-    if (std::isfinite(command_msg_.master_energy_in_j())) master_energy_in_ = command_msg_.master_energy_in_j();
+    if (std::isfinite(command_msg_.master_energy_in_j()))
+      master_energy_in_ = command_msg_.master_energy_in_j();
     arrival_mono_ns = command_origin_.arrival_mono_ns;
   }
   // The passivity controller's yield (zero without force feedback): every bound judges the target with it.
@@ -290,7 +294,8 @@ std::string SlaveStation::reasonDetail() const {
 }
 
 bool SlaveStation::driverFaulted() const {
-  return controller_.state() == SlaveState::kFaulted && controller_.faultReason() == FaultReason::kDriverFault;
+  return controller_.state() == SlaveState::kFaulted &&
+         controller_.faultReason() == FaultReason::kDriverFault;
 }
 
 void SlaveStation::onDriverFault() {
@@ -302,7 +307,8 @@ void SlaveStation::onReset() {
   if (driverFaulted()) {
     if (!driver_->recover()) {
       driver_fault_text_ = driver_->faultText();
-      spdlog::warn("slave '{}': RESET: the driver does not work again ({}); still faulted", name_, driver_fault_text_);
+      spdlog::warn("slave '{}': RESET: the driver does not work again ({}); still faulted", name_,
+                   driver_fault_text_);
       return;
     }
     driver_->read(q_measured_, qdot_measured_);
@@ -413,7 +419,8 @@ int SlaveStation::run() {
       operator_.overwrittenCount());
   if (wrench_pub_) {
     spdlog::info(
-        "slave '{}': force feedback: wrenches published {}, write failures {}; channel energy in {:.4f} J / out "
+        "slave '{}': force feedback: wrenches published {}, write failures {}; channel energy in {:.4f} J / "
+        "out "
         "{:.4f} J, dissipated {:.4f} J, largest excess not removed {:.4f} J",
         name_, wrench_sequence_, wrench_write_failures_, slave_port_.energyIn(), slave_port_.energyOut(),
         slave_port_.dissipated(), slave_port_.unremoved());

@@ -112,7 +112,8 @@ class SlaveStation {
   kin::Jacobian jacobian_measured_;
   bilateral::PassivityPort slave_port_;
   double master_energy_in_ = 0.0;  ///< the master port's E_in, as the newest command carries it [J]
-  Eigen::Vector3d yield_offset_ = Eigen::Vector3d::Zero();  ///< the controller's displacement of the target [m]
+  Eigen::Vector3d yield_offset_ =
+      Eigen::Vector3d::Zero();  ///< the controller's displacement of the target [m]
   Eigen::Vector3d yield_velocity_ = Eigen::Vector3d::Zero();  ///< its rate in the last cycle [m/s]
   double max_yield_speed_;  ///< [m/s] half the EE speed bound: a yield never makes a command too fast
   std::uint64_t wrench_sequence_ = 0;

@@ -21,14 +21,17 @@ teleop::bilateral::MasterDeviceParams deviceParams(const std::string& text) {
   double v[4];
   char tail = 0;
   if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &tail) != 4)
-    throw std::runtime_error("param device '" + text + "': expected mass,damping,hand_stiffness,hand_damping");
+    throw std::runtime_error("param device '" + text +
+                             "': expected mass,damping,hand_stiffness,hand_damping");
   return {v[0], v[1], v[2], v[3]};
 }
 
 std::unique_ptr<teleop::master::MasterDriver> makeSim(const plugin::Params& params) {
   for (const auto& [key, value] : params) {
-    if (key != "robot_file" && key != "constraints_file" && key != "scenario" && key != "log_dir" && key != "device")
-      throw std::runtime_error("unknown param " + key + " (robot_file, constraints_file, scenario, log_dir, device)");
+    if (key != "robot_file" && key != "constraints_file" && key != "scenario" && key != "log_dir" &&
+        key != "device")
+      throw std::runtime_error("unknown param " + key +
+                               " (robot_file, constraints_file, scenario, log_dir, device)");
   }
   const auto robot = teleop::config::loadRobotConfig(plugin::required(params, "robot_file"));
   const auto scenario = teleop::config::loadScenario(plugin::required(params, "scenario"));

@@ -138,7 +138,7 @@ class StartUpFailures(unittest.TestCase):
             deployment = write_deployment(folder, {})
             for plugin, expected in (("/nonexistent/libarm.so", "/nonexistent/libarm.so: no such file"),
                                      (os.path.join(test_drivers(), "libteleop_test_wrong_abi.so"),
-                                      "built for driver ABI version 2"),
+                                      "built for driver ABI version 3, this station speaks 2"),
                                      ("titan_can", "no libtitan_can.so in")):
                 with open(deployment) as f:
                     text = f.read()

@@ -97,10 +97,12 @@ class DeploymentGrants(unittest.TestCase):
                 self.assertIn(relative, PRODUCTION + ["config/deployments/netns_mapper_on_slave.yaml",
                                                       "config/deployments/local_kinematic.yaml",
                                                       "config/deployments/local_titan_wire.yaml",
-                                                      "config/deployments/local_wam_wire.yaml"],
+                                                      "config/deployments/local_wam_wire.yaml",
+                                                      "config/deployments/local_force_feedback.yaml"],
                               f"{relative}: a new secured deployment: add it to this test's lists")
                 if purpose == "development":
-                    continue  # built on a development deployment (netns_mapper_on_slave, local_kinematic, local_*_wire)
+                    continue  # built on a development deployment (netns_mapper_on_slave, local_kinematic, local_*_wire,
+                    # local_force_feedback)
                 self.assertEqual((first, last), (domain_id, domain_id),
                                  f"{relative}: a production PKI grants only its own domain {domain_id}")
                 self.assertLessEqual(identities, STATIONS, f"{relative}: identities beyond the system's stations")

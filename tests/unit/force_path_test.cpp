@@ -67,7 +67,8 @@ Eigen::Vector3d eeAt(const kin::ChainModel& model, const kin::JointVector& q) {
 }
 
 Eigen::JacobiSVD<Eigen::MatrixXd> svdOf(const kin::Jacobian& jacobian) {
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(jacobian), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(jacobian),
+                                           Eigen::ComputeFullU | Eigen::ComputeFullV);
 }
 
 double smallestSingularValue(const kin::Jacobian& jacobian) {
@@ -86,14 +87,17 @@ Vector6d asVector(const EeWrench& w) {
 // The damped solve w_est = (J J^T + l^2 I)^-1 J J^T w shrinks each singular direction by
 // s^2 / (s^2 + l^2): at a pose with smallest singular value s_min the relative error is at most
 // l^2 / (s_min^2 + l^2). The expectations below use that bound (plus rounding).
-double dampingBound(double s_min, double lambda = 1e-3) { return lambda * lambda / (s_min * s_min + lambda * lambda); }
+double dampingBound(double s_min, double lambda = 1e-3) {
+  return lambda * lambda / (s_min * s_min + lambda * lambda);
+}
 
 TEST(EeWrench, RecoversAKnownWrenchOnTheTitanAtWellConditionedPoses) {
   const config::RobotConfig robot = titan();
   ASSERT_EQ(robot.model.jointCount(), 6);
   Vector6d w;
   w << 12.0, -30.0, 45.0, 2.5, -4.0, 1.5;  // N, N m
-  for (const kin::JointVector& q : {robot.initial_q, degrees({0, 60, -120, 75, 0, 0}), degrees({20, 30, -70, 10, 40, -60})}) {
+  for (const kin::JointVector& q :
+       {robot.initial_q, degrees({0, 60, -120, 75, 0, 0}), degrees({20, 30, -70, 10, 40, -60})}) {
     const kin::Jacobian jacobian = jacobianAt(robot.model, q);
     const double s_min = smallestSingularValue(jacobian);
     ASSERT_GT(s_min, 0.05) << "the pose must be away from a singularity for this check";
@@ -199,7 +203,8 @@ TEST(EeWrench, StaysBoundedNearATitanSingularity) {
     EeWrench estimate;
     ASSERT_TRUE(bilateral::wrenchFromJointEfforts(jacobian, tau, estimate, lambda));
     ASSERT_TRUE(asVector(estimate).allFinite());
-    EXPECT_LE(asVector(estimate).norm(), tau.norm() / (2.0 * lambda) * (1.0 + 1e-9)) << "wrist yaw " << wrist_yaw_deg;
+    EXPECT_LE(asVector(estimate).norm(), tau.norm() / (2.0 * lambda) * (1.0 + 1e-9))
+        << "wrist yaw " << wrist_yaw_deg;
   }
 }
 
@@ -212,8 +217,8 @@ TEST(ForceMapping, ASlaveForceAlongTheIndexedDirectionIsFeltAlongTheMasterDirect
   const Eigen::Matrix3d& R = params.slave_base_R_master_base;
   ASSERT_FALSE(R.isIdentity(1e-3));
   const double scale = 0.3;
-  for (const Eigen::Vector3d& m : {Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, -1.0),
-                                   Eigen::Vector3d(0.3, -2.0, 1.5)}) {
+  for (const Eigen::Vector3d& m :
+       {Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, -1.0), Eigen::Vector3d(0.3, -2.0, 1.5)}) {
     // A master motion along m is a slave motion along R m; a wall pushing back along R m is felt along m.
     const Eigen::Vector3d felt = mapping::toMasterFrame(R * m, params, scale);
     EXPECT_LT((felt - scale * m).norm(), 1e-12 * m.norm()) << felt.transpose();
@@ -247,9 +252,11 @@ TEST(ForceMapping, ThePowerAtTheMasterIsTheScaledPowerAtTheSlave) {
 TEST(SimContactText, ARoundTripKeepsEveryPlaneExactly) {
   std::vector<ContactPlane> planes;
   planes.push_back({Eigen::Vector3d(1.4459, 0.0, -0.0), Eigen::Vector3d(-1.0, 0.0, 0.0), 20000.0, 10.0});
-  planes.push_back({Eigen::Vector3d(1.0 / 3.0, -2.0e-7, 1.0e3), Eigen::Vector3d(1.0, 2.0, -2.0) / 3.0, 0.0, 0.1});
+  planes.push_back(
+      {Eigen::Vector3d(1.0 / 3.0, -2.0e-7, 1.0e3), Eigen::Vector3d(1.0, 2.0, -2.0) / 3.0, 0.0, 0.1});
   planes.push_back({Eigen::Vector3d(-0.25, 0.5, 0.75), Eigen::Vector3d(0.6, 0.0, 0.8), 1234.5678901234, 0.0});
-  planes.push_back({Eigen::Vector3d(M_PI, -M_E, 1e-300), Eigen::Vector3d(1.0, 1.0, 1.0).normalized(), 1e7, 1e5});
+  planes.push_back(
+      {Eigen::Vector3d(M_PI, -M_E, 1e-300), Eigen::Vector3d(1.0, 1.0, 1.0).normalized(), 1e7, 1e5});
   const std::string text = slave::contactText(planes);
   const ContactEnvironment environment = slave::contactFromText(text);
   ASSERT_EQ(environment.planeCount(), static_cast<int>(planes.size())) << text;
@@ -326,12 +333,15 @@ TEST(MasterCoreForce, AnEstopBeforeTheFirstEngageKeepsTheForceOff) {
 
 struct SimMasterSetUp {
   config::RobotConfig robot = wam();
-  config::ScenarioConfig scenario = config::loadScenario(kSource + "/config/scenarios/contact_wall_plus_x.yaml");
+  config::ScenarioConfig scenario =
+      config::loadScenario(kSource + "/config/scenarios/contact_wall_plus_x.yaml");
   ik::MasterIkParams ik_params = config::applyScenario(
       scenario, config::loadMasterIkParams(kSource + "/config/master/wam_constraints.yaml"));
   kin::JointVector start = config::masterStartOf(scenario, robot);
 
-  master::SimMasterDriver make() const { return master::SimMasterDriver(robot.model, start, ik_params, scenario); }
+  master::SimMasterDriver make() const {
+    return master::SimMasterDriver(robot.model, start, ik_params, scenario);
+  }
 };
 
 // Runs the scenario to its end; with `force` the station displays J^T force every cycle (J at the
@@ -386,7 +396,8 @@ TEST(SimMasterHeldByHand, AConstantForceHoldsTheHandBackByForceOverItsStiffness)
   held_free.holdByHand(device);
   const Eigen::Vector3d zero_force = Eigen::Vector3d::Zero();
   const Eigen::Vector3d zero_end = runToEnd(set_up, held_free, &zero_force);
-  EXPECT_LT((zero_end - free_end).norm(), 1e-3) << "with no force the hand brings the device to the path's end";
+  EXPECT_LT((zero_end - free_end).norm(), 1e-3)
+      << "with no force the hand brings the device to the path's end";
 
   master::SimMasterDriver pushed = set_up.make();
   pushed.holdByHand(device);
@@ -434,7 +445,8 @@ TEST(ScenarioContact, ReadsAPlaneAndMakesItsNormalUnit) {
   ASSERT_EQ(scenario.contact.size(), 1u);
   const ContactPlane& plane = scenario.contact[0];
   EXPECT_EQ(plane.point_base, Eigen::Vector3d(1.0, 0.0, 0.0));
-  EXPECT_LT((plane.normal_base - Eigen::Vector3d(-1.0, 0.0, 0.0)).norm(), 1e-15) << plane.normal_base.transpose();
+  EXPECT_LT((plane.normal_base - Eigen::Vector3d(-1.0, 0.0, 0.0)).norm(), 1e-15)
+      << plane.normal_base.transpose();
   EXPECT_EQ(plane.stiffness, 1000.0);
   EXPECT_EQ(plane.damping, 5.0);
   // An oblique normal keeps its direction.
@@ -462,7 +474,8 @@ TEST(ScenarioContact, RefusesAZeroNormalAnUnknownKeyAndTooManyPlanes) {
   auto planes = [](int count) {
     std::string text = "contact:\n";
     for (int i = 0; i < count; ++i)
-      text += "  - {point_m: [" + std::to_string(0.1 * i) + ", 0, 0], normal: [-1, 0, 0], stiffness_n_m: 1000, damping_n_s_m: 5}\n";
+      text += "  - {point_m: [" + std::to_string(0.1 * i) +
+              ", 0, 0], normal: [-1, 0, 0], stiffness_n_m: 1000, damping_n_s_m: 5}\n";
     return text;
   };
   // ContactEnvironment::kMaxPlanes walls are the most a slave's world holds: 8 read, 9 refused.

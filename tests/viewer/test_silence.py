@@ -104,7 +104,12 @@ class SilenceAndRejoin(unittest.TestCase):
         self.assertTrue(clear, f"the banner never cleared while the slave was engaged: {during[-3:]}")
         seqs = [s["master_seq"] for s in during if s["master_seq"] is not None and not s["silence"]]
         self.assertGreater(len(set(seqs)), 10, "the page did not follow the master after the rejoin")
-        self.assertEqual(seqs, sorted(seqs), "the page's master samples went back")
+        # A run that teleop-launch started again (a stalled DDS Security handshake, run.json's
+        # start_attempts) has a new master whose counter starts again: one step back per restart,
+        # and in order within each start.
+        backs = sum(1 for a, b in zip(seqs, seqs[1:]) if b < a)
+        self.assertLessEqual(backs, self.launch.start_attempts() - 1,
+                             f"the page's master samples went back ({self.launch.start_attempts()} start(s)): {seqs}")
         self.assertIn("teleop-view: slave status heard, ", self.log)  # first heard, after the rejoin
 
     def test_after_the_run_the_page_says_the_stations_went_silent(self):

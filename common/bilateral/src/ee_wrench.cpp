@@ -17,7 +17,8 @@ bool wrenchFromJointEfforts(const kin::Jacobian& jacobian_base, const kin::Joint
   return true;
 }
 
-void jointEffortsForForce(const kin::Jacobian& jacobian_base, const Eigen::Vector3d& f_base, kin::JointVector& tau) {
+void jointEffortsForForce(const kin::Jacobian& jacobian_base, const Eigen::Vector3d& f_base,
+                          kin::JointVector& tau) {
   tau.resize(jacobian_base.cols());
   tau = jacobian_base.topRows<3>().transpose() * f_base;
 }

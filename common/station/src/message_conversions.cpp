@@ -32,7 +32,8 @@ bool wrenchFromMessage(const msg::Wrench& in, Eigen::Vector3d& force, Eigen::Vec
 
 bool fromMessage(const msg::Pose& in, kin::Transform& out) {
   const Eigen::Vector3d p(in.position().x(), in.position().y(), in.position().z());
-  const Eigen::Quaterniond q(in.orientation().w(), in.orientation().x(), in.orientation().y(), in.orientation().z());
+  const Eigen::Quaterniond q(in.orientation().w(), in.orientation().x(), in.orientation().y(),
+                             in.orientation().z());
   if (!p.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-6) return false;
   out.setIdentity();
   out.translation() = p;

@@ -22,6 +22,7 @@ bool wrenchFromJointEfforts(const kin::Jacobian& jacobian_base, const kin::Joint
 
 /// The joint torques that display the EE force f_base [N] (no torque): tau = J_v^T f, J_v the
 /// linear rows of the Jacobian. Real-time safe.
-void jointEffortsForForce(const kin::Jacobian& jacobian_base, const Eigen::Vector3d& f_base, kin::JointVector& tau);
+void jointEffortsForForce(const kin::Jacobian& jacobian_base, const Eigen::Vector3d& f_base,
+                          kin::JointVector& tau);
 
 }  // namespace teleop::bilateral

@@ -17,8 +17,8 @@ struct ForceFeedbackParams {
   /// Operator force per slave force [N/N], after the index rotation. ASSUMPTION: 0.1, a 2 m
   /// hydraulic arm's contact forces are tens to hundreds of newtons, a hand feels a few.
   double force_scale = 0.1;
-  double max_force = ForceLimits{}.max_force;  ///< [N] at the operator's hand
-  double max_rate = ForceLimits{}.max_rate;    ///< [N/s]
+  double max_force = ForceLimits{}.max_force;                      ///< [N] at the operator's hand
+  double max_rate = ForceLimits{}.max_rate;                        ///< [N/s]
   std::chrono::nanoseconds max_age = ForceGateParams{}.max_age;    ///< older force samples: zero force
   std::chrono::nanoseconds max_skew = ForceGateParams{}.max_skew;  ///< future-dated: zero force
   /// Time-domain passivity on the channel: the master station's controller damps the displayed
