@@ -112,6 +112,20 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         cls.work = os.path.join(lh.env_path("TELEOP_ITEST_WORK_DIR"), "ros2_mirror")
         os.makedirs(cls.work, exist_ok=True)
         cls.samples_path = os.path.join(cls.work, "samples.jsonl")
+        # A secured start whose mirror never finishes the DDS Security handshake with one station
+        # (docs/security.md "Known problems") hears nothing of that station: the whole set-up is
+        # started again once, as teleop-launch does for its stations (--start-attempts).
+        for cls.attempt in (1, 2):
+            cls.set_up_once()
+            missing = [t for t in TOPICS if not any(s["topic"] == t for s in cls.samples)]
+            if not missing or cls.run_.returncode != 0:
+                break
+            print(f"attempt {cls.attempt}: the mirror heard nothing on {missing}: starting again", file=sys.stderr)
+
+    @classmethod
+    def set_up_once(cls):
+        if os.path.exists(cls.samples_path):
+            os.remove(cls.samples_path)  # an earlier attempt's samples must not pass for this one's
         mirror_out = os.path.join(cls.work, "mirror.out")
         subscriber_out = os.path.join(cls.work, "subscriber.out")
         with open(mirror_out, "w") as out:
