@@ -26,8 +26,10 @@ struct ForceFeedbackParams {
   /// port's output energy within the other's input (PassivityPort). false: observers only.
   bool passivity = true;
   double max_damping = PassivityParams{}.max_damping;  ///< [N s/m] (slave units) the master's controller
-  /// [m/(N s)] the slave's controller. ASSUMPTION: 0.001, a 100 N contact yields at most 0.1 m/s.
-  double max_admittance = 0.001;
+  /// [m/(N s)] the slave's controller. ASSUMPTION: 0.01, a 100 N contact may yield at 1 m/s (the
+  /// slave station caps the yield at half its EE speed bound); 0.001 left the slave port's excess
+  /// unremoved over the stations (docs/bilateral.md).
+  double max_admittance = 0.01;
   /// [1/s] position drift compensation at the slave: the yield is taken back at this rate
   /// whenever the channel's energy allows (the return passes the same controller), so the slave
   /// comes back onto the master's path. ASSUMPTION: 0, none: measured over the stations
@@ -38,7 +40,9 @@ struct ForceFeedbackParams {
   double device_mass = MasterDeviceParams{}.mass;
   double device_damping = MasterDeviceParams{}.damping;
   double hand_stiffness = MasterDeviceParams{}.hand_stiffness;
-  double hand_damping = MasterDeviceParams{}.hand_damping;
+  /// [N s/m] ASSUMPTION: a firm grip; the loop model's 5 let the first impact bounce the light
+  /// device faster than the slave's EE speed bound (the slave held).
+  double hand_damping = 20.0;
 
   ForceLimits limits() const { return {max_force, max_rate}; }
   ForceGateParams gate() const { return {max_age, max_skew}; }
