@@ -11,7 +11,9 @@ loop (master -> mapper -> slave -> mapper -> master) add up to the round trip.
 
 Per run it reports the deepest penetration of the slave's EE into the wall, the largest force
 at the operator's hand, the slave's swing over the last second (a sustained oscillation keeps
-swinging), the force at the end, the channel energies each station booked, and a verdict.
+swinging), the operator's and the slave's force at the end, the force tracking error (the force
+the operator got against the slave's, mapped to the master, from the first contact on), the
+channel energies each station booked, and a verdict.
 Progress goes to stderr, one line per run.
 """
 import argparse
@@ -63,6 +65,25 @@ def judge(run_dir):
     slave_in, slave_out = energy(os.path.join(run_dir, "slave.log"))
     with open(os.path.join(run_dir, "slave.log"), errors="replace") as f:
         holds = len(re.findall(r"-> holding", f.read()))
+    # The mapper's force (f_master = force_scale R^T f_slave, stamped with the slave's measurement
+    # time) is what the operator should feel; from the first contact on, each master cycle's
+    # displayed force against the newest such force measured before it: the force tracking error.
+    mapped = sorted(((int(r["measured_t_ns"]), float(r["fx"]), float(r["fy"]), float(r["fz"]))
+                     for r in rows(os.path.join(run_dir, "master_force.csv"))))
+    wrench = rows(os.path.join(run_dir, "slave_wrench.csv"))
+    contact = next((m[0] for m in mapped if (m[1] ** 2 + m[2] ** 2 + m[3] ** 2) ** 0.5 > 0.1), None)
+    errors, i = [], 0
+    for r in master:
+        t = int(r["t_ns"])
+        while i + 1 < len(mapped) and mapped[i + 1][0] <= t:
+            i += 1
+        if contact is None or t < contact or not mapped or mapped[i][0] > t:
+            continue
+        errors.append(sum((float(r[f"displayed_f{a}"]) - mapped[i][k + 1]) ** 2 for k, a in enumerate("xyz")))
+    tracking_rms = (sum(errors) / len(errors)) ** 0.5 if errors else float("nan")
+    wrench_end = [r for r in wrench if int(r["t_ns"]) > int(wrench[-1]["t_ns"]) - 300_000_000] if wrench else []
+    slave_force_end = (sum((float(r["fx"]) ** 2 + float(r["fy"]) ** 2 + float(r["fz"]) ** 2) ** 0.5
+                           for r in wrench_end) / max(1, len(wrench_end)))
     swing = max(last_s) - min(last_s)
     end_force = sum(abs(float(r["displayed_fx"])) for r in end_rows) / max(1, len(end_rows))
     end_gap = sum(float(r["path_x"]) - float(r["desired_x"]) for r in end_rows) / max(1, len(end_rows))
@@ -74,6 +95,8 @@ def judge(run_dir):
         "largest_operator_force_n": max(force),
         "slave_swing_last_1s_mm": 1000.0 * swing,
         "operator_force_at_end_n": end_force,
+        "slave_contact_force_at_end_n": slave_force_end,
+        "force_tracking_rms_n": tracking_rms,
         "hand_ahead_of_device_at_end_mm": 1000.0 * end_gap,
         "master_energy_in_j": master_in, "master_energy_out_j": master_out,
         "slave_energy_in_j": slave_in, "slave_energy_out_j": slave_out,
@@ -137,13 +160,15 @@ def main():
         with open(args.json, "w") as f:
             json.dump({"command": " ".join(sys.argv), "runs": results}, f, indent=2)
     table = ["| round trip [ms] | passivity | deepest penetration [mm] | largest operator force [N] | slave swing "
-             "in the last 1 s [mm] | operator force at the end [N] | hand ahead of the device at the end [mm] | "
+             "in the last 1 s [mm] | operator force at the end [N] | slave contact force at the end [N] | "
+             "force tracking RMS [N] | hand ahead of the device at the end [mm] | "
              "energy master in / out [J] | energy slave in / out [J] | slave holds | verdict |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         table.append(f"| {r['round_trip_ms']:g} | {'on' if r['passivity'] else 'off'} | {r['deepest_penetration_mm']:.2f} | "
                      f"{r['largest_operator_force_n']:.2f} | {r['slave_swing_last_1s_mm']:.2f} | "
-                     f"{r['operator_force_at_end_n']:.2f} | {r['hand_ahead_of_device_at_end_mm']:.1f} | "
+                     f"{r['operator_force_at_end_n']:.2f} | {r['slave_contact_force_at_end_n']:.1f} | "
+                     f"{r['force_tracking_rms_n']:.2f} | {r['hand_ahead_of_device_at_end_mm']:.1f} | "
                      f"{r['master_energy_in_j']:.3f} / {r['master_energy_out_j']:.3f} | "
                      f"{r['slave_energy_in_j']:.3f} / {r['slave_energy_out_j']:.3f} | {r['slave_holds']} | {r['verdict']} |")
     text = "\n".join(table) + "\n"

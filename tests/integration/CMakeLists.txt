@@ -79,6 +79,7 @@ teleop_run_test(integration_wire_impaired test_wire_robot.py ImpairedLink 164)
 teleop_run_test(integration_wire_master_device test_wire_robot.py MasterDeviceOnTheWire 192)
 # A recording as MCAP, read back with the test's own MCAP and CDR reader (tests/integration/test_mcap.py).
 teleop_run_test(integration_mcap test_mcap.py McapOfADemo 193)
+teleop_run_test(integration_mcap_contact test_mcap.py McapOfAContact 223)
 # Force feedback through the stations (tests/integration/test_force_feedback.py): a wall felt,
 # the bounds, the e-stop, the channel's passivity.
 teleop_run_test(integration_force_feedback_passivity test_force_feedback.py ContactWithPassivity 220)

@@ -6,7 +6,8 @@ controllers on (docs/bilateral.md).
 
 The sim master logs what it displayed each cycle (master_desired.csv: displayed_fx..fz, the
 device position desired_x.. and the hand's path path_x..); the slave's EE is recorded
-(slave_ee.csv); each station's last log line gives its channel energies.
+(slave_ee.csv), with both force streams (slave_wrench.csv, master_force.csv); each station's last
+log line gives its channel energies.
 """
 import os
 import re
@@ -24,6 +25,7 @@ NO_PASSIVITY = "tests/integration/data/force_feedback_no_passivity.yaml"
 SCENARIO = "config/scenarios/contact_wall_plus_x.yaml"
 WALL_X = 1.4459      # the scenario's wall, slave base frame [m]
 MAX_FORCE_N = 15.0   # the deployment's max_force_n
+FORCE_SCALE = 0.1    # the deployment's force_scale
 MAX_RATE_N_S = 200.0   # tests/integration/data/force_feedback_no_passivity.yaml
 CYCLE_S = 0.01       # the master's rate
 ENERGY = re.compile(r"channel energy in ([0-9.]+) J / out ([0-9.]+) J")
@@ -82,10 +84,30 @@ class ForceFeedbackCase(unittest.TestCase, lh.RunAssertions):
         self.assertGreater(len(before), 50, self.info())
         self.assertEqual(np.abs(before).max(), 0.0, "a force before the slave touched anything")
         self.assertLess(force[:, 0].min(), -3.0, f"the wall was not felt: strongest push {force[:, 0].min():.2f} N")
-        if not self.PASSIVITY:
-            # The wall pushes along its normal only; with the controllers on, their damping also
-            # resists the device's motion across it.
-            self.assertLess(np.abs(force[:, 1:]).max(), 0.5, "a force across the wall's normal")
+        # The wall pushes along its normal only; the master's passivity controller damps along
+        # the force, never the device's motion across it.
+        self.assertLess(np.abs(force[:, 1:]).max(), 0.5, "a force across the wall's normal")
+
+    def test_the_recorded_force_is_the_slave_wrench_mapped_back(self):
+        """The recording holds both force streams (slave_wrench.csv, master_force.csv); each force
+        the mapper sent is the slave's wrench of the same measurement, mapped back to the master's
+        frame: force_scale R^T f_slave (R = run.json's slave_base_R_master_base)."""
+        columns = {"measured_t_ns": lh.INT, "fx": lh.FLOAT, "fy": lh.FLOAT, "fz": lh.FLOAT}
+        wrench = self.run_.table("slave_wrench.csv", columns)
+        sent = self.run_.table("master_force.csv", columns)
+        rotation = np.array(self.run_.run_json()["slave_base_R_master_base"])
+        by_time = {int(t): np.array([x, y, z]) for t, x, y, z in
+                   zip(wrench["measured_t_ns"], wrench["fx"], wrench["fy"], wrench["fz"])}
+        matched = pressing = 0
+        for t, x, y, z in zip(sent["measured_t_ns"], sent["fx"], sent["fy"], sent["fz"]):
+            if int(t) not in by_time:
+                continue
+            matched += 1
+            expected = FORCE_SCALE * rotation.T @ by_time[int(t)]
+            pressing += np.linalg.norm(expected) > 1.0
+            np.testing.assert_allclose([x, y, z], expected, rtol=1e-6, atol=1e-6)
+        self.assertGreater(matched, 0.9 * len(sent["fx"]), "forces sent that match no recorded slave wrench")
+        self.assertGreater(pressing, 5, "no force of the contact was sent: the test shows nothing")
 
     def test_the_force_stays_within_its_bound(self):
         _, force, _, _ = displayed(self.run_)

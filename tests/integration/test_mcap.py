@@ -17,6 +17,8 @@ wrote them) and compares every message with the CSV recording:
 - TF: one /tf message per recorded joint state (the URDF's revolute joints), one /tf_static
   (world -> both bases, every fixed joint); composed along the slave's chain it gives the recorded
   slave EE; each robot_description is `teleop-kin urdf` of the robot file;
+- with force feedback (the wall scenario): /slave/wrench and /master/force, exactly the recorded
+  wrenches; without it neither topic;
 - bad input: no RUN_DIR, a folder without run.json, an unknown option: exit 2 with a message.
 """
 import os
@@ -179,6 +181,8 @@ def decode(type_name, data):
         return h, {"position": c.point(), "orientation": (c.f64(), c.f64(), c.f64(), c.f64())}
     if type_name == "geometry_msgs/msg/TwistStamped":
         return h, {"linear": c.point(), "angular": c.point()}
+    if type_name == "geometry_msgs/msg/WrenchStamped":
+        return h, {"force": c.point(), "torque": c.point()}
     if type_name == "diagnostic_msgs/msg/DiagnosticArray":
         status = []
         for _ in range(c.u32()):
@@ -347,12 +351,50 @@ class McapOfADemo(unittest.TestCase):
                 checked += 1
             self.assertGreater(checked, 100, f"{robot}: TF samples with a recorded EE: vacuous")
 
+    def test_no_force_streams_without_force_feedback(self):
+        topics = {t for t, _, _ in self.channels.values()}
+        self.assertFalse(topics & {"/slave/wrench", "/master/force"}, topics)
+
     def test_bad_input_is_refused_with_a_message(self):
         for args, wanted in (([], "no RUN_DIR"), (["/nonexistent-run"], "run.json"),
                              ([self.run_.out_dir, "--frobnicate"], "unknown option")):
             result = subprocess.run([self.tool, *args], capture_output=True, text=True, timeout=60)
             self.assertEqual(result.returncode, 2, (args, result.stderr))
             self.assertIn(wanted, result.stderr)
+
+
+class McapOfAContact(unittest.TestCase):
+    """With force feedback (the wall scenario): the slave's wrench and the force for the master as
+    WrenchStamped, one message per recorded row, exactly the recorded values, each in its base."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tool = os.path.join(lh.env_path("TELEOP_BIN_DIR"), "teleop-mcap")
+        if not os.path.exists(cls.tool):
+            raise unittest.SkipTest(f"{cls.tool} not built (node/npm missing: deploy/install_deps.sh)")
+        cls.run_ = lh.LaunchRun("mcap_contact", "config/scenarios/contact_wall_plus_x.yaml", lh.test_domain_id(),
+                                deployment="config/deployments/local_force_feedback.yaml").run()
+        cls.result = subprocess.run([cls.tool, cls.run_.out_dir], capture_output=True, text=True, timeout=120)
+        _, cls.schemas, cls.channels, cls.messages, _ = read_mcap(os.path.join(cls.run_.out_dir, "recording.mcap"))
+
+    by_topic = McapOfADemo.by_topic
+    check_stamps = McapOfADemo.check_stamps
+
+    def test_wrenches_are_the_recorded_ones(self):
+        self.assertEqual(self.run_.returncode, 0, self.run_.describe())
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+        for topic, file, frame in (("/slave/wrench", "slave_wrench.csv", "titan_base"),
+                                   ("/master/force", "master_force.csv", "wam_base")):
+            rows = csv_rows(self.run_.path(file))
+            decoded = self.by_topic(topic)
+            self.check_stamps(decoded, rows)
+            pressing = 0
+            for (_, _, (_, _, got_frame), msg), row in zip(decoded, rows):
+                self.assertEqual(got_frame, frame)
+                self.assertEqual(msg["force"] + msg["torque"],
+                                 tuple(float(row[k]) for k in ("fx", "fy", "fz", "tx", "ty", "tz")))
+                pressing += np.linalg.norm(msg["force"]) > 0.5
+            self.assertGreater(pressing, 5, f"{topic}: no contact force: vacuous")
 
 
 if __name__ == "__main__":

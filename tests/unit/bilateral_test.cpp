@@ -182,6 +182,22 @@ TEST(PassivityPort, TheVelocitySideNeverPutsOutMoreThanEnteredAtTheOtherPort) {
   EXPECT_LE(port.unremoved(), 1e-12);
 }
 
+TEST(PassivityPort, TheForceSideDampsAlongTheForceOnly) {
+  PassivityParams params;
+  params.max_damping = 1e9;
+  PassivityPort port(params);
+  // An excess to remove: the channel pushes the device along +x, it moves along +x and +y, and
+  // nothing entered at the other port.
+  const Eigen::Vector3d force(5.0, 0.0, 0.0);
+  const Eigen::Vector3d damped = port.passForce(force, {0.1, 0.3, 0.0}, 0.0, 0.001);
+  EXPECT_LT(damped.x(), force.x()) << "the excess along the force is removed";
+  EXPECT_EQ(damped.y(), 0.0) << "the motion along the wall (y) is not damped";
+  EXPECT_EQ(damped.z(), 0.0);
+  EXPECT_LE(port.energyOut(), 1e-12);
+  // Moving only across the force puts out no power: the force passes as it is.
+  EXPECT_TRUE(port.passForce(force, {0.0, 0.3, -0.2}, 0.0, 0.001).isApprox(force));
+}
+
 TEST(PassivityPort, PassesNothingForNonFiniteInputAndActsNotWhilePassive) {
   PassivityPort port(PassivityParams{});
   EXPECT_EQ(port.passForce({1.0, 0.0, 0.0}, {std::nan(""), 0.0, 0.0}, 1.0, 0.001), Eigen::Vector3d::Zero());

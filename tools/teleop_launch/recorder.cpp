@@ -33,6 +33,9 @@ std::ofstream openCsv(const std::string& dir, const std::string& file, const std
 
 // Appended to every sample file's header: who wrote the sample, when the recorder received it.
 constexpr const char* kOriginColumns = ",writer,arrival_mono_ns";
+// slave_wrench.csv and master_force.csv (docs/recordings.md).
+constexpr const char* kWrenchColumns =
+    "t_ns,seq,source_t_ns,measured_t_ns,fx,fy,fz,tx,ty,tz,energy_in_j,power_scale";
 
 std::string jointHeader(int joints) {
   std::string header = "t_ns,seq";
@@ -72,7 +75,9 @@ Recorder::Recorder(transport::Participant& participant, const config::RobotConfi
               "received,rejected,stale,hop_latency_last_ns,source_latency_last_ns,future,foreign_writer,"
               "unsafe,dropped,hold_reason,message,estop_latched_ns,command_sequence,command_result,"
               "command_note,commands_refused,secured,feedback"))),
-      latency_csv_(openCsv(out_dir, "latency.csv", withOrigin("t_ns,seq,source_t_ns,e2e_ns"))) {
+      latency_csv_(openCsv(out_dir, "latency.csv", withOrigin("t_ns,seq,source_t_ns,e2e_ns"))),
+      wrench_csv_(openCsv(out_dir, "slave_wrench.csv", withOrigin(kWrenchColumns))),
+      force_csv_(openCsv(out_dir, "master_force.csv", withOrigin(kWrenchColumns))) {
   latencies_ns_.reserve(1 << 16);
   sources_.push_back(std::make_unique<Source>(participant, nullptr));
 }
@@ -85,7 +90,9 @@ Recorder::Source::Source(transport::Participant& participant,
       master_sub(participant, deep(transport::topics::kMasterJointState)),
       slave_sub(participant, deep(transport::topics::kSlaveJointState)),
       command_sub(participant, deep(transport::topics::kSlaveCartesianCommand)),
-      status_sub(participant, deep(transport::topics::kStatus)) {}
+      status_sub(participant, deep(transport::topics::kStatus)),
+      wrench_sub(participant, deep(transport::topics::kSlaveWrench)),
+      force_sub(participant, deep(transport::topics::kMasterForce)) {}
 
 std::string Recorder::join(const transport::TransportConfig& config) {
   if (!canJoin()) return "already listening through " + std::to_string(sources_.size()) + " participants";
@@ -138,6 +145,18 @@ void Recorder::poll() {
       ++source->first_deliveries;
       writeStatus(status_msg_);
     }
+    while (source->wrench_sub.take(wrench_msg_, origin_)) {
+      if (!firstDelivery()) continue;
+      ++source->first_deliveries;
+      writeWrench(wrench_csv_, wrench_msg_);
+      ++wrench_rows_;
+    }
+    while (source->force_sub.take(wrench_msg_, origin_)) {
+      if (!firstDelivery()) continue;
+      ++source->first_deliveries;
+      writeWrench(force_csv_, wrench_msg_);
+      ++force_rows_;
+    }
   }
 }
 
@@ -147,7 +166,7 @@ void Recorder::endRow(std::ofstream& out) const {
 
 void Recorder::flush() {
   for (std::ofstream* out : {&master_csv_, &slave_csv_, &master_ee_csv_, &slave_ee_csv_, &command_csv_,
-                             &status_csv_, &latency_csv_}) {
+                             &status_csv_, &latency_csv_, &wrench_csv_, &force_csv_}) {
     out->flush();
   }
 }
@@ -217,6 +236,14 @@ void Recorder::writeStatus(const msg::StationStatus& s) {
               << console::toString(s.command_result()) << ',' << quoted(s.command_note().to_string()) << ','
               << s.command_refused_count() << ',' << (s.secured() ? 1 : 0) << ',' << s.feedback_count();
   endRow(status_csv_);
+}
+
+void Recorder::writeWrench(std::ofstream& out, const msg::Wrench& s) {
+  out << s.publish_time_ns() << ',' << s.sequence_number() << ',' << s.source_time_ns() << ','
+      << s.measured_time_ns() << ',' << s.force().x() << ',' << s.force().y() << ',' << s.force().z() << ','
+      << s.torque().x() << ',' << s.torque().y() << ',' << s.torque().z() << ',' << s.energy_in_j() << ','
+      << s.power_scale();
+  endRow(out);
 }
 
 }  // namespace teleop::launch

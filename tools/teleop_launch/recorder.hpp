@@ -1,6 +1,6 @@
 #pragma once
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -13,6 +13,7 @@
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/StationStatus.h"
+#include "teleop/msg/Wrench.h"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/subscriber.hpp"
 #include "teleop/transport/transport_config.hpp"
@@ -20,7 +21,8 @@
 namespace teleop::launch {
 
 /// Records what crosses DDS into the CSV files of docs/recordings.md: the master and slave joint
-/// states (and their FK), the Cartesian commands, every status report and the end-to-end latency.
+/// states (and their FK), the Cartesian commands, every status report, the end-to-end latency and,
+/// with force feedback, the slave's wrench and the force sent to the master.
 /// Every row ends with the sample's DDS writer (GUID) and its arrival time on the recorder's
 /// monotonic clock, so a test can tell writers apart and judge per unit of real time even when a
 /// station's wall clock is stepped.
@@ -34,8 +36,8 @@ class Recorder {
  public:
   static constexpr std::size_t kMaxParticipants = 3;
 
-  Recorder(transport::Participant& participant, const config::RobotConfig& master, const config::RobotConfig& slave,
-           const std::string& out_dir);
+  Recorder(transport::Participant& participant, const config::RobotConfig& master,
+           const config::RobotConfig& slave, const std::string& out_dir);
   ~Recorder();
 
   bool canJoin() const { return sources_.size() < kMaxParticipants; }
@@ -54,6 +56,8 @@ class Recorder {
   std::uint64_t masterSamples() const { return master_rows_; }
   std::uint64_t slaveSamples() const { return slave_rows_; }
   std::uint64_t commandSamples() const { return command_rows_; }
+  std::uint64_t wrenchSamples() const { return wrench_rows_; }
+  std::uint64_t forceSamples() const { return force_rows_; }
   /// Whether a Status of this station was recorded (its participant and the recorder's talk).
   bool heardStation(const std::string& name) const { return statusSamples(name) > 0; }
   /// Status samples of this station written so far.
@@ -69,6 +73,8 @@ class Recorder {
   void writeSlave(const msg::JointState& sample);
   void writeCommand(const msg::CartesianCommand& sample);
   void writeStatus(const msg::StationStatus& sample);
+  /// One row of slave_wrench.csv or master_force.csv.
+  void writeWrench(std::ofstream& out, const msg::Wrench& sample);
   /// ",<writer GUID>,<arrival_mono_ns>\n": the end of every row.
   void endRow(std::ofstream& out) const;
   /// True when origin_ is newer than what was written from its writer (and records it as written).
@@ -82,6 +88,8 @@ class Recorder {
     transport::Subscriber<msg::JointState> slave_sub;
     transport::Subscriber<msg::CartesianCommand> command_sub;
     transport::Subscriber<msg::StationStatus> status_sub;
+    transport::Subscriber<msg::Wrench> wrench_sub;
+    transport::Subscriber<msg::Wrench> force_sub;
     std::uint64_t first_deliveries = 0;
   };
 
@@ -89,16 +97,18 @@ class Recorder {
   const config::RobotConfig& slave_;
   kin::ChainData master_data_, slave_data_;
   std::vector<std::unique_ptr<Source>> sources_;
-  std::ofstream master_csv_, slave_csv_, master_ee_csv_, slave_ee_csv_, command_csv_, status_csv_, latency_csv_;
+  std::ofstream master_csv_, slave_csv_, master_ee_csv_, slave_ee_csv_, command_csv_, status_csv_,
+      latency_csv_, wrench_csv_, force_csv_;
   msg::JointState joint_msg_;
   msg::CartesianCommand command_msg_;
   msg::StationStatus status_msg_;
-  std::map<std::string, std::uint64_t> status_rows_;  ///< by station name
-  transport::SampleOrigin origin_;  ///< of the sample being written
-  std::string writer_text_;         ///< toString(origin_.writer_guid)
+  msg::Wrench wrench_msg_;
+  std::map<std::string, std::uint64_t> status_rows_;                      ///< by station name
+  transport::SampleOrigin origin_;                                        ///< of the sample being written
+  std::string writer_text_;                                               ///< toString(origin_.writer_guid)
   std::map<std::array<std::uint8_t, 16>, std::uint64_t> newest_written_;  ///< per writer GUID
   std::uint64_t duplicates_ = 0;
-  std::uint64_t master_rows_ = 0, slave_rows_ = 0, command_rows_ = 0;
+  std::uint64_t master_rows_ = 0, slave_rows_ = 0, command_rows_ = 0, wrench_rows_ = 0, force_rows_ = 0;
   std::int64_t last_slave_source_ns_ = 0;
   std::vector<std::int64_t> latencies_ns_;
 };

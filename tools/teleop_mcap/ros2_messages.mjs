@@ -19,6 +19,8 @@ export const DEFINITIONS = {
   "geometry_msgs/Twist": "Vector3  linear\nVector3  angular\n",
   "geometry_msgs/TwistStamped": "std_msgs/Header header\nTwist twist\n",
   "geometry_msgs/Vector3": "float64 x\nfloat64 y\nfloat64 z\n",
+  "geometry_msgs/Wrench": "Vector3  force\nVector3  torque\n",
+  "geometry_msgs/WrenchStamped": "std_msgs/Header header\nWrench wrench\n",
   "sensor_msgs/JointState": "std_msgs/Header header\n\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n",
   "std_msgs/Header": "builtin_interfaces/Time stamp\nstring frame_id\n",
   "std_msgs/String": "string data\n",

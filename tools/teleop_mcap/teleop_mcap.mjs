@@ -11,6 +11,8 @@
 //   /slave/ee_pose        geometry_msgs/msg/PoseStamped  slave_ee.csv (frame slave_base)
 //   /slave/target_pose    geometry_msgs/msg/PoseStamped  cartesian_command.csv, the commanded target
 //   /slave/target_twist   geometry_msgs/msg/TwistStamped cartesian_command.csv, its twist
+//   /slave/wrench         geometry_msgs/msg/WrenchStamped slave_wrench.csv (force feedback: the slave's EE wrench, frame slave_base)
+//   /master/force         geometry_msgs/msg/WrenchStamped master_force.csv (force feedback: the force for the master, frame master_base)
 //   /diagnostics          diagnostic_msgs/msg/DiagnosticArray  status.csv, one station per message
 //   /tf                   tf2_msgs/msg/TFMessage         each joint-state row: its arm's revolute joints
 //   /tf_static            tf2_msgs/msg/TFMessage         once: world -> both bases, every fixed joint
@@ -34,8 +36,8 @@ import { movingTransforms, parseUrdf, placement, staticTransforms } from "./urdf
 const USAGE = `usage: teleop-mcap RUN_DIR [--out FILE]
 
 Writes the recording in RUN_DIR (teleop-launch --out) as MCAP in the ros2 profile (CDR messages,
-ros2msg schemas): joint states, EE poses, the commanded target and twist, and the stations' Status
-as diagnostics (docs/ros2.md). FILE defaults to RUN_DIR/recording.mcap.`;
+ros2msg schemas): joint states, EE poses, the commanded target and twist, the force feedback's
+wrenches, and the stations' Status as diagnostics (docs/ros2.md). FILE defaults to RUN_DIR/recording.mcap.`;
 
 class InputError extends Error {}
 
@@ -233,6 +235,16 @@ async function main() {
       twist: { linear: { x: p("vx"), y: p("vy"), z: p("vz") }, angular: { x: p("wx"), y: p("wy"), z: p("wz") } },
     });
   }
+  // Force feedback's two streams (header-only files, or none in older recordings, without it).
+  for (const [file, topic, frame] of [["slave_wrench.csv", "/slave/wrench", slaveBase],
+                                      ["master_force.csv", "/master/force", masterBase]]) {
+    for (const row of await readCsv(csv(file), false)) {
+      const p = (k) => number(row, k, csv(file));
+      const t = timeNs(row.t_ns, csv(file));
+      add(topic, t, { header: header(t, frame), wrench: { force: { x: p("fx"), y: p("fy"), z: p("fz") },
+                                                          torque: { x: p("tx"), y: p("ty"), z: p("tz") } } });
+    }
+  }
   for (const row of await readCsv(csv("status.csv"), false)) {
     const values = DIAGNOSTIC_KEYS.filter((k) => k in row).map((k) => ({ key: k, value: row[k] }));
     const t = timeNs(row.t_ns, csv("status.csv"));
@@ -263,6 +275,7 @@ async function main() {
     "/master/joint_states": "sensor_msgs/JointState", "/slave/joint_states": "sensor_msgs/JointState",
     "/master/ee_point": "geometry_msgs/PointStamped", "/slave/ee_pose": "geometry_msgs/PoseStamped",
     "/slave/target_pose": "geometry_msgs/PoseStamped", "/slave/target_twist": "geometry_msgs/TwistStamped",
+    "/slave/wrench": "geometry_msgs/WrenchStamped", "/master/force": "geometry_msgs/WrenchStamped",
     "/diagnostics": "diagnostic_msgs/DiagnosticArray", "/tf": "tf2_msgs/TFMessage",
     "/tf_static": "tf2_msgs/TFMessage", "/master/robot_description": "std_msgs/String",
     "/slave/robot_description": "std_msgs/String",

@@ -49,8 +49,13 @@ Eigen::Vector3d PassivityPort::limitPower(const Eigen::Vector3d& output, const E
 
 Eigen::Vector3d PassivityPort::passForce(const Eigen::Vector3d& force, const Eigen::Vector3d& velocity,
                                          double remote_energy_in, double dt) {
-  // P = F . v; the damper F' = F - alpha v.
-  return limitPower(force, velocity, params_.max_damping, remote_energy_in, dt);
+  // P = F . v = F . v_f with v_f the velocity along the force; the damper F' = F - alpha v_f acts
+  // along the force only, so motion across it (along a wall) is not damped. No force: no power.
+  const double force_norm = force.norm();
+  const Eigen::Vector3d velocity_along =
+      force_norm > 1e-12 ? Eigen::Vector3d(velocity.dot(force / force_norm) * (force / force_norm))
+                         : Eigen::Vector3d::Zero();
+  return limitPower(force, velocity_along, params_.max_damping, remote_energy_in, dt);
 }
 
 Eigen::Vector3d PassivityPort::passVelocity(const Eigen::Vector3d& velocity, const Eigen::Vector3d& contact_force,

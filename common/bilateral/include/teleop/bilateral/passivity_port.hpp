@@ -23,7 +23,8 @@ struct PassivityParams {
 /// A remote energy that stops arriving stays at its last value, which only makes the controller
 /// dissipate more. The two causalities of a position-force teleoperator:
 ///   master side, force out: the channel applies force F to the master device moving at v;
-///     power out P = F . v; the controller is a damper in parallel, F' = F - alpha v;
+///     power out P = F . v; the controller is a damper in parallel along the force,
+///     F' = F - alpha v_f with v_f = (v . F/|F|) F/|F| (motion across the force is not damped);
 ///   slave side, velocity out: the channel commands velocity v to the slave whose EE feels the
 ///     contact force f_e; power out P = -f_e . v; the controller is an admittance in series,
 ///     v' = v + beta f_e (the slave yields along the contact force).
