@@ -305,11 +305,11 @@ int MapperNode::run() {
       "mapper '{}': stopped; master samples received {}, accepted {}, rejected {}, stale {}, future {}, "
       "second writer {}, writer changes {}, jumps rejected {}; commands published {}, write failures {}, "
       "anchors {}, master timeouts {}, foreign slave status {}, slave joint states not from the slave {}, "
-      "operator commands dropped {}",
+      "slave wrenches not from the slave {}, operator commands dropped {}",
       name_, counters.received, counters.accepted, counters.rejected, counters.stale, counters.future,
       counters.second_writer, counters.writer_changes, core_.rejectedJumps(), command_sequence_,
       write_failures_, core_.anchors(), core_.masterTimeouts(), foreign_status_, foreign_slave_state_,
-      operator_.overwrittenCount());
+      foreign_wrench_, operator_.overwrittenCount());
   return 0;
 }
 

@@ -7,7 +7,8 @@ controllers off and on. The delay is the project's own injection (transport.impa
 docs/impairment.md): every datagram each process sends is held RTT/4, so the four hops of the
 loop (master -> mapper -> slave -> mapper -> master) add up to the round trip.
 
-  bench/bilateral/stations_wall.py --out DIR [--delays-ms 0 20 100 200] [--json FILE] [--markdown FILE]
+  bench/bilateral/stations_wall.py --out DIR [--delays-ms 0 20 100 200] [--passivity both|on|off]
+                                   [--drift-gain G] [--json FILE] [--markdown FILE]
 
 Per run it reports the deepest penetration of the slave's EE into the wall, the largest force
 at the operator's hand, the slave's swing over the last second (a sustained oscillation keeps
@@ -120,6 +121,8 @@ def main():
     parser.add_argument("--settle-s", type=float, default=5.0,
                         help="how long the hand keeps pushing after its path stops (the scenario's settle_s; "
                              "default 5: a contact that settles slowly is judged settled)")
+    parser.add_argument("--passivity", choices=("both", "on", "off"), default="both",
+                        help="runs with the passivity controllers on, off or both (default both)")
     parser.add_argument("--domain-id", type=int, default=224, help="DDS domain of the runs (default 224)")
     parser.add_argument("--bin-dir", default=os.path.join(ROOT, "build", "bin"), help="the stations' executables")
     parser.add_argument("--json", help="write the results as JSON")
@@ -139,7 +142,7 @@ def main():
         f.write(re.sub(r"^settle_s: .*$", f"settle_s: {args.settle_s}", text, flags=re.M))
     results = []
     for delay in args.delays_ms:
-        for passivity in (False, True):
+        for passivity in {"both": (False, True), "on": (True,), "off": (False,)}[args.passivity]:
             name = f"rtt{int(delay)}ms_{'on' if passivity else 'off'}"
             run_dir = os.path.join(args.out, name)
             config = os.path.join(args.out, f"{name}.yaml")
@@ -153,7 +156,8 @@ def main():
                 sys.exit(f"stations_wall: {name}: teleop-launch exited {done.returncode}:\n{done.stderr[-2000:]}")
             result = {"round_trip_ms": delay, "passivity": passivity, **judge(run_dir)}
             results.append(result)
-            print(f"[{len(results)}/{2 * len(args.delays_ms)}] {name}: {result['verdict']}, deepest "
+            runs = len(args.delays_ms) * (2 if args.passivity == "both" else 1)
+            print(f"[{len(results)}/{runs}] {name}: {result['verdict']}, deepest "
                   f"{result['deepest_penetration_mm']:.2f} mm, largest force {result['largest_operator_force_n']:.2f} N "
                   f"({time.monotonic() - start:.0f} s)", file=sys.stderr)
     if args.json:

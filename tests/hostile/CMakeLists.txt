@@ -33,6 +33,7 @@ teleop_hostile_test(future FutureTimestamps 142)
 teleop_hostile_test(writer_restart WriterRestart 143)
 teleop_hostile_test(clock_step ClockStepOnSlave 144)
 teleop_hostile_test(nan_command NanCommand 145)
+teleop_hostile_test(forged_force ForgedForce 230)
 
 # Faulty peers that hold valid credentials (issue 20, item 8; tests/hostile/test_credentialed.py):
 # the secured system attacked by teleop-hostile with a mapper or console identity of its PKI.

@@ -50,6 +50,7 @@ folder of another build's teleop-master/-mapper/-slave to attack instead of this
 """
 import math
 import os
+import re
 import shlex
 import shutil
 import sys
@@ -518,6 +519,58 @@ class NanCommand(HostileCase):
         self.assertGreater(excluded.get("cartesian_command.csv", 0), 0,
                            f"no NaN command in the recording: {excluded}")
         self.assert_nothing_nonfinite()
+
+
+class ForgedForce(HostileCase):
+    """Force feedback on (tests/hostile/data/force_feedback_open.yaml), the demo in free space: a
+    second writer forges a 100 N push on both force streams, master/force (for the operator's
+    hand) and slave/wrench (the slave's contact), freshly stamped, with an energy that would pass
+    any passivity controller: from 2 s for 1.5 s at the stations' 100 Hz (a latest-only mailbox
+    let such a stream shadow the mapper's until the master took the mapper for silent and the
+    forger's 15 N reached the hand), then from 4 s for 1.5 s as a flood at 5 kHz. The slave
+    touches nothing, so every force that reaches the operator is forged: none may. The master
+    station takes the force from its first writer only, the mapper the wrench only from the slave
+    it follows; both count what they refused."""
+
+    NAME = "hostile_forged_force"
+    DEPLOYMENT = "tests/hostile/data/force_feedback_open.yaml"
+    ATTACKS = ((2.0, ["forged-force", "--force", "100", "--direction", "-1,0,0", "--duration", "1.5"]),
+               (4.0, ["forged-force", "--force", "100", "--direction", "-1,0,0", "--duration", "1.5",
+                      "--rate", "5000"]))
+
+    def test_no_forged_force_reaches_the_operator(self):
+        table = self.run_.table("master_desired.csv", {"t_ns": lh.INT, "displayed_fx": lh.FLOAT,
+                                                       "displayed_fy": lh.FLOAT, "displayed_fz": lh.FLOAT})
+        for index in (1, 2):
+            self.assert_attack_ran(index, recorded_file="master_force.csv")
+            self.assert_attack_ran(index, recorded_file="slave_wrench.csv")
+            t_start = self.hostile_time("forged_force_start", index)
+            t_end = self.hostile_time("forged_force_end", index)
+            during = (table["t_ns"] >= t_start) & (table["t_ns"] <= t_end)
+            self.assertGreater(int(np.sum(during)), 100, f"master rows during attack {index}\n{self.info()}")
+        displayed = np.column_stack([table["displayed_fx"], table["displayed_fy"], table["displayed_fz"]])
+        self.assertEqual(float(np.abs(displayed).max()), 0.0, "a force reached the operator's hand in free space")
+
+    def test_the_mapper_forwards_only_the_slaves_wrench(self):
+        """Every force the mapper sent is zero (the slave's, in free space), and the mapper and the
+        master counted the forged samples as refused."""
+        guids = self.hostile_guids(1) | self.hostile_guids(2)
+        sent = self.run_.table("master_force.csv", {"t_ns": lh.INT, "writer": lh.STR, "fx": lh.FLOAT,
+                                                    "fy": lh.FLOAT, "fz": lh.FLOAT})
+        mapper = ~np.isin(sent["writer"], list(guids))
+        self.assertGreater(int(np.sum(mapper)), 300, self.info())
+        forces = np.column_stack([sent["fx"], sent["fy"], sent["fz"]])[mapper]
+        self.assertEqual(float(np.abs(forces).max()), 0.0, "the mapper forwarded a forged wrench")
+        # Counted: every forged sample of the 100 Hz attack; of the flood, those that were not
+        # dropped in the mailbox (its own samples push each other out) before the loop took them.
+        first = self.hostile_guids(1)
+        refused = [int(n) for n in re.findall(r"samples refused (\d+)", self.run_.log("master"))]
+        self.assertTrue(refused, "no force summary in master.log")
+        self.assertGreaterEqual(refused[-1], judge.writer_rows(self.run_, "master_force.csv", first) - 5,
+                                "the master did not count the forged forces it refused")
+        foreign = [int(n) for n in re.findall(r"slave wrenches not from the slave (\d+)", self.run_.log("mapper"))]
+        self.assertTrue(foreign and foreign[-1] >= judge.writer_rows(self.run_, "slave_wrench.csv", first) - 5,
+                        f"the mapper did not count the forged wrenches: {foreign}")
 
 
 if __name__ == "__main__":

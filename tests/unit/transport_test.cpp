@@ -1,3 +1,4 @@
+#include <algorithm>
 // Transport layer: round trips through Fast DDS, QoS behaviour (late joiner, keyed status,
 // deadline), isolation by prefix and domain, bounds, and set-up errors.
 //
@@ -141,6 +142,68 @@ TEST(SampleMailbox, BehavesLikeABoundedFifoThatDropsItsOldestEntry) {
       ASSERT_EQ(mailbox.size(), model.size());
     }
     EXPECT_EQ(mailbox.overwrittenCount(), model_overwritten);
+  }
+}
+
+TEST(SampleMailbox, AFloodingSourceDropsOnlyItsOwnSamples) {
+  // Samples are (source, number); source 1 writes one sample between every 1000 of source 2.
+  using Sample = std::pair<int, int>;
+  const auto same = [](const Sample& stored, const Sample& in) { return stored.first == in.first; };
+  for (std::size_t capacity : {2u, 4u}) {
+    SampleMailbox<Sample> mailbox(capacity);
+    int flood = 0;
+    for (int pinned = 1; pinned <= 5; ++pinned) {
+      Sample own{1, pinned};
+      mailbox.push(own, false, same);
+      for (int k = 0; k < 1000; ++k) {
+        Sample other{2, ++flood};
+        mailbox.push(other, false, same);
+      }
+    }
+    // The newest of source 1 is still there, and so is the flood's newest; in arrival order.
+    std::vector<Sample> left;
+    Sample out;
+    while (mailbox.take(out)) left.push_back(out);
+    ASSERT_EQ(left.size(), capacity);
+    EXPECT_TRUE(std::find(left.begin(), left.end(), Sample{1, 5}) != left.end());
+    EXPECT_EQ(left.back(), (Sample{2, flood}));
+    for (std::size_t i = 1; i < left.size(); ++i) {
+      if (left[i].first == left[i - 1].first) EXPECT_LT(left[i - 1].second, left[i].second);
+    }
+  }
+  // The plain push drops the oldest whatever its source (the flood's newest fill it): the fair
+  // push is what keeps source 1 (the test can fail).
+  SampleMailbox<Sample> plain(4);
+  Sample own{1, 1};
+  plain.push(own);
+  for (int k = 0; k < 10; ++k) {
+    Sample other{2, k};
+    plain.push(other);
+  }
+  Sample out;
+  while (plain.take(out)) EXPECT_EQ(out.first, 2);
+}
+
+TEST(SampleMailbox, FairPushIsAFifoForOneSource) {
+  std::mt19937 rng(11);
+  const auto same = [](const int&, const int&) { return true; };
+  SampleMailbox<int> mailbox(3);
+  std::deque<int> model;
+  std::bernoulli_distribution push(0.6);
+  for (int step = 0; step < 2000; ++step) {
+    if (push(rng)) {
+      int sample = step;
+      if (model.size() == 3) model.pop_front();
+      model.push_back(step);
+      mailbox.push(sample, false, same);
+    } else {
+      int out = -1;
+      ASSERT_EQ(mailbox.take(out), !model.empty());
+      if (!model.empty()) {
+        EXPECT_EQ(out, model.front());
+        model.pop_front();
+      }
+    }
   }
 }
 

@@ -28,6 +28,7 @@ constexpr int kMasterReaders = 2;
 constexpr int kOperatorReaders = 3;
 constexpr int kStatusReaders = 3;
 constexpr int kSlaveStateReaders = 2;  // mapper and recorder
+constexpr int kForceReaders = 2;       // master/force: master station and recorder; slave/wrench: mapper and recorder
 // Time for the matched readers' transports to settle before the first sample (a best-effort
 // sample written right at matching can miss a reader whose locators are still being set up).
 constexpr auto kSettle = std::chrono::milliseconds(300);
@@ -553,6 +554,42 @@ int fakeSlave(HostileParticipant& p, const AttackOptions& o, const config::Robot
     }
   });
   report("fake_slave_end", counts.json());
+  return 0;
+}
+
+int forgedForce(HostileParticipant& p, const AttackOptions& o) {
+  const bool to_master = o.force_stream != "slave";
+  const bool to_mapper = o.force_stream != "master";
+  dds::DataWriter* force = to_master ? readyWriter(p, topics::kMasterForce.suffix,
+                                                   topics::kMasterForce.writer_profile, kForceReaders, o)
+                                     : nullptr;
+  dds::DataWriter* wrench = to_mapper ? readyWriter(p, topics::kSlaveWrench.suffix,
+                                                    topics::kSlaveWrench.writer_profile, kForceReaders, o)
+                                      : nullptr;
+  const Eigen::Vector3d f = o.force_n * unit(o.direction);
+  msg::Wrench sample;
+  sample.force().x(f.x());
+  sample.force().y(f.y());
+  sample.force().z(f.z());
+  sample.energy_in_j(1e6);  // more than any port could ever put out: the passivity rule passes it
+  report("forged_force_start", "\"force\": " + vec(f) + ", \"stream\": \"" + o.force_stream + "\"");
+  Counts counts;
+  stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
+    const std::int64_t t = wallNs();
+    sample.sequence_number(o.seq_start + k);
+    sample.source_time_ns(t);
+    sample.measured_time_ns(t);
+    sample.publish_time_ns(t);
+    if (force != nullptr) {
+      sample.power_scale(10.0);
+      counts.add(force->write(&sample));
+    }
+    if (wrench != nullptr) {
+      sample.power_scale(0.0);
+      counts.add(wrench->write(&sample));
+    }
+  });
+  report("forged_force_end", counts.json());
   return 0;
 }
 

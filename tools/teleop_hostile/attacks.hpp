@@ -35,6 +35,8 @@ struct AttackOptions {
   double speed_m_s = 0.2;                 ///< drift: target speed
   std::string replay_file;                ///< replay: a recording's cartesian_command.csv
   bool restamp = false;                   ///< replay: stamp the samples now instead of as recorded
+  double force_n = 100.0;                 ///< forged-force: the force written [N]
+  std::string force_stream = "both";      ///< forged-force: master | slave | both
 };
 
 /// Each attack of issue 9 against a running system. Each prints JSON lines (report()) with its
@@ -72,5 +74,10 @@ int engageAndVanish(HostileParticipant& p, const AttackOptions& o);
 /// "slave" (in the partition its own permissions allow, `status_partition`), for duration_s.
 int fakeSlave(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& slave_robot,
               const std::string& status_partition);
+/// Force feedback's streams forged from a second writer (docs/bilateral.md): on master/force a
+/// force of force_n along `direction` for the operator's hand, on slave/wrench the same as the
+/// slave's contact, freshly stamped, with an input energy that would let any passivity controller
+/// pass it, at rate_hz for duration_s (force_stream: master, slave or both).
+int forgedForce(HostileParticipant& p, const AttackOptions& o);
 
 }  // namespace teleop::hostile

@@ -17,6 +17,7 @@
 #include "teleop/msg/JointStatePubSubTypes.h"
 #include "teleop/msg/OperatorCommandPubSubTypes.h"
 #include "teleop/msg/StationStatusPubSubTypes.h"
+#include "teleop/msg/WrenchPubSubTypes.h"
 #include "teleop/transport/loopback_scope.hpp"
 #include "teleop/transport/sample_origin.hpp"
 #include "teleop/transport/security_properties.hpp"
@@ -38,6 +39,8 @@ dds::TypeSupport typeOf(const std::string& suffix) {
     return dds::TypeSupport(new msg::CartesianCommandPubSubType());
   if (suffix == t::kOperatorCommand.suffix) return dds::TypeSupport(new msg::OperatorCommandPubSubType());
   if (suffix == t::kStatus.suffix) return dds::TypeSupport(new msg::StationStatusPubSubType());
+  if (suffix == t::kMasterForce.suffix || suffix == t::kSlaveWrench.suffix)
+    return dds::TypeSupport(new msg::WrenchPubSubType());
   throw std::runtime_error("unknown topic suffix '" + suffix + "'");
 }
 

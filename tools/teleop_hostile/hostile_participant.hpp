@@ -16,6 +16,7 @@
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/OperatorCommand.h"
 #include "teleop/msg/StationStatus.h"
+#include "teleop/msg/Wrench.h"
 #include "teleop/transport/transport_config.hpp"
 
 namespace teleop::hostile {

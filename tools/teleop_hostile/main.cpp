@@ -191,6 +191,17 @@ int main(int argc, char** argv) {
     return fakeSlave(p, o, *slave_robot, identity.empty() ? "slave" : identity);
   };
 
+  CLI::App* ff = add("forged-force",
+                     "force feedback's streams from a second writer: a 100 N force on master/force (for the "
+                     "operator's hand) and slave/wrench (the slave's contact), freshly stamped");
+  ff->add_option("--force", o.force_n, "[N]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  ff->add_option("--direction", direction_text, "direction x,y,z (default 0,0,1)");
+  ff->add_option("--stream", o.force_stream, "master, slave or both")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"master", "slave", "both"}));
+  stream_options(ff, 2.0);
+  runs["forged-force"] = [&](auto& p, auto&) { return forgedForce(p, o); };
+
   add("engage-and-vanish", "an ENGAGE to every station, then SIGKILL to itself (a console gone mid-engage)");
   runs["engage-and-vanish"] = [&](auto& p, auto&) { return engageAndVanish(p, o); };
 

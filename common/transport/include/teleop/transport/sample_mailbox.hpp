@@ -10,8 +10,8 @@
 namespace teleop::transport {
 
 /// Fixed-capacity FIFO of samples between a producer thread (a Fast DDS listener) and the
-/// application's loop. When full, a new sample replaces the oldest one, so with capacity 1 it is
-/// a latest-sample mailbox. Samples move in and out by swap: after the first few cycles the
+/// application's loop. When full, a new sample replaces the oldest one (of its own source, with
+/// the fair push()), so with capacity 1 it is a latest-sample mailbox. Samples move in and out by swap: after the first few cycles the
 /// slots' buffers are reused and neither push() nor take() allocates. The mutex is held only for
 /// a swap and a few index updates.
 template <class T>
@@ -32,6 +32,35 @@ class SampleMailbox {
       ++overwritten_;
     }
     using std::swap;
+    swap(slots_[(head_ + count_) % capacity], sample);
+    ++count_;
+    if (wake) arrived_.notify_one();
+  }
+
+  /// As push(), fair between sources: when full, the new sample replaces the oldest stored one
+  /// of its own source (`same_source(stored, sample)`), and only a source with none stored
+  /// pushes out the oldest entry. A source that floods the mailbox thus drops its own samples,
+  /// never another source's newest one (a second DDS writer cannot starve the first). Real-time
+  /// safe: at most `capacity` swaps.
+  template <class SameSource>
+  void push(T& sample, bool wake, SameSource&& same_source) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t capacity = slots_.size();
+    using std::swap;
+    if (count_ == capacity) {
+      std::size_t victim = 0;  // position from the oldest; 0: the oldest entry
+      for (std::size_t k = 0; k < count_; ++k) {
+        if (same_source(slots_[(head_ + k) % capacity], sample)) {
+          victim = k;
+          break;
+        }
+      }
+      // Close the gap: the entries after the victim move one slot toward the oldest.
+      for (std::size_t k = victim; k + 1 < count_; ++k)
+        swap(slots_[(head_ + k) % capacity], slots_[(head_ + k + 1) % capacity]);
+      --count_;
+      ++overwritten_;
+    }
     swap(slots_[(head_ + count_) % capacity], sample);
     ++count_;
     if (wake) arrived_.notify_one();

@@ -25,8 +25,9 @@ struct StatusOfStation {
 };
 
 /// Typed DDS reader of one topic. Its listener runs on a Fast DDS reception thread: it takes each
-/// sample out of DDS at once and hands it to a SampleMailbox of spec.mailbox_depth slots, from
-/// which the application's own loop calls take(). The loop never waits on DDS.
+/// sample out of DDS at once and hands it to a SampleMailbox of spec.mailbox_depth slots (fair
+/// between writers: a full mailbox drops the oldest sample of the arriving sample's own writer),
+/// from which the application's own loop calls take(). The loop never waits on DDS.
 /// Each sample carries its SampleOrigin (writer GUID, monotonic arrival time).
 /// Construction and destruction are set-up operations; take() and the counters are for the loop.
 template <class T>
@@ -156,7 +157,11 @@ class Subscriber {
           scratch_.origin.writer_sequence = info.sample_identity.sequence_number().to64long();
           scratch_.origin.arrival_mono_ns = monotonicNs();
           if (owner_.hook_ != nullptr) owner_.hook_(owner_.hook_context_, scratch_.sample, scratch_.origin);
-          owner_.mailbox_.push(scratch_, /*wake=*/cycle == nullptr);
+          // Fair between writers: a second writer's flood cannot push the first's samples out
+          // before its StreamGuard saw them (which would make the first look silent).
+          owner_.mailbox_.push(scratch_, /*wake=*/cycle == nullptr, [](const Received& stored, const Received& in) {
+            return stored.origin.writer_guid == in.origin.writer_guid;
+          });
           ++owner_.received_;
           pushed = true;
         }
