@@ -8,7 +8,7 @@ docs/impairment.md): every datagram each process sends is held RTT/4, so the fou
 loop (master -> mapper -> slave -> mapper -> master) add up to the round trip.
 
   bench/bilateral/stations_wall.py --out DIR [--delays-ms 0 20 100 200] [--passivity both|on|off]
-                                   [--drift-gain G] [--json FILE] [--markdown FILE]
+                                   [--drift-gain G] [--wall-stiffness K] [--json FILE] [--markdown FILE]
 
 Per run it reports the deepest penetration of the slave's EE into the wall, the largest force
 at the operator's hand, the slave's swing over the last second (a sustained oscillation keeps
@@ -121,6 +121,8 @@ def main():
     parser.add_argument("--settle-s", type=float, default=5.0,
                         help="how long the hand keeps pushing after its path stops (the scenario's settle_s; "
                              "default 5: a contact that settles slowly is judged settled)")
+    parser.add_argument("--wall-stiffness", type=float,
+                        help="the wall's stiffness_n_m (default: the scenario's, 20 000 N/m)")
     parser.add_argument("--passivity", choices=("both", "on", "off"), default="both",
                         help="runs with the passivity controllers on, off or both (default both)")
     parser.add_argument("--domain-id", type=int, default=224, help="DDS domain of the runs (default 224)")
@@ -138,8 +140,13 @@ def main():
         text = f.read()
     if not re.search(r"^settle_s: .*$", text, flags=re.M):
         sys.exit("stations_wall: the contact scenario has no settle_s line")
+    text = re.sub(r"^settle_s: .*$", f"settle_s: {args.settle_s}", text, flags=re.M)
+    if args.wall_stiffness is not None:
+        if not re.search(r"stiffness_n_m: [0-9.]+", text):
+            sys.exit("stations_wall: the contact scenario has no stiffness_n_m")
+        text = re.sub(r"stiffness_n_m: [0-9.]+", f"stiffness_n_m: {args.wall_stiffness:g}", text)
     with open(scenario, "w") as f:
-        f.write(re.sub(r"^settle_s: .*$", f"settle_s: {args.settle_s}", text, flags=re.M))
+        f.write(text)
     results = []
     for delay in args.delays_ms:
         for passivity in {"both": (False, True), "on": (True,), "off": (False,)}[args.passivity]:
