@@ -15,11 +15,16 @@ else()
   set(cyclone_subscriber "")
 endif()
 
-add_test(NAME integration_ros2_mirror
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ros2_mirror.py -v)
-set_tests_properties(integration_ros2_mirror PROPERTIES
-  LABELS integration
-  RUN_SERIAL TRUE
-  TIMEOUT 240
-  SKIP_RETURN_CODE 77
-  ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=194;TELEOP_ROS2_DOMAIN=195;TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local;TELEOP_CYCLONE_SUBSCRIBER=${cyclone_subscriber};TELEOP_CDR_CHECK=${CMAKE_BINARY_DIR}/share/teleop-mcap/ros2_cdr_check.cjs")
+# teleop_ros2_test(NAME SYSTEM_DOMAIN ROS2_DOMAIN CLASS...): classes of test_ros2_mirror.py.
+function(teleop_ros2_test name system_domain ros2_domain)
+  add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_ros2_mirror.py -v ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    LABELS integration
+    RUN_SERIAL TRUE
+    TIMEOUT 240
+    SKIP_RETURN_CODE 77
+    ENVIRONMENT "TELEOP_BIN_DIR=$<TARGET_FILE_DIR:teleop-launch>;TELEOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};TELEOP_ITEST_DOMAIN=${system_domain};TELEOP_ROS2_DOMAIN=${ros2_domain};TELEOP_ITEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs;TELEOP_PKI_DIR=${TELEOP_PKI_ROOT}/local;TELEOP_CYCLONE_SUBSCRIBER=${cyclone_subscriber};TELEOP_CDR_CHECK=${CMAKE_BINARY_DIR}/share/teleop-mcap/ros2_cdr_check.cjs")
+endfunction()
+teleop_ros2_test(integration_ros2_mirror 194 195 Ros2MirrorOfADemo MirrorWritesNothingToTheSystem)
+# With force feedback: the wrench topics as WrenchStamped.
+teleop_ros2_test(integration_ros2_mirror_force 100 101 Ros2MirrorOfAContact)

@@ -8,7 +8,7 @@
  *
  * usage: cyclone-ros2-subscriber --domain N --duration S --out FILE TOPIC=TYPE[:latched] ...
  *   TYPE: sensor_msgs/JointState geometry_msgs/PoseStamped geometry_msgs/TwistStamped
- *         tf2_msgs/TFMessage std_msgs/String diagnostic_msgs/DiagnosticArray
+ *         geometry_msgs/WrenchStamped tf2_msgs/TFMessage std_msgs/String diagnostic_msgs/DiagnosticArray
  *        cyclone-ros2-subscriber --domain N --duration S --out FILE --endpoints
  *   instead: every writer and reader any participant announces on domain N (DDS discovery's
  *   DCPSPublication and DCPSSubscription), a JSON line each: kind, topic, type.
@@ -138,6 +138,17 @@ static void print_twist_stamped(FILE *out, const void *sample) {
   fputs("}}", out);
 }
 
+static void print_wrench_stamped(FILE *out, const void *sample) {
+  const geometry_msgs_msg_dds__WrenchStamped_ *m = sample;
+  fputs("{\"header\":", out);
+  print_header(out, &m->header);
+  fputs(",\"wrench\":{\"force\":", out);
+  print_xyz(out, m->wrench.force.x, m->wrench.force.y, m->wrench.force.z);
+  fputs(",\"torque\":", out);
+  print_xyz(out, m->wrench.torque.x, m->wrench.torque.y, m->wrench.torque.z);
+  fputs("}}", out);
+}
+
 static void print_tf_message(FILE *out, const void *sample) {
   const tf2_msgs_msg_dds__TFMessage_ *m = sample;
   fputs("{\"transforms\":[", out);
@@ -199,6 +210,8 @@ static const struct type_entry kTypes[] = {
      sizeof(geometry_msgs_msg_dds__PoseStamped_), print_pose_stamped},
     {"geometry_msgs/TwistStamped", &geometry_msgs_msg_dds__TwistStamped__desc,
      sizeof(geometry_msgs_msg_dds__TwistStamped_), print_twist_stamped},
+    {"geometry_msgs/WrenchStamped", &geometry_msgs_msg_dds__WrenchStamped__desc,
+     sizeof(geometry_msgs_msg_dds__WrenchStamped_), print_wrench_stamped},
     {"tf2_msgs/TFMessage", &tf2_msgs_msg_dds__TFMessage__desc, sizeof(tf2_msgs_msg_dds__TFMessage_),
      print_tf_message},
     {"std_msgs/String", &std_msgs_msg_dds__String__desc, sizeof(std_msgs_msg_dds__String_), print_string_message},

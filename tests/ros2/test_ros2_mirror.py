@@ -26,6 +26,7 @@ Skipped (and shown as skipped) without Cyclone DDS or node.
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -96,7 +97,22 @@ def wait_for_line(proc_out_path, text, timeout_s):
     return False
 
 
+FORCE_TOPICS = {
+    f"rt/{NAMESPACE}/slave/wrench": "geometry_msgs/WrenchStamped",
+    f"rt/{NAMESPACE}/master/force": "geometry_msgs/WrenchStamped",
+}
+
+
 class Ros2MirrorOfADemo(unittest.TestCase):
+    """The demo on the secured local deployment (no force feedback: no wrench topics)."""
+    NAME = "ros2_mirror_demo"
+    DEPLOYMENT = None  # local.yaml, the launcher's and the mirror's default
+    TOPICS = TOPICS
+
+    @classmethod
+    def scenario(cls):
+        return "config/scenarios/demo.yaml"
+
     @classmethod
     def setUpClass(cls):
         cls.subscriber = os.environ.get("TELEOP_CYCLONE_SUBSCRIBER", "")
@@ -109,7 +125,7 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         cls.source = lh.env_path("TELEOP_SOURCE_DIR")
         cls.domain = lh.test_domain_id()
         cls.ros_domain = (int(lh.env_path("TELEOP_ROS2_DOMAIN")) + int(os.environ.get("TELEOP_TEST_DOMAIN_OFFSET", "0"))) % 233
-        cls.work = os.path.join(lh.env_path("TELEOP_ITEST_WORK_DIR"), "ros2_mirror")
+        cls.work = os.path.join(lh.env_path("TELEOP_ITEST_WORK_DIR"), cls.NAME + "_mirror")  # beside the run's folder
         os.makedirs(cls.work, exist_ok=True)
         cls.samples_path = os.path.join(cls.work, "samples.jsonl")
         # A secured start whose mirror never finishes the DDS Security handshake with one station
@@ -117,7 +133,7 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         # started again once, as teleop-launch does for its stations (--start-attempts).
         for cls.attempt in (1, 2):
             cls.set_up_once()
-            missing = [t for t in TOPICS if not any(s["topic"] == t for s in cls.samples)]
+            missing = [t for t in cls.TOPICS if not any(s["topic"] == t for s in cls.samples)]
             if not missing or cls.run_.returncode != 0:
                 break
             print(f"attempt {cls.attempt}: the mirror heard nothing on {missing}: starting again", file=sys.stderr)
@@ -129,8 +145,9 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         mirror_out = os.path.join(cls.work, "mirror.out")
         subscriber_out = os.path.join(cls.work, "subscriber.out")
         with open(mirror_out, "w") as out:
-            cls.mirror = subprocess.Popen([os.path.join(cls.bin, "teleop-ros2-mirror"), "--domain-id", str(cls.domain),
-                                           "--ros-domain-id", str(cls.ros_domain), "--rate-hz", "30"],
+            config = ["--config", os.path.join(cls.source, cls.DEPLOYMENT)] if cls.DEPLOYMENT else []
+            cls.mirror = subprocess.Popen([os.path.join(cls.bin, "teleop-ros2-mirror"), *config, "--domain-id",
+                                           str(cls.domain), "--ros-domain-id", str(cls.ros_domain), "--rate-hz", "30"],
                                           stdout=out, stderr=subprocess.STDOUT)
         try:
             if not wait_for_line(mirror_out, "topics:", 30):
@@ -139,9 +156,9 @@ class Ros2MirrorOfADemo(unittest.TestCase):
             with open(subscriber_out, "w") as out:
                 cls.cyclone = subprocess.Popen([cls.subscriber, "--domain", str(cls.ros_domain), "--duration", "120",
                                                 "--out", cls.samples_path] +
-                                               [f"{t}={ty}" for t, ty in TOPICS.items()], stdout=out,
+                                               [f"{t}={ty}" for t, ty in cls.TOPICS.items()], stdout=out,
                                                stderr=subprocess.STDOUT)
-            cls.run_ = lh.LaunchRun("ros2_mirror_demo", "config/scenarios/demo.yaml", cls.domain).run()
+            cls.run_ = lh.LaunchRun(cls.NAME, cls.scenario(), cls.domain, deployment=cls.DEPLOYMENT).run()
             time.sleep(1.0)  # the last samples cross the mirror
         finally:
             cls.cyclone_rc = lh.stop_child(cls.cyclone, 20.0) if hasattr(cls, "cyclone") else None
@@ -172,7 +189,7 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         self.assertEqual(self.run_.returncode, 0, self.run_.describe())
         self.assertEqual(self.mirror_rc, 0, self.mirror_text)
         self.assertEqual(self.cyclone_rc, 0, self.subscriber_text)
-        for topic, type_name in TOPICS.items():
+        for topic, type_name in self.TOPICS.items():
             got = [s for s in self.samples if s["topic"] == topic]
             self.assertTrue(got, f"nothing received on {topic}")
             self.assertEqual({s["type"] for s in got}, {type_name.split(":")[0]}, topic)
@@ -191,7 +208,7 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         summary = json.loads(done.stdout)
         self.assertEqual(summary["checked"], len(self.samples))
-        self.assertEqual(set(summary["by_topic"]), set(TOPICS))
+        self.assertEqual(set(summary["by_topic"]), set(self.TOPICS))
         self.assertEqual(summary["failures"], [])
 
     def matched_to_recording(self, messages, rows, what):
@@ -316,6 +333,49 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         for key in ("master_lost", "slave_lost", "commands_lost"):
             self.assertEqual(counts[key], 0, key)
         self.assertIn("; 0 refused", self.mirror_text)
+
+    def test_wrench_topics_only_with_force_feedback(self):
+        """Without force feedback the mirror writes no wrench topic; with it (the contact run) each
+        WrenchStamped is the recorded wrench of its measurement time, in its arm's base."""
+        heard = {s["topic"] for s in self.samples}
+        if self.TOPICS is TOPICS:
+            self.assertFalse(heard & set(FORCE_TOPICS), heard & set(FORCE_TOPICS))
+            return
+        for topic, recording, frame in ((f"rt/{NAMESPACE}/slave/wrench", "slave_wrench.csv", "titan_base"),
+                                        (f"rt/{NAMESPACE}/master/force", "master_force.csv", "wam_base")):
+            rows = {int(r["measured_t_ns"]): r for r in self._csv(recording)}
+            messages = self.of(topic)
+            matched = [(m, rows[stamp_ns(m["header"])]) for m in messages if stamp_ns(m["header"]) in rows]
+            self.assertGreater(len(matched), 100, f"{topic}: {len(matched)} of {len(messages)} stamps recorded")
+            pressing = 0
+            for m, row in matched:
+                self.assertEqual(m["header"]["frame_id"], frame)
+                w = m["wrench"]
+                np.testing.assert_allclose([w["force"][k] for k in "xyz"] + [w["torque"][k] for k in "xyz"],
+                                           [float(row[k]) for k in ("fx", "fy", "fz", "tx", "ty", "tz")], atol=1e-8)
+                pressing += math.sqrt(sum(w["force"][k] ** 2 for k in "xyz")) > 0.5
+            self.assertGreater(pressing, 5, f"{topic}: no contact force mirrored: vacuous")
+
+
+class Ros2MirrorOfAContact(Ros2MirrorOfADemo):
+    """The contact scenario with force feedback (config/deployments/local_force_feedback.yaml), the
+    hand pushing for 6 s: everything above, and the two wrench topics."""
+    NAME = "ros2_mirror_contact"
+    DEPLOYMENT = "config/deployments/local_force_feedback.yaml"
+    TOPICS = {**TOPICS, **FORCE_TOPICS}
+
+    @classmethod
+    def scenario(cls):
+        # The wall scenario, its hold long enough for the 30 Hz checks above (150 samples).
+        work = os.path.join(lh.env_path("TELEOP_ITEST_WORK_DIR"), cls.NAME + "_mirror")
+        os.makedirs(work, exist_ok=True)
+        source = lh.env_path("TELEOP_SOURCE_DIR")
+        with open(os.path.join(source, "config/scenarios/contact_wall_plus_x.yaml")) as f:
+            text = f.read()
+        path = os.path.join(work, "contact_wall_plus_x_hold.yaml")
+        with open(path, "w") as f:
+            f.write(re.sub(r"^settle_s: .*$", "settle_s: 6.0", text, flags=re.M))
+        return path
 
 
 class MirrorWritesNothingToTheSystem(unittest.TestCase):

@@ -97,10 +97,11 @@ int run(const Options& options) {
   const auto& c = mirror.counts();
   std::printf(
       "teleop-ros2-mirror: stopped; republished %llu master and %llu slave joint states, %llu targets, %llu "
-      "diagnostics; %llu refused\n",
+      "diagnostics, %llu wrenches; %llu refused\n",
       static_cast<unsigned long long>(c.master_joint_states),
       static_cast<unsigned long long>(c.slave_joint_states), static_cast<unsigned long long>(c.target),
-      static_cast<unsigned long long>(c.diagnostics), static_cast<unsigned long long>(c.refused));
+      static_cast<unsigned long long>(c.diagnostics), static_cast<unsigned long long>(c.wrenches),
+      static_cast<unsigned long long>(c.refused));
   return 0;
 }
 

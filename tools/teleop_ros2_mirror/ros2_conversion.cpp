@@ -111,6 +111,12 @@ void toTargetTwist(const msg::CartesianCommand& in, const std::string& frame, ro
   out.twist().angular(rosVector(v[3], v[4], v[5]));
 }
 
+void toWrenchStamped(const msg::Wrench& in, const std::string& frame, ros_msg::WrenchStamped& out) {
+  setHeader(out.header(), in.measured_time_ns(), frame);
+  out.wrench().force(rosVector(in.force().x(), in.force().y(), in.force().z()));
+  out.wrench().torque(rosVector(in.torque().x(), in.torque().y(), in.torque().z()));
+}
+
 void toDiagnosticStatus(const msg::StationStatus& in, ros_msg::DiagnosticStatus& out) {
   const std::string station = in.station_name().to_string();
   const std::string state = console::toString(in.state());

@@ -8,6 +8,7 @@
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/StationStatus.h"
+#include "teleop/msg/Wrench.h"
 #include "urdf_tree.hpp"
 
 // The project's samples as ROS 2 standard messages (docs/ros2.md): no I/O, no DDS.
@@ -18,6 +19,7 @@ using Time = builtin_interfaces::msg::dds_::Time_;
 using JointState = sensor_msgs::msg::dds_::JointState_;
 using PoseStamped = geometry_msgs::msg::dds_::PoseStamped_;
 using TwistStamped = geometry_msgs::msg::dds_::TwistStamped_;
+using WrenchStamped = geometry_msgs::msg::dds_::WrenchStamped_;
 using TransformStamped = geometry_msgs::msg::dds_::TransformStamped_;
 using TFMessage = tf2_msgs::msg::dds_::TFMessage_;
 using String = std_msgs::msg::dds_::String_;
@@ -46,6 +48,10 @@ void toPoseStamped(const Eigen::Isometry3d& frame_T_pose, std::int64_t stamp_ns,
 void toTargetPose(const msg::CartesianCommand& in, const std::string& frame, ros_msg::PoseStamped& out);
 /// The command's twist: linear = twist[0..2], angular = twist[3..5].
 void toTargetTwist(const msg::CartesianCommand& in, const std::string& frame, ros_msg::TwistStamped& out);
+
+/// A force feedback wrench (the slave's, or the force for the master) in `frame`, stamped with
+/// its measurement time (the recorder's measured_t_ns).
+void toWrenchStamped(const msg::Wrench& in, const std::string& frame, ros_msg::WrenchStamped& out);
 
 /// One DiagnosticStatus of a station's Status, as teleop-mcap writes status.csv rows: name
 /// "teleop/<station>", level OK (idle, engaged, starting), WARN (holding), ERROR (estopped,

@@ -78,6 +78,16 @@ Ros2Mirror::Ros2Mirror(transport::Participant& system, Ros2Domain& ros,
       writer(PoseStamped_PubSubType(), rosTopic(ns, "slave/target_pose"), Ros2Durability::kVolatile);
   target_twist_writer_ =
       writer(TwistStamped_PubSubType(), rosTopic(ns, "slave/target_twist"), Ros2Durability::kVolatile);
+  if (deployment.force_feedback.enabled) {
+    slave_wrench_sub_ = std::make_unique<transport::Subscriber<msg::Wrench>>(
+        system, latestOnly(transport::topics::kSlaveWrench, 1));
+    master_force_sub_ = std::make_unique<transport::Subscriber<msg::Wrench>>(
+        system, latestOnly(transport::topics::kMasterForce, 1));
+    slave_wrench_writer_ =
+        writer(WrenchStamped_PubSubType(), rosTopic(ns, "slave/wrench"), Ros2Durability::kVolatile);
+    master_force_writer_ =
+        writer(WrenchStamped_PubSubType(), rosTopic(ns, "master/force"), Ros2Durability::kVolatile);
+  }
   // ROS 2 conventions: TF and diagnostics are global topics.
   tf_writer_ = writer(tf2_msgs::msg::dds_::TFMessage_PubSubType(), "rt/tf", Ros2Durability::kVolatile);
   tf_static_writer_ =
@@ -138,9 +148,22 @@ void Ros2Mirror::republish(Arm& arm, transport::Subscriber<msg::JointState>& sub
   ++counts_.tf;
 }
 
+void Ros2Mirror::republish(transport::Subscriber<msg::Wrench>& subscriber, dds::DataWriter* writer,
+                           const std::string& frame) {
+  if (!subscriber.take(wrench_in_)) return;
+  toWrenchStamped(wrench_in_, frame, wrench_out_);
+  if (writer->write(&wrench_out_)) {
+    ++counts_.wrenches;
+  } else {
+    ++counts_.refused;
+  }
+}
+
 void Ros2Mirror::tick(std::int64_t now_ns) {
   republish(master_, master_sub_);
   republish(slave_, slave_sub_);
+  if (slave_wrench_sub_) republish(*slave_wrench_sub_, slave_wrench_writer_, slave_.tree.base_link);
+  if (master_force_sub_) republish(*master_force_sub_, master_force_writer_, master_.tree.base_link);
   if (command_sub_.take(command_in_)) {
     toTargetPose(command_in_, slave_.tree.base_link, pose_out_);
     toTargetTwist(command_in_, slave_.tree.base_link, twist_out_);

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ std::string rosTopic(const std::string& ros_namespace, const std::string& name);
 /// Samples republished on each ROS 2 topic since start.
 struct MirrorCounts {
   std::uint64_t master_joint_states = 0, slave_joint_states = 0, target = 0, diagnostics = 0, tf = 0;
+  std::uint64_t wrenches = 0;  ///< slave wrench and master force samples (force feedback on)
   std::uint64_t refused =
       0;  ///< samples that could not be converted (a joint count unlike the robot file's) or written
 };
@@ -41,7 +43,8 @@ class Ros2Mirror {
   void publishLatched(std::int64_t now_ns);
 
   /// Republishes what arrived since the last tick: joint states, EE poses, TF, the commanded
-  /// target pose and twist, and one DiagnosticArray of the stations heard.
+  /// target pose and twist, with force feedback on the slave's wrench and the force for the
+  /// master, and one DiagnosticArray of the stations heard.
   void tick(std::int64_t now_ns);
 
   const MirrorCounts& counts() const { return counts_; }
@@ -61,6 +64,9 @@ class Ros2Mirror {
     std::uint64_t* count;
   };
   void republish(Arm& arm, transport::Subscriber<msg::JointState>& subscriber);
+  /// The newest sample of a force feedback stream, if one arrived, as a WrenchStamped in `frame`.
+  void republish(transport::Subscriber<msg::Wrench>& subscriber, eprosima::fastdds::dds::DataWriter* writer,
+                 const std::string& frame);
 
   const config::Ros2MirrorSettings settings_;
   const Eigen::Matrix3d slave_base_R_master_base_;
@@ -71,19 +77,24 @@ class Ros2Mirror {
   eprosima::fastdds::dds::DataWriter* target_pose_writer_;
   eprosima::fastdds::dds::DataWriter* target_twist_writer_;
   eprosima::fastdds::dds::DataWriter* diagnostics_writer_;
+  eprosima::fastdds::dds::DataWriter* slave_wrench_writer_ = nullptr;  ///< force feedback on only
+  eprosima::fastdds::dds::DataWriter* master_force_writer_ = nullptr;
   MirrorCounts counts_;
   Arm master_, slave_;
   transport::Subscriber<msg::JointState> master_sub_;
   transport::Subscriber<msg::JointState> slave_sub_;
   transport::Subscriber<msg::CartesianCommand> command_sub_;
   transport::Subscriber<msg::StationStatus> status_sub_;
+  std::unique_ptr<transport::Subscriber<msg::Wrench>> slave_wrench_sub_, master_force_sub_;
   // Reused between ticks.
   msg::JointState joint_in_;
   msg::CartesianCommand command_in_;
   msg::StationStatus status_in_;
+  msg::Wrench wrench_in_;
   ros_msg::JointState joint_out_;
   ros_msg::PoseStamped pose_out_;
   ros_msg::TwistStamped twist_out_;
+  ros_msg::WrenchStamped wrench_out_;
   ros_msg::TFMessage tf_out_;
   ros_msg::DiagnosticArray diagnostics_out_;
 };
