@@ -18,7 +18,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "hostile"))
 import launch_harness as lh  # noqa: E402
+import hostile_judge as judge  # noqa: E402
 
 DEPLOYMENT = "config/deployments/local_force_feedback.yaml"
 NO_PASSIVITY = "tests/integration/data/force_feedback_no_passivity.yaml"
@@ -28,6 +30,10 @@ MAX_FORCE_N = 15.0   # the deployment's max_force_n
 FORCE_SCALE = 0.1    # the deployment's force_scale
 MAX_RATE_N_S = 200.0   # tests/integration/data/force_feedback_no_passivity.yaml
 CYCLE_S = 0.01       # the master's rate
+ROBOT = "config/robots/titan.yaml"
+EE_SPEED_M_S = 0.25  # slave_station.max_ee_speed_m_s
+EE_BURST_M = 0.025   # max_ee_speed_m_s x ee_burst_s
+TRAVEL_SLACK_M = 0.002
 ENERGY = re.compile(r"channel energy in ([0-9.]+) J / out ([0-9.]+) J")
 
 
@@ -108,6 +114,21 @@ class ForceFeedbackCase(unittest.TestCase, lh.RunAssertions):
             np.testing.assert_allclose([x, y, z], expected, rtol=1e-6, atol=1e-6)
         self.assertGreater(matched, 0.9 * len(sent["fx"]), "forces sent that match no recorded slave wrench")
         self.assertGreater(pressing, 5, "no force of the contact was sent: the test shows nothing")
+
+    def test_the_slave_keeps_its_motion_bounds(self):
+        """The slave's bounds hold with force feedback on: the passivity yield (or, without it, the
+        bouncing) moves the target, and every bound judges the target with it. Joint speed and
+        acceleration within the robot file's limits (the kinematic slave's joint states are its
+        set-points), the EE's travel within speed x window + one burst, over every window."""
+        source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
+        limits = judge.velocity_limits_rad_s(os.path.join(source, ROBOT))
+        ratio, joint, _ = judge.max_joint_velocity_ratio(self.run_, limits)
+        self.assertLessEqual(ratio, 1.05, f"q{joint + 1} at {ratio:.2f}x its velocity limit")
+        ratio, joint, _, window = judge.max_joint_acceleration_ratio(
+            self.run_, limits, judge.acceleration_limits_rad_s2(os.path.join(source, ROBOT)))
+        self.assertLessEqual(ratio, 1.0, f"q{joint + 1} at {ratio:.2f}x its acceleration bound ({window * 1e3:.0f} ms)")
+        excess, travel, window = judge.max_ee_travel_excess(self.run_, EE_SPEED_M_S, EE_BURST_M + TRAVEL_SLACK_M)
+        self.assertLessEqual(excess, 0.0, f"the EE travelled {travel * 1e3:.1f} mm in {window:.3f} s")
 
     def test_the_force_stays_within_its_bound(self):
         _, force, _, _ = displayed(self.run_)
