@@ -20,6 +20,8 @@ import subprocess
 import sys
 import time
 
+from bench_output import write_results
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 SCENARIOS = ["demo", "jla_minus_x", "jla_plus_y", "obstacle_plus_y", "obstacle_plus_z", "jvlc_plus_x", "jvlc_plus_z"]
 DEPLOYMENTS = {"off": "config/deployments/local.yaml", "on": "config/deployments/local_force_feedback.yaml"}
@@ -74,9 +76,6 @@ def main():
             print(f"[{len(results) + 1}/{len(args.scenarios)}] {name}, force feedback {mode}: slave max "
                   f"{row[f'slave_max_mm_ff_{mode}']:.2f} mm ({time.monotonic() - start:.0f} s)", file=sys.stderr)
         results.append(row)
-    if args.json:
-        with open(args.json, "w") as f:
-            json.dump({"command": " ".join(sys.argv), "runs": results}, f, indent=2)
     table = ["| scenario | master tracking max / RMS [mm], off | on | slave tracking max / RMS [mm], off | on | "
              "hand behind the path, max [mm] (on) |", "|---|---|---|---|---|---|"]
     for r in results:
@@ -84,11 +83,7 @@ def main():
                      f"{r['master_max_mm_ff_on']:.2f} / {r['master_rms_mm_ff_on']:.2f} | "
                      f"{r['slave_max_mm_ff_off']:.2f} / {r['slave_rms_mm_ff_off']:.2f} | "
                      f"{r['slave_max_mm_ff_on']:.2f} / {r['slave_rms_mm_ff_on']:.2f} | {r['hand_lag_max_mm']:.1f} |")
-    text = "\n".join(table) + "\n"
-    if args.markdown:
-        with open(args.markdown, "w") as f:
-            f.write(text)
-    print(text)
+    write_results(results, table, args.json, args.markdown)
 
 
 if __name__ == "__main__":

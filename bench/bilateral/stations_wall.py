@@ -19,12 +19,13 @@ Progress goes to stderr, one line per run.
 """
 import argparse
 import csv
-import json
 import os
 import re
 import subprocess
 import sys
 import time
+
+from bench_output import write_results
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 WALL_X = 1.4459  # the scenario's wall, slave base frame [m]
@@ -167,9 +168,6 @@ def main():
             print(f"[{len(results)}/{runs}] {name}: {result['verdict']}, deepest "
                   f"{result['deepest_penetration_mm']:.2f} mm, largest force {result['largest_operator_force_n']:.2f} N "
                   f"({time.monotonic() - start:.0f} s)", file=sys.stderr)
-    if args.json:
-        with open(args.json, "w") as f:
-            json.dump({"command": " ".join(sys.argv), "runs": results}, f, indent=2)
     table = ["| round trip [ms] | passivity | deepest penetration [mm] | largest operator force [N] | slave swing "
              "in the last 1 s [mm] | operator force at the end [N] | slave contact force at the end [N] | "
              "force tracking RMS [N] | hand ahead of the device at the end [mm] | "
@@ -182,11 +180,7 @@ def main():
                      f"{r['force_tracking_rms_n']:.2f} | {r['hand_ahead_of_device_at_end_mm']:.1f} | "
                      f"{r['master_energy_in_j']:.3f} / {r['master_energy_out_j']:.3f} | "
                      f"{r['slave_energy_in_j']:.3f} / {r['slave_energy_out_j']:.3f} | {r['slave_holds']} | {r['verdict']} |")
-    text = "\n".join(table) + "\n"
-    if args.markdown:
-        with open(args.markdown, "w") as f:
-            f.write(text)
-    print(text)
+    write_results(results, table, args.json, args.markdown)
 
 
 if __name__ == "__main__":

@@ -218,17 +218,25 @@ def joint_names(robot_file):
         return [str(j["name"]) for j in yaml.safe_load(f)["joints"]]
 
 
+def record_as_mcap(test_class, name, scenario, deployment):
+    """Runs `scenario` on `deployment`, writes its recording as MCAP with teleop-mcap and reads it
+    back into test_class: run_, result (teleop-mcap's), header, schemas, channels, messages,
+    footer. Skips the class when teleop-mcap was not built."""
+    test_class.tool = os.path.join(lh.env_path("TELEOP_BIN_DIR"), "teleop-mcap")
+    if not os.path.exists(test_class.tool):
+        raise unittest.SkipTest(f"{test_class.tool} not built (node/npm missing: deploy/install_deps.sh)")
+    test_class.run_ = lh.LaunchRun(name, scenario, lh.test_domain_id(), deployment=deployment).run()
+    test_class.mcap = os.path.join(test_class.run_.out_dir, "recording.mcap")
+    test_class.result = subprocess.run([test_class.tool, test_class.run_.out_dir], capture_output=True, text=True,
+                                       timeout=120)
+    (test_class.header, test_class.schemas, test_class.channels, test_class.messages,
+     test_class.footer) = read_mcap(test_class.mcap)
+
+
 class McapOfADemo(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.tool = os.path.join(lh.env_path("TELEOP_BIN_DIR"), "teleop-mcap")
-        if not os.path.exists(cls.tool):
-            raise unittest.SkipTest(f"{cls.tool} not built (node/npm missing: deploy/install_deps.sh)")
-        cls.run_ = lh.LaunchRun("mcap_demo", "config/scenarios/demo.yaml", lh.test_domain_id(),
-                                deployment=lh.open_deployment()).run()
-        cls.mcap = os.path.join(cls.run_.out_dir, "recording.mcap")
-        cls.result = subprocess.run([cls.tool, cls.run_.out_dir], capture_output=True, text=True, timeout=120)
-        cls.header, cls.schemas, cls.channels, cls.messages, cls.footer = read_mcap(cls.mcap)
+        record_as_mcap(cls, "mcap_demo", "config/scenarios/demo.yaml", lh.open_deployment())
 
     def by_topic(self, topic):
         ids = [cid for cid, (t, _, _) in self.channels.items() if t == topic]
@@ -369,13 +377,8 @@ class McapOfAContact(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
-        cls.tool = os.path.join(lh.env_path("TELEOP_BIN_DIR"), "teleop-mcap")
-        if not os.path.exists(cls.tool):
-            raise unittest.SkipTest(f"{cls.tool} not built (node/npm missing: deploy/install_deps.sh)")
-        cls.run_ = lh.LaunchRun("mcap_contact", "config/scenarios/contact_wall_plus_x.yaml", lh.test_domain_id(),
-                                deployment="config/deployments/local_force_feedback.yaml").run()
-        cls.result = subprocess.run([cls.tool, cls.run_.out_dir], capture_output=True, text=True, timeout=120)
-        _, cls.schemas, cls.channels, cls.messages, _ = read_mcap(os.path.join(cls.run_.out_dir, "recording.mcap"))
+        record_as_mcap(cls, "mcap_contact", "config/scenarios/contact_wall_plus_x.yaml",
+                       "config/deployments/local_force_feedback.yaml")
 
     by_topic = McapOfADemo.by_topic
     check_stamps = McapOfADemo.check_stamps
