@@ -4,7 +4,7 @@
 # The hostile-client tests (test_web_access.py: issue 21 item 6; test_web_robustness.py: item 7)
 # start the real teleop-view on a replay (no DDS, no browser) and talk to it over raw sockets:
 # one ctest per property, each running unittest classes of one file (viewer_web_test below).
-set(viewer_tests viewer_fk viewer_replay viewer_live viewer_silence viewer_host_origin viewer_message_limits viewer_no_absolute_paths
+set(viewer_tests viewer_fk viewer_replay viewer_force viewer_live viewer_silence viewer_host_origin viewer_message_limits viewer_no_absolute_paths
                  viewer_token viewer_accept_errors viewer_connection_cap viewer_file_names viewer_slow_clients)
 if(NOT TELEOP_VIEW_ENABLED)
   foreach(name ${viewer_tests})
@@ -25,6 +25,13 @@ add_test(NAME viewer_replay
                  ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_malformed
                  ${CMAKE_CURRENT_BINARY_DIR}/viewer_replay.png)
 set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 420 SKIP_RETURN_CODE 77)
+
+# Force feedback: the forces of a wall recording as arrows at both EEs (tests/viewer/force_test.mjs).
+add_test(NAME viewer_force
+         COMMAND ${TELEOP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/force_test.mjs $<TARGET_FILE:teleop-view>
+                 ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_contact
+                 ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_short)
+set_tests_properties(viewer_force PROPERTIES LABELS viewer TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # Live: a loopback run (teleop-launch, tests/integration/launch_harness.py) with two viewers
 # attached (one page, two WebSocket clients, one dropped mid-run). Domain 12 (+

@@ -25,6 +25,10 @@ JointSample jointSample(const msg::JointState& m, bool slave) {
 
 constexpr std::size_t kMaxStations = 16;
 
+ForceSample forceSample(const msg::Wrench& m) {
+  return {m.publish_time_ns(), {m.force().x(), m.force().y(), m.force().z()}};
+}
+
 }  // namespace
 
 void SeqGapCounter::note(std::uint64_t seq) {
@@ -52,7 +56,9 @@ LiveObserver::LiveObserver(transport::Participant& participant)
                  &slave_gaps_),
       command_sub_(participant, latestOnly(transport::topics::kSlaveCartesianCommand, 1),
                    &LiveObserver::onCommand, &command_gaps_),
-      status_sub_(participant, latestOnly(transport::topics::kStatus, 32)) {}
+      status_sub_(participant, latestOnly(transport::topics::kStatus, 32)),
+      wrench_sub_(participant, latestOnly(transport::topics::kSlaveWrench, 1)),
+      force_sub_(participant, latestOnly(transport::topics::kMasterForce, 1)) {}
 
 LiveObserver::Arrivals LiveObserver::snapshot(ViewFrame& frame) {
   Arrivals arrivals;
@@ -74,6 +80,8 @@ LiveObserver::Arrivals LiveObserver::snapshot(ViewFrame& frame) {
                                   command_msg_.engaged()};
     arrivals.command = true;
   }
+  if (wrench_sub_.take(wrench_msg_)) frame.slave_wrench = forceSample(wrench_msg_);
+  if (force_sub_.take(wrench_msg_)) frame.master_force = forceSample(wrench_msg_);
   while (status_sub_.take(status_msg_)) {
     StationSample s;
     const msg::StationStatus& m = status_msg_;

@@ -7,6 +7,7 @@
 #include "teleop/msg/CartesianCommand.h"
 #include "teleop/msg/JointState.h"
 #include "teleop/msg/StationStatus.h"
+#include "teleop/msg/Wrench.h"
 #include "teleop/transport/participant.hpp"
 #include "teleop/transport/subscriber.hpp"
 #include "view_frame.hpp"
@@ -24,7 +25,7 @@ struct SeqGapCounter {
 };
 
 /// The read-only DDS side of the viewer: subscribes to the master and slave joint states, the
-/// Cartesian commands and every station's Status, like teleop-launch's recorder, but keeps only
+/// Cartesian commands, force feedback's two force streams and every station's Status, like teleop-launch's recorder, but keeps only
 /// the latest of each. The Fast DDS listener threads only swap a sample into a latest-value
 /// mailbox (depth 1; Status: a few slots, one per station) and bump atomic counters; they never
 /// wait for the display or the network. snapshot() runs on the viewer's display thread.
@@ -52,9 +53,11 @@ class LiveObserver {
   transport::Subscriber<msg::JointState> slave_sub_;
   transport::Subscriber<msg::CartesianCommand> command_sub_;
   transport::Subscriber<msg::StationStatus> status_sub_;
+  transport::Subscriber<msg::Wrench> wrench_sub_, force_sub_;
   msg::JointState joint_msg_;
   msg::CartesianCommand command_msg_;
   msg::StationStatus status_msg_;
+  msg::Wrench wrench_msg_;
   LostCounts reported_;  ///< lost counts already added to a frame
 };
 

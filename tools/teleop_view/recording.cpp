@@ -55,6 +55,9 @@ Recording::Recording(const std::string& dir, int master_joints, int slave_joints
   loadStatus("status.csv");
   if (std::filesystem::exists(pathOf("master_desired.csv"))) loadDesired("master_desired.csv");
   loadLatency("latency.csv");
+  // Force feedback's streams (recordings before them have neither file).
+  if (std::filesystem::exists(pathOf("slave_wrench.csv"))) loadForce("slave_wrench.csv", slave_wrench_);
+  if (std::filesystem::exists(pathOf("master_force.csv"))) loadForce("master_force.csv", master_force_);
   std::int64_t first = std::numeric_limits<std::int64_t>::max(), last = std::numeric_limits<std::int64_t>::min();
   for (const auto* t : {&master_.t_ns, &slave_.t_ns}) {
     if (t->empty()) continue;
@@ -196,6 +199,20 @@ void Recording::loadLatency(const std::string& file) {
   finish(latency_.t_ns, latency_.rows, latency_.lost, [](const auto&) { return std::uint64_t{0}; });
 }
 
+void Recording::loadForce(const std::string& file, Stream<ForceSample>& out) {
+  CsvTable table(pathOf(file), {"t_ns", "seq", "fx", "fy", "fz"}, file);
+  for (std::size_t r = 0; r < table.rowCount(); ++r) {
+    const auto t = table.integer(r, "t_ns");
+    const auto seq = table.integer(r, "seq");
+    const auto x = table.number(r, "fx"), y = table.number(r, "fy"), z = table.number(r, "fz");
+    if (!t || !seq || !x || !y || !z) continue;
+    out.t_ns.push_back(*t);
+    out.rows.push_back({*t, {*x, *y, *z}});
+  }
+  problems_.insert(problems_.end(), table.problems().begin(), table.problems().end());
+  finish(out.t_ns, out.rows, out.lost, [](const auto&) { return std::uint64_t{0}; });
+}
+
 ViewFrame Recording::frameAt(double t_s) const {
   ViewFrame f;
   f.mode = "replay";
@@ -216,6 +233,10 @@ ViewFrame Recording::frameAt(double t_s) const {
   }
   if (const long i = lastAtOrBefore(desired_.t_ns, t); i >= 0) f.desired = desired_.rows[static_cast<std::size_t>(i)];
   if (const long i = lastAtOrBefore(latency_.t_ns, t); i >= 0) f.e2e_ns = latency_.rows[static_cast<std::size_t>(i)];
+  if (const long i = lastAtOrBefore(slave_wrench_.t_ns, t); i >= 0)
+    f.slave_wrench = slave_wrench_.rows[static_cast<std::size_t>(i)];
+  if (const long i = lastAtOrBefore(master_force_.t_ns, t); i >= 0)
+    f.master_force = master_force_.rows[static_cast<std::size_t>(i)];
   // Each station's last report at t: status rows are few (10 Hz per station), a scan back is cheap.
   for (long i = lastAtOrBefore(status_.t_ns, t); i >= 0; --i) {
     const auto& [name, s] = status_.rows[static_cast<std::size_t>(i)];

@@ -45,6 +45,7 @@ class Recording {
   void loadStatus(const std::string& file);
   void loadDesired(const std::string& file);
   void loadLatency(const std::string& file);
+  void loadForce(const std::string& file, Stream<ForceSample>& out);
 
   std::string dir_;
   std::vector<std::string> problems_;
@@ -53,6 +54,7 @@ class Recording {
   Stream<std::pair<std::string, StationSample>> status_;
   Stream<DesiredSample> desired_;
   Stream<std::int64_t> latency_;
+  Stream<ForceSample> slave_wrench_, master_force_;
   std::int64_t start_ns_ = 0;
   double duration_s_ = 0;
 };

@@ -10,6 +10,10 @@ nlohmann::json jointJson(const JointSample& s) {
   return {{"t_ns", s.t_ns}, {"source_t_ns", s.source_t_ns}, {"seq", s.seq}, {"q", s.q}};
 }
 
+nlohmann::json forceJson(const std::optional<ForceSample>& s) {
+  return s ? nlohmann::json{{"t_ns", s->t_ns}, {"force", s->force}} : nlohmann::json();
+}
+
 }  // namespace
 
 std::vector<SilentStation> silentStations(const std::vector<console::SilenceWatch::Silent>& silent,
@@ -69,6 +73,8 @@ nlohmann::json toJson(const ViewFrame& f) {
   } else {
     j["desired"] = nullptr;
   }
+  j["slave_wrench"] = forceJson(f.slave_wrench);
+  j["master_force"] = forceJson(f.master_force);
   j["e2e_ns"] = f.e2e_ns ? nlohmann::json(*f.e2e_ns) : nlohmann::json();
   j["lost"] = {{"master", f.lost.master}, {"slave", f.lost.slave}, {"command", f.lost.command}};
   nlohmann::json stations = nlohmann::json::object();

@@ -27,6 +27,13 @@ struct CommandSample {
   bool engaged = false;
 };
 
+/// A force feedback wrench's force [N] (docs/bilateral.md): the slave's contact (Titan base
+/// frame) or the force for the operator (WAM base frame), with its publish time.
+struct ForceSample {
+  std::int64_t t_ns = 0;
+  std::array<double, 3> force{};
+};
+
 /// One station's last Status report, the fields of the page's status panel.
 struct StationSample {
   std::int64_t t_ns = 0;
@@ -75,6 +82,7 @@ struct ViewFrame {
   std::optional<JointSample> master, slave;
   std::optional<CommandSample> command;
   std::optional<DesiredSample> desired;
+  std::optional<ForceSample> slave_wrench, master_force;  ///< force feedback on only
   std::optional<std::int64_t> e2e_ns;  ///< last end-to-end latency (master sample -> slave applied)
   LostCounts lost;
   std::map<std::string, StationSample> stations;

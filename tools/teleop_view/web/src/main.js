@@ -30,6 +30,12 @@ window.addEventListener('error', (e) => showProblem(`page error: ${e.message}`))
 // Side by side: the master base stands this far along +y of the slave base (the index rotation still
 // applies). Overlaid: the master base is placed so its EE at the first frame is at the slave's EE.
 const SIDE_BY_SIDE_OFFSET = new THREE.Vector3(0, 1.6, 0);
+// Force feedback's arrows (docs/bilateral.md): the slave's contact force at its EE, the force for
+// the operator at the master's EE, drawn from FORCE_MIN_N on, their length proportional.
+const SLAVE_ARROW_M_PER_N = 0.001;   // 100 N: 10 cm
+const MASTER_ARROW_M_PER_N = 0.01;   // 10 N: 10 cm
+const ARROW_MAX_M = 0.5;
+const FORCE_MIN_N = 0.05;
 const RECONNECT_FIRST_MS = 500;
 const RECONNECT_MAX_MS = 5000;
 
@@ -103,6 +109,15 @@ class Viewer {
       this.masterGroup.add(mesh);  // both spheres live in the WAM base frame
       return { info: s, mesh, active: false };
     });
+
+    const arrow = (colour, parent) => {
+      const a = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1, colour);
+      a.visible = false;
+      parent.add(a);
+      return a;
+    };
+    this.forceArrows = { slave: arrow(0xff4040, this.scene), master: arrow(0x40ff80, this.masterGroup) };
+    this.arrowLengths = { slave: 0, master: 0 };
 
     this.chart = new StripChart($('chart'));
     this.layout = 'side';
@@ -222,6 +237,7 @@ class Viewer {
       $('play').textContent = f.playing ? 'pause' : 'play';
     }
     this.updateSpheres(f);
+    this.updateForces(f);
     this.updatePanel(f);
     this.chart.add(f.t, Object.fromEntries(Object.entries(f.stations).map(([n, s]) => [n, s.tracking_error_m])));
   }
@@ -250,6 +266,22 @@ class Viewer {
     }
   }
 
+  updateForces(f) {
+    const place = (side, sample, fk, metresPerNewton) => {
+      const a = this.forceArrows[side];
+      const v = sample ? new THREE.Vector3(...sample.force) : new THREE.Vector3();
+      const n = v.length();
+      a.visible = Boolean(fk) && Number.isFinite(n) && n >= FORCE_MIN_N;
+      this.arrowLengths[side] = a.visible ? Math.min(ARROW_MAX_M, n * metresPerNewton) : 0;
+      if (!a.visible) return;
+      a.position.set(...originOf(fk[fk.length - 1]));
+      a.setDirection(v.normalize());
+      a.setLength(this.arrowLengths[side]);
+    };
+    place('slave', f.slave_wrench, this.slaveFk, SLAVE_ARROW_M_PER_N);
+    place('master', f.master_force, this.masterFk, MASTER_ARROW_M_PER_N);
+  }
+
   updatePanel(f) {
     $('mode').textContent = f.mode === 'replay' ? `replay ${this.session.replay_dir}` : 'live';
     const rows = Object.entries(f.stations).sort(([a], [b]) => a.localeCompare(b)).map(([name, s]) => {
@@ -272,8 +304,11 @@ class Viewer {
     $('silence').innerHTML = silent.map((s) => `<div data-station="${escapeHtml(s.station)}">${escapeHtml(s.text)}` +
       `${f.rejoins ? ` · rejoined ${f.rejoins}x` : ''}</div>`).join('');
     const e2e = f.e2e_ns == null ? '-' : `${(f.e2e_ns * 1e-6).toFixed(2)} ms`;
+    const norm = (s) => (s ? Math.hypot(...s.force).toFixed(1) : null);
+    const forces = f.slave_wrench || f.master_force
+      ? ` · force: slave contact ${norm(f.slave_wrench) ?? '-'} N, operator ${norm(f.master_force) ?? '-'} N` : '';
     $('streams').textContent = `e2e latency ${e2e} · samples lost: master ${f.lost.master}, ` +
-      `slave ${f.lost.slave}, commands ${f.lost.command}`;
+      `slave ${f.lost.slave}, commands ${f.lost.command}${forces}`;
   }
 
   render() {
@@ -321,6 +356,14 @@ class Viewer {
       silent: f && f.silent ? f.silent.map((s) => ({ station: s.station, all: s.all, for_s: s.for_s })) : [],
       rejoins: f ? f.rejoins || 0 : 0,
       spheres: this.spheres.map((s) => ({ kind: s.info.kind, active: s.active })),
+      forces: {
+        slave: f && f.slave_wrench ? f.slave_wrench.force.slice() : null,
+        master: f && f.master_force ? f.master_force.force.slice() : null,
+      },
+      arrows: Object.fromEntries(Object.entries(this.forceArrows).map(([side, a]) => [side, {
+        visible: a.visible, length: this.arrowLengths[side],
+        origin: a.visible ? [a.position.x, a.position.y, a.position.z] : null,
+      }])),
       lost: f ? f.lost : null,
       problems: problems.slice(),
       timing: { ...this.timing },
