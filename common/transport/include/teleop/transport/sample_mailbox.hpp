@@ -11,9 +11,9 @@ namespace teleop::transport {
 
 /// Fixed-capacity FIFO of samples between a producer thread (a Fast DDS listener) and the
 /// application's loop. When full, a new sample replaces the oldest one (of its own source, with
-/// the fair push()), so with capacity 1 it is a latest-sample mailbox. Samples move in and out by swap: after the first few cycles the
-/// slots' buffers are reused and neither push() nor take() allocates. The mutex is held only for
-/// a swap and a few index updates.
+/// the fair push()), so with capacity 1 it is a latest-sample mailbox. Samples move in and out
+/// by swap: after the first few cycles the slots' buffers are reused and neither push() nor
+/// take() allocates. The mutex is held only for a few swaps and index updates.
 template <class T>
 class SampleMailbox {
  public:
