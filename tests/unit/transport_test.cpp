@@ -219,7 +219,13 @@ TEST(SampleMailbox, RecyclesBuffersSoSteadyStatePushAndTakeDoNotAllocate) {
     // Deserialization resizes within the buffer's capacity, as assign() does here.
     produced.position().assign(values, values + n);
     produced.velocity().assign(values, values + n);
-    mailbox.push(produced);
+    if (n % 3 == 0) {
+      mailbox.push(produced);
+    } else {  // the fair push (the subscribers'), its sources told apart by the joint count
+      mailbox.push(produced, true, [](const msg::JointState& a, const msg::JointState& b) {
+        return a.position().size() == b.position().size();
+      });
+    }
     if (n % 2 == 0) {
       mailbox.take(consumed);
     }
@@ -251,6 +257,9 @@ TEST(Transport, StreamHistoriesHoldAsManySamplesAsTheControlStreamMailboxes) {
   };
   check(topics::kMasterJointState);
   check(topics::kSlaveCartesianCommand);
+  check(topics::kSlaveJointState);
+  check(topics::kSlaveWrench);
+  check(topics::kMasterForce);
 }
 
 TEST(Transport, JointStateArrivesIntactForEveryLengthUpToTheBound) {
