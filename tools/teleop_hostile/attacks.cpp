@@ -28,7 +28,8 @@ constexpr int kMasterReaders = 2;
 constexpr int kOperatorReaders = 3;
 constexpr int kStatusReaders = 3;
 constexpr int kSlaveStateReaders = 2;  // mapper and recorder
-constexpr int kForceReaders = 2;       // master/force: master station and recorder; slave/wrench: mapper and recorder
+constexpr int kForceReaders =
+    2;  // master/force: master station and recorder; slave/wrench: mapper and recorder
 // Time for the matched readers' transports to settle before the first sample (a best-effort
 // sample written right at matching can miss a reader whose locators are still being set up).
 constexpr auto kSettle = std::chrono::milliseconds(300);
