@@ -60,7 +60,8 @@ add_test(NAME bench_targets COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 # clang-14 or its libFuzzer runtime is missing. The first build instruments every library and
 # takes minutes; later runs are incremental.
 add_test(NAME fuzz_short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_short.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
-set_tests_properties(fuzz_short PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 3600 LABELS fuzz)
+# RESOURCE_LOCK cpu_heavy: never beside the browser tests (tests/viewer), whose page renders on the CPU.
+set_tests_properties(fuzz_short PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 3600 LABELS fuzz RESOURCE_LOCK cpu_heavy)
 
 # Multi-process loopback runs (teleop-launch), judged from their recordings.
 add_subdirectory(integration)

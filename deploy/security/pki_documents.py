@@ -19,7 +19,8 @@ Roles and what each may write and read (deny by default):
   console  writes operator/command; reads status (every partition)
   observer writes nothing; reads every topic (status: every partition): the recorder, the probes
   viewer   writes nothing; reads master/joint_state, slave/joint_state, slave/cartesian_command
-           (the commanded target it draws), status (every partition): teleop-view, live
+           (the commanded target it draws), slave/wrench and master/force (the forces it draws),
+           status (every partition): teleop-view, live
 
 Purpose (transport.security.purpose): production (the default) grants only the deployment's own
 domain (transport.domain_id); development grants the `domains` range, for test and benchmark
@@ -47,7 +48,7 @@ ROLES = {
     "slave": ([SLAVE_JS, SLAVE_WRENCH, STATUS], [CART_CMD, OPERATOR]),
     "console": ([OPERATOR], [STATUS]),
     "observer": ([], [MASTER_JS, CART_CMD, SLAVE_JS, SLAVE_WRENCH, MASTER_FORCE, OPERATOR, STATUS]),
-    "viewer": ([], [MASTER_JS, SLAVE_JS, CART_CMD, STATUS]),
+    "viewer": ([], [MASTER_JS, SLAVE_JS, CART_CMD, SLAVE_WRENCH, MASTER_FORCE, STATUS]),
 }
 PURPOSES = ("production", "development")
 PROTECTION = {"encrypt": "ENCRYPT", "sign": "SIGN"}

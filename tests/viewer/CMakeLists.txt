@@ -17,21 +17,21 @@ endif()
 add_test(NAME viewer_fk
          COMMAND ${TELEOP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/fk_test.mjs $<TARGET_FILE:teleop-view> $<TARGET_FILE:teleop-kin>
                  ${PROJECT_SOURCE_DIR}/config/deployments/local.yaml 60)
-set_tests_properties(viewer_fk PROPERTIES LABELS viewer TIMEOUT 120)
+set_tests_properties(viewer_fk PROPERTIES LABELS viewer TIMEOUT 120 RESOURCE_LOCK cpu_heavy)
 
 add_test(NAME viewer_replay
          COMMAND ${TELEOP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.mjs $<TARGET_FILE:teleop-view>
                  ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_short
                  ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_malformed
                  ${CMAKE_CURRENT_BINARY_DIR}/viewer_replay.png)
-set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 420 SKIP_RETURN_CODE 77)
+set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 420 SKIP_RETURN_CODE 77 RESOURCE_LOCK cpu_heavy)
 
 # Force feedback: the forces of a wall recording as arrows at both EEs (tests/viewer/force_test.mjs).
 add_test(NAME viewer_force
          COMMAND ${TELEOP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/force_test.mjs $<TARGET_FILE:teleop-view>
                  ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_contact
                  ${PROJECT_SOURCE_DIR}/tests/data/recordings/viewer_short)
-set_tests_properties(viewer_force PROPERTIES LABELS viewer TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(viewer_force PROPERTIES LABELS viewer TIMEOUT 300 SKIP_RETURN_CODE 77 RESOURCE_LOCK cpu_heavy)
 
 # Live: a loopback run (teleop-launch, tests/integration/launch_harness.py) with two viewers
 # attached (one page, two WebSocket clients, one dropped mid-run). Domain 12 (+

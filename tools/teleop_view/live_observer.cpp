@@ -49,16 +49,20 @@ void LiveObserver::onCommand(void* counter, const msg::CartesianCommand& sample,
   static_cast<SeqGapCounter*>(counter)->note(sample.sequence_number());
 }
 
-LiveObserver::LiveObserver(transport::Participant& participant)
+LiveObserver::LiveObserver(transport::Participant& participant, bool force_feedback)
     : master_sub_(participant, latestOnly(transport::topics::kMasterJointState, 1), &LiveObserver::onJoint,
                   &master_gaps_),
       slave_sub_(participant, latestOnly(transport::topics::kSlaveJointState, 1), &LiveObserver::onJoint,
                  &slave_gaps_),
       command_sub_(participant, latestOnly(transport::topics::kSlaveCartesianCommand, 1),
                    &LiveObserver::onCommand, &command_gaps_),
-      status_sub_(participant, latestOnly(transport::topics::kStatus, 32)),
-      wrench_sub_(participant, latestOnly(transport::topics::kSlaveWrench, 1)),
-      force_sub_(participant, latestOnly(transport::topics::kMasterForce, 1)) {}
+      status_sub_(participant, latestOnly(transport::topics::kStatus, 32)) {
+  if (!force_feedback) return;
+  wrench_sub_ = std::make_unique<transport::Subscriber<msg::Wrench>>(
+      participant, latestOnly(transport::topics::kSlaveWrench, 1));
+  force_sub_ = std::make_unique<transport::Subscriber<msg::Wrench>>(
+      participant, latestOnly(transport::topics::kMasterForce, 1));
+}
 
 LiveObserver::Arrivals LiveObserver::snapshot(ViewFrame& frame) {
   Arrivals arrivals;
@@ -80,8 +84,8 @@ LiveObserver::Arrivals LiveObserver::snapshot(ViewFrame& frame) {
                                   command_msg_.engaged()};
     arrivals.command = true;
   }
-  if (wrench_sub_.take(wrench_msg_)) frame.slave_wrench = forceSample(wrench_msg_);
-  if (force_sub_.take(wrench_msg_)) frame.master_force = forceSample(wrench_msg_);
+  if (wrench_sub_ && wrench_sub_->take(wrench_msg_)) frame.slave_wrench = forceSample(wrench_msg_);
+  if (force_sub_ && force_sub_->take(wrench_msg_)) frame.master_force = forceSample(wrench_msg_);
   while (status_sub_.take(status_msg_)) {
     StationSample s;
     const msg::StationStatus& m = status_msg_;

@@ -1,6 +1,7 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,10 @@ struct SeqGapCounter {
 /// wait for the display or the network. snapshot() runs on the viewer's display thread.
 class LiveObserver {
  public:
-  /// Creates the readers on `participant` (the observer identity). Throws TransportError.
-  explicit LiveObserver(transport::Participant& participant);
+  /// Creates the readers on `participant` (the viewer identity); with `force_feedback` (the
+  /// deployment's force_feedback.enabled) also of the slave's wrench and the master's force.
+  /// Throws TransportError.
+  LiveObserver(transport::Participant& participant, bool force_feedback);
 
   /// What a snapshot() took: which streams had a new sample (the viewer's SilenceWatch).
   struct Arrivals {
@@ -53,7 +56,7 @@ class LiveObserver {
   transport::Subscriber<msg::JointState> slave_sub_;
   transport::Subscriber<msg::CartesianCommand> command_sub_;
   transport::Subscriber<msg::StationStatus> status_sub_;
-  transport::Subscriber<msg::Wrench> wrench_sub_, force_sub_;
+  std::unique_ptr<transport::Subscriber<msg::Wrench>> wrench_sub_, force_sub_;  ///< force feedback on only
   msg::JointState joint_msg_;
   msg::CartesianCommand command_msg_;
   msg::StationStatus status_msg_;

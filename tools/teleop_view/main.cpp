@@ -68,12 +68,13 @@ using teleop::console::SilenceWatch;
 struct LiveSide {
   std::unique_ptr<teleop::transport::Participant> participant;
   std::unique_ptr<teleop::view::LiveObserver> observer;
+  bool force_feedback = false;  ///< the deployment's force_feedback.enabled: read its force streams too
 
   void join(const teleop::transport::TransportConfig& config) {
     observer.reset();
     participant.reset();
     participant = std::make_unique<teleop::transport::Participant>(config);
-    observer = std::make_unique<teleop::view::LiveObserver>(*participant);
+    observer = std::make_unique<teleop::view::LiveObserver>(*participant, force_feedback);
   }
 };
 
@@ -186,6 +187,7 @@ int run(const Options& options) {
   std::optional<SilenceWatch> watch;
   if (!replay) {
     live_config = teleop::process::readTransportConfig(deployment, options.overrides, "viewer");
+    live.force_feedback = deployment.force_feedback.enabled;
     live.join(*live_config);
     const auto rejoin_wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
         std::chrono::duration<double>(options.rejoin_after_s > 0 ? options.rejoin_after_s : 1e9));

@@ -218,9 +218,14 @@ class Viewer {
 
   onFrame(f) {
     if (!this.frame) this.timing.first_frame = Math.round(performance.now());
+    // A paused replay keeps sending the same moment: nothing to draw again (a page rendering on
+    // the CPU would spend its whole time on it, and answer nothing else).
+    const same = this.frame && f.mode === 'replay' && this.frame.t === f.t && this.frame.playing === f.playing &&
+      this.frame.speed === f.speed;
     this.frame = f;
-    this.needsRender = true;
     ++this.framesReceived;
+    if (same) return;
+    this.needsRender = true;
     if (f.master) this.masterFk = forwardKinematics(this.sceneInfo.master.dh, f.master.q);
     if (f.slave) this.slaveFk = forwardKinematics(this.sceneInfo.slave.dh, f.slave.q);
     if (this.masterFk) this.master.update(this.masterFk);
