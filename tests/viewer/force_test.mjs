@@ -7,7 +7,7 @@
 // Usage: node force_test.mjs TELEOP_VIEW CONTACT_RECORDING RECORDING_WITHOUT_FORCES
 import { join } from 'node:path';
 import {
-  check, launchBrowser, openPage, readCsv, skipUnlessChromium, startViewer, state, stopViewer, waitFor,
+  check, exitWithChecks, launchBrowser, openPage, readCsv, skipUnlessChromium, startViewer, state, stopViewer, waitFor,
 } from './viewer_harness.mjs';
 
 const [exe, recording, without] = process.argv.slice(2);
@@ -97,8 +97,4 @@ try {
 } finally {
   await browser.close();
 }
-if (failures.length) {
-  console.error(`${failures.length} check(s) failed`);
-  process.exit(1);
-}
-console.log('all checks passed');
+exitWithChecks(failures);

@@ -9,7 +9,7 @@ import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:f
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import {
-  canvasPixels, check, launchBrowser, openPage, readCsv, skipUnlessChromium, startViewer, state, stopViewer, waitFor,
+  canvasPixels, check, exitWithChecks, launchBrowser, openPage, readCsv, skipUnlessChromium, startViewer, state, stopViewer, waitFor,
 } from './viewer_harness.mjs';
 
 const [exe, recording, malformed, screenshot] = process.argv.slice(2);
@@ -217,8 +217,4 @@ try {
 } finally {
   await browser.close();
 }
-if (failures.length) {
-  console.error(`${failures.length} check(s) failed`);
-  process.exit(1);
-}
-console.log('all checks passed');
+exitWithChecks(failures);

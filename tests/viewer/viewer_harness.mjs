@@ -171,3 +171,12 @@ export function check(condition, message, failures) {
     failures.push(message);
   }
 }
+
+/** Ends a test script: exit 1 naming how many checks failed, else 0. */
+export function exitWithChecks(failures) {
+  if (failures.length) {
+    console.error(`${failures.length} check(s) failed`);
+    process.exit(1);
+  }
+  console.log('all checks passed');
+}
