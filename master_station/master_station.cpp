@@ -142,9 +142,9 @@ bool MasterStation::displayForce(std::int64_t now_ns, double dt) {
 
 std::string MasterStation::forceSummary() const {
   return fmt::format(
-      "force gate {}, cycles displayed {}, zeroed {}, largest {:.2f} N, channel energy in {:.4f} J / out "
-      "{:.4f} J, "
-      "dissipated {:.4f} J, largest excess not removed {:.4f} J, samples refused {}",
+      "force gate {}, cycles displayed {}, zeroed {}, largest {:.2f} N, "
+      "channel energy in {:.4f} J / out {:.4f} J, dissipated {:.4f} J, largest excess not removed {:.4f} J, "
+      "samples refused {}",
       bilateral::toString(gate_state_), force_cycles_passing_, force_cycles_zeroed_, force_displayed_max_,
       master_port_.energyIn(), master_port_.energyOut(), master_port_.dissipated(), master_port_.unremoved(),
       force_guard_.counters().rejected + force_guard_.counters().stale + force_guard_.counters().future +

@@ -419,9 +419,8 @@ int SlaveStation::run() {
       operator_.overwrittenCount());
   if (wrench_pub_) {
     spdlog::info(
-        "slave '{}': force feedback: wrenches published {}, write failures {}; channel energy in {:.4f} J / "
-        "out "
-        "{:.4f} J, dissipated {:.4f} J, largest excess not removed {:.4f} J",
+        "slave '{}': force feedback: wrenches published {}, write failures {}; "
+        "channel energy in {:.4f} J / out {:.4f} J, dissipated {:.4f} J, largest excess not removed {:.4f} J",
         name_, wrench_sequence_, wrench_write_failures_, slave_port_.energyIn(), slave_port_.energyOut(),
         slave_port_.dissipated(), slave_port_.unremoved());
   }

@@ -7,7 +7,8 @@
 // Usage: node force_test.mjs TELEOP_VIEW CONTACT_RECORDING RECORDING_WITHOUT_FORCES
 import { join } from 'node:path';
 import {
-  check, exitWithChecks, launchBrowser, openPage, readCsv, skipUnlessChromium, startViewer, state, stopViewer, waitFor,
+  check, exitWithChecks, launchBrowser, openPage, PAGE_UP_MS, readCsv, seekTo, skipUnlessChromium, startViewer, stopViewer,
+  waitFor,
 } from './viewer_harness.mjs';
 
 const [exe, recording, without] = process.argv.slice(2);
@@ -17,7 +18,6 @@ if (!exe || !recording || !without) {
 }
 skipUnlessChromium();
 const failures = [];
-const PAGE_UP_MS = 120000;  // as replay_test.mjs: the first page compiles every shader on the CPU
 const SLAVE_ARROW_M_PER_N = 0.001, MASTER_ARROW_M_PER_N = 0.01, FORCE_MIN_N = 0.05;  // main.js
 
 const master = readCsv(join(recording, 'master_joint_state.csv'));
@@ -35,19 +35,6 @@ const lastAt = (rows, t) => {
 const vector = (r) => (r ? ['fx', 'fy', 'fz'].map((k) => Number(r[k])) : null);
 const norm = (v) => Math.hypot(...v);
 const pageUp = () => window.teleopView.ready && window.teleopView.state().framesReceived > 0;
-
-async function seekTo(page, t) {
-  const deadline = Date.now() + PAGE_UP_MS;
-  for (;;) {
-    await page.evaluate((t) => window.teleopView.seek(t), t);
-    try {
-      await waitFor(page, (t) => Math.abs(window.teleopView.state().t - t) < 1e-9, t, 3000, { quiet: true });
-      return state(page);
-    } catch (e) {
-      if (Date.now() > deadline) throw e;  // a seek sent while the socket was down: again
-    }
-  }
-}
 
 const browser = await launchBrowser();
 process.on('unhandledRejection', (e) => { console.error(`FAIL: ${e.stack || e}`); process.exit(1); });

@@ -9,7 +9,8 @@ import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:f
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import {
-  canvasPixels, check, exitWithChecks, launchBrowser, openPage, readCsv, skipUnlessChromium, startViewer, state, stopViewer, waitFor,
+  canvasPixels, check, exitWithChecks, launchBrowser, openPage, PAGE_UP_MS, readCsv, seekTo, skipUnlessChromium, startViewer,
+  state, stopViewer, until, waitFor,
 } from './viewer_harness.mjs';
 
 const [exe, recording, malformed, screenshot] = process.argv.slice(2);
@@ -31,37 +32,10 @@ const lastAt = (rows, t) => {
   for (const r of rows) if (BigInt(r.t_ns) <= limit && (!found || BigInt(r.t_ns) >= BigInt(found.t_ns))) found = r;
   return found;
 };
-// A page's first start: Chromium's first page, three.js set up and every shader compiled on the
-// CPU (SwiftShader). On two cores with a heavy test next to it that took over 30 s; live_pages.mjs
-// gives it 120 s too. A timeout prints the page's state and timing and the viewer's stderr.
-const PAGE_UP_MS = 120000;
 const pageUp = () => window.teleopView.ready && window.teleopView.state().framesReceived > 0;
 
 const joints = (row) => Object.keys(row).filter((k) => /^q\d+$/.test(k)).sort((a, b) => a.slice(1) - b.slice(1))
   .map((k) => Number(row[k]));
-
-// A control message sent while the page's socket is down is lost (the page connects again by itself;
-// the viewer closes a client whose browser, starved of CPU, answers no ping within
-// --client-timeout-s): the action is done again every 3 s until the page shows its effect.
-async function until(page, action, predicate, arg) {
-  const deadline = Date.now() + PAGE_UP_MS;
-  for (;;) {
-    await action();
-    const left = deadline - Date.now();
-    try {
-      await waitFor(page, predicate, arg, Math.max(1, Math.min(3000, left)), { quiet: left > 3000 });
-      return;
-    } catch (e) {
-      if (Date.now() >= deadline) throw e;
-    }
-  }
-}
-
-async function seekTo(page, t) {
-  await until(page, () => page.evaluate((t) => window.teleopView.seek(t), t),
-    (t) => { const s = window.teleopView.state(); return s.t !== null && Math.abs(s.t - t) < 1e-9; }, t);
-  return state(page);
-}
 
 // Fraction of the downsampled pixels that differ (any channel by more than 8).
 function differing(a, b) {

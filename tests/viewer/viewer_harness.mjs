@@ -180,3 +180,32 @@ export function exitWithChecks(failures) {
   }
   console.log('all checks passed');
 }
+
+// A page's first start: Chromium's first page, three.js set up and every shader compiled on the
+// CPU (SwiftShader). On two cores with a heavy test next to it that took over 30 s; live_pages.mjs
+// gives it 120 s too. A timeout prints the page's state and timing and the viewer's stderr.
+export const PAGE_UP_MS = 120000;
+
+// A control message sent while the page's socket is down is lost (the page connects again by itself;
+// the viewer closes a client whose browser, starved of CPU, answers no ping within
+// --client-timeout-s): the action is done again every 3 s until the page shows its effect.
+export async function until(page, action, predicate, arg) {
+  const deadline = Date.now() + PAGE_UP_MS;
+  for (;;) {
+    await action();
+    const left = deadline - Date.now();
+    try {
+      await waitFor(page, predicate, arg, Math.max(1, Math.min(3000, left)), { quiet: left > 3000 });
+      return;
+    } catch (e) {
+      if (Date.now() >= deadline) throw e;
+    }
+  }
+}
+
+/** Seeks the replay to t [s]; resolves with the page's state once it shows t. */
+export async function seekTo(page, t) {
+  await until(page, () => page.evaluate((t) => window.teleopView.seek(t), t),
+    (t) => { const s = window.teleopView.state(); return s.t !== null && Math.abs(s.t - t) < 1e-9; }, t);
+  return state(page);
+}

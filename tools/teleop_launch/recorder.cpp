@@ -125,38 +125,19 @@ bool Recorder::firstDelivery() {
 
 void Recorder::poll() {
   for (const auto& source : sources_) {
-    while (source->master_sub.take(joint_msg_, origin_)) {
-      if (!firstDelivery()) continue;
-      ++source->first_deliveries;
-      writeMaster(joint_msg_);
-    }
-    while (source->slave_sub.take(joint_msg_, origin_)) {
-      if (!firstDelivery()) continue;
-      ++source->first_deliveries;
-      writeSlave(joint_msg_);
-    }
-    while (source->command_sub.take(command_msg_, origin_)) {
-      if (!firstDelivery()) continue;
-      ++source->first_deliveries;
-      writeCommand(command_msg_);
-    }
-    while (source->status_sub.take(status_msg_, origin_)) {
-      if (!firstDelivery()) continue;
-      ++source->first_deliveries;
-      writeStatus(status_msg_);
-    }
-    while (source->wrench_sub.take(wrench_msg_, origin_)) {
-      if (!firstDelivery()) continue;
-      ++source->first_deliveries;
+    std::uint64_t& first = source->first_deliveries;
+    drain(source->master_sub, joint_msg_, first, [&] { writeMaster(joint_msg_); });
+    drain(source->slave_sub, joint_msg_, first, [&] { writeSlave(joint_msg_); });
+    drain(source->command_sub, command_msg_, first, [&] { writeCommand(command_msg_); });
+    drain(source->status_sub, status_msg_, first, [&] { writeStatus(status_msg_); });
+    drain(source->wrench_sub, wrench_msg_, first, [&] {
       writeWrench(wrench_csv_, wrench_msg_);
       ++wrench_rows_;
-    }
-    while (source->force_sub.take(wrench_msg_, origin_)) {
-      if (!firstDelivery()) continue;
-      ++source->first_deliveries;
+    });
+    drain(source->force_sub, wrench_msg_, first, [&] {
       writeWrench(force_csv_, wrench_msg_);
       ++force_rows_;
-    }
+    });
   }
 }
 

@@ -79,6 +79,17 @@ class Recorder {
   void endRow(std::ofstream& out) const;
   /// True when origin_ is newer than what was written from its writer (and records it as written).
   bool firstDelivery();
+  /// Takes every waiting sample of `subscriber` into `sample`; each first delivery is counted in
+  /// `first_deliveries` and written by `write()`.
+  template <class T, class Write>
+  void drain(transport::Subscriber<T>& subscriber, T& sample, std::uint64_t& first_deliveries,
+             Write&& write) {
+    while (subscriber.take(sample, origin_)) {
+      if (!firstDelivery()) continue;
+      ++first_deliveries;
+      write();
+    }
+  }
 
   /// One participant's readers; a joined participant is owned here (destroyed after its readers).
   struct Source {
