@@ -438,7 +438,9 @@ class RestartCase(RunCase):
     BACK_AFTER = None  # the event after which the slave must be engaged again
     # (station, status.csv column) pairs, one per stream to or from the restarted station: each
     # counts that stream's samples at its reader. A counter of the restarted station itself starts
-    # again from 0 (a new process): it is heard once it counts anything.
+    # again from 0 (a new process): it is heard once it counts anything. The console's operator
+    # commands are counted by the station's acknowledgement (command_sequence: 0 until it has
+    # acknowledged one since its start).
     HEARD_BY = ()
 
     @classmethod
@@ -526,7 +528,7 @@ class MasterRestart(RestartCase):
     SCENARIO = "config/scenarios/demo.yaml"
     EVENTS = ("3=kill:master", "4=start:master", "6=engage")
     RESTARTED = "master"
-    HEARD_BY = (("mapper", "received"),)
+    HEARD_BY = (("mapper", "received"), ("master", "command_sequence"))
     BACK_AFTER = "6=engage"
 
     def test_no_lost_master_samples(self):
@@ -550,7 +552,7 @@ class SlaveRestart(RestartCase):
     SCENARIO = "config/scenarios/demo.yaml"
     EVENTS = ("3=kill:slave", "4=start:slave", "6=engage")
     RESTARTED = "slave"
-    HEARD_BY = (("mapper", "feedback"), ("slave", "received"))
+    HEARD_BY = (("mapper", "feedback"), ("slave", "received"), ("slave", "command_sequence"))
     BACK_AFTER = "6=engage"
 
     def test_restarted_slave_waits_for_engage(self):
