@@ -327,11 +327,14 @@ bool SlaveStation::onCommandArrival(void* self) {
   if (!station.ceiling_.allows(now)) return false;
   station.operator_.poll(station);
   // Commands that are all refused are counted but start no cycle (as in the loop).
-  if (station.handleCartesianCommands(transport::wallClockNs())) station.runCycle(now, true);
+  if (station.handleCartesianCommands(transport::wallClockNs())) station.runCycle(true);
   return true;
 }
 
-void SlaveStation::runCycle(Clock::time_point now, bool had_command) {
+void SlaveStation::runCycle(bool had_command) {
+  // Timed here, not when the cycle was woken: whatever ran before it (the operator's commands, a
+  // preemption) is not squeezed into this step of the set-point (the limiter's dt).
+  const auto now = Clock::now();
   last_cycle_ = now;
   ceiling_.consume(now);
   last_cycle_had_command_ = had_command;
@@ -402,7 +405,7 @@ int SlaveStation::run() {
       operator_.poll(*this);
       accepted = handleCartesianCommands(transport::wallClockNs()) || accepted;
     }
-    runCycle(now, accepted);
+    runCycle(accepted);
   }
   turn.unlock();
   reception_.stop();

@@ -76,8 +76,8 @@ class SlaveStation {
   Clock::time_point nextTick() const {
     return last_cycle_ + (last_cycle_had_command_ ? period_ + period_ / 2 : period_);
   }
-  /// One control cycle at `now`: controller (IK, limits, timeout), driver, JointState, Status.
-  void runCycle(Clock::time_point now, bool had_command);
+  /// One control cycle, timed when it runs: controller (IK, limits, timeout), driver, JointState, Status.
+  void runCycle(bool had_command);
   /// command_sub_'s arrival cycle: the commands are handled, and the control cycle runs, on the
   /// reception thread that delivered them, unless the loop holds the cycle or the rate ceiling
   /// says wait (then the loop does it, as it does every tick).

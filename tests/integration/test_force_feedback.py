@@ -117,15 +117,16 @@ class ForceFeedbackCase(unittest.TestCase, lh.RunAssertions):
 
     def test_the_slave_keeps_its_motion_bounds(self):
         """The slave's bounds hold with force feedback on: the passivity yield (or, without it, the
-        bouncing) moves the target, and every bound judges the target with it. Joint speed within
-        the robot file's limits, the EE's travel within speed x window + one burst, over every
-        window. (Acceleration is not judged here: one run in about 40 without passivity read q3 at
-        1.31x its bound over a 20 ms window, not seen again; the rule's own tests are
-        SlaveController.* and hostile_cred_alternate_*.)"""
+        bouncing) moves the target, and every bound judges the target with it. Joint speed and
+        acceleration within the robot file's limits (the kinematic slave's joint states are its
+        set-points), the EE's travel within speed x window + one burst, over every window."""
         source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
         limits = judge.velocity_limits_rad_s(os.path.join(source, ROBOT))
         ratio, joint, _ = judge.max_joint_velocity_ratio(self.run_, limits)
         self.assertLessEqual(ratio, 1.05, f"q{joint + 1} at {ratio:.2f}x its velocity limit")
+        ratio, joint, _, window = judge.max_joint_acceleration_ratio(
+            self.run_, limits, judge.acceleration_limits_rad_s2(os.path.join(source, ROBOT)))
+        self.assertLessEqual(ratio, 1.0, f"q{joint + 1} at {ratio:.2f}x its acceleration bound ({window * 1e3:.0f} ms)")
         excess, travel, window = judge.max_ee_travel_excess(self.run_, EE_SPEED_M_S, EE_BURST_M + TRAVEL_SLACK_M)
         self.assertLessEqual(excess, 0.0, f"the EE travelled {travel * 1e3:.1f} mm in {window:.3f} s")
 

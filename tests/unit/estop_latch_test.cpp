@@ -65,7 +65,9 @@ TEST(EstopLatch, AnArrivedEstopTripsOnceAndSurvivesARestartUntilAResetWrittenAft
     EXPECT_TRUE(latch.takeTrip(now));
     EXPECT_FALSE(latch.takeTrip(now));
     EXPECT_TRUE(latch.latched());
-    ASSERT_TRUE(latch.persist(now));
+    latch.persist(now);
+    latch.flush();
+    EXPECT_TRUE(latch.settled());
     EXPECT_TRUE(std::filesystem::exists(latch.path()));
   }
   {
@@ -77,7 +79,9 @@ TEST(EstopLatch, AnArrivedEstopTripsOnceAndSurvivesARestartUntilAResetWrittenAft
     // The record kept the e-stop's time: a RESET from before it does not clear it, one after does.
     EXPECT_FALSE(restarted.resetClears(command(msg::OPERATOR_RESET, now - kSecond), writer(2)));
     EXPECT_TRUE(restarted.resetClears(command(msg::OPERATOR_RESET, now + kSecond), writer(2)));
-    EXPECT_TRUE(restarted.clear());
+    restarted.clear();
+    restarted.flush();
+    EXPECT_EQ(restarted.writeFailures(), 0u);
     EXPECT_FALSE(std::filesystem::exists(restarted.path()));
   }
   EstopLatch after_reset(dir.path, "slave", kSkew, now + 2 * kSecond);
@@ -99,7 +103,7 @@ TEST(EstopLatch, AResetFromAnotherWriterOlderThanTheEstopNeverClearsItInAnyOrder
     EstopLatch latch(dir.path, "mapper", kSkew, now);
     deliverEstop(latch, command(msg::OPERATOR_ESTOP, now, 1), writer(7));
     EXPECT_FALSE(latch.resetClears(reset_at_1s, writer(3)));
-    ASSERT_TRUE(latch.persist(now));
+    latch.persist(now);  // written by the writer thread before the latch is gone
   }
   EstopLatch restarted(dir.path, "mapper", kSkew, now + kSecond);
   restarted.takeTrip(now + kSecond);
@@ -170,23 +174,49 @@ TEST(EstopLatch, AStormOfEstopsRewritesTheFileAtMostOncePerPeriod) {
   const std::int64_t now = transport::wallClockNs();
   EstopLatch latch(dir.path, "slave", kSkew, now);
   deliverEstop(latch, command(msg::OPERATOR_ESTOP, now), writer(1));
-  ASSERT_TRUE(latch.persist(now));
+  latch.persist(now);
+  latch.flush();
   ASSERT_TRUE(std::filesystem::exists(latch.path()));
   std::filesystem::remove(latch.path());  // were it written again, it would be back
   for (int i = 1; i <= 100; ++i) {
     const std::int64_t t = now + i * 1'000'000;  // 100 ESTOPs in 0.1 s, each later than the last
     deliverEstop(latch, command(msg::OPERATOR_ESTOP, t, static_cast<std::uint64_t>(i + 1)), writer(1));
-    EXPECT_TRUE(latch.persist(t));
+    latch.persist(t);
   }
+  latch.flush();
   EXPECT_FALSE(std::filesystem::exists(latch.path()));
   // A period later the changed latch is written.
-  EXPECT_TRUE(latch.persist(now + EstopLatch::kRewritePeriodNs + 1));
+  latch.persist(now + EstopLatch::kRewritePeriodNs + 1);
+  latch.flush();
   EXPECT_TRUE(std::filesystem::exists(latch.path()));
   // After a reset the next e-stop is written at once.
-  EXPECT_TRUE(latch.clear());
+  latch.clear();
   deliverEstop(latch, command(msg::OPERATOR_ESTOP, now + 2'000'000), writer(1));
-  ASSERT_TRUE(latch.persist(now + EstopLatch::kRewritePeriodNs + 2));
+  latch.persist(now + EstopLatch::kRewritePeriodNs + 2);
+  latch.flush();
   EXPECT_TRUE(std::filesystem::exists(latch.path()));
+  EXPECT_EQ(latch.writeFailures(), 0u);
+}
+
+TEST(EstopLatch, AFailedWriteIsCountedSettlesTheLatchAndIsWrittenAgainAfterThePeriod) {
+  TempDir dir;
+  const std::int64_t now = transport::wallClockNs();
+  EstopLatch latch(dir.path, "slave", kSkew, now);
+  std::filesystem::remove_all(dir.path);  // the state directory is gone under the station
+  deliverEstop(latch, command(msg::OPERATOR_ESTOP, now), writer(1));
+  EXPECT_FALSE(latch.settled());  // not posted yet
+  latch.persist(now);
+  latch.flush();
+  EXPECT_EQ(latch.writeFailures(), 1u);
+  EXPECT_TRUE(latch.settled());
+  std::filesystem::create_directory(dir.path);
+  latch.persist(now + 1'000'000);  // within the period: not yet
+  latch.flush();
+  EXPECT_FALSE(std::filesystem::exists(latch.path()));
+  latch.persist(now + EstopLatch::kRewritePeriodNs + 1);
+  latch.flush();
+  EXPECT_TRUE(std::filesystem::exists(latch.path()));
+  EXPECT_EQ(latch.writeFailures(), 1u);
 }
 
 TEST(EstopLatch, AnUnwritableStateDirectoryStopsStartUpNamingIt) {

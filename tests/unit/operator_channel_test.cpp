@@ -155,6 +155,7 @@ TEST_F(HistoryReplay, ARestartedMapperStaysEstoppedWhateverTheHistoryHolds) {
   ASSERT_TRUE(launcher_->write(command(msg::OPERATOR_RESET, transport::wallClockNs(), 3)));
   ASSERT_TRUE(pollUntil(restarted, mapper, [&] { return !restarted.estopped(); }));
   EXPECT_EQ(mapper.resets, 1);
+  restarted.flushStateFile();
   EXPECT_FALSE(std::filesystem::exists(restarted.statePath()));
 }
 
@@ -197,6 +198,55 @@ TEST_F(FutureAndAck, AFutureDatedResetIsRefusedAndEveryCommandForTheStationIsAck
   EXPECT_EQ(status.command_sequence(), 4u);
   EXPECT_EQ(status.command_publish_time_ns(), engage_now);
   EXPECT_EQ(status.estop_latched_ns(), 0);
+}
+
+// A console's confirmed e-stop must survive the station's restart: the ESTOP is acknowledged only
+// once the state file (written off the loop thread) has it, or its write failed and was counted.
+class EstopAck : public OperatorChannelTest {
+ protected:
+  std::uint32_t domain() const override { return 198; }
+};
+
+TEST_F(EstopAck, AnEstopIsAcknowledgedOnlyOnceTheStateFileHasIt) {
+  transport::Participant station_participant(makeConfig(domain()));
+  OperatorChannel channel(station_participant, state_.path, "slave", {transport::wallClockNs(), false, kSkew});
+  FakeStation slave;
+  const std::int64_t estop_time = transport::wallClockNs();
+  ASSERT_TRUE(teleopctl_->write(command(msg::OPERATOR_ESTOP, estop_time, 7)));
+  bool kept_when_acknowledged = false;
+  ASSERT_TRUE(pollUntil(channel, slave, [&] {
+    if (!channel.takeReplied()) return false;
+    kept_when_acknowledged = std::filesystem::exists(channel.statePath());
+    return true;
+  }));
+  EXPECT_TRUE(kept_when_acknowledged);
+  EXPECT_TRUE(slave.estopped);
+  msg::StationStatus status;
+  channel.fillStatus(status);
+  EXPECT_EQ(status.command_result(), msg::COMMAND_APPLIED);
+  EXPECT_EQ(status.command_sequence(), 7u);
+  EXPECT_EQ(status.command_publish_time_ns(), estop_time);
+  EXPECT_EQ(channel.persistFailures(), 0u);
+}
+
+class EstopAckFailure : public OperatorChannelTest {
+ protected:
+  std::uint32_t domain() const override { return 94; }
+};
+
+TEST_F(EstopAckFailure, AnEstopWhoseStateFileCannotBeWrittenIsStillAcknowledgedAndTheFailureCounted) {
+  transport::Participant station_participant(makeConfig(domain()));
+  OperatorChannel channel(station_participant, state_.path, "mapper", mapperOptions());
+  FakeStation mapper;
+  std::filesystem::remove_all(state_.path);  // the state directory is gone under the station
+  ASSERT_TRUE(teleopctl_->write(command(msg::OPERATOR_ESTOP, transport::wallClockNs(), 8)));
+  ASSERT_TRUE(pollUntil(channel, mapper, [&] { return channel.takeReplied(); }));
+  EXPECT_TRUE(channel.estopped());
+  EXPECT_TRUE(mapper.estopped);
+  EXPECT_EQ(channel.persistFailures(), 1u);
+  msg::StationStatus status;
+  channel.fillStatus(status);
+  EXPECT_EQ(status.command_sequence(), 8u);
 }
 
 class OldHistory : public OperatorChannelTest {

@@ -116,8 +116,10 @@ class LaunchRun {
               [](const RunEvent& a, const RunEvent& b) { return a.at_s < b.at_s; });
     const std::string bin = options.bin_dir.empty() ? selfDir() : options.bin_dir;
     // Stations keep their e-stop latch in the run's own folder: it survives a station restart
-    // within the run (--at T=kill:slave, start:slave), and a new run starts with none.
-    const std::string state_dir = (fs::absolute(options.out_dir) / "state").string();
+    // within the run (--at T=kill:slave, start:slave), and a new run starts with none. A folder
+    // of the user's (--state-dir) is never emptied: a latch found there counts.
+    const std::string state_dir = options.state_dir.empty() ? (fs::absolute(options.out_dir) / "state").string()
+                                                            : fs::absolute(options.state_dir).string();
     const std::vector<std::string> common = {"--config", fs::absolute(options.deployment_file).string(),
                                              "--state-dir", state_dir};
     const std::vector<std::string> transport = transportArgs(options.overrides);
@@ -186,7 +188,7 @@ class LaunchRun {
   /// allowed: everything of this start is stopped, and the next one begins from an empty folder.
   std::optional<int> runAttempt(int attempt) {
     fs::create_directories(options_.out_dir);
-    fs::remove_all(fs::path(options_.out_dir) / "state");
+    if (options_.state_dir.empty()) fs::remove_all(fs::path(options_.out_dir) / "state");
     for (const char* name : {"master.log", "mapper.log", "slave.log"})
       fs::remove(fs::path(options_.out_dir) / name);
     for (const auto& entry : fs::directory_iterator(options_.out_dir)) {  // an earlier run's run: logs

@@ -14,6 +14,8 @@ struct LaunchOptions {
   std::string deployment_file = std::string(TELEOP_SOURCE_DIR) + "/config/deployments/local.yaml";
   std::string out_dir;
   std::string bin_dir;
+  /// Where the stations keep their e-stop latch; empty: OUT/state, emptied at every start.
+  std::string state_dir;
   std::vector<std::string> event_texts;
   std::vector<std::string> wrap_texts;  ///< STATION=COMMAND PREFIX, e.g. "slave=ip netns exec teleop_slave"
   std::vector<std::string> env_texts;   ///< STATION=NAME=VALUE, e.g. "slave=FAKETIME=-1h"

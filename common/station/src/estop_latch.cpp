@@ -51,6 +51,7 @@ void EstopLatch::latchAt(std::int64_t latched_at_ns) {
   estops_noted_ = 0;
   dirty_ = true;
   last_write_ns_ = kNone;  // a new e-stop is written at once
+  latch_post_ = 0;
 }
 
 bool EstopLatch::takeTrip(std::int64_t now_wall_ns) {
@@ -109,7 +110,7 @@ bool EstopLatch::resetClears(const msg::OperatorCommand& command,
          command.sequence_number() > record_.sequence;
 }
 
-bool EstopLatch::clear() {
+void EstopLatch::clear() {
   latched_ = false;
   latched_at_start_ = false;
   pending_start_trip_ = false;
@@ -117,19 +118,29 @@ bool EstopLatch::clear() {
   record_ = EstopRecord{};
   single_writer_ = false;
   last_write_ns_ = kNone;
-  return file_.remove();
+  latch_post_ = 0;
+  writer_.post(std::nullopt);
 }
 
-bool EstopLatch::persist(std::int64_t now_wall_ns) {
-  if (!latched_ || !dirty_) return true;
+void EstopLatch::persist(std::int64_t now_wall_ns) {
+  const std::uint64_t failures = writer_.failures();
+  if (failures != failures_seen_) {
+    failures_seen_ = failures;
+    if (latched_) dirty_ = true;  // written again after the period
+  }
+  if (!latched_ || !dirty_) return;
   if (last_write_ns_ != kNone && now_wall_ns - last_write_ns_ < kRewritePeriodNs &&
       now_wall_ns >= last_write_ns_) {
-    return true;  // rewritten within the period: the change waits for the next one
+    return;  // written within the period: the change waits for the next one
   }
   last_write_ns_ = now_wall_ns;
-  if (!file_.write(record_)) return false;  // stays dirty: retried next period
+  const std::uint64_t post = writer_.post(record_);
+  if (latch_post_ == 0) latch_post_ = post;
   dirty_ = false;
-  return true;
+}
+
+bool EstopLatch::settled() const {
+  return latched_ && (latched_at_start_ || (latch_post_ != 0 && writer_.done(latch_post_)));
 }
 
 }  // namespace teleop::station

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "teleop/msg/OperatorCommand.h"
+#include "teleop/station/estop_file_writer.hpp"
 #include "teleop/station/estop_state_file.hpp"
 #include "teleop/transport/sample_origin.hpp"
 
@@ -50,12 +51,21 @@ class EstopLatch {
   /// Loop: whether this RESET was written after the latch (see the class comment). True when
   /// nothing is latched.
   bool resetClears(const msg::OperatorCommand& command, const transport::SampleOrigin& origin) const;
-  /// Loop, after a RESET that clears: unlatches and removes the state file. False if the file
-  /// could not be removed (a restart would start e-stopped again).
-  bool clear();
-  /// Loop, every poll: writes the state file when the latch changed (at once the first time,
-  /// then at most every kRewritePeriodNs). False if a write failed.
-  bool persist(std::int64_t now_wall_ns);
+  /// Loop, after a RESET that clears: unlatches and has the state file removed (by the writer
+  /// thread; a removal that fails counts in writeFailures(), and a restart starts e-stopped again).
+  void clear();
+  /// Loop, every poll: has the state file written when the latch changed (at once the first
+  /// time, then at most every kRewritePeriodNs; a failed write again after the period). Posts to
+  /// the writer thread: no I/O here.
+  void persist(std::int64_t now_wall_ns);
+  /// Whether the state file has been written for the current latch, or its write failed (which
+  /// writeFailures() counts): from then on the e-stop may be acknowledged as kept. True for an
+  /// e-stop found at start-up (something is at the path).
+  bool settled() const;
+  /// State file writes and removals that failed so far.
+  std::uint64_t writeFailures() const { return writer_.failures(); }
+  /// Blocks until the state file holds what the latch posted last (tests).
+  void flush() { writer_.flush(); }
 
   bool latched() const { return latched_; }
   /// When the e-stop counts as written [ns, wall clock]; kNone when not latched.
@@ -70,6 +80,7 @@ class EstopLatch {
   void latchAt(std::int64_t latched_at_ns);
 
   EstopStateFile file_;
+  EstopFileWriter writer_{file_};
   std::int64_t max_clock_skew_ns_;
   bool latched_ = false;
   bool latched_at_start_ = false;
@@ -82,6 +93,8 @@ class EstopLatch {
   std::uint64_t estops_noted_ = 0;    ///< since latched: taken from the queue (noteEstop)
   bool dirty_ = false;                ///< record_ differs from the file
   std::int64_t last_write_ns_ = kNone;
+  std::uint64_t latch_post_ = 0;      ///< the writer's number of this latch's first write; 0: none yet
+  std::uint64_t failures_seen_ = 0;   ///< writer failures persist() has acted on
   std::int64_t folded_latched_at_ns_ = kNone;  ///< posted times not yet part of a trip
   // Written on the reception thread.
   std::atomic<std::uint64_t> arrived_{0};

@@ -24,7 +24,9 @@ struct CommandReply {
 
 /// The operator's commands as every station receives them, with the rules all stations share:
 /// - an ESTOP latches on the reception thread (EstopLatch), is kept on disk, and counts whichever
-///   station it names and however old it is; it is never refused;
+///   station it names and however old it is; it is never refused; it is acknowledged once the
+///   state file has it (or its write failed, which persistFailures() counts), so a console's
+///   confirmed e-stop survives the station's restart; the file is written off the loop thread;
 /// - a RESET clears the e-stop only when written after it (EstopLatch::resetClears), whatever the
 ///   console's history replays; one older than this start clears nothing else;
 /// - the other commands count only when addressed to this station and published since it started
@@ -65,7 +67,11 @@ class OperatorChannel {
     // The latch was set on the reception thread: no queue can hold an e-stop back or drop it.
     if (latch_.takeTrip(now_wall_ns)) station.onEstop();
     while (sub_.take(command_, origin_)) handle(station, now_wall_ns);
-    if (!latch_.persist(now_wall_ns)) ++persist_failures_;
+    latch_.persist(now_wall_ns);
+    if (estop_ack_.waiting && latch_.settled()) {
+      estop_ack_.waiting = false;
+      reply({msg::COMMAND_APPLIED, ""}, estop_ack_.writer, estop_ack_.sequence, estop_ack_.publish_time_ns);
+    }
   }
   template <class Handler>
   void poll(Handler& station) {
@@ -87,7 +93,9 @@ class OperatorChannel {
   /// Commands the mailbox overwrote before the loop took them (an ESTOP is latched before that).
   std::uint64_t overwrittenCount() const { return sub_.overwrittenCount(); }
   /// E-stop state file writes or removals that failed (the station still holds; it reports them).
-  std::uint64_t persistFailures() const { return persist_failures_; }
+  std::uint64_t persistFailures() const { return latch_.writeFailures(); }
+  /// Blocks until the e-stop state file holds the latch's state (tests).
+  void flushStateFile() { latch_.flush(); }
   /// Commands refused (future-dated; a RESET written before the e-stop).
   std::uint64_t refusedCount() const { return refused_; }
 
@@ -115,7 +123,8 @@ class OperatorChannel {
     if (kind == msg::OPERATOR_ESTOP) {
       latch_.noteEstop(command_, origin_, now_wall_ns);
       station.onEstop();
-      reply({msg::COMMAND_APPLIED, ""});
+      // Acknowledged once the state file has the latch (poll): the newest ESTOP's stamp.
+      estop_ack_ = {true, origin_.writer_guid, command_.sequence_number(), command_.publish_time_ns()};
       return;
     }
     const bool addressed = isAddressedTo(command_, name_);
@@ -145,7 +154,7 @@ class OperatorChannel {
         if (current) refuse("written before the e-stop");
         return;
       }
-      if (!latch_.clear()) ++persist_failures_;
+      latch_.clear();
     } else if (!current) {
       return;
     }
@@ -168,11 +177,19 @@ class OperatorChannel {
     reply({msg::COMMAND_REFUSED, note});
   }
 
+  /// Status acknowledges the newest command: an ESTOP still waiting for its state file is
+  /// superseded (the console writes an unconfirmed ESTOP again, and the settled latch
+  /// acknowledges that at once).
   void reply(const CommandReply& reply) {
+    estop_ack_.waiting = false;
+    this->reply(reply, origin_.writer_guid, command_.sequence_number(), command_.publish_time_ns());
+  }
+  void reply(const CommandReply& reply, const std::array<std::uint8_t, 16>& writer, std::uint64_t sequence,
+             std::int64_t publish_time_ns) {
     reply_ = reply;
-    reply_writer_ = origin_.writer_guid;
-    reply_sequence_ = command_.sequence_number();
-    reply_publish_time_ns_ = command_.publish_time_ns();
+    reply_writer_ = writer;
+    reply_sequence_ = sequence;
+    reply_publish_time_ns_ = publish_time_ns;
     replied_ = true;
   }
 
@@ -182,7 +199,13 @@ class OperatorChannel {
   transport::Subscriber<msg::OperatorCommand> sub_;
   msg::OperatorCommand command_;
   transport::SampleOrigin origin_;
-  std::uint64_t persist_failures_ = 0;
+  /// An ESTOP taken but not yet acknowledged: the state file does not have its latch yet.
+  struct EstopAck {
+    bool waiting = false;
+    std::array<std::uint8_t, 16> writer{};
+    std::uint64_t sequence = 0;
+    std::int64_t publish_time_ns = 0;
+  } estop_ack_;
   std::uint64_t refused_ = 0;
   CommandReply reply_{msg::COMMAND_NONE, ""};
   std::array<std::uint8_t, 16> reply_writer_{};
