@@ -304,7 +304,8 @@ class EstopWithAFrozenStateDisk(OperatorCase):
         self.assertEqual(sorted(confirmed), ["mapper", "master", "slave"], line)
         frozen_ms = (self.THAW_AT - self.ESTOP_AT) * 1e3
         for station, ms in confirmed.items():
-            self.assertGreater(float(ms), 0.8 * frozen_ms, f"{station} confirmed the e-stop before its state file was written: {line}")
+            self.assertGreater(float(ms), 0.8 * frozen_ms,
+                               f"{station} confirmed the e-stop before its state file was written: {line}")
         self.assertEqual(self.kept, ["mapper.estop", "master.estop", "slave.estop"])
 
 

@@ -209,7 +209,8 @@ class EstopAck : public OperatorChannelTest {
 
 TEST_F(EstopAck, AnEstopIsAcknowledgedOnlyOnceTheStateFileHasIt) {
   transport::Participant station_participant(makeConfig(domain()));
-  OperatorChannel channel(station_participant, state_.path, "slave", {transport::wallClockNs(), false, kSkew});
+  OperatorChannel channel(station_participant, state_.path, "slave",
+                          {transport::wallClockNs(), false, kSkew});
   FakeStation slave;
   const std::int64_t estop_time = transport::wallClockNs();
   ASSERT_TRUE(teleopctl_->write(command(msg::OPERATOR_ESTOP, estop_time, 7)));

@@ -118,8 +118,9 @@ class LaunchRun {
     // Stations keep their e-stop latch in the run's own folder: it survives a station restart
     // within the run (--at T=kill:slave, start:slave), and a new run starts with none. A folder
     // of the user's (--state-dir) is never emptied: a latch found there counts.
-    const std::string state_dir = options.state_dir.empty() ? (fs::absolute(options.out_dir) / "state").string()
-                                                            : fs::absolute(options.state_dir).string();
+    const std::string state_dir = options.state_dir.empty()
+                                      ? (fs::absolute(options.out_dir) / "state").string()
+                                      : fs::absolute(options.state_dir).string();
     const std::vector<std::string> common = {"--config", fs::absolute(options.deployment_file).string(),
                                              "--state-dir", state_dir};
     const std::vector<std::string> transport = transportArgs(options.overrides);

@@ -24,9 +24,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--out", options.out_dir, "folder for the recordings and logs")->required();
   app.add_option("--bin-dir", options.bin_dir, "folder of the station executables (default: this program's)");
-  app.add_option("--state-dir", options.state_dir,
-                 "folder where the stations keep their e-stop latch (default: OUT/state, emptied at the start; "
-                 "a folder given here is not emptied: a latch found there counts)");
+  app.add_option(
+      "--state-dir", options.state_dir,
+      "folder where the stations keep their e-stop latch (default: OUT/state, emptied at the start; "
+      "a folder given here is not emptied: a latch found there counts)");
   app.add_option(
       "--at", options.event_texts,
       "scripted event T=ACTION, T seconds after the engage: engage, disengage, estop, reset, "

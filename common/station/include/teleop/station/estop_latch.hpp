@@ -93,8 +93,8 @@ class EstopLatch {
   std::uint64_t estops_noted_ = 0;    ///< since latched: taken from the queue (noteEstop)
   bool dirty_ = false;                ///< record_ differs from the file
   std::int64_t last_write_ns_ = kNone;
-  std::uint64_t latch_post_ = 0;      ///< the writer's number of this latch's first write; 0: none yet
-  std::uint64_t failures_seen_ = 0;   ///< writer failures persist() has acted on
+  std::uint64_t latch_post_ = 0;     ///< the writer's number of this latch's first write; 0: none yet
+  std::uint64_t failures_seen_ = 0;  ///< writer failures persist() has acted on
   std::int64_t folded_latched_at_ns_ = kNone;  ///< posted times not yet part of a trip
   // Written on the reception thread.
   std::atomic<std::uint64_t> arrived_{0};
