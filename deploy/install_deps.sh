@@ -14,6 +14,7 @@ packages=(
   python3-yaml liburdfdom-tools  # tests reading config files; check_urdf (teleop_kin_urdf)
   dpkg-dev lintian file help2man  # the .deb package, its man pages and checks (package_install test)
   cyclonedds-dev cyclonedds-tools  # a second DDS: the ROS 2 mirror's interop test (tests/ros2)
+  e2fsprogs util-linux mount  # mkfs.ext4, losetup, fsfreeze: the frozen state disk (integration_estop_frozen_state_disk)
 )
 # teleop-view's page is bundled with npm (tools/teleop_view/web, npm ci from its lock file).
 # Debian's npm package; a nodejs from elsewhere (NodeSource) brings its own npm and conflicts with it.

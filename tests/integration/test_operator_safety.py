@@ -227,6 +227,10 @@ class EstopWithAFrozenStateDisk(OperatorCase):
         subprocess.run(["/usr/sbin/mkfs.ext4", "-q", "-F", cls.image], check=True)
         if subprocess.run(["mount", "-o", "loop", cls.image, cls.mount_point]).returncode != 0:
             raise unittest.SkipTest("no loop device to mount a test file system on")
+        if subprocess.run([cls.FSFREEZE, "-f", cls.mount_point]).returncode != 0:
+            cls.unmount()
+            raise unittest.SkipTest("fsfreeze is not permitted here")
+        cls.thaw()
         cls.state_dir = os.path.join(cls.mount_point, "state")
         cls.EVENTS = (f"{cls.FREEZE_AT}=run:{cls.FSFREEZE} -f {cls.mount_point}",
                       f"{cls.ESTOP_AT}=estop",
