@@ -92,6 +92,7 @@ teleop_run_test(integration_estop_confirmed test_operator_safety.py EstopConfirm
 teleop_run_test(integration_estop_history_mapper_restart test_operator_safety.py EstopHistoryMapperRestart 161)
 teleop_run_test(integration_estop_clock_ahead_slave_restart test_operator_safety.py EstopClockAheadSlaveRestart 162)
 teleop_run_test(integration_estop_frozen_state_disk test_operator_safety.py EstopWithAFrozenStateDisk 232)
+teleop_run_test(integration_estop_stalled_log_reader test_operator_safety.py EstopWithAStalledLogReader 93)
 
 # The slave follows the arm that is there (tests/integration/test_slave_safety.py): a sim arm
 # started displaced is never moved without command; a jammed joint faults the station until RESET.

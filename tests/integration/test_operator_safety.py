@@ -198,17 +198,60 @@ class EstopClockAheadSlaveRestart(OperatorCase):
         self.assertIn("stamped in the future", log, log)
 
 
-class EstopWithAFrozenStateDisk(OperatorCase):
+class EstopWhileAStationsIoStalls(OperatorCase):
+    """Base: something a station writes to stops answering from STALL_AT for STALL_S, and the
+    operator e-stops the moving slave at ESTOP_AT, within the stall. The slave must still stop at
+    once, within its acceleration bound, with its set-points at their rate throughout: nothing a
+    station writes to (its state file, its log) may hold up its loop."""
+
+    STALL_AT, ESTOP_AT, STALL_S = 3.0, 3.1, 1.0
+
+    def stall_window(self):
+        start = self.event(self.EVENTS[0])["wall_ns"]
+        return start, start + int(self.STALL_S * 1e9)
+
+    def test_the_slave_keeps_its_rate_through_the_stall(self):
+        t_ns, _, _ = hostile_judge.slave_joints(self.run_)
+        start, end = self.stall_window()
+        # Half a second either side: a gap that starts in the stall ends after it.
+        t = np.sort(t_ns[(t_ns >= start - 500_000_000) & (t_ns <= end + 500_000_000)])
+        self.assertGreater(len(t), 2, "no slave samples during the stall")
+        gap_s = float(np.max(np.diff(t))) * 1e-9
+        # 100 Hz: a sample every 10 ms, a late cycle now and then on a busy machine.
+        self.assertLess(gap_s, 0.05, f"the slave's stream stopped for {gap_s:.3f} s during the stall")
+
+    def test_the_slave_stops_at_once_within_its_acceleration_bound(self):
+        estop_ns = self.event(f"{self.ESTOP_AT}=estop")["wall_ns"]
+        t_ns, _, q = hostile_judge.slave_joints(self.run_)
+        order = np.argsort(t_ns, kind="stable")
+        t, q = t_ns[order], q[order]
+        before = q[(t >= estop_ns - 200_000_000) & (t < estop_ns)]
+        self.assertGreater(float(np.max(np.abs(before[-1] - before[0]))), 0.005,
+                           "the slave was not moving at the e-stop: the test shows nothing")
+        status = self.run_.status()
+        estopped = [int(ts) for ts, n, st in zip(status["t_ns"], status["station"], status["state"])
+                    if n == "slave" and st == "estopped" and ts >= estop_ns]
+        self.assertTrue(estopped, "the slave never reported estopped")
+        self.assertLess((min(estopped) - estop_ns) * 1e-9, STOP_S,
+                        "the slave reported estopped only after the stall")
+        motion, samples = self.slave_motion_after(min(estopped) + int(STOP_S * 1e9))
+        self.assertGreater(samples, 50)
+        self.assertLess(motion, STILL_RAD, f"the slave moved {motion:.4f} rad after stopping")
+        source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
+        robot = os.path.join(source, "config/robots/titan.yaml")
+        ratio, joint, _, window = hostile_judge.max_joint_acceleration_ratio(
+            self.run_, hostile_judge.velocity_limits_rad_s(robot), hostile_judge.acceleration_limits_rad_s2(robot))
+        self.assertLessEqual(ratio, 1.0, f"q{joint + 1} at {ratio:.2f}x its acceleration bound ({window * 1e3:.0f} ms)")
+
+
+class EstopWithAFrozenStateDisk(EstopWhileAStationsIoStalls):
     """The disk of the stations' state folder stops answering (fsfreeze on an ext4 loop device)
-    just before an e-stop of the moving slave, and answers again 1 s later. The slave still stops
-    at once, within its acceleration bound, and its set-points keep their rate through the
-    freeze (a station that wrote the e-stop's state file on its loop waited for the disk: the
-    slave's stream stopped for the whole second and its Status said nothing). Every station
-    confirms the e-stop only once its state file is written, after the thaw, so a confirmed
-    e-stop survives a restart. Needs root and a loop device: skipped (exit 77) otherwise."""
+    just before the e-stop, for 1 s (with the state file written on the loop, the slave's stream
+    stopped for the whole second and its Status said nothing). Every station confirms the e-stop
+    only once its state file is written, after the thaw, so a confirmed e-stop survives a restart.
+    Needs root and a loop device: skipped (exit 77) otherwise."""
 
     NAME = "estop_frozen_state_disk"
-    FREEZE_AT, ESTOP_AT, THAW_AT = 3.0, 3.1, 4.1
     FSFREEZE = "/usr/sbin/fsfreeze"
 
     @classmethod
@@ -232,11 +275,11 @@ class EstopWithAFrozenStateDisk(OperatorCase):
             raise unittest.SkipTest("fsfreeze is not permitted here")
         cls.thaw()
         cls.state_dir = os.path.join(cls.mount_point, "state")
-        cls.EVENTS = (f"{cls.FREEZE_AT}=run:{cls.FSFREEZE} -f {cls.mount_point}",
+        cls.EVENTS = (f"{cls.STALL_AT}=run:{cls.FSFREEZE} -f {cls.mount_point}",
                       f"{cls.ESTOP_AT}=estop",
-                      f"{cls.THAW_AT}=run:{cls.FSFREEZE} -u {cls.mount_point}")
+                      f"{cls.STALL_AT + cls.STALL_S}=run:{cls.FSFREEZE} -u {cls.mount_point}")
         # Should the run end before its thaw, the processes blocked on the disk still get it back.
-        guard = threading.Timer(cls.THAW_AT + 20.0, cls.thaw)
+        guard = threading.Timer(cls.STALL_AT + cls.STALL_S + 20.0, cls.thaw)
         guard.start()
         try:
             cls.run_ = lh.LaunchRun(cls.NAME, cls.SCENARIO, lh.test_domain_id(), events=cls.EVENTS,
@@ -261,57 +304,52 @@ class EstopWithAFrozenStateDisk(OperatorCase):
         if os.path.isdir(cls.mount_point) and not os.listdir(cls.mount_point):
             os.rmdir(cls.mount_point)
 
-    def window(self):
-        start = self.event(self.EVENTS[0])["wall_ns"]
-        return start, start + int((self.THAW_AT - self.FREEZE_AT) * 1e9)
-
     def test_the_disk_was_frozen(self):
         self.assertEqual(self.run_exit_code(self.EVENTS[0]), 0, self.run_log(self.EVENTS[0]))
         self.assertEqual(self.run_exit_code(self.EVENTS[2]), 0, self.run_log(self.EVENTS[2]))
-
-    def test_the_slave_keeps_its_rate_through_the_freeze(self):
-        t_ns, _, _ = hostile_judge.slave_joints(self.run_)
-        start, end = self.window()
-        t = np.sort(t_ns[(t_ns >= start - 20_000_000) & (t_ns <= end + 20_000_000)])
-        self.assertGreater(len(t), 2, "no slave samples during the freeze")
-        gap_s = float(np.max(np.diff(t))) * 1e-9
-        # 100 Hz: a sample every 10 ms, a late cycle now and then on a busy machine.
-        self.assertLess(gap_s, 0.05, f"the slave's stream stopped for {gap_s:.3f} s while the disk was frozen")
-
-    def test_the_slave_stops_at_once_within_its_acceleration_bound(self):
-        estop_ns = self.event(self.EVENTS[1])["wall_ns"]
-        t_ns, _, q = hostile_judge.slave_joints(self.run_)
-        order = np.argsort(t_ns, kind="stable")
-        t, q = t_ns[order], q[order]
-        before = q[(t >= estop_ns - 200_000_000) & (t < estop_ns)]
-        self.assertGreater(float(np.max(np.abs(before[-1] - before[0]))), 0.005,
-                           "the slave was not moving at the e-stop: the test shows nothing")
-        status = self.run_.status()
-        estopped = [int(ts) for ts, n, st in zip(status["t_ns"], status["station"], status["state"])
-                    if n == "slave" and st == "estopped" and ts >= estop_ns]
-        self.assertTrue(estopped, "the slave never reported estopped")
-        self.assertLess((min(estopped) - estop_ns) * 1e-9, STOP_S,
-                        "the slave reported estopped only after the disk answered again")
-        motion, samples = self.slave_motion_after(min(estopped) + int(STOP_S * 1e9))
-        self.assertGreater(samples, 50)
-        self.assertLess(motion, STILL_RAD, f"the slave moved {motion:.4f} rad after stopping")
-        source = lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR)
-        robot = os.path.join(source, "config/robots/titan.yaml")
-        ratio, joint, _, window = hostile_judge.max_joint_acceleration_ratio(
-            self.run_, hostile_judge.velocity_limits_rad_s(robot), hostile_judge.acceleration_limits_rad_s2(robot))
-        self.assertLessEqual(ratio, 1.0, f"q{joint + 1} at {ratio:.2f}x its acceleration bound ({window * 1e3:.0f} ms)")
 
     def test_the_estop_is_confirmed_once_it_is_kept(self):
         with open(self.run_.path("launch.stdout"), errors="replace") as f:
             line = next((line for line in f if line.startswith(f"[launch] {self.EVENTS[1]}: ")), "")
         confirmed = dict(re.findall(r"(master|mapper|slave) \(([0-9.]+) ms\)", line))
         self.assertEqual(sorted(confirmed), ["mapper", "master", "slave"], line)
-        frozen_ms = (self.THAW_AT - self.ESTOP_AT) * 1e3
+        frozen_ms = (self.STALL_AT + self.STALL_S - self.ESTOP_AT) * 1e3
         for station, ms in confirmed.items():
             self.assertGreater(float(ms), 0.8 * frozen_ms,
                                f"{station} confirmed the e-stop before its state file was written: {line}")
         self.assertEqual(self.kept, ["mapper.estop", "master.estop", "slave.estop"])
 
+
+class EstopWithAStalledLogReader(EstopWhileAStationsIoStalls):
+    """The reader of the slave's stderr (its log) stops reading just before the e-stop, for 1 s,
+    with the pipe full (tests/integration/stalled_log_reader.py): the slave's "engaged -> estopped"
+    line cannot be written meanwhile. The slave still stops at once and keeps its rate; its log
+    has every line once the reader is back."""
+
+    NAME = "estop_stalled_log_reader"
+
+    @classmethod
+    def setUpClass(cls):
+        os.environ.setdefault("TELEOP_BIN_DIR", lh.env_path("TELEOP_BIN_DIR"))
+        trigger = os.path.join(lh.work_dir(), cls.NAME + ".stall")
+        if os.path.exists(trigger):
+            os.remove(trigger)
+        cls.EVENTS = (f"{cls.STALL_AT}=run:touch {trigger}", f"{cls.ESTOP_AT}=estop")
+        wrap = (f"slave=/usr/bin/python3 {os.path.join(HERE, 'stalled_log_reader.py')} "
+                f"--stall-on {trigger} --stall-for {cls.STALL_S} --")
+        try:
+            cls.run_ = lh.LaunchRun(cls.NAME, cls.SCENARIO, lh.test_domain_id(), events=cls.EVENTS,
+                                    extra_args=("--wrap", wrap)).run()
+        finally:
+            if os.path.exists(trigger):
+                os.remove(trigger)
+
+    def test_the_reader_stalled_and_the_log_is_whole(self):
+        log = self.run_.log("slave")
+        self.assertIn("[stalled_log_reader] the reader stops", log)
+        stall = log.index("[stalled_log_reader] the reader stops")
+        self.assertIn("engaged -> estopped", log[stall:], "the e-stop's line is not after the stall")
+        self.assertIn("slave 'slave': stopped after", log.splitlines()[-1])
 
 if __name__ == "__main__":
     lh.unittest_main()

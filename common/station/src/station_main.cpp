@@ -48,6 +48,10 @@ int runStation(
   if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
     return *exit_code;
   process::initLogging(process);
+  // Every line logged before the station ends is written before it exits.
+  struct FinishLogging {
+    ~FinishLogging() { process::finishLogging(); }
+  } finish_logging;
   process::ShutdownSignal::install();
   try {
     const config::DeploymentConfig deployment = config::loadDeployment(options.deployment_file);
