@@ -64,6 +64,18 @@ class CredentialedCase(th.HostileCase):
     @classmethod
     def setUpClass(cls):
         super().setUpClass()
+        # An attacker whose DDS Security handshake stalled (docs/security.md "Known problems")
+        # waits 10 s for the stations' readers and then attacks anyway, often after the run's
+        # motion ended: such a run shows nothing, so it is run once more, and says so on stderr.
+        logs = sorted(name for name in os.listdir(cls.run_.out_dir)
+                      if name.startswith("run_") and name.endswith(".log"))
+        stalled = [name for name in logs
+                   if any("readers matched" in w.get("message", "")
+                          for w in judge.hostile_events(cls.run_, name).get("warning", []))]
+        if stalled:
+            print(f"[test] {cls.NAME}: the attack of {', '.join(stalled)} did not match the stations' readers "
+                  "in time (a stalled DDS Security handshake); running once more", file=sys.stderr)
+            super().setUpClass()
         robot = os.path.join(lh.env_path("TELEOP_SOURCE_DIR", lh.SOURCE_DIR), ROBOT)
         cls.a_limits = judge.acceleration_limits_rad_s2(robot)
 

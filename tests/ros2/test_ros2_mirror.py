@@ -134,6 +134,13 @@ class Ros2MirrorOfADemo(unittest.TestCase):
         for cls.attempt in (1, 2):
             cls.set_up_once()
             missing = [t for t in cls.TOPICS if not any(s["topic"] == t for s in cls.samples)]
+            # Heard only in a start teleop-launch gave up on (its stations' handshake stalled) is
+            # not heard: the new stations' joint states must reach the mirror in the recorded run.
+            engage_ns = cls.run_.run_json().get("engage_ns") or 0
+            missing += [t for t in (f"rt/{NAMESPACE}/master/joint_states", f"rt/{NAMESPACE}/slave/joint_states")
+                        if t in cls.TOPICS and t not in missing
+                        and not any(s["topic"] == t and s["value"] is not None
+                                    and stamp_ns(s["value"]["header"]) >= engage_ns for s in cls.samples)]
             if not missing or cls.run_.returncode != 0:
                 break
             print(f"attempt {cls.attempt}: the mirror heard nothing on {missing}: starting again", file=sys.stderr)
