@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -20,6 +21,13 @@ namespace teleop::station {
 struct CommandReply {
   msg::CommandResult result = msg::COMMAND_APPLIED;
   const char* note = "";
+};
+
+/// Which command a reply is for, as Status reports it (the console matches it to its writes).
+struct CommandStamp {
+  std::array<std::uint8_t, 16> writer{};
+  std::uint64_t sequence = 0;
+  std::int64_t publish_time_ns = 0;
 };
 
 /// The operator's commands as every station receives them, with the rules all stations share:
@@ -68,9 +76,9 @@ class OperatorChannel {
     if (latch_.takeTrip(now_wall_ns)) station.onEstop();
     while (sub_.take(command_, origin_)) handle(station, now_wall_ns);
     latch_.persist(now_wall_ns);
-    if (estop_ack_.waiting && latch_.settled()) {
-      estop_ack_.waiting = false;
-      reply({msg::COMMAND_APPLIED, ""}, estop_ack_.writer, estop_ack_.sequence, estop_ack_.publish_time_ns);
+    if (pending_estop_ && latch_.settled()) {
+      reply({msg::COMMAND_APPLIED, ""}, *pending_estop_);
+      pending_estop_.reset();
     }
   }
   template <class Handler>
@@ -107,9 +115,9 @@ class OperatorChannel {
   }
   /// Writes the acknowledgement and the e-stop's time into a Status.
   void fillStatus(msg::StationStatus& status) const {
-    status.command_writer(reply_writer_);
-    status.command_sequence(reply_sequence_);
-    status.command_publish_time_ns(reply_publish_time_ns_);
+    status.command_writer(replied_to_.writer);
+    status.command_sequence(replied_to_.sequence);
+    status.command_publish_time_ns(replied_to_.publish_time_ns);
     status.command_result(reply_.result);
     status.command_note(reply_.note);
     status.estop_latched_ns(latch_.latched() ? latch_.latchedAtNs() : 0);
@@ -124,7 +132,7 @@ class OperatorChannel {
       latch_.noteEstop(command_, origin_, now_wall_ns);
       station.onEstop();
       // Acknowledged once the state file has the latch (poll): the newest ESTOP's stamp.
-      estop_ack_ = {true, origin_.writer_guid, command_.sequence_number(), command_.publish_time_ns()};
+      pending_estop_ = stampOfCommand();
       return;
     }
     const bool addressed = isAddressedTo(command_, name_);
@@ -181,16 +189,16 @@ class OperatorChannel {
   /// superseded (the console writes an unconfirmed ESTOP again, and the settled latch
   /// acknowledges that at once).
   void reply(const CommandReply& reply) {
-    estop_ack_.waiting = false;
-    this->reply(reply, origin_.writer_guid, command_.sequence_number(), command_.publish_time_ns());
+    pending_estop_.reset();
+    this->reply(reply, stampOfCommand());
   }
-  void reply(const CommandReply& reply, const std::array<std::uint8_t, 16>& writer, std::uint64_t sequence,
-             std::int64_t publish_time_ns) {
+  void reply(const CommandReply& reply, const CommandStamp& to) {
     reply_ = reply;
-    reply_writer_ = writer;
-    reply_sequence_ = sequence;
-    reply_publish_time_ns_ = publish_time_ns;
+    replied_to_ = to;
     replied_ = true;
+  }
+  CommandStamp stampOfCommand() const {
+    return {origin_.writer_guid, command_.sequence_number(), command_.publish_time_ns()};
   }
 
   std::string name_;
@@ -200,17 +208,10 @@ class OperatorChannel {
   msg::OperatorCommand command_;
   transport::SampleOrigin origin_;
   /// An ESTOP taken but not yet acknowledged: the state file does not have its latch yet.
-  struct EstopAck {
-    bool waiting = false;
-    std::array<std::uint8_t, 16> writer{};
-    std::uint64_t sequence = 0;
-    std::int64_t publish_time_ns = 0;
-  } estop_ack_;
+  std::optional<CommandStamp> pending_estop_;
   std::uint64_t refused_ = 0;
   CommandReply reply_{msg::COMMAND_NONE, ""};
-  std::array<std::uint8_t, 16> reply_writer_{};
-  std::uint64_t reply_sequence_ = 0;
-  std::int64_t reply_publish_time_ns_ = 0;
+  CommandStamp replied_to_;
   bool replied_ = false;
 };
 
