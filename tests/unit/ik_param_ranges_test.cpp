@@ -1,5 +1,5 @@
-// The IK params' bounds are declared once (kSlaveIkFields, kMasterIkFields, the constraint params'
-// k...Range): the parameter table publishes exactly those bounds, and validate() accepts a value exactly where the table
+// The IK params' bounds are declared once (kSlaveIkFields, kMasterIkFields, kJointLimitFields,
+// kObstacleFields, kJointVolumeFields): the parameter table publishes exactly those bounds, and validate() accepts a value exactly where the table
 // does, at and just past every bound of every numeric key. A key added to the table without its
 // field here, or a bound changed on one side only, fails.
 #include <gtest/gtest.h>
@@ -84,51 +84,34 @@ TEST(IkParamRanges, MasterIkValidateAcceptsExactlyWhatTheTableDeclares) {
   expectValidateMatchesTable(config::parameterSection("constraints", ""), fields);
 }
 
-/// A setter of a constraint's field, from the file's unit (degrees for the joint limit's angles).
-template <typename Constraint, typename Field>
-Setter<ik::MasterIkParams> constraintField(Constraint ik::MasterIkParams::*constraint, Field Constraint::*member,
-                                           double file_to_struct = 1.0) {
-  return [=](ik::MasterIkParams& p, double v) { (p.*constraint).*member = static_cast<Field>(v * file_to_struct); };
+/// The setters of a constraint's declared fields on the MasterIkParams that holds it, from the
+/// file's unit (degrees for the joint limit's angles).
+template <typename Constraint, typename FieldList>
+std::map<std::string, Setter<ik::MasterIkParams>> constraintSetters(Constraint ik::MasterIkParams::*constraint,
+                                                                    const FieldList& declared) {
+  std::map<std::string, Setter<ik::MasterIkParams>> setters;
+  for (const ik::NumericField<Constraint>& f : declared) {
+    const double file_to_struct = f.degrees ? M_PI / 180.0 : 1.0;
+    setters[f.key] = [=](ik::MasterIkParams& p, double v) {
+      if (f.number) (p.*constraint).*f.number = v * file_to_struct;
+      else (p.*constraint).*f.integer = static_cast<int>(v);
+    };
+  }
+  return setters;
 }
 
 TEST(IkParamRanges, ConstraintValidateAcceptsExactlyWhatTheTableDeclares) {
   using P = ik::MasterIkParams;
-  using JL = ik::JointLimitConstraintParams;
-  using OB = ik::ObstacleConstraintParams;
-  using JV = ik::JointVolumeConstraintParams;
-  const double deg = M_PI / 180.0;
-  expectValidateMatchesTable(config::parameterSection("constraints", "joint_limit"),
-                             std::map<std::string, Setter<P>>{
-                                 {"joint_index", constraintField(&P::joint_limit, &JL::joint_index)},
-                                 {"limit_deg", constraintField(&P::joint_limit, &JL::limit, deg)},
-                                 {"threshold_deg", constraintField(&P::joint_limit, &JL::threshold, deg)},
-                                 {"activation_margin_deg", constraintField(&P::joint_limit, &JL::activation_margin, deg)},
-                                 {"release_margin_deg", constraintField(&P::joint_limit, &JL::release_margin, deg)},
-                                 {"gain", constraintField(&P::joint_limit, &JL::gain)},
-                                 {"correction_limit_deg", constraintField(&P::joint_limit, &JL::correction_limit, deg)},
-                                 {"blend_width_deg", constraintField(&P::joint_limit, &JL::blend_width, deg)},
-                             });
-  expectValidateMatchesTable(config::parameterSection("constraints", "obstacle"),
-                             std::map<std::string, Setter<P>>{
-                                 {"radius", constraintField(&P::obstacle, &OB::radius)},
-                                 {"line_frame", constraintField(&P::obstacle, &OB::line_frame)},
-                                 {"point_distance", constraintField(&P::obstacle, &OB::point_distance)},
-                                 {"activation_margin", constraintField(&P::obstacle, &OB::activation_margin)},
-                                 {"release_margin", constraintField(&P::obstacle, &OB::release_margin)},
-                                 {"gain", constraintField(&P::obstacle, &OB::gain)},
-                                 {"correction_limit", constraintField(&P::obstacle, &OB::correction_limit)},
-                                 {"blend_width", constraintField(&P::obstacle, &OB::blend_width)},
-                             });
-  expectValidateMatchesTable(config::parameterSection("constraints", "joint_volume"),
-                             std::map<std::string, Setter<P>>{
-                                 {"frame", constraintField(&P::joint_volume, &JV::frame)},
-                                 {"radius", constraintField(&P::joint_volume, &JV::radius)},
-                                 {"activation_margin", constraintField(&P::joint_volume, &JV::activation_margin)},
-                                 {"release_margin", constraintField(&P::joint_volume, &JV::release_margin)},
-                                 {"gain", constraintField(&P::joint_volume, &JV::gain)},
-                                 {"correction_limit", constraintField(&P::joint_volume, &JV::correction_limit)},
-                                 {"blend_width", constraintField(&P::joint_volume, &JV::blend_width)},
-                             });
+  const auto joint_limit = constraintSetters(&P::joint_limit, ik::kJointLimitFields);
+  const auto obstacle = constraintSetters(&P::obstacle, ik::kObstacleFields);
+  const auto joint_volume = constraintSetters(&P::joint_volume, ik::kJointVolumeFields);
+  EXPECT_EQ(joint_limit.size(), 8u);
+  EXPECT_EQ(obstacle.size(), 8u);
+  EXPECT_EQ(joint_volume.size(), 7u);
+  EXPECT_EQ(joint_limit.count("limit_deg"), 1u);  // the joint limit's angles are degrees in the file
+  expectValidateMatchesTable(config::parameterSection("constraints", "joint_limit"), joint_limit);
+  expectValidateMatchesTable(config::parameterSection("constraints", "obstacle"), obstacle);
+  expectValidateMatchesTable(config::parameterSection("constraints", "joint_volume"), joint_volume);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // The one declaration of every key of the deployment, scenario, robot and constraints files:
 // type, default, unit, bounds, meaning. Defaults are taken from the structs the keys fill (so a
 // struct's initialiser is the default, stated once); bounds live here, except those of the IK
-// params, which their structs declare (k...Range in common/ik, also checked by validate()) and
-// this table publishes. To change what a file may hold, edit that one declaration; docs/parameters.md is
+// params, whose numeric keys are declared in field lists next to their structs (k...Fields in
+// common/ik, also checked by validate()) and this table publishes. To change what a file may hold, edit that one declaration; docs/parameters.md is
 // generated from it (teleop-params --markdown).
 #include "teleop/config/parameter_table.hpp"
 
@@ -191,6 +191,7 @@ class Fields {
   }
   /// The row of a field declared with its struct (ik::NumericField: key, unit, range, meaning).
   Parameter declared(const ik::NumericField<S>& field) const {
+    if (field.degrees) return degrees(field.number, field.key, field.range, field.description);
     return field.number ? number(field.number, field.key, field.unit, field.range, field.description)
                         : integer(field.integer, field.key, field.range, field.description);
   }
@@ -734,30 +735,6 @@ std::vector<ParameterSection> robotSections() {
 
 // ---- constraints file (master IK) --------------------------------------------------------------
 
-/// The activation-rule keys of one constraint, bounds from its kRuleRanges; the joint limit's
-/// margins are degrees in the file (radians in the struct).
-template <class Params>
-std::vector<Parameter> activationRuleKeys(bool in_degrees) {
-  const ik::ActivationRuleRanges& r = Params::kRuleRanges;
-  const Fields<Params> f;
-  const auto margin = [&](double Params::*member, const std::string& key, const ik::ParamRange& range,
-                          std::string description) {
-    return in_degrees ? f.degrees(member, key + "_deg", range, std::move(description))
-                      : f.number(member, key, "m", range, std::move(description));
-  };
-  return {
-      margin(&Params::activation_margin, "activation_margin", r.activation_margin,
-             "margin at which the row switches in (<= 0)"),
-      margin(&Params::release_margin, "release_margin", r.release_margin,
-             "margin above which the row is always released"),
-      f.number(&Params::gain, "gain", "", r.gain, "K entry of the added row"),
-      margin(&Params::correction_limit, "correction_limit", r.correction_limit,
-             "largest violation fed to the row; 0: no clamp"),
-      margin(&Params::blend_width, "blend_width", r.blend_width,
-             "activation blend: margin over which the row's weight rises"),
-  };
-}
-
 void append(std::vector<Parameter>& to, const std::vector<Parameter>& more) {
   to.insert(to.end(), more.begin(), more.end());
 }
@@ -774,32 +751,19 @@ std::vector<ParameterSection> constraintSections() {
   const std::string f = "constraints";
   std::vector<Parameter> joint_limit{
       fl.boolean(&JL::enabled, "enabled", "a scenario's constraint key enables exactly one"),
-      fl.integer(&JL::joint_index, "joint_index", JL::kJointIndexRange,
-                 "constrained joint, 0-based (1 = q2)"),
       fl.choice(&JL::side, "side", ik::kJointLimitSides, "which limit is guarded"),
-      fl.degrees(&JL::limit, "limit_deg", JL::kLimitRange, "the limit (the seed's -30 deg)"),
-      fl.degrees(&JL::threshold, "threshold_deg", JL::kThresholdRange,
-                 "d_hat_q (eq 4.22): the joint is held at limit + threshold"),
   };
-  append(joint_limit, activationRuleKeys<JL>(true));
+  for (const auto& field : ik::kJointLimitFields) joint_limit.push_back(fl.declared(field));
   std::vector<Parameter> obstacle{
       fo.boolean(&OB::enabled, "enabled", "a scenario's constraint key enables exactly one"),
       fo.numbers(&OB::centre_base, "centre_base", "m", std::nullopt, std::nullopt,
                  "c: centre of the spherical obstacle, WAM base frame"),
-      fo.number(&OB::radius, "radius", "m", OB::kRadiusRange, "d_hat_o: the sphere's radius (8 in)"),
-      fo.integer(&OB::line_frame, "line_frame", OB::kLineFrameRange,
-                 "frame whose origin, with the base's, defines the upper-arm line"),
-      fo.number(&OB::point_distance, "point_distance", "m", OB::kPointDistanceRange,
-                "avoiding point's distance along that line"),
   };
-  append(obstacle, activationRuleKeys<OB>(false));
+  for (const auto& field : ik::kObstacleFields) obstacle.push_back(fo.declared(field));
   std::vector<Parameter> joint_volume{
       fv.boolean(&JV::enabled, "enabled", "a scenario's constraint key enables exactly one"),
-      fv.integer(&JV::frame, "frame", JV::kFrameRange,
-                 "frame whose origin stays inside the sphere (3: joint four)"),
-      fv.number(&JV::radius, "radius", "m", JV::kRadiusRange, "d_hat_o (6 in)"),
   };
-  append(joint_volume, activationRuleKeys<JV>(false));
+  for (const auto& field : ik::kJointVolumeFields) joint_volume.push_back(fv.declared(field));
   std::vector<Parameter> top_level{
       fm.choice(&M::law, "law", ik::kMasterIkLaws, "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),
       fm.choice(&M::activation, "activation", ik::kConstraintActivations, "how constraint rows are switched in")};

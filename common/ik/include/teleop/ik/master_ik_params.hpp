@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <optional>
 #include <string_view>
 
@@ -53,21 +54,6 @@ inline constexpr JointLimitSide kJointLimitSides[] = {JointLimitSide::kLower, Jo
 /// "lower" / "upper".
 const char* toString(JointLimitSide side);
 
-/// Bounds of the activation-rule fields every constraint has (activation_margin, release_margin,
-/// gain, correction_limit, blend_width), for margins in a unit whose largest sensible value is
-/// `span`: rad for the joint limit, m for the two sphere constraints.
-struct ActivationRuleRanges {
-  ParamRange activation_margin;
-  ParamRange release_margin;
-  ParamRange gain;
-  ParamRange correction_limit;
-  ParamRange blend_width;
-};
-constexpr ActivationRuleRanges activationRuleRanges(double span) {
-  return {{atLeast(-span), atMost(0)}, {atLeast(0), atMost(span)}, {above(0), atMost(1e9)},
-          {atLeast(0), atMost(span)}, {above(0), atMost(span)}};
-}
-
 // Activation rule shared by the three constraints. Each constraint has a signed margin m
 // (positive on the allowed side, 0 on its threshold) and an error e_c that is 0 where m = 0:
 //   inactive -> active  when m <= activation_margin   (activation_margin <= 0)
@@ -76,20 +62,39 @@ constexpr ActivationRuleRanges activationRuleRanges(double span) {
 // Activating exactly at the threshold means e_c = 0 at the switch, so the transpose law's joint
 // velocity is continuous there (chapter 4.3.5: a constraint switched in late blows up the error).
 
-/// Joint-limit avoidance (section 4.3.2, eqs 4.22-4.24, chapter 6.1.1).
+inline constexpr double kPi = 3.14159265358979323846;
+
+/// The activation-rule fields every constraint S has (activation_margin, release_margin, gain,
+/// correction_limit, blend_width), for margins up to `span`: in m with keys of the same name
+/// (the two sphere constraints), or in radians with keys in degrees (`_deg`, the joint limit).
+template <class S>
+constexpr std::array<NumericField<S>, 5> activationRuleFields(double span, bool degrees) {
+  const auto margin = [degrees](double S::*member, const char* metres_key, const char* degrees_key, ParamRange range,
+                          const char* description) {
+    return degrees ? degreesField<S>(member, degrees_key, range, description)
+                   : numberField<S>(member, metres_key, "m", range, description);
+  };
+  return {margin(&S::activation_margin, "activation_margin", "activation_margin_deg", {atLeast(-span), atMost(0)},
+                 "margin at which the row switches in (<= 0)"),
+          margin(&S::release_margin, "release_margin", "release_margin_deg", {atLeast(0), atMost(span)},
+                 "margin above which the row is always released"),
+          numberField<S>(&S::gain, "gain", "", {above(0), atMost(1e9)}, "K entry of the added row"),
+          margin(&S::correction_limit, "correction_limit", "correction_limit_deg", {atLeast(0), atMost(span)},
+                 "largest violation fed to the row; 0: no clamp"),
+          margin(&S::blend_width, "blend_width", "blend_width_deg", {above(0), atMost(span)},
+                 "activation blend: margin over which the row's weight rises")};
+}
+
+/// Joint-limit avoidance (section 4.3.2, eqs 4.22-4.24, chapter 6.1.1). Its keys:
+/// kJointLimitFields below.
 struct JointLimitConstraintParams {
-  // The one bound declaration of each field (validate() and the parameter table, in degrees).
-  static constexpr ParamRange kJointIndexRange{atLeast(0), atMost(11)};
-  static constexpr ParamRange kLimitRange{atLeast(-4.0 * 3.14159265358979323846), atMost(4.0 * 3.14159265358979323846)};
-  static constexpr ParamRange kThresholdRange{atLeast(0), atMost(2.0 * 3.14159265358979323846)};
-  static constexpr ActivationRuleRanges kRuleRanges = activationRuleRanges(2.0 * 3.14159265358979323846);
   bool enabled = false;
   /// Constrained joint, 0-based (1 = q2, the shoulder pitch, as the seed chooses).
   int joint_index = 1;
   /// Which limit is guarded. The chapter 6.1.1 trajectories drive the shoulder pitch negative.
   JointLimitSide side = JointLimitSide::kLower;
   /// The limit q_i,min or q_i,max [rad]. Seed (6.1.1): the shoulder pitch must not pass -30 deg.
-  double limit = -30.0 * 3.14159265358979323846 / 180.0;
+  double limit = -30.0 * kPi / 180.0;
   /// d_hat_q [rad] (eq 4.22): allowed approach to the limit; the constraint holds d_q = d_hat_q,
   /// i.e. the joint at limit + d_hat_q (lower side). ASSUMPTION: 0, the seed locks the joint at
   /// the -30 deg limit itself ("maintains the joint at that threshold value").
@@ -97,7 +102,7 @@ struct JointLimitConstraintParams {
   /// Margin m = d_q - d_hat_q [rad] at which the row switches in (<= 0). ASSUMPTION: 0.
   double activation_margin = 0.0;
   /// Margin [rad] above which the row is always released (>= 0). ASSUMPTION: 0.5 deg.
-  double release_margin = 0.5 * 3.14159265358979323846 / 180.0;
+  double release_margin = 0.5 * kPi / 180.0;
   /// K entry of the added row [1/s per alpha], applied to e_q [rad].
   /// ASSUMPTION: 1500; alpha k h stays below 2 (stable) with 1 ms sub-steps, and the overshoot
   /// past the threshold is a fraction of a degree.
@@ -106,18 +111,49 @@ struct JointLimitConstraintParams {
   /// start past the threshold is corrected at a bounded rate instead of in one jump. 0: no clamp.
   double correction_limit = 0.0;
   /// Margin [rad] over which the row's weight blends in (activation: blend only).
-  double blend_width = 2.0 * 3.14159265358979323846 / 180.0;
+  double blend_width = 2.0 * kPi / 180.0;
 
   void validate() const;
 };
 
+/// The numeric keys of the joint limit (a constraints file's joint_limit section), in the order
+/// the parameter table lists them after `enabled` and `side`; the margins in degrees.
+inline constexpr auto kJointLimitFields = joinFields(
+    std::array{
+        integerField(&JointLimitConstraintParams::joint_index, "joint_index", {atLeast(0), atMost(11)},
+                     "constrained joint, 0-based (1 = q2)"),
+        degreesField(&JointLimitConstraintParams::limit, "limit_deg", {atLeast(-4.0 * kPi), atMost(4.0 * kPi)},
+                     "the limit (the seed's -30 deg)"),
+        degreesField(&JointLimitConstraintParams::threshold, "threshold_deg", {atLeast(0), atMost(2.0 * kPi)},
+                     "d_hat_q (eq 4.22): the joint is held at limit + threshold"),
+    },
+    activationRuleFields<JointLimitConstraintParams>(2.0 * kPi, true));
+
+/// The activation rule of the two sphere constraints (obstacle, JVLC), margins in m.
+/// ASSUMPTIONS (both spheres are of similar size): switch in at the threshold, release after
+/// 5 mm, K 1e5 on e_o [m^2], no clamp, 10 mm blend.
+struct SphereRuleParams {
+  /// Margin [m] at which the row switches in (<= 0): m = |d_o| - d_hat_o for the obstacle,
+  /// d_hat_o - |d_o| for the JVLC.
+  double activation_margin = 0.0;
+  /// Margin [m] above which the row is always released (>= 0).
+  double release_margin = 0.005;
+  /// K entry of the added row, applied to e_o [m^2]. The row's norm is about
+  /// d_hat |J_po| ~ 0.1 m^2/rad, so alpha k |row|^2 h ~ 1 at 1 ms sub-steps (stable), and the row
+  /// outweighs the EE rows where the two conflict.
+  double gain = 1.0e5;
+  /// Largest violation [m] fed to the row: e_o is clamped to +-radius * correction_limit
+  /// (e_o ~ radius * (violation) near the threshold), so a start inside the sphere is left at
+  /// a bounded rate. 0: no clamp (default: a clamped row is a saturated spring that an EE task
+  /// pulling hard enough overcomes; max_ee_speed already bounds the jolt of a start inside).
+  double correction_limit = 0.0;
+  /// Margin [m] over which the row's weight blends in (activation: blend only).
+  double blend_width = 0.01;
+};
+
 /// Obstacle avoidance by one point on the upper arm (section 4.3.3, eqs 4.25-4.28, ch 6.1.2).
-struct ObstacleConstraintParams {
-  // The one bound declaration of each field (validate() and the parameter table).
-  static constexpr ParamRange kRadiusRange{above(0), atMost(10)};
-  static constexpr ParamRange kLineFrameRange{atLeast(1), atMost(24)};
-  static constexpr ParamRange kPointDistanceRange{atLeast(0), atMost(10)};
-  static constexpr ActivationRuleRanges kRuleRanges = activationRuleRanges(10.0);
+/// Its keys: kObstacleFields below.
+struct ObstacleConstraintParams : SphereRuleParams {
   bool enabled = false;
   /// c: centre of the spherical obstacle in the WAM base frame [m].
   /// ASSUMPTION: the seed puts it at the armrest without coordinates; placed by the chapter 6
@@ -130,48 +166,42 @@ struct ObstacleConstraintParams {
   int line_frame = 3;
   /// Distance [m] of the avoiding point from the base origin along that line: 0.45 (ch 6.1.2).
   double point_distance = 0.45;
-  /// Margin m = |d_o| - d_hat_o [m] at which the row switches in (<= 0). ASSUMPTION: 0.
-  double activation_margin = 0.0;
-  /// Margin [m] above which the row is always released (>= 0). ASSUMPTION: 5 mm.
-  double release_margin = 0.005;
-  /// K entry of the added row, applied to e_o [m^2]. ASSUMPTION: 1e5; the row's norm is about
-  /// d_hat |J_po| ~ 0.1 m^2/rad, so alpha k |row|^2 h ~ 1 at 1 ms sub-steps (stable), and the row
-  /// outweighs the EE rows where the two conflict.
-  double gain = 1.0e5;
-  /// Largest violation [m] fed to the row: e_o is clamped to +-radius * correction_limit
-  /// (e_o ~ radius * (violation) near the threshold), so a start inside the obstacle is left at
-  /// a bounded rate. 0: no clamp (default: a clamped row is a saturated spring that an EE task
-  /// pulling hard enough overcomes; max_ee_speed already bounds the jolt of a start inside).
-  double correction_limit = 0.0;
-  /// Margin [m] over which the row's weight blends in (activation: blend only).
-  double blend_width = 0.01;
 
   void validate() const;
 };
 
+/// The numeric keys of the obstacle section, in the table's order after `enabled` and `centre_base`.
+inline constexpr auto kObstacleFields = joinFields(
+    std::array{
+        numberField(&ObstacleConstraintParams::radius, "radius", "m", {above(0), atMost(10)},
+                    "d_hat_o: the sphere's radius (8 in)"),
+        integerField(&ObstacleConstraintParams::line_frame, "line_frame", {atLeast(1), atMost(24)},
+                     "frame whose origin, with the base's, defines the upper-arm line"),
+        numberField(&ObstacleConstraintParams::point_distance, "point_distance", "m", {atLeast(0), atMost(10)},
+                    "avoiding point's distance along that line"),
+    },
+    activationRuleFields<ObstacleConstraintParams>(10.0, false));
+
 /// Joint volume limitation constraint, JVLC (section 4.3.4, chapter 6.1.3): joint four's centre
-/// stays within `radius` of where it was at MasterIk::reset().
-struct JointVolumeConstraintParams {
-  // The one bound declaration of each field (validate() and the parameter table).
-  static constexpr ParamRange kFrameRange{atLeast(1), atMost(24)};
-  static constexpr ParamRange kRadiusRange{above(0), atMost(10)};
-  static constexpr ActivationRuleRanges kRuleRanges = activationRuleRanges(10.0);
+/// stays within `radius` of where it was at MasterIk::reset(). Its keys: kJointVolumeFields below.
+struct JointVolumeConstraintParams : SphereRuleParams {
   bool enabled = false;
   /// Frame whose origin is kept inside the sphere: 3 = joint four's centre (Table 3.1).
   int frame = 3;
   /// d_hat_o [m]: 6 in (chapter 6.1.3).
   double radius = 0.1524;
-  /// Margin m = d_hat_o - |d_o| [m] at which the row switches in (<= 0). ASSUMPTION: 0.
-  double activation_margin = 0.0;
-  // The rest as ObstacleConstraintParams, for the same reasons (a sphere of similar size).
-  // ASSUMPTIONS: release after 5 mm, K 1e5 on e_o [m^2], no clamp, 10 mm blend.
-  double release_margin = 0.005;
-  double gain = 1.0e5;
-  double correction_limit = 0.0;
-  double blend_width = 0.01;
 
   void validate() const;
 };
+
+/// The numeric keys of the joint_volume section, in the table's order after `enabled`.
+inline constexpr auto kJointVolumeFields = joinFields(
+    std::array{
+        integerField(&JointVolumeConstraintParams::frame, "frame", {atLeast(1), atMost(24)},
+                     "frame whose origin stays inside the sphere (3: joint four)"),
+        numberField(&JointVolumeConstraintParams::radius, "radius", "m", {above(0), atMost(10)}, "d_hat_o (6 in)"),
+    },
+    activationRuleFields<JointVolumeConstraintParams>(10.0, false));
 
 /// Parameters of MasterIk. Plain struct: fill it, validate() once at set-up (the MasterIk
 /// constructor does), then the loop trusts it. Field names are the keys of

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -49,8 +50,9 @@ struct NumericField {
   int S::*integer = nullptr;    ///< the field, when it is an int
   const char* key = "";
   const char* unit = "";  ///< "" for a count or a ratio
-  ParamRange range;
+  ParamRange range;       ///< in the field's unit (radians for a degrees key)
   const char* description = "";
+  bool degrees = false;  ///< the field is in radians, its key in degrees (unit "deg")
 
   constexpr double valueIn(const S& s) const { return number ? s.*number : static_cast<double>(s.*integer); }
 };
@@ -63,11 +65,33 @@ template <class S>
 constexpr NumericField<S> integerField(int S::*member, const char* key, ParamRange range, const char* description) {
   return {nullptr, member, key, "", range, description};
 }
+/// A field in radians whose key is in degrees; `radians` is its range in the field's unit.
+template <class S>
+constexpr NumericField<S> degreesField(double S::*member, const char* key, ParamRange radians,
+                                       const char* description) {
+  return {member, nullptr, key, "deg", radians, description, true};
+}
 
-/// requireInRange for every field of the list, each named by its key. Set-up only.
-template <class S, std::size_t N>
-void requireInRanges(const S& s, const NumericField<S> (&fields)[N]) {
-  for (const NumericField<S>& field : fields) requireInRange(field.valueIn(s), field.range, field.key);
+inline constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+/// requireInRange for every field of the list, each named by `prefix` and its key, a degrees key
+/// with its value and range in degrees (as the file has them). Set-up only.
+template <class S, class FieldList>
+void requireInRanges(const S& s, const FieldList& fields, std::string_view prefix = "") {
+  for (const NumericField<S>& field : fields) {
+    const double scale = field.degrees ? kRadToDeg : 1.0;
+    requireInRange(field.valueIn(s) * scale, field.range.scaled(scale), std::string(prefix) + field.key);
+  }
+}
+
+/// Two field lists as one (a struct's own fields and those every struct of its kind has).
+template <class S, std::size_t N, std::size_t M>
+constexpr std::array<NumericField<S>, N + M> joinFields(const std::array<NumericField<S>, N>& first,
+                                                        const std::array<NumericField<S>, M>& second) {
+  std::array<NumericField<S>, N + M> joined{};
+  for (std::size_t i = 0; i < N; ++i) joined[i] = first[i];
+  for (std::size_t i = 0; i < M; ++i) joined[N + i] = second[i];
+  return joined;
 }
 
 }  // namespace teleop::ik
