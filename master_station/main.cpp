@@ -7,6 +7,7 @@
 
 #include "master_drivers.hpp"
 #include "master_station.hpp"
+#include "teleop/process/command_line.hpp"
 #include "teleop/station/station_main.hpp"
 
 int main(int argc, char** argv) {
@@ -15,8 +16,8 @@ int main(int argc, char** argv) {
   teleop::station::addStationOptions(app, options, "master");
   teleop::master::MasterRun run;
   bool exit_at_end = false;
-  app.add_option("--scenario", run.scenario_file, "scenario file (trajectory and constraint) for the sim driver")
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(app, "--scenario", run.scenario_file,
+                                 "scenario file (trajectory and constraint) for the sim driver");
   app.add_flag("--exit-at-end", exit_at_end, "exit once the sim or replay driver has played everything");
   app.add_option("--log-dir", run.log_dir,
                  "sim driver: write master_desired.csv (desired/actual EE, constraints) here");

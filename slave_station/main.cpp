@@ -6,6 +6,7 @@
 
 #include "slave_drivers.hpp"
 #include "slave_station.hpp"
+#include "teleop/process/command_line.hpp"
 #include "teleop/config/config_error.hpp"
 #include "teleop/config/scenario_config.hpp"
 #include "teleop/config/slave_ik_config.hpp"
@@ -16,9 +17,8 @@ int main(int argc, char** argv) {
   teleop::station::StationOptions options;
   teleop::station::addStationOptions(app, options, "slave");
   std::string scenario_file;
-  app.add_option("--scenario", scenario_file,
-                 "scenario file whose slave_ik, slave_driver and slave_start_deg override the deployment's")
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(app, "--scenario", scenario_file,
+                                 "scenario file whose slave_ik, slave_driver and slave_start_deg override the deployment's");
   return teleop::station::runStation(
       app, argc, argv, "slave", options, [&](const auto& deployment, const auto& transport) {
         teleop::station::useRealtime(deployment.slave.realtime, "slave");

@@ -20,7 +20,6 @@ Exit 0, 1 when no start is feasible, 2 on bad arguments.
 """
 import argparse
 import csv
-import itertools
 import json
 import os
 import subprocess
@@ -32,7 +31,8 @@ import yaml
 HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
-from ch6_start_search import joint_grid  # noqa: E402  (the one grid syntax of both searches)
+# The one grid syntax, run options and start grid of both searches.
+from ch6_start_search import add_run_arguments, grid_starts, joint_grid, offline_missing  # noqa: E402
 AT_JOINT_LIMIT = 3  # ik::SolveStatus::kAtJointLimit (common/ik/include/teleop/ik/solve_result.hpp)
 
 
@@ -60,27 +60,18 @@ def main(argv):
     parser.add_argument("--scenario", required=True)
     parser.add_argument("--grid", action="append", type=parse_grid, default=[],
                         help="jN=FROM:TO:STEP in degrees (repeatable); other joints keep the start")
-    parser.add_argument("--top", type=int, default=10)
+    add_run_arguments(parser)
     parser.add_argument("--min-sigma", type=float, default=0.05, help="the Titan's smallest singular value, at least")
     parser.add_argument("--deployment", default=os.path.join(ROOT, "config", "deployments", "local.yaml"))
-    parser.add_argument("--offline", default=os.path.join(ROOT, "build", "bin", "teleop-master-offline"))
-    parser.add_argument("--json", help="write every start's metrics here")
     args = parser.parse_args(argv)
-    if not os.path.exists(args.offline):
-        print(f"ch6_slave_start_search: {args.offline} not built (deploy/build.sh)", file=sys.stderr)
+    if offline_missing(args, "ch6_slave_start_search"):
         return 2
     with open(args.scenario) as f:
         scenario = yaml.safe_load(f)
     with open(os.path.join(ROOT, "config", "robots", "titan.yaml")) as f:
         robot_start = yaml.safe_load(f)["initial_deg"]
     base = scenario.get("slave_start_deg") or robot_start
-    axes = [[v] for v in base]
-    for joint, values in args.grid:
-        axes[joint] = values
-    starts = list(itertools.product(*axes))
-    for own in (tuple(base), tuple(robot_start)):
-        if own not in starts:
-            starts.append(own)
+    starts = grid_starts(base, args.grid, also=[robot_start])
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         master_csv, slave_csv = os.path.join(tmp, "master.csv"), os.path.join(tmp, "slave.csv")

@@ -87,6 +87,34 @@ def steps(lo, hi, step):
     return [round(lo + k * step, 6) for k in range(count)]
 
 
+def grid_starts(base, grid, also=()):
+    """Every start of the grid around `base`: each joint of `grid` ((joint, values) pairs) takes each
+    of its values, the others keep base's; then base and each start of `also`, unless already in."""
+    axes = [[v] for v in base]
+    for joint, values in grid:
+        axes[joint] = values
+    starts = list(itertools.product(*axes))
+    for own in (tuple(base), *(tuple(a) for a in also)):
+        if own not in starts:
+            starts.append(own)
+    return starts
+
+
+def add_run_arguments(parser):
+    """The options of both searches (this one, ch6_slave_start_search.py) on what they run and report."""
+    parser.add_argument("--top", type=int, default=10)
+    parser.add_argument("--offline", default=os.path.join(ROOT, "build", "bin", "teleop-master-offline"))
+    parser.add_argument("--json", help="write every start's metrics here")
+
+
+def offline_missing(args, tool):
+    """True, and says so, when the --offline chain is not built: the search cannot run (exit 2)."""
+    if os.path.exists(args.offline):
+        return False
+    print(f"{tool}: {args.offline} not built (deploy/build.sh)", file=sys.stderr)
+    return True
+
+
 def parse_grid(text):
     """A grid of the WAM's seven joints: 'q3=-120:120:30'."""
     return joint_grid(text, 7, "q")
@@ -239,19 +267,16 @@ def main(argv):
                         help="with --centre-depth: directions spread on the sphere (those with n_x > 0 tried)")
     parser.add_argument("--set", action="append", type=parse_setting, default=[], dest="settings",
                         help="KEY=V1,V2,... (repeatable): a constraints-file key (dotted) or scenario.KEY, each value tried")
-    parser.add_argument("--top", type=int, default=10)
+    add_run_arguments(parser)
     parser.add_argument("--min-start-sigma", type=float, default=0.05)
     parser.add_argument("--min-active-sigma", type=float, default=0.05)
     parser.add_argument("--held-mm", type=float, default=5.0,
                         help="obstacle: the distance at the end within this of the threshold [mm]")
     parser.add_argument("--max-pitch-deg", type=float, default=15.0,
                         help="obstacle: the shoulder pitch once the point is out at most this [deg] (the seed's 15)")
-    parser.add_argument("--offline", default=os.path.join(ROOT, "build", "bin", "teleop-master-offline"))
     parser.add_argument("--constraints", default=os.path.join(ROOT, "config", "master", "wam_constraints.yaml"))
-    parser.add_argument("--json", help="write every start's metrics here")
     args = parser.parse_args(argv)
-    if not os.path.exists(args.offline):
-        print(f"ch6_start_search: {args.offline} not built (deploy/build.sh)", file=sys.stderr)
+    if offline_missing(args, "ch6_start_search"):
         return 2
     scenarios = []
     for path in args.scenario:
@@ -272,12 +297,7 @@ def main(argv):
                  "obstacle": lambda p: p["obstacle"]["radius"],
                  "joint_limit": lambda p: math.radians(p["joint_limit"]["limit_deg"])}[constraint](params)
     base = scenarios[0].get("master_initial_deg") or [0, 0, 0, 90, 0, 45, 0]
-    axes = [[v] for v in base]
-    for joint, values in args.grid:
-        axes[joint] = values
-    starts = list(itertools.product(*axes))
-    if tuple(base) not in starts:
-        starts.append(tuple(base))
+    starts = grid_starts(base, args.grid)
     # (depth [mm], centre - avoiding point at the start [m]); (None, None): the file's centre.
     offsets = [(None, None)]
     if args.centre_depth:

@@ -538,11 +538,11 @@ int main(int argc, char** argv) {
   app.add_option("--participant-profile", o.participant_profile, "participant profile in that file")
       ->capture_default_str();
   app.add_option("--out", o.out, "JSON result file (orchestrator); role result file (internal)");
-  app.add_option("--config", o.deployment_file,
-                 "deployment file: every role joins as its process would, with its DDS Security (source = "
-                 "master, relay = mapper, sink = slave, observer = observer identity) on the system's topics "
-                 "(needs --hops 2); --profiles and --participant-profile are then the deployment's")
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(
+      app, "--config", o.deployment_file,
+      "deployment file: every role joins as its process would, with its DDS Security (source = "
+      "master, relay = mapper, sink = slave, observer = observer identity) on the system's topics "
+      "(needs --hops 2); --profiles and --participant-profile are then the deployment's");
   app.add_option("--pki-dir", o.pki_dir,
                  "with --config: DDS Security PKI, overriding $TELEOP_PKI_DIR and the deployment's");
   app.add_flag("--open-network", o.open_network,

@@ -23,6 +23,7 @@
 #include "teleop/config/robot_config.hpp"
 #include "teleop/driver/driver_plugin.hpp"
 #include "teleop/driver/driver_thread.hpp"
+#include "teleop/process/command_line.hpp"
 #include "teleop/station/driver_setup.hpp"
 
 namespace {
@@ -48,9 +49,8 @@ int main(int argc, char** argv) {
       "station-like "
       "loop writing set-points beside it), with or without SCHED_FIFO, idle or beside CPU hogs"};
   Options o;
-  app.add_option("--robot", o.robot_file, "robot file of the arm the plugin drives")
-      ->required()
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(app, "--robot", o.robot_file, "robot file of the arm the plugin drives")
+      ->required();
   app.add_option("--plugin", o.plugin, "driver plugin name or path")->capture_default_str();
   app.add_option("--rate-hz", o.rate_hz, "the driver thread's rate")
       ->capture_default_str()

@@ -41,9 +41,7 @@ int main(int argc, char** argv) {
   teleop::process::TransportOverrides overrides;
   AttackOptions o;
   std::string direction_text;
-  app.add_option("--config", deployment_file, "deployment file of the system attacked")
-      ->capture_default_str()
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(app, "--config", deployment_file, "deployment file of the system attacked");
   teleop::process::addTransportOptions(app, overrides);
   app.add_option("--wait-readers", o.wait_readers_s, "seconds to wait for the system's readers to match")
       ->capture_default_str();
@@ -173,9 +171,8 @@ int main(int argc, char** argv) {
 
   CLI::App* rep =
       add("replay", "the commands of a recording (cartesian_command.csv), as recorded or stamped now");
-  rep->add_option("--file", o.replay_file, "a recording's cartesian_command.csv")
-      ->required()
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(*rep, "--file", o.replay_file, "a recording's cartesian_command.csv")
+      ->required();
   rep->add_flag("--restamp", o.restamp, "stamp each sample now (default: its recorded stamps)");
   rep->add_option("--seq-start", o.seq_start, "first sequence number");
   runs["replay"] = [&](auto& p, auto&) { return replay(p, o); };

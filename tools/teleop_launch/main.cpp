@@ -16,12 +16,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "teleop-launch: run a scenario with master station, mapper and slave station as separate processes"};
   teleop::launch::LaunchOptions options;
-  app.add_option("--scenario", options.scenario_file, "scenario file")
-      ->capture_default_str()
-      ->check(CLI::ExistingFile);
-  app.add_option("--config", options.deployment_file, "deployment file")
-      ->capture_default_str()
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(app, "--scenario", options.scenario_file, "scenario file");
+  teleop::process::addFileOption(app, "--config", options.deployment_file, "deployment file");
   app.add_option("--out", options.out_dir, "folder for the recordings and logs")->required();
   app.add_option("--bin-dir", options.bin_dir, "folder of the station executables (default: this program's)");
   app.add_option(

@@ -1,6 +1,7 @@
 """Stopping a process, in one place (Python side; teleop-launch's C++ one is
-ChildProcess::stop): a stop signal, a grace period, then SIGKILL. Used by deploy/netns/netns_run.py
-and tests/integration/launch_harness.py."""
+ChildProcess::stop): a stop signal, a grace period, then SIGKILL; and what /proc says of a process
+(alive, its command line). Used by deploy/netns/netns_run.py, tests/integration/launch_harness.py
+and bench/restart/restart_cycles.py."""
 import os
 import signal
 import time
@@ -14,6 +15,20 @@ def alive(pid):
         return stat[stat.rindex(")") + 2] != "Z"
     except (OSError, ValueError, IndexError):
         return False
+
+
+def command_lines():
+    """{pid: argv} of every process visible now ([] for a kernel thread); one gone while read is left out."""
+    found = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/cmdline", "rb") as f:
+                found[int(entry)] = [a.decode(errors="replace") for a in f.read().split(b"\0") if a]
+        except OSError:
+            continue
+    return found
 
 
 def stop_process(pid, grace_s, first_signal=signal.SIGTERM, proc=None):

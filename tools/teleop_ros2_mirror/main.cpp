@@ -113,10 +113,8 @@ int main(int argc, char** argv) {
       "Foxglove) on a DDS domain of its own, open and over UDP; reads the system as an observer and writes "
       "nothing to it (docs/ros2.md)"};
   Options options;
-  app.add_option("--config", options.deployment_file,
-                 "deployment file (its ros2_mirror section must enable the mirror)")
-      ->capture_default_str()
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(app, "--config", options.deployment_file,
+                                 "deployment file (its ros2_mirror section must enable the mirror)");
   app.add_option(
          "--name", options.name,
          "identity on the system's domain (a secured deployment's certificate; its role must be observer)")

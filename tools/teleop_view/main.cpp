@@ -289,12 +289,11 @@ int main(int argc, char** argv) {
       "recording folder (--replay DIR); serves the page on 127.0.0.1, only to pages of its own address "
       "(Host and Origin checked)"};
   Options options;
-  app.add_option("--config", options.deployment_file, "deployment file (robots, index rotation, DDS)")
-      ->capture_default_str()
-      ->check(CLI::ExistingFile);
-  app.add_option("--scenario", options.scenario_file,
-                 "scenario file, for its constraint sphere (default with --replay: DIR/scenario.yaml)")
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(app, "--config", options.deployment_file,
+                                 "deployment file (robots, index rotation, DDS)");
+  teleop::process::addFileOption(
+      app, "--scenario", options.scenario_file,
+      "scenario file, for its constraint sphere (default with --replay: DIR/scenario.yaml)");
   app.add_option("--replay", options.replay_dir,
                  "play a recording folder of teleop-launch instead of a live system")
       ->check(CLI::ExistingDirectory);

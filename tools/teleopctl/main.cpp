@@ -396,11 +396,10 @@ int main(int argc, char** argv) {
   double translation_scale = 1.0;
   double rotation_scale = 1.0;
   teleop::process::TransportOverrides overrides;
-  app.add_option(
-         "--config", deployment_file,
-         "deployment file (default: $TELEOP_DEPLOYMENT, else config/deployments/local.yaml of the tree this "
-         "teleopctl was built in, else of its installation)")
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(
+      app, "--config", deployment_file,
+      "deployment file (default: $TELEOP_DEPLOYMENT, else config/deployments/local.yaml of the tree this "
+      "teleopctl was built in, else of its installation)");
   app.add_option(
       "--stations", stations_text,
       "comma-separated stations that must confirm a command sent to all (default: the deployment's master, "

@@ -13,4 +13,11 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   return std::nullopt;
 }
 
+CLI::Option* addFileOption(CLI::App& app, const std::string& name, std::string& path,
+                           const std::string& description) {
+  CLI::Option* option = app.add_option(name, path, description)->check(CLI::ExistingFile);
+  if (!path.empty()) option->capture_default_str();
+  return option;
+}
+
 }  // namespace teleop::process

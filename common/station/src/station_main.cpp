@@ -17,9 +17,9 @@ namespace teleop::station {
 
 void addStationOptions(CLI::App& app, StationOptions& options, const std::string& default_name) {
   options.name = default_name;
-  app.add_option("--config", options.deployment_file, "deployment file, e.g. config/deployments/local.yaml")
-      ->required()
-      ->check(CLI::ExistingFile);
+  teleop::process::addFileOption(app, "--config", options.deployment_file,
+                                 "deployment file, e.g. config/deployments/local.yaml")
+      ->required();
   app.add_option("--name", options.name,
                  "station name in Status and operator commands (1-32 characters: letters, digits, '_', '-')")
       ->capture_default_str()
