@@ -20,11 +20,22 @@ import subprocess
 import sys
 import time
 
-from bench_output import write_results
+from bench_output import ROOT, add_run_arguments, write_results
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 SCENARIOS = ["demo", "jla_minus_x", "jla_plus_y", "obstacle_plus_y", "obstacle_plus_z", "jvlc_plus_x", "jvlc_plus_z"]
 DEPLOYMENTS = {"off": "config/deployments/local.yaml", "on": "config/deployments/local_force_feedback.yaml"}
+
+
+def tracking_cell(side, mode):
+    """A side's tracking, max / RMS [mm], with force feedback off or on."""
+    return lambda r: f"{r[f'{side}_max_mm_ff_{mode}']:.2f} / {r[f'{side}_rms_mm_ff_{mode}']:.2f}"
+
+
+# The results table: each side's tracking off and on, then the hand's lag (on only).
+COLUMNS = ([("scenario", "{scenario}")]
+           + [(f"{side} tracking max / RMS [mm], off" if mode == "off" else "on", tracking_cell(side, mode))
+              for side in ("master", "slave") for mode in ("off", "on")]
+           + [("hand behind the path, max [mm] (on)", "{hand_lag_max_mm:.1f}")])
 
 
 def hand_lag_mm(run_dir):
@@ -38,13 +49,9 @@ def hand_lag_mm(run_dir):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", required=True, help="folder for the runs (one sub-folder each)")
+    add_run_arguments(parser)
     parser.add_argument("--scenarios", nargs="+", default=SCENARIOS,
                         help="scenario names in config/scenarios (default: the chapter 6 constraint runs and the demo)")
-    parser.add_argument("--domain-id", type=int, default=224, help="DDS domain of the runs (default 224)")
-    parser.add_argument("--bin-dir", default=os.path.join(ROOT, "build", "bin"), help="the stations' executables")
-    parser.add_argument("--json", help="write the results as JSON")
-    parser.add_argument("--markdown", help="write the results as a markdown table")
     args = parser.parse_args()
     launch, report = os.path.join(args.bin_dir, "teleop-launch"), os.path.join(args.bin_dir, "teleop-report")
     for tool in (launch, report):
@@ -76,14 +83,7 @@ def main():
             print(f"[{len(results) + 1}/{len(args.scenarios)}] {name}, force feedback {mode}: slave max "
                   f"{row[f'slave_max_mm_ff_{mode}']:.2f} mm ({time.monotonic() - start:.0f} s)", file=sys.stderr)
         results.append(row)
-    table = ["| scenario | master tracking max / RMS [mm], off | on | slave tracking max / RMS [mm], off | on | "
-             "hand behind the path, max [mm] (on) |", "|---|---|---|---|---|---|"]
-    for r in results:
-        table.append(f"| {r['scenario']} | {r['master_max_mm_ff_off']:.2f} / {r['master_rms_mm_ff_off']:.2f} | "
-                     f"{r['master_max_mm_ff_on']:.2f} / {r['master_rms_mm_ff_on']:.2f} | "
-                     f"{r['slave_max_mm_ff_off']:.2f} / {r['slave_rms_mm_ff_off']:.2f} | "
-                     f"{r['slave_max_mm_ff_on']:.2f} / {r['slave_rms_mm_ff_on']:.2f} | {r['hand_lag_max_mm']:.1f} |")
-    write_results(results, table, args.json, args.markdown)
+    write_results(results, COLUMNS, args.json, args.markdown)
 
 
 if __name__ == "__main__":

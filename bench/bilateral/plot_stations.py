@@ -12,10 +12,7 @@ import os
 import re
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from wall_figure import plot_runs
 
 WALL_X = 1.4459  # the contact scenario's wall, slave base frame [m]
 
@@ -24,6 +21,16 @@ def columns(path, keys):
     with open(path, newline="") as f:
         rows = sorted(csv.DictReader(f), key=lambda r: int(r["t_ns"]))
     return {k: [int(r[k]) if k == "t_ns" else float(r[k]) for r in rows] for k in keys}
+
+
+def series(folder, wall_x):
+    """(t [s], slave EE x [mm] from the wall, t [s], force at the hand [N]) of one run folder, t = 0
+    at its first sample."""
+    slave = columns(os.path.join(folder, "slave_ee.csv"), ("t_ns", "x"))
+    master = columns(os.path.join(folder, "master_desired.csv"), ("t_ns", "displayed_fx"))
+    t0 = min(slave["t_ns"][0], master["t_ns"][0])
+    return ([(t - t0) * 1e-9 for t in slave["t_ns"]], [1e3 * (x - wall_x) for x in slave["x"]],
+            [(t - t0) * 1e-9 for t in master["t_ns"]], master["displayed_fx"])
 
 
 def main(argv):
@@ -39,34 +46,10 @@ def main(argv):
         m = re.match(r"rtt(\d+)ms_(on|off)$", name)
         folder = os.path.join(args.dir, name)
         if m and os.path.exists(os.path.join(folder, "slave_ee.csv")):
-            runs[(int(m.group(1)), m.group(2))] = folder
-    delays = sorted({d for d, _ in runs})
-    if not delays:
+            runs[(int(m.group(1)), m.group(2))] = series(folder, args.wall_x)
+    if not plot_runs(runs, args.out, args.title, "slave EE x [mm] (wall at 0)", "force at the operator's hand, x [N]"):
         print(f"plot_stations: no rtt<delay>ms_<off|on>/ run in {args.dir}", file=sys.stderr)
         return 1
-    fig, axes = plt.subplots(2, len(delays), figsize=(4 * len(delays), 6), sharex=True, squeeze=False)
-    for col, delay in enumerate(delays):
-        for mode, colour in (("off", "tab:red"), ("on", "tab:blue")):
-            folder = runs.get((delay, mode))
-            if not folder:
-                continue
-            slave = columns(os.path.join(folder, "slave_ee.csv"), ("t_ns", "x"))
-            master = columns(os.path.join(folder, "master_desired.csv"), ("t_ns", "displayed_fx"))
-            t0 = min(slave["t_ns"][0], master["t_ns"][0])
-            label = f"passivity {mode}"
-            axes[0][col].plot([(t - t0) * 1e-9 for t in slave["t_ns"]],
-                              [1e3 * (x - args.wall_x) for x in slave["x"]], colour, lw=0.8, label=label)
-            axes[1][col].plot([(t - t0) * 1e-9 for t in master["t_ns"]], master["displayed_fx"], colour, lw=0.8,
-                              label=label)
-        axes[0][col].axhline(0.0, color="k", lw=0.6, ls="--")
-        axes[0][col].set_title(f"round trip {delay} ms")
-        axes[0][col].set_ylabel("slave EE x [mm] (wall at 0)")
-        axes[1][col].set_ylabel("force at the operator's hand, x [N]")
-        axes[1][col].set_xlabel("t [s]")
-        axes[0][col].legend(fontsize=7)
-    fig.suptitle(args.title)
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=80)
     return 0
 
 

@@ -25,12 +25,28 @@ import subprocess
 import sys
 import time
 
-from bench_output import write_results
+from bench_output import ROOT, add_run_arguments, write_results
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 WALL_X = 1.4459  # the scenario's wall, slave base frame [m]
 ENERGY = re.compile(r"channel energy in ([0-9.]+) J / out ([0-9.]+) J")
 SWING_LIMIT_M = 0.002  # more swing than this in the last second: still oscillating
+
+# The results table: (header, cell of a result).
+COLUMNS = (
+    ("round trip [ms]", "{round_trip_ms:g}"),
+    ("passivity", lambda r: "on" if r["passivity"] else "off"),
+    ("deepest penetration [mm]", "{deepest_penetration_mm:.2f}"),
+    ("largest operator force [N]", "{largest_operator_force_n:.2f}"),
+    ("slave swing in the last 1 s [mm]", "{slave_swing_last_1s_mm:.2f}"),
+    ("operator force at the end [N]", "{operator_force_at_end_n:.2f}"),
+    ("slave contact force at the end [N]", "{slave_contact_force_at_end_n:.1f}"),
+    ("force tracking RMS [N]", "{force_tracking_rms_n:.2f}"),
+    ("hand ahead of the device at the end [mm]", "{hand_ahead_of_device_at_end_mm:.1f}"),
+    ("energy master in / out [J]", "{master_energy_in_j:.3f} / {master_energy_out_j:.3f}"),
+    ("energy slave in / out [J]", "{slave_energy_in_j:.3f} / {slave_energy_out_j:.3f}"),
+    ("slave holds", "{slave_holds}"),
+    ("verdict", "{verdict}"),
+)
 
 
 def deployment_text(delay_ms, passivity, max_age_s, drift_gain):
@@ -110,7 +126,7 @@ def judge(run_dir):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", required=True, help="folder for the runs (one sub-folder each)")
+    add_run_arguments(parser)
     parser.add_argument("--delays-ms", type=float, nargs="+", default=[0, 20, 100, 200],
                         help="round-trip delays [ms] (default: 0 20 100 200)")
     parser.add_argument("--max-age-s", type=float, default=0.25,
@@ -126,10 +142,6 @@ def main():
                         help="the wall's stiffness_n_m (default: the scenario's, 20 000 N/m)")
     parser.add_argument("--passivity", choices=("both", "on", "off"), default="both",
                         help="runs with the passivity controllers on, off or both (default both)")
-    parser.add_argument("--domain-id", type=int, default=224, help="DDS domain of the runs (default 224)")
-    parser.add_argument("--bin-dir", default=os.path.join(ROOT, "build", "bin"), help="the stations' executables")
-    parser.add_argument("--json", help="write the results as JSON")
-    parser.add_argument("--markdown", help="write the results as a markdown table")
     args = parser.parse_args()
     launch = os.path.join(args.bin_dir, "teleop-launch")
     if not os.access(launch, os.X_OK):
@@ -168,19 +180,7 @@ def main():
             print(f"[{len(results)}/{runs}] {name}: {result['verdict']}, deepest "
                   f"{result['deepest_penetration_mm']:.2f} mm, largest force {result['largest_operator_force_n']:.2f} N "
                   f"({time.monotonic() - start:.0f} s)", file=sys.stderr)
-    table = ["| round trip [ms] | passivity | deepest penetration [mm] | largest operator force [N] | slave swing "
-             "in the last 1 s [mm] | operator force at the end [N] | slave contact force at the end [N] | "
-             "force tracking RMS [N] | hand ahead of the device at the end [mm] | "
-             "energy master in / out [J] | energy slave in / out [J] | slave holds | verdict |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in results:
-        table.append(f"| {r['round_trip_ms']:g} | {'on' if r['passivity'] else 'off'} | {r['deepest_penetration_mm']:.2f} | "
-                     f"{r['largest_operator_force_n']:.2f} | {r['slave_swing_last_1s_mm']:.2f} | "
-                     f"{r['operator_force_at_end_n']:.2f} | {r['slave_contact_force_at_end_n']:.1f} | "
-                     f"{r['force_tracking_rms_n']:.2f} | {r['hand_ahead_of_device_at_end_mm']:.1f} | "
-                     f"{r['master_energy_in_j']:.3f} / {r['master_energy_out_j']:.3f} | "
-                     f"{r['slave_energy_in_j']:.3f} / {r['slave_energy_out_j']:.3f} | {r['slave_holds']} | {r['verdict']} |")
-    write_results(results, table, args.json, args.markdown)
+    write_results(results, COLUMNS, args.json, args.markdown)
 
 
 if __name__ == "__main__":

@@ -116,18 +116,11 @@ def cycle_events(station, cycles, period_s, gap_s, engage_after_s, first_kill_s)
 def run_pids(domain_id, launcher_pid):
     """The launcher and its stations (teleop-* started with --domain-id domain_id)."""
     pids = {launcher_pid}
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/cmdline", "rb") as f:
-                argv = [a.decode(errors="replace") for a in f.read().split(b"\0") if a]
-        except OSError:
-            continue
+    for pid, argv in process_stop.command_lines().items():
         if argv and os.path.basename(argv[0]).startswith("teleop-") and "--domain-id" in argv:
             i = argv.index("--domain-id")
             if i + 1 < len(argv) and argv[i + 1] == str(domain_id):
-                pids.add(int(entry))
+                pids.add(pid)
     return pids
 
 

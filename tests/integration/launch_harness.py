@@ -114,18 +114,14 @@ def test_domain_id():
 def process_table():
     """{pid: (ppid, argv)} of every process visible now."""
     table = {}
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
+    for pid, argv in process_stop.command_lines().items():
         try:
-            with open(f"/proc/{entry}/cmdline", "rb") as f:
-                argv = [a.decode(errors="replace") for a in f.read().split(b"\0") if a]
-            with open(f"/proc/{entry}/stat") as f:
+            with open(f"/proc/{pid}/stat") as f:
                 stat = f.read()
             ppid = int(stat[stat.rindex(")") + 2:].split()[1])
         except (OSError, ValueError, IndexError):
             continue
-        table[int(entry)] = (ppid, argv)
+        table[pid] = (ppid, argv)
     return table
 
 
@@ -341,6 +337,40 @@ class RunAssertions:
         self.assertEqual(after_reset[0], "idle", after_reset[:5])
         self.assertIn("engaged", [row[1] for row in slave_status if row[0] > engage_t],
                       "the slave did not engage again after the RESET")
+
+
+class LaunchRunCase(RunAssertions, unittest.TestCase):
+    """A test class that judges one teleop-launch run, started once for the class (cls.run_):
+    NAME (its folder), SCENARIO, DEPLOYMENT (None: teleop-launch's default) and EVENTS (--at). A
+    class whose NAME is None is a base of such classes and is skipped."""
+
+    NAME = None
+    SCENARIO = None
+    DEPLOYMENT = None
+    EVENTS = ()
+
+    @classmethod
+    def setUpClass(cls):
+        if cls.NAME is None:
+            raise unittest.SkipTest("base class")
+        cls.run_ = cls.launch()
+
+    @classmethod
+    def launch(cls):
+        """Runs the class's scenario once (again, for a class that retries a run)."""
+        return LaunchRun(cls.NAME, cls.SCENARIO, test_domain_id(), events=cls.EVENTS, deployment=cls.DEPLOYMENT).run()
+
+    def info(self):
+        return self.run_.describe()
+
+
+def case_class(class_name, bases, **attributes):
+    """A test class made of bases and class attributes only, for the cases that differ in data, not
+    in code. Assign it to a module-level class_name: ctest and unittest select classes by name."""
+    bases = bases if isinstance(bases, tuple) else (bases,)
+    # The caller's module, as a class statement there would have it (unittest names tests by it).
+    module = sys._getframe(1).f_globals["__name__"]
+    return type(class_name, bases, {"__module__": module, "__qualname__": class_name, **attributes})
 
 
 def tail(text, lines):

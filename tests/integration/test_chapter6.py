@@ -36,7 +36,6 @@ Bounds (config/master/wam_constraints.yaml, 10 ms cycles):
 import math
 import os
 import sys
-import unittest
 
 import numpy as np
 
@@ -57,16 +56,10 @@ TITAN_KINEMATIC_BOUND_M = 0.0011
 TITAN_KINEMATIC_BURST_BOUND_M = 0.0032
 
 
-class Chapter6Case(unittest.TestCase):
-    NAME = None
-    SCENARIO = None
-    DEPLOYMENT = None
-
+class Chapter6Case(lh.LaunchRunCase):
     @classmethod
     def setUpClass(cls):
-        if cls.NAME is None:
-            raise unittest.SkipTest("base class")
-        cls.run_ = lh.LaunchRun(cls.NAME, cls.SCENARIO, lh.test_domain_id(), deployment=cls.DEPLOYMENT).run()
+        super().setUpClass()
         if cls.run_.returncode != 0:
             raise AssertionError(f"teleop-launch failed: {cls.run_.describe()}")
         data = np.genfromtxt(cls.run_.path("master_desired.csv"), delimiter=",", names=True, dtype=None,
@@ -97,14 +90,8 @@ class JlaCase(Chapter6Case):
                              "q2 left the lock while the EE kept pulling it there")
 
 
-class JlaMinusX(JlaCase):
-    NAME = "ch6_jla_minus_x"
-    SCENARIO = "config/scenarios/jla_minus_x.yaml"
-
-
-class JlaPlusY(JlaCase):
-    NAME = "ch6_jla_plus_y"
-    SCENARIO = "config/scenarios/jla_plus_y.yaml"
+JlaMinusX = lh.case_class("JlaMinusX", JlaCase, NAME="ch6_jla_minus_x", SCENARIO="config/scenarios/jla_minus_x.yaml")
+JlaPlusY = lh.case_class("JlaPlusY", JlaCase, NAME="ch6_jla_plus_y", SCENARIO="config/scenarios/jla_plus_y.yaml")
 
 
 class ObstaclePlusZ(Chapter6Case):
@@ -134,14 +121,8 @@ class JvlcCase(Chapter6Case):
         self.assertLessEqual(float(np.max(d)), JVLC_RADIUS_M + SPHERE_TOLERANCE_M, "joint four left its sphere")
 
 
-class JvlcPlusZ(JvlcCase):
-    NAME = "ch6_jvlc_plus_z"
-    SCENARIO = "config/scenarios/jvlc_plus_z.yaml"
-
-
-class JvlcPlusX(JvlcCase):
-    NAME = "ch6_jvlc_plus_x"
-    SCENARIO = "config/scenarios/jvlc_plus_x.yaml"
+JvlcPlusZ = lh.case_class("JvlcPlusZ", JvlcCase, NAME="ch6_jvlc_plus_z", SCENARIO="config/scenarios/jvlc_plus_z.yaml")
+JvlcPlusX = lh.case_class("JvlcPlusX", JvlcCase, NAME="ch6_jvlc_plus_x", SCENARIO="config/scenarios/jvlc_plus_x.yaml")
 
 
 class TitanKinematic(JvlcCase):

@@ -12,7 +12,6 @@ log line gives its channel energies.
 import os
 import re
 import sys
-import unittest
 
 import numpy as np
 
@@ -54,21 +53,10 @@ def channel_energy(run, station):
     return tuple(float(v) for v in found[-1])
 
 
-class ForceFeedbackCase(unittest.TestCase, lh.RunAssertions):
-    NAME = None
-    EVENTS = ()
+class ForceFeedbackCase(lh.LaunchRunCase):
+    SCENARIO = SCENARIO
     DEPLOYMENT = DEPLOYMENT
     PASSIVITY = True
-
-    @classmethod
-    def setUpClass(cls):
-        if cls.NAME is None:
-            raise unittest.SkipTest("base class")
-        cls.run_ = lh.LaunchRun(cls.NAME, SCENARIO, lh.test_domain_id(), events=cls.EVENTS,
-                                deployment=cls.DEPLOYMENT).run()
-
-    def info(self):
-        return self.run_.describe()
 
     def test_run_completed(self):
         self.assertFalse(self.run_.timed_out, self.info())

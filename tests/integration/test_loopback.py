@@ -73,28 +73,14 @@ def rot_z(deg):
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
-class RunCase(lh.RunAssertions, unittest.TestCase):
+class RunCase(lh.LaunchRunCase):
     """Runs the scenario once for the class; the test methods judge the recording."""
 
-    NAME = None
-    SCENARIO = None
-    DEPLOYMENT = None
-    EVENTS = ()
     STOPPED = ()           # stations stopped or killed on purpose by an --at event
     SCALE = 1.0            # C expected by the test (from the deployment it uses)
     INDEX_YAW_DEG = 0.0    # index rotation expected by the test: about z
 
-    @classmethod
-    def setUpClass(cls):
-        if cls is RunCase or cls.NAME is None:
-            raise unittest.SkipTest("base class")
-        cls.run_ = lh.LaunchRun(cls.NAME, cls.SCENARIO, domain_id(), events=cls.EVENTS,
-                                deployment=cls.DEPLOYMENT).run()
-
     # --- helpers
-    def info(self):
-        return self.run_.describe()
-
     @property
     def R(self):
         return rot_z(self.INDEX_YAW_DEG)
@@ -246,19 +232,11 @@ class TrackingCase(RunCase):
         self.assertLess(worst, LAG_FREE_BOUND_M, f"best lag {lag_ms} ms leaves {worst * 1e3:.2f} mm")
 
 
-class TrackingJvlcPlusZ(TrackingCase):
-    NAME = "tracking_jvlc_plus_z"
-    SCENARIO = "config/scenarios/jvlc_plus_z.yaml"
-
-
-class TrackingDemo(TrackingCase):
-    NAME = "tracking_demo"
-    SCENARIO = "config/scenarios/demo.yaml"
-
-
-class TrackingTitanDlsXz(TrackingCase):
-    NAME = "tracking_titan_dls_xz"
-    SCENARIO = "config/scenarios/titan_dls_xz.yaml"
+TrackingJvlcPlusZ = lh.case_class("TrackingJvlcPlusZ", TrackingCase, NAME="tracking_jvlc_plus_z",
+                                  SCENARIO="config/scenarios/jvlc_plus_z.yaml")
+TrackingDemo = lh.case_class("TrackingDemo", TrackingCase, NAME="tracking_demo", SCENARIO="config/scenarios/demo.yaml")
+TrackingTitanDlsXz = lh.case_class("TrackingTitanDlsXz", TrackingCase, NAME="tracking_titan_dls_xz",
+                                   SCENARIO="config/scenarios/titan_dls_xz.yaml")
 
 
 class ScaledRotated(TrackingCase):
@@ -451,8 +429,7 @@ class RestartCase(RunCase):
             print(f"[test] {cls.NAME}: after the restart of {cls.RESTARTED}, {', '.join(unheard)} did not grow "
                   "(the DDS Security matching did not complete, docs/restart_recovery.md \"Open\"); running once more",
                   file=sys.stderr)
-            cls.run_ = lh.LaunchRun(cls.NAME, cls.SCENARIO, domain_id(), events=cls.EVENTS,
-                                    deployment=cls.DEPLOYMENT).run()
+            cls.run_ = cls.launch()
 
     @classmethod
     def streams_not_heard(cls, run):

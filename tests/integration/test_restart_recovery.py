@@ -122,18 +122,6 @@ class RestartChecks:
                              f"{self.OTHERS_BAD_ALLOWED} allowed\n" + self.describe())
 
 
-class RestartMaster(RestartChecks, unittest.TestCase):
-    STATION = "master"
-
-
-class RestartMapper(RestartChecks, unittest.TestCase):
-    STATION = "mapper"
-
-
-class RestartSlave(RestartChecks, unittest.TestCase):
-    STATION = "slave"
-
-
 class SecuredRestartChecks(RestartChecks):
     """The secured deployment, where DDS Security's matching may make SECURED_BAD_ALLOWED cycles go wrong."""
 
@@ -141,16 +129,13 @@ class SecuredRestartChecks(RestartChecks):
     BAD_ALLOWED = SECURED_BAD_ALLOWED
 
 
-class RestartMasterSecured(SecuredRestartChecks, unittest.TestCase):
-    STATION = "master"
-
-
-class RestartMapperSecured(SecuredRestartChecks, unittest.TestCase):
-    STATION = "mapper"
-
-
-class RestartSlaveSecured(SecuredRestartChecks, unittest.TestCase):
-    STATION = "slave"
+# One class per station and deployment: ctest runs each by its name (tests/integration/CMakeLists.txt).
+RestartMaster = lh.case_class("RestartMaster", (RestartChecks, unittest.TestCase), STATION="master")
+RestartMapper = lh.case_class("RestartMapper", (RestartChecks, unittest.TestCase), STATION="mapper")
+RestartSlave = lh.case_class("RestartSlave", (RestartChecks, unittest.TestCase), STATION="slave")
+RestartMasterSecured = lh.case_class("RestartMasterSecured", (SecuredRestartChecks, unittest.TestCase), STATION="master")
+RestartMapperSecured = lh.case_class("RestartMapperSecured", (SecuredRestartChecks, unittest.TestCase), STATION="mapper")
+RestartSlaveSecured = lh.case_class("RestartSlaveSecured", (SecuredRestartChecks, unittest.TestCase), STATION="slave")
 
 
 class RestartMapperSharedMemory(RestartChecks, unittest.TestCase):

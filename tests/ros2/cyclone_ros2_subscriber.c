@@ -61,14 +61,19 @@ static void print_double(FILE *out, double v) {
   }
 }
 
-static void print_doubles(FILE *out, const dds_sequence_double *seq) {
-  fputc('[', out);
-  for (uint32_t i = 0; i < seq->_length; ++i) {
-    if (i) fputc(',', out);
-    print_double(out, seq->_buffer[i]);
+/* A sequence as a JSON array, each element written by print_element. */
+#define DEFINE_PRINT_SEQUENCE(fn, sequence_type, print_element) \
+  static void fn(FILE *out, const sequence_type *seq) {         \
+    fputc('[', out);                                            \
+    for (uint32_t i = 0; i < seq->_length; ++i) {               \
+      if (i) fputc(',', out);                                   \
+      print_element(out, seq->_buffer[i]);                      \
+    }                                                           \
+    fputc(']', out);                                            \
   }
-  fputc(']', out);
-}
+
+DEFINE_PRINT_SEQUENCE(print_doubles, dds_sequence_double, print_double)
+DEFINE_PRINT_SEQUENCE(print_strings, dds_sequence_string, print_string)
 
 static void print_header(FILE *out, const std_msgs_msg_dds__Header_ *h) {
   fprintf(out, "{\"stamp\":{\"sec\":%" PRId32 ",\"nanosec\":%" PRIu32 "},\"frame_id\":", h->stamp.sec, h->stamp.nanosec);
@@ -76,38 +81,48 @@ static void print_header(FILE *out, const std_msgs_msg_dds__Header_ *h) {
   fputc('}', out);
 }
 
-static void print_xyz(FILE *out, double x, double y, double z) {
-  fputs("{\"x\":", out);
-  print_double(out, x);
-  fputs(",\"y\":", out);
-  print_double(out, y);
-  fputs(",\"z\":", out);
-  print_double(out, z);
+/* ,"<key>":"<value>": a string member after an object's first. */
+static void print_string_member(FILE *out, const char *key, const char *value) {
+  fprintf(out, ",\"%s\":", key);
+  print_string(out, value);
+}
+
+/* {"header":H,"<key>": how every stamped message starts; the caller writes the value and closes. */
+static void open_stamped(FILE *out, const std_msgs_msg_dds__Header_ *h, const char *key) {
+  fputs("{\"header\":", out);
+  print_header(out, h);
+  fprintf(out, ",\"%s\":", key);
+}
+
+/* {"x":..,"y":..,"z":..[,"w":..]}: the n components (3 or 4) of a point, vector or quaternion. */
+static void print_components(FILE *out, const double *values, size_t n) {
+  static const char *const kNames[] = {"x", "y", "z", "w"};
+  for (size_t i = 0; i < n; ++i) {
+    fprintf(out, "%s\"%s\":", i ? "," : "{", kNames[i]);
+    print_double(out, values[i]);
+  }
   fputc('}', out);
 }
 
-static void print_quaternion(FILE *out, const geometry_msgs_msg_dds__Quaternion_ *q) {
-  fputs("{\"x\":", out);
-  print_double(out, q->x);
-  fputs(",\"y\":", out);
-  print_double(out, q->y);
-  fputs(",\"z\":", out);
-  print_double(out, q->z);
-  fputs(",\"w\":", out);
-  print_double(out, q->w);
+/* The components of a point or vector, and of a quaternion: print_two_parts's (values, n) pairs. */
+#define XYZ(v) (const double[]){(v).x, (v).y, (v).z}, 3
+#define XYZW(q) (const double[]){(q).x, (q).y, (q).z, (q).w}, 4
+
+/* {"<first>":A,"<second>":B}: the two parts of a pose, transform, twist or wrench. */
+static void print_two_parts(FILE *out, const char *first, const double *a, size_t a_n, const char *second,
+                            const double *b, size_t b_n) {
+  fprintf(out, "{\"%s\":", first);
+  print_components(out, a, a_n);
+  fprintf(out, ",\"%s\":", second);
+  print_components(out, b, b_n);
   fputc('}', out);
 }
 
 static void print_joint_state(FILE *out, const void *sample) {
   const sensor_msgs_msg_dds__JointState_ *m = sample;
-  fputs("{\"header\":", out);
-  print_header(out, &m->header);
-  fputs(",\"name\":[", out);
-  for (uint32_t i = 0; i < m->name._length; ++i) {
-    if (i) fputc(',', out);
-    print_string(out, m->name._buffer[i]);
-  }
-  fputs("],\"position\":", out);
+  open_stamped(out, &m->header, "name");
+  print_strings(out, &m->name);
+  fputs(",\"position\":", out);
   print_doubles(out, (const dds_sequence_double *)&m->position);
   fputs(",\"velocity\":", out);
   print_doubles(out, (const dds_sequence_double *)&m->velocity);
@@ -116,38 +131,20 @@ static void print_joint_state(FILE *out, const void *sample) {
   fputc('}', out);
 }
 
-static void print_pose_stamped(FILE *out, const void *sample) {
-  const geometry_msgs_msg_dds__PoseStamped_ *m = sample;
-  fputs("{\"header\":", out);
-  print_header(out, &m->header);
-  fputs(",\"pose\":{\"position\":", out);
-  print_xyz(out, m->pose.position.x, m->pose.position.y, m->pose.position.z);
-  fputs(",\"orientation\":", out);
-  print_quaternion(out, &m->pose.orientation);
-  fputs("}}", out);
-}
+/* A stamped message whose body has two parts, the JSON keys its IDL field names:
+ * {"header":H,"<body>":{"<first>":A,"<second>":B}}; first_parts, second_parts: XYZ or XYZW. */
+#define DEFINE_PRINT_TWO_PART_STAMPED(fn, type, body, first, first_parts, second, second_parts)      \
+  static void fn(FILE *out, const void *sample) {                                                    \
+    const type *m = sample;                                                                          \
+    open_stamped(out, &m->header, #body);                                                            \
+    print_two_parts(out, #first, first_parts(m->body.first), #second, second_parts(m->body.second)); \
+    fputc('}', out);                                                                                 \
+  }
 
-static void print_twist_stamped(FILE *out, const void *sample) {
-  const geometry_msgs_msg_dds__TwistStamped_ *m = sample;
-  fputs("{\"header\":", out);
-  print_header(out, &m->header);
-  fputs(",\"twist\":{\"linear\":", out);
-  print_xyz(out, m->twist.linear.x, m->twist.linear.y, m->twist.linear.z);
-  fputs(",\"angular\":", out);
-  print_xyz(out, m->twist.angular.x, m->twist.angular.y, m->twist.angular.z);
-  fputs("}}", out);
-}
-
-static void print_wrench_stamped(FILE *out, const void *sample) {
-  const geometry_msgs_msg_dds__WrenchStamped_ *m = sample;
-  fputs("{\"header\":", out);
-  print_header(out, &m->header);
-  fputs(",\"wrench\":{\"force\":", out);
-  print_xyz(out, m->wrench.force.x, m->wrench.force.y, m->wrench.force.z);
-  fputs(",\"torque\":", out);
-  print_xyz(out, m->wrench.torque.x, m->wrench.torque.y, m->wrench.torque.z);
-  fputs("}}", out);
-}
+DEFINE_PRINT_TWO_PART_STAMPED(print_pose_stamped, geometry_msgs_msg_dds__PoseStamped_, pose, position, XYZ, orientation,
+                              XYZW)
+DEFINE_PRINT_TWO_PART_STAMPED(print_twist_stamped, geometry_msgs_msg_dds__TwistStamped_, twist, linear, XYZ, angular, XYZ)
+DEFINE_PRINT_TWO_PART_STAMPED(print_wrench_stamped, geometry_msgs_msg_dds__WrenchStamped_, wrench, force, XYZ, torque, XYZ)
 
 static void print_tf_message(FILE *out, const void *sample) {
   const tf2_msgs_msg_dds__TFMessage_ *m = sample;
@@ -155,15 +152,11 @@ static void print_tf_message(FILE *out, const void *sample) {
   for (uint32_t i = 0; i < m->transforms._length; ++i) {
     const geometry_msgs_msg_dds__TransformStamped_ *t = &m->transforms._buffer[i];
     if (i) fputc(',', out);
-    fputs("{\"header\":", out);
-    print_header(out, &t->header);
-    fputs(",\"child_frame_id\":", out);
+    open_stamped(out, &t->header, "child_frame_id");
     print_string(out, t->child_frame_id);
-    fputs(",\"transform\":{\"translation\":", out);
-    print_xyz(out, t->transform.translation.x, t->transform.translation.y, t->transform.translation.z);
-    fputs(",\"rotation\":", out);
-    print_quaternion(out, &t->transform.rotation);
-    fputs("}}", out);
+    fputs(",\"transform\":", out);
+    print_two_parts(out, "translation", XYZ(t->transform.translation), "rotation", XYZW(t->transform.rotation));
+    fputc('}', out);
   }
   fputs("]}", out);
 }
@@ -177,25 +170,21 @@ static void print_string_message(FILE *out, const void *sample) {
 
 static void print_diagnostic_array(FILE *out, const void *sample) {
   const diagnostic_msgs_msg_dds__DiagnosticArray_ *m = sample;
-  fputs("{\"header\":", out);
-  print_header(out, &m->header);
-  fputs(",\"status\":[", out);
+  open_stamped(out, &m->header, "status");
+  fputc('[', out);
   for (uint32_t i = 0; i < m->status._length; ++i) {
     const diagnostic_msgs_msg_dds__DiagnosticStatus_ *s = &m->status._buffer[i];
     if (i) fputc(',', out);
-    fprintf(out, "{\"level\":%u,\"name\":", (unsigned)s->level);
-    print_string(out, s->name);
-    fputs(",\"message\":", out);
-    print_string(out, s->message);
-    fputs(",\"hardware_id\":", out);
-    print_string(out, s->hardware_id);
+    fprintf(out, "{\"level\":%u", (unsigned)s->level);
+    print_string_member(out, "name", s->name);
+    print_string_member(out, "message", s->message);
+    print_string_member(out, "hardware_id", s->hardware_id);
     fputs(",\"values\":[", out);
     for (uint32_t k = 0; k < s->values._length; ++k) {
       if (k) fputc(',', out);
       fputs("{\"key\":", out);
       print_string(out, s->values._buffer[k].key);
-      fputs(",\"value\":", out);
-      print_string(out, s->values._buffer[k].value);
+      print_string_member(out, "value", s->values._buffer[k].value);
       fputc('}', out);
     }
     fputs("]}", out);
@@ -264,8 +253,7 @@ static bool write_sample(FILE *out, const struct subscription *sub, struct ddsi_
   const bool decoded = ddsi_serdata_to_sample(serdata, sample, NULL, NULL);
   fputs("{\"topic\":", out);
   print_string(out, sub->topic);
-  fputs(",\"type\":", out);
-  print_string(out, sub->type->name);
+  print_string_member(out, "type", sub->type->name);
   fputs(",\"cdr\":\"", out);
   for (uint32_t i = 0; i < size; ++i) fprintf(out, "%02x", bytes[i]);
   fputs("\",\"value\":", out);
@@ -405,10 +393,9 @@ static int list_endpoints(dds_entity_t participant, FILE *out, int64_t until_ns)
       for (dds_return_t i = 0; i < taken; ++i) {
         if (!infos[i].valid_data) continue;
         const dds_builtintopic_endpoint_t *e = samples[i];
-        fprintf(out, "{\"kind\":\"%s\",\"topic\":", kinds[k]);
-        print_string(out, e->topic_name);
-        fputs(",\"type\":", out);
-        print_string(out, e->type_name);
+        fprintf(out, "{\"kind\":\"%s\"", kinds[k]);
+        print_string_member(out, "topic", e->topic_name);
+        print_string_member(out, "type", e->type_name);
         fputs("}\n", out);
       }
       if (taken > 0) dds_return_loan(readers[k], samples, taken);

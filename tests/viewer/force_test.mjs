@@ -7,8 +7,8 @@
 // Usage: node force_test.mjs TELEOP_VIEW CONTACT_RECORDING RECORDING_WITHOUT_FORCES
 import { join } from 'node:path';
 import {
-  check, exitWithChecks, launchBrowser, openPage, PAGE_UP_MS, readCsv, seekTo, skipUnlessChromium, startViewer, stopViewer,
-  waitFor,
+  check, exitOnUnhandledRejection, exitWithChecks, launchBrowser, openReplay, readCsv, recordingClock, seekTo,
+  skipUnlessChromium, stopViewer,
 } from './viewer_harness.mjs';
 
 const [exe, recording, without] = process.argv.slice(2);
@@ -24,24 +24,14 @@ const master = readCsv(join(recording, 'master_joint_state.csv'));
 const slave = readCsv(join(recording, 'slave_joint_state.csv'));
 const wrench = readCsv(join(recording, 'slave_wrench.csv'));
 const force = readCsv(join(recording, 'master_force.csv'));
-const startNs = [master[0], slave[0]].map((r) => BigInt(r.t_ns)).reduce((a, b) => (a < b ? a : b));
-const seconds = (r) => Number(BigInt(r.t_ns) - startNs) * 1e-9;
-const lastAt = (rows, t) => {
-  const limit = startNs + BigInt(Math.trunc(t * 1e9));
-  let found = null;
-  for (const r of rows) if (BigInt(r.t_ns) <= limit && (!found || BigInt(r.t_ns) >= BigInt(found.t_ns))) found = r;
-  return found;
-};
+const { seconds, lastAt } = recordingClock(master, slave);
 const vector = (r) => (r ? ['fx', 'fy', 'fz'].map((k) => Number(r[k])) : null);
 const norm = (v) => Math.hypot(...v);
-const pageUp = () => window.teleopView.ready && window.teleopView.state().framesReceived > 0;
 
 const browser = await launchBrowser();
-process.on('unhandledRejection', (e) => { console.error(`FAIL: ${e.stack || e}`); process.exit(1); });
+exitOnUnhandledRejection();
 try {
-  const viewer = await startViewer(exe, ['--replay', recording, '--paused']);
-  const { page, errors } = await openPage(browser, viewer.url);
-  await waitFor(page, pageUp, undefined, PAGE_UP_MS);
+  const { viewer, page, errors } = await openReplay(browser, exe, recording);
   // The strongest contact, and a time in free space before the first one.
   const strongest = wrench.reduce((a, b) => (norm(vector(b)) > norm(vector(a)) ? b : a));
   const firstContact = wrench.find((r) => norm(vector(r)) > FORCE_MIN_N);
@@ -73,14 +63,12 @@ try {
   await stopViewer(viewer);
 
   // Without force feedback: no force, no arrow.
-  const plain = await startViewer(exe, ['--replay', without, '--paused']);
-  const second = await openPage(browser, plain.url);
-  await waitFor(second.page, pageUp, undefined, PAGE_UP_MS);
+  const second = await openReplay(browser, exe, without);
   const s = await seekTo(second.page, 1.0);
   check(s.forces.slave === null && s.forces.master === null && !s.arrows.slave.visible && !s.arrows.master.visible,
     `a recording without force feedback: no force, no arrow (${JSON.stringify({ forces: s.forces, arrows: s.arrows })})`,
     failures);
-  await stopViewer(plain);
+  await stopViewer(second.viewer);
 } finally {
   await browser.close();
 }

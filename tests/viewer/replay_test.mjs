@@ -9,8 +9,8 @@ import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:f
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import {
-  canvasPixels, check, exitWithChecks, launchBrowser, openPage, PAGE_UP_MS, readCsv, seekTo, skipUnlessChromium, startViewer,
-  state, stopViewer, until, waitFor,
+  canvasPixels, check, exitOnUnhandledRejection, exitWithChecks, launchBrowser, openPageUp, openReplay, PAGE_UP_MS, readCsv,
+  recordingClock, seekTo, skipUnlessChromium, startViewer, state, stopViewer, until, waitFor,
 } from './viewer_harness.mjs';
 
 const [exe, recording, malformed, screenshot] = process.argv.slice(2);
@@ -25,14 +25,7 @@ const failures = [];
 const master = readCsv(join(recording, 'master_joint_state.csv'));
 const slave = readCsv(join(recording, 'slave_joint_state.csv'));
 const status = readCsv(join(recording, 'status.csv'));
-const startNs = [master[0], slave[0]].map((r) => BigInt(r.t_ns)).reduce((a, b) => (a < b ? a : b));
-const lastAt = (rows, t) => {
-  const limit = startNs + BigInt(Math.trunc(t * 1e9));
-  let found = null;
-  for (const r of rows) if (BigInt(r.t_ns) <= limit && (!found || BigInt(r.t_ns) >= BigInt(found.t_ns))) found = r;
-  return found;
-};
-const pageUp = () => window.teleopView.ready && window.teleopView.state().framesReceived > 0;
+const { lastAt } = recordingClock(master, slave);
 
 const joints = (row) => Object.keys(row).filter((k) => /^q\d+$/.test(k)).sort((a, b) => a.slice(1) - b.slice(1))
   .map((k) => Number(row[k]));
@@ -47,12 +40,10 @@ function differing(a, b) {
 }
 
 const browser = await launchBrowser();
-process.on('unhandledRejection', (e) => { console.error(`FAIL: ${e.stack || e}`); process.exit(1); });
+exitOnUnhandledRejection();
 try {
   // --- a good recording
-  const viewer = await startViewer(exe, ['--replay', recording, '--paused']);
-  const { page, errors } = await openPage(browser, viewer.url);
-  await waitFor(page, pageUp, undefined, PAGE_UP_MS);
+  const { viewer, page, errors } = await openReplay(browser, exe, recording);
   const first = await state(page);
   console.log(`page up [ms since navigation]: ${JSON.stringify(first.timing)}`);
   check(first.mode === 'replay' && first.playing === false, 'replay mode, started paused', failures);
@@ -128,9 +119,7 @@ try {
   check((await stopViewer(again)) === 0, 'the restarted teleop-view stops with exit code 0', failures);
 
   // --- a malformed recording: the message on the page and on stderr, the page still works
-  const bad = await startViewer(exe, ['--replay', malformed, '--paused']);
-  const { page: badPage } = await openPage(browser, bad.url);
-  await waitFor(badPage, pageUp, undefined, PAGE_UP_MS);
+  const { viewer: bad, page: badPage } = await openReplay(browser, exe, malformed);
   const shown = await badPage.evaluate(() => {
     const box = document.getElementById('problems');
     return box.hidden ? '' : box.textContent;
@@ -157,9 +146,7 @@ try {
   const statusLines = readFileSync(join(openCopy, 'status.csv'), 'utf8').split('\n');
   writeFileSync(join(openCopy, 'status.csv'),
     statusLines.map((l, i) => (l === '' ? l : i === 0 ? `${l},secured` : `${l},0`)).join('\n'));
-  const open = await startViewer(exe, ['--replay', openCopy, '--paused']);
-  const { page: openPage_ } = await openPage(browser, open.url);
-  await waitFor(openPage_, pageUp, undefined, PAGE_UP_MS);
+  const { viewer: open, page: openPage_ } = await openReplay(browser, exe, openCopy);
   const openState = await seekTo(openPage_, 0.5 * duration);
   const banner = await openPage_.evaluate(() => document.getElementById('security').textContent);
   const stationNames = Object.keys(openState.stations).sort();
@@ -175,8 +162,7 @@ try {
   const bound = await startViewer(exe, ['--replay', recording, '--paused', '--bind', '127.0.0.2']);
   check(/^http:\/\/127\.0\.0\.2:\d+\/\?token=[0-9a-f]{32}$/.test(bound.url), `the URL carries a token (${bound.url})`,
     failures);
-  const { page: tokenPage, errors: tokenErrors } = await openPage(browser, bound.url);
-  await waitFor(tokenPage, pageUp, undefined, PAGE_UP_MS);
+  const { page: tokenPage, errors: tokenErrors } = await openPageUp(browser, bound.url);
   const withToken = await seekTo(tokenPage, 1.0);
   check(withToken.master !== null && withToken.connected, 'the page with the token replays', failures);
   check(tokenErrors.length === 0, `no console errors with the token (${JSON.stringify(tokenErrors)})`, failures);

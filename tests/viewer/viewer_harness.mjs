@@ -93,6 +93,42 @@ export async function openPage(browser, url) {
 
 export const state = (page) => page.evaluate(() => window.teleopView.state());
 
+/** The page is up: ready, with its first frame received (runs in the page, for waitFor). */
+export const pageUp = () => window.teleopView.ready && window.teleopView.state().framesReceived > 0;
+
+/** openPage, then waits until the page is up (PAGE_UP_MS at the most); resolves with {page, errors}. */
+export async function openPageUp(browser, url) {
+  const opened = await openPage(browser, url);
+  await waitFor(opened.page, pageUp, undefined, PAGE_UP_MS);
+  return opened;
+}
+
+/** Starts teleop-view paused on a recording (startViewer, plus args) and opens its page up;
+ *  resolves with {viewer, page, errors}. */
+export async function openReplay(browser, exe, recording, args = []) {
+  const viewer = await startViewer(exe, ['--replay', recording, '--paused', ...args]);
+  return { viewer, ...(await openPageUp(browser, viewer.url)) };
+}
+
+/** A recording's clock as the viewer's replay has it: t = 0 at the first master or slave joint
+ *  state. seconds(row): a row's t; lastAt(rows, t): the newest row at or before t (null before any). */
+export function recordingClock(master, slave) {
+  const startNs = [master[0], slave[0]].map((r) => BigInt(r.t_ns)).reduce((a, b) => (a < b ? a : b));
+  const seconds = (r) => Number(BigInt(r.t_ns) - startNs) * 1e-9;
+  const lastAt = (rows, t) => {
+    const limit = startNs + BigInt(Math.trunc(t * 1e9));
+    let found = null;
+    for (const r of rows) if (BigInt(r.t_ns) <= limit && (!found || BigInt(r.t_ns) >= BigInt(found.t_ns))) found = r;
+    return found;
+  };
+  return { seconds, lastAt };
+}
+
+/** A promise that fails outside any check (a page that never comes up) ends the test with exit 1. */
+export function exitOnUnhandledRejection() {
+  process.on('unhandledRejection', (e) => { console.error(`FAIL: ${e.stack || e}`); process.exit(1); });
+}
+
 /** What the page shows of itself, for a failure report: its state, its banner and connection
  *  text, and how long each of its requests took (a page slow to start says where the time went). */
 export async function pageReport(page) {
