@@ -10,6 +10,7 @@ add_library(teleop_transport_params INTERFACE)
 add_library(teleop::transport_params ALIAS teleop_transport_params)
 target_include_directories(teleop_transport_params INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/params/include>
                                                              $<INSTALL_INTERFACE:include>)
+target_link_libraries(teleop_transport_params INTERFACE teleop::words)
 set_target_properties(teleop_transport_params PROPERTIES EXPORT_NAME transport_params)
 
 file(GLOB transport_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -50,12 +50,13 @@ install(FILES ${teleop_doc_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/teleo
 # driver loader and its thread, the kinematics (Eigen), the IK and mapping layers, the config
 # readers (robot, deployment and scenario files; yaml-cpp) and the generated IDL types (Fast
 # DDS), as static libraries with their headers and an exported CMake package.
-install(TARGETS teleop_driver_sdk teleop_driver_wire teleop_driver teleop_time teleop_kinematics teleop_ik teleop_mapping teleop_bilateral
+install(TARGETS teleop_driver_sdk teleop_driver_wire teleop_driver teleop_time teleop_words teleop_kinematics teleop_ik teleop_mapping teleop_bilateral
                 teleop_transport_params teleop_master_params teleop_slave_params teleop_mapper_params teleop_config teleop_idl EXPORT teleopTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/common/driver/include/ ${PROJECT_SOURCE_DIR}/common/kinematics/include/
-                  ${PROJECT_SOURCE_DIR}/common/time/include/ ${PROJECT_SOURCE_DIR}/common/ik/include/
+                  ${PROJECT_SOURCE_DIR}/common/time/include/ ${PROJECT_SOURCE_DIR}/common/words/include/
+                  ${PROJECT_SOURCE_DIR}/common/ik/include/
                   ${PROJECT_SOURCE_DIR}/common/mapping/include/ ${PROJECT_SOURCE_DIR}/common/bilateral/include/
                   ${PROJECT_SOURCE_DIR}/common/config/include/
                   ${PROJECT_SOURCE_DIR}/common/transport/params/include/ ${PROJECT_SOURCE_DIR}/master_station/include/

@@ -139,12 +139,12 @@ std::string vector3Text(double x, double y, double z) {
   return "[" + formatNumber(x) + ", " + formatNumber(y) + ", " + formatNumber(z) + "]";
 }
 
-/// The words of an enum: toString() of each of its values (the enum's one list, next to it).
+/// The words of an enum, from its one table (next to it).
 template <class E, std::size_t N>
-std::vector<std::string> wordsOf(const E (&values)[N]) {
-  std::vector<std::string> words;
-  for (E value : values) words.emplace_back(toString(value));  // the enum's own (found by its namespace)
-  return words;
+std::vector<std::string> wordsOf(const words::EnumWord<E> (&table)[N]) {
+  std::vector<std::string> listed;
+  for (const words::EnumWord<E>& entry : table) listed.emplace_back(entry.word);
+  return listed;
 }
 
 // The rows of a section that fills a struct S: each binds its key to S's field (`member`, of S or
@@ -195,15 +195,16 @@ class Fields {
     return field.number ? number(field.number, field.key, field.unit, field.range, field.description)
                         : integer(field.integer, field.key, field.range, field.description);
   }
-  /// An enum field: its words are toString() of `values`, the enum's one list.
+  /// An enum field: its words are those of `table`, the enum's one table.
   template <class E, class B, std::size_t N>
-  Parameter choice(E B::*member, std::string key, const E (&values)[N], std::string description) const {
-    Parameter p =
-        config::choice(key, toString(defaults_.*member), wordsOf(values), std::move(description));
-    p.read_into = [member, key, &values](const ParameterReader& r, void* target) {
+  Parameter choice(E B::*member, std::string key, const words::EnumWord<E> (&table)[N],
+                   std::string description) const {
+    Parameter p = config::choice(key, words::wordOf(defaults_.*member, table), wordsOf(table),
+                                 std::move(description));
+    p.read_into = [member, key, &table](const ParameterReader& r, void* target) {
       if (!r.has(key)) return;
       // One of the words: checked by the reader.
-      if (const auto value = ik::fromWord(r.text(key), values)) static_cast<S*>(target)->*member = *value;
+      if (const auto value = words::valueOf(r.text(key), table)) static_cast<S*>(target)->*member = *value;
     };
     p.bound_to = &typeid(S);
     return p;
@@ -276,7 +277,7 @@ std::vector<Parameter> slaveIkKeys() {
   using S = ik::SlaveIkParams;
   const Fields<S> f;
   std::vector<Parameter> keys{
-      f.choice(&S::method, "method", ik::kSlaveIkMethods,
+      f.choice(&S::method, "method", ik::kSlaveIkMethodWords,
                "update rule: pseudo-inverse (4.2.1), damped least squares (eq 4.11), Jacobian transpose (eq "
                "4.18), "
                "adaptive damping"),
@@ -387,7 +388,7 @@ std::vector<ParameterSection> deploymentSections() {
                   "mean one-way delay"),
         fi.number(&IS::jitter_ms, "jitter_ms", "ms", atLeast(0), atMost(IS::kMaxDelayMs),
                   "jitter around delay_ms (half-width: uniform; standard deviation: normal)"),
-        fi.choice(&IS::jitter_distribution, "jitter_distribution", transport::kJitterDistributions,
+        fi.choice(&IS::jitter_distribution, "jitter_distribution", transport::kJitterDistributionWords,
                   "how the jitter is drawn"),
         fi.number(&IS::loss_pct, "loss_pct", "%", atLeast(0), atMost(100), "datagrams dropped"),
         fi.number(&IS::duplicate_pct, "duplicate_pct", "%", atLeast(0), atMost(100), "datagrams sent twice"),
@@ -651,7 +652,7 @@ std::vector<ParameterSection> scenarioSections() {
         structured("trajectory", T::kList, true, "1 to 100 straight segments of the master EE"),
         choice("constraint", "", scenarioConstraintWords(),
                "the constraint that resolves the master's redundancy"),
-        choice("master_law", "-", wordsOf(ik::kMasterIkLaws),
+        choice("master_law", "-", wordsOf(ik::kMasterIkLawWords),
                "master IK law (default: the constraints file's)"),
         section("slave_ik", false, "overrides of the deployment's slave_station.ik keys"),
         choice("slave_driver", "-", {"sim", "kinematic"},
@@ -751,7 +752,7 @@ std::vector<ParameterSection> constraintSections() {
   const std::string f = "constraints";
   std::vector<Parameter> joint_limit{
       fl.boolean(&JL::enabled, "enabled", "a scenario's constraint key enables exactly one"),
-      fl.choice(&JL::side, "side", ik::kJointLimitSides, "which limit is guarded"),
+      fl.choice(&JL::side, "side", ik::kJointLimitSideWords, "which limit is guarded"),
   };
   for (const auto& field : ik::kJointLimitFields) joint_limit.push_back(fl.declared(field));
   std::vector<Parameter> obstacle{
@@ -765,8 +766,8 @@ std::vector<ParameterSection> constraintSections() {
   };
   for (const auto& field : ik::kJointVolumeFields) joint_volume.push_back(fv.declared(field));
   std::vector<Parameter> top_level{
-      fm.choice(&M::law, "law", ik::kMasterIkLaws, "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),
-      fm.choice(&M::activation, "activation", ik::kConstraintActivations, "how constraint rows are switched in")};
+      fm.choice(&M::law, "law", ik::kMasterIkLawWords, "transpose: eq 4.31, the seed's; dls: eq 4.11 on J_e"),
+      fm.choice(&M::activation, "activation", ik::kConstraintActivationWords, "how constraint rows are switched in")};
   for (const auto& field : ik::kMasterIkFields) top_level.push_back(fm.declared(field));
   append(top_level, {section("joint_limit", false, "joint-limit avoidance (4.3.2, eqs 4.22-4.24)"),
                      section("obstacle", false, "obstacle avoidance (4.3.3, eqs 4.25-4.28)"),

@@ -6,38 +6,14 @@
 #include <string>
 
 namespace teleop::ik {
-const char* toString(MasterIkLaw law) {
-  switch (law) {
-    case MasterIkLaw::kJacobianTranspose: return "transpose";
-    case MasterIkLaw::kDampedLeastSquares: return "dls";
-  }
-  return "unknown";
-}
-
-std::optional<MasterIkLaw> masterIkLawFromString(std::string_view name) { return fromWord(name, kMasterIkLaws); }
-
-const char* toString(ConstraintActivation activation) {
-  switch (activation) {
-    case ConstraintActivation::kSwitch: return "switch";
-    case ConstraintActivation::kBlend: return "blend";
-  }
-  return "unknown";
-}
+std::optional<MasterIkLaw> masterIkLawFromString(std::string_view name) { return words::valueOf(name, kMasterIkLawWords); }
 
 std::optional<ConstraintActivation> constraintActivationFromString(std::string_view name) {
-  return fromWord(name, kConstraintActivations);
-}
-
-const char* toString(JointLimitSide side) {
-  switch (side) {
-    case JointLimitSide::kLower: return "lower";
-    case JointLimitSide::kUpper: return "upper";
-  }
-  return "unknown";
+  return words::valueOf(name, kConstraintActivationWords);
 }
 
 void JointLimitConstraintParams::validate() const {
-  requireOneOf(side, kJointLimitSides, "joint_limit.side");
+  requireOneOf(side, kJointLimitSideWords, "joint_limit.side");
   requireInRanges(*this, kJointLimitFields, "joint_limit.");
 }
 
@@ -51,9 +27,9 @@ void ObstacleConstraintParams::validate() const {
 void JointVolumeConstraintParams::validate() const { requireInRanges(*this, kJointVolumeFields, "joint_volume."); }
 
 void MasterIkParams::validate() const {
-  requireOneOf(law, kMasterIkLaws, "law");
+  requireOneOf(law, kMasterIkLawWords, "law");
   requireInRanges(*this, kMasterIkFields);
-  requireOneOf(activation, kConstraintActivations, "activation");
+  requireOneOf(activation, kConstraintActivationWords, "activation");
   joint_limit.validate();
   obstacle.validate();
   joint_volume.validate();

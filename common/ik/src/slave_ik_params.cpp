@@ -5,20 +5,10 @@
 
 namespace teleop::ik {
 
-const char* toString(SlaveIkMethod method) {
-  switch (method) {
-    case SlaveIkMethod::kPseudoInverse: return "pinv";
-    case SlaveIkMethod::kDampedLeastSquares: return "dls";
-    case SlaveIkMethod::kJacobianTranspose: return "transpose";
-    case SlaveIkMethod::kAdaptiveDamping: return "adaptive_dls";
-  }
-  return "unknown";
-}
-
-std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name) { return fromWord(name, kSlaveIkMethods); }
+std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name) { return words::valueOf(name, kSlaveIkMethodWords); }
 
 void SlaveIkParams::validate() const {
-  requireOneOf(method, kSlaveIkMethods, "method");
+  requireOneOf(method, kSlaveIkMethodWords, "method");
   requireInRanges(*this, kSlaveIkFields);
 }
 

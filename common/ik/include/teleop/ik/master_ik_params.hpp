@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "teleop/ik/param_range.hpp"
+#include "teleop/words/enum_words.hpp"
 
 namespace teleop::ik {
 
@@ -18,11 +19,13 @@ enum class MasterIkLaw {
   kDampedLeastSquares,
 };
 
-/// Every law: with toString(), the one table of the words config files use.
-inline constexpr MasterIkLaw kMasterIkLaws[] = {MasterIkLaw::kJacobianTranspose,
-                                                MasterIkLaw::kDampedLeastSquares};
+/// Every law and its word in config files: the one table.
+inline constexpr words::EnumWord<MasterIkLaw> kMasterIkLawWords[] = {
+    {MasterIkLaw::kJacobianTranspose, "transpose"},
+    {MasterIkLaw::kDampedLeastSquares, "dls"},
+};
 /// Short name of a law ("transpose", "dls"), as used in config files.
-const char* toString(MasterIkLaw law);
+inline const char* toString(MasterIkLaw law) { return words::wordOf(law, kMasterIkLawWords); }
 /// Inverse of toString(); std::nullopt for an unknown name. Set-up only.
 std::optional<MasterIkLaw> masterIkLawFromString(std::string_view name);
 
@@ -38,10 +41,14 @@ enum class ConstraintActivation {
   kBlend,
 };
 
-inline constexpr ConstraintActivation kConstraintActivations[] = {ConstraintActivation::kSwitch,
-                                                                  ConstraintActivation::kBlend};
+inline constexpr words::EnumWord<ConstraintActivation> kConstraintActivationWords[] = {
+    {ConstraintActivation::kSwitch, "switch"},
+    {ConstraintActivation::kBlend, "blend"},
+};
 /// "switch" / "blend".
-const char* toString(ConstraintActivation activation);
+inline const char* toString(ConstraintActivation activation) {
+  return words::wordOf(activation, kConstraintActivationWords);
+}
 std::optional<ConstraintActivation> constraintActivationFromString(std::string_view name);
 
 /// Which limit of the constrained joint the joint-limit avoidance guards (sign of u_i, eq 4.24).
@@ -50,9 +57,12 @@ enum class JointLimitSide {
   kUpper,  ///< d_q = limit - q_i, row -u_i^T
 };
 
-inline constexpr JointLimitSide kJointLimitSides[] = {JointLimitSide::kLower, JointLimitSide::kUpper};
+inline constexpr words::EnumWord<JointLimitSide> kJointLimitSideWords[] = {
+    {JointLimitSide::kLower, "lower"},
+    {JointLimitSide::kUpper, "upper"},
+};
 /// "lower" / "upper".
-const char* toString(JointLimitSide side);
+inline const char* toString(JointLimitSide side) { return words::wordOf(side, kJointLimitSideWords); }
 
 // Activation rule shared by the three constraints. Each constraint has a signed margin m
 // (positive on the allowed side, 0 on its threshold) and an error e_c that is 0 where m = 0:

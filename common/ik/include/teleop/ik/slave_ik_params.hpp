@@ -3,6 +3,7 @@
 #include <string_view>
 
 #include "teleop/ik/param_range.hpp"
+#include "teleop/words/enum_words.hpp"
 
 namespace teleop::ik {
 
@@ -14,12 +15,16 @@ enum class SlaveIkMethod {
   kAdaptiveDamping,     ///< DLS with damping from the smallest singular value (Nakamura/Maciejewski)
 };
 
-/// Every method: with toString(), the one table of the words config files use.
-inline constexpr SlaveIkMethod kSlaveIkMethods[] = {SlaveIkMethod::kPseudoInverse, SlaveIkMethod::kDampedLeastSquares,
-                                                    SlaveIkMethod::kJacobianTranspose,
-                                                    SlaveIkMethod::kAdaptiveDamping};
+/// Every method and its word in config files: the one table (toString, slaveIkMethodFromString and
+/// the parameter table read it).
+inline constexpr words::EnumWord<SlaveIkMethod> kSlaveIkMethodWords[] = {
+    {SlaveIkMethod::kPseudoInverse, "pinv"},
+    {SlaveIkMethod::kDampedLeastSquares, "dls"},
+    {SlaveIkMethod::kJacobianTranspose, "transpose"},
+    {SlaveIkMethod::kAdaptiveDamping, "adaptive_dls"},
+};
 /// Short name of a method ("pinv", "dls", "transpose", "adaptive_dls"), as used in config files.
-const char* toString(SlaveIkMethod method);
+inline const char* toString(SlaveIkMethod method) { return words::wordOf(method, kSlaveIkMethodWords); }
 /// Inverse of toString(); std::nullopt for an unknown name. Set-up only.
 std::optional<SlaveIkMethod> slaveIkMethodFromString(std::string_view name);
 

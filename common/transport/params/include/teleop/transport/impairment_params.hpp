@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "teleop/words/enum_words.hpp"
+
 namespace teleop::transport {
 
 /// How the per-datagram jitter is drawn around ImpairmentParams::delay_ms.
@@ -16,13 +18,15 @@ enum class JitterDistribution {
   kNormal,
 };
 
-/// Every distribution: with toString(), the one table of the words config files use.
-inline constexpr JitterDistribution kJitterDistributions[] = {JitterDistribution::kUniform,
-                                                              JitterDistribution::kNormal};
+/// Every distribution and its word in config files: the one table.
+inline constexpr words::EnumWord<JitterDistribution> kJitterDistributionWords[] = {
+    {JitterDistribution::kUniform, "uniform"},
+    {JitterDistribution::kNormal, "normal"},
+};
 
 /// "uniform" / "normal".
 inline const char* toString(JitterDistribution distribution) {
-  return distribution == JitterDistribution::kNormal ? "normal" : "uniform";
+  return words::wordOf(distribution, kJitterDistributionWords);
 }
 
 /// Network impairment applied by ImpairmentTransport to every RTPS datagram a participant sends
