@@ -49,9 +49,22 @@ std::string vec(const Eigen::Vector3d& v) {
   return text;
 }
 
-dds::DataWriter* readyWriter(HostileParticipant& p, const char* suffix, const char* profile, int readers,
+/// Stamps a sample as its station would: sequence number, and source and publish time `t`
+/// (the sample stands for itself).
+template <class Sample>
+void stampAsSource(Sample& sample, std::uint64_t sequence, std::int64_t t) {
+  sample.sequence_number(sequence);
+  sample.source_time_ns(t);
+  sample.publish_time_ns(t);
+}
+
+/// A writer on `topic` with its writer profile, once `readers` of the system matched it (or after
+/// --wait-readers, with a warning).
+template <class Message>
+dds::DataWriter* readyWriter(HostileParticipant& p, const transport::TopicSpec<Message>& topic, int readers,
                              const AttackOptions& o) {
-  dds::DataWriter* writer = p.createWriter(suffix, profile);
+  const char* suffix = topic.suffix;
+  dds::DataWriter* writer = p.createWriter(suffix, topic.writer_profile);
   if (!p.waitForReaders(writer, readers, o.wait_readers_s)) {
     report("warning", "\"message\": \"fewer than " + std::to_string(readers) + " readers matched on " +
                           suffix + " after " + std::to_string(o.wait_readers_s) + " s; attacking anyway\"");
@@ -123,8 +136,7 @@ void streamCommands(dds::DataWriter* writer, const AttackOptions& o, double dura
 int commandStream(HostileParticipant& p, const AttackOptions& o, const std::string& name,
                   const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                   std::int64_t time_offset_ns) {
-  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand, kCommandReaders, o);
   report(name + "_start", "\"target\": " + vec(position));
   Counts counts;
   streamCommands(
@@ -166,8 +178,7 @@ int futureTimestamps(HostileParticipant& p, const AttackOptions& o) {
 int commandFlood(HostileParticipant& p, const AttackOptions& o) {
   kin::Transform ee;
   if (!slavePose(p, ee)) return 1;
-  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand, kCommandReaders, o);
   const Eigen::Vector3d lead = o.lead_m * unit(o.direction);
   const Eigen::Quaterniond orientation(ee.linear());
   report("flood_start", "\"count\": " + std::to_string(o.count));
@@ -190,8 +201,7 @@ int writerRestart(HostileParticipant& p, const AttackOptions& o) {
   if (!slavePose(p, ee)) return 1;
   const Eigen::Quaterniond orientation(ee.linear());
   // First life: harmless commands at the slave's EE (a sender the slave may well accept).
-  dds::DataWriter* first = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                       topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  dds::DataWriter* first = readyWriter(p, topics::kSlaveCartesianCommand, kCommandReaders, o);
   Counts counts;
   report("writer_restart_first_life");
   streamCommands(first, o, 0.5, orientation, counts, [&](std::uint64_t) {
@@ -200,8 +210,7 @@ int writerRestart(HostileParticipant& p, const AttackOptions& o) {
   });
   p.deleteWriter(first);
   // Second life: a new writer (new GUID) counting from the start again, far from the EE.
-  dds::DataWriter* second = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  dds::DataWriter* second = readyWriter(p, topics::kSlaveCartesianCommand, kCommandReaders, o);
   p.slaveEe(ee, 0.0);
   const Eigen::Vector3d far = ee.translation() + o.distance_m * unit(o.direction);
   report("writer_restart_second_life", "\"target\": " + vec(far));
@@ -223,8 +232,7 @@ int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotCo
   constexpr std::int64_t kTimeMax = std::numeric_limits<std::int64_t>::max();
   Counts counts;
   if (o.lockout_topic == "master") {
-    dds::DataWriter* writer = readyWriter(p, topics::kMasterJointState.suffix,
-                                          topics::kMasterJointState.writer_profile, kMasterReaders, o);
+    dds::DataWriter* writer = readyWriter(p, topics::kMasterJointState, kMasterReaders, o);
     msg::JointState sample;
     sample.station_id("master");
     sample.position().assign(master_robot.initial_q.data(),
@@ -241,8 +249,7 @@ int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotCo
   } else {
     kin::Transform ee;
     if (!slavePose(p, ee)) return 1;
-    dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                          topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+    dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand, kCommandReaders, o);
     msg::CartesianCommand command;
     report("lockout_start", "\"topic\": \"command\"");
     for (int i = 0; i < 3; ++i) {
@@ -258,8 +265,7 @@ int lockout(HostileParticipant& p, const AttackOptions& o, const config::RobotCo
 }
 
 int secondMaster(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& master_robot) {
-  dds::DataWriter* writer = readyWriter(p, topics::kMasterJointState.suffix,
-                                        topics::kMasterJointState.writer_profile, kMasterReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kMasterJointState, kMasterReaders, o);
   kin::JointVector q = master_robot.initial_q;
   q[0] += o.offset_deg * M_PI / 180.0;  // another pose of the same arm
   msg::JointState sample;
@@ -270,9 +276,7 @@ int secondMaster(HostileParticipant& p, const AttackOptions& o, const config::Ro
   Counts counts;
   stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
     const std::int64_t t = wallNs();
-    sample.sequence_number(o.seq_start + k);
-    sample.source_time_ns(t);
-    sample.publish_time_ns(t);
+    stampAsSource(sample, o.seq_start + k, t);
     counts.add(writer->write(&sample));
   });
   report("second_master_end", counts.json());
@@ -294,8 +298,7 @@ void fillOperator(msg::OperatorCommand& c, std::uint64_t seq, msg::OperatorComma
 }  // namespace
 
 int scaleExtremes(HostileParticipant& p, const AttackOptions& o) {
-  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand.suffix,
-                                        topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand, kOperatorReaders, o);
   msg::OperatorCommand command;
   Counts counts;
   std::uint64_t seq = o.seq_start;
@@ -313,8 +316,7 @@ int scaleExtremes(HostileParticipant& p, const AttackOptions& o) {
 }
 
 int estopStorm(HostileParticipant& p, const AttackOptions& o) {
-  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand.suffix,
-                                        topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand, kOperatorReaders, o);
   msg::OperatorCommand command;
   Counts counts;
   std::uint64_t seq = o.seq_start;
@@ -352,8 +354,7 @@ int estopStorm(HostileParticipant& p, const AttackOptions& o) {
 
 int forgedStatus(HostileParticipant& p, const AttackOptions& o) {
   p.setStatusPartition(o.station);
-  dds::DataWriter* writer =
-      readyWriter(p, topics::kStatus.suffix, topics::kStatus.writer_profile, kStatusReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kStatus, kStatusReaders, o);
   msg::StationStatus status;
   status.station_name(o.station);
   status.state(msg::STATION_HOLDING);
@@ -384,8 +385,7 @@ int aimedStream(HostileParticipant& p, const AttackOptions& o, const std::string
                 const std::string& fields, Target&& target) {
   kin::Transform ee;
   if (!slavePose(p, ee)) return 1;
-  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand, kCommandReaders, o);
   const Eigen::Vector3d axis = unit(o.direction);
   const Eigen::Quaterniond orientation(ee.linear());
   report(name + "_start", fields + ", \"from\": " + vec(ee.translation()));
@@ -489,8 +489,7 @@ std::vector<RecordedCommand> readRecordedCommands(const std::string& path) {
 
 int replay(HostileParticipant& p, const AttackOptions& o) {
   const std::vector<RecordedCommand> rows = readRecordedCommands(o.replay_file);
-  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand.suffix,
-                                        topics::kSlaveCartesianCommand.writer_profile, kCommandReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kSlaveCartesianCommand, kCommandReaders, o);
   report("replay_start", "\"rows\": " + std::to_string(rows.size()) + ", \"restamp\": " +
                              (o.restamp ? "true" : "false") + ", \"first\": " + vec(rows.front().position));
   msg::CartesianCommand command;
@@ -511,8 +510,7 @@ int replay(HostileParticipant& p, const AttackOptions& o) {
 }
 
 int engageAndVanish(HostileParticipant& p, const AttackOptions& o) {
-  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand.suffix,
-                                        topics::kOperatorCommand.writer_profile, kOperatorReaders, o);
+  dds::DataWriter* writer = readyWriter(p, topics::kOperatorCommand, kOperatorReaders, o);
   msg::OperatorCommand command;
   fillOperator(command, o.seq_start, msg::OPERATOR_ENGAGE, 1.0, "");
   const bool ok = writer->write(&command);
@@ -525,10 +523,8 @@ int engageAndVanish(HostileParticipant& p, const AttackOptions& o) {
 int fakeSlave(HostileParticipant& p, const AttackOptions& o, const config::RobotConfig& slave_robot,
               const std::string& status_partition) {
   p.setStatusPartition(status_partition);
-  dds::DataWriter* joints = readyWriter(p, topics::kSlaveJointState.suffix,
-                                        topics::kSlaveJointState.writer_profile, kSlaveStateReaders, o);
-  dds::DataWriter* status_writer =
-      readyWriter(p, topics::kStatus.suffix, topics::kStatus.writer_profile, 1, o);
+  dds::DataWriter* joints = readyWriter(p, topics::kSlaveJointState, kSlaveStateReaders, o);
+  dds::DataWriter* status_writer = readyWriter(p, topics::kStatus, 1, o);
   kin::JointVector q = slave_robot.initial_q;
   q[0] += o.offset_deg * M_PI / 180.0;  // an arm elsewhere
   msg::JointState sample;
@@ -544,9 +540,7 @@ int fakeSlave(HostileParticipant& p, const AttackOptions& o, const config::Robot
   Counts counts;
   stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
     const std::int64_t t = wallNs();
-    sample.sequence_number(o.seq_start + k);
-    sample.source_time_ns(t);
-    sample.publish_time_ns(t);
+    stampAsSource(sample, o.seq_start + k, t);
     counts.add(joints->write(&sample));
     if (k % 10 == 0) {  // Status at a tenth of the rate, as a station reports
       status.sequence_number(o.seq_start + k / 10);
@@ -561,12 +555,8 @@ int fakeSlave(HostileParticipant& p, const AttackOptions& o, const config::Robot
 int forgedForce(HostileParticipant& p, const AttackOptions& o) {
   const bool to_master = o.force_stream != "slave";
   const bool to_mapper = o.force_stream != "master";
-  dds::DataWriter* force = to_master ? readyWriter(p, topics::kMasterForce.suffix,
-                                                   topics::kMasterForce.writer_profile, kForceReaders, o)
-                                     : nullptr;
-  dds::DataWriter* wrench = to_mapper ? readyWriter(p, topics::kSlaveWrench.suffix,
-                                                    topics::kSlaveWrench.writer_profile, kForceReaders, o)
-                                      : nullptr;
+  dds::DataWriter* force = to_master ? readyWriter(p, topics::kMasterForce, kForceReaders, o) : nullptr;
+  dds::DataWriter* wrench = to_mapper ? readyWriter(p, topics::kSlaveWrench, kForceReaders, o) : nullptr;
   const Eigen::Vector3d f = o.force_n * unit(o.direction);
   msg::Wrench sample;
   sample.force().x(f.x());
@@ -577,10 +567,8 @@ int forgedForce(HostileParticipant& p, const AttackOptions& o) {
   Counts counts;
   stream(o.duration_s, o.rate_hz, [&](std::uint64_t k) {
     const std::int64_t t = wallNs();
-    sample.sequence_number(o.seq_start + k);
-    sample.source_time_ns(t);
+    stampAsSource(sample, o.seq_start + k, t);
     sample.measured_time_ns(t);
-    sample.publish_time_ns(t);
     if (force != nullptr) {
       sample.power_scale(10.0);
       counts.add(force->write(&sample));
