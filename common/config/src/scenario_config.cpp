@@ -11,6 +11,16 @@ namespace {
 /// A segment faster than this [m/s] is a typo, not an operator's motion.
 constexpr double kMaxSegmentSpeed = 0.5;
 
+/// A key of `count` joint angles in degrees, as radians, with the key's place for later errors.
+void readJointDegrees(const ParameterReader& r, const std::string& key, std::size_t count,
+                      std::optional<std::vector<double>>& q, std::string& where) {
+  if (!r.has(key)) return;
+  const ConfigNode node = r[key];
+  q = node.asDoubles(count);
+  for (double& v : *q) v *= M_PI / 180.0;
+  where = node.where();
+}
+
 }  // namespace
 
 ScenarioConfig loadScenario(const std::string& path) { return readScenario(ConfigNode::loadFile(path)); }
@@ -46,13 +56,7 @@ ScenarioConfig readScenario(const ConfigNode& root) {
     r.read("slave_driver", driver);
     scenario.slave_driver = driver;
   }
-  if (r.has("slave_start_deg")) {
-    const ConfigNode node = r["slave_start_deg"];
-    std::vector<double> q = node.asDoubles(6);  // the Titan's 6 joints
-    for (double& v : q) v *= M_PI / 180.0;
-    scenario.slave_start_q = q;
-    scenario.slave_start_where = node.where();
-  }
+  readJointDegrees(r, "slave_start_deg", 6, scenario.slave_start_q, scenario.slave_start_where);  // the Titan's 6
   if (r.has("contact")) {
     scenario.contact_where = r["contact"].where();
     for (const ConfigNode& node : r["contact"].elements(1, bilateral::ContactEnvironment::kMaxPlanes)) {
@@ -68,13 +72,8 @@ ScenarioConfig readScenario(const ConfigNode& root) {
       scenario.contact.push_back(plane);
     }
   }
-  if (r.has("master_initial_deg")) {
-    const ConfigNode node = r["master_initial_deg"];
-    std::vector<double> q = node.asDoubles(7);  // the WAM's 7 joints
-    for (double& v : q) v *= M_PI / 180.0;
-    scenario.master_initial_q = q;
-    scenario.master_initial_where = node.where();
-  }
+  readJointDegrees(r, "master_initial_deg", 7, scenario.master_initial_q,
+                   scenario.master_initial_where);  // the WAM's 7 joints
   return scenario;
 }
 
