@@ -58,6 +58,7 @@
 #include "teleop/process/transport_config_reader.hpp"
 #include "teleop/station/rate_loop.hpp"
 #include "teleop/transport/participant.hpp"
+#include "teleop/transport/participant_defaults.hpp"
 #include "teleop/transport/publisher.hpp"
 #include "teleop/transport/subscriber.hpp"
 #include "teleop/transport/topics.hpp"
@@ -86,7 +87,7 @@ struct Options {
   std::string shape = "chain";
   std::uint32_t domain_id = 150;
   std::string profiles_file = std::string(TELEOP_SOURCE_DIR) + "/config/dds/profiles.xml";
-  std::string participant_profile = "teleop_participant";
+  std::string participant_profile = teleop::transport::kDefaultParticipantProfile;
   std::string out;
   double match_timeout_s = 20.0;
   std::map<std::string, std::string> netns;  ///< role (source | relay | sink) -> network namespace
@@ -533,7 +534,7 @@ int main(int argc, char** argv) {
          "an observer reading every topic, the system's data flow)")
       ->capture_default_str()
       ->check(CLI::IsMember({"chain", "system"}));
-  app.add_option("--domain-id", o.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--domain-id", o.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, teleop::transport::kMaxDomainId));
   app.add_option("--profiles", o.profiles_file, "Fast DDS XML profiles file")->capture_default_str();
   app.add_option("--participant-profile", o.participant_profile, "participant profile in that file")
       ->capture_default_str();

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   double expected_s = 120.0, rate_hz = 1000.0;
   app.add_option("--domain-id", config.domain_id, "DDS domain of the run")
       ->required()
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, teleop::transport::kMaxDomainId));
   app.add_option("--topic-prefix", config.topic_prefix, "topic prefix of the run")->capture_default_str();
   app.add_option("--profiles", config.profiles_file, "Fast DDS XML profiles file")->capture_default_str();
   app.add_option("--participant-profile", config.participant_profile, "participant profile")

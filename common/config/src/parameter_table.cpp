@@ -23,6 +23,7 @@
 #include "teleop/ik/slave_ik_params.hpp"
 #include "teleop/kinematics/chain_model.hpp"
 #include "teleop/mapping/mapping_params.hpp"
+#include "teleop/transport/participant_defaults.hpp"
 
 namespace teleop::config {
 namespace {
@@ -358,7 +359,7 @@ std::vector<ParameterSection> deploymentSections() {
        "transport",
        "how every process of the deployment joins DDS (docs/transport.md)",
        {[&] {
-          Parameter p = ft.integer(&TS::domain_id, "domain_id", atLeast(0), atMost(232),
+          Parameter p = ft.integer(&TS::domain_id, "domain_id", atLeast(0), atMost(transport::kMaxDomainId),
                                    "DDS domain id (the default RTPS port mapping's range)");
           p.required = true;
           p.default_text.clear();
@@ -566,7 +567,7 @@ std::vector<ParameterSection> deploymentSections() {
        "(docs/ros2.md)",
        {fr.boolean(&RM::enabled, "enabled",
                    "the deployment allows teleop-ros2-mirror (it refuses to start otherwise)"),
-        fr.integer(&RM::domain_id, "domain_id", atLeast(0), atMost(232),
+        fr.integer(&RM::domain_id, "domain_id", atLeast(0), atMost(transport::kMaxDomainId),
                    "the mirror's DDS domain (ROS_DOMAIN_ID of the ROS 2 tools); not transport.domain_id"),
         fr.number(&RM::rate_hz, "rate_hz", "Hz", atLeast(1), atMost(200),
                   "republish rate: the newest sample of each stream per period"),

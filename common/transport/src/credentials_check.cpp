@@ -23,6 +23,7 @@
 #include <openssl/x509v3.h>
 #include <tinyxml2.h>
 
+#include "teleop/transport/participant_defaults.hpp"
 #include "teleop/transport/transport_error.hpp"
 #include "teleop/transport/utc_time_zone.hpp"
 
@@ -162,7 +163,7 @@ bool domainsCover(const tinyxml2::XMLElement* domains, std::uint32_t domain_id) 
       const std::string min = childText(e, "min"), max = childText(e, "max");
       try {
         const long lo = min.empty() ? 0 : std::stol(min);
-        const long hi = max.empty() ? 232 : std::stol(max);
+        const long hi = max.empty() ? kMaxDomainId : std::stol(max);
         if (lo <= static_cast<long>(domain_id) && static_cast<long>(domain_id) <= hi) return true;
       } catch (const std::exception&) {
         continue;

@@ -22,6 +22,7 @@
 #include "teleop/transport/credentials_check.hpp"
 #include "teleop/transport/impairment_transport.hpp"
 #include "teleop/transport/loopback_scope.hpp"
+#include "teleop/transport/participant_defaults.hpp"
 #include "teleop/transport/security_properties.hpp"
 #include "teleop/transport/shm_ports.hpp"
 #include "teleop/transport/topics.hpp"
@@ -35,7 +36,6 @@ using eprosima::fastrtps::types::ReturnCode_t;
 namespace {
 
 // Largest domain id the default RTPS port mapping (PB 7400, DG 250) keeps below port 65535.
-constexpr std::uint32_t kMaxDomainId = 232;
 
 bool validPrefix(const std::string& prefix) {
   if (prefix.empty() || prefix.front() == '/' || prefix.back() == '/') {
@@ -54,7 +54,7 @@ bool validPrefix(const std::string& prefix) {
 }
 
 void validate(const TransportConfig& config) {
-  if (config.domain_id > kMaxDomainId) {
+  if (config.domain_id > static_cast<std::uint32_t>(kMaxDomainId)) {
     throw TransportError("DDS domain id " + std::to_string(config.domain_id) +
                          " is out of range 0.." + std::to_string(kMaxDomainId));
   }

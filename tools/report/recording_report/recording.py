@@ -5,19 +5,17 @@ import os
 
 import numpy as np
 
-from .parameters import default_number
+from .parameters import declaration, default_number
 from .csv_table import (BOOL, FLOAT, INT, NONFINITE_ALLOW, NONFINITE_EXCLUDE, STR, RecordingError,
                         read_table)
 
-# Thresholds of chapter 6 when run.json does not carry the constraint parameters (the seed's values,
-# as in config/master/wam_constraints.yaml).
-DEFAULT_JOINT_VOLUME_RADIUS_M = 0.1524        # 6 in (6.1.3)
-DEFAULT_OBSTACLE_RADIUS_M = 0.2032            # 8 in (6.1.2)
-DEFAULT_JOINT_LIMIT_RAD = math.radians(-30.0)  # shoulder pitch held at -30 deg (6.1.1)
-DEFAULT_JOINT_LIMIT_INDEX = 1                 # 0-based: q2, the shoulder pitch
-DEFAULT_JOINT_LIMIT_SIDE = "lower"
-# The mapper's declared default master_timeout_s (config/parameters.json) when run.json does not
-# give it (older recordings). After a master stream gap longer than this the mapper re-anchors.
+# Thresholds of chapter 6 when run.json does not carry the constraint parameters: the declared
+# defaults of a constraints file (config/parameters.json; the seed's values).
+DEFAULT_JOINT_VOLUME_RADIUS_M = default_number("constraints", "joint_volume", "radius")  # 6 in (6.1.3)
+DEFAULT_OBSTACLE_RADIUS_M = default_number("constraints", "obstacle", "radius")  # 8 in (6.1.2)
+DEFAULT_JOINT_LIMIT_RAD = math.radians(default_number("constraints", "joint_limit", "limit_deg"))  # 6.1.1
+DEFAULT_JOINT_LIMIT_INDEX = int(default_number("constraints", "joint_limit", "joint_index"))  # 0-based: q2
+DEFAULT_JOINT_LIMIT_SIDE = declaration("constraints", "joint_limit", "side")["default"]
 DEFAULT_MASTER_TIMEOUT_S = default_number("deployment", "mapper", "master_timeout_s")
 
 CONSTRAINT_NAMES = {  # run.json / scenario spellings -> the report's names
@@ -68,8 +66,8 @@ class RunInfo:
         self.seed_reference = ""
         self.scenario_file = ""
         self.constraint = None          # report name, or None when run.json does not say
-        self.scale_translation = 1.0
-        self.scale_rotation = 1.0
+        self.scale_translation = default_number("deployment", "mapper", "scale_translation")
+        self.scale_rotation = default_number("deployment", "mapper", "scale_rotation")
         self.slave_base_R_master_base = np.eye(3)
         self.engage_ns = None
         self.end_ns = None

@@ -9,5 +9,8 @@ namespace teleop::transport {
 inline constexpr const char* kDefaultParticipantProfile = "teleop_participant";
 /// First part of every topic name ("teleop/master/joint_state").
 inline constexpr const char* kDefaultTopicPrefix = "teleop";
+/// The largest DDS domain id the default RTPS port mapping allows (0..232): the bound of every
+/// domain id a file or a command line gives.
+inline constexpr int kMaxDomainId = 232;
 
 }  // namespace teleop::transport
