@@ -5,7 +5,7 @@
 # --view: also start teleop-view (docs/viewer.md) on the demo's DDS domain and print the page's
 # URL (TELEOP_VIEW_PORT, default 8765; TELEOP_VIEW_WAIT seconds to open it first, default 10).
 # --ros2-mirror: also run teleop-ros2-mirror (docs/ros2.md), so that ROS 2 tools on this network
-# see the run on ROS_DOMAIN_ID TELEOP_ROS2_DOMAIN (default 0): rviz2, ros2 topic echo /teleop/slave/joint_states.
+# see the run on ROS_DOMAIN_ID TELEOP_ROS2_DOMAIN (default: local.yaml's ros2_mirror.domain_id): rviz2, ros2 topic echo /teleop/slave/joint_states.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 view=0
@@ -39,10 +39,16 @@ if [ "$view" -eq 1 ]; then
   sleep "${TELEOP_VIEW_WAIT:-10}"
 fi
 if [ "$mirror" -eq 1 ]; then
-  "$root/build/bin/teleop-ros2-mirror" --config "$root/config/deployments/local.yaml" \
-    --ros-domain-id "${TELEOP_ROS2_DOMAIN:-0}" &
+  # The ROS 2 side's domain: TELEOP_ROS2_DOMAIN if set, else the deployment's ros2_mirror.domain_id.
+  mirror_args=()
+  ros_domain="local.yaml's ros2_mirror.domain_id"
+  if [ -n "${TELEOP_ROS2_DOMAIN:-}" ]; then
+    mirror_args+=(--ros-domain-id "$TELEOP_ROS2_DOMAIN")
+    ros_domain="$TELEOP_ROS2_DOMAIN"
+  fi
+  "$root/build/bin/teleop-ros2-mirror" --config "$root/config/deployments/local.yaml" ${mirror_args[@]+"${mirror_args[@]}"} &
   pids+=($!)
-  echo "[demo] ROS 2 mirror on ROS_DOMAIN_ID ${TELEOP_ROS2_DOMAIN:-0}: ros2 topic list; rviz2 (docs/ros2.md)"
+  echo "[demo] ROS 2 mirror on ROS_DOMAIN_ID $ros_domain: ros2 topic list; rviz2 (docs/ros2.md)"
 fi
 # teleop-launch starts the run again by itself if the stations are not ready in time (a
 # stalled DDS Security handshake, docs/security.md "Known problems").

@@ -63,6 +63,12 @@ import yaml
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(HERE, "report"))
+from recording_report.parameters import default_number  # noqa: E402  (config/parameters.json)
+
+# A scenario key's declared default, for a file that does not set it (teleop-params --json).
+DEFAULT_TIME_STEP_S = default_number("scenario", "", "time_step_s")
+DEFAULT_START_DELAY_S = default_number("scenario", "", "start_delay_s")
 QUANTITY = {"joint_volume": "joint_four_distance_m", "obstacle": "obstacle_distance_m",
             "joint_limit": "constrained_joint_rad"}
 
@@ -187,8 +193,8 @@ def run_offline(exe, scenario, start_deg, out, centre_offset=None, constraints=N
         return list(csv.DictReader(f)), centre
 
 
-def judge(rows, constraint, threshold, hold_steps, motion_steps, args):
-    """Metrics and feasibility of one run (rows of master_desired.csv)."""
+def judge(rows, constraint, threshold, hold_steps, motion_steps, time_step_s, args):
+    """Metrics and feasibility of one run (rows of master_desired.csv, one per time_step_s)."""
     col = QUANTITY[constraint]
     value = [float(r[col]) for r in rows]
     error = [float(r["position_error_m"]) for r in rows]
@@ -198,7 +204,7 @@ def judge(rows, constraint, threshold, hold_steps, motion_steps, args):
     step = [float(r["ee_step_m"]) for r in rows]
     joint_step = [float(r["joint_step_max_rad"]) for r in rows]
     first = next((k for k, a in enumerate(active) if a), None)
-    m = {"start_sigma": sigma[0], "first_active_s": None if first is None else (first - hold_steps) * 0.01,
+    m = {"start_sigma": sigma[0], "first_active_s": None if first is None else (first - hold_steps) * time_step_s,
          "max_error_mm": max(error) * 1e3, "end_error_mm": error[-1] * 1e3, "max_step_mm": max(step) * 1e3,
          "max_joint_step_deg": math.degrees(max(joint_step))}
     m["active_sigma"] = min((e for e, a in zip(ext, active) if a), default=None)
@@ -228,7 +234,7 @@ def judge(rows, constraint, threshold, hold_steps, motion_steps, args):
         if out is None:
             problems.append("never reaches the threshold")
         else:
-            m["out_s"] = (out - hold_steps) * 0.01
+            m["out_s"] = (out - hold_steps) * time_step_s
             pitch = [math.degrees(float(r["constrained_joint_rad"])) for r in rows[out:]]
             m["max_pitch_out_deg"] = max(pitch)
             if min(value[out:]) < threshold - 0.002:
@@ -340,14 +346,15 @@ def main(argv):
             metrics, centre, refused = [], None, None
             constraints_path, paths, docs = files[k]
             for path, scenario in zip(paths, docs):
-                hold_steps = int(round(float(scenario.get("start_delay_s", 0.5)) / scenario["time_step_s"]))
-                motion_steps = int(round(sum(s["duration_s"] for s in scenario["trajectory"]) / scenario["time_step_s"]))
+                time_step_s = float(scenario.get("time_step_s", DEFAULT_TIME_STEP_S))
+                hold_steps = int(round(float(scenario.get("start_delay_s", DEFAULT_START_DELAY_S)) / time_step_s))
+                motion_steps = int(round(sum(s["duration_s"] for s in scenario["trajectory"]) / time_step_s))
                 try:
                     rows, centre = run_offline(args.offline, path, start, out, offset, constraints_path)
                 except subprocess.CalledProcessError as e:
                     refused = "refused: " + e.stderr.strip()[:80]
                     break
-                metrics.append(judge(rows, constraint, threshold, hold_steps, motion_steps, args))
+                metrics.append(judge(rows, constraint, threshold, hold_steps, motion_steps, time_step_s, args))
             m = {"problems": [refused]} if refused else worst(metrics)
             m["start_deg"] = list(start)
             if settings[k]:

@@ -17,7 +17,12 @@ import sys
 import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "deploy"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "report"))
 import deployment_file  # noqa: E402  (deploy/deployment_file.py: files built on a base)
+from recording_report.parameters import declared_bound  # noqa: E402  (config/parameters.json)
+
+# The highest max_cycle_rate_hz a deployment may set (config/parameters.json, teleop-params --json).
+MAX_CYCLE_RATE_BOUND_HZ = declared_bound("deployment", "slave_station", "max_cycle_rate_hz", "max")
 
 
 def main():
@@ -66,12 +71,15 @@ def main():
     deployment["slave_station"]["rate_hz"] = args.rate_hz
     # The slave's rate ceiling must be at least the rate, and above it by a margin: a ceiling at
     # the rate itself coalesces every command that jitter brings in early (they would count as
-    # lost). Twice the rate (the base's ceiling if higher), within the key's bound of 10 kHz.
+    # lost). Twice the rate, or the base's ceiling if the base file sets a higher one (a base
+    # that sets none gets twice the rate, not the key's declared default: the runs are measured
+    # at twice the rate, docs/benchmarks_latency.md), within the key's declared bound.
     # The cycles on the DDS reception threads (off by default): docs/benchmarks_latency.md.
     deployment["mapper"] = {"cycle_on_reception": True}
     deployment["slave_station"]["cycle_on_reception"] = True
     base_ceiling, _ = deployment_file.lookup(base, ("slave_station", "max_cycle_rate_hz"))
-    deployment["slave_station"]["max_cycle_rate_hz"] = min(10000.0, max(float(base_ceiling or 0.0), 2.0 * args.rate_hz))
+    deployment["slave_station"]["max_cycle_rate_hz"] = min(MAX_CYCLE_RATE_BOUND_HZ,
+                                                           max(float(base_ceiling or 0.0), 2.0 * args.rate_hz))
 
     legs = []
     remaining, sign = args.duration_s, 1.0

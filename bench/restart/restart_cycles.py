@@ -47,10 +47,12 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools", "teleop_launch"))
 sys.path.insert(0, os.path.join(ROOT, "tools", "report"))
 import process_stop  # noqa: E402
-from recording_report.parameters import default_number  # noqa: E402
+from recording_report.parameters import declared_bound, default_number  # noqa: E402
 
-# The stations' declared default rate (config/parameters.json, teleop-params --json).
+# The stations' declared default rate and the bound of the slave's rate ceiling
+# (config/parameters.json, teleop-params --json).
 DEFAULT_RATE_HZ = default_number("deployment", "master_station", "rate_hz")
+MAX_CYCLE_RATE_BOUND_HZ = declared_bound("deployment", "slave_station", "max_cycle_rate_hz", "max")
 
 SHM_DIR = "/dev/shm"
 PORT_SEGMENT = re.compile(r"^fastrtps_port(\d+)$")
@@ -96,7 +98,7 @@ def write_deployment(path, base, args):
         lines += ["transport:"] + transport
     if args.rate_hz != DEFAULT_RATE_HZ:
         lines += [f"master_station: {{rate_hz: {args.rate_hz:g}}}",
-                  f"slave_station: {{rate_hz: {args.rate_hz:g}, max_cycle_rate_hz: {min(10000.0, 2 * args.rate_hz):g}}}"]
+                  f"slave_station: {{rate_hz: {args.rate_hz:g}, max_cycle_rate_hz: {min(MAX_CYCLE_RATE_BOUND_HZ, 2 * args.rate_hz):g}}}"]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 

@@ -30,8 +30,11 @@ import os
 import sys
 from xml.sax.saxutils import escape
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(_ROOT, "deploy"))
+sys.path.insert(0, os.path.join(_ROOT, "tools", "report"))
 import deployment_file  # noqa: E402  (deploy/deployment_file.py: files built on a base)
+from recording_report.parameters import declaration, declared_bound  # noqa: E402  (config/parameters.json)
 
 MASTER_JS = "master/joint_state"
 CART_CMD = "slave/cartesian_command"
@@ -50,8 +53,20 @@ ROLES = {
     "observer": ([], [MASTER_JS, CART_CMD, SLAVE_JS, SLAVE_WRENCH, MASTER_FORCE, OPERATOR, STATUS]),
     "viewer": ([], [MASTER_JS, SLAVE_JS, CART_CMD, SLAVE_WRENCH, MASTER_FORCE, STATUS]),
 }
-PURPOSES = ("production", "development")
-PROTECTION = {"encrypt": "ENCRYPT", "sign": "SIGN"}
+# The keys' declarations (config/parameters.json, teleop-params --json): choices, defaults, bounds.
+_SECURITY = ("deployment", "transport.security")
+PURPOSES = tuple(declaration(*_SECURITY, "purpose")["choices"])  # production, development
+DEFAULT_PURPOSE = declaration(*_SECURITY, "purpose")["default"]  # production
+# protection word -> the governance's protection kind (encrypt: ENCRYPT, sign: SIGN)
+PROTECTION = {p: p.upper() for p in declaration(*_SECURITY, "protection")["choices"]}
+DEFAULT_TOPIC_PREFIX = declaration("deployment", "transport", "topic_prefix")["default"]  # teleop
+# Every granted domain is a transport.domain_id (0..232).
+DOMAIN_MIN = int(declared_bound("deployment", "transport", "domain_id", "min"))
+DOMAIN_MAX = int(declared_bound("deployment", "transport", "domain_id", "max"))
+# The PKI's file names, relative to pki_dir ({name}: the identity), as the stations default them.
+FILE_KEYS = ("identity_ca", "permissions_ca", "identity_crl", "governance", "certificate", "private_key",
+             "permissions")
+FILE_DEFAULTS = {k: declaration(*_SECURITY, k)["default"] for k in FILE_KEYS}
 NAME_CHARS = set("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-")
 
 
@@ -75,16 +90,16 @@ def load(path):
         fail(path, "transport.security: expected a map (see docs/security.md)")
     protection = security.get("protection")
     if protection not in PROTECTION:
-        fail(path, f"transport.security.protection: '{protection}', expected encrypt or sign")
+        fail(path, f"transport.security.protection: '{protection}', expected {' or '.join(PROTECTION)}")
     domain_id = transport.get("domain_id")
     domains = security.get("domains", [domain_id, domain_id])
     if (not isinstance(domains, list) or len(domains) != 2
-            or not all(isinstance(d, int) and 0 <= d <= 232 for d in domains)
+            or not all(isinstance(d, int) and DOMAIN_MIN <= d <= DOMAIN_MAX for d in domains)
             or domains[0] > domains[1]):
-        fail(path, f"transport.security.domains: {domains}, expected [first, last] in 0..232")
-    purpose = security.get("purpose", "production")
+        fail(path, f"transport.security.domains: {domains}, expected [first, last] in {DOMAIN_MIN}..{DOMAIN_MAX}")
+    purpose = security.get("purpose", DEFAULT_PURPOSE)
     if purpose not in PURPOSES:
-        fail(path, f"transport.security.purpose: '{purpose}', expected production or development")
+        fail(path, f"transport.security.purpose: '{purpose}', expected {' or '.join(PURPOSES)}")
     # A production PKI grants its own domain and nothing else: a key stolen from one system must
     # not open another system's domain on the same network.
     if purpose == "production" and domains != [domain_id, domain_id]:
@@ -107,15 +122,11 @@ def load(path):
     return {
         "pki_dir": pki_dir or "",
         "purpose": purpose,
-        "prefix": transport.get("topic_prefix", "teleop"),
+        "prefix": transport.get("topic_prefix", DEFAULT_TOPIC_PREFIX),
         "protection": protection,
         "domains": domains,
         "identities": identities,
-        "files": {k: security.get(k, d) for k, d in (
-            ("identity_ca", "identity_ca.pem"), ("permissions_ca", "permissions_ca.pem"),
-            ("identity_crl", "identity_crl.pem"), ("governance", "governance.p7s"), ("certificate", "identities/{name}/cert.pem"),
-            ("private_key", "identities/{name}/key.pem"),
-            ("permissions", "identities/{name}/permissions.p7s"))},
+        "files": {k: security.get(k, d) for k, d in FILE_DEFAULTS.items()},
     }
 
 

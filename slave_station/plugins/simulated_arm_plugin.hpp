@@ -20,6 +20,8 @@
 #include "../sim_contact_text.hpp"
 #include "../slave_driver.hpp"
 #include "teleop/driver/driver_api.h"
+#include "teleop/config/deployment_config.hpp"
+#include "teleop/config/parameter_table.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/driver/plugin_support.hpp"
 #include "teleop/kinematics/chain_data.hpp"
@@ -28,11 +30,16 @@
 
 namespace teleop::slave::plugin {
 
+/// The deployment key slave_station.time_constant_s the sim arm's param stands for.
+inline const config::Parameter& timeConstantDeclaration() {
+  return config::parameter("deployment", "slave_station", "time_constant_s");
+}
+
 /// What a simulation is made from: each joint's velocity limit, the start and jam, the params.
 struct ArmParams {
   kin::JointVector velocity_max;
   SimArmSettings arm;
-  double time_constant_s = 0.03;
+  double time_constant_s = config::SlaveStationConfig{}.time_constant_s;  // the deployment key's default
 };
 using MakeArm = std::unique_ptr<SlaveDriver> (*)(const ArmParams&);
 
@@ -122,7 +129,8 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
               self->arm.arm.jam_joint = static_cast<int>(number) - 1;
             } else if (key == "jam_after_s" && parseNumber(value, number) && number >= 0) {
               self->arm.arm.jam_after_s = number;
-            } else if (with_lag && key == "time_constant_s" && parseNumber(value, number) && number >= 0) {
+            } else if (with_lag && key == "time_constant_s" && parseNumber(value, number) &&
+                       timeConstantDeclaration().inRange(number)) {
               self->arm.time_constant_s = number;
             } else if (key == "robot_file") {
               robot_file = value;
@@ -131,7 +139,8 @@ const teleop_driver_api* simulatedArmApi(const char* name) {
             } else {
               throw std::runtime_error("param " + key + " = '" + value + "': expected start_rad (list), jam_joint (0.." +
                                        std::to_string(n) + "), jam_after_s (>= 0)" +
-                                       (with_lag ? ", time_constant_s (>= 0)" : "") +
+                                       (with_lag ? ", time_constant_s (" + timeConstantDeclaration().expected() + ")"
+                                                 : std::string()) +
                                        ", contact (planes) with robot_file");
             }
           }

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "teleop/config/deployment_config.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/driver/driver_plugin.hpp"
 #include "teleop/driver/driver_thread.hpp"
@@ -31,9 +32,9 @@ namespace {
 struct Options {
   std::string robot_file;
   std::string plugin = "teleop_slave_kinematic";
-  double rate_hz = 1000.0;
+  double rate_hz = teleop::process::declaredDefault("deployment", "slave_station.driver_thread", "rate_hz");
   double seconds = 10.0;
-  double station_rate_hz = 100.0;
+  double station_rate_hz = teleop::process::declaredDefault("deployment", "slave_station", "rate_hz");
   int priority = 0;
   std::vector<int> cpus;
   bool lock_memory = false;
@@ -52,18 +53,19 @@ int main(int argc, char** argv) {
   teleop::process::addFileOption(app, "--robot", o.robot_file, "robot file of the arm the plugin drives")
       ->required();
   app.add_option("--plugin", o.plugin, "driver plugin name or path")->capture_default_str();
-  app.add_option("--rate-hz", o.rate_hz, "the driver thread's rate")
+  app.add_option("--rate-hz", o.rate_hz, "the driver thread's rate (slave_station.driver_thread.rate_hz)")
       ->capture_default_str()
-      ->check(CLI::Range(10.0, 20000.0));
+      ->check(teleop::process::declaredRange("deployment", "slave_station.driver_thread", "rate_hz"));
   app.add_option("--seconds", o.seconds, "how long to run")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 3600.0));
-  app.add_option("--station-rate-hz", o.station_rate_hz, "rate of the set-point writes from the main thread")
+  app.add_option("--station-rate-hz", o.station_rate_hz,
+                 "rate of the set-point writes from the main thread (slave_station.rate_hz)")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 10000.0));
+      ->check(teleop::process::declaredRange("deployment", "slave_station", "rate_hz"));
   app.add_option("--priority", o.priority, "SCHED_FIFO priority of the driver thread (0: normal scheduling)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 98));
+      ->check(teleop::process::declaredRange("deployment", "slave_station.driver_thread", "priority"));
   app.add_option("--cpus", o.cpus, "CPUs the driver thread may run on (default any)")
       ->check(CLI::Range(0, 1023));
   app.add_flag("--lock-memory", o.lock_memory, "mlockall before the run");
@@ -71,14 +73,16 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 64));
   app.add_option("--json", o.json_file, "also write the result as JSON to this file");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = teleop::process::parseCommandLine(app, argc, argv))
+    return *exit_code;
 
   try {
     const teleop::config::RobotConfig robot = teleop::config::loadRobotConfig(o.robot_file);
+    const teleop::config::SlaveStationConfig declared_slave;  // the declared driver call bounds
     teleop::driver::DriverInstance instance(
         teleop::driver::DriverPlugin::load(o.plugin, teleop::driver::driverSearchPath()),
-        teleop::station::driverSetupOf(robot, o.rate_hz, std::chrono::milliseconds(50),
-                                       std::chrono::milliseconds(50)));
+        teleop::station::driverSetupOf(robot, o.rate_hz, declared_slave.driver_max_age,
+                                       declared_slave.driver_max_call));
     teleop_driver_state first{};
     instance.start(first);
     std::vector<std::string> warnings;

@@ -104,11 +104,12 @@ struct Options {
   std::string joints;
   std::string target;
   std::string seed;
-  std::string solver = "dls";
-  double damping = -1.0;
-  int max_iterations = -1;
-  double tolerance = -1.0;
-  double orientation_weight = -1.0;
+  // The slave IK's own defaults (ik::SlaveIkParams), shown by --help.
+  std::string solver = teleop::ik::toString(teleop::ik::SlaveIkParams{}.method);
+  double damping = teleop::ik::SlaveIkParams{}.damping;
+  int max_iterations = teleop::ik::SlaveIkParams{}.max_iterations;
+  double tolerance = teleop::ik::SlaveIkParams{}.tolerance;
+  double orientation_weight = teleop::ik::SlaveIkParams{}.orientation_weight;
 };
 
 void addRobotOption(CLI::App* command, Options& options) {
@@ -152,10 +153,10 @@ int runIk(const Options& options) {
   const auto method = teleop::ik::slaveIkMethodFromString(options.solver);
   if (!method) throw UsageError("--solver: unknown solver '" + options.solver + "' (expected pinv, dls, transpose or adaptive_dls)");
   params.method = *method;
-  if (options.damping >= 0.0) params.damping = options.damping;
-  if (options.max_iterations > 0) params.max_iterations = options.max_iterations;
-  if (options.tolerance > 0.0) params.tolerance = options.tolerance;
-  if (options.orientation_weight >= 0.0) params.orientation_weight = options.orientation_weight;
+  params.damping = options.damping;
+  params.max_iterations = options.max_iterations;
+  params.tolerance = options.tolerance;
+  params.orientation_weight = options.orientation_weight;
   try {
     params.validate();
   } catch (const std::invalid_argument& e) {
@@ -204,10 +205,10 @@ int main(int argc, char** argv) {
       ->required();
   ik->add_option("--solver", options.solver, "pinv | dls | transpose | adaptive_dls")->capture_default_str();
   ik->add_option("--seed", options.seed, "start joints q1,...,qN [rad] (default: the robot's initial_deg)");
-  ik->add_option("--damping", options.damping, "DLS damping lambda [m] (default 3.5, chapter 6.2)");
-  ik->add_option("--max-iterations", options.max_iterations, "iteration budget (default 100)");
-  ik->add_option("--tolerance", options.tolerance, "convergence tolerance on the weighted error [m] (default 1e-4)");
-  ik->add_option("--orientation-weight", options.orientation_weight, "metres per radian of orientation error (default 0.5)");
+  ik->add_option("--damping", options.damping, "DLS damping lambda [m] (the default: chapter 6.2's)")->capture_default_str();
+  ik->add_option("--max-iterations", options.max_iterations, "iteration budget")->capture_default_str();
+  ik->add_option("--tolerance", options.tolerance, "convergence tolerance on the weighted error [m]")->capture_default_str();
+  ik->add_option("--orientation-weight", options.orientation_weight, "metres per radian of orientation error")->capture_default_str();
 
   CLI::App* urdf = app.add_subcommand("urdf", "the robot file's chain as URDF on standard output (joint names, limits "
                                                "and velocities from the file; check_urdf accepts it)");

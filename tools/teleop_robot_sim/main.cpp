@@ -23,6 +23,8 @@
 #include "../teleop_kin/number_list.hpp"
 #include "replay_master_driver.hpp"
 #include "sim_slave_driver.hpp"
+#include "teleop/config/deployment_config.hpp"
+#include "teleop/config/parameter_table.hpp"
 #include "teleop/config/robot_config.hpp"
 #include "teleop/driver/udp_socket.hpp"
 #include "teleop/driver/wire_protocol.hpp"
@@ -44,7 +46,7 @@ struct Options {
   std::string bind = "127.0.0.1";
   std::uint16_t port = 47100;
   double rate_hz = 1000.0;
-  double time_constant_s = 0.03;
+  double time_constant_s = teleop::config::SlaveStationConfig{}.time_constant_s;  // as the sim driver's
   std::string start_deg;
   double command_timeout_s = 0.1;
   double duration_s = 0.0;
@@ -69,9 +71,12 @@ int main(int argc, char** argv) {
   app.add_option("--rate-hz", o.rate_hz, "simulation and State rate")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 10000.0));
-  app.add_option("--time-constant-s", o.time_constant_s, "each joint's first-order lag")
+  const teleop::config::Parameter& time_constant =
+      teleop::config::parameter("deployment", "slave_station", "time_constant_s");
+  app.add_option("--time-constant-s", o.time_constant_s,
+                 "each joint's first-order lag (as slave_station.time_constant_s)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(CLI::Range(time_constant.min->value, time_constant.max->value));
   app.add_option("--start-deg", o.start_deg,
                  "start joints, comma-separated (default: the robot file's initial_deg)");
   app.add_option("--command-timeout-s", o.command_timeout_s, "no Command for this long: hold the set-point")

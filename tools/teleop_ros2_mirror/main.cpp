@@ -121,9 +121,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ros-domain-id", options.ros_domain_id,
                  "the ROS 2 side's DDS domain (ROS_DOMAIN_ID), instead of ros2_mirror.domain_id")
-      ->check(CLI::Range(0, 232));
+      ->check(teleop::process::declaredRange("deployment", "ros2_mirror", "domain_id"));
   app.add_option("--rate-hz", options.rate_hz, "republish rate, instead of ros2_mirror.rate_hz")
-      ->check(CLI::Range(1.0, 200.0));
+      ->check(teleop::process::declaredRange("deployment", "ros2_mirror", "rate_hz"));
   app.add_option("--namespace", options.ros_namespace,
                  "ROS 2 namespace of the topics (/ for none), instead of ros2_mirror.namespace");
   app.add_option("--duration-s", options.duration_s, "stop after this long; 0: at SIGINT / SIGTERM [s]")

@@ -440,23 +440,13 @@ int main(int argc, char** argv) {
                                 "clear an emergency stop (only one written after it counts: check the "
                                 "console's clock if a station refuses)");
   CLI::App* scale = add_command("scale", "set scale C of eq 4.3 (translation, rotation)");
-  // The declared range of C (parameter_table.cpp: mapper.scale_translation / scale_rotation, the
-  // range SET_SCALE is checked against); inRange refuses NaN too.
-  const auto scale_range = [](const teleop::config::Parameter& declared) {
-    return [&declared](const std::string& text) -> std::string {
-      char* end = nullptr;
-      const double value = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !declared.inRange(value)) {
-        return "scale '" + text + "' is out of range (expected " + declared.expected() + ")";
-      }
-      return {};
-    };
-  };
+  // The declared range of C (mapper.scale_translation / scale_rotation, the range SET_SCALE is
+  // checked against).
   scale->add_option("translation", translation_scale, "translation scale C")
       ->required()
-      ->check(scale_range(teleop::config::parameter("deployment", "mapper", "scale_translation")));
+      ->check(teleop::process::declaredRange("deployment", "mapper", "scale_translation"));
   scale->add_option("rotation", rotation_scale, "rotation scale (default 1)")
-      ->check(scale_range(teleop::config::parameter("deployment", "mapper", "scale_rotation")));
+      ->check(teleop::process::declaredRange("deployment", "mapper", "scale_rotation"));
   CLI::App* status = app.add_subcommand("status", "show each station's last status");
   status->add_option("--wait", wait_s, "seconds to collect status reports")
       ->capture_default_str()

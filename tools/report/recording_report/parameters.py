@@ -29,3 +29,12 @@ def declaration(file, section, key):
 def default_number(file, section, key):
     """A numeric key's declared default as a float."""
     return float(declaration(file, section, key)["default"])
+
+
+def declared_bound(file, section, key, side):
+    """A numeric key's declared bound as a float: side "min" or "max" (inclusive or not: see
+    declaration(...)[side]["inclusive"]). Raises KeyError when the key has no such bound."""
+    bound = declaration(file, section, key)[side]
+    if bound is None:
+        raise KeyError(f"{parameters_path()}: {file}:{section}.{key} has no declared {side}")
+    return float(bound["value"])

@@ -5,6 +5,7 @@
 namespace CLI {
 class App;
 class Option;
+class Validator;
 }  // namespace CLI
 
 namespace teleop::process {
@@ -17,5 +18,13 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
 /// when `path` has one, is shown in --help.
 CLI::Option* addFileOption(CLI::App& app, const std::string& name, std::string& path,
                            const std::string& description);
+
+/// A check that an option's value is within the bounds the config key `file`:`section`.`key`
+/// declares (docs/parameters.md), for an option that stands for that key: it refuses what the
+/// file would, with the key's "expected ...".
+CLI::Validator declaredRange(const std::string& file, const std::string& section, const std::string& key);
+
+/// The declared default of a numeric config key.
+double declaredDefault(const std::string& file, const std::string& section, const std::string& key);
 
 }  // namespace teleop::process
