@@ -295,6 +295,36 @@ void registerDlsStepPair(const std::string& case_name, const BenchRobot& robot) 
                   "FK + ChainIkSolverVel_wdls (adaptive damping: KDL has no constant-damping solver) + FK");
 }
 
+namespace {
+
+/// The label of every LMA case: its task weight L is the project's e_w weighting.
+const char* const kLmaLabel = "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)";
+
+/// "<case_name>/project" (SlaveIk pinv to tolerance) and "<case_name>/kdl" (ChainIkSolverPos_NR with
+/// ChainIkSolverVel_pinv).
+void registerPinvPositionPair(const std::string& case_name, const BenchRobot& robot,
+                              const std::string& project_label) {
+  registerSlaveIk(case_name + "/project", robot,
+                  slaveParams(ik::SlaveIkMethod::kPseudoInverse, 0.0, kMaxIterations), true, project_label);
+  registerKdlNr(case_name + "/kdl", robot, KdlVelocity::kPinv, "ChainIkSolverPos_NR + ChainIkSolverVel_pinv");
+}
+
+/// "<case_name>/project" (SlaveIk dls lambda 0.05 m to tolerance) and "<case_name>/kdl" (LMA).
+void registerDlsPositionPair(const std::string& case_name, const BenchRobot& robot,
+                             const std::string& project_label) {
+  registerProjectDlsSolve(case_name + "/project", robot, project_label);
+  registerKdlLma(case_name + "/kdl", robot, kLmaLabel);
+}
+
+/// "<case_name>/project" (PositionIk, Levenberg-Marquardt) and "<case_name>/kdl" (LMA).
+void registerLmPositionPair(const std::string& case_name, const BenchRobot& robot,
+                            const std::string& project_label) {
+  registerPositionIk(case_name + "/project", robot, project_label);
+  registerKdlLma(case_name + "/kdl", robot, kLmaLabel);
+}
+
+}  // namespace
+
 void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam) {
   using ik::SlaveIkMethod;
   // One velocity-IK step: SlaveIk with max_iterations = 1 (FK, e_w, J_w and its decomposition, rule, step
@@ -312,22 +342,17 @@ void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam) {
   registerKdlStep("titan/ik_step_adaptive/kdl", titan, KdlVelocity::kWdls, "FK + ChainIkSolverVel_wdls + FK");
 
   // Position IK to tolerance from perturbed seeds.
-  registerSlaveIk("titan/ik_position_pinv/project", titan,
-                  slaveParams(SlaveIkMethod::kPseudoInverse, 0.0, kMaxIterations), true,
-                  "SlaveIk pinv to tolerance (cut-off 25, halving, step clamp, joint limits)");
-  registerKdlNr("titan/ik_position_pinv/kdl", titan, KdlVelocity::kPinv,
-                "ChainIkSolverPos_NR + ChainIkSolverVel_pinv");
+  registerPinvPositionPair("titan/ik_position_pinv", titan,
+                           "SlaveIk pinv to tolerance (cut-off 25, halving, step clamp, joint limits)");
   registerSlaveIk("titan/ik_position_adaptive/project", titan,
                   slaveParams(SlaveIkMethod::kAdaptiveDamping, 0.0, kMaxIterations), true,
                   "SlaveIk adaptive_dls to tolerance");
   registerKdlNr("titan/ik_position_adaptive/kdl", titan, KdlVelocity::kWdls,
                 "ChainIkSolverPos_NR + ChainIkSolverVel_wdls (same adaptive-damping rule)");
-  registerProjectDlsSolve("titan/ik_position_dls/project", titan, "SlaveIk dls lambda 0.05 m to tolerance");
-  registerKdlLma("titan/ik_position_dls/kdl", titan, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
+  registerDlsPositionPair("titan/ik_position_dls", titan, "SlaveIk dls lambda 0.05 m to tolerance");
   // The position-solve mode (not a seed rule, not used by the stations) against the same LMA.
-  registerPositionIk("titan/ik_position_lm/project", titan,
-                     "PositionIk: Levenberg-Marquardt on e_w, adaptive mu, step clamp, joint limits");
-  registerKdlLma("titan/ik_position_lm/kdl", titan, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
+  registerLmPositionPair("titan/ik_position_lm", titan,
+                         "PositionIk: Levenberg-Marquardt on e_w, adaptive mu, step clamp, joint limits");
   // The seed's lambda = 3.5 (chapter 6.2). KDL has no constant-damping solver, so this case is
   // project-only.
   registerSlaveIk("titan/ik_position_dls_seed/project", titan,
@@ -363,16 +388,9 @@ void registerIkBenchmarks(const BenchRobot& titan, const BenchRobot& wam) {
   registerKdlStep("wam/ik_step_dls/kdl", wam, KdlVelocity::kWdls, "FK + ChainIkSolverVel_wdls + FK");
   // WAM position IK as a plain 7-joint chain (no constraints, minimum-norm steps): SlaveIk works
   // on any chain of 6 to 12 joints.
-  registerSlaveIk("wam/ik_position_pinv/project", wam,
-                  slaveParams(SlaveIkMethod::kPseudoInverse, 0.0, kMaxIterations), true,
-                  "SlaveIk pinv (7 joints, minimum norm) to tolerance");
-  registerKdlNr("wam/ik_position_pinv/kdl", wam, KdlVelocity::kPinv,
-                "ChainIkSolverPos_NR + ChainIkSolverVel_pinv");
-  registerProjectDlsSolve("wam/ik_position_dls/project", wam,
-                          "SlaveIk dls lambda 0.05 m (7 joints) to tolerance");
-  registerKdlLma("wam/ik_position_dls/kdl", wam, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
-  registerPositionIk("wam/ik_position_lm/project", wam, "PositionIk (7 joints, minimum norm) to tolerance");
-  registerKdlLma("wam/ik_position_lm/kdl", wam, "ChainIkSolverPos_LMA, L = diag(1,1,1,w,w,w)");
+  registerPinvPositionPair("wam/ik_position_pinv", wam, "SlaveIk pinv (7 joints, minimum norm) to tolerance");
+  registerDlsPositionPair("wam/ik_position_dls", wam, "SlaveIk dls lambda 0.05 m (7 joints) to tolerance");
+  registerLmPositionPair("wam/ik_position_lm", wam, "PositionIk (7 joints, minimum norm) to tolerance");
 }
 
 }  // namespace teleop::bench

@@ -62,6 +62,15 @@ std::string refusal(const Governance& g, const std::string& protection = "encryp
   return "";
 }
 
+/// Expects the default governance with one field set to `value` refused with `reason` in the message.
+void expectRefused(std::string Governance::*field, const std::string& value, const std::string& reason,
+                   const std::string& protection = "encrypt") {
+  Governance g;
+  g.*field = value;
+  const std::string e = refusal(g, protection);
+  EXPECT_NE(e.find(reason), std::string::npos) << "no '" << reason << "' in: " << e;
+}
+
 TEST(GovernanceRules, WhatMakePkiWritesIsAccepted) {
   EXPECT_EQ(refusal(Governance{}), "");
   Governance sign;
@@ -79,52 +88,34 @@ TEST(GovernanceRules, StrongerThanRequiredIsAccepted) {
 }
 
 TEST(GovernanceRules, UnauthenticatedParticipantsAreRefused) {
-  Governance g;
-  g.unauthenticated = "true";
-  const std::string e = refusal(g);
-  EXPECT_NE(e.find("gov.p7s"), std::string::npos) << e;
-  EXPECT_NE(e.find("allow_unauthenticated_participants is true, expected false"), std::string::npos) << e;
+  expectRefused(&Governance::unauthenticated, "true", "gov.p7s");
+  expectRefused(&Governance::unauthenticated, "true",
+                "allow_unauthenticated_participants is true, expected false");
 }
 
 TEST(GovernanceRules, JoinAccessControlOffIsRefused) {
-  Governance g;
-  g.join = "false";
-  EXPECT_NE(refusal(g).find("enable_join_access_control is false, expected true"), std::string::npos);
+  expectRefused(&Governance::join, "false", "enable_join_access_control is false, expected true");
 }
 
 TEST(GovernanceRules, WeakerParticipantProtectionIsRefused) {
+  expectRefused(&Governance::discovery, "SIGN",
+                "discovery_protection_kind is SIGN, expected ENCRYPT or stronger");
+  expectRefused(&Governance::liveliness, "NONE", "liveliness_protection_kind is NONE, expected ENCRYPT");
   Governance g;
-  g.discovery = "SIGN";
-  EXPECT_NE(refusal(g).find("discovery_protection_kind is SIGN, expected ENCRYPT or stronger"), std::string::npos);
-  g = Governance{};
-  g.liveliness = "NONE";
-  EXPECT_NE(refusal(g).find("liveliness_protection_kind is NONE, expected ENCRYPT"), std::string::npos);
-  g = Governance{};
   g.liveliness = g.discovery = "NONE";
   EXPECT_NE(refusal(g, "sign").find("expected SIGN or stronger"), std::string::npos);
 }
 
 TEST(GovernanceRules, WeakerTopicProtectionIsRefused) {
-  Governance g;
-  g.data = "NONE";
-  const std::string e = refusal(g);
-  EXPECT_NE(e.find("topic_rule '*'"), std::string::npos) << e;
-  EXPECT_NE(e.find("data_protection_kind is NONE, expected ENCRYPT"), std::string::npos) << e;
-  g = Governance{};
-  g.metadata = "SIGN";
-  EXPECT_NE(refusal(g).find("metadata_protection_kind is SIGN"), std::string::npos);
-  g = Governance{};
-  g.metadata = "NONE";
-  EXPECT_NE(refusal(g, "sign").find("metadata_protection_kind is NONE, expected SIGN"), std::string::npos);
+  expectRefused(&Governance::data, "NONE", "topic_rule '*'");
+  expectRefused(&Governance::data, "NONE", "data_protection_kind is NONE, expected ENCRYPT");
+  expectRefused(&Governance::metadata, "SIGN", "metadata_protection_kind is SIGN");
+  expectRefused(&Governance::metadata, "NONE", "metadata_protection_kind is NONE, expected SIGN", "sign");
 }
 
 TEST(GovernanceRules, AccessControlOffOnATopicIsRefused) {
-  Governance g;
-  g.read = "false";
-  EXPECT_NE(refusal(g).find("enable_read_access_control is false, expected true"), std::string::npos);
-  g = Governance{};
-  g.write = "0";
-  EXPECT_NE(refusal(g).find("enable_write_access_control is false, expected true"), std::string::npos);
+  expectRefused(&Governance::read, "false", "enable_read_access_control is false, expected true");
+  expectRefused(&Governance::write, "0", "enable_write_access_control is false, expected true");
 }
 
 TEST(GovernanceRules, TheFirstMatchingTopicRuleCounts) {
@@ -142,9 +133,8 @@ TEST(GovernanceRules, TheFirstMatchingTopicRuleCounts) {
 }
 
 TEST(GovernanceRules, ATopicNoRuleMatchesIsRefused) {
-  Governance g;
-  g.expression = "teleop/slave/*";
-  EXPECT_NE(refusal(g).find("no topic_rule for topic 'teleop/master/joint_state'"), std::string::npos);
+  expectRefused(&Governance::expression, "teleop/slave/*",
+                "no topic_rule for topic 'teleop/master/joint_state'");
 }
 
 TEST(GovernanceRules, OnlyTheRuleOfTheDomainCounts) {

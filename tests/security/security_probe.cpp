@@ -27,6 +27,18 @@ using teleop::transport::Participant;
 
 std::int64_t nowNs() { return teleop::transport::wallClockNs(); }
 
+// Creates `endpoint` (a Publisher or Subscriber), or keeps in `refused` why Fast DDS would not
+// (access control).
+template <class Endpoint, class T>
+void openOrRecordRefusal(std::unique_ptr<Endpoint>& endpoint, std::string& refused, Participant& p,
+                         const teleop::transport::TopicSpec<T>& spec) {
+  try {
+    endpoint = std::make_unique<Endpoint>(p, spec);
+  } catch (const std::exception& e) {
+    refused = e.what();
+  }
+}
+
 // A writer that may be refused by Fast DDS (access control): then `refused` holds the reason.
 template <class T>
 struct Attempt {
@@ -38,11 +50,7 @@ struct Attempt {
 
 template <class T>
 void open(Attempt<T>& a, Participant& p, const teleop::transport::TopicSpec<T>& spec) {
-  try {
-    a.writer = std::make_unique<teleop::transport::Publisher<T>>(p, spec);
-  } catch (const std::exception& e) {
-    a.refused = e.what();
-  }
+  openOrRecordRefusal(a.writer, a.refused, p, spec);
 }
 
 template <class T>
@@ -69,11 +77,7 @@ struct Listen {
 
 template <class T>
 void open(Listen<T>& l, Participant& p, const teleop::transport::TopicSpec<T>& spec) {
-  try {
-    l.reader = std::make_unique<teleop::transport::Subscriber<T>>(p, spec);
-  } catch (const std::exception& e) {
-    l.refused = e.what();
-  }
+  openOrRecordRefusal(l.reader, l.refused, p, spec);
 }
 
 template <class T>

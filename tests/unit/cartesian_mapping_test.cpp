@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "random_poses.hpp"
 #include "teleop/kinematics/pose_error.hpp"
 #include "teleop/mapping/cartesian_mapper.hpp"
 #include "teleop/mapping/cspm_step.hpp"
@@ -29,19 +30,10 @@ struct Sample {
   double time;
 };
 
-Eigen::Matrix3d randomRotation(std::mt19937& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
-  return q.normalized().toRotationMatrix();
-}
+using test::randomRotation;
 
-Transform randomPose(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Transform t = Transform::Identity();
-  t.linear() = randomRotation(rng);
-  t.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
-  return t;
-}
+/// A pose within 1 m of the origin on each axis.
+Transform randomPose(std::mt19937& rng) { return test::randomPose(rng, 1.0); }
 
 /// A smooth master EE path with irregular sample times. Its rotation relative to the first
 /// sample stays below 2.5 rad, so the shortest rotation vector never flips.

@@ -48,6 +48,18 @@ std::string robotError(const std::string& text, const std::string& file = "robot
   return "";
 }
 
+/// The message of the ConfigError `action` throws; a failure (and "") if it throws none.
+template <class Action>
+std::string configErrorOf(Action action) {
+  try {
+    action();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ConfigError";
+  return "";
+}
+
 /// A file in the test's temporary directory.
 std::string writeTempFile(const std::string& name, const std::string& text) {
   const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / name;
@@ -119,20 +131,12 @@ TEST(ConfigNode, FourHundredDigitNumbersNameFileLineAndKey) {
             "characters)' is out of range (expected a finite angle in radians)");
   const ConfigNode root = ConfigNode::loadString("x: " + big + "\ny: -" + big + "\nz: 1e400\nn: " + big + "\n", "n.yaml");
   EXPECT_THROW(root["x"].asDouble(), ConfigError);
-  try {
-    (void)root["y"].asDouble(0.0, 1.0);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("n.yaml:2:4: key 'y': value '-100000000"), std::string::npos) << e.what();
-  }
+  const std::string y_error = configErrorOf([&] { (void)root["y"].asDouble(0.0, 1.0); });
+  EXPECT_NE(y_error.find("n.yaml:2:4: key 'y': value '-100000000"), std::string::npos) << y_error;
   EXPECT_THROW(root["z"].asDouble(), ConfigError);
-  try {
-    (void)root["n"].asInt(0, 10);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("n.yaml:4:4: key 'n': value '1000"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("is out of range (expected an integer in [0, 10])"), std::string::npos);
-  }
+  const std::string n_error = configErrorOf([&] { (void)root["n"].asInt(0, 10); });
+  EXPECT_NE(n_error.find("n.yaml:4:4: key 'n': value '1000"), std::string::npos) << n_error;
+  EXPECT_NE(n_error.find("is out of range (expected an integer in [0, 10])"), std::string::npos);
 }
 
 TEST(ConfigNode, NumbersAreDecimalAndWhole) {
@@ -197,13 +201,9 @@ TEST(ConfigNode, NulBytesAndInvalidUtf8AreRefusedWithTheirPlace) {
 
 TEST(ConfigNode, HugeFilesAreRefusedBeforeParsing) {
   const std::string huge = writeTempFile("huge_robot.yaml", "name: " + std::string(2 << 20, 'x') + "\n");
-  try {
-    (void)config::loadRobotConfig(huge);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), huge + ":1:1: file is larger than 1048576 bytes (expected a config file of at "
-                                            "most 1048576 bytes)");
-  }
+  EXPECT_EQ(configErrorOf([&] { (void)config::loadRobotConfig(huge); }),
+            huge + ":1:1: file is larger than 1048576 bytes (expected a config file of at most 1048576 "
+                   "bytes)");
   EXPECT_THROW((void)config::loadRobotConfig(testing::TempDir()), ConfigError);  // a directory
 }
 
@@ -220,24 +220,19 @@ TEST(ConfigNode, HugeKeysAndValuesAreShortenedInMessages) {
 // Found by fuzz_deployment_config: loaders quote values into the problem text themselves.
 TEST(ConfigNode, ValuesQuotedByLoadersStayOnOneLine) {
   const ConfigNode root = ConfigNode::loadString("placement: \"lave\\n  scale: 1\"\n", "d.yaml");
-  try {
-    root["placement"].fail("unknown placement '" + root["placement"].asString() + "'", "master or slave");
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "d.yaml:1:12: key 'placement': unknown placement 'lave\\n  scale: 1' (expected master or slave)");
-  }
+  EXPECT_EQ(configErrorOf([&] {
+              root["placement"].fail("unknown placement '" + root["placement"].asString() + "'",
+                                     "master or slave");
+            }),
+            "d.yaml:1:12: key 'placement': unknown placement 'lave\\n  scale: 1' (expected master or slave)");
 }
 
 TEST(ConfigNode, MessageFormatIsUnchanged) {
   EXPECT_EQ(robotError(planarRobot("1") + "extra: 1\n"),
             "robot.yaml:9:1: key 'extra': unknown key (expected one of: name, dh, joints, initial_deg)");
   const ConfigNode root = ConfigNode::loadString("a:\n  b: 20\n", "f.yaml");
-  try {
-    (void)root["a"]["b"].asDouble(0, 10);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "f.yaml:2:6: key 'a.b': value 20 is out of range (expected a number in [0, 10])");
-  }
+  EXPECT_EQ(configErrorOf([&] { (void)root["a"]["b"].asDouble(0, 10); }),
+            "f.yaml:2:6: key 'a.b': value 20 is out of range (expected a number in [0, 10])");
 }
 
 TEST(DeploymentConfigHostile, OverlongFileNamesAreConfigErrors) {
@@ -246,15 +241,11 @@ TEST(DeploymentConfigHostile, OverlongFileNamesAreConfigErrors) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string wam = "../../config/robots/wam.yaml";
   text.replace(text.find(wam), wam.size(), std::string(70000, 'w'));
-  try {
-    (void)config::readDeployment(ConfigNode::loadString(text, dir + "/long_name.yaml"));
-    FAIL() << "loaded";
-  } catch (const ConfigError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("long_name.yaml:"), std::string::npos) << message.substr(0, 300);
-    EXPECT_NE(message.find("key 'robots.master': file '"), std::string::npos) << message.substr(0, 300);
-    EXPECT_LT(message.size(), 1000u);
-  }
+  const std::string message = configErrorOf(
+      [&] { (void)config::readDeployment(ConfigNode::loadString(text, dir + "/long_name.yaml")); });
+  EXPECT_NE(message.find("long_name.yaml:"), std::string::npos) << message.substr(0, 300);
+  EXPECT_NE(message.find("key 'robots.master': file '"), std::string::npos) << message.substr(0, 300);
+  EXPECT_LT(message.size(), 1000u);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "faulty_arm.hpp"
 #include "teleop/driver/driver_plugin.hpp"
 
 namespace teleop::driver {
@@ -29,21 +30,15 @@ std::string loadError(const std::string& name_or_path, const std::vector<std::st
   return "";
 }
 
+using test::faultyArm;
+
+/// The two-joint arm at 100 Hz, measurements at most 30 ms old, calls at most 50 ms long.
 DriverSetup twoJoints(std::vector<std::pair<std::string, std::string>> params = {}) {
-  DriverSetup setup;
-  setup.joint_names = {"j1", "j2"};
-  setup.initial_position = {0.1, -0.2};
-  setup.position_min = {-1, -1};
-  setup.position_max = {1, 1};
-  setup.velocity_max = {1, 1};
-  setup.cycle_s = 0.01;
-  setup.params = std::move(params);
+  DriverSetup setup = test::twoJointArm(0.01, std::move(params));
   setup.max_measurement_age = std::chrono::milliseconds(30);
   setup.max_call_time = std::chrono::milliseconds(50);
   return setup;
 }
-
-std::shared_ptr<const DriverPlugin> faultyArm() { return DriverPlugin::load("teleop_test_faulty_arm", {kTestDrivers}); }
 
 TEST(DriverPluginLoad, RefusesWhatIsNoUsablePlugin) {
   EXPECT_NE(loadError("/nonexistent/libx.so").find("/nonexistent/libx.so: no such file"), std::string::npos);

@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "faulty_arm.hpp"
 #include "teleop/driver/triple_buffer.hpp"
 
 namespace teleop::driver {
@@ -55,17 +56,10 @@ class DriverThreadTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove(log_); }
 
+  /// The two-joint arm at 500 Hz, logging its writes to log_.
   DriverSetup setup(std::vector<std::pair<std::string, std::string>> params) const {
-    DriverSetup s;
-    s.joint_names = {"j1", "j2"};
-    s.initial_position = {0.1, -0.2};
-    s.position_min = {-1, -1};
-    s.position_max = {1, 1};
-    s.velocity_max = {1, 1};
-    s.cycle_s = 0.002;
     params.emplace_back("write_log", log_);
-    s.params = std::move(params);
-    return s;
+    return test::twoJointArm(0.002, std::move(params));
   }
 
   static DriverThreadSettings at500Hz() {
@@ -78,9 +72,7 @@ class DriverThreadTest : public ::testing::Test {
   std::string log_;
 };
 
-std::shared_ptr<const DriverPlugin> faultyArm() {
-  return DriverPlugin::load("teleop_test_faulty_arm", {TELEOP_TEST_DRIVER_DIR});
-}
+using test::faultyArm;
 
 // Waits up to 2 s for `done`.
 template <class F>

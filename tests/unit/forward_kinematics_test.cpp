@@ -6,6 +6,7 @@
 #include <random>
 
 #include "allocation_counter.hpp"
+#include "random_joints.hpp"
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "test_robots.hpp"
@@ -23,12 +24,7 @@ constexpr double kTitanA3 = 0.4826, kTitanA4 = 0.13335, kTitanD6 = 0.4168;
 // Table 3.1 (WAM): a_3 = 0.045, d_3 = 0.55, a_4 = 0.4, d_5 = 0.1547.
 constexpr double kWamA3 = 0.045, kWamD3 = 0.55, kWamA4 = 0.4, kWamD5 = 0.1547;
 
-JointVector randomJoints(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
-  JointVector q(n);
-  for (int j = 0; j < n; ++j) q[j] = angle(rng);
-  return q;
-}
+using test::randomJoints;
 
 /// The seed's A_6^0 entries for the Titan (end of section 3.2), q = theta1..theta6.
 /// Seed erratum: the printed s2 reads "- cos(t1) sin(t6) cos(t5)"; the product of Table 3.2's
@@ -202,17 +198,14 @@ TEST(ForwardKinematics, DhTransformIsEq31) {
 }
 
 TEST(ForwardKinematics, DoesNotAllocate) {
-  const ChainModel& titan = test::titan().model;
-  const ChainModel& wam = test::wam().model;
-  ChainData titan_data(titan), wam_data(wam);
-  std::mt19937 rng(36);
-  const JointVector q_titan = randomJoints(rng, 6), q_wam = randomJoints(rng, 7);
+  test::BothRobotsAtRandomJoints arms(36);
   double sink = 0.0;
   test::AllocationScope scope;
   for (int i = 0; i < 100; ++i) {
-    forwardKinematics(titan, q_titan, titan_data);
-    forwardKinematics(wam, q_wam, wam_data);
-    sink += titan_data.base_T_ee().translation().x() + pointInBase(wam_data, 3, Eigen::Vector3d::UnitX()).y();
+    forwardKinematics(arms.titan, arms.q_titan, arms.titan_data);
+    forwardKinematics(arms.wam, arms.q_wam, arms.wam_data);
+    sink += arms.titan_data.base_T_ee().translation().x() +
+            pointInBase(arms.wam_data, 3, Eigen::Vector3d::UnitX()).y();
   }
   EXPECT_EQ(scope.allocations(), 0);
   EXPECT_TRUE(std::isfinite(sink));

@@ -79,6 +79,14 @@ ImpairmentParams enabled() {
   return params;
 }
 
+/// Enabled, every datagram held delay_ms, give or take jitter_ms.
+ImpairmentParams delayed(double delay_ms, double jitter_ms = 0.0) {
+  ImpairmentParams params = enabled();
+  params.delay_ms = delay_ms;
+  params.jitter_ms = jitter_ms;
+  return params;
+}
+
 // ---------------------------------------------------------------- the model alone
 
 TEST(ImpairmentModel, DefaultsChangeNothing) {
@@ -92,9 +100,7 @@ TEST(ImpairmentModel, DefaultsChangeNothing) {
 }
 
 TEST(ImpairmentModel, UniformJitterHasTheDelayAsMeanAndTheSpreadOfAUniform) {
-  ImpairmentParams params = enabled();
-  params.delay_ms = 20.0;
-  params.jitter_ms = 6.0;
+  ImpairmentParams params = delayed(20.0, 6.0);
   params.seed = 11;
   const int n = 20000;
   const std::vector<double> delays = drawDelays(params, n);
@@ -116,9 +122,7 @@ TEST(ImpairmentModel, UniformJitterHasTheDelayAsMeanAndTheSpreadOfAUniform) {
 }
 
 TEST(ImpairmentModel, NormalJitterHasTheDelayAsMeanAndJitterAsStandardDeviation) {
-  ImpairmentParams params = enabled();
-  params.delay_ms = 30.0;
-  params.jitter_ms = 5.0;
+  ImpairmentParams params = delayed(30.0, 5.0);
   params.jitter_distribution = JitterDistribution::kNormal;
   params.seed = 12;
   const int n = 20000;
@@ -137,9 +141,7 @@ TEST(ImpairmentModel, NormalJitterHasTheDelayAsMeanAndJitterAsStandardDeviation)
 }
 
 TEST(ImpairmentModel, JitterLargerThanTheDelayIsClippedAtZero) {
-  ImpairmentParams params = enabled();
-  params.delay_ms = 2.0;
-  params.jitter_ms = 5.0;  // uniform on [-3, 7]: 30 % of the draws fall below zero
+  ImpairmentParams params = delayed(2.0, 5.0);  // uniform on [-3, 7]: 30 % of the draws fall below zero
   const int n = 20000;
   const std::vector<double> delays = drawDelays(params, n);
   EXPECT_GE(*std::min_element(delays.begin(), delays.end()), 0.0);
@@ -185,9 +187,7 @@ TEST(ImpairmentModel, LossDuplicationAndReorderRatesMatchTheirProbabilities) {
 }
 
 TEST(ImpairmentModel, EqualSeedsGiveEqualFatesAndOtherSeedsOthers) {
-  ImpairmentParams params = enabled();
-  params.delay_ms = 15.0;
-  params.jitter_ms = 4.0;
+  ImpairmentParams params = delayed(15.0, 4.0);
   params.loss_pct = 10.0;
   params.duplicate_pct = 10.0;
   params.reorder_pct = 10.0;
@@ -499,9 +499,7 @@ TEST(ImpairmentTransport, EveryDestinationOfAMessageIsImpairedOnItsOwn) {
 }
 
 TEST(ImpairmentTransport, HeldDatagramsLeaveNoEarlierThanTheirDelayWithItsMeanAndSpread) {
-  ImpairmentParams params = enabled();
-  params.delay_ms = 30.0;
-  params.jitter_ms = 10.0;
+  ImpairmentParams params = delayed(30.0, 10.0);
   params.seed = 8;
   params.queue_capacity = 512;
   ImpairedLink link(params);
@@ -540,9 +538,7 @@ TEST(ImpairmentTransport, HeldDatagramsLeaveNoEarlierThanTheirDelayWithItsMeanAn
 
 TEST(ImpairmentTransport, OrderIsKeptWithoutJitterOrReorderAndWithPreserveOrder) {
   for (const bool with_jitter : {false, true}) {
-    ImpairmentParams params = enabled();
-    params.delay_ms = 20.0;
-    params.jitter_ms = with_jitter ? 10.0 : 0.0;
+    ImpairmentParams params = delayed(20.0, with_jitter ? 10.0 : 0.0);
     params.preserve_order = with_jitter;
     ImpairedLink link(params);
     const std::uint32_t n = 200;
@@ -560,9 +556,7 @@ TEST(ImpairmentTransport, JitterAndReorderLetDatagramsOvertake) {
     double jitter, reorder;
   };
   for (const Case c : {Case{10.0, 0.0}, Case{0.0, 25.0}}) {
-    ImpairmentParams params = enabled();
-    params.delay_ms = 20.0;
-    params.jitter_ms = c.jitter;
+    ImpairmentParams params = delayed(20.0, c.jitter);
     params.reorder_pct = c.reorder;
     params.seed = 21;
     ImpairedLink link(params);
@@ -673,6 +667,18 @@ std::vector<double> oneWayLatenciesMs(Participant& from, Participant& to, std::s
   return latencies;
 }
 
+/// A sender with `impairment` and an unimpaired receiver on one domain, with the same profile.
+struct ParticipantPair {
+  ParticipantPair(std::uint32_t domain, const std::string& profile, const ImpairmentParams& impairment)
+      : sender(participantConfig(domain, profile, impairment)),
+        receiver(participantConfig(domain, profile)) {}
+  /// oneWayLatenciesMs from the sender to the receiver.
+  std::vector<double> latenciesMs(std::size_t wanted) { return oneWayLatenciesMs(sender, receiver, wanted); }
+
+  Participant sender;
+  Participant receiver;
+};
+
 void expectLatencyWithin(const std::vector<double>& latencies, double low_ms, double high_ms) {
   ASSERT_GE(latencies.size(), 40u) << "samples did not arrive through the impaired link";
   std::vector<double> sorted = latencies;
@@ -686,52 +692,40 @@ void expectLatencyWithin(const std::vector<double>& latencies, double low_ms, do
 }
 
 TEST(ImpairedParticipants, A50MsDelayShowsInTheOneWayLatency) {
-  ImpairmentParams impairment = enabled();
-  impairment.delay_ms = 50.0;
-  Participant sender(participantConfig(206, "teleop_participant_udp", impairment));
-  Participant receiver(participantConfig(206, "teleop_participant_udp"));
-  EXPECT_TRUE(sender.impaired());
-  EXPECT_FALSE(receiver.impaired());
-  const std::vector<double> latencies = oneWayLatenciesMs(sender, receiver, 50);
+  ParticipantPair participants(206, "teleop_participant_udp", delayed(50.0));
+  EXPECT_TRUE(participants.sender.impaired());
+  EXPECT_FALSE(participants.receiver.impaired());
   // Slack 20 ms (ASSUMPTION: the unimpaired path takes well under 1 ms here, see
   // toolchain-notes; the rest is polling and scheduling).
-  expectLatencyWithin(latencies, 50.0, 50.0 + 20.0);
-  const ImpairmentStats stats = sender.impairmentStats();
+  expectLatencyWithin(participants.latenciesMs(50), 50.0, 50.0 + 20.0);
+  const ImpairmentStats stats = participants.sender.impairmentStats();
   EXPECT_GT(stats.delayed, 0u);
   EXPECT_EQ(stats.lost, 0u);
 }
 
 TEST(ImpairedParticipants, JitteredDelayStaysWithinItsBounds) {
-  ImpairmentParams impairment = enabled();
-  impairment.delay_ms = 60.0;
+  ImpairmentParams impairment = delayed(60.0);
   impairment.jitter_ms = 10.0;
   impairment.seed = 77;
-  Participant sender(participantConfig(207, "teleop_participant_udp", impairment));
-  Participant receiver(participantConfig(207, "teleop_participant_udp"));
-  const std::vector<double> latencies = oneWayLatenciesMs(sender, receiver, 50);
-  expectLatencyWithin(latencies, 60.0 - 10.0, 60.0 + 10.0 + 20.0);
+  ParticipantPair participants(207, "teleop_participant_udp", impairment);
+  expectLatencyWithin(participants.latenciesMs(50), 60.0 - 10.0, 60.0 + 10.0 + 20.0);
 }
 
 TEST(ImpairedParticipants, ImpairmentTakesSharedMemoryAndDataSharingOutOfAnShmProfile) {
-  ImpairmentParams impairment = enabled();
-  impairment.delay_ms = 30.0;
   // teleop_participant has the builtin transports (shared memory included).
-  Participant sender(participantConfig(208, "teleop_participant", impairment));
-  Participant receiver(participantConfig(208, "teleop_participant"));
-  EXPECT_FALSE(sender.dataSharingAllowed());
-  EXPECT_TRUE(receiver.dataSharingAllowed());
+  ParticipantPair participants(208, "teleop_participant", delayed(30.0));
+  EXPECT_FALSE(participants.sender.dataSharingAllowed());
+  EXPECT_TRUE(participants.receiver.dataSharingAllowed());
   // Had shared memory or data-sharing carried the samples, they would arrive in microseconds.
-  const std::vector<double> latencies = oneWayLatenciesMs(sender, receiver, 40);
-  expectLatencyWithin(latencies, 30.0, 30.0 + 20.0);
+  expectLatencyWithin(participants.latenciesMs(40), 30.0, 30.0 + 20.0);
 }
 
 TEST(ImpairedParticipants, WithFullLossNothingArrives) {
   ImpairmentParams impairment = enabled();
   impairment.loss_pct = 100.0;
-  Participant sender(participantConfig(209, "teleop_participant_udp", impairment));
-  Participant receiver(participantConfig(209, "teleop_participant_udp"));
-  Publisher<msg::JointState> publisher(sender, topics::kMasterJointState);
-  Subscriber<msg::JointState> subscriber(receiver, topics::kMasterJointState);
+  ParticipantPair participants(209, "teleop_participant_udp", impairment);
+  Publisher<msg::JointState> publisher(participants.sender, topics::kMasterJointState);
+  Subscriber<msg::JointState> subscriber(participants.receiver, topics::kMasterJointState);
   msg::JointState sample;
   sample.position({0.5});
   // 300 writes over about 1.5 s: far longer than discovery and delivery take unimpaired
@@ -743,7 +737,7 @@ TEST(ImpairedParticipants, WithFullLossNothingArrives) {
   msg::JointState received;
   EXPECT_FALSE(subscriber.take(received));
   EXPECT_EQ(subscriber.receivedCount(), 0u);
-  const ImpairmentStats stats = sender.impairmentStats();
+  const ImpairmentStats stats = participants.sender.impairmentStats();
   EXPECT_GT(stats.offered, 0u);  // discovery at least was sent, and every datagram lost
   EXPECT_EQ(stats.lost, stats.offered);
   EXPECT_EQ(stats.sent, 0u);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "random_joints.hpp"
 #include "teleop/kinematics/chain_data.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
 #include "teleop/kinematics/jacobian.hpp"
@@ -15,19 +16,13 @@
 namespace teleop::kin {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kConfigurations = 500;
 constexpr double kStep = 1e-6;       // [rad] finite-difference step
 constexpr double kTolerance = 1e-6;  // central differences are O(h^2) plus rounding O(eps / h)
 
 std::vector<const config::RobotConfig*> robots() { return {&test::titan(), &test::wam()}; }
 
-JointVector randomJoints(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
-  JointVector q(n);
-  for (int j = 0; j < n; ++j) q[j] = angle(rng);
-  return q;
-}
+using test::randomJoints;
 
 Transform eePose(const ChainModel& model, const JointVector& q) {
   ChainData data(model);
@@ -35,71 +30,72 @@ Transform eePose(const ChainModel& model, const JointVector& q) {
   return data.base_T_ee();
 }
 
-TEST(Jacobian, ColumnsMatchCentralDifferencesOfForwardKinematics) {
+/// One robot at a random configuration q, with its forward kinematics and base Jacobian there.
+struct RandomConfiguration {
+  const ChainModel& model;
+  JointVector q;
+  ChainData data;
+  Jacobian jacobian;
+};
+
+/// Calls check(at, rng) at `trials` random configurations of each robot, drawn by a generator seeded
+/// with `seed` per robot; a fatal failure ends the run as it would the test.
+template <class Check>
+void atRandomConfigurations(std::mt19937::result_type seed, int trials, Check check) {
   for (const config::RobotConfig* robot : robots()) {
-    const ChainModel& model = robot->model;
-    const int n = model.jointCount();
-    ChainData data(model);
-    Jacobian jacobian;
-    std::mt19937 rng(41);
-    for (int trial = 0; trial < kConfigurations; ++trial) {
-      const JointVector q = randomJoints(rng, n);
-      forwardKinematics(model, q, data);
-      jacobianBase(model, data, jacobian);
-      ASSERT_EQ(jacobian.cols(), n);
-      for (int j = 0; j < n; ++j) {
-        JointVector q_plus = q, q_minus = q;
-        q_plus[j] += kStep;
-        q_minus[j] -= kStep;
-        // Linear and angular parts both from the pose error of the perturbed poses, rotation on SO(3).
-        const Twist column = poseError(eePose(model, q_plus), eePose(model, q_minus)) / (2.0 * kStep);
-        EXPECT_LT((jacobian.col(j) - column).cwiseAbs().maxCoeff(), kTolerance)
-            << model.name() << " joint " << j + 1 << " q = " << q.transpose();
-      }
+    RandomConfiguration at{robot->model, {}, ChainData(robot->model), {}};
+    std::mt19937 rng(seed);
+    for (int trial = 0; trial < trials; ++trial) {
+      at.q = randomJoints(rng, at.model.jointCount());
+      forwardKinematics(at.model, at.q, at.data);
+      jacobianBase(at.model, at.data, at.jacobian);
+      check(at, rng);
+      if (::testing::Test::HasFatalFailure()) return;
     }
   }
+}
+
+TEST(Jacobian, ColumnsMatchCentralDifferencesOfForwardKinematics) {
+  atRandomConfigurations(41, kConfigurations, [](const RandomConfiguration& at, std::mt19937&) {
+    const ChainModel& model = at.model;
+    const int n = model.jointCount();
+    ASSERT_EQ(at.jacobian.cols(), n);
+    for (int j = 0; j < n; ++j) {
+      JointVector q_plus = at.q, q_minus = at.q;
+      q_plus[j] += kStep;
+      q_minus[j] -= kStep;
+      // Linear and angular parts both from the pose error of the perturbed poses, rotation on SO(3).
+      const Twist column = poseError(eePose(model, q_plus), eePose(model, q_minus)) / (2.0 * kStep);
+      EXPECT_LT((at.jacobian.col(j) - column).cwiseAbs().maxCoeff(), kTolerance)
+          << model.name() << " joint " << j + 1 << " q = " << at.q.transpose();
+    }
+  });
 }
 
 TEST(Jacobian, TimesJointVelocityIsTheEndEffectorTwist) {
-  for (const config::RobotConfig* robot : robots()) {
-    const ChainModel& model = robot->model;
+  std::uniform_real_distribution<double> rate(-1.5, 1.5);
+  constexpr double dt = 1e-6;  // [s]
+  atRandomConfigurations(42, kConfigurations, [&](const RandomConfiguration& at, std::mt19937& rng) {
+    const ChainModel& model = at.model;
     const int n = model.jointCount();
-    ChainData data(model);
-    Jacobian jacobian;
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<double> rate(-1.5, 1.5);
-    constexpr double dt = 1e-6;  // [s]
-    for (int trial = 0; trial < kConfigurations; ++trial) {
-      const JointVector q = randomJoints(rng, n);
-      JointVector qdot(n);
-      for (int j = 0; j < n; ++j) qdot[j] = rate(rng);
-      forwardKinematics(model, q, data);
-      jacobianBase(model, data, jacobian);
-      // eq 4.1 vs eq 4.2: the twist over a short interval centred on q.
-      const JointVector q_before = q - 0.5 * dt * qdot, q_after = q + 0.5 * dt * qdot;
-      const Twist twist = twistBetween(eePose(model, q_before), eePose(model, q_after), dt);
-      const Twist predicted = jacobian * qdot;
-      EXPECT_LT((predicted - twist).cwiseAbs().maxCoeff(), kTolerance) << model.name();
-    }
-  }
+    JointVector qdot(n);
+    for (int j = 0; j < n; ++j) qdot[j] = rate(rng);
+    // eq 4.1 vs eq 4.2: the twist over a short interval centred on q.
+    const JointVector q_before = at.q - 0.5 * dt * qdot, q_after = at.q + 0.5 * dt * qdot;
+    const Twist twist = twistBetween(eePose(model, q_before), eePose(model, q_after), dt);
+    const Twist predicted = at.jacobian * qdot;
+    EXPECT_LT((predicted - twist).cwiseAbs().maxCoeff(), kTolerance) << model.name();
+  });
 }
 
 TEST(Jacobian, AngularRowsAreJointAxesAndLinearRowsAreOrthogonalToThem) {
-  for (const config::RobotConfig* robot : robots()) {
-    const ChainModel& model = robot->model;
-    ChainData data(model);
-    Jacobian jacobian;
-    std::mt19937 rng(43);
-    for (int trial = 0; trial < 100; ++trial) {
-      forwardKinematics(model, randomJoints(rng, model.jointCount()), data);
-      jacobianBase(model, data, jacobian);
-      for (int j = 0; j < model.jointCount(); ++j) {
-        const Eigen::Vector3d linear = jacobian.col(j).head<3>(), angular = jacobian.col(j).tail<3>();
-        EXPECT_NEAR(angular.norm(), 1.0, 1e-14);
-        EXPECT_NEAR(linear.dot(angular), 0.0, 1e-14);
-      }
+  atRandomConfigurations(43, 100, [](const RandomConfiguration& at, std::mt19937&) {
+    for (int j = 0; j < at.model.jointCount(); ++j) {
+      const Eigen::Vector3d linear = at.jacobian.col(j).head<3>(), angular = at.jacobian.col(j).tail<3>();
+      EXPECT_NEAR(angular.norm(), 1.0, 1e-14);
+      EXPECT_NEAR(linear.dot(angular), 0.0, 1e-14);
     }
-  }
+  });
 }
 
 TEST(PointJacobian, MatchesCentralDifferencesOnEveryFrame) {
@@ -140,38 +136,28 @@ TEST(PointJacobian, MatchesCentralDifferencesOnEveryFrame) {
 }
 
 TEST(PointJacobian, AtTheEndEffectorOriginIsTheLinearJacobian) {
-  for (const config::RobotConfig* robot : robots()) {
-    const ChainModel& model = robot->model;
-    ChainData data(model);
-    Jacobian jacobian;
-    PointJacobian point_jacobian;
-    std::mt19937 rng(45);
-    for (int trial = 0; trial < 100; ++trial) {
-      forwardKinematics(model, randomJoints(rng, model.jointCount()), data);
-      jacobianBase(model, data, jacobian);
-      pointJacobianBase(model, data, model.eeFrame(), data.base_T_ee().translation(), point_jacobian);
-      EXPECT_LT((point_jacobian - jacobian.topRows<3>()).cwiseAbs().maxCoeff(), 1e-15);
-    }
-  }
+  PointJacobian point_jacobian;
+  atRandomConfigurations(45, 100, [&](const RandomConfiguration& at, std::mt19937&) {
+    pointJacobianBase(at.model, at.data, at.model.eeFrame(), at.data.base_T_ee().translation(),
+                      point_jacobian);
+    EXPECT_LT((point_jacobian - at.jacobian.topRows<3>()).cwiseAbs().maxCoeff(), 1e-15);
+  });
 }
 
 TEST(Jacobian, DoesNotAllocate) {
-  const ChainModel& titan = test::titan().model;
-  const ChainModel& wam = test::wam().model;
-  ChainData titan_data(titan), wam_data(wam);
+  test::BothRobotsAtRandomJoints arms(46);
   Jacobian jacobian;
   PointJacobian point_jacobian;
-  std::mt19937 rng(46);
-  const JointVector q_titan = randomJoints(rng, 6), q_wam = randomJoints(rng, 7);
   double sink = 0.0;
   test::AllocationScope scope;
   for (int i = 0; i < 100; ++i) {
-    forwardKinematics(titan, q_titan, titan_data);
-    jacobianBase(titan, titan_data, jacobian);
+    forwardKinematics(arms.titan, arms.q_titan, arms.titan_data);
+    jacobianBase(arms.titan, arms.titan_data, jacobian);
     sink += jacobian(0, 0);
-    forwardKinematics(wam, q_wam, wam_data);
-    jacobianBase(wam, wam_data, jacobian);
-    pointJacobianBase(wam, wam_data, 4, pointInBase(wam_data, 4, Eigen::Vector3d(0.1, 0.0, 0.0)), point_jacobian);
+    forwardKinematics(arms.wam, arms.q_wam, arms.wam_data);
+    jacobianBase(arms.wam, arms.wam_data, jacobian);
+    pointJacobianBase(arms.wam, arms.wam_data, 4, pointInBase(arms.wam_data, 4, Eigen::Vector3d(0.1, 0.0, 0.0)),
+                      point_jacobian);
     sink += jacobian(1, 1) + point_jacobian(2, 0);
   }
   EXPECT_EQ(scope.allocations(), 0);

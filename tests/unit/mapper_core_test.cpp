@@ -53,6 +53,14 @@ struct Fixture {
   }
 };
 
+/// A Fixture one cycle after the operator's engage: the normal start of a session.
+struct EngagedFixture : Fixture {
+  EngagedFixture() {
+    core.engage();
+    cycle();
+  }
+};
+
 TEST(MapperCore, EngagesOnlyOnTheOperatorsEngageAndAnchorsAtTheSlave) {
   Fixture f;
   for (int i = 0; i < 10; ++i) {
@@ -71,9 +79,7 @@ TEST(MapperCore, EngagesOnlyOnTheOperatorsEngageAndAnchorsAtTheSlave) {
 TEST(MapperCore, SlaveHoldingDoesNotOverrideTheOperatorsClutchOut) {
   // The slave times out to holding after a disengage; its status (or a forged one) must not make
   // the mapper engage again on its own.
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   ASSERT_TRUE(f.core.engaged());
   f.core.disengage();
   EXPECT_FALSE(f.core.engaged());
@@ -94,9 +100,7 @@ TEST(MapperCore, SlaveHoldingDoesNotOverrideTheOperatorsClutchOut) {
 }
 
 TEST(MapperCore, EstopEndsTheEngageAndRefusesItUntilReset) {
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   f.core.estop();
   EXPECT_TRUE(f.core.estopped());
   EXPECT_FALSE(f.core.engaged());
@@ -131,9 +135,7 @@ TEST(MapperCore, AnchorsOnlyOnAFreshSlaveState) {
 }
 
 TEST(MapperCore, MasterJumpBeyondItsVelocityLimitsIsRejected) {
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   const double v0 = test::wam().model.velocityMax()[0];
   // Within the limit (half of it over 10 ms): accepted.
   f.moveMaster(0.5 * v0 * 0.01);
@@ -159,9 +161,7 @@ TEST(MapperCore, MasterJumpBeyondItsVelocityLimitsIsRejected) {
 // that tries 3x its velocity limit gets no more than the limit times the factor over any window,
 // plus one burst, whatever it stamps.
 TEST(MapperCore, MasterTravelIsBoundedOverArrivalTimeWhateverItsStamps) {
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   const double v0 = test::wam().model.velocityMax()[0];
   const double bound_per_s = v0 * f.params.master_jump_factor;
   const double burst = bound_per_s * std::chrono::duration<double>(f.params.master_jump_burst).count() +
@@ -191,9 +191,7 @@ TEST(MapperCore, MasterTravelIsBoundedOverArrivalTimeWhateverItsStamps) {
 }
 
 TEST(MapperCore, SamplesArrivingBunchedAfterAStallAreAccepted) {
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   const double v0 = test::wam().model.velocityMax()[0];
   for (int i = 0; i < 10; ++i) {
     f.moveMaster(0.3 * v0 * 0.01);
@@ -212,9 +210,7 @@ TEST(MapperCore, SamplesArrivingBunchedAfterAStallAreAccepted) {
 }
 
 TEST(MapperCore, ANewMasterWriterIsAReanchorNotAJump) {
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   const kin::Transform target = f.core.lastTarget();
   f.moveMaster(0.5);  // the restarted master is elsewhere
   EXPECT_EQ(f.cycle(true, true), MasterOutcome::kCommand);
@@ -226,9 +222,7 @@ TEST(MapperCore, ANewMasterWriterIsAReanchorNotAJump) {
 }
 
 TEST(MapperCore, MasterTimeoutStopsCommandsAndResumesWithoutAJump) {
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   const kin::Transform target = f.core.lastTarget();
   f.mono_ns += 2 * f.params.master_timeout.count();
   f.wall_ns += 2 * f.params.master_timeout.count();
@@ -242,9 +236,7 @@ TEST(MapperCore, MasterTimeoutStopsCommandsAndResumesWithoutAJump) {
 }
 
 TEST(MapperCore, ScaleHasOneRangeAndChangesWithoutAJump) {
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   for (const double bad :
        {1e9, 1e300, 0.0, -1.0, mapping::kScaleMax * 1.01, mapping::kScaleMin * 0.99,
         std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
@@ -260,9 +252,7 @@ TEST(MapperCore, ScaleHasOneRangeAndChangesWithoutAJump) {
 }
 
 TEST(MapperCore, SamplesDoNotAllocate) {
-  Fixture f;
-  f.core.engage();
-  f.cycle();
+  EngagedFixture f;
   test::AllocationScope scope;
   for (int i = 0; i < 200; ++i) {
     f.moveMaster(1e-4);

@@ -412,22 +412,38 @@ config::ScenarioConfig oneSegment(const std::string& name, const Eigen::Vector3d
   return scenario;
 }
 
+/// A SimMasterDriver on the WAM from its initial pose, started at t = 0 and read every 10 ms.
+struct StartedSim {
+  explicit StartedSim(const config::ScenarioConfig& scenario)
+      : driver(test::wam().model, test::wam().initial_q, paramsFor(scenario), scenario) {
+    driver.start(0);
+  }
+  /// Reads until finished() (at most 1000 reads), handing each q to on_read.
+  template <class OnRead>
+  void readToTheEnd(OnRead on_read) {
+    while (!driver.finished() && reads < 1000) {
+      driver.read(++reads * 10 * kMs, q, qdot);
+      on_read(q);
+    }
+  }
+
+  SimMasterDriver driver;
+  kin::JointVector q, qdot;
+  long reads = 0;
+};
+
 TEST(SimMasterDriver, HoldingAfterTheEndReportsZeroVelocity) {
   // MasterDriver::read() gives the velocities "for this cycle"; after the scenario's end the
   // driver no longer steps, so the arm is still.
   const config::ScenarioConfig scenario = oneSegment("short", Eigen::Vector3d(0.0, 0.05, 0.0), 0.3);
-  const auto& wam = test::wam();
-  SimMasterDriver driver(wam.model, wam.initial_q, paramsFor(scenario), scenario);
-  driver.start(0);
-  kin::JointVector q, qdot;
-  long reads = 0;
-  while (!driver.finished() && reads < 1000) driver.read(++reads * 10 * kMs, q, qdot);
-  ASSERT_TRUE(driver.finished());
-  const kin::JointVector q_end = q;
+  StartedSim sim(scenario);
+  sim.readToTheEnd([](const kin::JointVector&) {});
+  ASSERT_TRUE(sim.driver.finished());
+  const kin::JointVector q_end = sim.q;
   for (int i = 1; i <= 3; ++i) {
-    driver.read((reads + i) * 10 * kMs, q, qdot);
-    EXPECT_EQ(q, q_end);
-    EXPECT_EQ(qdot, kin::JointVector::Zero(7)) << "read " << i << " after the end";
+    sim.driver.read((sim.reads + i) * 10 * kMs, sim.q, sim.qdot);
+    EXPECT_EQ(sim.q, q_end);
+    EXPECT_EQ(sim.qdot, kin::JointVector::Zero(7)) << "read " << i << " after the end";
   }
 }
 
@@ -457,23 +473,16 @@ TEST(SimMasterDriver, EveryShippedScenarioDrivesTheIkAlongItsDisplacement) {
 
 TEST(SimMasterDriver, WritesItsLogAfterTheRun) {
   const config::ScenarioConfig scenario = oneSegment("line", Eigen::Vector3d(0.0, 0.0, 0.05), 0.5);
-  const auto& wam = test::wam();
-  SimMasterDriver driver(wam.model, wam.initial_q, paramsFor(scenario), scenario);
-  driver.start(0);
-  kin::JointVector q, qdot;
+  StartedSim sim(scenario);
   std::vector<Eigen::Vector3d> actual;
-  long reads = 0;
-  while (!driver.finished() && reads < 1000) {
-    driver.read(++reads * 10 * kMs, q, qdot);
-    actual.push_back(wamEe(q).translation());
-  }
+  sim.readToTheEnd([&](const kin::JointVector& q) { actual.push_back(wamEe(q).translation()); });
   TempFile file("log.csv");
-  driver.writeLog(file.path());
+  sim.driver.writeLog(file.path());
   std::ifstream in(file.path());
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line.rfind("t_ns,desired_x,desired_y,desired_z,actual_x,actual_y,actual_z,", 0), 0u) << line;
-  const Eigen::Vector3d start = wamEe(wam.initial_q).translation();
+  const Eigen::Vector3d start = wamEe(test::wam().initial_q).translation();
   size_t rows = 0;
   while (std::getline(in, line)) {
     std::stringstream fields(line);

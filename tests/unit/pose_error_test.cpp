@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "random_poses.hpp"
 #include "teleop/kinematics/pose_error.hpp"
 
 namespace teleop::kin {
@@ -17,18 +18,8 @@ Eigen::Vector3d randomUnit(std::mt19937& rng) {
   return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
 }
 
-Eigen::Matrix3d randomRotation(std::mt19937& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  return Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
-}
-
-Transform randomPose(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-2.0, 2.0);
-  Transform t = Transform::Identity();
-  t.linear() = randomRotation(rng);
-  t.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
-  return t;
-}
+/// A pose within 2 m of the origin on each axis.
+Transform randomPose(std::mt19937& rng) { return test::randomPose(rng, 2.0); }
 
 double maxAbs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 

@@ -19,6 +19,7 @@
 
 #include "allocation_counter.hpp"
 #include "bound_warnings.hpp"
+#include "random_poses.hpp"
 #include "setpoint_limiter.hpp"
 #include "sim_slave_driver.hpp"
 #include "teleop/kinematics/forward_kinematics.hpp"
@@ -142,6 +143,26 @@ struct Fixture {
   }
 };
 
+/// `cycles` cycles of what must not end a latched stop: a command at the set-point EE every cycle,
+/// ENGAGE, DISENGAGE and then `third` at cycles `every`, 2 `every` and 3 `every`. Expects each
+/// command ignored and the state still `latched`, the set-point still `stopped`; true if so.
+template <class Event>
+bool staysLatched(Fixture& f, SlaveState latched, const kin::JointVector& stopped, int cycles, int every,
+                  Event third) {
+  bool held = true;
+  for (int i = 0; i < cycles; ++i) {
+    EXPECT_EQ(f.command(f.controller.setpointPose()), CommandOutcome::kIgnored);
+    if (i == every) f.controller.engage(f.q_measured);
+    if (i == 2 * every) f.controller.disengage();
+    if (i == 3 * every) third();
+    f.cycle();
+    EXPECT_EQ(f.controller.state(), latched) << "cycle " << i;
+    EXPECT_EQ(f.q_setpoint, stopped) << "cycle " << i;
+    held = held && f.controller.state() == latched && f.q_setpoint == stopped;
+  }
+  return held;
+}
+
 double positionError(const kin::Transform& a, const kin::Transform& b) {
   return (a.translation() - b.translation()).norm();
 }
@@ -241,15 +262,8 @@ TEST(SlaveController, JammedJointLatchesAFaultThatOnlyResetClears) {
   // The set-point stops (at the acceleration limits) and stays; nothing but RESET leaves the fault.
   ASSERT_TRUE(f.cycleUntilAtRest());
   const kin::JointVector stopped = f.q_setpoint;
-  for (int k = 0; k < 100; ++k) {
-    EXPECT_EQ(f.command(f.controller.setpointPose()), CommandOutcome::kIgnored);
-    if (k == 10) f.controller.engage(f.q_measured);
-    if (k == 20) f.controller.disengage();
-    if (k == 30) f.controller.onWriterChange();
-    f.cycle();
-    ASSERT_EQ(f.controller.state(), SlaveState::kFaulted) << k;
-    ASSERT_EQ(f.q_setpoint, stopped) << k;
-  }
+  ASSERT_TRUE(
+      staysLatched(f, SlaveState::kFaulted, stopped, 100, 10, [&] { f.controller.onWriterChange(); }));
   EXPECT_EQ(f.controller.faults(), 1u);
   // RESET: idle, the set-point taken from the arm as it is (the stuck azimuth where it stuck).
   f.controller.reset(f.q_measured);
@@ -560,15 +574,7 @@ TEST(SlaveController, EstopIsACategoryOneStopAtTheAccelerationLimits) {
     EXPECT_LE(std::abs(f.q_setpoint[j] - q0[j]), std::abs(v0[j]) * (0.5 * stop_s + kDt) + 1e-12) << j;
   }
   const kin::JointVector stopped = f.q_setpoint;
-  for (int i = 0; i < 30; ++i) {
-    EXPECT_EQ(f.command(f.controller.setpointPose()), CommandOutcome::kIgnored);
-    if (i == 5) f.controller.engage(f.q_measured);
-    if (i == 10) f.controller.disengage();
-    if (i == 15) f.controller.estop();
-    f.cycle();
-    EXPECT_EQ(f.q_setpoint, stopped) << "cycle " << i;
-    EXPECT_EQ(f.controller.state(), SlaveState::kEstopped) << "cycle " << i;
-  }
+  staysLatched(f, SlaveState::kEstopped, stopped, 30, 5, [&] { f.controller.estop(); });
   f.controller.reset(f.q_measured);
   EXPECT_EQ(f.controller.state(), SlaveState::kIdle);
   f.cycle();
@@ -729,15 +735,7 @@ kin::JointVector singularConfiguration(std::mt19937& rng) {
   return q;
 }
 
-kin::Transform randomPose(std::mt19937& rng, double reach) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  kin::Transform pose = kin::Transform::Identity();
-  pose.linear() =
-      Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
-  pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * reach;
-  return pose;
-}
+using test::randomPose;
 
 /// A target the mapper might send, or one it should never send.
 kin::Transform randomTarget(std::mt19937& rng, const SlaveController& controller) {

@@ -432,6 +432,22 @@ TEST(Transport, LateStatusReaderGetsTheLastReportOfEachStation) {
 
 // ---------------------------------------------------------------- isolation
 
+/// Writes samples 1..20 (sample(i) makes sample i) until `control` has each, then expects
+/// `isolated` to have matched and received nothing, and one writer and one reader matched.
+template <class T, class MakeSample>
+void expectOnlyTheControlHears(Publisher<T>& publisher, Subscriber<T>& control, Subscriber<T>& isolated,
+                               MakeSample sample) {
+  T received;
+  for (std::uint64_t i = 1; i <= 20; ++i) {
+    ASSERT_TRUE(publishUntilReceived<T>(
+        publisher, control, sample(i), [&](const T& s) { return s.sequence_number() == i; }, received));
+  }
+  EXPECT_EQ(control.matchedWriters(), 1);
+  EXPECT_EQ(isolated.matchedWriters(), 0);
+  EXPECT_EQ(isolated.receivedCount(), 0u);
+  EXPECT_EQ(publisher.matchedReaders(), 1);
+}
+
 TEST(Transport, DifferentTopicPrefixesDoNotSeeEachOther) {
   Participant alpha_sender(makeConfig(187, "alpha"));
   Participant alpha_receiver(makeConfig(187, "alpha"));
@@ -443,19 +459,14 @@ TEST(Transport, DifferentTopicPrefixesDoNotSeeEachOther) {
 
   msg::JointState sample;
   sample.position(std::vector<double>(6, 0.3));
+  // Positive control: discovery works in this domain, so the silence is the prefix's.
+  ASSERT_NO_FATAL_FAILURE(
+      expectOnlyTheControlHears(publisher, same_prefix, other_prefix, [&](std::uint64_t i) {
+        sample.sequence_number(i);
+        return sample;
+      }));
   msg::JointState received;
-  // Positive control: discovery works in this domain, so the silence below is the prefix's.
-  for (std::uint64_t i = 1; i <= 20; ++i) {
-    sample.sequence_number(i);
-    ASSERT_TRUE(publishUntilReceived<msg::JointState>(
-        publisher, same_prefix, sample,
-        [&](const msg::JointState& s) { return s.sequence_number() == i; }, received));
-  }
-  EXPECT_EQ(same_prefix.matchedWriters(), 1);
-  EXPECT_EQ(other_prefix.matchedWriters(), 0);
-  EXPECT_EQ(other_prefix.receivedCount(), 0u);
   EXPECT_FALSE(other_prefix.take(received));
-  EXPECT_EQ(publisher.matchedReaders(), 1);
 }
 
 TEST(Transport, DifferentDomainsDoNotSeeEachOther) {
@@ -467,17 +478,8 @@ TEST(Transport, DifferentDomainsDoNotSeeEachOther) {
   Subscriber<msg::CartesianCommand> isolated(other_domain, topics::kSlaveCartesianCommand);
 
   std::mt19937 rng(188);
-  msg::CartesianCommand received;
-  for (std::uint64_t i = 1; i <= 20; ++i) {
-    const msg::CartesianCommand sent = randomCommand(rng, i);
-    ASSERT_TRUE(publishUntilReceived<msg::CartesianCommand>(
-        publisher, control, sent,
-        [&](const msg::CartesianCommand& c) { return c.sequence_number() == i; }, received));
-  }
-  EXPECT_EQ(control.matchedWriters(), 1);
-  EXPECT_EQ(isolated.matchedWriters(), 0);
-  EXPECT_EQ(isolated.receivedCount(), 0u);
-  EXPECT_EQ(publisher.matchedReaders(), 1);
+  expectOnlyTheControlHears(publisher, control, isolated,
+                            [&](std::uint64_t i) { return randomCommand(rng, i); });
 }
 
 // ---------------------------------------------------------------- bounds
@@ -554,30 +556,38 @@ std::string errorOf(const std::function<void()>& action) {
   return "";
 }
 
-TEST(TransportErrors, MissingProfilesFileThrowsNamingIt) {
-  TransportConfig config = makeConfig(200);
-  config.profiles_file = kBadProfilesDir + "no_such_profiles.xml";
-  const std::string message = errorOf([&] { Participant participant(config); });
-  EXPECT_NE(message.find("no_such_profiles.xml"), std::string::npos) << message;
+/// The error that setting up a Participant with `config` throws ("" if none).
+std::string participantError(const TransportConfig& config) {
+  return errorOf([&] { Participant participant(config); });
+}
+
+/// Expects a Participant whose `file` (a member of its config) is kBadProfilesDir + `name`, a
+/// file that does not exist, refused with a message naming it.
+void expectMissingFileRefused(std::uint32_t domain, std::string TransportConfig::*file,
+                              const std::string& name) {
+  TransportConfig config = makeConfig(domain);
+  config.*file = kBadProfilesDir + name;
+  const std::string message = participantError(config);
+  EXPECT_NE(message.find(name), std::string::npos) << message;
   EXPECT_NE(message.find("does not exist"), std::string::npos) << message;
+}
+
+TEST(TransportErrors, MissingProfilesFileThrowsNamingIt) {
+  expectMissingFileRefused(200, &TransportConfig::profiles_file, "no_such_profiles.xml");
 }
 
 TEST(TransportErrors, InvalidProfilesFilesThrowNamingThem) {
   for (const char* file : {"malformed.xml", "bad_qos_value.xml", "not_dds.xml"}) {
     TransportConfig config = makeConfig(201);
     config.profiles_file = kBadProfilesDir + file;
-    const std::string message = errorOf([&] { Participant participant(config); });
+    const std::string message = participantError(config);
     EXPECT_NE(message.find(file), std::string::npos) << file << ": " << message;
     EXPECT_NE(message.find("not a valid"), std::string::npos) << file << ": " << message;
   }
 }
 
 TEST(TransportErrors, MissingQosFileThrowsNamingIt) {
-  TransportConfig config = makeConfig(204);
-  config.qos_file = kBadProfilesDir + "no_such_qos.xml";
-  const std::string message = errorOf([&] { Participant participant(config); });
-  EXPECT_NE(message.find("no_such_qos.xml"), std::string::npos) << message;
-  EXPECT_NE(message.find("does not exist"), std::string::npos) << message;
+  expectMissingFileRefused(204, &TransportConfig::qos_file, "no_such_qos.xml");
 }
 
 TEST(TransportErrors, TheQosFileDefaultsToQosXmlNextToTheProfilesFile) {
@@ -589,8 +599,7 @@ TEST(TransportErrors, TheQosFileDefaultsToQosXmlNextToTheProfilesFile) {
 }
 
 TEST(TransportErrors, UnknownParticipantProfileThrowsNamingIt) {
-  const std::string message =
-      errorOf([] { Participant participant(makeConfig(202, "teleop", "no_such_participant")); });
+  const std::string message = participantError(makeConfig(202, "teleop", "no_such_participant"));
   EXPECT_NE(message.find("no_such_participant"), std::string::npos) << message;
   EXPECT_NE(message.find("profiles.xml"), std::string::npos) << message;
 }
@@ -611,14 +620,14 @@ TEST(TransportErrors, UnknownEndpointProfilesThrowNamingThem) {
 }
 
 TEST(TransportErrors, InvalidConfigValuesThrow) {
-  EXPECT_NE(errorOf([] { Participant p(makeConfig(233)); }).find("233"), std::string::npos);
+  EXPECT_NE(participantError(makeConfig(233)).find("233"), std::string::npos);
   for (const char* prefix : {"", "/teleop", "teleop/", "a//b", "tele op", "tele-op"}) {
-    const std::string message = errorOf([&] { Participant p(makeConfig(204, prefix)); });
+    const std::string message = participantError(makeConfig(204, prefix));
     EXPECT_NE(message.find("invalid topic prefix"), std::string::npos) << "'" << prefix << "'";
   }
   TransportConfig no_file = makeConfig(204);
   no_file.profiles_file.clear();
-  EXPECT_NE(errorOf([&] { Participant p(no_file); }).find("profiles file"), std::string::npos);
+  EXPECT_NE(participantError(no_file).find("profiles file"), std::string::npos);
 }
 
 TEST(TransportErrors, ATopicCarriesOnlyItsOwnType) {

@@ -1,6 +1,9 @@
 #include "run_event.hpp"
 
 #include <cmath>
+#include <cstdlib>
+
+#include "teleop/config/parameter_table.hpp"
 
 namespace teleop::launch {
 namespace {
@@ -40,11 +43,15 @@ std::optional<RunEvent> parseRunEvent(const std::string& text, std::string& erro
   }
   if (verb == "scale") {
     event.kind = Kind::kScale;
+    const config::Parameter& translation = config::parameter("deployment", "mapper", "scale_translation");
+    const config::Parameter& rotation = config::parameter("deployment", "mapper", "scale_rotation");
+    event.rotation_scale = std::strtod(rotation.default_text.c_str(), nullptr);
     const size_t second = argument.find(':');
     const bool ok = parseNumber(argument.substr(0, second), event.translation_scale) &&
                     (second == std::string::npos || parseNumber(argument.substr(second + 1), event.rotation_scale));
-    if (!ok || event.translation_scale <= 0.0 || event.rotation_scale <= 0.0) {
-      error = "'" + text + "': expected scale:TRANSLATION[:ROTATION] with positive numbers";
+    if (!ok || !translation.inRange(event.translation_scale) || !rotation.inRange(event.rotation_scale)) {
+      error = "'" + text + "': expected scale:TRANSLATION[:ROTATION], TRANSLATION " + translation.expected() +
+              " and ROTATION " + rotation.expected() + " (the mapper's scale_translation and scale_rotation)";
       return std::nullopt;
     }
     return event;

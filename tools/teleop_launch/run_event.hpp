@@ -19,8 +19,8 @@ struct RunEvent {
   Kind kind = Kind::kEngage;
   std::string station;  ///< for stop / kill / start / pause / resume
   std::string command;  ///< for run: the shell command
-  double translation_scale = 1.0;
-  double rotation_scale = 1.0;
+  double translation_scale = 1.0;  ///< for scale; checked against mapper.scale_translation's bounds
+  double rotation_scale = 1.0;     ///< for scale; absent: mapper.scale_rotation's declared default
   std::string text;     ///< as written, for logs and run.json
 };
 

@@ -24,7 +24,7 @@ add_custom_command(
   COMMAND ${TELEOP_NODE} ${mcap_src}/build.mjs ${mcap_out}
   WORKING_DIRECTORY ${mcap_src}
   DEPENDS ${mcap_stamp} ${mcap_src}/build.mjs ${mcap_src}/teleop_mcap.mjs ${mcap_src}/ros2_messages.mjs
-          ${mcap_src}/ros2_cdr_check.mjs ${mcap_src}/urdf_tf.mjs
+          ${mcap_src}/ros2_cdr_check.mjs ${mcap_src}/urdf_tf.mjs ${PROJECT_SOURCE_DIR}/config/parameters.json
   COMMENT "teleop-mcap: bundling into ${mcap_out}")
 add_custom_target(teleop-mcap ALL DEPENDS ${mcap_bundle})
 add_dependencies(teleop-mcap teleop-kin)  # TF and robot_description come from teleop-kin urdf

@@ -32,6 +32,8 @@ import { parse as parseYaml } from "yaml";
 
 import { parsedDefinitions, schemaText } from "./ros2_messages.mjs";
 import { movingTransforms, parseUrdf, placement, staticTransforms } from "./urdf_tf.mjs";
+// The declared defaults of every config key (teleop-params --json), bundled in at build time.
+import parameters from "../../config/parameters.json";
 
 const USAGE = `usage: teleop-mcap RUN_DIR [--out FILE]
 
@@ -261,7 +263,8 @@ async function main() {
   if (messages.length) {
     const t0 = messages[0].tNs;
     const rotation = run.slave_base_R_master_base ?? [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-    const offset = run.master_base_offset_m ?? [0, -2, 0];
+    // Older recordings do not carry it: the deployment key's declared default.
+    const offset = run.master_base_offset_m ?? JSON.parse(parameters.deployment.ros2_mirror.master_base_offset_m.default);
     messages.unshift(
       { topic: "/master/robot_description", tNs: t0, msg: { data: masterUrdf.text } },
       { topic: "/slave/robot_description", tNs: t0, msg: { data: slaveUrdf.text } },

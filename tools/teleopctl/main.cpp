@@ -174,8 +174,9 @@ CommandTracker confirmedCommand(ConsoleGroup& group, teleop::msg::OperatorComman
 struct ConsoleLine {
   teleop::msg::OperatorCommandKind kind = teleop::msg::OPERATOR_ENGAGE;
   std::string target;
-  double translation_scale = 1.0;
-  double rotation_scale = 1.0;
+  // A SET_SCALE with one value: the rotation scale's declared default.
+  double translation_scale = teleop::process::declaredDefault("deployment", "mapper", "scale_translation");
+  double rotation_scale = teleop::process::declaredDefault("deployment", "mapper", "scale_rotation");
 };
 
 /// Parses "engage [STATION]", "disengage [STATION]", "estop", "reset [STATION]", "scale C [CR]".
@@ -213,9 +214,9 @@ std::string parseConsoleLine(const std::string& line, ConsoleLine& out) {
   if (word == "scale") {
     out.kind = teleop::msg::OPERATOR_SET_SCALE;
     if (args.empty() || args.size() > 2) return "scale C [CR]";
-    const teleop::config::Parameter& range =
-        teleop::config::parameter("deployment", "mapper", "scale_translation");
     for (std::size_t i = 0; i < args.size(); ++i) {
+      const teleop::config::Parameter& range =
+          teleop::config::parameter("deployment", "mapper", i == 0 ? "scale_translation" : "scale_rotation");
       char* end = nullptr;
       const double value = std::strtod(args[i].c_str(), &end);
       if (end == args[i].c_str() || *end != '\0' || !range.inRange(value)) {
@@ -393,8 +394,8 @@ int main(int argc, char** argv) {
   double rejoin_after_s = 1.5;
   double watch_rejoin_after_s = 5.0;
   double period_s = 1.0;
-  double translation_scale = 1.0;
-  double rotation_scale = 1.0;
+  double translation_scale = teleop::process::declaredDefault("deployment", "mapper", "scale_translation");
+  double rotation_scale = teleop::process::declaredDefault("deployment", "mapper", "scale_rotation");
   teleop::process::TransportOverrides overrides;
   teleop::process::addFileOption(
       app, "--config", deployment_file,
@@ -445,7 +446,8 @@ int main(int argc, char** argv) {
   scale->add_option("translation", translation_scale, "translation scale C")
       ->required()
       ->check(teleop::process::declaredRange("deployment", "mapper", "scale_translation"));
-  scale->add_option("rotation", rotation_scale, "rotation scale (default 1)")
+  scale->add_option("rotation", rotation_scale, "rotation scale; absent: mapper.scale_rotation's declared default")
+      ->capture_default_str()
       ->check(teleop::process::declaredRange("deployment", "mapper", "scale_rotation"));
   CLI::App* status = app.add_subcommand("status", "show each station's last status");
   status->add_option("--wait", wait_s, "seconds to collect status reports")
