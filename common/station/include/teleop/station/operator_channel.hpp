@@ -56,8 +56,9 @@ class OperatorChannel {
     /// only while the operator wants it to).
     bool disengage_from_any_station = false;
     /// Commands stamped later than now + this are refused; an ESTOP's latch time is its stamp
-    /// moved into [arrival - this, arrival + this] (EstopLatch).
-    std::int64_t max_clock_skew_ns = 50'000'000;
+    /// moved into [arrival - this, arrival + this] (EstopLatch). No default of its own: the
+    /// station's max_clock_skew_s.
+    std::int64_t max_clock_skew_ns = 0;
   };
 
   /// Set-up: reads the e-stop state file and subscribes. Throws (state dir, DDS) with context.

@@ -32,11 +32,13 @@ struct SampleStamp {
   std::int64_t publish_time_ns = 0;
 };
 
-/// Limits of one input stream.
+/// Limits of one input stream, no defaults of their own: each station fills them from its
+/// deployment section's declared keys (max_sample_age_s, max_clock_skew_s, ...). Left at 0, every
+/// sample is stale (fail closed).
 struct StreamGuardParams {
-  std::int64_t max_age_ns = 250'000'000;       ///< source older than this at arrival: stale
-  std::int64_t max_future_ns = 50'000'000;     ///< stamps later than now + this: future-dated (clock skew)
-  std::int64_t writer_silence_ns = 250'000'000;  ///< pinned writer silent this long: another may take over
+  std::int64_t max_age_ns = 0;         ///< source older than this at arrival: stale
+  std::int64_t max_future_ns = 0;      ///< stamps later than now + this: future-dated (clock skew)
+  std::int64_t writer_silence_ns = 0;  ///< pinned writer silent this long: another may take over
 };
 
 /// Counts of a stream since start-up (reported in StationStatus).
