@@ -302,7 +302,11 @@ def main(argv):
     threshold = {"joint_volume": lambda p: p["joint_volume"]["radius"],
                  "obstacle": lambda p: p["obstacle"]["radius"],
                  "joint_limit": lambda p: math.radians(p["joint_limit"]["limit_deg"])}[constraint](params)
-    base = scenarios[0].get("master_initial_deg") or [0, 0, 0, 90, 0, 45, 0]
+    # No start in the scenario: the master robot file's initial pose, as the station would take.
+    base = scenarios[0].get("master_initial_deg")
+    if not base:
+        with open(os.path.join(ROOT, "config", "robots", "wam.yaml")) as f:
+            base = yaml.safe_load(f)["initial_deg"]
     starts = grid_starts(base, args.grid)
     # (depth [mm], centre - avoiding point at the start [m]); (None, None): the file's centre.
     offsets = [(None, None)]

@@ -25,9 +25,13 @@ import subprocess
 import sys
 import time
 
+import yaml
+
 from bench_output import ROOT, add_run_arguments, write_results
 
-WALL_X = 1.4459  # the scenario's wall, slave base frame [m]
+# The scenario's wall, slave base frame [m]: its point's x (the wall faces -x).
+with open(os.path.join(ROOT, "config/scenarios/contact_wall_plus_x.yaml")) as _f:
+    WALL_X = float(yaml.safe_load(_f)["contact"][0]["point_m"][0])
 ENERGY = re.compile(r"channel energy in ([0-9.]+) J / out ([0-9.]+) J")
 SWING_LIMIT_M = 0.002  # more swing than this in the last second: still oscillating
 

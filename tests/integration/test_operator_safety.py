@@ -278,8 +278,9 @@ class EstopWithAFrozenStateDisk(EstopWhileAStationsIoStalls):
         cls.EVENTS = (f"{cls.STALL_AT}=run:{cls.FSFREEZE} -f {cls.mount_point}",
                       f"{cls.ESTOP_AT}=estop",
                       f"{cls.STALL_AT + cls.STALL_S}=run:{cls.FSFREEZE} -u {cls.mount_point}")
-        # Should the run end before its thaw, the processes blocked on the disk still get it back.
-        guard = threading.Timer(cls.STALL_AT + cls.STALL_S + 20.0, cls.thaw)
+        # Should the run hang on the frozen disk, the processes blocked on it still get it back. Late
+        # enough that a start the launcher retries (its events then come later) is never thawed early.
+        guard = threading.Timer(cls.STALL_AT + cls.STALL_S + 120.0, cls.thaw)
         guard.start()
         try:
             cls.run_ = lh.LaunchRun(cls.NAME, cls.SCENARIO, lh.test_domain_id(), events=cls.EVENTS,

@@ -168,7 +168,9 @@ TEST(SampleMailbox, AFloodingSourceDropsOnlyItsOwnSamples) {
     EXPECT_TRUE(std::find(left.begin(), left.end(), Sample{1, 5}) != left.end());
     EXPECT_EQ(left.back(), (Sample{2, flood}));
     for (std::size_t i = 1; i < left.size(); ++i) {
-      if (left[i].first == left[i - 1].first) EXPECT_LT(left[i - 1].second, left[i].second);
+      if (left[i].first == left[i - 1].first) {
+        EXPECT_LT(left[i - 1].second, left[i].second);
+      }
     }
   }
   // The plain push drops the oldest whatever its source (the flood's newest fill it): the fair

@@ -66,9 +66,14 @@ struct ImpairmentParams {
   /// to several hundred ms; at most 256 x 64 KiB of address space, touched only as used.
   std::uint32_t queue_capacity = 256;
 
+  // The bounds of the fields, declared once: validate() checks them and the parameter table
+  // (transport.impairment) publishes them.
   /// Largest accepted delay_ms (and delay_ms + 3 jitter_ms): longer holds would only model a
   /// broken link, which loss_pct = 100 expresses directly. ASSUMPTION.
   static constexpr double kMaxDelayMs = 60000.0;
+  /// Every probability is in 0..kMaxPct [%].
+  static constexpr double kMaxPct = 100.0;
+  static constexpr std::uint32_t kMinQueueCapacity = 1;
   static constexpr std::uint32_t kMaxQueueCapacity = 65536;
 
   /// Throws std::invalid_argument naming the first offending field ("impairment.loss_pct = 120 ...").
@@ -80,17 +85,18 @@ struct ImpairmentParams {
                            std::to_string(delay_ms + 3.0 * jitter_ms) + " exceeds " +
                            std::to_string(kMaxDelayMs) + " ms");
     }
-    checkRange("loss_pct", loss_pct, 0.0, 100.0);
-    checkRange("duplicate_pct", duplicate_pct, 0.0, 100.0);
-    checkRange("reorder_pct", reorder_pct, 0.0, 100.0);
+    checkRange("loss_pct", loss_pct, 0.0, kMaxPct);
+    checkRange("duplicate_pct", duplicate_pct, 0.0, kMaxPct);
+    checkRange("reorder_pct", reorder_pct, 0.0, kMaxPct);
     if (reorder_pct > 0.0 && delay_ms <= 0.0) {
       throw std::invalid_argument("impairment.reorder_pct = " + std::to_string(reorder_pct) +
                            " needs impairment.delay_ms > 0: a datagram can only overtake "
                            "delayed ones");
     }
-    if (queue_capacity < 1 || queue_capacity > kMaxQueueCapacity) {
+    if (queue_capacity < kMinQueueCapacity || queue_capacity > kMaxQueueCapacity) {
       throw std::invalid_argument("impairment.queue_capacity = " + std::to_string(queue_capacity) +
-                           " is outside 1.." + std::to_string(kMaxQueueCapacity));
+                           " is outside " + std::to_string(kMinQueueCapacity) + ".." +
+                           std::to_string(kMaxQueueCapacity));
     }
   }
 
