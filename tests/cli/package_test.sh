@@ -88,6 +88,10 @@ slave_station:
     robot: 127.0.0.1:$port
   driver_thread:
     rate_hz: 1000
+  # This step checks the package (an out-of-tree server behind the installed slave), not timing:
+  # a 50 ms stall of the build machine (seen on CI, the driver thread woke 42 ms late) must not
+  # fault the run. The real-time bounds have their own tests (driver_thread_test, driver faults).
+  driver_max_age_s: 0.25
 YAML
 if ! "$stage/bin/teleop-launch" --scenario "$stage/share/teleop/config/scenarios/demo.yaml" \
      --config "$work/server_arm.yaml" --out "$work/server_run" --domain-id "$domain" >"$work/server_launch.log" 2>&1; then
