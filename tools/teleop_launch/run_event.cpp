@@ -1,9 +1,9 @@
 #include "run_event.hpp"
 
 #include <cmath>
-#include <cstdlib>
 
 #include "teleop/config/parameter_table.hpp"
+#include "teleop/process/command_line.hpp"
 
 namespace teleop::launch {
 namespace {
@@ -45,7 +45,7 @@ std::optional<RunEvent> parseRunEvent(const std::string& text, std::string& erro
     event.kind = Kind::kScale;
     const config::Parameter& translation = config::parameter("deployment", "mapper", "scale_translation");
     const config::Parameter& rotation = config::parameter("deployment", "mapper", "scale_rotation");
-    event.rotation_scale = std::strtod(rotation.default_text.c_str(), nullptr);
+    event.rotation_scale = process::declaredDefault("deployment", "mapper", "scale_rotation");
     const size_t second = argument.find(':');
     const bool ok = parseNumber(argument.substr(0, second), event.translation_scale) &&
                     (second == std::string::npos || parseNumber(argument.substr(second + 1), event.rotation_scale));

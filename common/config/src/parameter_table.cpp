@@ -29,7 +29,7 @@ namespace teleop::config {
 namespace {
 
 using T = ParameterType;
-constexpr double kRadToDeg = 180.0 / M_PI;
+using ik::kRadToDeg;  // the IK field lists' degree conversion
 // A workspace corner beyond this [m] from the slave base is no cell's (the Titan reaches 2 m).
 constexpr double kMaxWorkspaceM = 5.0;
 
